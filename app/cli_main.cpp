@@ -1,0 +1,2 @@
+#include <cstdio>
+int main() { std::puts("crashspeed-cli: being written"); return 0; }

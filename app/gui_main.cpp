@@ -1,0 +1,9 @@
+#include <QApplication>
+#include <QMainWindow>
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QMainWindow window;
+    window.setWindowTitle(QStringLiteral("CrashSpeed"));
+    window.show();
+    return QApplication::exec();
+}

@@ -1,0 +1,19 @@
+# crashspeed_core: the calculation core. Pure C++20 + Eigen, no Qt.
+add_library(crashspeed_core STATIC
+  annex_b.cpp annex_b.h
+  band.cpp band.h
+  batista.cpp batista.h
+  errata.cpp errata.h
+  form.cpp form.h
+  forms_batista.cpp
+  forms_gbt.cpp
+  gbt.cpp gbt.h
+  message.cpp message.h
+  polynomial.cpp polynomial.h
+  registry.cpp registry.h
+  tr.h units.h
+  value_parse.cpp value_parse.h
+)
+target_include_directories(crashspeed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crashspeed_core PRIVATE crashspeed_warnings Eigen3::Eigen)
+set_target_properties(crashspeed_core PROPERTIES POSITION_INDEPENDENT_CODE ON AUTOMOC OFF)

@@ -1,0 +1,1 @@
+#include "annex_b.h"

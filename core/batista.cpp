@@ -1,0 +1,170 @@
+#include "batista.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crashspeed::batista {
+
+double launchSpeed(double vc0, double mc, double mp, double eta) {
+    return eta * vc0 / (1.0 + mp / mc);  // eqs. (3), (4)
+}
+
+double impactSpeed(double v0, double mc, double mp, double eta) {
+    return (1.0 + mp / mc) * v0 / eta;  // eq. (24)
+}
+
+Phases throwPhases(double v0, double theta, double t0, double s0, double h, double p, double mu,
+                   double g) {
+    const double alpha = std::atan(p);
+    const double ca = std::cos(alpha);
+    const double sa = std::sin(alpha);
+    const double ct = std::cos(theta);
+    const double st = std::sin(theta);
+    Phases r{};
+    // Eq. (9): flying time.
+    const double vy0 = v0 * st;
+    r.t1 = (vy0 + std::sqrt(vy0 * vy0 + 2.0 * g * h * ca)) / (g * ca);
+    // Eq. (10) with erratum B1: the grade term is subtracted, as (8) gives.
+    r.s1 = v0 * ct * r.t1 - g * sa * r.t1 * r.t1 / 2.0;
+    // Eq. (7) at t1.
+    r.vx = v0 * ct - g * sa * r.t1;
+    r.vy = vy0 - g * ca * r.t1;
+    // Eq. (12): v_x+ = v_x- + μ v_y- (v_y- < 0).
+    r.vxp = r.vx + mu * r.vy;
+    const double decel = g * (sa + mu * ca);
+    if (r.vxp > 0) {
+        r.t2 = r.vxp / decel;                    // eq. (17)
+        r.s2 = r.vxp * r.vxp / (2.0 * decel);    // eq. (18)
+        r.stopsAtLanding = false;
+    } else {
+        r.t2 = 0;
+        r.s2 = 0;
+        r.stopsAtLanding = true;
+    }
+    r.tp = t0 + r.t1 + r.t2;  // eq. (2)
+    r.sp = s0 + r.s1 + r.s2;  // eq. (1)
+    return r;
+}
+
+double totalTimeClosed(double v0, double theta, double t0, double p, double mu, double g) {
+    const double alpha = std::atan(p);
+    return t0 + v0 * (std::cos(theta) + mu * std::sin(theta)) /
+                    (g * (std::sin(alpha) + mu * std::cos(alpha)));  // eq. (19)
+}
+
+double totalDistanceClosed(double v0, double theta, double s0, double h, double p, double mu,
+                           double g) {
+    const double alpha = std::atan(p);
+    const double u = std::cos(theta) + mu * std::sin(theta);
+    return s0 + mu * h +
+           v0 * v0 * u * u / (2.0 * g * (std::sin(alpha) + mu * std::cos(alpha)));  // eq. (20)
+}
+
+double launchSpeedForThrow(double sp, double s0, double h, double theta, double p, double mu,
+                           double g) {
+    const double t = std::tan(theta);
+    // Eq. (23).
+    return std::sqrt(2.0 * g * (p + mu) * (1.0 + t * t) * (sp - s0 - mu * h)) /
+           ((1.0 + mu * t) * std::sqrt(1.0 + p * p));
+}
+
+double gradeFactor(double mu, double p) {
+    return (mu + p) / (mu * std::sqrt(1.0 + p * p));  // eq. (26)
+}
+
+double angleFactor(double mu, double theta) {
+    return 1.0 / (std::cos(theta) + mu * std::sin(theta));  // eq. (28)
+}
+
+std::optional<double> criticalAngle(double mu) {
+    if (mu >= 1.0) {
+        return std::nullopt;
+    }
+    return std::atan(2.0 * mu / (1.0 - mu * mu));  // eq. (29)
+}
+
+double searleMinLaunchSpeed(double sp, double s0, double h, double p, double mu, double g) {
+    // Eq. (34).
+    return std::sqrt(2.0 * g * (mu + p) * (sp - s0 - mu * h) /
+                     ((1.0 + mu * mu) * std::sqrt(1.0 + p * p)));
+}
+
+double searleMaxLaunchSpeed(double sp, double s0, double h, double p, double mu, double g) {
+    // Eq. (30).
+    return std::sqrt(2.0 * g * (mu + p) / std::sqrt(1.0 + p * p) * (sp - s0 - mu * h));
+}
+
+Sensitivities sensitivities(double sp, double s0, double h, double theta, double p, double mu) {
+    const double d = sp - s0 - mu * h;
+    const double t = std::tan(theta);
+    Sensitivities f{};
+    f.h = -mu * h / (2.0 * d);                                     // eq. (50)
+    f.sp = sp / (2.0 * d);                                         // eq. (51)
+    f.s0 = -s0 / (2.0 * d);                                        // eq. (52)
+    f.p = p / 2.0 * (1.0 - mu * p) / ((1.0 + p * p) * (p + mu));   // eq. (53)
+    f.theta = theta * (t - mu) / (1.0 + mu * t);                   // eq. (54)
+    // Eq. (55) corrected (erratum B6): μ{[sP−s0−(2μ+p)h] − [(μ+2p)(sP−s0) − pμh] tanθ}
+    // over 2(μ+p)(sP−s0−μh)(1+μ tanθ).
+    const double s = sp - s0;
+    f.mu = mu * ((s - (2.0 * mu + p) * h) - ((mu + 2.0 * p) * s - p * mu * h) * t) /
+           (2.0 * (mu + p) * d * (1.0 + mu * t));
+    return f;
+}
+
+double coefficientOfVariation(const Sensitivities& f, const Sensitivities& c) {
+    auto sq = [](double x) { return x * x; };
+    return std::sqrt(sq(f.h * c.h) + sq(f.sp * c.sp) + sq(f.s0 * c.s0) + sq(f.p * c.p) +
+                     sq(f.theta * c.theta) + sq(f.mu * c.mu));  // eq. (49), erratum B8
+}
+
+Quadratic flightAngleQuadratic(double s1, double sp, double s0, double h, double p, double mu) {
+    // Corrected (38): (s1 + p h)²(1 + μt)² = K (s1 t + h)(1 − p t), K = 4(p+μ)(sP − s0 − μh).
+    const double k = 4.0 * (p + mu) * (sp - s0 - mu * h);
+    const double q = (s1 + p * h) * (s1 + p * h);
+    return Quadratic{-k * p * s1 - q * mu * mu, k * (s1 - p * h) - 2.0 * q * mu, k * h - q};
+}
+
+double launchSpeedForFlight(double s1, double h, double theta, double p, double g) {
+    const double t = std::tan(theta);
+    // Eq. (36).
+    return (s1 + p * h) *
+           std::sqrt(g * (1.0 + t * t) / (2.0 * (s1 * t + h) * (1.0 - p * t) * std::sqrt(1.0 + p * p)));
+}
+
+bool admissibleFlightRoot(double tanTheta, double s1, double h, double p, double mu) {
+    return s1 * tanTheta + h > 0 && 1.0 - p * tanTheta > 0 && 1.0 + mu * tanTheta > 0;
+}
+
+std::vector<double> searleFlightQuartic(double s1, double sp, double s0, double h, double p) {
+    // (38) corrected with tanθ = μ (erratum B5):
+    // (s1 + p h)²(1 + μ²)² − 4 (p + μ)(S − μ h)(s1 μ + h)(1 − p μ) = 0, S = sP − s0.
+    const double s = sp - s0;
+    const double q = (s1 + p * h) * (s1 + p * h);
+    // Ascending coefficients of the two quadratic factors of the right-hand side.
+    const double a[3] = {p * s, s - p * h, -h};      // (p + μ)(S − μ h)
+    const double b[3] = {h, s1 - p * h, -p * s1};    // (s1 μ + h)(1 − p μ)
+    double rhs[5] = {0, 0, 0, 0, 0};
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+            rhs[i + j] += 4.0 * a[i] * b[j];
+        }
+    }
+    const double lhs[5] = {q, 0, 2.0 * q, 0, q};  // q (1 + 2μ² + μ⁴)
+    std::vector<double> descending(5);
+    for (int i = 0; i < 5; ++i) {
+        descending[static_cast<std::size_t>(4 - i)] = lhs[i] - rhs[i];
+    }
+    return descending;
+}
+
+std::vector<double> horizontalLaunchFriction(double s1, double sp, double s0, double h, double p) {
+    const double s = sp - s0;
+    const double disc = (s - s1) * (s + s1 + 2.0 * p * h);  // eq. (43)
+    if (disc < 0 || h <= 0) {
+        return {};
+    }
+    const double root = std::sqrt(disc);
+    return {(s - p * h - root) / (2.0 * h), (s - p * h + root) / (2.0 * h)};
+}
+
+} // namespace crashspeed::batista

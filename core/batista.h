@@ -1,0 +1,80 @@
+// The pedestrian throw model of Batista (2008): pure functions over SI values
+// (m, s, m/s, rad; road grade p = tan α as a fraction).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+namespace crashspeed::batista {
+
+// Eq. (3)-(4): pedestrian launch speed from the vehicle impact speed.
+double launchSpeed(double vc0, double mc, double mp, double eta);
+// Eq. (24): vehicle impact speed from the pedestrian launch speed.
+double impactSpeed(double v0, double mc, double mp, double eta);
+
+struct Phases {
+    double t1, s1;        // flying time and distance, eqs. (9), (10) with erratum B1
+    double vx, vy;        // velocity at ground impact, eq. (7); vy signed (negative = down)
+    double vxp;           // horizontal velocity after ground impact, eq. (12)
+    double t2, s2;        // sliding time and distance, eqs. (17), (18)
+    double tp, sp;        // totals, eqs. (1), (2)
+    bool stopsAtLanding;  // eq. (12) gave v_x+ <= 0: no sliding phase
+};
+
+// Eqs. (5)-(20): the three phases for a launch speed v0 and angle theta.
+// Requires sinα + μ cosα > 0 (the pedestrian can come to rest).
+Phases throwPhases(double v0, double theta, double t0, double s0, double h, double p, double mu,
+                   double g);
+
+// Eq. (19) and (20): closed forms of the total throw time and distance.
+double totalTimeClosed(double v0, double theta, double t0, double p, double mu, double g);
+double totalDistanceClosed(double v0, double theta, double s0, double h, double p, double mu,
+                           double g);
+
+// Eq. (23): launch speed that reaches the total throw distance sp.
+// Requires (p + μ)(sp − s0 − μh) > 0 and 1 + μ tanθ > 0.
+double launchSpeedForThrow(double sp, double s0, double h, double theta, double p, double mu,
+                           double g);
+
+double gradeFactor(double mu, double p);         // u_α, eq. (26)
+double angleFactor(double mu, double theta);     // u_θ, eq. (28)
+std::optional<double> criticalAngle(double mu);  // θ*, eq. (29); none when μ ≥ 1
+
+// Eq. (34): Searle minimum launch speed (tanθ = μ).
+double searleMinLaunchSpeed(double sp, double s0, double h, double p, double mu, double g);
+// Eq. (30): Searle maximum launch speed (θ = 0, or θ = θ*).
+double searleMaxLaunchSpeed(double sp, double s0, double h, double p, double mu, double g);
+
+// Relative sensitivity coefficients f_k = (ξ_k / f) ∂f/∂ξ_k of eq. (23),
+// eqs. (50)-(55) with the corrected f_μ of erratum B6.
+struct Sensitivities {
+    double h, sp, s0, p, theta, mu;
+};
+Sensitivities sensitivities(double sp, double s0, double h, double theta, double p, double mu);
+
+// Eq. (49) with erratum B8: c_v = sqrt(Σ (f_k c_k)²).
+double coefficientOfVariation(const Sensitivities& f, const Sensitivities& c);
+
+// Quadratic (39) in tanθ, coefficients from the corrected compatibility
+// equation (38) (erratum B3): A t² + B t + C = 0.
+struct Quadratic {
+    double a, b, c;
+    double discriminant() const { return b * b - 4 * a * c; }
+};
+Quadratic flightAngleQuadratic(double s1, double sp, double s0, double h, double p, double mu);
+
+// Eq. (36): launch speed from the flying distance s1 and the launch angle.
+double launchSpeedForFlight(double s1, double h, double theta, double p, double g);
+
+// A root tanθ of (39) is admissible when s1 tanθ + h > 0, 1 − p tanθ > 0 and
+// 1 + μ tanθ > 0 (INTERFACE.md, throw-flight).
+bool admissibleFlightRoot(double tanTheta, double s1, double h, double p, double mu);
+
+// Quartic (45) in μ, from (38) corrected with tanθ = μ (errata B3, B5).
+// Coefficients in descending powers: a0 μ⁴ + a1 μ³ + a2 μ² + a3 μ + a4.
+std::vector<double> searleFlightQuartic(double s1, double sp, double s0, double h, double p);
+
+// Eq. (43): the roots μ of (38) at θ = 0, ascending; empty when none is real.
+std::vector<double> horizontalLaunchFriction(double s1, double sp, double s0, double h, double p);
+
+} // namespace crashspeed::batista

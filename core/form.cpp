@@ -1,0 +1,145 @@
+#include "form.h"
+
+#include "tr.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace crashspeed {
+
+double InputSpec::toSI() const {
+    if (unit == "deg") {
+        return std::numbers::pi / 180.0;
+    }
+    if (unit == "%") {
+        return 0.01;
+    }
+    if (unit == "km/h") {
+        return 1.0 / 3.6;
+    }
+    return 1.0;
+}
+
+bool InputSpec::contains(double value) const {
+    if (!std::isfinite(value)) {
+        return false;
+    }
+    if (isChoice()) {
+        return value >= 0 && value < static_cast<double>(choices.size()) &&
+               value == std::floor(value);
+    }
+    const bool aboveMin = minOpen ? value > min : value >= min;
+    const bool belowMax = maxOpen ? value < max : value <= max;
+    return aboveMin && belowMax;
+}
+
+int InputSpec::choiceIndex(std::string_view choiceId) const {
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+        if (choices[i].id == choiceId) {
+            return static_cast<int>(i);
+        }
+    }
+    return -1;
+}
+
+int FormSpec::inputIndex(std::string_view inputId) const {
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        if (inputs[i].id == inputId) {
+            return static_cast<int>(i);
+        }
+    }
+    return -1;
+}
+
+int FormSpec::outputIndex(std::string_view outputId) const {
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        if (outputs[i].id == outputId) {
+            return static_cast<int>(i);
+        }
+    }
+    return -1;
+}
+
+std::vector<double> FormSpec::defaults() const {
+    std::vector<double> values;
+    values.reserve(inputs.size());
+    for (const auto& input : inputs) {
+        values.push_back(input.defaultValue);
+    }
+    return values;
+}
+
+std::optional<Message> validateInput(const InputSpec& input, double value) {
+    if (input.contains(value)) {
+        return std::nullopt;
+    }
+    if (!std::isfinite(value)) {
+        return makeMessage(code::invalidNumber, input.id,
+                           CS_TR("%1 = %2 is not a finite number"),
+                           {input.id, formatNumber(value)});
+    }
+    if (input.isChoice()) {
+        return makeMessage(code::invalidChoice, input.id,
+                           CS_TR("%1: choice number %2 does not exist"),
+                           {input.id, formatNumber(value)});
+    }
+    const std::string lower = (input.minOpen ? "> " : "≥ ") + formatNumber(input.min);
+    const std::string upper = (input.maxOpen ? "< " : "≤ ") + formatNumber(input.max);
+    const std::string unit = input.unit.empty() ? std::string() : " " + input.unit;
+    return makeMessage(code::outOfRange, input.id,
+                       CS_TR("%1 = %2%3 is outside its valid range: it must be %4 and %5%3"),
+                       {input.id, formatNumber(value), unit, lower, upper});
+}
+
+EvalResult evaluate(const FormSpec& form, const std::vector<double>& values, bool wantSteps) {
+    EvalResult result;
+    if (values.size() != form.inputs.size()) {
+        result.fail(makeMessage(code::unknownParameter, "",
+                                CS_TR("%1 expects %2 inputs, got %3"),
+                                {form.id, std::to_string(form.inputs.size()),
+                                 std::to_string(values.size())}));
+        return result;
+    }
+    std::array<double, 32> si{};
+    if (values.size() > si.size()) {
+        result.fail(makeMessage(code::unknownParameter, "", CS_TR("too many inputs")));
+        return result;
+    }
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const InputSpec& input = form.inputs[i];
+        if (auto problem = validateInput(input, values[i])) {
+            result.fail(std::move(*problem));
+            return result;
+        }
+        si[i] = values[i] * input.toSI();
+    }
+    form.evaluate(si.data(), result, wantSteps);
+    if (!result.ok()) {
+        result.definedMask = 0;
+        return result;
+    }
+    for (std::size_t i = 0; i < form.outputs.size(); ++i) {
+        const int index = static_cast<int>(i);
+        if (result.defined(index) && !std::isfinite(result.values[i])) {
+            result.definedMask = 0;
+            result.fail(makeMessage(code::noSolution, "",
+                                    CS_TR("%1 has no finite value for these inputs"),
+                                    {form.outputs[i].id}));
+            return result;
+        }
+        if (!result.defined(index)) {
+            bool explained = false;
+            for (const auto& w : result.warnings) {
+                explained = explained || (w.code == code::undefinedOutput && w.parameter == form.outputs[i].id);
+            }
+            if (!explained) {
+                result.warn(makeMessage(code::undefinedOutput, form.outputs[i].id,
+                                        CS_TR("%1 is undefined for these inputs"),
+                                        {form.outputs[i].id}));
+            }
+        }
+    }
+    return result;
+}
+
+} // namespace crashspeed

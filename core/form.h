@@ -1,0 +1,121 @@
+// Form descriptors: each calculation form described once, as data, with one
+// evaluate entry. The CLI, the GUI, case files, reports and tests use these.
+#pragma once
+
+#include "message.h"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace crashspeed {
+
+inline constexpr int kMaxOutputs = 16;
+
+struct Choice {
+    std::string id;     // stable id, e.g. "a2"
+    const char* label;  // English, CS_TR-marked
+};
+
+struct InputSpec {
+    std::string id;          // stable parameter id (INTERFACE.md)
+    std::string symbol;      // e.g. "μ", "v_C0"
+    std::string unit;        // display unit: "km/h", "kg", "m", "s", "deg", "%", "m/s²", ""
+    const char* name = "";         // English, CS_TR-marked
+    const char* description = "";  // English, CS_TR-marked
+    double defaultValue = 0;
+    double min = 0;
+    double max = 0;
+    bool minOpen = false;  // true: the minimum itself is not allowed
+    bool maxOpen = false;
+    std::vector<Choice> choices;  // non-empty: a choice parameter (value = index)
+    const char* section = "";     // spreadsheet section, e.g. "INPUT", CS_TR-marked
+    bool used = true;             // false: kept for a uniform interface, no effect
+    std::string source;           // where the parameter comes from (equation, row)
+    std::string annexTable;       // GB/T 33195 Annex B table offering values ("B.1"…"B.5")
+
+    bool isChoice() const { return !choices.empty(); }
+    // Factor from the display unit to SI (deg -> rad, % -> fraction, km/h -> m/s).
+    double toSI() const;
+    bool contains(double value) const;
+    int choiceIndex(std::string_view choiceId) const;  // -1 when unknown
+};
+
+struct OutputSpec {
+    std::string id;
+    std::string symbol;
+    std::string unit;
+    const char* name = "";
+    const char* description = "";
+    const char* section = "";
+};
+
+// One intermediate quantity of a calculation, for the step-by-step view.
+struct Step {
+    std::string symbol;
+    const char* name;  // CS_TR-marked
+    double value;
+    std::string unit;
+};
+
+// The result of one evaluation. Output values are in display units.
+struct EvalResult {
+    std::array<double, kMaxOutputs> values{};
+    std::uint32_t definedMask = 0;
+    std::vector<Message> warnings;
+    std::vector<Step> steps;
+    std::optional<Message> error;
+
+    bool ok() const { return !error.has_value(); }
+    bool defined(int i) const { return (definedMask >> i) & 1U; }
+    std::optional<double> output(int i) const {
+        return defined(i) ? std::optional<double>(values[static_cast<std::size_t>(i)])
+                          : std::nullopt;
+    }
+    void set(int i, double v) {
+        values[static_cast<std::size_t>(i)] = v;
+        definedMask |= 1U << i;
+    }
+    void warn(Message m) { warnings.push_back(std::move(m)); }
+    void fail(Message m) { error = std::move(m); }
+    void step(std::string symbol, const char* name, double value, std::string unit) {
+        steps.push_back(Step{std::move(symbol), name, value, std::move(unit)});
+    }
+};
+
+// Adapter from SI inputs (in the descriptor's input order) to display outputs.
+// wantSteps asks for the intermediate quantities (Step) as well.
+using EvaluateFn = void (*)(const double* si, EvalResult& result, bool wantSteps);
+
+struct FormSpec {
+    std::string id;
+    const char* title = "";  // English, CS_TR-marked
+    std::string titleZh;     // the standard's / glossary's Chinese title
+    std::string reference;   // e.g. "GB/T 33195-2016 Table A.1 row 9"
+    std::string group;       // "batista" or "gbt"
+    const char* formula = "";  // the formula as text, CS_TR-marked
+    std::vector<InputSpec> inputs;
+    std::vector<OutputSpec> outputs;
+    std::vector<const char*> notes;   // CS_TR-marked
+    std::vector<std::string> errata;  // erratum ids (errata.h) that touch this form
+    EvaluateFn evaluate = nullptr;
+    std::string mainInput;  // the main measured quantity (charts' default x)
+
+    int inputIndex(std::string_view inputId) const;    // -1 when unknown
+    int outputIndex(std::string_view outputId) const;  // -1 when unknown
+    std::vector<double> defaults() const;
+};
+
+// Validates the inputs (display units, choices as indices) against their
+// ranges, converts them to SI and evaluates. Never returns a non-finite output:
+// a non-finite value becomes an error.
+EvalResult evaluate(const FormSpec& form, const std::vector<double>& values,
+                    bool wantSteps = false);
+
+// Checks one input value against its parameter; nullopt when valid.
+std::optional<Message> validateInput(const InputSpec& input, double value);
+
+} // namespace crashspeed

@@ -1,0 +1,588 @@
+// The five spreadsheets of Batista (2008) as form descriptors (Figs. 2, 3, 6, 7, 8).
+#include "batista.h"
+#include "polynomial.h"
+#include "registry.h"
+#include "tr.h"
+#include "units.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crashspeed {
+namespace {
+
+using units::degrees;
+using units::kmh;
+namespace bt = batista;
+
+const char* const kConstants = CS_TR("CONSTANTS");
+const char* const kInput = CS_TR("INPUT");
+const char* const kOutput = CS_TR("OUTPUT");
+const char* const kSensitivity = CS_TR("SENSITIVITY");
+const char* const kUncertainty = CS_TR("COEFFICIENTS OF VARIATION");
+
+// ---- shared parameters (INTERFACE.md, Batista spreadsheets) ----------------
+
+InputSpec inG() {
+    return {.id = "g", .symbol = "g", .unit = "m/s²", .name = CS_TR("acceleration of gravity"),
+            .description = CS_TR("gravitational acceleration; the paper's spreadsheets use 9.81 (erratum B15)"),
+            .defaultValue = 9.81, .min = 9.5, .max = 10.0, .section = kConstants,
+            .source = "Batista (2008) §2.1"};
+}
+InputSpec inMc() {
+    return {.id = "mc", .symbol = "mc", .unit = "kg", .name = CS_TR("mass of vehicle"),
+            .description = CS_TR("mass of the striking vehicle"),
+            .defaultValue = 1460, .min = 100, .max = 60000, .section = kInput,
+            .source = "Batista (2008) eq. (3)"};
+}
+InputSpec inMp() {
+    return {.id = "mp", .symbol = "mp", .unit = "kg", .name = CS_TR("mass of pedestrian"),
+            .description = CS_TR("mass of the pedestrian"),
+            .defaultValue = 80, .min = 1, .max = 300, .section = kInput,
+            .source = "Batista (2008) eq. (3)"};
+}
+InputSpec inVc0() {
+    return {.id = "vc0", .symbol = "vc0", .unit = "km/h", .name = CS_TR("initial speed of vehicle"),
+            .description = CS_TR("vehicle impact speed"),
+            .defaultValue = 50, .min = 0, .max = 250, .minOpen = true, .section = kInput,
+            .source = "Batista (2008) eq. (4)"};
+}
+InputSpec inEta() {
+    return {.id = "eta", .symbol = "η", .unit = "", .name = CS_TR("car-pedestrian launch factor"),
+            .description = CS_TR("pedestrian impact factor: launch speed over the common post-impact speed"),
+            .defaultValue = 0.9, .min = 0, .max = 2, .minOpen = true, .section = kInput,
+            .source = "Batista (2008) eq. (4)"};
+}
+InputSpec inT0() {
+    return {.id = "t0", .symbol = "t0", .unit = "s", .name = CS_TR("contact time"),
+            .description = CS_TR("time the pedestrian stays in contact with the vehicle"),
+            .defaultValue = 0.2, .min = 0, .max = 5, .section = kInput,
+            .source = "Batista (2008) eq. (2)"};
+}
+InputSpec inS0() {
+    return {.id = "s0", .symbol = "s0", .unit = "m", .name = CS_TR("contact distance"),
+            .description = CS_TR("distance travelled while in contact with the vehicle"),
+            .defaultValue = 2, .min = 0, .max = 20, .section = kInput,
+            .source = "Batista (2008) eq. (1)"};
+}
+InputSpec inH(bool positive = false) {
+    return {.id = "h", .symbol = "h", .unit = "m", .name = CS_TR("height of pedestrian COG at launch"),
+            .description = CS_TR("launch height of the pedestrian's centre of gravity"),
+            .defaultValue = 1, .min = 0, .max = 5, .minOpen = positive, .section = kInput,
+            .source = "Batista (2008) eq. (6)"};
+}
+InputSpec inTheta() {
+    return {.id = "theta", .symbol = "θ", .unit = "deg", .name = CS_TR("angle of launch relative to x axis"),
+            .description = CS_TR("pedestrian launch angle, measured from the road surface"),
+            .defaultValue = 16, .min = -90, .max = 90, .minOpen = true, .maxOpen = true,
+            .section = kInput, .source = "Batista (2008) eq. (6)"};
+}
+InputSpec inP() {
+    return {.id = "p", .symbol = "p", .unit = "%", .name = CS_TR("road grade = tan(alpha)"),
+            .description = CS_TR("road grade, positive uphill in the direction of travel"),
+            .defaultValue = 8, .min = -30, .max = 30, .section = kInput,
+            .source = "Batista (2008) eq. (22)"};
+}
+InputSpec inMu() {
+    return {.id = "mu", .symbol = "μ", .unit = "", .name = CS_TR("coefficient of friction over sliding distance"),
+            .description = CS_TR("pedestrian-ground friction coefficient (GB/T 33195 Table B.4)"),
+            .defaultValue = 0.6, .min = 0, .max = 3, .minOpen = true, .section = kInput,
+            .source = "Batista (2008) eq. (12)", .annexTable = "B.4"};
+}
+InputSpec inSp() {
+    return {.id = "sp", .symbol = "sp", .unit = "m", .name = CS_TR("total distance"),
+            .description = CS_TR("total throw distance, from first contact to the pedestrian's rest position"),
+            .defaultValue = 16, .min = 0, .max = 500, .minOpen = true, .section = kInput,
+            .source = "Batista (2008) eq. (1)"};
+}
+InputSpec inSGround() {
+    return {.id = "s_ground", .symbol = "s0+s1", .unit = "m", .name = CS_TR("distance to impact with ground"),
+            .description = CS_TR("distance from first contact to the pedestrian's first ground impact"),
+            .defaultValue = 11.9, .min = 0, .max = 500, .minOpen = true, .section = kInput,
+            .source = "Batista (2008) eq. (35)"};
+}
+InputSpec inCov(const char* id, const char* symbol) {
+    return {.id = id, .symbol = symbol, .unit = "", .name = CS_TR("coefficient of variation (input)"),
+            .description = CS_TR("estimated coefficient of variation of this input, used in eq. (49)"),
+            .defaultValue = 0.1, .min = 0, .max = 1, .section = kUncertainty,
+            .source = "Batista (2008) eq. (49)"};
+}
+
+OutputSpec out(const char* id, const char* symbol, const char* unit, const char* name,
+               const char* section = kOutput) {
+    return {.id = id, .symbol = symbol, .unit = unit, .name = name, .description = name,
+            .section = section};
+}
+
+// ---- shared domain checks ------------------------------------------------
+
+// The pedestrian can come to rest only when sinα + μ cosα > 0, i.e. μ > −p.
+bool checkCanStop(double p, double mu, EvalResult& r) {
+    if (p + mu > 0) {
+        return true;
+    }
+    r.fail(makeMessage(code::noSolution, "mu",
+                       CS_TR("μ = %1 cannot stop the pedestrian on a %2 % grade: μ must exceed −p = %3"),
+                       {formatNumber(mu), formatNumber(p * 100), formatNumber(-p)}));
+    return false;
+}
+
+// Eq. (21) needs sP − s0 − μh > 0.
+bool checkThrowLongEnough(double sp, double s0, double h, double mu, EvalResult& r) {
+    if (sp - s0 - mu * h > 0) {
+        return true;
+    }
+    r.fail(makeMessage(code::noSolution, "sp",
+                       CS_TR("sp = %1 m is too short: the throw distance must exceed s0 + μ·h = %2 m"),
+                       {formatNumber(sp), formatNumber(s0 + mu * h)}));
+    return false;
+}
+
+// The model assumes the pedestrian slides after landing (eq. (12) gives v_x+ > 0).
+void warnIfStopsAtLanding(const bt::Phases& phases, EvalResult& r) {
+    if (phases.stopsAtLanding) {
+        r.warn(makeMessage(code::applicability, "",
+                           CS_TR("The pedestrian stops at landing (eq. (12) gives v_x+ ≤ 0): there is no sliding phase, and the throw model's sliding assumption does not hold")));
+    }
+}
+
+// ---- throw-analysis, Fig. 2 ----------------------------------------------
+
+namespace analysis {
+enum In { mc, mp, vc0, eta, t0, s0, h, theta, p, mu, g };
+enum Out { v0, t1, s1, t_ground, s_ground, vx, vy, vxp, t2, s2, tp, sp };
+
+void evaluate(const double* in, EvalResult& r, bool steps) {
+    if (!checkCanStop(in[p], in[mu], r)) {
+        return;
+    }
+    const double uc0 = in[vc0] / (1.0 + in[mp] / in[mc]);  // eq. (3)
+    const double launch = bt::launchSpeed(in[vc0], in[mc], in[mp], in[eta]);
+    const auto ph = bt::throwPhases(launch, in[theta], in[t0], in[s0], in[h], in[p], in[mu], in[g]);
+    r.set(v0, kmh(launch));
+    r.set(t1, ph.t1);
+    r.set(s1, ph.s1);
+    r.set(t_ground, in[t0] + ph.t1);
+    r.set(s_ground, in[s0] + ph.s1);
+    r.set(vx, kmh(ph.vx));
+    r.set(vy, kmh(ph.vy));
+    r.set(vxp, kmh(std::max(ph.vxp, 0.0)));
+    r.set(t2, ph.t2);
+    r.set(s2, ph.s2);
+    r.set(tp, ph.tp);
+    r.set(sp, ph.sp);
+    warnIfStopsAtLanding(ph, r);
+    if (ph.s1 < 0) {
+        r.warn(makeMessage(code::applicability, "s1",
+                           CS_TR("The flying distance is negative: the pedestrian lands behind the launch point")));
+    }
+    if (steps) {
+        r.step("u_C0", CS_TR("common post-impact speed, eq. (3)"), kmh(uc0), "km/h");
+        r.step("v_P0", CS_TR("pedestrian launch speed, eq. (4)"), kmh(launch), "km/h");
+        r.step("t1", CS_TR("flying time, eq. (9)"), ph.t1, "s");
+        r.step("s1", CS_TR("flying distance, eq. (10) with erratum B1"), ph.s1, "m");
+        r.step("vx", CS_TR("horizontal velocity at ground impact, eq. (7)"), kmh(ph.vx), "km/h");
+        r.step("vy", CS_TR("vertical velocity at ground impact, eq. (7)"), kmh(ph.vy), "km/h");
+        r.step("v_x+", CS_TR("horizontal velocity after ground impact, eq. (12)"), kmh(ph.vxp), "km/h");
+        r.step("t2", CS_TR("sliding time, eq. (17)"), ph.t2, "s");
+        r.step("s2", CS_TR("sliding distance, eq. (18)"), ph.s2, "m");
+        r.step("t_P", CS_TR("total throw time, eq. (2)"), ph.tp, "s");
+        r.step("s_P", CS_TR("total throw distance, eq. (1)"), ph.sp, "m");
+    }
+}
+
+FormSpec spec() {
+    return {
+        .id = "throw-analysis",
+        .title = CS_TR("Analysis of pedestrian throw distance"),
+        .titleZh = "行人抛距分析",
+        .reference = "Batista (2008) Fig. 2, eqs. (3)-(20)",
+        .group = "batista",
+        .formula = CS_TR("v_P0 = η·v_C0/(1 + m_P/m_C); t1 = [v_P0 sinθ + √(v_P0² sin²θ + 2gh cosα)]/(g cosα); s1 = v_P0 cosθ·t1 − g sinα·t1²/2; v_x+ = v_x + μ v_y; s2 = (v_x+)²/[2g(sinα + μ cosα)]; s_P = s0 + s1 + s2"),
+        .inputs = {inMc(), inMp(), inVc0(), inEta(), inT0(), inS0(), inH(), inTheta(), inP(), inMu(), inG()},
+        .outputs = {out("v0", "v0", "km/h", CS_TR("launch speed of pedestrian")),
+                    out("t1", "t1", "s", CS_TR("flying time")),
+                    out("s1", "s1", "m", CS_TR("flying distance")),
+                    out("t_ground", "t0+t1", "s", CS_TR("impact time")),
+                    out("s_ground", "s0+s1", "m", CS_TR("impact distance")),
+                    out("vx", "vx", "km/h", CS_TR("horizontal velocity at impact with ground")),
+                    out("vy", "vy", "km/h", CS_TR("vertical velocity at impact with ground (negative = downwards)")),
+                    out("vxp", "vxp", "km/h", CS_TR("initial horizontal velocity after impact with ground")),
+                    out("t2", "t2", "s", CS_TR("sliding time")),
+                    out("s2", "s2", "m", CS_TR("sliding distance")),
+                    out("tp", "tp", "s", CS_TR("total time")),
+                    out("sp", "sp", "m", CS_TR("total distance"))},
+        .notes = {CS_TR("The pedestrian is a mass point launched from height h; air resistance is neglected; the impact with the ground is plastic with Coulomb friction (Batista 2008, §2.1)."),
+                  CS_TR("Road grade p = tan α, positive uphill.")},
+        .errata = {"B1", "B2", "B15"},
+        .evaluate = evaluate,
+        .mainInput = "vc0",
+    };
+}
+} // namespace analysis
+
+// ---- throw-reconstruction, Fig. 3 and Appendix A ----------------------------
+
+namespace reconstruction {
+enum In { mc, mp, eta, s0, h, theta, p, mu, sp, g, cov_h, cov_sp, cov_s0, cov_p, cov_theta, cov_mu };
+enum Out { v0, vc0, vc0_min, vc0_max, cv, sens_h, sens_sp, sens_s0, sens_p, sens_theta, sens_mu };
+
+void evaluate(const double* in, EvalResult& r, bool steps) {
+    if (!checkCanStop(in[p], in[mu], r) || !checkThrowLongEnough(in[sp], in[s0], in[h], in[mu], r)) {
+        return;
+    }
+    if (1.0 + in[mu] * std::tan(in[theta]) <= 0) {
+        r.fail(makeMessage(code::noSolution, "theta",
+                           CS_TR("θ = %1° is too steep downwards: eq. (23) needs 1 + μ·tanθ > 0"),
+                           {formatNumber(degrees(in[theta]))}));
+        return;
+    }
+    const double launch = bt::launchSpeedForThrow(in[sp], in[s0], in[h], in[theta], in[p], in[mu], in[g]);
+    const double impact = bt::impactSpeed(launch, in[mc], in[mp], in[eta]);
+    const auto f = bt::sensitivities(in[sp], in[s0], in[h], in[theta], in[p], in[mu]);
+    const bt::Sensitivities c{in[cov_h], in[cov_sp], in[cov_s0], in[cov_p], in[cov_theta], in[cov_mu]};
+    const double variation = bt::coefficientOfVariation(f, c);
+    r.set(v0, kmh(launch));
+    r.set(vc0, kmh(impact));
+    r.set(vc0_min, kmh(impact) * (1.0 - variation));
+    r.set(vc0_max, kmh(impact) * (1.0 + variation));
+    r.set(cv, variation);
+    r.set(sens_h, f.h);
+    r.set(sens_sp, f.sp);
+    r.set(sens_s0, f.s0);
+    r.set(sens_p, f.p);
+    r.set(sens_theta, f.theta);
+    r.set(sens_mu, f.mu);
+    warnIfStopsAtLanding(bt::throwPhases(launch, in[theta], 0, in[s0], in[h], in[p], in[mu], in[g]), r);
+    if (variation >= 1.0) {
+        r.warn(makeMessage(code::applicability, "cv",
+                           CS_TR("The coefficient of variation is 1 or more: the lower bound vc0·(1 − c_v) is not meaningful")));
+    }
+    if (steps) {
+        r.step("sP − s0 − μh", CS_TR("throw distance less contact and landing terms"), in[sp] - in[s0] - in[mu] * in[h], "m");
+        r.step("v_P0", CS_TR("pedestrian launch speed, eq. (23)"), kmh(launch), "km/h");
+        r.step("v_C0", CS_TR("vehicle impact speed, eq. (24)"), kmh(impact), "km/h");
+        r.step("c_v", CS_TR("coefficient of variation, eq. (49) with erratum B8"), variation, "");
+    }
+}
+
+FormSpec spec() {
+    return {
+        .id = "throw-reconstruction",
+        .title = CS_TR("Reconstruction from the throw distance"),
+        .titleZh = "由抛距再现碰撞车速",
+        .reference = "Batista (2008) Fig. 3, eqs. (21)-(24), Appendix A eqs. (49)-(55)",
+        .group = "batista",
+        .formula = CS_TR("v_P0 = √[2g(p + μ)(1 + tan²θ)(s_P − s0 − μh)] / [(1 + μ tanθ)√(1 + p²)]; v_C0 = (1 + m_P/m_C)·v_P0/η; c_v = √Σ(f_k c_k)²; v_C0 min/max = v_C0(1 ∓ c_v)"),
+        .inputs = {inMc(), inMp(), inEta(), inS0(), inH(), inTheta(), inP(), inMu(), inSp(), inG(),
+                   inCov("cov_h", "c_h"), inCov("cov_sp", "c_sp"), inCov("cov_s0", "c_s0"),
+                   inCov("cov_p", "c_p"), inCov("cov_theta", "c_θ"), inCov("cov_mu", "c_μ")},
+        .outputs = {out("v0", "v0", "km/h", CS_TR("launch speed of pedestrian")),
+                    out("vc0", "vc0", "km/h", CS_TR("initial speed of vehicle")),
+                    out("vc0_min", "vc0 min", "km/h", CS_TR("initial speed of vehicle, lower bound vc0·(1 − c_v)")),
+                    out("vc0_max", "vc0 max", "km/h", CS_TR("initial speed of vehicle, upper bound vc0·(1 + c_v)")),
+                    out("cv", "c_v", "", CS_TR("coefficient of variation of the result, eq. (49)"), kSensitivity),
+                    out("sens_h", "f_h", "", CS_TR("sensitivity to h, eq. (50)"), kSensitivity),
+                    out("sens_sp", "f_sp", "", CS_TR("sensitivity to sp, eq. (51)"), kSensitivity),
+                    out("sens_s0", "f_s0", "", CS_TR("sensitivity to s0, eq. (52)"), kSensitivity),
+                    out("sens_p", "f_p", "", CS_TR("sensitivity to p, eq. (53)"), kSensitivity),
+                    out("sens_theta", "f_θ", "", CS_TR("sensitivity to θ, eq. (54)"), kSensitivity),
+                    out("sens_mu", "f_μ", "", CS_TR("sensitivity to μ, eq. (55) corrected (erratum B6)"), kSensitivity)},
+        .notes = {CS_TR("For p = 0 and s0 = 0, eq. (23) is the Searle formula."),
+                  CS_TR("The sensitivity coefficients are relative: f_k = (ξ_k / v_P0)·∂v_P0/∂ξ_k; they hold for v_C0 as well, which is proportional to v_P0.")},
+        .errata = {"B6", "B7", "B8", "B15"},
+        .evaluate = evaluate,
+        .mainInput = "sp",
+    };
+}
+} // namespace reconstruction
+
+// ---- throw-searle, Fig. 6 ---------------------------------------------------
+
+namespace searle {
+enum In { mc, mp, eta, s0, h, p, mu, sp, g };
+enum Out { theta_min, theta_crit, v0_min, vc0_min, v0_max, vc0_max };
+
+void evaluate(const double* in, EvalResult& r, bool steps) {
+    if (!checkCanStop(in[p], in[mu], r) || !checkThrowLongEnough(in[sp], in[s0], in[h], in[mu], r)) {
+        return;
+    }
+    const double vmin = bt::searleMinLaunchSpeed(in[sp], in[s0], in[h], in[p], in[mu], in[g]);
+    const double vmax = bt::searleMaxLaunchSpeed(in[sp], in[s0], in[h], in[p], in[mu], in[g]);
+    r.set(theta_min, degrees(std::atan(in[mu])));  // eq. (32)
+    if (const auto critical = bt::criticalAngle(in[mu])) {
+        r.set(theta_crit, degrees(*critical));
+    } else {
+        r.warn(makeMessage(code::undefinedOutput, "theta_crit",
+                           CS_TR("θ* is undefined for μ ≥ 1 (eq. (29)): u_θ < 1 for every angle, and the maximum is at θ = 0")));
+    }
+    r.set(v0_min, kmh(vmin));
+    r.set(vc0_min, kmh(bt::impactSpeed(vmin, in[mc], in[mp], in[eta])));
+    r.set(v0_max, kmh(vmax));
+    r.set(vc0_max, kmh(bt::impactSpeed(vmax, in[mc], in[mp], in[eta])));
+    if (in[mu] < 1.0) {
+        r.warn(makeMessage(code::bound, "",
+                           CS_TR("The maximum holds for launch angles up to θ* (eq. (30)); steeper launches could need up to 1/μ times more (eq. (31))")));
+    }
+    if (steps) {
+        r.step("tanθ = μ", CS_TR("launch angle of the minimum, eq. (32)"), degrees(std::atan(in[mu])), "deg");
+        r.step("u_θ min", CS_TR("minimal angle factor, eq. (33)"), 1.0 / std::sqrt(1.0 + in[mu] * in[mu]), "");
+        r.step("u_α", CS_TR("grade factor, eq. (26)"), bt::gradeFactor(in[mu], in[p]), "");
+    }
+}
+
+FormSpec spec() {
+    return {
+        .id = "throw-searle",
+        .title = CS_TR("Reconstruction from the throw distance (Searle method)"),
+        .titleZh = "由抛距再现碰撞车速（Searle 法）",
+        .reference = "Batista (2008) Fig. 6, eqs. (29)-(34)",
+        .group = "batista",
+        .formula = CS_TR("v_P0 min = √[2g(μ + p)(s_P − s0 − μh) / ((1 + μ²)√(1 + p²))] (34); v_P0 max = √[2g(μ + p)(s_P − s0 − μh)/√(1 + p²)] (30); θ* = arctan[2μ/(1 − μ²)] (29)"),
+        .inputs = {inMc(), inMp(), inEta(), inS0(), inH(), inP(), inMu(), inSp(), inG()},
+        .outputs = {out("theta_min", "θ", "deg", CS_TR("angle of launch of the minimum, tanθ = μ")),
+                    out("theta_crit", "θ*", "deg", CS_TR("critical launch angle")),
+                    out("v0_min", "v0 min", "km/h", CS_TR("launch speed of pedestrian, minimum")),
+                    out("vc0_min", "vc0 min", "km/h", CS_TR("initial speed of vehicle, minimum")),
+                    out("v0_max", "v0 max", "km/h", CS_TR("launch speed of pedestrian, maximum")),
+                    out("vc0_max", "vc0 max", "km/h", CS_TR("initial speed of vehicle, maximum"))},
+        .notes = {CS_TR("The Searle method brackets the launch speed over the unknown launch angle: the minimum at tanθ = μ, the maximum at θ = 0 (or θ = θ*).")},
+        .errata = {"B15"},
+        .evaluate = evaluate,
+        .mainInput = "sp",
+    };
+}
+} // namespace searle
+
+// ---- throw-flight, Fig. 7 ---------------------------------------------------
+
+// s1 = (s0 + s1) − s0 (eq. (35)) and the checks shared by the two flight forms.
+bool flyingDistance(double sGround, double s0, double sp, double& s1, EvalResult& r) {
+    s1 = sGround - s0;
+    if (s1 <= 0) {
+        r.fail(makeMessage(code::noSolution, "s_ground",
+                           CS_TR("s_ground = %1 m must exceed the contact distance s0 = %2 m"),
+                           {formatNumber(sGround), formatNumber(s0)}));
+        return false;
+    }
+    if (sp < sGround) {
+        r.fail(makeMessage(code::outOfRange, "sp",
+                           CS_TR("sp = %1 m is shorter than the distance to the first ground impact s_ground = %2 m"),
+                           {formatNumber(sp), formatNumber(sGround)}));
+        return false;
+    }
+    return true;
+}
+
+namespace flight {
+enum In { mc, mp, eta, s0, h, p, mu, s_ground, sp, g };
+enum Out { s1, theta, v0, vc0, theta_alt, v0_alt, vc0_alt };
+
+void evaluate(const double* in, EvalResult& r, bool steps) {
+    double flying = 0;
+    if (!flyingDistance(in[s_ground], in[s0], in[sp], flying, r) || !checkCanStop(in[p], in[mu], r) ||
+        !checkThrowLongEnough(in[sp], in[s0], in[h], in[mu], r)) {
+        return;
+    }
+    const auto q = bt::flightAngleQuadratic(flying, in[sp], in[s0], in[h], in[p], in[mu]);
+    std::vector<double> roots;
+    const double scale = std::max({std::abs(q.a), std::abs(q.b), std::abs(q.c)});
+    if (std::abs(q.a) <= 1e-12 * scale) {
+        if (q.b != 0) {
+            roots.push_back(-q.c / q.b);
+        }
+    } else if (q.discriminant() >= 0) {
+        const double root = std::sqrt(q.discriminant());
+        // Numerically stable pair of roots.
+        const double w = -0.5 * (q.b + std::copysign(root, q.b));
+        roots = {w / q.a, w != 0 ? q.c / w : w / q.a};
+        std::sort(roots.begin(), roots.end());
+    }
+    std::vector<double> admissible;
+    for (double t : roots) {
+        if (bt::admissibleFlightRoot(t, flying, in[h], in[p], in[mu])) {
+            admissible.push_back(t);
+        }
+    }
+    if (steps) {
+        r.step("A", CS_TR("coefficient A of the quadratic (39) in tanθ"), q.a, "m²");
+        r.step("B", CS_TR("coefficient B of the quadratic (39) in tanθ"), q.b, "m²");
+        r.step("C", CS_TR("coefficient C of the quadratic (39) in tanθ"), q.c, "m²");
+        r.step("D", CS_TR("discriminant B² − 4AC"), q.discriminant(), "m⁴");
+        for (double t : roots) {
+            r.step("tanθ", bt::admissibleFlightRoot(t, flying, in[h], in[p], in[mu])
+                               ? CS_TR("root of (39), admissible")
+                               : CS_TR("root of (39), not admissible"),
+                   t, "");
+        }
+    }
+    if (admissible.empty()) {
+        r.fail(makeMessage(code::noSolution, "s_ground",
+                           CS_TR("No launch angle reconciles the flying distance %1 m with the throw distance %2 m for μ = %3 (eq. (39) has no admissible root)"),
+                           {formatNumber(flying), formatNumber(in[sp]), formatNumber(in[mu])}));
+        return;
+    }
+    r.set(s1, flying);
+    auto fill = [&](double t, int thetaOut, int v0Out, int vc0Out) {
+        const double angle = std::atan(t);
+        const double launch = bt::launchSpeedForFlight(flying, in[h], angle, in[p], in[g]);
+        r.set(thetaOut, degrees(angle));
+        r.set(v0Out, kmh(launch));
+        r.set(vc0Out, kmh(bt::impactSpeed(launch, in[mc], in[mp], in[eta])));
+        return launch;
+    };
+    const double launch = fill(admissible.front(), theta, v0, vc0);
+    warnIfStopsAtLanding(bt::throwPhases(launch, std::atan(admissible.front()), 0, in[s0], in[h], in[p], in[mu], in[g]), r);
+    if (admissible.size() > 1) {
+        fill(admissible.back(), theta_alt, v0_alt, vc0_alt);
+        r.warn(makeMessage(code::applicability, "theta",
+                           CS_TR("Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as theta_alt"),
+                           {formatNumber(std::round(degrees(std::atan(admissible.front())) * 100) / 100),
+                            formatNumber(std::round(degrees(std::atan(admissible.back())) * 100) / 100)}));
+    } else {
+        for (const char* id : {"theta_alt", "v0_alt", "vc0_alt"}) {
+            r.warn(makeMessage(code::undefinedOutput, id,
+                               CS_TR("%1 is undefined: eq. (39) has only one admissible root"), {id}));
+        }
+    }
+}
+
+FormSpec spec() {
+    return {
+        .id = "throw-flight",
+        .title = CS_TR("Reconstruction with known flying distance"),
+        .titleZh = "已知飞行距离的碰撞车速再现",
+        .reference = "Batista (2008) Fig. 7, eqs. (35)-(40)",
+        .group = "batista",
+        .formula = CS_TR("A tan²θ + B tanθ + C = 0 (39) from (s1 + p h)²(1 + μ tanθ)² = 4(p + μ)(s1 tanθ + h)(1 − p tanθ)(s_P − s0 − μh) (38, erratum B3); v_P0 = (s1 + p h)√{g(1 + tan²θ)/[2(s1 tanθ + h)(1 − p tanθ)√(1 + p²)]} (36)"),
+        .inputs = {inMc(), inMp(), inEta(), inS0(), inH(true), inP(), inMu(), inSGround(), inSp(), inG()},
+        .outputs = {out("s1", "s1", "m", CS_TR("flying distance")),
+                    out("theta", "θ", "deg", CS_TR("launch angle (flatter admissible root)")),
+                    out("v0", "v0", "km/h", CS_TR("launch speed of pedestrian")),
+                    out("vc0", "vc0", "km/h", CS_TR("initial speed of vehicle")),
+                    out("theta_alt", "θ alt", "deg", CS_TR("launch angle of the other admissible root")),
+                    out("v0_alt", "v0 alt", "km/h", CS_TR("launch speed of pedestrian for the other root")),
+                    out("vc0_alt", "vc0 alt", "km/h", CS_TR("initial speed of vehicle for the other root"))},
+        .notes = {CS_TR("A root tanθ is admissible when s1·tanθ + h > 0, 1 − p·tanθ > 0 and 1 + μ·tanθ > 0. Fig. 7 uses the smaller root (tanθ = 0.2873); the other (3.396) is a steep launch.")},
+        .errata = {"B3", "B15"},
+        .evaluate = evaluate,
+        .mainInput = "s_ground",
+    };
+}
+} // namespace flight
+
+// ---- throw-flight-searle, Fig. 8 ---------------------------------------------
+
+namespace flightSearle {
+enum In { mc, mp, eta, s0, h, p, s_ground, sp, g };
+enum Out { s1, mu_min, theta_min, v0_min, vc0_min, vc0_max, mu_horizontal, v0_max_horizontal,
+           vc0_max_horizontal };
+
+// A friction coefficient usable in eqs. (30)/(34): positive, stops the
+// pedestrian, leaves sP − s0 − μh > 0.
+bool usableFriction(double mu, const double* in) {
+    return mu > 0 && in[p] + mu > 0 && in[sp] - in[s0] - mu * in[h] > 0;
+}
+
+void evaluate(const double* in, EvalResult& r, bool steps) {
+    double flying = 0;
+    if (!flyingDistance(in[s_ground], in[s0], in[sp], flying, r)) {
+        return;
+    }
+    const auto quartic = bt::searleFlightQuartic(flying, in[sp], in[s0], in[h], in[p]);
+    const auto roots = realPolynomialRoots(quartic);
+    std::optional<double> muMin;
+    for (double mu : roots) {  // ascending: the first usable one is the smallest
+        if (usableFriction(mu, in) && bt::admissibleFlightRoot(mu, flying, in[h], in[p], mu)) {
+            muMin = mu;
+            break;
+        }
+    }
+    if (steps) {
+        const char* names[5] = {CS_TR("quartic coefficient a0, eq. (45)"), CS_TR("quartic coefficient a1, eq. (45)"),
+                                CS_TR("quartic coefficient a2, eq. (45)"), CS_TR("quartic coefficient a3, eq. (45)"),
+                                CS_TR("quartic coefficient a4, eq. (45)")};
+        for (std::size_t i = 0; i < 5; ++i) {
+            r.step("a" + std::to_string(i), names[i], quartic[i], "m²");
+        }
+        for (double mu : roots) {
+            r.step("μ", muMin && mu == *muMin ? CS_TR("real root of the quartic, used as μ_min")
+                                              : CS_TR("real root of the quartic, not used"),
+                   mu, "");
+        }
+    }
+    if (!muMin) {
+        r.fail(makeMessage(code::noSolution, "s_ground",
+                           CS_TR("The quartic (45) has no positive root usable as a friction coefficient for s_ground = %1 m and sp = %2 m"),
+                           {formatNumber(in[s_ground]), formatNumber(in[sp])}));
+        return;
+    }
+    const double mu = *muMin;
+    const double vmin = bt::searleMinLaunchSpeed(in[sp], in[s0], in[h], in[p], mu, in[g]);
+    const double vmax = bt::searleMaxLaunchSpeed(in[sp], in[s0], in[h], in[p], mu, in[g]);
+    r.set(s1, flying);
+    r.set(mu_min, mu);
+    r.set(theta_min, degrees(std::atan(mu)));
+    r.set(v0_min, kmh(vmin));
+    r.set(vc0_min, kmh(bt::impactSpeed(vmin, in[mc], in[mp], in[eta])));
+    r.set(vc0_max, kmh(bt::impactSpeed(vmax, in[mc], in[mp], in[eta])));
+
+    std::optional<double> muHorizontal;
+    for (double candidate : bt::horizontalLaunchFriction(flying, in[sp], in[s0], in[h], in[p])) {
+        if (usableFriction(candidate, in)) {
+            muHorizontal = candidate;
+            break;
+        }
+    }
+    if (muHorizontal) {
+        const double vh = bt::searleMaxLaunchSpeed(in[sp], in[s0], in[h], in[p], *muHorizontal, in[g]);
+        r.set(mu_horizontal, *muHorizontal);
+        r.set(v0_max_horizontal, kmh(vh));
+        r.set(vc0_max_horizontal, kmh(bt::impactSpeed(vh, in[mc], in[mp], in[eta])));
+        if (*muHorizontal >= 1.0) {
+            r.warn(makeMessage(code::applicability, "mu_horizontal",
+                               CS_TR("Eq. (43) gives μ = %1 ≥ 1, an unrealistic friction coefficient: the paper recommends its maximum only when μ < 1"),
+                               {formatNumber(std::round(*muHorizontal * 1000) / 1000)}));
+        }
+    } else {
+        for (const char* id : {"mu_horizontal", "v0_max_horizontal", "vc0_max_horizontal"}) {
+            r.warn(makeMessage(code::undefinedOutput, id,
+                               CS_TR("%1 is undefined: eq. (43) has no positive root for these inputs"), {id}));
+        }
+    }
+}
+
+FormSpec spec() {
+    return {
+        .id = "throw-flight-searle",
+        .title = CS_TR("Reconstruction with known flying distance (Searle method)"),
+        .titleZh = "已知飞行距离的碰撞车速再现（Searle 法）",
+        .reference = "Batista (2008) Fig. 8, eqs. (41)-(46)",
+        .group = "batista",
+        .formula = CS_TR("μ_min: smallest positive root of a0μ⁴ + a1μ³ + a2μ² + a3μ + a4 = 0, eq. (38) with tanθ = μ (errata B3, B5); v_C0 min from (34) and v_C0 max from (30) with μ_min; μ at θ = 0 from (43)"),
+        .inputs = {inMc(), inMp(), inEta(), inS0(), inH(true), inP(), inSGround(), inSp(), inG()},
+        .outputs = {out("s1", "s1", "m", CS_TR("flying distance")),
+                    out("mu_min", "μ", "", CS_TR("coefficient of friction over sliding distance (quartic root)")),
+                    out("theta_min", "θ", "deg", CS_TR("launch angle, tanθ = μ")),
+                    out("v0_min", "v0 min", "km/h", CS_TR("launch speed of pedestrian, minimum (34)")),
+                    out("vc0_min", "vc0 min", "km/h", CS_TR("initial speed of vehicle, minimum")),
+                    out("vc0_max", "vc0 max", "km/h", CS_TR("initial speed of vehicle, maximum (30) with the quartic's μ")),
+                    out("mu_horizontal", "μ (θ = 0)", "", CS_TR("coefficient of friction for a horizontal launch, eq. (43)")),
+                    out("v0_max_horizontal", "v0 max (θ = 0)", "km/h", CS_TR("launch speed of pedestrian, horizontal launch")),
+                    out("vc0_max_horizontal", "vc0 max (θ = 0)", "km/h", CS_TR("initial speed of vehicle, horizontal launch"))},
+        .notes = {CS_TR("The quartic is solved for all its roots (companion-matrix eigenvalues); the smallest positive one is μ_min, as the paper's Newton iteration from 0.5 finds for Fig. 8."),
+                  CS_TR("“θ = μ” in §3.3 of the paper means tanθ = μ.")},
+        .errata = {"B3", "B4", "B5", "B14", "B15"},
+        .evaluate = evaluate,
+        .mainInput = "sp",
+    };
+}
+} // namespace flightSearle
+
+} // namespace
+
+std::vector<FormSpec> batistaForms() {
+    return {analysis::spec(), reconstruction::spec(), searle::spec(), flight::spec(), flightSearle::spec()};
+}
+
+} // namespace crashspeed

@@ -1,0 +1,4 @@
+#include "registry.h"
+namespace crashspeed {
+std::vector<FormSpec> gbtForms() { return {}; }
+}

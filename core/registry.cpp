@@ -1,0 +1,25 @@
+#include "registry.h"
+
+namespace crashspeed {
+
+const std::vector<FormSpec>& forms() {
+    static const std::vector<FormSpec> all = [] {
+        std::vector<FormSpec> list = batistaForms();
+        for (auto& form : gbtForms()) {
+            list.push_back(std::move(form));
+        }
+        return list;
+    }();
+    return all;
+}
+
+const FormSpec* findForm(std::string_view id) {
+    for (const auto& form : forms()) {
+        if (form.id == id) {
+            return &form;
+        }
+    }
+    return nullptr;
+}
+
+} // namespace crashspeed

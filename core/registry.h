@@ -1,0 +1,18 @@
+// The registry of all calculation forms, in navigator order.
+#pragma once
+
+#include "form.h"
+
+#include <string_view>
+#include <vector>
+
+namespace crashspeed {
+
+const std::vector<FormSpec>& forms();
+const FormSpec* findForm(std::string_view id);
+
+// Defined by each family of forms (forms_batista.cpp, forms_gbt.cpp).
+std::vector<FormSpec> batistaForms();
+std::vector<FormSpec> gbtForms();
+
+} // namespace crashspeed

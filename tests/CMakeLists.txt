@@ -1,0 +1,24 @@
+# Each QtTest suite is one executable registered with CTest. GUI suites run on
+# the offscreen platform with throwaway settings (see tests/README in docs).
+set(CRASHSPEED_TEST_RUNTIME ${CMAKE_BINARY_DIR}/test-runtime)
+file(MAKE_DIRECTORY ${CRASHSPEED_TEST_RUNTIME})
+file(CHMOD ${CRASHSPEED_TEST_RUNTIME} DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+
+function(crashspeed_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE crashspeed_core crashspeed_warnings Qt6::Test ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    CRASHSPEED_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    CRASHSPEED_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CRASHSPEED_TEST_RUNTIME};LC_ALL=C.UTF-8"
+    TIMEOUT 600)
+endfunction()
+
+crashspeed_add_test(test_batista SOURCES test_batista.cpp)
+crashspeed_add_test(test_core SOURCES test_core.cpp)
+crashspeed_add_test(test_bands SOURCES test_bands.cpp)
+crashspeed_add_test(test_gbt SOURCES test_gbt.cpp)
+crashspeed_add_test(test_annex_b SOURCES test_annex_b.cpp)
