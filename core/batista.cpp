@@ -63,9 +63,11 @@ double totalDistanceClosed(double v0, double theta, double s0, double h, double 
 double launchSpeedForThrow(double sp, double s0, double h, double theta, double p, double mu,
                            double g) {
     const double t = std::tan(theta);
-    // Eq. (23).
-    return std::sqrt(2.0 * g * (p + mu) * (1.0 + t * t) * (sp - s0 - mu * h)) /
-           ((1.0 + mu * t) * std::sqrt(1.0 + p * p));
+    // Eq. (21) written with p = tan α and tanθ as in (23). The transcription of
+    // (23) puts √(1 + p²) outside the root; (21) puts it under it, since
+    // sinα + μ cosα = (p + μ)/√(1 + p²). Fig. 3's v0 = 11.85 m/s needs (21).
+    return std::sqrt(2.0 * g * (p + mu) * (1.0 + t * t) * (sp - s0 - mu * h) / std::sqrt(1.0 + p * p)) /
+           (1.0 + mu * t);
 }
 
 double gradeFactor(double mu, double p) {

@@ -31,7 +31,8 @@ double totalTimeClosed(double v0, double theta, double t0, double p, double mu, 
 double totalDistanceClosed(double v0, double theta, double s0, double h, double p, double mu,
                            double g);
 
-// Eq. (23): launch speed that reaches the total throw distance sp.
+// Eq. (21) (in the variables of (23), see erratum B16): launch speed that
+// reaches the total throw distance sp.
 // Requires (p + μ)(sp − s0 − μh) > 0 and 1 + μ tanθ > 0.
 double launchSpeedForThrow(double sp, double s0, double h, double theta, double p, double mu,
                            double g);

@@ -114,6 +114,8 @@ EvalResult evaluate(const FormSpec& form, const std::vector<double>& values, boo
         si[i] = values[i] * input.toSI();
     }
     form.evaluate(si.data(), result, wantSteps);
+    // An intermediate quantity that overflows is left out of the steps.
+    std::erase_if(result.steps, [](const Step& step) { return !std::isfinite(step.value); });
     if (!result.ok()) {
         result.definedMask = 0;
         return result;

@@ -273,7 +273,7 @@ FormSpec spec() {
         .titleZh = "由抛距再现碰撞车速",
         .reference = "Batista (2008) Fig. 3, eqs. (21)-(24), Appendix A eqs. (49)-(55)",
         .group = "batista",
-        .formula = CS_TR("v_P0 = √[2g(p + μ)(1 + tan²θ)(s_P − s0 − μh)] / [(1 + μ tanθ)√(1 + p²)]; v_C0 = (1 + m_P/m_C)·v_P0/η; c_v = √Σ(f_k c_k)²; v_C0 min/max = v_C0(1 ∓ c_v)"),
+        .formula = CS_TR("v_P0 = √[2g(p + μ)(1 + tan²θ)(s_P − s0 − μh)/√(1 + p²)] / (1 + μ tanθ) (21, 23; erratum B16); v_C0 = (1 + m_P/m_C)·v_P0/η; c_v = √Σ(f_k c_k)²; v_C0 min/max = v_C0(1 ∓ c_v)"),
         .inputs = {inMc(), inMp(), inEta(), inS0(), inH(), inTheta(), inP(), inMu(), inSp(), inG(),
                    inCov("cov_h", "c_h"), inCov("cov_sp", "c_sp"), inCov("cov_s0", "c_s0"),
                    inCov("cov_p", "c_p"), inCov("cov_theta", "c_θ"), inCov("cov_mu", "c_μ")},
@@ -290,7 +290,7 @@ FormSpec spec() {
                     out("sens_mu", "f_μ", "", CS_TR("sensitivity to μ, eq. (55) corrected (erratum B6)"), kSensitivity)},
         .notes = {CS_TR("For p = 0 and s0 = 0, eq. (23) is the Searle formula."),
                   CS_TR("The sensitivity coefficients are relative: f_k = (ξ_k / v_P0)·∂v_P0/∂ξ_k; they hold for v_C0 as well, which is proportional to v_P0.")},
-        .errata = {"B6", "B7", "B8", "B15"},
+        .errata = {"B6", "B7", "B8", "B15", "B16"},
         .evaluate = evaluate,
         .mainInput = "sp",
     };

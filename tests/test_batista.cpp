@@ -1,4 +1,576 @@
+// The Batista (2008) throw model against the paper's printed spreadsheets and
+// tables (with the corrections of ERRATA.md), and against an independent
+// numerical implementation written in this file.
+#include "batista.h"
+#include "polynomial.h"
+#include "test_support.h"
+#include "units.h"
+
 #include <QtTest>
-class TestBatista : public QObject { Q_OBJECT private slots: void ok() { QVERIFY(true); } };
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+using namespace crashspeed;
+using namespace crashspeed::testing;
+
+namespace {
+
+// "mc=1542 mp=80" -> overrides
+Overrides parseOverrides(const QString& text) {
+    Overrides out;
+    for (const QString& pair : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+        const auto parts = pair.split(QLatin1Char('='));
+        out[parts[0].toStdString()] = parts[1].toDouble();
+    }
+    return out;
+}
+
+// ---- an independent implementation, by other means than the closed forms ----
+namespace independent {
+
+constexpr double kmh = 3.6;
+
+struct Case {
+    double mc, mp, vc0, eta, t0, s0, h, theta, p, mu, g;  // display units
+};
+
+struct Throw {
+    double v0, t1, s1, vx, vy, vxp, t2, s2, tp, sp;  // SI
+};
+
+// Flight by bisection on y(t) = 0 (no closed-form root), sliding by integrating
+// the deceleration until rest.
+Throw forward(const Case& c) {
+    const double alpha = std::atan(c.p / 100.0);
+    const double theta = c.theta * std::numbers::pi / 180.0;
+    const double v0 = c.eta * (c.vc0 / kmh) * c.mc / (c.mc + c.mp);
+    auto y = [&](double t) {
+        return c.h + v0 * std::sin(theta) * t - c.g * std::cos(alpha) * t * t / 2.0;
+    };
+    double lo = 0, hi = 1;
+    while (y(hi) > 0) {
+        hi *= 2;
+    }
+    for (int i = 0; i < 200; ++i) {
+        const double mid = (lo + hi) / 2;
+        (y(mid) > 0 ? lo : hi) = mid;
+    }
+    Throw r{};
+    r.v0 = v0;
+    r.t1 = (lo + hi) / 2;
+    r.s1 = v0 * std::cos(theta) * r.t1 - c.g * std::sin(alpha) * r.t1 * r.t1 / 2.0;
+    r.vx = v0 * std::cos(theta) - c.g * std::sin(alpha) * r.t1;
+    r.vy = v0 * std::sin(theta) - c.g * std::cos(alpha) * r.t1;
+    r.vxp = r.vx + c.mu * r.vy;  // impulse ratio of the plastic, Coulomb impact
+    const double a = c.g * (std::sin(alpha) + c.mu * std::cos(alpha));
+    // Work-energy theorem for the slide: ½ m v² = m a s.
+    r.s2 = r.vxp * r.vxp / (2 * a);
+    r.t2 = r.vxp / a;
+    r.tp = c.t0 + r.t1 + r.t2;
+    r.sp = c.s0 + r.s1 + r.s2;
+    return r;
+}
+
+// The launch speed that reaches sp, by bisection on the forward model.
+double launchSpeedFor(Case c, double sp) {
+    double lo = 0.01, hi = 200;  // km/h of vehicle
+    for (int i = 0; i < 200; ++i) {
+        c.vc0 = (lo + hi) / 2;
+        (forward(c).sp < sp ? lo : hi) = c.vc0;
+    }
+    c.vc0 = (lo + hi) / 2;
+    return c.vc0;
+}
+
+} // namespace independent
+
+} // namespace
+
+class TestBatista : public QObject {
+    Q_OBJECT
+
+private slots:
+    void paperValues_data();
+    void paperValues();
+    void fig7Quadratic();
+    void fig8Quartic();
+    void theta_critNullForMuAtLeastOne();
+    void stopsAtLandingWarns();
+    void domainErrors_data();
+    void domainErrors();
+    void forwardMatchesIndependent();
+    void closedFormsEqualPhaseSums();
+    void reconstructionInvertsForward();
+    void reconstructionMatchesIndependentInverse();
+    void sensitivitiesEqualFiniteDifferences();
+    void searleBoundsAreExtremesOverTheta();
+    void flightRecoversLaunch();
+    void flightSearleRootSatisfiesCompatibility();
+};
+
+// Every printed number of Figs. 2, 3, 6, 7, 8 at its printed precision (with
+// the corrections of ERRATA.md), and Tables 1, 2, 6, 7, 8 with the parameters
+// ERRATA.md gives.
+void TestBatista::paperValues_data() {
+    QTest::addColumn<QString>("form");
+    QTest::addColumn<QString>("inputs");
+    QTest::addColumn<QString>("output");
+    QTest::addColumn<double>("expected");
+    QTest::addColumn<double>("tolerance");
+
+    auto row = [](const char* name, const char* form, const char* inputs, const char* output,
+                  double expected, double tolerance) {
+        QTest::newRow(name) << QString::fromLatin1(form) << QString::fromLatin1(inputs)
+                            << QString::fromLatin1(output) << expected << tolerance;
+    };
+    const double c2 = 0.005;  // two printed decimals
+    // Fig. 2 (defaults are the paper's example); vy corrected by erratum B2.
+    row("fig2-v0-kmh", "throw-analysis", "", "v0", 42.66, c2);
+    row("fig2-v0-ms", "throw-analysis", "", "v0", 11.85 * 3.6, 0.005 * 3.6);
+    row("fig2-t1", "throw-analysis", "", "t1", 0.90, c2);
+    row("fig2-s1", "throw-analysis", "", "s1", 9.90, c2);
+    row("fig2-t0+t1", "throw-analysis", "", "t_ground", 1.10, c2);
+    row("fig2-s0+s1", "throw-analysis", "", "s_ground", 11.90, c2);
+    row("fig2-vx", "throw-analysis", "", "vx", 38.49, c2);
+    row("fig2-vy-erratum-B2", "throw-analysis", "", "vy", -19.79, c2);
+    row("fig2-vxp-kmh", "throw-analysis", "", "vxp", 26.61, c2);
+    row("fig2-vxp-ms", "throw-analysis", "", "vxp", 7.39 * 3.6, 0.005 * 3.6);
+    row("fig2-t2", "throw-analysis", "", "t2", 1.11, c2);
+    row("fig2-s2", "throw-analysis", "", "s2", 4.11, c2);
+    row("fig2-tp", "throw-analysis", "", "tp", 2.21, c2);
+    row("fig2-sp", "throw-analysis", "", "sp", 16.00, c2);
+    // Fig. 3, corrected by errata B6-B8.
+    row("fig3-v0-ms", "throw-reconstruction", "", "v0", 11.85 * 3.6, 0.005 * 3.6);
+    row("fig3-v0-kmh", "throw-reconstruction", "", "v0", 42.66, c2);
+    row("fig3-vc0", "throw-reconstruction", "", "vc0", 49.99, c2);
+    row("fig3-min-erratum-B7", "throw-reconstruction", "", "vc0_min", 46.66, c2);
+    row("fig3-max-erratum-B7", "throw-reconstruction", "", "vc0_max", 53.33, c2);
+    row("fig3-cov-erratum-B7", "throw-reconstruction", "", "cv", 0.0667, 0.00005);
+    row("fig3-f_h", "throw-reconstruction", "", "sens_h", -0.022, 0.0005);
+    row("fig3-f_sp", "throw-reconstruction", "", "sens_sp", 0.597, 0.0005);
+    row("fig3-f_s0", "throw-reconstruction", "", "sens_s0", -0.075, 0.0005);
+    row("fig3-f_p", "throw-reconstruction", "", "sens_p", 0.056, 0.0005);
+    row("fig3-f_theta", "throw-reconstruction", "", "sens_theta", -0.075, 0.0005);
+    row("fig3-f_mu-erratum-B6", "throw-reconstruction", "", "sens_mu", 0.272, 0.0005);
+    // Fig. 6.
+    row("fig6-theta", "throw-searle", "", "theta_min", 30.96, c2);
+    row("fig6-theta-crit", "throw-searle", "", "theta_crit", 61.93, c2);
+    row("fig6-v0min-ms", "throw-searle", "", "v0_min", 11.45 * 3.6, 0.005 * 3.6);
+    row("fig6-v0min-kmh", "throw-searle", "", "v0_min", 41.21, c2);
+    row("fig6-vc0min", "throw-searle", "", "vc0_min", 48.30, c2);
+    row("fig6-v0max-ms", "throw-searle", "", "v0_max", 13.35 * 3.6, 0.005 * 3.6);
+    row("fig6-v0max-kmh", "throw-searle", "", "v0_max", 48.06, c2);
+    row("fig6-vc0max", "throw-searle", "", "vc0_max", 56.32, c2);
+    // Fig. 7.
+    row("fig7-s1", "throw-flight", "", "s1", 9.90, c2);
+    row("fig7-theta", "throw-flight", "", "theta", 16.03, c2);
+    row("fig7-v0-ms", "throw-flight", "", "v0", 11.85 * 3.6, 0.005 * 3.6);
+    row("fig7-v0-kmh", "throw-flight", "", "v0", 42.65, c2);
+    row("fig7-vc0", "throw-flight", "", "vc0", 49.99, c2);
+    // The other admissible root, tanθ = 3.396 (ERRATA.md).
+    row("fig7-theta-alt", "throw-flight", "", "theta_alt", std::atan(3.396) * 180 / std::numbers::pi, 0.01);
+    // Fig. 8, labels corrected by erratum B14.
+    row("fig8-s1", "throw-flight-searle", "", "s1", 9.90, c2);
+    row("fig8-mu", "throw-flight-searle", "", "mu_min", 0.43, c2);
+    row("fig8-mu-newton", "throw-flight-searle", "", "mu_min", 0.4278, 0.00005);
+    row("fig8-theta", "throw-flight-searle", "", "theta_min", 23.16, c2);
+    row("fig8-v0min-ms", "throw-flight-searle", "", "v0_min", 10.67 * 3.6, 0.005 * 3.6);
+    row("fig8-v0min-kmh", "throw-flight-searle", "", "v0_min", 38.43, c2);
+    row("fig8-vc0min", "throw-flight-searle", "", "vc0_min", 45.04, c2);
+    row("fig8-vc0max-erratum-B14", "throw-flight-searle", "", "vc0_max", 48.99, c2);
+    row("fig8-vc0max-ms-erratum-B14", "throw-flight-searle", "", "vc0_max", 13.61 * 3.6, 0.005 * 3.6);
+    row("fig8-mu-horizontal", "throw-flight-searle", "", "mu_horizontal", 1.99, c2);
+    row("fig8-v0max-horizontal-ms", "throw-flight-searle", "", "v0_max_horizontal", 22.07 * 3.6, 0.005 * 3.6);
+    row("fig8-v0max-horizontal", "throw-flight-searle", "", "v0_max_horizontal", 79.44, c2);
+    row("fig8-vc0max-horizontal", "throw-flight-searle", "", "vc0_max_horizontal", 93.1076, 0.00005);
+
+    // Table 1, Searle method, parameters of erratum B9.
+    const char* t1 = "mc=1542 mp=80 s0=1 eta=1.0 h=1.0 mu=0.6 p=0";
+    const struct { const char* test; double sp, lo, hi; } table1[] = {
+        {"65", 7.9, 27.96, 32.61}, {"67", 13.4, 38.27, 44.63}, {"68", 17.4, 44.28, 51.64},
+        {"69", 61.9, 86.51, 100.89}, {"72", 20.7, 48.69, 56.78}};
+    for (const auto& r : table1) {
+        const QString inputs = QString::fromLatin1(t1) + QStringLiteral(" sp=%1").arg(r.sp);
+        QTest::newRow(qPrintable(QStringLiteral("table1-test%1-min").arg(QLatin1String(r.test))))
+            << QStringLiteral("throw-searle") << inputs << QStringLiteral("vc0_min") << r.lo << c2;
+        QTest::newRow(qPrintable(QStringLiteral("table1-test%1-max").arg(QLatin1String(r.test))))
+            << QStringLiteral("throw-searle") << inputs << QStringLiteral("vc0_max") << r.hi << c2;
+    }
+    // Table 2, Searle method with known flying distance, parameters of erratum B10:
+    // v_C0min from (34) with the quartic's μ; v_C0max from (30) with μ of (43),
+    // except the starred rows (1, 14), which use the quartic's μ in (30).
+    const char* t2 = "mc=1460 mp=80 eta=1.0 h=1 s0=1 p=0";
+    const struct { const char* trial; double sg, sp, muMin, muMax, lo, hi; bool starred; } table2[] = {
+        {"1", 8.23, 10.38, 0.50, 1.70, 31.67, 35.38, true},
+        {"3", 2.59, 5.42, 0.13, 0.15, 12.30, 13.37, false},
+        {"4", 3.53, 7.41, 0.19, 0.26, 17.83, 21.28, false},
+        {"10", 3.65, 4.73, 0.34, 0.55, 17.08, 22.29, false},
+        {"11", 5.52, 8.52, 0.35, 0.76, 25.09, 38.01, false},
+        {"14", 8.24, 8.51, 0.71, 2.76, 30.13, 36.96, true}};
+    for (const auto& r : table2) {
+        const QString inputs = QString::fromLatin1(t2) + QStringLiteral(" s_ground=%1 sp=%2").arg(r.sg).arg(r.sp);
+        const QString prefix = QStringLiteral("table2-trial%1-").arg(QLatin1String(r.trial));
+        const QString form = QStringLiteral("throw-flight-searle");
+        QTest::newRow(qPrintable(prefix + QStringLiteral("mu-min"))) << form << inputs << QStringLiteral("mu_min") << r.muMin << c2;
+        QTest::newRow(qPrintable(prefix + QStringLiteral("mu-max"))) << form << inputs << QStringLiteral("mu_horizontal") << r.muMax << c2;
+        QTest::newRow(qPrintable(prefix + QStringLiteral("vc0-min"))) << form << inputs << QStringLiteral("vc0_min") << r.lo << c2;
+        QTest::newRow(qPrintable(prefix + QStringLiteral("vc0-max")))
+            << form << inputs << QString::fromLatin1(r.starred ? "vc0_max" : "vc0_max_horizontal") << r.hi << c2;
+    }
+    // Table 6, Searle method, exactly as captioned (erratum B11).
+    const char* t6 = "mc=1460 mp=80 s0=2 eta=0.95 h=1.1 mu=0.6 p=0";
+    const struct { int vc0; double sp, lo, hi; } table6[] = {
+        {30, 7.56, 26.03, 30.36}, {40, 11.85, 35.65, 41.57}, {50, 16.87, 44.33, 51.70},
+        {60, 23.20, 53.30, 62.15}, {70, 34.25, 66.10, 77.08}};
+    for (const auto& r : table6) {
+        const QString inputs = QString::fromLatin1(t6) + QStringLiteral(" sp=%1").arg(r.sp);
+        QTest::newRow(qPrintable(QStringLiteral("table6-vc0-%1-min").arg(r.vc0)))
+            << QStringLiteral("throw-searle") << inputs << QStringLiteral("vc0_min") << r.lo << c2;
+        QTest::newRow(qPrintable(QStringLiteral("table6-vc0-%1-max").arg(r.vc0)))
+            << QStringLiteral("throw-searle") << inputs << QStringLiteral("vc0_max") << r.hi << c2;
+    }
+    // Table 7, known flying distance, h = 1.0 m (erratum B12).
+    const char* t7 = "mc=1460 mp=80 s0=2 eta=0.95 h=1.0 mu=0.6 p=0";
+    const struct { int vc0; double sg, sp, out; } table7[] = {
+        {30, 5.78, 7.56, 29.14}, {40, 8.62, 11.85, 37.51}, {50, 11.76, 16.87, 45.94},
+        {60, 15.20, 23.20, 55.16}, {70, 20.71, 34.25, 68.53}};
+    for (const auto& r : table7) {
+        QTest::newRow(qPrintable(QStringLiteral("table7-vc0-%1").arg(r.vc0)))
+            << QStringLiteral("throw-flight")
+            << QString::fromLatin1(t7) + QStringLiteral(" s_ground=%1 sp=%2").arg(r.sg).arg(r.sp)
+            << QStringLiteral("vc0") << r.out << c2;
+    }
+    // Table 8, Searle with known flying distance, as captioned; row 1 corrected (erratum B13).
+    const char* t8 = "mc=1460 mp=80 s0=2 eta=0.95 h=1.1 p=0";
+    const struct { int vc0; double sg, sp, mu, lo, hi; double muTolerance; } table8[] = {
+        {30, 5.78, 7.56, 0.359, 22.68, 24.10, 0.0005},
+        {40, 8.62, 11.85, 0.42, 32.32, 35.02, c2}, {50, 11.76, 16.87, 0.44, 40.70, 44.42, c2},
+        {60, 15.20, 23.20, 0.43, 48.73, 53.13, c2}, {70, 20.71, 34.25, 0.42, 59.85, 65.01, c2}};
+    for (const auto& r : table8) {
+        const QString inputs = QString::fromLatin1(t8) + QStringLiteral(" s_ground=%1 sp=%2").arg(r.sg).arg(r.sp);
+        const QString prefix = QStringLiteral("table8-vc0-%1-").arg(r.vc0);
+        const QString form = QStringLiteral("throw-flight-searle");
+        QTest::newRow(qPrintable(prefix + QStringLiteral("mu"))) << form << inputs << QStringLiteral("mu_min") << r.mu << r.muTolerance;
+        QTest::newRow(qPrintable(prefix + QStringLiteral("min"))) << form << inputs << QStringLiteral("vc0_min") << r.lo << c2;
+        QTest::newRow(qPrintable(prefix + QStringLiteral("max"))) << form << inputs << QStringLiteral("vc0_max") << r.hi << c2;
+    }
+}
+
+void TestBatista::paperValues() {
+    QFETCH(QString, form);
+    QFETCH(QString, inputs);
+    QFETCH(QString, output);
+    QFETCH(double, expected);
+    QFETCH(double, tolerance);
+    const std::string formId = form.toStdString();
+    const EvalResult result = run(formId.c_str(), parseOverrides(inputs));
+    QVERIFY2(result.ok(), qPrintable(describe(result)));
+    const double value = outputOf(formId.c_str(), result, output.toLatin1().constData());
+    QVERIFY2(std::abs(value - expected) <= tolerance * (1 + 1e-9),
+             qPrintable(QStringLiteral("%1 = %2, paper %3 ± %4").arg(output).arg(value, 0, 'g', 12).arg(expected).arg(tolerance)));
+}
+
+void TestBatista::fig7Quadratic() {
+    // Fig. 7's "Solve quadratic" block: A −64.72, B 238.4, C −63.15, D 40484, tanθ 0.2873.
+    const auto q = batista::flightAngleQuadratic(9.9, 16, 2, 1, 0.08, 0.6);
+    QVERIFY(std::abs(q.a - -64.72) <= 0.005);
+    QVERIFY(std::abs(q.b - 238.4) <= 0.05);
+    QVERIFY(std::abs(q.c - -63.15) <= 0.005);
+    QVERIFY(std::abs(q.discriminant() - 40484) <= 2);  // the sheet's D from its rounded B
+    const double tanTheta = (-q.b + std::sqrt(q.discriminant())) / (2 * q.a);
+    QVERIFY(std::abs(tanTheta - 0.2873) <= 0.00005);
+    // Steps name both roots and which one is admissible.
+    const EvalResult r = run("throw-flight", {}, true);
+    int roots = 0;
+    for (const auto& step : r.steps) {
+        roots += step.symbol == "tanθ";
+    }
+    QCOMPARE(roots, 2);
+}
+
+void TestBatista::fig8Quartic() {
+    // Fig. 8: a0..a4 = 96.432, 83.379, −340.03, −99.674, 95.12 (erratum B5) and
+    // the four real roots of ERRATA.md: −2.1725, −0.6802, 0.4278, 1.5602.
+    const auto a = batista::searleFlightQuartic(9.9, 16, 2, 1, 0.08);
+    const double printed[5] = {96.432, 83.379, -340.03, -99.674, 95.12};
+    const double tolerance[5] = {0.0005, 0.0005, 0.005, 0.0005, 0.005};
+    for (int i = 0; i < 5; ++i) {
+        QVERIFY2(std::abs(a[static_cast<std::size_t>(i)] - printed[i]) <= tolerance[i], qPrintable(QString::number(i)));
+    }
+    const auto roots = realPolynomialRoots(a);
+    QCOMPARE(roots.size(), std::size_t(4));
+    const double expected[4] = {-2.1725, -0.6802, 0.4278, 1.5602};
+    for (int i = 0; i < 4; ++i) {
+        QVERIFY(std::abs(roots[static_cast<std::size_t>(i)] - expected[i]) <= 0.00005);
+        QVERIFY(std::abs(evaluatePolynomial(a, roots[static_cast<std::size_t>(i)])) < 1e-9);
+    }
+}
+
+void TestBatista::theta_critNullForMuAtLeastOne() {
+    const EvalResult r = run("throw-searle", {{"mu", 1.2}});
+    QVERIFY(r.ok());
+    QVERIFY(!r.output(formById("throw-searle").outputIndex("theta_crit")).has_value());
+    bool warned = false;
+    for (const auto& w : r.warnings) {
+        warned = warned || w.parameter == "theta_crit";
+    }
+    QVERIFY(warned);
+}
+
+void TestBatista::stopsAtLandingWarns() {
+    // A steep downward launch at high friction: v_x + μ v_y < 0 at landing.
+    const EvalResult r = run("throw-analysis", {{"theta", -10}, {"mu", 2.5}, {"h", 1.5}, {"vc0", 20}});
+    QVERIFY(r.ok());
+    QCOMPARE(outputOf("throw-analysis", r, "s2"), 0.0);
+    QCOMPARE(outputOf("throw-analysis", r, "vxp"), 0.0);
+    bool warned = false;
+    for (const auto& w : r.warnings) {
+        warned = warned || w.code == code::applicability;
+    }
+    QVERIFY(warned);
+}
+
+void TestBatista::domainErrors_data() {
+    QTest::addColumn<QString>("form");
+    QTest::addColumn<QString>("inputs");
+    QTest::addColumn<QString>("code");
+    QTest::addColumn<QString>("parameter");
+    QTest::newRow("searle-sp-too-short") << "throw-searle" << "sp=2" << code::noSolution << "sp";
+    QTest::newRow("searle-downhill-too-steep") << "throw-searle" << "p=-30 mu=0.2" << code::noSolution << "mu";
+    QTest::newRow("analysis-mu-out-of-range") << "throw-analysis" << "mu=4" << code::outOfRange << "mu";
+    QTest::newRow("analysis-negative-mass") << "throw-analysis" << "mc=-5" << code::outOfRange << "mc";
+    QTest::newRow("reconstruction-theta-steep-down") << "throw-reconstruction" << "theta=-80 mu=0.6" << code::noSolution << "theta";
+    QTest::newRow("flight-ground-before-contact") << "throw-flight" << "s_ground=1.5" << code::noSolution << "s_ground";
+    QTest::newRow("flight-sp-shorter-than-flight") << "throw-flight" << "sp=10" << code::outOfRange << "sp";
+    QTest::newRow("flight-incompatible") << "throw-flight" << "s_ground=2.2 mu=0.6 p=-10" << code::noSolution << "s_ground";
+    QTest::newRow("flight-searle-zero-height") << "throw-flight-searle" << "h=0" << code::outOfRange << "h";
+}
+
+void TestBatista::domainErrors() {
+    QFETCH(QString, form);
+    QFETCH(QString, inputs);
+    QFETCH(QString, code);
+    QFETCH(QString, parameter);
+    const std::string formId = form.toStdString();
+    const EvalResult r = run(formId.c_str(), parseOverrides(inputs));
+    QVERIFY(!r.ok());
+    QCOMPARE(QString::fromStdString(r.error->code), code);
+    QCOMPARE(QString::fromStdString(r.error->parameter), parameter);
+    QVERIFY(!r.error->english().empty());
+    QCOMPARE(r.definedMask, 0U);
+}
+
+namespace {
+
+independent::Case randomCase(std::mt19937_64& rng) {
+    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    independent::Case c{};
+    c.mc = uniform(800, 3000);
+    c.mp = uniform(20, 120);
+    c.vc0 = uniform(15, 120);
+    c.eta = uniform(0.7, 1.2);
+    c.t0 = uniform(0, 0.4);
+    c.s0 = uniform(0, 3);
+    c.h = uniform(0.5, 1.6);
+    c.theta = uniform(-5, 35);
+    c.p = uniform(-8, 12);
+    c.mu = uniform(0.4, 1.2);
+    c.g = 9.81;
+    return c;
+}
+
+Overrides overridesOf(const independent::Case& c) {
+    return {{"mc", c.mc}, {"mp", c.mp}, {"vc0", c.vc0}, {"eta", c.eta}, {"t0", c.t0}, {"s0", c.s0},
+            {"h", c.h}, {"theta", c.theta}, {"p", c.p}, {"mu", c.mu}, {"g", c.g}};
+}
+
+bool relativelyClose(double a, double b, double tolerance) {
+    return std::abs(a - b) <= tolerance * std::max(1.0, std::max(std::abs(a), std::abs(b)));
+}
+
+} // namespace
+
+void TestBatista::forwardMatchesIndependent() {
+    std::mt19937_64 rng(20081106);
+    int compared = 0;
+    for (int i = 0; i < 500; ++i) {
+        const auto c = randomCase(rng);
+        const auto expected = independent::forward(c);
+        const EvalResult r = run("throw-analysis", overridesOf(c));
+        QVERIFY2(r.ok(), qPrintable(describe(r)));
+        if (expected.vxp <= 0) {
+            continue;
+        }
+        const char* f = "throw-analysis";
+        QVERIFY(relativelyClose(outputOf(f, r, "v0"), expected.v0 * 3.6, 1e-7));
+        QVERIFY(relativelyClose(outputOf(f, r, "t1"), expected.t1, 1e-7));
+        QVERIFY(relativelyClose(outputOf(f, r, "s1"), expected.s1, 1e-7));
+        QVERIFY(relativelyClose(outputOf(f, r, "vy"), expected.vy * 3.6, 1e-7));
+        QVERIFY(relativelyClose(outputOf(f, r, "vxp"), expected.vxp * 3.6, 1e-7));
+        QVERIFY(relativelyClose(outputOf(f, r, "s2"), expected.s2, 1e-7));
+        QVERIFY(relativelyClose(outputOf(f, r, "tp"), expected.tp, 1e-7));
+        QVERIFY(relativelyClose(outputOf(f, r, "sp"), expected.sp, 1e-7));
+        ++compared;
+    }
+    QVERIFY(compared > 400);
+}
+
+void TestBatista::closedFormsEqualPhaseSums() {
+    std::mt19937_64 rng(19);
+    for (int i = 0; i < 500; ++i) {
+        const auto c = randomCase(rng);
+        const double theta = c.theta * std::numbers::pi / 180, p = c.p / 100;
+        const double v0 = batista::launchSpeed(c.vc0 / 3.6, c.mc, c.mp, c.eta);
+        const auto phases = batista::throwPhases(v0, theta, c.t0, c.s0, c.h, p, c.mu, c.g);
+        if (phases.stopsAtLanding) {
+            continue;
+        }
+        QVERIFY(relativelyClose(phases.tp, batista::totalTimeClosed(v0, theta, c.t0, p, c.mu, c.g), 1e-12));  // (19)
+        QVERIFY(relativelyClose(phases.sp, batista::totalDistanceClosed(v0, theta, c.s0, c.h, p, c.mu, c.g), 1e-12));  // (20)
+    }
+}
+
+void TestBatista::reconstructionInvertsForward() {
+    std::mt19937_64 rng(7);
+    for (int i = 0; i < 500; ++i) {
+        const auto c = randomCase(rng);
+        const EvalResult f = run("throw-analysis", overridesOf(c));
+        QVERIFY(f.ok());
+        if (outputOf("throw-analysis", f, "vxp") <= 0) {
+            continue;
+        }
+        const double sp = outputOf("throw-analysis", f, "sp");
+        const EvalResult r = run("throw-reconstruction",
+                                 {{"mc", c.mc}, {"mp", c.mp}, {"eta", c.eta}, {"s0", c.s0}, {"h", c.h},
+                                  {"theta", c.theta}, {"p", c.p}, {"mu", c.mu}, {"sp", sp}});
+        QVERIFY2(r.ok(), qPrintable(describe(r)));
+        QVERIFY(relativelyClose(outputOf("throw-reconstruction", r, "vc0"), c.vc0, 1e-9));
+    }
+}
+
+void TestBatista::reconstructionMatchesIndependentInverse() {
+    // Inverse by bisection on the independent forward model, to 1e-7 relative.
+    std::mt19937_64 rng(11);
+    for (int i = 0; i < 100; ++i) {
+        auto c = randomCase(rng);
+        const double sp = independent::forward(c).sp;
+        if (independent::forward(c).vxp <= 0) {
+            continue;
+        }
+        const double expected = independent::launchSpeedFor(c, sp);
+        const EvalResult r = run("throw-reconstruction",
+                                 {{"mc", c.mc}, {"mp", c.mp}, {"eta", c.eta}, {"s0", c.s0}, {"h", c.h},
+                                  {"theta", c.theta}, {"p", c.p}, {"mu", c.mu}, {"sp", sp}});
+        QVERIFY(r.ok());
+        QVERIFY(relativelyClose(outputOf("throw-reconstruction", r, "vc0"), expected, 1e-7));
+    }
+}
+
+void TestBatista::sensitivitiesEqualFiniteDifferences() {
+    // f_k = (ξ_k / f) ∂f/∂ξ_k of eq. (23), by central differences.
+    std::mt19937_64 rng(55);
+    for (int i = 0; i < 300; ++i) {
+        const auto c = randomCase(rng);
+        const double sp = c.s0 + c.mu * c.h + std::uniform_real_distribution<double>(2, 40)(rng);
+        double x[6] = {c.h, sp, c.s0 + 0.5, c.p / 100 + 0.01, c.theta * std::numbers::pi / 180 + 0.01, c.mu};
+        auto f = [&](const double* v) {
+            return batista::launchSpeedForThrow(v[1], v[2], v[0], v[4], v[3], v[5], 9.81);
+        };
+        const auto analytic = batista::sensitivities(x[1], x[2], x[0], x[4], x[3], x[5]);
+        const double a[6] = {analytic.h, analytic.sp, analytic.s0, analytic.p, analytic.theta, analytic.mu};
+        const double base = f(x);
+        for (int k = 0; k < 6; ++k) {
+            double up[6], down[6];
+            std::copy(x, x + 6, up);
+            std::copy(x, x + 6, down);
+            const double step = 1e-6 * std::max(1e-3, std::abs(x[k]));
+            up[k] += step;
+            down[k] -= step;
+            const double numeric = x[k] / base * (f(up) - f(down)) / (2 * step);
+            QVERIFY2(std::abs(numeric - a[k]) <= 1e-6 * std::max(1.0, std::abs(a[k])),
+                     qPrintable(QStringLiteral("k=%1 analytic %2 numeric %3").arg(k).arg(a[k]).arg(numeric)));
+        }
+    }
+}
+
+void TestBatista::searleBoundsAreExtremesOverTheta() {
+    // (34) is the minimum of (23) over θ, and (30) its value at θ = 0 and θ*.
+    std::mt19937_64 rng(3);
+    for (int i = 0; i < 200; ++i) {
+        const auto c = randomCase(rng);
+        const double p = c.p / 100, sp = c.s0 + c.mu * c.h + 10;
+        const double vmin = batista::searleMinLaunchSpeed(sp, c.s0, c.h, p, c.mu, c.g);
+        const double vmax = batista::searleMaxLaunchSpeed(sp, c.s0, c.h, p, c.mu, c.g);
+        double lowest = 1e300;
+        for (int k = 0; k <= 20000; ++k) {
+            const double theta = k * (std::numbers::pi / 2 - 1e-3) / 20000;
+            lowest = std::min(lowest, batista::launchSpeedForThrow(sp, c.s0, c.h, theta, p, c.mu, c.g));
+        }
+        QVERIFY(relativelyClose(lowest, vmin, 1e-7));
+        QVERIFY(relativelyClose(batista::launchSpeedForThrow(sp, c.s0, c.h, 0, p, c.mu, c.g), vmax, 1e-12));
+        if (const auto critical = batista::criticalAngle(c.mu)) {
+            QVERIFY(relativelyClose(batista::launchSpeedForThrow(sp, c.s0, c.h, *critical, p, c.mu, c.g), vmax, 1e-9));
+        }
+    }
+}
+
+void TestBatista::flightRecoversLaunch() {
+    // Forward model → (s0 + s1, sP) → throw-flight gives back θ and v_C0 (one of the roots).
+    std::mt19937_64 rng(23);
+    int checked = 0;
+    for (int i = 0; i < 300; ++i) {
+        auto c = randomCase(rng);
+        c.theta = std::uniform_real_distribution<double>(2, 40)(rng);
+        const auto t = independent::forward(c);
+        if (t.vxp <= 0 || t.s1 <= 0.5) {
+            continue;
+        }
+        const EvalResult r = run("throw-flight", {{"mc", c.mc}, {"mp", c.mp}, {"eta", c.eta}, {"s0", c.s0},
+                                                  {"h", c.h}, {"p", c.p}, {"mu", c.mu},
+                                                  {"s_ground", c.s0 + t.s1}, {"sp", t.sp}});
+        QVERIFY2(r.ok(), qPrintable(describe(r)));
+        const double theta = outputOf("throw-flight", r, "theta");
+        const double alt = r.output(formById("throw-flight").outputIndex("theta_alt")).value_or(1e9);
+        const bool first = relativelyClose(theta, c.theta, 1e-7);
+        QVERIFY2(first || relativelyClose(alt, c.theta, 1e-7),
+                 qPrintable(QStringLiteral("θ %1 / %2, expected %3").arg(theta).arg(alt).arg(c.theta)));
+        const char* vc0 = first ? "vc0" : "vc0_alt";
+        QVERIFY(relativelyClose(outputOf("throw-flight", r, vc0), c.vc0, 1e-7));
+        ++checked;
+    }
+    QVERIFY(checked > 200);
+}
+
+void TestBatista::flightSearleRootSatisfiesCompatibility() {
+    // μ_min with tanθ = μ satisfies the corrected eq. (38) (erratum B3).
+    std::mt19937_64 rng(31);
+    int checked = 0;
+    for (int i = 0; i < 300; ++i) {
+        auto c = randomCase(rng);
+        const auto t = independent::forward(c);
+        if (t.vxp <= 0 || t.s1 <= 0.5) {
+            continue;
+        }
+        const EvalResult r = run("throw-flight-searle", {{"mc", c.mc}, {"mp", c.mp}, {"eta", c.eta}, {"s0", c.s0},
+                                                         {"h", c.h}, {"p", c.p}, {"s_ground", c.s0 + t.s1}, {"sp", t.sp}});
+        if (!r.ok()) {
+            continue;
+        }
+        const double mu = outputOf("throw-flight-searle", r, "mu_min");
+        const double p = c.p / 100, s1 = t.s1, s = t.sp - c.s0;
+        const double lhs = std::pow((s1 + p * c.h) * (1 + mu * mu), 2);
+        const double rhs = 4 * (p + mu) * (s1 * mu + c.h) * (1 - p * mu) * (s - mu * c.h);
+        QVERIFY(relativelyClose(lhs, rhs, 1e-9));
+        // Its launch speed from (34) equals (36) at tanθ = μ.
+        const double v34 = batista::searleMinLaunchSpeed(t.sp, c.s0, c.h, p, mu, 9.81);
+        const double v36 = batista::launchSpeedForFlight(s1, c.h, std::atan(mu), p, 9.81);
+        QVERIFY(relativelyClose(v34, v36, 1e-9));
+        ++checked;
+    }
+    QVERIFY(checked > 100);
+}
+
 QTEST_APPLESS_MAIN(TestBatista)
 #include "test_batista.moc"

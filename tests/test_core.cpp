@@ -1,4 +1,221 @@
+// Core invariants: the value parser, messages, the registry's descriptors and
+// the promise that no NaN or infinity ever leaves an evaluation.
+#include "errata.h"
+#include "message.h"
+#include "polynomial.h"
+#include "test_support.h"
+#include "value_parse.h"
+
 #include <QtTest>
-class TestCore : public QObject { Q_OBJECT private slots: void ok() { QVERIFY(true); } };
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <set>
+
+using namespace crashspeed;
+using namespace crashspeed::testing;
+
+class TestCore : public QObject {
+    Q_OBJECT
+
+private slots:
+    void parseNumber_data() {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<bool>("valid");
+        QTest::addColumn<double>("value");
+        QTest::newRow("decimal") << "0.6" << true << 0.6;
+        QTest::newRow("negative") << "-3" << true << -3.0;
+        QTest::newRow("exponent") << "1e3" << true << 1000.0;
+        QTest::newRow("plus") << "+2.5" << true << 2.5;
+        QTest::newRow("leading-dot") << ".5" << true << 0.5;
+        QTest::newRow("negative-zero") << "-0" << true << 0.0;
+        QTest::newRow("comma") << "1,5" << false << 0.0;
+        QTest::newRow("letters") << "abc" << false << 0.0;
+        QTest::newRow("empty") << "" << false << 0.0;
+        QTest::newRow("space") << " 1" << false << 0.0;
+        QTest::newRow("nan") << "nan" << false << 0.0;
+        QTest::newRow("inf") << "inf" << false << 0.0;
+        QTest::newRow("overflow") << "1e999" << false << 0.0;
+        QTest::newRow("hex") << "0x10" << false << 0.0;
+        QTest::newRow("double-sign") << "+-1" << false << 0.0;
+        QTest::newRow("trailing") << "1.5m" << false << 0.0;
+        QTest::newRow("huge-finite") << "1e308" << true << 1e308;
+        QTest::newRow("over-long") << QString(200, QLatin1Char('1')) << false << 0.0;
+    }
+    void parseNumber() {
+        QFETCH(QString, text);
+        QFETCH(bool, valid);
+        QFETCH(double, value);
+        const auto parsed = crashspeed::parseNumber(text.toStdString());
+        QCOMPARE(parsed.has_value(), valid);
+        if (valid) {
+            QCOMPARE(*parsed, value);
+        }
+    }
+
+    void parseInputValue_data() {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<QString>("error");  // empty: valid
+        QTest::addColumn<double>("nominal");
+        QTest::newRow("number") << "0.6" << "" << 0.6;
+        QTest::newRow("range") << "0.5..0.7" << "" << 0.6;
+        QTest::newRow("range-exponent") << "5e-1..7e-1" << "" << 0.6;
+        QTest::newRow("inverted") << "0.7..0.5" << code::outOfRange << 0.0;
+        QTest::newRow("half-range") << "0.5.." << code::invalidNumber << 0.0;
+        QTest::newRow("range-endpoint-out") << "0.5..4" << code::outOfRange << 0.0;
+        QTest::newRow("out-of-range") << "4" << code::outOfRange << 0.0;
+        QTest::newRow("zero-open-minimum") << "0" << code::outOfRange << 0.0;
+        QTest::newRow("comma") << "0,6" << code::invalidNumber << 0.0;
+        QTest::newRow("mean-sd") << "0.6~0.05" << code::invalidNumber << 0.0;
+    }
+    void parseInputValue() {
+        QFETCH(QString, text);
+        QFETCH(QString, error);
+        QFETCH(double, nominal);
+        const FormSpec& form = formById("throw-searle");
+        const auto parsed = crashspeed::parseInputValue(form.inputs[static_cast<std::size_t>(form.inputIndex("mu"))],
+                                                        text.toStdString());
+        if (error.isEmpty()) {
+            QVERIFY(parsed.value.has_value());
+            QVERIFY(std::abs(parsed.value->value - nominal) < 1e-15);
+        } else {
+            QVERIFY(parsed.error.has_value());
+            QCOMPARE(QString::fromStdString(parsed.error->code), error);
+            QCOMPARE(parsed.error->parameter, std::string("mu"));
+            // The sentence names the parameter and the value.
+            QVERIFY(QString::fromStdString(parsed.error->english()).contains(QStringLiteral("mu")));
+        }
+    }
+
+    void outOfRangeMessageNamesRange() {
+        const auto r = run("throw-searle", {{"mu", 4}});
+        QVERIFY(!r.ok());
+        QCOMPARE(QString::fromStdString(r.error->english()),
+                 QStringLiteral("mu = 4 is outside its valid range: it must be > 0 and ≤ 3"));
+    }
+
+    void substitute() {
+        QCOMPARE(crashspeed::substitute("%1 = %2 %3", {"a", "b"}), std::string("a = b %3"));
+        QCOMPARE(crashspeed::substitute("100%", {}), std::string("100%"));
+        QCOMPARE(formatNumber(0.1), std::string("0.1"));
+        QCOMPARE(formatNumber(1460), std::string("1460"));
+    }
+
+    void registryIsConsistent() {
+        std::set<std::string> ids;
+        for (const auto& form : forms()) {
+            QVERIFY2(ids.insert(form.id).second, form.id.c_str());
+            QVERIFY(form.evaluate != nullptr);
+            QVERIFY(!form.titleZh.empty());
+            QVERIFY(!form.reference.empty());
+            QVERIFY(form.outputs.size() <= static_cast<std::size_t>(kMaxOutputs));
+            QVERIFY(form.inputIndex("g") >= 0);
+            QVERIFY2(form.mainInput.empty() || form.inputIndex(form.mainInput) >= 0, form.id.c_str());
+            std::set<std::string> inputIds, outputIds;
+            for (const auto& input : form.inputs) {
+                QVERIFY2(inputIds.insert(input.id).second, input.id.c_str());
+                QVERIFY2(input.contains(input.defaultValue), (form.id + "." + input.id).c_str());
+                QVERIFY(!input.isChoice() || input.min <= input.max);
+            }
+            for (const auto& output : form.outputs) {
+                QVERIFY2(outputIds.insert(output.id).second, output.id.c_str());
+            }
+            for (const auto& erratum : form.errata) {
+                QVERIFY2(findErratum(erratum) != nullptr, erratum.c_str());
+            }
+            // Every form evaluates without error at its own defaults.
+            const EvalResult r = evaluate(form, form.defaults(), true);
+            QVERIFY2(r.ok(), (form.id + ": " + (r.error ? r.error->english() : "")).c_str());
+        }
+    }
+
+    void batistaIdsAsInterface() {
+        // INTERFACE.md, "Batista (2008) spreadsheets".
+        const struct { const char* form; const char* inputs; const char* outputs; } table[] = {
+            {"throw-analysis", "mc mp vc0 eta t0 s0 h theta p mu g", "v0 t1 s1 t_ground s_ground vx vy vxp t2 s2 tp sp"},
+            {"throw-reconstruction", "mc mp eta s0 h theta p mu sp g cov_h cov_sp cov_s0 cov_p cov_theta cov_mu",
+             "v0 vc0 vc0_min vc0_max cv sens_h sens_sp sens_s0 sens_p sens_theta sens_mu"},
+            {"throw-searle", "mc mp eta s0 h p mu sp g", "theta_min theta_crit v0_min vc0_min v0_max vc0_max"},
+            {"throw-flight", "mc mp eta s0 h p mu s_ground sp g", "s1 theta v0 vc0 theta_alt v0_alt vc0_alt"},
+            {"throw-flight-searle", "mc mp eta s0 h p s_ground sp g",
+             "s1 mu_min theta_min v0_min vc0_min vc0_max mu_horizontal v0_max_horizontal vc0_max_horizontal"}};
+        for (const auto& row : table) {
+            const FormSpec& form = formById(row.form);
+            for (const auto& id : QString::fromLatin1(row.inputs).split(QLatin1Char(' '))) {
+                QVERIFY2(form.inputIndex(id.toStdString()) >= 0, qPrintable(id));
+            }
+            for (const auto& id : QString::fromLatin1(row.outputs).split(QLatin1Char(' '))) {
+                QVERIFY2(form.outputIndex(id.toStdString()) >= 0, qPrintable(id));
+            }
+        }
+        // The paper's example as defaults, g = 9.81 (INTERFACE.md).
+        const FormSpec& analysis = formById("throw-analysis");
+        const double expected[] = {1460, 80, 50, 0.9, 0.2, 2, 1, 16, 8, 0.6, 9.81};
+        QCOMPARE(analysis.defaults(), std::vector<double>(std::begin(expected), std::end(expected)));
+        QCOMPARE(formById("throw-flight").inputs[static_cast<std::size_t>(formById("throw-flight").inputIndex("s_ground"))].defaultValue, 11.9);
+    }
+
+    void noNonFiniteOutputEver() {
+        // Random inputs anywhere in (and just outside) each parameter's range,
+        // including the extremes: an error, or finite outputs only.
+        std::mt19937_64 rng(1234);
+        for (const auto& form : forms()) {
+            for (int trial = 0; trial < 3000; ++trial) {
+                std::vector<double> values = form.defaults();
+                for (std::size_t i = 0; i < values.size(); ++i) {
+                    const auto& input = form.inputs[i];
+                    if (input.isChoice()) {
+                        values[i] = static_cast<double>(std::uniform_int_distribution<std::size_t>(0, input.choices.size() - 1)(rng));
+                        continue;
+                    }
+                    switch (std::uniform_int_distribution<int>(0, 9)(rng)) {
+                    case 0: values[i] = input.min; break;
+                    case 1: values[i] = input.max; break;
+                    case 2: values[i] = std::numeric_limits<double>::quiet_NaN(); break;
+                    case 3: values[i] = std::numeric_limits<double>::denorm_min(); break;
+                    case 4: values[i] = -1e308; break;
+                    case 5: break;
+                    default:
+                        values[i] = std::uniform_real_distribution<double>(input.min, input.max)(rng);
+                    }
+                }
+                const EvalResult r = evaluate(form, values, trial % 7 == 0);
+                if (!r.ok()) {
+                    QVERIFY(!r.error->code.empty());
+                    QCOMPARE(r.definedMask, 0U);
+                    continue;
+                }
+                for (std::size_t o = 0; o < form.outputs.size(); ++o) {
+                    if (auto v = r.output(static_cast<int>(o))) {
+                        QVERIFY2(std::isfinite(*v), (form.id + "." + form.outputs[o].id).c_str());
+                    }
+                }
+                for (const auto& step : r.steps) {
+                    QVERIFY2(std::isfinite(step.value), (form.id + " step " + step.symbol).c_str());
+                }
+            }
+        }
+    }
+
+    void polynomialRoots() {
+        // (x − 1)(x − 2)(x + 3) = x³ − 7x + 6
+        const auto roots = realPolynomialRoots({1, 0, -7, 6});
+        QCOMPARE(roots.size(), std::size_t(3));
+        QVERIFY(std::abs(roots[0] + 3) < 1e-12 && std::abs(roots[1] - 1) < 1e-12 && std::abs(roots[2] - 2) < 1e-12);
+        QVERIFY(realPolynomialRoots({1, 0, 1}).empty());     // x² + 1
+        QCOMPARE(realPolynomialRoots({0, 0, 2, -4}).size(), std::size_t(1));  // leading zeros dropped
+        QVERIFY(realPolynomialRoots({5}).empty());
+    }
+
+    void errataComplete() {
+        // Every erratum of ERRATA.md is known to the program.
+        for (const char* id : {"B1", "B2", "B3", "B4", "B5", "B6", "B7", "B8", "B9", "B10", "B11", "B12", "B13", "B14",
+                               "B15", "G1", "G2", "G3", "G4", "G5", "G6", "G7", "G8", "G9"}) {
+            QVERIFY2(findErratum(id) != nullptr, id);
+        }
+    }
+};
+
 QTEST_APPLESS_MAIN(TestCore)
 #include "test_core.moc"

@@ -1,0 +1,59 @@
+// Helpers shared by the core test suites: evaluate a form by parameter ids.
+#pragma once
+
+#include "band.h"
+#include "form.h"
+#include "registry.h"
+
+#include <QtTest>
+
+#include <initializer_list>
+#include <map>
+#include <string>
+#include <utility>
+
+namespace crashspeed::testing {
+
+using Overrides = std::map<std::string, double>;
+
+inline const FormSpec& formById(const char* id) {
+    const FormSpec* form = findForm(id);
+    if (form == nullptr) {
+        qFatal("form %s missing from the registry", id);
+    }
+    return *form;
+}
+
+// The form's defaults with some inputs replaced (display units).
+inline std::vector<double> inputsWith(const FormSpec& form, const Overrides& overrides) {
+    std::vector<double> values = form.defaults();
+    for (const auto& [id, value] : overrides) {
+        const int index = form.inputIndex(id);
+        if (index < 0) {
+            qFatal("form %s has no input %s", form.id.c_str(), id.c_str());
+        }
+        values[static_cast<std::size_t>(index)] = value;
+    }
+    return values;
+}
+
+inline EvalResult run(const char* formId, const Overrides& overrides = {}, bool steps = false) {
+    const FormSpec& form = formById(formId);
+    return evaluate(form, inputsWith(form, overrides), steps);
+}
+
+// The value of an output; fails the test when it is undefined.
+inline double outputOf(const char* formId, const EvalResult& result, const char* outputId) {
+    const int index = formById(formId).outputIndex(outputId);
+    if (index < 0) {
+        qFatal("form %s has no output %s", formId, outputId);
+    }
+    const auto value = result.output(index);
+    return value ? *value : std::numeric_limits<double>::quiet_NaN();
+}
+
+inline QString describe(const EvalResult& result) {
+    return result.error ? QString::fromStdString(result.error->english()) : QStringLiteral("ok");
+}
+
+} // namespace crashspeed::testing
