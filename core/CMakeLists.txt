@@ -9,6 +9,7 @@ add_library(crashspeed_core STATIC
   forms_gbt.cpp
   gbt.cpp gbt.h
   message.cpp message.h
+  montecarlo.cpp montecarlo.h
   polynomial.cpp polynomial.h
   registry.cpp registry.h
   tr.h units.h
@@ -17,3 +18,5 @@ add_library(crashspeed_core STATIC
 target_include_directories(crashspeed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crashspeed_core PRIVATE crashspeed_warnings Eigen3::Eigen)
 set_target_properties(crashspeed_core PROPERTIES POSITION_INDEPENDENT_CODE ON AUTOMOC OFF)
+find_package(Threads REQUIRED)
+target_link_libraries(crashspeed_core PUBLIC Threads::Threads)

@@ -1,0 +1,364 @@
+#include "montecarlo.h"
+
+#include "tr.h"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <numeric>
+#include <thread>
+
+namespace crashspeed {
+namespace {
+
+constexpr std::uint64_t kBlock = 4096;       // samples per generator block
+constexpr int kMaxRejections = 10000;        // truncated-normal draws per sample
+
+std::uint64_t splitmix64(std::uint64_t& state) {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+}
+
+// xoshiro256**: fast, and the same sequence on every platform.
+class Generator {
+public:
+    Generator(std::uint64_t seed, std::uint64_t block) {
+        std::uint64_t state = seed ^ (block * 0xD1B54A32D192ED03ULL);
+        for (auto& word : s_) {
+            word = splitmix64(state);
+        }
+    }
+    std::uint64_t next() {
+        const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+        const std::uint64_t t = s_[1] << 17;
+        s_[2] ^= s_[0];
+        s_[3] ^= s_[1];
+        s_[1] ^= s_[2];
+        s_[0] ^= s_[3];
+        s_[2] ^= t;
+        s_[3] = rotl(s_[3], 45);
+        return result;
+    }
+    // Uniform on (0, 1), never 0 or 1.
+    double uniform() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
+    // Standard normal by the Box–Muller transform (one value per call).
+    double normal() {
+        if (hasSpare_) {
+            hasSpare_ = false;
+            return spare_;
+        }
+        const double r = std::sqrt(-2.0 * std::log(uniform()));
+        const double phi = 2.0 * 3.141592653589793 * uniform();
+        spare_ = r * std::sin(phi);
+        hasSpare_ = true;
+        return r * std::cos(phi);
+    }
+
+private:
+    static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+    std::uint64_t s_[4];
+    double spare_ = 0;
+    bool hasSpare_ = false;
+};
+
+double triangular(double u, double lo, double mode, double hi) {
+    const double f = (mode - lo) / (hi - lo);
+    return u < f ? lo + std::sqrt(u * (hi - lo) * (mode - lo))
+                 : hi - std::sqrt((1 - u) * (hi - lo) * (hi - mode));
+}
+
+// Probability that N(mean, sd) lies inside the parameter's range.
+double massInside(const InputSpec& input, double mean, double sd) {
+    auto cdf = [&](double x) { return 0.5 * std::erfc(-(x - mean) / (sd * std::sqrt(2.0))); };
+    return cdf(input.max) - cdf(input.min);
+}
+
+std::optional<Message> validate(const FormSpec& form, const MonteCarloSetup& setup) {
+    if (setup.inputs.size() != form.inputs.size()) {
+        return makeMessage(code::unknownParameter, "", CS_TR("%1 expects %2 inputs"),
+                           {form.id, std::to_string(form.inputs.size())});
+    }
+    if (setup.samples == 0 || setup.samples > 100'000'000) {
+        return makeMessage(code::outOfRange, "mc", CS_TR("the number of samples must be 1 to 100000000, not %1"),
+                           {std::to_string(setup.samples)});
+    }
+    for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+        const InputSpec& input = form.inputs[i];
+        const Distribution& d = setup.inputs[i];
+        auto check = [&](double v) { return validateInput(input, v); };
+        using K = Distribution::Kind;
+        if (input.isChoice() && d.kind != K::Fixed) {
+            return makeMessage(code::invalidChoice, input.id, CS_TR("%1 is a choice and cannot be uncertain"), {input.id});
+        }
+        switch (d.kind) {
+        case K::Fixed:
+            if (auto m = check(d.a)) return m;
+            break;
+        case K::Uniform:
+            if (auto m = check(d.a)) return m;
+            if (auto m = check(d.b)) return m;
+            if (d.a > d.b) {
+                return makeMessage(code::outOfRange, input.id, CS_TR("%1: the range %2..%3 is inverted; the lower end must not exceed the upper end"),
+                                   {input.id, formatNumber(d.a), formatNumber(d.b)});
+            }
+            break;
+        case K::Triangular:
+            if (auto m = check(d.a)) return m;
+            if (auto m = check(d.c)) return m;
+            if (!(d.a <= d.b && d.b <= d.c) || d.a == d.c) {
+                return makeMessage(code::outOfRange, input.id, CS_TR("%1: a triangular distribution needs min ≤ mode ≤ max and min < max, not %2, %3, %4"),
+                                   {input.id, formatNumber(d.a), formatNumber(d.b), formatNumber(d.c)});
+            }
+            break;
+        case K::Normal:
+            if (!std::isfinite(d.a) || !std::isfinite(d.b) || d.b <= 0) {
+                return makeMessage(code::outOfRange, input.id, CS_TR("%1: a normal distribution needs a finite mean and a positive standard deviation, not %2~%3"),
+                                   {input.id, formatNumber(d.a), formatNumber(d.b)});
+            }
+            if (massInside(input, d.a, d.b) < 1e-3) {
+                return makeMessage(code::outOfRange, input.id, CS_TR("%1: the normal distribution %2~%3 lies almost entirely outside the valid range"),
+                                   {input.id, formatNumber(d.a), formatNumber(d.b)});
+            }
+            break;
+        }
+    }
+    for (const auto& c : setup.correlations) {
+        const auto n = static_cast<int>(form.inputs.size());
+        if (c.first < 0 || c.second < 0 || c.first >= n || c.second >= n || c.first == c.second) {
+            return makeMessage(code::unknownParameter, "", CS_TR("a correlation must name two different inputs"));
+        }
+        const auto& id1 = form.inputs[static_cast<std::size_t>(c.first)].id;
+        const auto& id2 = form.inputs[static_cast<std::size_t>(c.second)].id;
+        if (setup.inputs[static_cast<std::size_t>(c.first)].kind != Distribution::Kind::Normal ||
+            setup.inputs[static_cast<std::size_t>(c.second)].kind != Distribution::Kind::Normal) {
+            return makeMessage(code::invalidNumber, id1, CS_TR("the correlation %1,%2 needs both inputs to be normal (MEAN~SD)"), {id1, id2});
+        }
+        if (!(c.r > -1 && c.r < 1)) {
+            return makeMessage(code::outOfRange, id1, CS_TR("the correlation %1,%2 = %3 must lie strictly between −1 and 1"),
+                               {id1, id2, formatNumber(c.r)});
+        }
+    }
+    for (double p : setup.percentiles) {
+        if (!(p >= 0 && p <= 100)) {
+            return makeMessage(code::outOfRange, "", CS_TR("a percentile must be 0 to 100, not %1"), {formatNumber(p)});
+        }
+    }
+    return std::nullopt;
+}
+
+struct BlockResult {
+    std::vector<std::vector<double>> values;  // per output, in sample order
+    std::vector<std::uint64_t> undefined;     // per output
+    std::uint64_t failed = 0;
+};
+
+} // namespace
+
+double Distribution::nominal() const {
+    switch (kind) {
+    case Kind::Uniform: return (a + b) / 2;
+    case Kind::Triangular: return b;
+    case Kind::Fixed:
+    case Kind::Normal: break;
+    }
+    return a;
+}
+
+double percentileOf(std::vector<double>& values, double percent) {
+    if (values.empty()) {
+        return 0;
+    }
+    const double rank = percent / 100.0 * static_cast<double>(values.size() - 1);
+    const auto k = static_cast<std::size_t>(std::floor(rank));
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+    const double low = values[k];
+    if (k + 1 >= values.size()) {
+        return low;
+    }
+    const double high = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(k) + 1, values.end());
+    return low + (rank - static_cast<double>(k)) * (high - low);
+}
+
+MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setup,
+                               const std::function<bool(double)>& progress) {
+    MonteCarloResult out;
+    if (auto problem = validate(form, setup)) {
+        out.error = std::move(problem);
+        return out;
+    }
+    const std::size_t nIn = form.inputs.size();
+    const std::size_t nOut = form.outputs.size();
+    // The normal inputs and the Cholesky factor of their correlation matrix.
+    std::vector<std::size_t> normals;
+    for (std::size_t i = 0; i < nIn; ++i) {
+        if (setup.inputs[i].kind == Distribution::Kind::Normal) {
+            normals.push_back(i);
+        }
+    }
+    const auto m = static_cast<Eigen::Index>(normals.size());
+    Eigen::MatrixXd corr = Eigen::MatrixXd::Identity(m, m);
+    for (const auto& c : setup.correlations) {
+        const auto p = static_cast<Eigen::Index>(std::find(normals.begin(), normals.end(), static_cast<std::size_t>(c.first)) - normals.begin());
+        const auto q = static_cast<Eigen::Index>(std::find(normals.begin(), normals.end(), static_cast<std::size_t>(c.second)) - normals.begin());
+        corr(p, q) = corr(q, p) = c.r;
+    }
+    Eigen::LLT<Eigen::MatrixXd> llt(corr);
+    if (llt.info() != Eigen::Success) {
+        out.error = makeMessage(code::outOfRange, "", CS_TR("the correlation matrix is not positive definite"));
+        return out;
+    }
+    const Eigen::MatrixXd lower = llt.matrixL();
+
+    const std::uint64_t blocks = (setup.samples + kBlock - 1) / kBlock;
+    std::vector<BlockResult> results(blocks);
+    std::atomic<std::uint64_t> nextBlock{0};
+    std::atomic<std::uint64_t> doneBlocks{0};
+    std::atomic<bool> cancelled{false};
+
+    auto worker = [&] {
+        std::vector<double> values(nIn);
+        Eigen::VectorXd z(m), x(m);
+        while (!cancelled.load(std::memory_order_relaxed)) {
+            const std::uint64_t b = nextBlock.fetch_add(1);
+            if (b >= blocks) {
+                return;
+            }
+            Generator rng(setup.seed, b);
+            BlockResult& block = results[b];
+            block.values.assign(nOut, {});
+            block.undefined.assign(nOut, 0);
+            const std::uint64_t first = b * kBlock;
+            const std::uint64_t count = std::min(kBlock, setup.samples - first);
+            for (auto& v : block.values) {
+                v.reserve(count);
+            }
+            for (std::uint64_t s = 0; s < count; ++s) {
+                bool drawn = true;
+                for (std::size_t i = 0; i < nIn; ++i) {
+                    const Distribution& d = setup.inputs[i];
+                    switch (d.kind) {
+                    case Distribution::Kind::Fixed: values[i] = d.a; break;
+                    case Distribution::Kind::Uniform: values[i] = d.a + (d.b - d.a) * rng.uniform(); break;
+                    case Distribution::Kind::Triangular: values[i] = triangular(rng.uniform(), d.a, d.b, d.c); break;
+                    case Distribution::Kind::Normal: break;  // below, jointly
+                    }
+                }
+                if (m > 0) {
+                    // Truncation by rejection of the whole correlated vector.
+                    drawn = false;
+                    for (int attempt = 0; attempt < kMaxRejections && !drawn; ++attempt) {
+                        for (Eigen::Index k = 0; k < m; ++k) {
+                            z(k) = rng.normal();
+                        }
+                        x.noalias() = lower * z;
+                        drawn = true;
+                        for (Eigen::Index k = 0; k < m; ++k) {
+                            const std::size_t i = normals[static_cast<std::size_t>(k)];
+                            values[i] = setup.inputs[i].a + setup.inputs[i].b * x(k);
+                            drawn = drawn && form.inputs[i].contains(values[i]);
+                        }
+                    }
+                }
+                if (!drawn) {
+                    ++block.failed;
+                    for (auto& u : block.undefined) {
+                        ++u;
+                    }
+                    continue;
+                }
+                const EvalResult r = evaluate(form, values);
+                if (!r.ok()) {
+                    ++block.failed;
+                    for (auto& u : block.undefined) {
+                        ++u;
+                    }
+                    continue;
+                }
+                for (std::size_t o = 0; o < nOut; ++o) {
+                    if (r.defined(static_cast<int>(o))) {
+                        block.values[o].push_back(r.values[o]);
+                    } else {
+                        ++block.undefined[o];
+                    }
+                }
+            }
+            const std::uint64_t done = doneBlocks.fetch_add(1) + 1;
+            if (progress && !progress(static_cast<double>(done) / static_cast<double>(blocks))) {
+                cancelled = true;
+            }
+        }
+    };
+    unsigned threads = setup.threads > 0 ? static_cast<unsigned>(setup.threads) : std::thread::hardware_concurrency();
+    threads = std::clamp(threads, 1U, static_cast<unsigned>(std::min<std::uint64_t>(blocks, 64)));
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) {
+        pool.emplace_back(worker);
+    }
+    worker();
+    for (auto& t : pool) {
+        t.join();
+    }
+    out.samples = setup.samples;
+    if (cancelled) {
+        out.cancelled = true;
+        return out;
+    }
+    out.outputs.assign(nOut, std::nullopt);
+    for (const auto& block : results) {
+        out.failedSamples += block.failed;
+    }
+    for (std::size_t o = 0; o < nOut; ++o) {
+        std::vector<double> all;
+        std::uint64_t undefined = 0;
+        std::size_t total = 0;
+        for (const auto& block : results) {
+            total += block.values[o].size();
+        }
+        all.reserve(total);
+        for (const auto& block : results) {  // block order: independent of threads
+            all.insert(all.end(), block.values[o].begin(), block.values[o].end());
+            undefined += block.undefined[o];
+        }
+        if (all.empty()) {
+            continue;
+        }
+        OutputStatistics st;
+        st.used = all.size();
+        st.failed = undefined;
+        // Mean and standard deviation by Welford's method, in sample order.
+        double mean = 0, m2 = 0;
+        std::uint64_t k = 0;
+        st.min = all.front();
+        st.max = all.front();
+        for (double v : all) {
+            ++k;
+            const double delta = v - mean;
+            mean += delta / static_cast<double>(k);
+            m2 += delta * (v - mean);
+            st.min = std::min(st.min, v);
+            st.max = std::max(st.max, v);
+        }
+        st.mean = mean;
+        st.sd = k > 1 ? std::sqrt(m2 / static_cast<double>(k - 1)) : 0.0;
+        const int bins = std::max(1, setup.histogramBins);
+        st.histogram.low = st.min;
+        st.histogram.high = st.max;
+        st.histogram.counts.assign(static_cast<std::size_t>(bins), 0);
+        const double width = (st.max - st.min) / bins;
+        for (double v : all) {
+            auto bin = width > 0 ? static_cast<std::size_t>((v - st.min) / width) : 0;
+            ++st.histogram.counts[std::min(bin, static_cast<std::size_t>(bins - 1))];
+        }
+        for (double p : setup.percentiles) {
+            st.percentiles.push_back(percentileOf(all, p));
+        }
+        out.outputs[o] = std::move(st);
+    }
+    return out;
+}
+
+} // namespace crashspeed

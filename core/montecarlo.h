@@ -1,0 +1,77 @@
+// Monte Carlo uncertainty for any form: each numeric input fixed, uniform,
+// normal (truncated to its valid range, optionally correlated) or triangular.
+// Reproducible: the same setup and seed give the same digits whatever the
+// number of threads (samples are drawn in fixed blocks, each block from its
+// own generator, and gathered in block order).
+#pragma once
+
+#include "form.h"
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace crashspeed {
+
+struct Distribution {
+    enum class Kind { Fixed, Uniform, Normal, Triangular };
+    Kind kind = Kind::Fixed;
+    double a = 0;  // Fixed: value; Uniform: low; Normal: mean; Triangular: min
+    double b = 0;  // Uniform: high; Normal: standard deviation; Triangular: mode
+    double c = 0;  // Triangular: max
+
+    static Distribution fixed(double v) { return {Kind::Fixed, v, 0, 0}; }
+    static Distribution uniform(double lo, double hi) { return {Kind::Uniform, lo, hi, 0}; }
+    static Distribution normal(double mean, double sd) { return {Kind::Normal, mean, sd, 0}; }
+    static Distribution triangular(double lo, double mode, double hi) { return {Kind::Triangular, lo, mode, hi}; }
+    double nominal() const;
+};
+
+struct Correlation {
+    int first;   // input indices; both must be normal
+    int second;
+    double r;    // in (−1, 1)
+};
+
+struct MonteCarloSetup {
+    std::vector<Distribution> inputs;  // one per form input (display units)
+    std::vector<Correlation> correlations;
+    std::uint64_t samples = 10000;
+    std::uint64_t seed = 1;
+    std::vector<double> percentiles = {5, 50, 95};  // in percent
+    int histogramBins = 40;
+    int threads = 0;  // 0: std::thread::hardware_concurrency()
+};
+
+struct Histogram {
+    double low = 0, high = 0;
+    std::vector<std::uint64_t> counts;
+};
+
+struct OutputStatistics {
+    std::uint64_t used = 0;    // samples in the statistics
+    std::uint64_t failed = 0;  // samples left out: no physical solution, or undefined output
+    double mean = 0, sd = 0, min = 0, max = 0;
+    std::vector<double> percentiles;  // parallel to MonteCarloSetup::percentiles
+    Histogram histogram;
+};
+
+struct MonteCarloResult {
+    std::optional<Message> error;                       // invalid setup
+    std::uint64_t samples = 0;
+    std::uint64_t failedSamples = 0;                    // evaluations with no physical solution
+    std::vector<std::optional<OutputStatistics>> outputs;  // nullopt: no valid sample
+    bool cancelled = false;
+};
+
+// progress(fraction) is called from worker threads now and then; returning
+// false cancels the run (the result then says cancelled).
+MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setup,
+                               const std::function<bool(double)>& progress = {});
+
+// Percentile (0..100) of sorted-or-not values by linear interpolation between
+// order statistics (Hyndman–Fan type 7); reorders the vector.
+double percentileOf(std::vector<double>& values, double percent);
+
+} // namespace crashspeed

@@ -1,0 +1,181 @@
+// Monte Carlo: reproducibility (seed, threads), statistical correctness against
+// exact percentiles of monotonic transforms, truncation, correlation, failures.
+#include "batista.h"
+#include "montecarlo.h"
+#include "test_support.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace crashspeed;
+using namespace crashspeed::testing;
+
+namespace {
+
+MonteCarloSetup setupFor(const FormSpec& form, std::uint64_t n, std::uint64_t seed = 1) {
+    MonteCarloSetup s;
+    for (double v : form.defaults()) {
+        s.inputs.push_back(Distribution::fixed(v));
+    }
+    s.samples = n;
+    s.seed = seed;
+    return s;
+}
+
+Distribution& input(MonteCarloSetup& s, const FormSpec& form, const char* id) {
+    return s.inputs[static_cast<std::size_t>(form.inputIndex(id))];
+}
+
+const OutputStatistics& stats(const MonteCarloResult& r, const FormSpec& form, const char* id) {
+    return *r.outputs[static_cast<std::size_t>(form.outputIndex(id))];
+}
+
+// vc0_min of throw-searle as a function of sp alone (eq. (34), (24)), written
+// out independently of the form.
+double searleMin(double sp) {
+    const double mu = 0.6, p = 0.08, s0 = 2, h = 1, g = 9.81;
+    const double v0 = std::sqrt(2 * g * (mu + p) * (sp - s0 - mu * h) / ((1 + mu * mu) * std::sqrt(1 + p * p)));
+    return v0 * (1 + 80.0 / 1460) / 0.9 * 3.6;
+}
+
+} // namespace
+
+class TestMonteCarlo : public QObject {
+    Q_OBJECT
+
+private slots:
+    void reproducibleAcrossRunsAndThreads() {
+        const FormSpec& form = formById("throw-reconstruction");
+        auto s = setupFor(form, 50000, 7);
+        input(s, form, "mu") = Distribution::normal(0.6, 0.05);
+        input(s, form, "sp") = Distribution::uniform(15, 17);
+        input(s, form, "theta") = Distribution::triangular(5, 16, 30);
+        s.threads = 1;
+        const auto a = runMonteCarlo(form, s);
+        s.threads = 2;
+        const auto b = runMonteCarlo(form, s);
+        s.threads = 5;
+        const auto c = runMonteCarlo(form, s);
+        QVERIFY(!a.error && !b.error && !c.error);
+        for (const char* id : {"vc0", "v0", "cv", "sens_mu"}) {
+            QCOMPARE(stats(a, form, id).mean, stats(b, form, id).mean);
+            QCOMPARE(stats(a, form, id).sd, stats(c, form, id).sd);
+            QCOMPARE(stats(a, form, id).percentiles, stats(c, form, id).percentiles);
+            QCOMPARE(stats(a, form, id).histogram.counts, stats(b, form, id).histogram.counts);
+        }
+        s.seed = 8;
+        QVERIFY(stats(runMonteCarlo(form, s), form, "vc0").mean != stats(a, form, "vc0").mean);
+    }
+
+    void percentilesOfMonotonicTransform() {
+        // sp ~ U(15, 17): the q-th percentile of vc0_min is searleMin(15 + 2q) exactly;
+        // the sample percentile's standard error is √(q(1−q)/n)/density = 0.0014 m here.
+        const FormSpec& form = formById("throw-searle");
+        auto s = setupFor(form, 100000, 1);
+        input(s, form, "sp") = Distribution::uniform(15, 17);
+        const auto r = runMonteCarlo(form, s);
+        QVERIFY(!r.error);
+        const auto& st = stats(r, form, "vc0_min");
+        QCOMPARE(st.used, std::uint64_t(100000));
+        const double q[3] = {0.05, 0.50, 0.95};
+        for (int i = 0; i < 3; ++i) {
+            const double expected = searleMin(15 + 2 * q[i]);
+            const double slope = (searleMin(15 + 2 * q[i] + 1e-4) - searleMin(15 + 2 * q[i] - 1e-4)) / 2e-4;
+            const double se = std::sqrt(q[i] * (1 - q[i]) / 100000.0) / 0.5 * slope;
+            QVERIFY2(std::abs(st.percentiles[static_cast<std::size_t>(i)] - expected) < 4 * se,
+                     qPrintable(QStringLiteral("p%1: %2 vs %3").arg(q[i]).arg(st.percentiles[static_cast<std::size_t>(i)]).arg(expected)));
+        }
+        // The mean: ∫ searleMin over U(15, 17), by Simpson's rule.
+        double integral = 0;
+        const int n = 1000;
+        for (int k = 0; k <= n; ++k) {
+            const double w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
+            integral += w * searleMin(15 + 2.0 * k / n);
+        }
+        const double mean = integral / (3.0 * n);
+        QVERIFY(std::abs(st.mean - mean) < 4 * st.sd / std::sqrt(100000.0));
+    }
+
+    void truncatedNormalStaysInRange() {
+        // mu ~ N(0.05, 0.1) truncated to (0, 3]: every sample valid; theta_min = atan(mu) > 0.
+        const FormSpec& form = formById("throw-searle");
+        auto s = setupFor(form, 20000);
+        input(s, form, "mu") = Distribution::normal(0.1, 0.1);
+        const auto r = runMonteCarlo(form, s);
+        QVERIFY(!r.error);
+        QCOMPARE(r.failedSamples, std::uint64_t(0));
+        QVERIFY(stats(r, form, "theta_min").min > 0);
+        // Mean of N(0.1, 0.1) truncated at 0: 0.1 + 0.1·φ(1)/Φ(1) = 0.12876.
+        const double meanMu = std::tan(stats(r, form, "theta_min").percentiles[1] * M_PI / 180);
+        QVERIFY(meanMu > 0.08 && meanMu < 0.2);
+    }
+
+    void correlationChangesSpread() {
+        // vc0 depends on sP − s0: a positive correlation of sP and s0 narrows it.
+        const FormSpec& form = formById("throw-searle");
+        double sd[3];
+        const double r[3] = {-0.9, 0.0, 0.9};
+        for (int i = 0; i < 3; ++i) {
+            auto s = setupFor(form, 40000);
+            input(s, form, "sp") = Distribution::normal(16, 0.5);
+            input(s, form, "s0") = Distribution::normal(2, 0.5);
+            if (r[i] != 0) {
+                s.correlations.push_back({form.inputIndex("sp"), form.inputIndex("s0"), r[i]});
+            }
+            const auto result = runMonteCarlo(form, s);
+            QVERIFY(!result.error);
+            sd[i] = stats(result, form, "vc0_min").sd;
+        }
+        QVERIFY(sd[0] > sd[1] && sd[1] > sd[2]);
+        // Var(sp − s0) = 0.25 + 0.25 − 2·0.9·0.25 = 0.05: the sd shrinks by √(0.05/0.5) ≈ 0.32.
+        QVERIFY(std::abs(sd[2] / sd[1] - std::sqrt(0.1)) < 0.03);
+    }
+
+    void failuresAreCounted() {
+        // sp ~ U(1, 5): below s0 + μh = 2.6 m there is no solution (40 %).
+        const FormSpec& form = formById("throw-searle");
+        auto s = setupFor(form, 100000);
+        input(s, form, "sp") = Distribution::uniform(1, 5);
+        const auto r = runMonteCarlo(form, s);
+        QVERIFY(!r.error);
+        const double fraction = static_cast<double>(r.failedSamples) / 100000.0;
+        QVERIFY(std::abs(fraction - 0.4) < 4 * std::sqrt(0.4 * 0.6 / 100000));
+        QCOMPARE(stats(r, form, "vc0_min").failed, r.failedSamples);
+        QCOMPARE(stats(r, form, "vc0_min").used + r.failedSamples, std::uint64_t(100000));
+    }
+
+    void invalidSetups() {
+        const FormSpec& form = formById("throw-searle");
+        auto s = setupFor(form, 100);
+        input(s, form, "mu") = Distribution::uniform(0.7, 0.5);
+        QVERIFY(runMonteCarlo(form, s).error);
+        s = setupFor(form, 100);
+        input(s, form, "mu") = Distribution::normal(-5, 0.1);  // outside (0, 3]
+        QVERIFY(runMonteCarlo(form, s).error);
+        s = setupFor(form, 100);
+        s.correlations.push_back({form.inputIndex("sp"), form.inputIndex("s0"), 0.5});  // not normal
+        QVERIFY(runMonteCarlo(form, s).error);
+        s = setupFor(form, 0);
+        QVERIFY(runMonteCarlo(form, s).error);
+    }
+
+    void cancel() {
+        const FormSpec& form = formById("throw-searle");
+        auto s = setupFor(form, 1000000);
+        input(s, form, "sp") = Distribution::uniform(15, 17);
+        const auto r = runMonteCarlo(form, s, [](double fraction) { return fraction < 0.01; });
+        QVERIFY(r.cancelled);
+    }
+
+    void percentileDefinition() {
+        std::vector<double> v = {4, 1, 3, 2};
+        QCOMPARE(percentileOf(v, 0), 1.0);
+        QCOMPARE(percentileOf(v, 100), 4.0);
+        QCOMPARE(percentileOf(v, 50), 2.5);
+        QCOMPARE(percentileOf(v, 25), 1.75);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestMonteCarlo)
+#include "test_montecarlo.moc"
