@@ -7,7 +7,7 @@
 
 namespace crashspeed {
 
-double InputSpec::toSI() const {
+double InputSpec::unitFactor(std::string_view unit) {
     if (unit == "deg") {
         return std::numbers::pi / 180.0;
     }
@@ -100,15 +100,15 @@ EvalResult evaluate(const FormSpec& form, const std::vector<double>& values, boo
                                  std::to_string(values.size())}));
         return result;
     }
-    std::array<double, 32> si{};
+    std::array<double, 32> si;  // NOLINT: every used element is written below
     if (values.size() > si.size()) {
         result.fail(makeMessage(code::unknownParameter, "", CS_TR("too many inputs")));
         return result;
     }
     for (std::size_t i = 0; i < values.size(); ++i) {
         const InputSpec& input = form.inputs[i];
-        if (auto problem = validateInput(input, values[i])) {
-            result.fail(std::move(*problem));
+        if (!input.contains(values[i])) {
+            result.fail(*validateInput(input, values[i]));
             return result;
         }
         si[i] = values[i] * input.toSI();
@@ -120,6 +120,7 @@ EvalResult evaluate(const FormSpec& form, const std::vector<double>& values, boo
         result.definedMask = 0;
         return result;
     }
+    const std::uint32_t all = form.outputs.size() >= 32 ? ~0U : (1U << form.outputs.size()) - 1U;
     for (std::size_t i = 0; i < form.outputs.size(); ++i) {
         const int index = static_cast<int>(i);
         if (result.defined(index) && !std::isfinite(result.values[i])) {
@@ -129,7 +130,7 @@ EvalResult evaluate(const FormSpec& form, const std::vector<double>& values, boo
                                     {form.outputs[i].id}));
             return result;
         }
-        if (!result.defined(index)) {
+        if (result.definedMask != all && !result.defined(index)) {
             bool explained = false;
             for (const auto& w : result.warnings) {
                 explained = explained || (w.code == code::undefinedOutput && w.parameter == form.outputs[i].id);

@@ -39,7 +39,9 @@ struct InputSpec {
 
     bool isChoice() const { return !choices.empty(); }
     // Factor from the display unit to SI (deg -> rad, % -> fraction, km/h -> m/s).
-    double toSI() const;
+    double toSI() const { return siFactor > 0 ? siFactor : unitFactor(unit); }
+    static double unitFactor(std::string_view unit);
+    double siFactor = 0;  // cached unitFactor(unit), filled in by the registry
     bool contains(double value) const;
     int choiceIndex(std::string_view choiceId) const;  // -1 when unknown
 };

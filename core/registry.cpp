@@ -8,6 +8,11 @@ const std::vector<FormSpec>& forms() {
         for (auto& form : gbtForms()) {
             list.push_back(std::move(form));
         }
+        for (auto& form : list) {
+            for (auto& input : form.inputs) {
+                input.siFactor = InputSpec::unitFactor(input.unit);
+            }
+        }
         return list;
     }();
     return all;

@@ -31,3 +31,7 @@ if(CRASHSPEED_BUILD_GUI)
 endif()
 crashspeed_add_test(test_casefile SOURCES test_casefile.cpp LIBS crashspeed_casefile)
 crashspeed_add_test(test_report SOURCES test_report.cpp LIBS crashspeed_report)
+
+# Benchmarks print figures; they are built but not registered with ctest.
+add_executable(bench_core bench/bench_core.cpp)
+target_link_libraries(bench_core PRIVATE crashspeed_core crashspeed_warnings)
