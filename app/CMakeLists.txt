@@ -3,6 +3,8 @@ add_executable(crashspeed-cli
   cli_main.cpp
   cli_commands.cpp cli_commands.h
   cli_json.cpp cli_json.h
+  cli_csv.cpp cli_csv.h
+  cli_montecarlo.cpp cli_montecarlo.h
 )
 add_dependencies(crashspeed-cli crashspeed_git_version)
 target_include_directories(crashspeed-cli PRIVATE ${CRASHSPEED_GENERATED_DIR})
@@ -13,6 +15,12 @@ if(CRASHSPEED_BUILD_GUI)
   add_dependencies(crashspeed crashspeed_git_version)
   target_include_directories(crashspeed PRIVATE ${CRASHSPEED_GENERATED_DIR})
   target_link_libraries(crashspeed PRIVATE crashspeed_ui crashspeed_core crashspeed_warnings Qt6::Widgets)
+  set_target_properties(crashspeed PROPERTIES OUTPUT_NAME crashspeed)
+  if(UNIX AND NOT APPLE)
+    install(FILES ${CMAKE_SOURCE_DIR}/resources/crashspeed.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+    install(FILES ${CMAKE_SOURCE_DIR}/resources/icons/crashspeed.png
+            DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps)
+  endif()
 endif()
 
 install(TARGETS crashspeed-cli RUNTIME)

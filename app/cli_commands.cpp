@@ -1,0 +1,559 @@
+#include "cli_commands.h"
+
+#include "cli_csv.h"
+#include "cli_json.h"
+
+#include "band.h"
+#include "registry.h"
+#include "value_parse.h"
+
+#include <QFileInfo>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <string_view>
+
+namespace crashspeed::cli {
+
+namespace {
+
+std::string utf8(const QString& text) {
+    const QByteArray bytes = text.toUtf8();
+    return std::string(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+}
+
+// At most 40 bytes of a user-supplied text, cut at a UTF-8 boundary.
+std::string shown(std::string_view text) {
+    constexpr std::size_t kShown = 40;
+    if (text.size() <= kShown) {
+        return std::string(text);
+    }
+    std::size_t cut = kShown;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
+        --cut;
+    }
+    return std::string(text.substr(0, cut)) + "…";
+}
+
+std::string joinIds(const std::vector<InputSpec>& inputs) {
+    std::string out;
+    for (const auto& input : inputs) {
+        out += (out.empty() ? "" : ", ") + input.id;
+    }
+    return out;
+}
+
+Message unknownFormMessage(std::string_view id) {
+    std::string all;
+    for (const auto& form : forms()) {
+        all += (all.empty() ? "" : ", ") + form.id;
+    }
+    return makeMessage(code::unknownForm, "",
+                       "form = \"%1\" is not a known form: the forms are %2 (see crashspeed-cli list)",
+                       {shown(id), all});
+}
+
+Message unknownParameterMessage(const FormSpec& form, std::string_view name) {
+    return makeMessage(code::unknownParameter, shown(name),
+                       "\"%1\" is not a parameter of %2: its parameters are %3",
+                       {shown(name), form.id, joinIds(form.inputs)});
+}
+
+bool isRangeText(const InputSpec& input, std::string_view text) {
+    return !input.isChoice() && text.find("..") != std::string_view::npos;
+}
+
+// parseInputValue, plus a clear message for the Monte Carlo syntax MEAN~SD.
+ParsedValue parseValue(const InputSpec& input, std::string_view text) {
+    if (!input.isChoice() && usesSamplingSyntax(text)) {
+        ParsedValue out;
+        out.error = makeMessage(
+            code::invalidNumber, input.id,
+            "%1 = \"%2\" is a distribution (MEAN~SD or tri:MIN,MODE,MAX), which needs Monte Carlo sampling: add --mc N, or write a number such as 0.6 or a range LO..HI",
+            {input.id, shown(text)});
+        return out;
+    }
+    return parseInputValue(input, text);
+}
+
+std::string systemError() { return std::strerror(errno); }
+
+struct FileCloser {
+    void operator()(std::FILE* f) const {
+        if (f != nullptr) {
+            std::fclose(f);
+        }
+    }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+} // namespace
+
+void printError(const std::string& message) {
+    const std::string line = oneLine(message) + "\n";
+    std::fwrite(line.data(), 1, line.size(), stderr);
+    std::fflush(stderr);
+}
+
+int exitCodeFor(const std::string& errorCode) {
+    if (errorCode == code::unknownForm || errorCode == code::unknownParameter ||
+        errorCode == code::invalidNumber || errorCode == code::invalidChoice ||
+        errorCode == kUsageCode) {
+        return kExitUsage;
+    }
+    return kExitDomain;  // out-of-range, no-solution, anything else from the core
+}
+
+int runList() { return printJson(QJsonDocument(formsJson())) ? kExitOk : kExitUsage; }
+
+int runTables() { return printJson(QJsonDocument(tablesJson())) ? kExitOk : kExitUsage; }
+
+// ---- eval ------------------------------------------------------------------
+
+namespace {
+
+int evalFailure(std::string_view formId, const Message& error) {
+    printJson(QJsonDocument(errorJson(formId, error)));
+    printError(error.english());
+    return exitCodeFor(error.code);
+}
+
+} // namespace
+
+int evalUsageError(const QString& form, const std::string& message) {
+    return evalFailure(utf8(form), makeMessage(kUsageCode, "", "%1", {message}));
+}
+
+int runEval(const EvalRequest& request) {
+    if (request.form.isEmpty()) {
+        return evalUsageError(
+            QString(), "eval needs a form id: crashspeed-cli eval FORM [NAME=VALUE ...] (see crashspeed-cli list)");
+    }
+    const std::string formId = utf8(request.form);
+    const FormSpec* form = findForm(formId);
+    if (form == nullptr) {
+        return evalFailure(formId, unknownFormMessage(formId));
+    }
+    std::vector<InputValue> values;
+    values.reserve(form->inputs.size());
+    for (const auto& input : form->inputs) {
+        values.push_back(InputValue::fixed(input.defaultValue));
+    }
+    const bool monteCarlo = request.mc.samples > 0;
+    std::vector<Distribution> distributions;
+    for (const auto& input : form->inputs) {
+        distributions.push_back(Distribution::fixed(input.defaultValue));
+    }
+    std::vector<std::string> given(form->inputs.size());
+    std::vector<bool> isGiven(form->inputs.size(), false);
+    for (const QString& assignment : request.assignments) {
+        const std::string text = utf8(assignment);
+        const auto eq = text.find('=');
+        if (eq == std::string::npos || eq == 0) {
+            return evalFailure(formId, makeMessage(kUsageCode, "",
+                                                   "\"%1\" is not of the form NAME=VALUE: write for example mu=0.6 or mu=0.55..0.65",
+                                                   {shown(text)}));
+        }
+        const std::string name = text.substr(0, eq);
+        const std::string_view value = std::string_view(text).substr(eq + 1);
+        const int index = form->inputIndex(name);
+        if (index < 0) {
+            return evalFailure(formId, unknownParameterMessage(*form, name));
+        }
+        const auto i = static_cast<std::size_t>(index);
+        if (isGiven[i]) {
+            return evalFailure(formId, makeMessage(kUsageCode, name,
+                                                   "%1 is given twice (%1=%2 and %1=%3): give each parameter at most once",
+                                                   {name, shown(given[i]), shown(value)}));
+        }
+        isGiven[i] = true;
+        given[i] = std::string(value);
+        if (monteCarlo) {
+            McParsed sampled = parseMcValue(form->inputs[i], value);
+            if (sampled.error) {
+                return evalFailure(formId, *sampled.error);
+            }
+            distributions[i] = *sampled.distribution;
+            values[i] = *sampled.value;
+            continue;
+        }
+        ParsedValue parsed = parseValue(form->inputs[i], value);
+        if (parsed.error) {
+            return evalFailure(formId, *parsed.error);
+        }
+        if (!parsed.value) {
+            return evalFailure(formId, makeMessage(code::invalidNumber, name, "%1 = \"%2\" could not be read",
+                                                   {name, shown(value)}));
+        }
+        values[i] = *parsed.value;
+    }
+    const BandedResult result = evaluateWithBands(*form, values, request.steps);
+    if (!result.nominal.ok()) {
+        return evalFailure(formId, *result.nominal.error);
+    }
+    QJsonObject document = evalJson(*form, values, result, request.steps);
+    if (monteCarlo) {
+        if (auto problem = addMonteCarlo(*form, distributions, request.mc, document)) {
+            return evalFailure(formId, *problem);
+        }
+    }
+    return printJson(QJsonDocument(document)) ? kExitOk : kExitUsage;
+}
+
+// ---- batch -----------------------------------------------------------------
+
+namespace {
+
+struct BatchColumns {
+    std::vector<std::size_t> input;  // input index of each CSV column
+};
+
+// Validates the header row; on error returns the message (usage error).
+std::optional<std::string> readHeader(const FormSpec& form, const CsvReader& reader,
+                                      BatchColumns& columns) {
+    if (reader.fieldTooLong()) {
+        return "the header cell in column " + std::to_string(reader.tooLongIndex() + 1) +
+               " is longer than 1 MB: the header must hold parameter ids";
+    }
+    if (reader.unterminatedQuote()) {
+        return std::string("the header has a quoted cell that is never closed");
+    }
+    std::vector<bool> seen(form.inputs.size(), false);
+    columns.input.clear();
+    for (std::size_t k = 0; k < reader.storedCount(); ++k) {
+        const std::string_view id = trimmed(reader.fields()[k]);
+        if (id.empty()) {
+            return "header column " + std::to_string(k + 1) +
+                   " is empty: every column needs a parameter id of " + form.id + " (" +
+                   joinIds(form.inputs) + ")";
+        }
+        const int index = form.inputIndex(id);
+        if (index < 0) {
+            return unknownParameterMessage(form, id).english() + " (header column " +
+                   std::to_string(k + 1) + ")";
+        }
+        const auto i = static_cast<std::size_t>(index);
+        if (seen[i]) {
+            return "column " + std::string(id) + " appears twice in the header: give each parameter at most once";
+        }
+        seen[i] = true;
+        columns.input.push_back(i);
+    }
+    if (reader.fieldCount() > reader.storedCount()) {
+        return "the header has " + std::to_string(reader.fieldCount()) + " columns but " + form.id +
+               " has only " + std::to_string(form.inputs.size()) + " parameters";
+    }
+    return std::nullopt;
+}
+
+// Output column names: every output id, then (with bands) ID_min and ID_max.
+// A band column whose name is already taken (throw-reconstruction has outputs
+// vc0, vc0_min and vc0_max) is named ID_band_min / ID_band_max instead, so that
+// no two columns share a name.
+std::vector<std::string> bandColumnNames(const FormSpec& form,
+                                         const std::vector<std::string>& taken) {
+    std::vector<std::string> names;
+    auto isTaken = [&](const std::string& name) {
+        for (const auto& t : taken) {
+            if (t == name) {
+                return true;
+            }
+        }
+        for (const auto& t : names) {
+            if (t == name) {
+                return true;
+            }
+        }
+        return false;
+    };
+    for (const auto& output : form.outputs) {
+        for (const char* suffix : {"min", "max"}) {
+            std::string name = output.id + "_" + suffix;
+            if (isTaken(name)) {
+                name = output.id + "_band_" + suffix;
+            }
+            names.push_back(std::move(name));
+        }
+    }
+    return names;
+}
+
+std::string pathText(const QString& path) { return utf8(path); }
+
+} // namespace
+
+int runBatch(const BatchRequest& request) {
+    const std::string formId = utf8(request.form);
+    if (request.form.isEmpty()) {
+        printError("batch needs a form id: crashspeed-cli batch FORM [--in F.csv] [--out F.csv]");
+        return kExitUsage;
+    }
+    const FormSpec* form = findForm(formId);
+    if (form == nullptr) {
+        printError(unknownFormMessage(formId).english());
+        return kExitUsage;
+    }
+    const bool fromStdin = request.inPath.isEmpty() || request.inPath == QLatin1String("-");
+    const bool toStdout = request.outPath.isEmpty() || request.outPath == QLatin1String("-");
+    const std::string inName = fromStdin ? std::string("standard input") : pathText(request.inPath);
+
+    // Open the input (and, for standard input, a spool for the second pass).
+    File inFile;
+    File spool;
+    std::FILE* in = stdin;
+    if (!fromStdin) {
+        const QFileInfo info(request.inPath);
+        if (info.isDir()) {
+            printError("cannot read " + inName + ": it is a directory");
+            return kExitUsage;
+        }
+        inFile.reset(std::fopen(QFile::encodeName(request.inPath).constData(), "rb"));
+        if (!inFile) {
+            printError("cannot read " + inName + ": " + systemError());
+            return kExitUsage;
+        }
+        in = inFile.get();
+        if (!toStdout) {
+            const QFileInfo outInfo(request.outPath);
+            if (outInfo.exists() && outInfo.canonicalFilePath() == info.canonicalFilePath()) {
+                printError("--in and --out name the same file (" + inName +
+                           "): writing would destroy the input; choose another output file");
+                return kExitUsage;
+            }
+        }
+    } else {
+        spool.reset(std::tmpfile());
+        if (!spool) {
+            printError("cannot create a temporary file to hold standard input: " + systemError());
+            return kExitUsage;
+        }
+    }
+
+    // Pass 1: the header, and whether any cell holds a range.
+    BatchColumns columns;
+    bool anyRange = false;
+    {
+        CsvReader reader(in, spool.get());
+        reader.setMaxFields(form->inputs.size() + 1);
+        if (!reader.next()) {
+            if (reader.readError()) {
+                printError("cannot read " + inName + ": " + systemError());
+            } else {
+                printError(inName + " is empty: the first row must be a header of parameter ids of " +
+                           form->id + " (" + joinIds(form->inputs) + ")");
+            }
+            return kExitUsage;
+        }
+        if (auto problem = readHeader(*form, reader, columns)) {
+            printError(*problem);
+            return kExitUsage;
+        }
+        reader.setMaxFields(columns.input.size());
+        while (reader.next()) {
+            if (anyRange) {
+                if (!fromStdin) {
+                    break;  // a file is read again anyway
+                }
+                continue;
+            }
+            for (std::size_t k = 0; k < reader.storedCount(); ++k) {
+                if (isRangeText(form->inputs[columns.input[k]], reader.fields()[k])) {
+                    anyRange = true;
+                    break;
+                }
+            }
+        }
+        if (reader.readError()) {
+            printError("cannot read " + inName + ": " + systemError());
+            return kExitUsage;
+        }
+        if (reader.copyError()) {
+            printError("cannot spool standard input to a temporary file: " + systemError());
+            return kExitUsage;
+        }
+    }
+    std::FILE* source = fromStdin ? spool.get() : in;
+    if (std::fflush(source) != 0 || std::fseek(source, 0, SEEK_SET) != 0) {
+        printError("cannot read " + inName + " a second time: " + systemError());
+        return kExitUsage;
+    }
+
+    // The output.
+    File outFile;
+    std::FILE* out = stdout;
+    if (!toStdout) {
+        outFile.reset(std::fopen(QFile::encodeName(request.outPath).constData(), "wb"));
+        if (!outFile) {
+            printError("cannot write " + pathText(request.outPath) + ": " + systemError());
+            return kExitUsage;
+        }
+        out = outFile.get();
+    }
+    CsvWriter writer(out);
+
+    // Pass 2: evaluate every row.
+    CsvReader reader(source);
+    reader.setMaxFields(form->inputs.size() + 1);
+    reader.next();  // the header, validated above
+    reader.setMaxFields(columns.input.size());
+
+    const std::size_t nCols = columns.input.size();
+    const std::size_t nOut = form->outputs.size();
+    std::vector<std::string> header;
+    for (std::size_t k = 0; k < nCols; ++k) {
+        header.push_back(form->inputs[columns.input[k]].id);
+    }
+    for (const auto& output : form->outputs) {
+        header.push_back(output.id);
+    }
+    if (anyRange) {
+        for (auto& name : bandColumnNames(*form, header)) {
+            header.push_back(std::move(name));
+        }
+    }
+    header.emplace_back("error");
+    for (const auto& name : header) {
+        writer.field(name);
+    }
+    writer.endRow();
+
+    std::vector<double> defaults = form->defaults();
+    std::vector<double> values(defaults.size());
+    std::vector<InputValue> ranged(defaults.size());
+    long long rows = 0;
+    long long failed = 0;
+    long long firstFailedLine = 0;
+    std::string firstFailure;
+    std::string error;
+    EvalResult result;
+    BandedResult banded;
+    while (reader.next()) {
+        ++rows;
+        error.clear();
+        values.assign(defaults.begin(), defaults.end());
+        bool rowRanged = false;
+        if (reader.unterminatedQuote()) {
+            error = "a quoted cell of this row is not closed before the end of the input";
+        } else if (reader.fieldTooLong()) {
+            error = "the cell in column " + std::to_string(reader.tooLongIndex() + 1) +
+                    " is longer than 1 MB";
+        } else if (reader.fieldCount() != nCols) {
+            error = "this row has " + std::to_string(reader.fieldCount()) +
+                    (reader.fieldCount() == 1 ? " cell" : " cells") + " but the header has " +
+                    std::to_string(nCols);
+        } else {
+            for (std::size_t i = 0; i < defaults.size(); ++i) {
+                ranged[i] = InputValue::fixed(defaults[i]);
+            }
+            for (std::size_t k = 0; k < nCols; ++k) {
+                const std::string_view cell = trimmed(reader.fields()[k]);
+                if (cell.empty()) {
+                    continue;  // default
+                }
+                const std::size_t i = columns.input[k];
+                ParsedValue parsed = parseValue(form->inputs[i], cell);
+                if (parsed.error || !parsed.value) {
+                    error = parsed.error ? parsed.error->english()
+                                         : form->inputs[i].id + " could not be read";
+                    break;
+                }
+                ranged[i] = *parsed.value;
+                values[i] = parsed.value->value;
+                rowRanged = rowRanged || parsed.value->ranged();
+            }
+        }
+        const EvalResult* r = nullptr;
+        if (error.empty()) {
+            if (rowRanged) {
+                banded = evaluateWithBands(*form, ranged);
+                r = &banded.nominal;
+            } else {
+                result = evaluate(*form, values);
+                r = &result;
+            }
+            if (!r->ok()) {
+                error = r->error->english();
+            }
+        }
+        // The input cells as given.
+        for (std::size_t k = 0; k < nCols; ++k) {
+            const bool cellTooLong = reader.fieldTooLong() && reader.tooLongIndex() == k;
+            if (k < reader.storedCount() && !cellTooLong) {
+                writer.field(reader.fields()[k]);
+            } else {
+                writer.empty();
+            }
+        }
+        const bool ok = error.empty();
+        for (std::size_t o = 0; o < nOut; ++o) {
+            const auto value = ok ? r->output(static_cast<int>(o)) : std::nullopt;
+            if (value) {
+                writer.number(*value);
+            } else {
+                writer.empty();
+            }
+        }
+        if (anyRange) {
+            for (std::size_t o = 0; o < nOut; ++o) {
+                std::optional<Band> band;
+                if (ok && rowRanged) {
+                    band = o < banded.bands.size() ? banded.bands[o] : std::nullopt;
+                } else if (ok) {
+                    if (const auto value = r->output(static_cast<int>(o))) {
+                        band = Band{*value, *value};  // no range in this row: the band is the value
+                    }
+                }
+                if (band) {
+                    writer.number(band->min);
+                    writer.number(band->max);
+                } else {
+                    writer.empty();
+                    writer.empty();
+                }
+            }
+        }
+        if (ok) {
+            writer.empty();
+        } else {
+            ++failed;
+            const std::string message = oneLine(error);
+            if (firstFailure.empty()) {
+                firstFailure = message;
+                firstFailedLine = reader.line();
+            }
+            writer.field(message);
+        }
+        writer.endRow();
+        if (writer.failed()) {
+            break;
+        }
+    }
+    const bool written = writer.flush();
+    if (reader.readError()) {
+        printError("cannot read " + inName + ": " + systemError());
+        return kExitUsage;
+    }
+    if (!written) {
+        printError("cannot write " + (toStdout ? std::string("standard output") : pathText(request.outPath)) +
+                   ": " + systemError());
+        return kExitUsage;
+    }
+    if (outFile) {
+        if (std::fclose(outFile.release()) != 0) {
+            printError("cannot write " + pathText(request.outPath) + ": " + systemError());
+            return kExitUsage;
+        }
+    }
+    if (failed > 0) {
+        printError(std::to_string(failed) + " of " + std::to_string(rows) +
+                   (rows == 1 ? " row" : " rows") + " failed; the first, on line " +
+                   std::to_string(firstFailedLine) + ": " + firstFailure);
+        return kExitDomain;
+    }
+    return kExitOk;
+}
+
+} // namespace crashspeed::cli

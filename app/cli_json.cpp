@@ -1,0 +1,287 @@
+#include "cli_json.h"
+
+#include "annex_b.h"
+#include "registry.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace crashspeed::cli {
+
+QString qs(std::string_view text) {
+    return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+}
+
+QString qs(const char* text) { return text == nullptr ? QString() : QString::fromUtf8(text); }
+
+std::string oneLine(std::string_view text) {
+    QString s = qs(text);  // invalid UTF-8 becomes U+FFFD
+    for (QChar& c : s) {
+        if (c.unicode() < 0x20 || c.unicode() == 0x7F) {
+            c = QLatin1Char(' ');
+        }
+    }
+    const QByteArray utf8 = s.toUtf8();
+    return std::string(utf8.constData(), static_cast<std::size_t>(utf8.size()));
+}
+
+namespace {
+
+// A finite double as a JSON number; anything else as null (and noted).
+QJsonValue number(double value, bool* nonFinite = nullptr) {
+    if (!std::isfinite(value)) {
+        if (nonFinite != nullptr) {
+            *nonFinite = true;
+        }
+        return QJsonValue(QJsonValue::Null);
+    }
+    return QJsonValue(value == 0 ? 0.0 : value);
+}
+
+QJsonValue stringOrNull(std::string_view text) {
+    return text.empty() ? QJsonValue(QJsonValue::Null) : QJsonValue(qs(text));
+}
+
+QJsonArray stringArray(const std::vector<std::string>& list) {
+    QJsonArray out;
+    for (const auto& s : list) {
+        out.append(qs(s));
+    }
+    return out;
+}
+
+QString choiceId(const InputSpec& input, double index) {
+    if (!std::isfinite(index) || index < 0 || index >= static_cast<double>(input.choices.size())) {
+        return QString();
+    }
+    return qs(input.choices[static_cast<std::size_t>(index)].id);
+}
+
+QJsonObject inputSpecJson(const InputSpec& input) {
+    QJsonObject o;
+    o["id"] = qs(input.id);
+    o["symbol"] = qs(input.symbol);
+    o["unit"] = qs(input.unit);
+    o["name"] = qs(input.name);
+    o["description"] = qs(input.description);
+    o["section"] = qs(input.section);
+    o["used"] = input.used;
+    if (!input.source.empty()) {
+        o["source"] = qs(input.source);
+    }
+    if (!input.annexTable.empty()) {
+        o["annex_table"] = qs(input.annexTable);
+    }
+    if (input.isChoice()) {
+        o["default"] = choiceId(input, input.defaultValue);
+        o["min"] = QJsonValue(QJsonValue::Null);
+        o["max"] = QJsonValue(QJsonValue::Null);
+        QJsonArray ids;
+        QJsonArray labels;
+        for (const auto& choice : input.choices) {
+            ids.append(qs(choice.id));
+            labels.append(qs(choice.label));
+        }
+        o["choices"] = ids;
+        o["choice_labels"] = labels;
+    } else {
+        o["default"] = number(input.defaultValue);
+        o["min"] = number(input.min);
+        o["max"] = number(input.max);
+        o["min_open"] = input.minOpen;
+        o["max_open"] = input.maxOpen;
+    }
+    return o;
+}
+
+QJsonObject messageJson(const Message& m) {
+    QJsonObject o;
+    o["code"] = qs(m.code);
+    o["parameter"] = stringOrNull(m.parameter);
+    o["message"] = qs(oneLine(m.english()));
+    return o;
+}
+
+QJsonValue cellJson(const std::optional<AnnexValue>& cell) {
+    if (!cell) {
+        return QJsonValue(QJsonValue::Null);
+    }
+    QJsonObject o;
+    o["min"] = number(cell->min);
+    o["max"] = number(cell->max);
+    o["approximate"] = cell->approximate;
+    return o;
+}
+
+} // namespace
+
+QJsonObject formJson(const FormSpec& form) {
+    QJsonObject o;
+    o["id"] = qs(form.id);
+    o["title"] = qs(form.title);
+    o["title_zh"] = qs(form.titleZh);
+    o["reference"] = qs(form.reference);
+    o["group"] = qs(form.group);
+    o["formula"] = qs(form.formula);
+    o["main_input"] = stringOrNull(form.mainInput);
+    QJsonArray notes;
+    for (const char* note : form.notes) {
+        notes.append(qs(note));
+    }
+    o["notes"] = notes;
+    o["errata"] = stringArray(form.errata);
+    QJsonArray inputs;
+    for (const auto& input : form.inputs) {
+        inputs.append(inputSpecJson(input));
+    }
+    o["inputs"] = inputs;
+    QJsonArray outputs;
+    for (const auto& output : form.outputs) {
+        QJsonObject out;
+        out["id"] = qs(output.id);
+        out["symbol"] = qs(output.symbol);
+        out["unit"] = qs(output.unit);
+        out["name"] = qs(output.name);
+        out["description"] = qs(output.description);
+        out["section"] = qs(output.section);
+        outputs.append(out);
+    }
+    o["outputs"] = outputs;
+    return o;
+}
+
+QJsonArray formsJson() {
+    QJsonArray all;
+    for (const auto& form : forms()) {
+        all.append(formJson(form));
+    }
+    return all;
+}
+
+QJsonArray tablesJson() {
+    QJsonArray all;
+    for (const auto& table : annexTables()) {
+        QJsonObject t;
+        t["id"] = qs(table.id);
+        t["title"] = qs(table.title);
+        t["title_zh"] = qs(table.titleZh);
+        t["quantity"] = qs(table.quantity);
+        QJsonArray columns;
+        for (const auto& column : table.columns) {
+            QJsonObject c;
+            c["label"] = qs(column.label);
+            c["label_zh"] = qs(column.labelZh);
+            columns.append(c);
+        }
+        t["columns"] = columns;
+        QJsonArray rows;
+        for (const auto& row : table.rows) {
+            QJsonObject r;
+            r["group"] = qs(row.group);
+            r["group_zh"] = qs(row.groupZh);
+            r["label"] = qs(row.label);
+            r["label_zh"] = qs(row.labelZh);
+            QJsonArray cells;
+            for (const auto& cell : row.cells) {
+                cells.append(cellJson(cell));
+            }
+            r["cells"] = cells;
+            rows.append(r);
+        }
+        t["rows"] = rows;
+        t["notes"] = stringArray(table.notes);
+        t["notes_zh"] = stringArray(table.notesZh);
+        all.append(t);
+    }
+    return all;
+}
+
+QJsonObject evalJson(const FormSpec& form, const std::vector<InputValue>& values,
+                     const BandedResult& result, bool withSteps) {
+    bool nonFinite = false;
+    QJsonObject o;
+    o["form"] = qs(form.id);
+
+    QJsonObject inputs;
+    for (std::size_t i = 0; i < form.inputs.size() && i < values.size(); ++i) {
+        const InputSpec& spec = form.inputs[i];
+        const InputValue& v = values[i];
+        QJsonObject in;
+        if (spec.isChoice()) {
+            in["value"] = choiceId(spec, v.value);
+        } else {
+            in["value"] = number(v.value, &nonFinite);
+            if (v.ranged()) {
+                in["min"] = number(*v.lo, &nonFinite);
+                in["max"] = number(*v.hi, &nonFinite);
+            }
+        }
+        in["unit"] = qs(spec.unit);
+        inputs[qs(spec.id)] = in;
+    }
+    o["inputs"] = inputs;
+
+    const EvalResult& r = result.nominal;
+    QJsonObject outputs;
+    for (std::size_t k = 0; k < form.outputs.size(); ++k) {
+        const int index = static_cast<int>(k);
+        QJsonObject out;
+        const auto value = r.output(index);
+        out["value"] = value ? number(*value, &nonFinite) : QJsonValue(QJsonValue::Null);
+        out["unit"] = qs(form.outputs[k].unit);
+        if (result.hasBands()) {
+            const auto& band = k < result.bands.size() ? result.bands[k] : std::nullopt;
+            out["min"] = band ? number(band->min, &nonFinite) : QJsonValue(QJsonValue::Null);
+            out["max"] = band ? number(band->max, &nonFinite) : QJsonValue(QJsonValue::Null);
+        }
+        outputs[qs(form.outputs[k].id)] = out;
+    }
+    o["outputs"] = outputs;
+
+    if (withSteps) {
+        QJsonArray steps;
+        for (const auto& step : r.steps) {
+            QJsonObject s;
+            s["symbol"] = qs(step.symbol);
+            s["name"] = qs(step.name);
+            s["value"] = number(step.value, &nonFinite);
+            s["unit"] = qs(step.unit);
+            steps.append(s);
+        }
+        o["steps"] = steps;
+    }
+    QJsonArray warnings;
+    for (const auto& w : r.warnings) {
+        warnings.append(messageJson(w));
+    }
+    if (nonFinite) {
+        // Defensive only: the core never returns a non-finite value.
+        warnings.append(messageJson(makeMessage(
+            "non-finite", "", "A non-finite value was replaced by null: do not rely on this result")));
+    }
+    o["warnings"] = warnings;
+
+    if (result.hasBands()) {
+        QJsonObject search;
+        search["samples"] = result.samples;
+        search["failed_samples"] = result.failedSamples;
+        o["band_search"] = search;
+    }
+    return o;
+}
+
+QJsonObject errorJson(std::string_view formId, const Message& error) {
+    QJsonObject o;
+    o["form"] = stringOrNull(formId);
+    o["error"] = messageJson(error);
+    return o;
+}
+
+bool printJson(const QJsonDocument& document) {
+    const QByteArray text = document.toJson(QJsonDocument::Indented);
+    const bool ok = std::fwrite(text.constData(), 1, static_cast<std::size_t>(text.size()), stdout) ==
+                    static_cast<std::size_t>(text.size());
+    return std::fflush(stdout) == 0 && ok;
+}
+
+} // namespace crashspeed::cli

@@ -3,6 +3,7 @@
 #include "tr.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -62,6 +63,24 @@ struct Sample {
 };
 
 } // namespace
+
+double InputValue::rangeMidpoint(double low, double high) {
+    const double mid = low / 2.0 + high / 2.0;
+    if (!std::isfinite(mid)) {
+        return mid;
+    }
+    const double tolerance = 4 * std::numeric_limits<double>::epsilon() * std::abs(mid);
+    char buffer[64];
+    for (int digits = 1; digits <= 17; ++digits) {
+        const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, mid, std::chars_format::general, digits);
+        double shorter = 0;
+        if (ec == std::errc() && std::from_chars(buffer, end, shorter).ec == std::errc() &&
+            std::abs(shorter - mid) <= tolerance && shorter >= low && shorter <= high) {
+            return shorter;
+        }
+    }
+    return mid;
+}
 
 BandedResult evaluateWithBands(const FormSpec& form, const std::vector<InputValue>& values,
                                bool wantSteps) {

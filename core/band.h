@@ -17,8 +17,11 @@ struct InputValue {
     bool ranged() const { return lo.has_value() && hi.has_value(); }
     static InputValue fixed(double v) { return InputValue{v, std::nullopt, std::nullopt}; }
     static InputValue range(double low, double high) {
-        return InputValue{(low + high) / 2.0, low, high};
+        return InputValue{rangeMidpoint(low, high), low, high};
     }
+    // (low + high)/2, written with the fewest digits that stay within a few
+    // ulps of it: 0.55..0.65 gives 0.6, not 0.6000000000000001.
+    static double rangeMidpoint(double low, double high);
 };
 
 struct Band {

@@ -35,3 +35,23 @@ crashspeed_add_test(test_report SOURCES test_report.cpp LIBS crashspeed_report)
 # Benchmarks print figures; they are built but not registered with ctest.
 add_executable(bench_core bench/bench_core.cpp)
 target_link_libraries(bench_core PRIVATE crashspeed_core crashspeed_warnings)
+crashspeed_add_test(test_independent SOURCES test_independent.cpp)
+add_dependencies(test_independent crashspeed-cli)
+target_compile_definitions(test_independent PRIVATE CRASHSPEED_CLI="$<TARGET_FILE:crashspeed-cli>")
+
+if(CRASHSPEED_BUILD_GUI)
+  # "ui_test_fixture.h" is not a uic header: keep AUTOUIC off the GUI tests.
+  set_target_properties(test_ui PROPERTIES AUTOUIC OFF)
+  # Benchmarks: built, not registered with CTest (they print figures and
+  # assert nothing). bench_bare_window is the start-up reference: a bare Qt
+  # Widgets window with one chart.
+  add_executable(bench_bare_window bench_bare_window.cpp)
+  target_link_libraries(bench_bare_window PRIVATE crashspeed_warnings Qt6::Widgets Qt6::Charts)
+  add_executable(bench_ui bench_ui.cpp)
+  set_target_properties(bench_ui PROPERTIES AUTOUIC OFF)
+  target_link_libraries(bench_ui PRIVATE crashspeed_ui crashspeed_core crashspeed_warnings Qt6::Test)
+  add_dependencies(bench_ui bench_bare_window crashspeed)
+  target_compile_definitions(bench_ui PRIVATE
+    CRASHSPEED_GUI="$<TARGET_FILE:crashspeed>"
+    CRASHSPEED_BARE_WINDOW="$<TARGET_FILE:bench_bare_window>")
+endif()

@@ -1,0 +1,1036 @@
+// crashspeed-cli, tested from outside: every check runs the built executable
+// (CRASHSPEED_CLI) with QProcess and reads its JSON/CSV output, as a script
+// or an acceptance check would (INTERFACE.md "crashspeed-cli").
+#include "band.h"
+#include "registry.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <map>
+#include <set>
+
+using namespace crashspeed;
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Run run(const QStringList& args, const QByteArray& input = {}) {
+    QProcess process;
+    process.start(QStringLiteral(CRASHSPEED_CLI), args);
+    Run r;
+    if (!process.waitForStarted(30000)) {
+        qWarning("crashspeed-cli did not start");
+        return r;
+    }
+    if (!input.isEmpty()) {
+        process.write(input);
+    }
+    process.closeWriteChannel();
+    if (!process.waitForFinished(300000)) {
+        process.kill();
+        process.waitForFinished();
+        qWarning("crashspeed-cli timed out");
+        return r;
+    }
+    r.out = process.readAllStandardOutput();
+    r.err = process.readAllStandardError();
+    // A crash is never an acceptable answer.
+    r.code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+    return r;
+}
+
+QJsonObject jsonObject(const QByteArray& text) {
+    QJsonParseError error{};
+    const QJsonDocument doc = QJsonDocument::fromJson(text, &error);
+    if (error.error != QJsonParseError::NoError || !doc.isObject()) {
+        qWarning("not a JSON object: %s", text.left(400).constData());
+        return {};
+    }
+    return doc.object();
+}
+
+// No NaN/Infinity spelled as a value, in JSON or CSV.
+bool hasNonFinite(const QByteArray& text) {
+    static const QRegularExpression bad(QStringLiteral("(^|[:,\\[\\s])[-+]?(nan|inf|infinity)([,\\]\\}\\s]|$)"),
+                                        QRegularExpression::CaseInsensitiveOption);
+    return bad.match(QString::fromUtf8(text)).hasMatch();
+}
+
+// A plain RFC 4180 reader for checking the CLI's output.
+QList<QStringList> parseCsv(const QByteArray& bytes) {
+    const QString text = QString::fromUtf8(bytes);
+    QList<QStringList> rows;
+    QStringList row;
+    QString field;
+    bool quoted = false;
+    bool any = false;
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        const QChar c = text.at(i);
+        if (quoted) {
+            if (c == u'"') {
+                if (i + 1 < text.size() && text.at(i + 1) == u'"') {
+                    field += u'"';
+                    ++i;
+                } else {
+                    quoted = false;
+                }
+            } else {
+                field += c;
+            }
+            continue;
+        }
+        if (c == u'"') {
+            quoted = true;
+            any = true;
+        } else if (c == u',') {
+            row << field;
+            field.clear();
+            any = true;
+        } else if (c == u'\n') {
+            row << field;
+            rows << row;
+            row.clear();
+            field.clear();
+            any = false;
+        } else if (c != u'\r') {
+            field += c;
+            any = true;
+        }
+    }
+    if (any) {
+        row << field;
+        rows << row;
+    }
+    return rows;
+}
+
+// Column index by name; -1 when absent.
+int column(const QStringList& header, const QString& name) { return static_cast<int>(header.indexOf(name)); }
+
+const FormSpec& form(const char* id) {
+    const FormSpec* f = findForm(id);
+    if (f == nullptr) {
+        qFatal("form %s is missing from the registry", id);
+    }
+    return *f;
+}
+
+bool hasGbt() { return findForm("gbt-pedestrian") != nullptr || findForm("gbt-frontal") != nullptr; }
+
+// The first choice parameter in the registry: form id, parameter id.
+std::optional<std::pair<std::string, std::string>> someChoice() {
+    for (const auto& f : forms()) {
+        for (const auto& in : f.inputs) {
+            if (in.isChoice()) {
+                return std::make_pair(f.id, in.id);
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+struct Expected {
+    const char* id;
+    QStringList inputs;
+    QStringList outputs;
+};
+
+QStringList words(const char* text) { return QString::fromLatin1(text).split(u' ', Qt::SkipEmptyParts); }
+
+// INTERFACE.md "Forms", as written there.
+const std::vector<Expected>& batistaExpected() {
+    static const std::vector<Expected> all = {
+        {"throw-analysis", words("mc mp vc0 eta t0 s0 h theta p mu g"),
+         words("v0 t1 s1 t_ground s_ground vx vy vxp t2 s2 tp sp")},
+        {"throw-reconstruction",
+         words("mc mp eta s0 h theta p mu sp g cov_h cov_sp cov_s0 cov_p cov_theta cov_mu"),
+         words("v0 vc0 vc0_min vc0_max cv sens_h sens_sp sens_s0 sens_p sens_theta sens_mu")},
+        {"throw-searle", words("mc mp eta s0 h p mu sp g"),
+         words("theta_min theta_crit v0_min vc0_min v0_max vc0_max")},
+        {"throw-flight", words("mc mp eta s0 h p mu s_ground sp g"),
+         words("s1 theta v0 vc0 theta_alt v0_alt vc0_alt")},
+        {"throw-flight-searle", words("mc mp eta s0 h p s_ground sp g"),
+         words("s1 mu_min theta_min v0_min vc0_min vc0_max mu_horizontal v0_max_horizontal vc0_max_horizontal")},
+    };
+    return all;
+}
+
+const std::vector<Expected>& gbtExpected() {
+    static const std::vector<Expected> all = {
+        {"gbt-frontal", words("m1 m2 phi1 phi2 k1 k2 s1 s2 x10 x11 y10 y11 shape car2_after g"), words("x1 v1 v2")},
+        {"gbt-rear-end", words("m1 m2 phi1 k1 s1 s2 f2 x2 g"), words("v1 v2")},
+        {"gbt-right-angle", words("m1 m2 phi1 phi2 k1 k2 s1 s2 alpha beta g"), words("v1 v2")},
+        {"gbt-motorcycle-side", words("m1 m2 mp phi k s theta rider g"), words("v1 v2")},
+        {"gbt-motorcycle-wheelbase", words("m1 m2 D"), words("v")},
+        {"gbt-two-wheeler-centroid",
+         words("m1 m2 mp mu1 s1 theta1 mup sp thetap h phi2 k2 s2 reading g"), words("v1 v2")},
+        {"gbt-two-wheeler-front-side", words("phi k s theta g"), words("v1 v2")},
+        {"gbt-bicycle-rear-end", words("m1 m2 mp phi k s1 g"), words("v1")},
+        {"gbt-pedestrian", words("mup x h g"), words("v")},
+        {"gbt-rollover-critical", words("C L d h g"), words("r v")},
+        {"gbt-fall", words("f x h reading g"), words("v")},
+        {"gbt-fixed-object", words("l"), words("v")},
+        {"gbt-rollover-slide", words("mu i s g"), words("v")},
+        {"gbt-vault", words("s h"), words("v")},
+    };
+    return all;
+}
+
+const std::map<QString, QStringList>& gbtChoices() {
+    static const std::map<QString, QStringList> all = {
+        {QStringLiteral("shape"), words("a1 a2")},
+        {QStringLiteral("car2_after"), words("own-direction with-car1")},
+        {QStringLiteral("rider"), words("front-of-car over-roof")},
+        {QStringLiteral("reading"), words("consistent printed")},
+    };
+    return all;
+}
+
+QString header(const FormSpec& f) {
+    QStringList ids;
+    for (const auto& in : f.inputs) {
+        ids << QString::fromStdString(in.id);
+    }
+    return ids.join(u',');
+}
+
+} // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+
+private:
+    QJsonArray list_;
+
+    QJsonObject listed(const QString& id) {
+        for (const auto& v : std::as_const(list_)) {
+            if (v.toObject().value(QStringLiteral("id")).toString() == id) {
+                return v.toObject();
+            }
+        }
+        return {};
+    }
+
+    void checkListedForm(const Expected& e) {
+        const QJsonObject f = listed(QString::fromLatin1(e.id));
+        QVERIFY2(!f.isEmpty(), e.id);
+        for (const char* key : {"id", "title", "title_zh", "reference", "inputs", "outputs"}) {
+            QVERIFY2(f.contains(QLatin1String(key)), key);
+        }
+        QVERIFY(!f.value(QStringLiteral("title")).toString().isEmpty());
+        QVERIFY(!f.value(QStringLiteral("reference")).toString().isEmpty());
+        QStringList inputs;
+        for (const auto& v : f.value(QStringLiteral("inputs")).toArray()) {
+            const QJsonObject in = v.toObject();
+            inputs << in.value(QStringLiteral("id")).toString();
+            for (const char* key : {"id", "symbol", "unit", "default", "min", "max"}) {
+                QVERIFY2(in.contains(QLatin1String(key)), key);
+            }
+            if (in.contains(QStringLiteral("choices"))) {
+                QStringList choices;
+                for (const auto& c : in.value(QStringLiteral("choices")).toArray()) {
+                    choices << c.toString();
+                }
+                QVERIFY(choices.contains(in.value(QStringLiteral("default")).toString()));
+                const auto expected = gbtChoices().find(in.value(QStringLiteral("id")).toString());
+                if (expected != gbtChoices().end()) {
+                    QCOMPARE(choices, expected->second);
+                }
+            } else {
+                QVERIFY(in.value(QStringLiteral("default")).isDouble());
+                QVERIFY(in.value(QStringLiteral("min")).toDouble() <= in.value(QStringLiteral("default")).toDouble());
+                QVERIFY(in.value(QStringLiteral("default")).toDouble() <= in.value(QStringLiteral("max")).toDouble());
+            }
+            if (in.value(QStringLiteral("id")).toString() == u"g") {
+                const double g = QString::fromLatin1(e.id).startsWith(u"gbt") ? 9.8 : 9.81;
+                QVERIFY(in.value(QStringLiteral("default")).toDouble() == g);
+            }
+        }
+        QStringList outputs;
+        for (const auto& v : f.value(QStringLiteral("outputs")).toArray()) {
+            const QJsonObject out = v.toObject();
+            outputs << out.value(QStringLiteral("id")).toString();
+            for (const char* key : {"id", "symbol", "unit"}) {
+                QVERIFY2(out.contains(QLatin1String(key)), key);
+            }
+        }
+        for (const auto& id : e.inputs) {
+            QVERIFY2(inputs.contains(id), qPrintable(QString::fromLatin1(e.id) + u' ' + id));
+        }
+        for (const auto& id : e.outputs) {
+            QVERIFY2(outputs.contains(id), qPrintable(QString::fromLatin1(e.id) + u' ' + id));
+        }
+    }
+
+    static QJsonObject evalOk(const QStringList& args) {
+        const Run r = run(QStringList{QStringLiteral("eval")} + args);
+        if (r.code != 0) {
+            qWarning("eval %s: exit %d, %s", qPrintable(args.join(u' ')), r.code, r.err.constData());
+            return {};
+        }
+        return jsonObject(r.out);
+    }
+
+    static double out(const QJsonObject& doc, const char* id, const char* key = "value") {
+        return doc.value(QStringLiteral("outputs")).toObject().value(QLatin1String(id)).toObject().value(QLatin1String(key)).toDouble(qQNaN());
+    }
+
+private slots:
+    void initTestCase() {
+        QVERIFY2(QFileInfo::exists(QStringLiteral(CRASHSPEED_CLI)), CRASHSPEED_CLI);
+        const Run r = run({QStringLiteral("list")});
+        QCOMPARE(r.code, 0);
+        QJsonParseError error{};
+        const QJsonDocument doc = QJsonDocument::fromJson(r.out, &error);
+        QCOMPARE(error.error, QJsonParseError::NoError);
+        QVERIFY(doc.isArray());
+        list_ = doc.array();
+    }
+
+    // ---- version and help --------------------------------------------------
+
+    void version() {
+        const Run r = run({QStringLiteral("--version")});
+        QCOMPARE(r.code, 0);
+        const QString text = QString::fromUtf8(r.out).trimmed();
+        static const QRegularExpression shape(QStringLiteral("^crashspeed-cli \\d+\\.\\d+\\.\\d+ \\(\\S+\\)$"));
+        QVERIFY2(shape.match(text).hasMatch(), qPrintable(text));
+    }
+
+    void help_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("mentions");
+        QTest::newRow("--help") << QStringList{QStringLiteral("--help")} << QStringLiteral("batch");
+        QTest::newRow("eval --help") << QStringList{QStringLiteral("eval"), QStringLiteral("--help")} << QStringLiteral("NAME=VALUE");
+        QTest::newRow("batch --help") << QStringList{QStringLiteral("batch"), QStringLiteral("--help")} << QStringLiteral("--in");
+        QTest::newRow("help batch") << QStringList{QStringLiteral("help"), QStringLiteral("batch")} << QStringLiteral("--out");
+        QTest::newRow("list -h") << QStringList{QStringLiteral("list"), QStringLiteral("-h")} << QStringLiteral("list");
+    }
+    void help() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, mentions);
+        const Run r = run(args);
+        QCOMPARE(r.code, 0);
+        QVERIFY(QString::fromUtf8(r.out).contains(mentions));
+        QVERIFY(r.out.startsWith("Usage: crashspeed-cli"));
+    }
+
+    void badCommandLine_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("nothing") << QStringList{};
+        QTest::newRow("unknown command") << QStringList{QStringLiteral("frobnicate")};
+        QTest::newRow("unknown option") << QStringList{QStringLiteral("--frobnicate")};
+        QTest::newRow("list with argument") << QStringList{QStringLiteral("list"), QStringLiteral("x")};
+        QTest::newRow("eval unknown option") << QStringList{QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("--bogus")};
+        QTest::newRow("eval --mc 0") << QStringList{QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("--mc"), QStringLiteral("0")};
+        QTest::newRow("eval --seed without --mc") << QStringList{QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("--seed"), QStringLiteral("3")};
+        QTest::newRow("eval --mc bad corr") << QStringList{QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("--mc"), QStringLiteral("10"), QStringLiteral("--corr"), QStringLiteral("mu=0.5")};
+        QTest::newRow("batch without form") << QStringList{QStringLiteral("batch")};
+        QTest::newRow("batch two forms") << QStringList{QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("throw-flight")};
+        QTest::newRow("batch unknown form") << QStringList{QStringLiteral("batch"), QStringLiteral("nope")};
+    }
+    void badCommandLine() {
+        QFETCH(QStringList, args);
+        const Run r = run(args);
+        QCOMPARE(r.code, 2);
+        QVERIFY(!r.err.trimmed().isEmpty());
+    }
+
+    // ---- list ----------------------------------------------------------------
+
+    void listHasEveryRegistryForm() {
+        QCOMPARE(list_.size(), static_cast<qsizetype>(forms().size()));
+        for (const auto& f : forms()) {
+            const QJsonObject o = listed(QString::fromStdString(f.id));
+            QVERIFY2(!o.isEmpty(), f.id.c_str());
+            QCOMPARE(o.value(QStringLiteral("inputs")).toArray().size(), static_cast<qsizetype>(f.inputs.size()));
+            QCOMPARE(o.value(QStringLiteral("outputs")).toArray().size(), static_cast<qsizetype>(f.outputs.size()));
+            QCOMPARE(o.value(QStringLiteral("title_zh")).toString(), QString::fromStdString(f.titleZh));
+            QCOMPARE(o.value(QStringLiteral("reference")).toString(), QString::fromStdString(f.reference));
+        }
+    }
+
+    void listBatista() {
+        for (const auto& e : batistaExpected()) {
+            checkListedForm(e);
+        }
+    }
+
+    void listGbt() {
+        if (!hasGbt()) {
+            QSKIP("the GB/T forms are not in the registry yet");
+        }
+        for (const auto& e : gbtExpected()) {
+            checkListedForm(e);
+        }
+    }
+
+    // ---- tables --------------------------------------------------------------
+
+    void tables() {
+        const Run r = run({QStringLiteral("tables")});
+        QCOMPARE(r.code, 0);
+        QJsonParseError error{};
+        const QJsonDocument doc = QJsonDocument::fromJson(r.out, &error);
+        QCOMPARE(error.error, QJsonParseError::NoError);
+        QVERIFY(doc.isArray());
+        if (doc.array().isEmpty()) {
+            QSKIP("the Annex B tables are not in the core yet");
+        }
+        QStringList ids;
+        for (const auto& v : doc.array()) {
+            const QJsonObject t = v.toObject();
+            ids << t.value(QStringLiteral("id")).toString();
+            for (const char* key : {"id", "title", "title_zh", "quantity", "columns", "rows", "notes", "notes_zh"}) {
+                QVERIFY2(t.contains(QLatin1String(key)), key);
+            }
+            const auto columns = t.value(QStringLiteral("columns")).toArray();
+            QVERIFY(!columns.isEmpty());
+            for (const auto& c : columns) {
+                QVERIFY(c.toObject().contains(QStringLiteral("label")));
+                QVERIFY(c.toObject().contains(QStringLiteral("label_zh")));
+            }
+            const auto rows = t.value(QStringLiteral("rows")).toArray();
+            QVERIFY(!rows.isEmpty());
+            for (const auto& rowValue : rows) {
+                const QJsonObject row = rowValue.toObject();
+                for (const char* key : {"group", "group_zh", "label", "label_zh", "cells"}) {
+                    QVERIFY2(row.contains(QLatin1String(key)), key);
+                }
+                const auto cells = row.value(QStringLiteral("cells")).toArray();
+                QCOMPARE(cells.size(), columns.size());
+                for (const auto& cell : cells) {
+                    if (cell.isNull()) {
+                        continue;
+                    }
+                    const QJsonObject c = cell.toObject();
+                    QVERIFY(c.value(QStringLiteral("min")).isDouble());
+                    QVERIFY(c.value(QStringLiteral("max")).isDouble());
+                    QVERIFY(c.value(QStringLiteral("approximate")).isBool());
+                    QVERIFY(c.value(QStringLiteral("min")).toDouble() <= c.value(QStringLiteral("max")).toDouble());
+                }
+            }
+        }
+        for (const char* id : {"B.1", "B.2", "B.3", "B.4", "B.5"}) {
+            QVERIFY2(ids.contains(QLatin1String(id)), id);
+        }
+    }
+
+    // ---- eval: the paper's figures -------------------------------------------
+
+    void evalSearleFig6() {
+        const QJsonObject doc = evalOk({QStringLiteral("throw-searle")});
+        QCOMPARE(doc.value(QStringLiteral("form")).toString(), QStringLiteral("throw-searle"));
+        const std::pair<const char*, double> printed[] = {
+            {"vc0_min", 48.30}, {"vc0_max", 56.32}, {"theta_min", 30.96},
+            {"theta_crit", 61.93}, {"v0_min", 41.21}, {"v0_max", 48.06},
+        };
+        for (const auto& [id, value] : printed) {
+            QVERIFY2(std::abs(out(doc, id) - value) <= 0.005, id);
+        }
+        QCOMPARE(doc.value(QStringLiteral("outputs")).toObject().value(QStringLiteral("vc0_min")).toObject().value(QStringLiteral("unit")).toString(),
+                 QStringLiteral("km/h"));
+    }
+
+    void evalAnalysisFig2() {
+        const QJsonObject doc = evalOk({QStringLiteral("throw-analysis")});
+        const std::pair<const char*, double> printed[] = {
+            {"v0", 42.66}, {"t1", 0.90}, {"s1", 9.90}, {"vy", -19.79},  // vy: erratum B2
+            {"vxp", 26.61}, {"s2", 4.11}, {"sp", 16.00}, {"tp", 2.21},
+        };
+        for (const auto& [id, value] : printed) {
+            QVERIFY2(std::abs(out(doc, id) - value) <= 0.005, id);
+        }
+    }
+
+    void evalEveryInputShown() {
+        for (const auto& f : forms()) {
+            const QJsonObject doc = evalOk({QString::fromStdString(f.id)});
+            QVERIFY2(!doc.isEmpty(), f.id.c_str());
+            const QJsonObject inputs = doc.value(QStringLiteral("inputs")).toObject();
+            QCOMPARE(inputs.size(), static_cast<qsizetype>(f.inputs.size()));
+            for (const auto& in : f.inputs) {
+                const QJsonObject i = inputs.value(QString::fromStdString(in.id)).toObject();
+                QVERIFY2(i.contains(QStringLiteral("unit")), in.id.c_str());
+                QVERIFY(!i.contains(QStringLiteral("min")));
+                if (in.isChoice()) {
+                    QCOMPARE(i.value(QStringLiteral("value")).toString(),
+                             QString::fromStdString(in.choices[static_cast<std::size_t>(in.defaultValue)].id));
+                } else {
+                    QVERIFY(i.value(QStringLiteral("value")).toDouble() == in.defaultValue);
+                }
+            }
+            const QJsonObject outputs = doc.value(QStringLiteral("outputs")).toObject();
+            QCOMPARE(outputs.size(), static_cast<qsizetype>(f.outputs.size()));
+            for (const auto& o : f.outputs) {
+                const QJsonObject v = outputs.value(QString::fromStdString(o.id)).toObject();
+                QVERIFY(v.contains(QStringLiteral("value")));
+                QVERIFY(!v.contains(QStringLiteral("min")));
+                QCOMPARE(v.value(QStringLiteral("unit")).toString(), QString::fromStdString(o.unit));
+            }
+            QVERIFY(doc.value(QStringLiteral("warnings")).isArray());
+        }
+    }
+
+    void evalGivenValuesAndChoices() {
+        const QJsonObject doc = evalOk({QStringLiteral("throw-searle"), QStringLiteral("mu=0.7"), QStringLiteral("p=-3"), QStringLiteral("sp=1e1")});
+        const QJsonObject inputs = doc.value(QStringLiteral("inputs")).toObject();
+        QVERIFY(inputs.value(QStringLiteral("mu")).toObject().value(QStringLiteral("value")).toDouble() == 0.7);
+        QVERIFY(inputs.value(QStringLiteral("p")).toObject().value(QStringLiteral("value")).toDouble() == -3);
+        QVERIFY(inputs.value(QStringLiteral("sp")).toObject().value(QStringLiteral("value")).toDouble() == 10);
+        const auto choice = someChoice();
+        if (!choice) {
+            QSKIP("no choice parameter in the registry yet");
+        }
+        const FormSpec& f = form(choice->first.c_str());
+        const InputSpec& in = f.inputs[static_cast<std::size_t>(f.inputIndex(choice->second))];
+        for (const auto& c : in.choices) {
+            const Run r = run({QStringLiteral("eval"), QString::fromStdString(f.id),
+                               QString::fromStdString(in.id + "=" + c.id)});
+            QVERIFY(r.code == 0 || r.code == 3);  // another input may be required by this choice
+            if (r.code == 0) {
+                QCOMPARE(jsonObject(r.out).value(QStringLiteral("inputs")).toObject().value(QString::fromStdString(in.id)).toObject().value(QStringLiteral("value")).toString(),
+                         QString::fromStdString(c.id));
+            }
+        }
+    }
+
+    // ---- eval: ranges ----------------------------------------------------------
+
+    void evalRange() {
+        const QJsonObject doc = evalOk({QStringLiteral("throw-searle"), QStringLiteral("mu=0.55..0.65")});
+        const QJsonObject mu = doc.value(QStringLiteral("inputs")).toObject().value(QStringLiteral("mu")).toObject();
+        QVERIFY(mu.value(QStringLiteral("min")).toDouble() == 0.55);
+        QVERIFY(mu.value(QStringLiteral("max")).toDouble() == 0.65);
+        QVERIFY(std::abs(mu.value(QStringLiteral("value")).toDouble() - 0.6) < 1e-12);
+        QVERIFY(!doc.value(QStringLiteral("inputs")).toObject().value(QStringLiteral("sp")).toObject().contains(QStringLiteral("min")));
+        const QJsonObject outputs = doc.value(QStringLiteral("outputs")).toObject();
+        QCOMPARE(outputs.size(), qsizetype{6});
+        for (auto it = outputs.begin(); it != outputs.end(); ++it) {
+            const QJsonObject o = it.value().toObject();
+            QVERIFY2(o.value(QStringLiteral("min")).isDouble(), qPrintable(it.key()));
+            QVERIFY2(o.value(QStringLiteral("max")).isDouble(), qPrintable(it.key()));
+            QVERIFY(o.value(QStringLiteral("min")).toDouble() <= o.value(QStringLiteral("value")).toDouble());
+            QVERIFY(o.value(QStringLiteral("value")).toDouble() <= o.value(QStringLiteral("max")).toDouble());
+        }
+        QVERIFY(out(doc, "vc0_min", "min") < out(doc, "vc0_min"));
+        QVERIFY(out(doc, "vc0_min") < out(doc, "vc0_min", "max"));
+        // The bands are the core's, to the last digit.
+        const FormSpec& f = form("throw-searle");
+        std::vector<InputValue> values;
+        for (const auto& in : f.inputs) {
+            values.push_back(in.id == "mu" ? InputValue::range(0.55, 0.65) : InputValue::fixed(in.defaultValue));
+        }
+        const BandedResult expected = evaluateWithBands(f, values);
+        QVERIFY(expected.hasBands());
+        for (std::size_t k = 0; k < f.outputs.size(); ++k) {
+            QVERIFY(out(doc, f.outputs[k].id.c_str(), "min") == expected.bands[k]->min);
+            QVERIFY(out(doc, f.outputs[k].id.c_str(), "max") == expected.bands[k]->max);
+        }
+    }
+
+    void evalDegenerateAndNegativeRange() {
+        const QJsonObject doc = evalOk({QStringLiteral("throw-analysis"), QStringLiteral("p=-3..-1"), QStringLiteral("mu=0.6..0.6")});
+        QVERIFY(!doc.isEmpty());
+        const QJsonObject p = doc.value(QStringLiteral("inputs")).toObject().value(QStringLiteral("p")).toObject();
+        QVERIFY(p.value(QStringLiteral("min")).toDouble() == -3);
+        QVERIFY(p.value(QStringLiteral("max")).toDouble() == -1);
+        QVERIFY(out(doc, "v0", "min") == out(doc, "v0", "max"));  // v0 does not depend on p or mu
+    }
+
+    // ---- eval: errors ----------------------------------------------------------
+
+    void evalErrors_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("exitCode");
+        QTest::addColumn<QString>("code");
+        QTest::addColumn<QString>("parameter");  // empty: null or anything
+        QTest::addColumn<QString>("mentions");   // the stderr sentence names this
+
+        auto row = [](const char* name, QStringList args, int exit, const char* code, const char* parameter,
+                      const char* mentions) {
+            QTest::newRow(name) << args << exit << QString::fromLatin1(code) << QString::fromLatin1(parameter)
+                                << QString::fromUtf8(mentions);
+        };
+        const QString searle = QStringLiteral("throw-searle");
+        row("unknown form", {QStringLiteral("no-such-form")}, 2, "unknown-form", "", "no-such-form");
+        row("unknown parameter", {searle, QStringLiteral("theta=10")}, 2, "unknown-parameter", "theta", "theta");
+        row("decimal comma", {searle, QStringLiteral("mu=1,5")}, 2, "invalid-number", "mu", "1,5");
+        row("word", {searle, QStringLiteral("mu=abc")}, 2, "invalid-number", "mu", "abc");
+        row("nan", {searle, QStringLiteral("mu=nan")}, 2, "invalid-number", "mu", "nan");
+        row("NaN", {searle, QStringLiteral("mu=NaN")}, 2, "invalid-number", "mu", "NaN");
+        row("inf", {searle, QStringLiteral("mu=inf")}, 2, "invalid-number", "mu", "inf");
+        row("-infinity", {searle, QStringLiteral("mu=-infinity")}, 2, "invalid-number", "mu", "infinity");
+        row("overflow", {searle, QStringLiteral("mu=1e999")}, 2, "invalid-number", "mu", "1e999");
+        row("hex", {searle, QStringLiteral("mu=0x1p-1")}, 2, "invalid-number", "mu", "0x1p-1");
+        row("empty value", {searle, QStringLiteral("mu=")}, 2, "invalid-number", "mu", "mu");
+        row("spaces", {searle, QStringLiteral("mu= 0.6")}, 2, "invalid-number", "mu", "mu");
+        row("bad range", {searle, QStringLiteral("mu=0.5..x")}, 2, "invalid-number", "mu", "0.5..x");
+        row("open range", {searle, QStringLiteral("mu=..0.6")}, 2, "invalid-number", "mu", "..0.6");
+        row("mean~sd", {searle, QStringLiteral("mu=0.6~0.05")}, 2, "invalid-number", "mu", "--mc");
+        row("out of range", {searle, QStringLiteral("mu=5")}, 3, "out-of-range", "mu", "mu = 5");
+        row("out of range (open end)", {searle, QStringLiteral("sp=0")}, 3, "out-of-range", "sp", "sp = 0");
+        row("range end out of range", {searle, QStringLiteral("mu=0.5..4")}, 3, "out-of-range", "mu", "4");
+        row("inverted range", {searle, QStringLiteral("mu=5..3")}, 3, "out-of-range", "mu", "5..3");
+        row("no solution", {searle, QStringLiteral("sp=2")}, 3, "no-solution", "", "sp = 2");
+        row("duplicate", {searle, QStringLiteral("mu=0.5"), QStringLiteral("mu=0.6")}, 2, "", "mu", "twice");
+        row("no =", {searle, QStringLiteral("mu")}, 2, "", "", "NAME=VALUE");
+        row("no name", {searle, QStringLiteral("=3")}, 2, "", "", "NAME=VALUE");
+        row("no form", {}, 2, "", "", "form");
+    }
+    void evalErrors() {
+        QFETCH(QStringList, args);
+        QFETCH(int, exitCode);
+        QFETCH(QString, code);
+        QFETCH(QString, parameter);
+        QFETCH(QString, mentions);
+        const Run r = run(QStringList{QStringLiteral("eval")} + args);
+        QCOMPARE(r.code, exitCode);
+        const QJsonObject doc = jsonObject(r.out);
+        QVERIFY(doc.contains(QStringLiteral("form")));
+        if (!args.isEmpty()) {
+            QCOMPARE(doc.value(QStringLiteral("form")).toString(), args.first());
+        }
+        QVERIFY(!doc.contains(QStringLiteral("outputs")));
+        const QJsonObject error = doc.value(QStringLiteral("error")).toObject();
+        QVERIFY(error.contains(QStringLiteral("code")));
+        QVERIFY(error.contains(QStringLiteral("parameter")));
+        QVERIFY(error.value(QStringLiteral("message")).isString());
+        if (!code.isEmpty()) {
+            QCOMPARE(error.value(QStringLiteral("code")).toString(), code);
+        }
+        if (!parameter.isEmpty()) {
+            QCOMPARE(error.value(QStringLiteral("parameter")).toString(), parameter);
+        }
+        // stderr: one plain sentence, the same as the JSON message.
+        const QString err = QString::fromUtf8(r.err);
+        QVERIFY2(err.endsWith(u'\n') && err.count(u'\n') == 1, qPrintable(err));
+        QCOMPARE(err.trimmed(), error.value(QStringLiteral("message")).toString());
+        QVERIFY2(err.contains(mentions), qPrintable(err));
+        if (!parameter.isEmpty()) {
+            QVERIFY2(err.contains(parameter), qPrintable(err));
+        }
+    }
+
+    void evalInvalidChoice() {
+        const auto choice = someChoice();
+        if (!choice) {
+            QSKIP("no choice parameter in the registry yet (GB/T forms)");
+        }
+        const Run r = run({QStringLiteral("eval"), QString::fromStdString(choice->first),
+                           QString::fromStdString(choice->second + "=no-such-choice")});
+        QCOMPARE(r.code, 2);
+        const QJsonObject error = jsonObject(r.out).value(QStringLiteral("error")).toObject();
+        QCOMPARE(error.value(QStringLiteral("code")).toString(), QStringLiteral("invalid-choice"));
+        QCOMPARE(error.value(QStringLiteral("parameter")).toString(), QString::fromStdString(choice->second));
+        QVERIFY(QString::fromUtf8(r.err).contains(QStringLiteral("no-such-choice")));
+        QCOMPARE(r.err.count('\n'), qsizetype{1});
+        // A choice cannot be a range either.
+        const Run range = run({QStringLiteral("eval"), QString::fromStdString(choice->first),
+                               QString::fromStdString(choice->second + "=0..1")});
+        QCOMPARE(range.code, 2);
+    }
+
+    void evalHostileArguments() {
+        const QString huge(100000, u'9');  // under the 128 kB limit of one argument
+        const QStringList cases = {
+            QStringLiteral("mu=") + huge,
+            QStringLiteral("mu=0.5..") + huge,
+            huge + QStringLiteral("=1"),
+            QStringLiteral("mu=\x01\x02\x7f\u00e9\u4e2d"),
+            QStringLiteral("mu=0.6\n0.7"),
+            QStringLiteral("mu=1..2..3"),
+            QStringLiteral("mu=--1"),
+            QStringLiteral("mu=1e-400"),
+        };
+        for (const QString& arg : cases) {
+            const Run r = run({QStringLiteral("eval"), QStringLiteral("throw-searle"), arg});
+            QVERIFY2(r.code == 2 || r.code == 3, qPrintable(arg.left(60)));
+            QCOMPARE(r.err.count('\n'), qsizetype{1});
+            QVERIFY(r.err.size() < 2000);  // the value is shown shortened
+            QVERIFY(jsonObject(r.out).contains(QStringLiteral("error")));
+        }
+    }
+
+    // ---- numbers -----------------------------------------------------------------
+
+    // Every printed number reads back to the double the core computed, and a
+    // second run prints the same digits.
+    void numbersRoundTrip() {
+        for (const auto& f : forms()) {
+            const Run first = run({QStringLiteral("eval"), QString::fromStdString(f.id)});
+            const Run second = run({QStringLiteral("eval"), QString::fromStdString(f.id)});
+            QCOMPARE(first.code, 0);
+            QCOMPARE(first.out, second.out);
+            QVERIFY2(!hasNonFinite(first.out), f.id.c_str());
+            const QJsonObject doc = jsonObject(first.out);
+            const EvalResult expected = evaluate(f, f.defaults());
+            QVERIFY(expected.ok());
+            const QJsonObject outputs = doc.value(QStringLiteral("outputs")).toObject();
+            for (std::size_t k = 0; k < f.outputs.size(); ++k) {
+                const QJsonValue v = outputs.value(QString::fromStdString(f.outputs[k].id)).toObject().value(QStringLiteral("value"));
+                if (const auto value = expected.output(static_cast<int>(k))) {
+                    QVERIFY2(v.isDouble() && v.toDouble() == *value, f.outputs[k].id.c_str());
+                } else {
+                    QVERIFY2(v.isNull(), f.outputs[k].id.c_str());
+                    bool warned = false;
+                    for (const auto& w : doc.value(QStringLiteral("warnings")).toArray()) {
+                        warned = warned || w.toObject().value(QStringLiteral("parameter")).toString() == QString::fromStdString(f.outputs[k].id);
+                    }
+                    QVERIFY2(warned, f.outputs[k].id.c_str());
+                }
+            }
+        }
+        // The shortest form: 1460 and 0.9 print as such, not as 1460.0000000000002.
+        const Run r = run({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.1"), QStringLiteral("mc=1e-300..1460")});
+        QVERIFY(r.code == 2 || r.code == 3);  // mc below its minimum
+        const Run ok = run({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.1")});
+        QCOMPARE(ok.code, 0);
+        QVERIFY(ok.out.contains("\"value\": 0.1\n"));
+        QVERIFY(ok.out.contains("\"value\": 1460\n"));
+    }
+
+    void thetaCritNullWhenMuAtLeastOne() {
+        const QJsonObject doc = evalOk({QStringLiteral("throw-searle"), QStringLiteral("mu=1.2"), QStringLiteral("sp=30")});
+        QVERIFY(!doc.isEmpty());
+        const QJsonObject crit = doc.value(QStringLiteral("outputs")).toObject().value(QStringLiteral("theta_crit")).toObject();
+        QVERIFY(crit.value(QStringLiteral("value")).isNull());
+        bool warned = false;
+        for (const auto& w : doc.value(QStringLiteral("warnings")).toArray()) {
+            QVERIFY(w.toObject().value(QStringLiteral("code")).isString());
+            QVERIFY(w.toObject().value(QStringLiteral("message")).isString());
+            warned = warned || w.toObject().value(QStringLiteral("parameter")).toString() == u"theta_crit";
+        }
+        QVERIFY(warned);
+    }
+
+    // ---- batch ---------------------------------------------------------------------
+
+    void batchBadRowInTheMiddle() {
+        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")},
+                          "mu,sp\n0.6,16\n0.6,2\n0.7,20\n");
+        QCOMPARE(r.code, 3);
+        QVERIFY(!r.err.isEmpty());
+        const auto rows = parseCsv(r.out);
+        QCOMPARE(rows.size(), qsizetype{4});
+        const QStringList header = rows[0];
+        QCOMPARE(header, words("mu sp theta_min theta_crit v0_min vc0_min v0_max vc0_max error"));
+        for (const auto& row : rows) {
+            QCOMPARE(row.size(), header.size());
+        }
+        const int err = column(header, QStringLiteral("error"));
+        QVERIFY(rows[1][err].isEmpty());
+        QVERIFY(rows[2][err].contains(QStringLiteral("sp = 2")));
+        QVERIFY(rows[3][err].isEmpty());
+        QVERIFY(rows[2][column(header, QStringLiteral("vc0_min"))].isEmpty());
+        // The good rows carry exactly what eval prints.
+        const QJsonObject first = evalOk({QStringLiteral("throw-searle"), QStringLiteral("mu=0.6"), QStringLiteral("sp=16")});
+        const QJsonObject last = evalOk({QStringLiteral("throw-searle"), QStringLiteral("mu=0.7"), QStringLiteral("sp=20")});
+        for (const char* id : {"theta_min", "theta_crit", "v0_min", "vc0_min", "v0_max", "vc0_max"}) {
+            QVERIFY2(rows[1][column(header, QLatin1String(id))].toDouble() == out(first, id), id);
+            QVERIFY2(rows[3][column(header, QLatin1String(id))].toDouble() == out(last, id), id);
+        }
+        QVERIFY(!hasNonFinite(r.out));
+    }
+
+    void batchAllGood() {
+        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-analysis")}, "vc0\n50\n60\n");
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.err.isEmpty());
+        const auto rows = parseCsv(r.out);
+        QCOMPARE(rows.size(), qsizetype{3});
+        QCOMPARE(rows[0].first(), QStringLiteral("vc0"));
+        QCOMPARE(rows[0].last(), QStringLiteral("error"));
+        QCOMPARE(rows[0].size(), qsizetype{1 + 12 + 1});
+        QVERIFY(std::abs(rows[1][column(rows[0], QStringLiteral("v0"))].toDouble() - 42.66) < 0.005);
+    }
+
+    void batchRanges() {
+        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")},
+                          "sp,mu\n16,0.55..0.65\n16,0.6\n2,0.6\n");
+        QCOMPARE(r.code, 3);
+        const auto rows = parseCsv(r.out);
+        QCOMPARE(rows.size(), qsizetype{4});
+        const QStringList header = rows[0];
+        QCOMPARE(header.size(), qsizetype{2 + 6 * 3 + 1});
+        const QStringList outs = words("theta_min theta_crit v0_min vc0_min v0_max vc0_max");
+        for (const auto& id : outs) {
+            QVERIFY(column(header, id) >= 0);
+            QVERIFY2(column(header, id + QStringLiteral("_min")) > column(header, outs.last()), qPrintable(id));
+            QVERIFY2(column(header, id + QStringLiteral("_max")) > column(header, outs.last()), qPrintable(id));
+        }
+        QCOMPARE(header.last(), QStringLiteral("error"));
+        const QJsonObject ranged = evalOk({QStringLiteral("throw-searle"), QStringLiteral("mu=0.55..0.65")});
+        for (const auto& id : outs) {
+            const QByteArray key = id.toLatin1();
+            QVERIFY(rows[1][column(header, id)].toDouble() == out(ranged, key.constData()));
+            QVERIFY(rows[1][column(header, id + QStringLiteral("_min"))].toDouble() == out(ranged, key.constData(), "min"));
+            QVERIFY(rows[1][column(header, id + QStringLiteral("_max"))].toDouble() == out(ranged, key.constData(), "max"));
+            // An unranged row: the band is the value itself.
+            QCOMPARE(rows[2][column(header, id + QStringLiteral("_min"))], rows[2][column(header, id)]);
+            QCOMPARE(rows[2][column(header, id + QStringLiteral("_max"))], rows[2][column(header, id)]);
+            QVERIFY(rows[3][column(header, id + QStringLiteral("_min"))].isEmpty());
+        }
+        QVERIFY(rows[1][column(header, QStringLiteral("vc0_min_min"))].toDouble() < rows[1][column(header, QStringLiteral("vc0_min"))].toDouble());
+    }
+
+    // throw-reconstruction has outputs vc0, vc0_min and vc0_max: the band columns
+    // of vc0 must not duplicate those names.
+    void batchBandColumnNamesAreUnique() {
+        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-reconstruction")}, "mu\n0.55..0.65\n");
+        QCOMPARE(r.code, 0);
+        const auto rows = parseCsv(r.out);
+        QCOMPARE(rows.size(), qsizetype{2});
+        const QStringList header = rows[0];
+        QCOMPARE(QSet<QString>(header.begin(), header.end()).size(), header.size());
+        const QJsonObject doc = evalOk({QStringLiteral("throw-reconstruction"), QStringLiteral("mu=0.55..0.65")});
+        QVERIFY(rows[1][column(header, QStringLiteral("vc0_min"))].toDouble() == out(doc, "vc0_min"));
+        QVERIFY(rows[1][column(header, QStringLiteral("vc0_min_min"))].toDouble() == out(doc, "vc0_min", "min"));
+        QVERIFY(rows[1][column(header, QStringLiteral("vc0_band_min"))].toDouble() == out(doc, "vc0", "min"));
+        QVERIFY(rows[1][column(header, QStringLiteral("vc0_band_max"))].toDouble() == out(doc, "vc0", "max"));
+    }
+
+    void batchEmptyCellTakesDefault() {
+        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, "mu,sp,h\n,16,\n , ,\n");
+        QCOMPARE(r.code, 0);
+        const auto rows = parseCsv(r.out);
+        QCOMPARE(rows.size(), qsizetype{3});
+        const QJsonObject defaults = evalOk({QStringLiteral("throw-searle")});
+        for (int i : {1, 2}) {
+            QVERIFY(rows[i][column(rows[0], QStringLiteral("vc0_min"))].toDouble() == out(defaults, "vc0_min"));
+        }
+        QCOMPARE(rows[1][0], QString());  // the input cells as given
+    }
+
+    void batchQuotingCrlfBomBlankLines() {
+        QByteArray input = "\xEF\xBB\xBF\"mu\",sp\r\n\r\n\"0.6\",\"16\"\r\n\"0,6\",16\r\n\"0.6\n\",16\r\n  \r\n\"0.\"\"6\",16\r\n\r\n0.7,20";
+        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
+        QCOMPARE(r.code, 3);
+        const auto rows = parseCsv(r.out);
+        QCOMPARE(rows.size(), qsizetype{6});
+        const QStringList header = rows[0];
+        QCOMPARE(header.first(), QStringLiteral("mu"));  // no BOM
+        const int err = column(header, QStringLiteral("error"));
+        QVERIFY(rows[1][err].isEmpty());
+        QCOMPARE(rows[2][0], QStringLiteral("0,6"));  // a comma inside quotes, re-quoted on output
+        QVERIFY(rows[2][err].contains(QStringLiteral("0,6")));
+        QCOMPARE(rows[3][0], QStringLiteral("0.6\n"));  // a newline inside quotes
+        QVERIFY(!rows[3][err].isEmpty());
+        QCOMPARE(rows[4][0], QStringLiteral("0.\"6"));  // "" is a quote
+        QVERIFY(!rows[4][err].isEmpty());
+        QVERIFY(rows[5][err].isEmpty());  // the last line has no line end
+        QVERIFY(!r.out.contains('\r'));
+    }
+
+    void batchFiles() {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString in = dir.filePath(QStringLiteral("in.csv"));
+        const QString outPath = dir.filePath(QStringLiteral("out dir é.csv"));
+        QFile file(in);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("mu,sp\n0.6,16\n0.65,18\n");
+        file.close();
+        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in,
+                           QStringLiteral("--out"), outPath});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.isEmpty());
+        QFile result(outPath);
+        QVERIFY(result.open(QIODevice::ReadOnly));
+        const QByteArray written = result.readAll();
+        const Run piped = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, "mu,sp\n0.6,16\n0.65,18\n");
+        QCOMPARE(written, piped.out);
+        const Run fromFile = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in});
+        QCOMPARE(fromFile.out, piped.out);
+        // The output must never overwrite the input.
+        const Run same = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in,
+                              QStringLiteral("--out"), in});
+        QCOMPARE(same.code, 2);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), QByteArray("mu,sp\n0.6,16\n0.65,18\n"));
+    }
+
+    void batchUsageErrors_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QByteArray>("input");
+        const QStringList batch{QStringLiteral("batch"), QStringLiteral("throw-searle")};
+        QTest::newRow("unreadable --in") << (batch + QStringList{QStringLiteral("--in"), QStringLiteral("/nonexistent/x.csv")}) << QByteArray();
+        QTest::newRow("directory --in") << (batch + QStringList{QStringLiteral("--in"), QDir::tempPath()}) << QByteArray();
+        QTest::newRow("unwritable --out") << (batch + QStringList{QStringLiteral("--out"), QStringLiteral("/nonexistent/y.csv")}) << QByteArray("mu\n0.6\n");
+        QTest::newRow("unknown header") << batch << QByteArray("mu,theta\n0.6,10\n");
+        QTest::newRow("duplicate header") << batch << QByteArray("mu,sp,mu\n0.6,16,0.6\n");
+        QTest::newRow("empty header cell") << batch << QByteArray("mu,,sp\n0.6,,16\n");
+        QTest::newRow("empty input") << batch << QByteArray();
+        QTest::newRow("blank input") << batch << QByteArray("\n\r\n\n");
+        QTest::newRow("unknown form") << QStringList{QStringLiteral("batch"), QStringLiteral("nope")} << QByteArray("mu\n0.6\n");
+    }
+    void batchUsageErrors() {
+        QFETCH(QStringList, args);
+        QFETCH(QByteArray, input);
+        const Run r = run(args, input);
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.out.isEmpty());  // nothing is written before the header is known good
+        QVERIFY(!r.err.isEmpty());
+    }
+
+    void batchRowErrors() {
+        const QByteArray input = "mu,sp\n0.6\n0.6,16,1\n0.6~0.1,16\nnan,16\n0.6,16\n5,16\n";
+        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
+        QCOMPARE(r.code, 3);
+        const auto rows = parseCsv(r.out);
+        QCOMPARE(rows.size(), qsizetype{7});
+        const int err = column(rows[0], QStringLiteral("error"));
+        for (int i : {1, 2, 3, 4, 6}) {
+            QVERIFY2(!rows[i][err].isEmpty(), qPrintable(QString::number(i)));
+            QCOMPARE(rows[i].size(), rows[0].size());
+        }
+        QVERIFY(rows[3][err].contains(QStringLiteral("--mc")));
+        QVERIFY(rows[5][err].isEmpty());
+    }
+
+    void batchHostileInput() {
+        // A cell over 1 MB: that row fails, the others go on.
+        QByteArray input = "mu,sp\n0.6,16\n";
+        input += QByteArray(2 * 1024 * 1024, '7') + ",16\n0.6,16\n";
+        Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
+        QCOMPARE(r.code, 3);
+        auto rows = parseCsv(r.out);
+        QCOMPARE(rows.size(), qsizetype{4});
+        QVERIFY(rows[2].last().contains(QStringLiteral("1 MB")));
+        QVERIFY(rows[3].last().isEmpty());
+        QVERIFY(r.out.size() < 10000);
+        // An unterminated quote swallows the rest of the input into one failing row.
+        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, "mu\n0.6\n\"0.7\n0.8\n");
+        QCOMPARE(r.code, 3);
+        QCOMPARE(parseCsv(r.out).size(), qsizetype{3});
+        // Binary junk after a good header: never a crash.
+        QByteArray junk = "mu,sp\n";
+        quint32 state = 12345;
+        for (int i = 0; i < 300000; ++i) {
+            state = state * 1103515245U + 12345U;
+            junk.append(static_cast<char>(state >> 24));
+        }
+        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, junk);
+        QVERIFY(r.code == 0 || r.code == 3);
+        QVERIFY(!hasNonFinite(r.out));
+        // Binary junk as the header.
+        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, junk.mid(6));
+        QCOMPARE(r.code, 2);
+        // A header with a huge number of columns.
+        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, QByteArray(500000, ',') + "\n");
+        QCOMPARE(r.code, 2);
+    }
+
+    void batchEveryForm() {
+        // Header of every input, default values: each form evaluates, as eval does.
+        for (const auto& f : forms()) {
+            QByteArray input = header(f).toUtf8() + "\n" + QByteArray(static_cast<qsizetype>(f.inputs.size()) - 1, ',') + "\n";
+            const Run r = run({QStringLiteral("batch"), QString::fromStdString(f.id)}, input);
+            QCOMPARE(r.code, 0);
+            const auto rows = parseCsv(r.out);
+            QCOMPARE(rows.size(), qsizetype{2});
+            QCOMPARE(rows[0].size(), static_cast<qsizetype>(f.inputs.size() + f.outputs.size() + 1));
+            const EvalResult expected = evaluate(f, f.defaults());
+            for (std::size_t k = 0; k < f.outputs.size(); ++k) {
+                const QString cell = rows[1][column(rows[0], QString::fromStdString(f.outputs[k].id))];
+                if (const auto value = expected.output(static_cast<int>(k))) {
+                    bool ok = false;
+                    QVERIFY2(cell.toDouble(&ok) == *value && ok, f.outputs[k].id.c_str());
+                } else {
+                    QVERIFY(cell.isEmpty());
+                }
+            }
+        }
+    }
+
+    void batchManyRows() {
+        // 20,000 rows stream through (speed is measured by the benchmark, not here).
+        QByteArray input = "mu,sp,h\n";
+        for (int i = 0; i < 20000; ++i) {
+            input += QByteArray::number(0.4 + (i % 40) * 0.01) + ',' + QByteArray::number(10 + i % 30) + ",1\n";
+        }
+        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
+        QCOMPARE(r.code, 0);
+        QCOMPARE(r.out.count('\n'), qsizetype{20001});
+    }
+
+    // ---- eval --mc -------------------------------------------------------------
+
+    void monteCarloReproducibleAndRight() {
+        // The issue's example: mu and sp uniform, 200,000 samples, seed 1.
+        const QStringList args = {QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.5..0.7"),
+                                  QStringLiteral("sp=15..17"), QStringLiteral("--mc"), QStringLiteral("200000"),
+                                  QStringLiteral("--seed"), QStringLiteral("1")};
+        const Run first = run(args);
+        QCOMPARE(first.code, 0);
+        QCOMPARE(run(args).out, first.out);  // the same digits on a rerun
+        const QJsonObject outputs = jsonObject(first.out).value(QStringLiteral("outputs")).toObject();
+        for (const char* id : {"theta_min", "theta_crit", "v0_min", "vc0_min", "v0_max", "vc0_max"}) {
+            const QJsonObject mc = outputs.value(QLatin1String(id)).toObject().value(QStringLiteral("mc")).toObject();
+            QCOMPARE(mc.value(QStringLiteral("n")).toDouble(), 200000.0);
+            QCOMPARE(mc.value(QStringLiteral("failed")).toDouble(), 0.0);
+            for (const char* k : {"mean", "sd", "p05", "p50", "p95"}) {
+                QVERIFY2(mc.value(QLatin1String(k)).isDouble(), k);
+            }
+        }
+        // Independent: vc0_min of eq. (34), (24) on a 1000 × 1000 grid of the
+        // (μ, sP) box gives the distribution; its percentiles must agree within
+        // sampling error (≈ 0.02 km/h at n = 200,000; allow 0.1).
+        std::vector<double> grid;
+        for (int i = 0; i < 1000; ++i) {
+            for (int j = 0; j < 1000; ++j) {
+                const double mu = 0.5 + 0.2 * (i + 0.5) / 1000, sp = 15 + 2 * (j + 0.5) / 1000;
+                const double v0 = std::sqrt(2 * 9.81 * (mu + 0.08) * (sp - 2 - mu) / ((1 + mu * mu) * std::sqrt(1 + 0.0064)));
+                grid.push_back(v0 * (1 + 80.0 / 1460) / 0.9 * 3.6);
+            }
+        }
+        std::sort(grid.begin(), grid.end());
+        const QJsonObject mc = outputs.value(QStringLiteral("vc0_min")).toObject().value(QStringLiteral("mc")).toObject();
+        const std::pair<const char*, double> percentiles[] = {{"p05", 0.05}, {"p50", 0.50}, {"p95", 0.95}};
+        for (const auto& [k, q] : percentiles) {
+            const double expected = grid[static_cast<std::size_t>(q * static_cast<double>(grid.size() - 1))];
+            QVERIFY2(std::abs(mc.value(QLatin1String(k)).toDouble() - expected) < 0.1,
+                     qPrintable(QStringLiteral("%1: %2 vs %3").arg(QLatin1String(k)).arg(mc.value(QLatin1String(k)).toDouble()).arg(expected)));
+        }
+        double mean = 0;
+        for (double v : grid) {
+            mean += v / static_cast<double>(grid.size());
+        }
+        QVERIFY(std::abs(mc.value(QStringLiteral("mean")).toDouble() - mean) < 0.05);
+    }
+
+    void monteCarloSyntax() {
+        // MEAN~SD and tri:, extra percentiles, correlation, a different seed.
+        const Run r = run({QStringLiteral("eval"), QStringLiteral("throw-reconstruction"), QStringLiteral("mu=0.6~0.05"),
+                           QStringLiteral("sp=16~0.5"), QStringLiteral("theta=tri:10,16,25"), QStringLiteral("--mc"),
+                           QStringLiteral("5000"), QStringLiteral("--corr"), QStringLiteral("mu,sp=0.3"),
+                           QStringLiteral("--percentile"), QStringLiteral("99")});
+        QCOMPARE(r.code, 0);
+        const QJsonObject doc = jsonObject(r.out);
+        const QJsonObject mu = doc.value(QStringLiteral("inputs")).toObject().value(QStringLiteral("mu")).toObject();
+        QCOMPARE(mu.value(QStringLiteral("value")).toDouble(), 0.6);  // the nominal case uses the mean
+        QCOMPARE(mu.value(QStringLiteral("distribution")).toObject().value(QStringLiteral("kind")).toString(), QStringLiteral("normal"));
+        const QJsonObject mc = doc.value(QStringLiteral("outputs")).toObject().value(QStringLiteral("vc0")).toObject().value(QStringLiteral("mc")).toObject();
+        QVERIFY(mc.value(QStringLiteral("p99")).toDouble() > mc.value(QStringLiteral("p95")).toDouble());
+        QVERIFY(!hasNonFinite(r.out));
+        // Errors: an SD of zero, an inverted triangle, a correlation of a uniform input.
+        QCOMPARE(run({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.6~0"), QStringLiteral("--mc"), QStringLiteral("10")}).code, 3);
+        QCOMPARE(run({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=tri:0.7,0.6,0.5"), QStringLiteral("--mc"), QStringLiteral("10")}).code, 3);
+        QCOMPARE(run({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.5..0.7"), QStringLiteral("sp=15..17"),
+                      QStringLiteral("--mc"), QStringLiteral("10"), QStringLiteral("--corr"), QStringLiteral("mu,sp=0.5")}).code, 2);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestCli)
+#include "test_cli.moc"

@@ -1,0 +1,521 @@
+// GUI tests (offscreen) of the desktop application: the generic panel, live
+// results, bands, validation, the Annex B picker, language switching, the
+// charts, zoom and the screenshots. Through the shared UiTestFixture.
+#include "ui_test_fixture.h"
+
+#include "annex_b.h"
+#include "annex_picker.h"
+#include "band.h"
+#include "band_bar.h"
+#include "charts/chart_series.h"
+#include "charts/chart_tabs.h"
+#include "charts/factor_chart.h"
+#include "charts/sweep_chart.h"
+#include "charts/trajectory_chart.h"
+#include "core_text.h"
+#include "form_model.h"
+#include "form_panel.h"
+#include "input_row.h"
+#include "main_window.h"
+#include "navigator.h"
+#include "number_format.h"
+#include "number_parse.h"
+#include "registry.h"
+#include "result_view.h"
+#include "screenshot.h"
+#include "solutions_view.h"
+
+#include <QButtonGroup>
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLineSeries>
+#include <QMenuBar>
+#include <QScatterSeries>
+#include <QToolButton>
+#include <QtTest>
+
+#include <cmath>
+#include <memory>
+
+using namespace crashspeed;
+using namespace crashspeed::ui;
+
+namespace {
+
+// Replaces the text of a field as a user does: select all, type.
+void typeInto(QLineEdit* edit, const QString& text) {
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClick(edit, Qt::Key_Backspace);
+    QTest::keyClicks(edit, text);
+}
+
+QString resultText(FormPanel* panel, const char* output) {
+    return panel->results()->valueLabel(panel->form().outputIndex(output))->text();
+}
+
+// Every label of a widget tree, for "no NaN on screen".
+QStringList allLabelTexts(QWidget* root) {
+    QStringList texts;
+    for (auto* label : root->findChildren<QLabel*>()) {
+        texts << label->text();
+    }
+    return texts;
+}
+
+} // namespace
+
+class TestUi : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+
+    void numberParsing_data();
+    void numberParsing();
+    void formattingNeverShowsNaN();
+    void typingUpdatesResults();
+    void decimalCommaAndPoint();
+    void rangeGivesBand();
+    void invalidInputMarksFieldAndLeavesNoStaleResult();
+    void undoWithinField();
+    void annexPickerFillsRange();
+    void switchingLanguageRetranslates();
+    void everyPanelEvaluatesItsDefaults();
+    void panelsKeepTheirValues();
+    void chartsReceiveExpectedSeries();
+    void chartsRedrawLive();
+    void twoSolutionsAreShown();
+    void zoomScalesTheFont();
+    void settingsStayInTheFixture();
+    void screenshotsAreWritten();
+
+private:
+    std::unique_ptr<test::UiTestFixture> fixture_;
+    std::unique_ptr<MainWindow> window_;
+};
+
+void TestUi::initTestCase() {
+    fixture_ = std::make_unique<test::UiTestFixture>();
+    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
+}
+
+void TestUi::init() {
+    fixture_->language().apply(QStringLiteral("en"));
+    fixture_->zoom().reset();
+    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+}
+
+void TestUi::cleanup() {
+    window_.reset();
+    const QStringList unexpected = fixture_->takeUnexpected();
+    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+}
+
+void TestUi::numberParsing_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<bool>("ok");
+    QTest::addColumn<double>("value");
+    QTest::newRow("point") << QStringLiteral("0.6") << true << 0.6;
+    QTest::newRow("comma") << QStringLiteral("0,6") << true << 0.6;
+    QTest::newRow("full-width") << QStringLiteral("０．６") << true << 0.6;
+    QTest::newRow("ideographic-comma") << QStringLiteral("0，6") << true << 0.6;
+    QTest::newRow("unicode-minus") << QStringLiteral("−3") << true << -3.0;
+    QTest::newRow("exponent") << QStringLiteral("1e3") << true << 1000.0;
+    QTest::newRow("spaces") << QStringLiteral("  16 ") << true << 16.0;
+    QTest::newRow("group-separator") << QStringLiteral("1,460.5") << false << 0.0;
+    QTest::newRow("two-points") << QStringLiteral("1.4.6") << false << 0.0;
+    QTest::newRow("letters") << QStringLiteral("abc") << false << 0.0;
+    QTest::newRow("nan") << QStringLiteral("nan") << false << 0.0;
+    QTest::newRow("inf") << QStringLiteral("inf") << false << 0.0;
+    QTest::newRow("empty") << QString() << false << 0.0;
+}
+
+void TestUi::numberParsing() {
+    QFETCH(QString, text);
+    QFETCH(bool, ok);
+    QFETCH(double, value);
+    const ParsedNumber parsed = parseNumberText(text, QLocale::c());
+    QCOMPARE(parsed.value.has_value(), ok);
+    if (ok) {
+        QCOMPARE(*parsed.value, value);
+    }
+    // A locale with a decimal comma reads the same numbers.
+    const ParsedNumber german = parseNumberText(text, QLocale(QLocale::German));
+    QCOMPARE(german.value.has_value(), ok);
+}
+
+void TestUi::formattingNeverShowsNaN() {
+    const QLocale c = QLocale::c();
+    QCOMPARE(formatResult(std::nan(""), "km/h", c), missingValue());
+    QCOMPARE(formatResult(INFINITY, "m", c), missingValue());
+    QCOMPARE(formatResult(std::nullopt, "m", c), missingValue());
+    QCOMPARE(formatResult(-0.001, "km/h", c), QStringLiteral("0.00"));
+    QCOMPARE(formatResult(49.9949, "km/h", c), QStringLiteral("49.99"));
+    QCOMPARE(formatResult(0.04278, "", c), QStringLiteral("0.0428"));
+    QCOMPARE(formatInput(9.81, c), QStringLiteral("9.81"));
+    QCOMPARE(formatInput(1460, c), QStringLiteral("1460"));
+}
+
+void TestUi::typingUpdatesResults() {
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-reconstruction"));
+    QVERIFY(panel);
+    window_->showEntry(QStringLiteral("throw-reconstruction"));
+    // Fig. 3 of the paper: vc0 = 49.99 km/h at the defaults.
+    QCOMPARE(resultText(panel, "vc0"), QStringLiteral("49.99"));
+    typeInto(panel->row("sp")->valueEdit(), QStringLiteral("20"));
+    std::vector<double> values = panel->form().defaults();
+    values[static_cast<std::size_t>(panel->form().inputIndex("sp"))] = 20;
+    const EvalResult expected = evaluate(panel->form(), values);
+    QVERIFY(expected.ok());
+    QCOMPARE(resultText(panel, "vc0"), formatResult(expected.output(panel->form().outputIndex("vc0")), "km/h"));
+    QVERIFY(resultText(panel, "vc0") != QStringLiteral("49.99"));
+    QVERIFY(panel->status()->text().contains(QStringLiteral("current")));
+}
+
+void TestUi::decimalCommaAndPoint() {
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-searle"));
+    window_->showEntry(QStringLiteral("throw-searle"));
+    typeInto(panel->row("mu")->valueEdit(), QStringLiteral("0,55"));
+    const QString withComma = resultText(panel, "vc0_min");
+    QVERIFY(panel->model().evaluation().ok());
+    typeInto(panel->row("mu")->valueEdit(), QStringLiteral("0.55"));
+    QCOMPARE(resultText(panel, "vc0_min"), withComma);
+    QCOMPARE(panel->model().input(panel->form().inputIndex("mu")).value.value, 0.55);
+}
+
+void TestUi::rangeGivesBand() {
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-searle"));
+    window_->showEntry(QStringLiteral("throw-searle"));
+    InputRow* mu = panel->row("mu");
+    QVERIFY(mu->rangeButton());
+    QTest::mouseClick(mu->rangeButton(), Qt::LeftButton);
+    QVERIFY(panel->model().input(mu->index()).ranged);
+    QVERIFY(mu->lowEdit()->isVisible());
+    typeInto(mu->lowEdit(), QStringLiteral("0.5"));
+    typeInto(mu->highEdit(), QStringLiteral("0.7"));
+    const int out = panel->form().outputIndex("vc0_min");
+    std::vector<InputValue> values;
+    for (double v : panel->form().defaults()) {
+        values.push_back(InputValue::fixed(v));
+    }
+    values[static_cast<std::size_t>(mu->index())] = InputValue::range(0.5, 0.7);
+    const BandedResult expected = evaluateWithBands(panel->form(), values);
+    QVERIFY(expected.hasBands());
+    const Band band = *expected.bands[static_cast<std::size_t>(out)];
+    QCOMPARE(panel->results()->bandLabel(out)->text(),
+             QStringLiteral("%1 – %2").arg(formatResult(band.min, "km/h"), formatResult(band.max, "km/h")));
+    QVERIFY(panel->results()->bandLabel(out)->isVisible());
+    BandBar* bar = panel->results()->bandBar(out);
+    QVERIFY(bar->hasBand());
+    QVERIFY(bar->bandMin() < bar->bandMax());
+    QVERIFY(panel->status()->text().contains(QStringLiteral("band")));
+    // Back to a single value: the band disappears.
+    QTest::mouseClick(mu->rangeButton(), Qt::LeftButton);
+    QVERIFY(!panel->model().evaluation().result.hasBands());
+    QVERIFY(!panel->results()->bandLabel(out)->isVisible());
+}
+
+void TestUi::invalidInputMarksFieldAndLeavesNoStaleResult() {
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-analysis"));
+    window_->showEntry(QStringLiteral("throw-analysis"));
+    QLineEdit* mu = panel->row("mu")->valueEdit();
+    for (const QString& bad : {QStringLiteral("abc"), QStringLiteral("5"), QStringLiteral("-0.2"), QString()}) {
+        typeInto(mu, bad);
+        QVERIFY2(mu->property("invalid").toBool(), qPrintable(bad));
+        QVERIFY(!panel->model().evaluation().current);
+        QVERIFY(panel->status()->text().contains(QStringLiteral("not current")));
+        QVERIFY(panel->status()->text().contains(QStringLiteral("μ")));
+        for (std::size_t o = 0; o < panel->form().outputs.size(); ++o) {
+            QCOMPARE(panel->results()->valueLabel(static_cast<int>(o))->text(), missingValue());
+        }
+        QVERIFY(!mu->toolTip().isEmpty());
+    }
+    // The message names what is allowed.
+    QVERIFY(panel->model().problemMessage(panel->form().inputIndex("mu")).contains(QStringLiteral("0 < μ ≤ 3")));
+    typeInto(mu, QStringLiteral("0.6"));
+    QVERIFY(!mu->property("invalid").toBool());
+    QVERIFY(panel->model().evaluation().ok());
+    QCOMPARE(resultText(panel, "sp"), QStringLiteral("16.00"));
+    // No physical solution (μ cannot stop the pedestrian downhill): an error, never NaN.
+    typeInto(panel->row("p")->valueEdit(), QStringLiteral("-30"));
+    typeInto(mu, QStringLiteral("0.2"));
+    QVERIFY(!panel->model().evaluation().ok());
+    QVERIFY(panel->status()->text().contains(QStringLiteral("No result")));
+    for (const QString& text : allLabelTexts(panel)) {
+        QVERIFY2(!text.contains(QStringLiteral("nan"), Qt::CaseInsensitive), qPrintable(text));
+        QVERIFY2(!text.contains(QStringLiteral("inf"), Qt::CaseSensitive) || text.contains(QStringLiteral("info")), qPrintable(text));
+    }
+}
+
+void TestUi::undoWithinField() {
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-analysis"));
+    window_->showEntry(QStringLiteral("throw-analysis"));
+    QLineEdit* vc0 = panel->row("vc0")->valueEdit();
+    vc0->setFocus();
+    vc0->end(false);
+    QTest::keyClicks(vc0, QStringLiteral("5"));
+    QCOMPARE(vc0->text(), QStringLiteral("505"));
+    const QString changed = resultText(panel, "sp");
+    QTest::keySequence(vc0, QKeySequence::Undo);
+    QCOMPARE(vc0->text(), QStringLiteral("50"));
+    QVERIFY(resultText(panel, "sp") != changed);
+    QCOMPARE(resultText(panel, "sp"), QStringLiteral("16.00"));
+}
+
+void TestUi::annexPickerFillsRange() {
+    // Any form with an Annex B input: the throw forms' μ takes Table B.4.
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-analysis"));
+    const int mu = panel->form().inputIndex("mu");
+    const AnnexTable* table = findAnnexTable(panel->form().inputs[static_cast<std::size_t>(mu)].annexTable);
+    if (table == nullptr || table->rows.empty()) {
+        QSKIP("the Annex B data is not in the core yet");
+    }
+    window_->showEntry(QStringLiteral("throw-analysis"));
+    // The first cell holding a range (else a value).
+    int row = -1, column = -1;
+    for (std::size_t r = 0; r < table->rows.size() && row < 0; ++r) {
+        for (std::size_t c = 0; c < table->rows[r].cells.size(); ++c) {
+            const auto& cell = table->rows[r].cells[c];
+            if (cell && cell->min < cell->max && cell->min > 0 && cell->max <= 3) {
+                row = static_cast<int>(r);
+                column = static_cast<int>(c);
+                break;
+            }
+        }
+    }
+    QVERIFY(row >= 0);
+    fixture_->expectDialog([row, column](QDialog* dialog) {
+        auto* picker = qobject_cast<AnnexPicker*>(dialog);
+        QVERIFY(picker);
+        QVERIFY(picker->selectCell(row, column));
+        picker->accept();
+    });
+    QTest::mouseClick(panel->row("mu")->annexButton(), Qt::LeftButton);
+    QTRY_VERIFY(fixture_->dialogHandled());
+    const auto& cell = *table->rows[static_cast<std::size_t>(row)].cells[static_cast<std::size_t>(column)];
+    const InputState& state = panel->model().input(mu);
+    QVERIFY(state.ranged);
+    QCOMPARE(*state.value.lo, cell.min);
+    QCOMPARE(*state.value.hi, cell.max);
+    QVERIFY(state.basis.valid());
+    QCOMPARE(state.basis.table, table->id);
+    QCOMPARE(panel->row("mu")->lowEdit()->text(), formatInput(cell.min));
+    QVERIFY(panel->model().evaluation().result.hasBands());
+    QVERIFY(panel->resultsText().contains(QStringLiteral("Table ") + QString::fromStdString(table->id)));
+    // Editing the value away from the cell drops the basis.
+    typeInto(panel->row("mu")->lowEdit(), formatInput(cell.min * 0.9));
+    QVERIFY(!panel->model().input(mu).basis.valid());
+}
+
+void TestUi::switchingLanguageRetranslates() {
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-analysis"));
+    window_->showEntry(QStringLiteral("throw-analysis"));
+    const auto menus = window_->menuBar()->actions();
+    QVERIFY(menus.size() >= 4);
+    QCOMPARE(menus[0]->text(), QStringLiteral("&File"));
+    QVERIFY(fixture_->language().apply(QStringLiteral("zh_CN")));
+    QCoreApplication::processEvents();
+    QVERIFY2(menus[0]->text().contains(QStringLiteral("文件")), qPrintable(menus[0]->text()));
+    QVERIFY(menus[1]->text().contains(QStringLiteral("编辑")));
+    QVERIFY(menus[2]->text().contains(QStringLiteral("视图")));
+    QVERIFY(menus[3]->text().contains(QStringLiteral("帮助")));
+    const auto* group = window_->navigator()->topLevelItem(0);
+    QVERIFY2(group->text(0).contains(QStringLiteral("行人")), qPrintable(group->text(0)));
+    QVERIFY(panel->findChild<QLabel*>(QStringLiteral("title"))->text().contains(QString::fromStdString(panel->form().titleZh)));
+    QVERIFY(panel->status()->text().contains(QStringLiteral("当前")));
+    QVERIFY(window_->windowTitle().contains(QString::fromStdString(panel->form().titleZh)));
+    // Every form title in the navigator is Chinese.
+    for (const auto& form : forms()) {
+        QCOMPARE(formTitle(form).isEmpty(), false);
+        QVERIFY2(formTitle(form) != QString::fromUtf8(form.title) || form.titleZh.empty(), form.id.c_str());
+    }
+    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
+    QCoreApplication::processEvents();
+    QCOMPARE(menus[0]->text(), QStringLiteral("&File"));
+    QVERIFY(panel->status()->text().contains(QStringLiteral("Results are current")));
+}
+
+void TestUi::everyPanelEvaluatesItsDefaults() {
+    const QStringList entries = window_->navigator()->entries();
+    QVERIFY(entries.size() >= static_cast<int>(forms().size()));
+    for (const auto& form : forms()) {
+        const QString id = QString::fromStdString(form.id);
+        QVERIFY2(window_->showEntry(id), form.id.c_str());
+        auto* panel = qobject_cast<FormPanel*>(window_->currentPanel());
+        QVERIFY(panel);
+        QVERIFY2(panel->model().evaluation().ok(), qPrintable(id + QStringLiteral(": ") + panel->model().evaluationProblem()));
+        for (const QString& text : allLabelTexts(panel)) {
+            QVERIFY2(!text.contains(QStringLiteral("nan"), Qt::CaseInsensitive), qPrintable(id + text));
+        }
+        bool anyValue = false;
+        for (std::size_t o = 0; o < form.outputs.size(); ++o) {
+            anyValue = anyValue || panel->results()->valueLabel(static_cast<int>(o))->text() != missingValue();
+        }
+        QVERIFY2(anyValue, form.id.c_str());
+    }
+    for (const QString& id : entries) {
+        QVERIFY2(window_->showEntry(id), qPrintable(id));
+    }
+}
+
+void TestUi::panelsKeepTheirValues() {
+    FormPanel* a = window_->formPanel(QStringLiteral("throw-analysis"));
+    window_->showEntry(QStringLiteral("throw-analysis"));
+    typeInto(a->row("vc0")->valueEdit(), QStringLiteral("60"));
+    window_->showEntry(QStringLiteral("throw-searle"));
+    window_->navigator()->step(-1);
+    window_->showEntry(QStringLiteral("throw-analysis"));
+    QCOMPARE(window_->formPanel(QStringLiteral("throw-analysis")), a);
+    QCOMPARE(a->row("vc0")->valueEdit()->text(), QStringLiteral("60"));
+}
+
+void TestUi::chartsReceiveExpectedSeries() {
+    FormPanel* analysis = window_->formPanel(QStringLiteral("throw-analysis"));
+    window_->showEntry(QStringLiteral("throw-analysis"));
+    ChartTabs* tabs = analysis->charts();
+    QVERIFY(tabs->hasChart(ChartTabs::Kind::sweep));
+    QVERIFY(tabs->hasChart(ChartTabs::Kind::trajectory));
+    QVERIFY(tabs->hasChart(ChartTabs::Kind::grade));
+    QVERIFY(tabs->hasChart(ChartTabs::Kind::angle));
+
+    tabs->showChart(ChartTabs::Kind::trajectory);
+    TrajectoryChart* trajectory = tabs->trajectoryChart();
+    QVERIFY(trajectory);
+    QCOMPARE(trajectory->contactSeries()->count(), 2);
+    QVERIFY(trajectory->flightSeries()->count() > 20);
+    QCOMPARE(trajectory->slideSeries()->count(), 2);
+    // Fig. 2: s0 = 2 m, s1 = 9.90 m, rest at s_P = 16 m along the road.
+    QVERIFY(trajectory->flightSeries()->name().contains(QStringLiteral("9.90")));
+    QVERIFY(trajectory->slideSeries()->name().contains(QStringLiteral("4.11")));
+    const double alpha = std::atan(0.08);
+    QCOMPARE(qRound(trajectory->slideSeries()->at(1).x() / std::cos(alpha) * 100), 1600);
+
+    tabs->showChart(ChartTabs::Kind::grade);
+    FactorChart* grade = tabs->gradeChart();
+    QVERIFY(grade);
+    QCOMPARE(static_cast<std::size_t>(grade->allSeries().size()), frictionFamily().size() + 2);
+    QCOMPARE(grade->currentPoint()->count(), 1);
+    QCOMPARE(grade->currentPoint()->at(0).x(), 8.0);
+    QVERIFY(std::abs(grade->currentPoint()->at(0).y() - (0.6 + 0.08) / (0.6 * std::sqrt(1 + 0.0064))) < 1e-9);
+
+    tabs->showChart(ChartTabs::Kind::angle);
+    FactorChart* angle = tabs->angleChart();
+    QVERIFY(angle);
+    QCOMPARE(angle->criticalLine()->count(), 2);
+    // θ* = arctan(2μ/(1 − μ²)) = 61.93° for μ = 0.6, eq. (29).
+    QVERIFY(std::abs(angle->criticalLine()->at(0).x() - std::atan(1.2 / 0.64) * 180 / M_PI) < 1e-9);
+    QCOMPARE(angle->currentPoint()->at(0).x(), 16.0);
+
+    FormPanel* searle = window_->formPanel(QStringLiteral("throw-searle"));
+    window_->showEntry(QStringLiteral("throw-searle"));
+    searle->charts()->showChart(ChartTabs::Kind::sweep);
+    SweepChart* sweep = searle->charts()->sweepChart();
+    QVERIFY(sweep);
+    QCOMPARE(searle->form().inputs[static_cast<std::size_t>(sweep->selectedInput())].id, std::string("sp"));
+    const auto outputs = sweep->selectedOutputs();
+    QCOMPARE(outputs.size(), std::size_t(2));
+    QCOMPARE(searle->form().outputs[static_cast<std::size_t>(outputs[0])].id, std::string("vc0_min"));
+    QCOMPARE(searle->form().outputs[static_cast<std::size_t>(outputs[1])].id, std::string("vc0_max"));
+    QVERIFY(sweep->canvas()->curves()[0]->count() > 40);
+    QVERIFY(sweep->canvas()->curves()[1]->count() > 40);
+    QCOMPARE(sweep->canvas()->currentPoint()->count(), 1);
+    QCOMPARE(sweep->canvas()->currentPoint()->at(0).x(), 16.0);
+    // The min curve lies below the max curve everywhere.
+    for (int k = 0; k < sweep->canvas()->curves()[0]->count(); ++k) {
+        QVERIFY(sweep->canvas()->curves()[0]->at(k).y() <= sweep->canvas()->curves()[1]->at(k).y());
+    }
+    // Choosing another input redraws against it.
+    sweep->inputCombo()->setCurrentIndex(sweep->inputCombo()->findData(searle->form().inputIndex("mu")));
+    QCOMPARE(sweep->canvas()->currentPoint()->at(0).x(), 0.6);
+    // Every form has its result-against-input chart with data.
+    for (const auto& form : forms()) {
+        FormPanel* panel = window_->formPanel(QString::fromStdString(form.id));
+        window_->showEntry(QString::fromStdString(form.id));
+        panel->charts()->showChart(ChartTabs::Kind::sweep);
+        QVERIFY2(panel->charts()->sweepChart()->canvas()->curves()[0]->count() > 2, form.id.c_str());
+    }
+}
+
+void TestUi::chartsRedrawLive() {
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-analysis"));
+    window_->showEntry(QStringLiteral("throw-analysis"));
+    panel->charts()->showChart(ChartTabs::Kind::angle);
+    const double before = panel->charts()->angleChart()->criticalLine()->at(0).x();
+    typeInto(panel->row("mu")->valueEdit(), QStringLiteral("0.7"));
+    const double after = panel->charts()->angleChart()->criticalLine()->at(0).x();
+    QVERIFY(after > before);
+    typeInto(panel->row("mu")->valueEdit(), QStringLiteral("x"));
+    QCOMPARE(panel->charts()->angleChart()->currentPoint()->count(), 0);
+    panel->charts()->showChart(ChartTabs::Kind::sweep);
+    QCOMPARE(panel->charts()->sweepChart()->canvas()->curves()[0]->count(), 0);
+}
+
+void TestUi::twoSolutionsAreShown() {
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-flight"));
+    window_->showEntry(QStringLiteral("throw-flight"));
+    QVERIFY(panel->solutions());
+    const QString text = panel->solutions()->label()->text();
+    // Fig. 7: the flatter root θ = 16.03° is used; the steep one is shown too.
+    QVERIFY2(text.contains(QStringLiteral("16.03")), qPrintable(text));
+    QVERIFY(text.contains(QStringLiteral("used by the results")));
+    QVERIFY(text.contains(QStringLiteral("0.2873")));
+    QVERIFY(text.contains(QStringLiteral("3.39")));
+    FormPanel* quartic = window_->formPanel(QStringLiteral("throw-flight-searle"));
+    QVERIFY(quartic->solutions());
+    const QString roots = quartic->solutions()->label()->text();
+    // Fig. 8: the four real roots of the quartic, 0.4278 used.
+    for (const char* root : {"-2.1725", "-0.6802", "0.4278", "1.5602"}) {
+        QVERIFY2(roots.contains(QLatin1String(root)), qPrintable(roots));
+    }
+}
+
+void TestUi::zoomScalesTheFont() {
+    const qreal base = QApplication::font().pointSizeF();
+    window_->action(QStringLiteral("zoom-in"))->trigger();
+    QVERIFY(QApplication::font().pointSizeF() > base);
+    QVERIFY(fixture_->zoom().factor() > 1.0);
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-analysis"));
+    window_->showEntry(QStringLiteral("throw-analysis"));
+    QCoreApplication::processEvents();
+    QVERIFY(panel->row("mu")->valueEdit()->font().pointSizeF() > base);
+    window_->action(QStringLiteral("zoom-reset"))->trigger();
+    QCOMPARE(QApplication::font().pointSizeF(), base);
+    window_->action(QStringLiteral("zoom-out"))->trigger();
+    QVERIFY(QApplication::font().pointSizeF() < base);
+    fixture_->zoom().reset();
+}
+
+void TestUi::settingsStayInTheFixture() {
+    window_->showEntry(QStringLiteral("throw-searle"));
+    window_->saveSettings();
+    QSettings settings;
+    QVERIFY2(settings.fileName().startsWith(fixture_->settingsPath()), qPrintable(settings.fileName()));
+    QCOMPARE(settings.value(QStringLiteral("ui/lastEntry")).toString(), QStringLiteral("throw-searle"));
+    MainWindow second(fixture_->language(), fixture_->zoom());
+    second.restoreSettings();
+    QCOMPARE(second.currentEntry(), QStringLiteral("throw-searle"));
+}
+
+void TestUi::screenshotsAreWritten() {
+    QTemporaryDir dir;
+    QString error;
+    const QStringList files = renderScreenshots(*window_, dir.path(), &error);
+    QVERIFY2(!files.isEmpty(), qPrintable(error));
+    for (const auto& form : forms()) {
+        QVERIFY(QFile::exists(dir.filePath(QString::fromStdString(form.id) + QStringLiteral(".png"))));
+    }
+    for (const char* chart : {"chart-sweep.png", "chart-trajectory.png", "chart-grade-factor.png", "chart-angle-factor.png"}) {
+        QVERIFY2(QFile::exists(dir.filePath(QLatin1String(chart))), chart);
+    }
+    QImage image(dir.filePath(QStringLiteral("throw-analysis.png")));
+    QVERIFY(image.width() >= 1000);
+}
+
+QTEST_MAIN(TestUi)
+#include "test_ui.moc"
