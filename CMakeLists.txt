@@ -13,7 +13,7 @@ option(CRASHSPEED_BUILD_GUI "Build the Qt Widgets application" ON)
 option(CRASHSPEED_BUILD_TESTS "Build the test suite" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Test)
 if(CRASHSPEED_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts PrintSupport LinguistTools)
 endif()
@@ -23,6 +23,9 @@ include(cmake/Warnings.cmake)
 include(cmake/GitVersion.cmake)
 
 add_subdirectory(core)
+# Case files (QtCore) and the PDF report (QtGui): used by the GUI and the CLI.
+add_subdirectory(ui/casefile)
+add_subdirectory(ui/report)
 if(CRASHSPEED_BUILD_GUI)
   add_subdirectory(ui)
 endif()

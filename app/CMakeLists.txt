@@ -5,10 +5,11 @@ add_executable(crashspeed-cli
   cli_json.cpp cli_json.h
   cli_csv.cpp cli_csv.h
   cli_montecarlo.cpp cli_montecarlo.h
+  cli_case.cpp cli_case.h
 )
 add_dependencies(crashspeed-cli crashspeed_git_version)
 target_include_directories(crashspeed-cli PRIVATE ${CRASHSPEED_GENERATED_DIR})
-target_link_libraries(crashspeed-cli PRIVATE crashspeed_core crashspeed_warnings Qt6::Core)
+target_link_libraries(crashspeed-cli PRIVATE crashspeed_core crashspeed_report crashspeed_warnings Qt6::Core)
 
 if(CRASHSPEED_BUILD_GUI)
   add_executable(crashspeed WIN32 gui_main.cpp)

@@ -35,7 +35,7 @@ std::optional<casefile::ReadResult> openCase(const QString& path, bool jsonError
     if (jsonError) {
         QJsonObject error;
         error[QStringLiteral("code")] = QStringLiteral("invalid-case-file");
-        error[QStringLiteral("pointer")] = r.error.pointer.isEmpty() ? QJsonValue(QJsonValue::Null) : QJsonValue(r.error.pointer);
+        error[QStringLiteral("pointer")] = r.error.pointer;  // RFC 6901; "" is the whole document
         error[QStringLiteral("message")] = qs(oneLine(r.error.text().toStdString()));
         QJsonObject o;
         o[QStringLiteral("file")] = path;

@@ -1,4 +1,5 @@
 // crashspeed-cli: the headless command-line tool (INTERFACE.md "crashspeed-cli").
+#include "cli_case.h"
 #include "cli_commands.h"
 
 #include "git_version.h"
@@ -22,6 +23,9 @@ const char* const kOverview =
     "  tables                                 Annex B tables B.1-B.5, as JSON\n"
     "  eval FORM [NAME=VALUE ...]             one evaluation, JSON on stdout\n"
     "  batch FORM [--in F.csv] [--out F.csv]  CSV in (stdin), CSV out (stdout)\n"
+    "  case CASE.json                         every calculation of a case file, as JSON\n"
+    "  report CASE.json -o OUT.pdf [--lang en|zh_CN]\n"
+    "                                         the speed identification report (PDF)\n"
     "  help [COMMAND]                         this text, or a command's options\n"
     "\n"
     "Values: a C-locale number (0.6, -3, 1e3), a range LO..HI (the nominal value\n"
@@ -84,6 +88,10 @@ int commandLineError(const QString& command, const QString& problem) {
 
 int runCommand(const QString& program, const QString& command, const QStringList& rest,
                bool helpOnly) {
+    if (command == QLatin1String("case") || command == QLatin1String("report")) {
+        const QStringList arguments = helpOnly ? QStringList{QStringLiteral("--help")} : rest;
+        return command == QLatin1String("case") ? runCaseCommand(arguments) : runReportCommand(arguments);
+    }
     QCommandLineParser parser;
     QStringList args{program, command};
     args += rest;
@@ -133,7 +141,7 @@ int runCommand(const QString& program, const QString& command, const QStringList
                                             QStringLiteral("F.csv")));
     } else {
         printError("unknown command \"" + command.left(40).toStdString() +
-                   "\": the commands are list, tables, eval, batch (see crashspeed-cli --help)");
+                   "\": the commands are list, tables, eval, batch, case, report (see crashspeed-cli --help)");
         return kExitUsage;
     }
     if (helpOnly) {
@@ -221,7 +229,7 @@ int runCommand(const QString& program, const QString& command, const QStringList
 } // namespace
 
 int main(int argc, char* argv[]) {
-    QCoreApplication app(argc, argv);
+    const auto app = makeCliApplication(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("crashspeed-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(CRASHSPEED_VERSION));
 
@@ -234,7 +242,7 @@ int main(int argc, char* argv[]) {
                                      QStringLiteral("Show the version and the git commit."));
     parser.addOption(version);
     parser.addPositionalArgument(QStringLiteral("command"),
-                                 QStringLiteral("list, tables, eval, batch or help."),
+                                 QStringLiteral("list, tables, eval, batch, case, report or help."),
                                  QStringLiteral("COMMAND [ARGS ...]"));
     if (!parser.parse(args)) {
         return commandLineError(QString(), parser.errorText());

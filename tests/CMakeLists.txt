@@ -45,13 +45,18 @@ if(CRASHSPEED_BUILD_GUI)
   # Benchmarks: built, not registered with CTest (they print figures and
   # assert nothing). bench_bare_window is the start-up reference: a bare Qt
   # Widgets window with one chart.
-  add_executable(bench_bare_window bench_bare_window.cpp)
+  add_executable(bench_bare_window bench/bench_bare_window.cpp)
   target_link_libraries(bench_bare_window PRIVATE crashspeed_warnings Qt6::Widgets Qt6::Charts)
-  add_executable(bench_ui bench_ui.cpp)
+  add_executable(bench_ui bench/bench_ui.cpp)
   set_target_properties(bench_ui PROPERTIES AUTOUIC OFF)
   target_link_libraries(bench_ui PRIVATE crashspeed_ui crashspeed_core crashspeed_warnings Qt6::Test)
   add_dependencies(bench_ui bench_bare_window crashspeed)
   target_compile_definitions(bench_ui PRIVATE
     CRASHSPEED_GUI="$<TARGET_FILE:crashspeed>"
     CRASHSPEED_BARE_WINDOW="$<TARGET_FILE:bench_bare_window>")
+endif()
+
+# libFuzzer targets (clang only): the fuzz preset sets CRASHSPEED_FUZZ=ON.
+if(CRASHSPEED_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -498,7 +498,7 @@ void TestCaseFile::hostileSizes() {
     many.calculations.assign(limits::kMaxCalculations + 1, newCalculation(*findForm("gbt-vault")));
     QJsonObject o = fileObject(Case{});
     QJsonArray calcs;
-    const QJsonObject one = fileObject(many.calculations.size() ? Case{{}, {many.calculations[0]}, {}} : Case{})[QStringLiteral("calculations")].toArray()[0].toObject();
+    const QJsonObject one = fileObject(Case{{}, {many.calculations[0]}, {}})[QStringLiteral("calculations")].toArray()[0].toObject();
     for (int i = 0; i <= limits::kMaxCalculations; ++i) {
         calcs.append(one);
     }
@@ -563,50 +563,46 @@ void TestCaseFile::saveIsAtomic() {
     const QString path = dir.filePath(QStringLiteral("case.json"));
     Case c = fullCase();
     QVERIFY(saveCase(c, path, fixedWriter()).ok);
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    const QByteArray before = f.readAll();
-    f.close();
-
-    // The folder becomes unwritable: the save fails, says why, the old file stays.
-    QVERIFY(QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::ExeOwner));
-    if (::geteuid() == 0) {
-        // root ignores permissions: use a path under a regular file instead.
-        QVERIFY(QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner));
-    }
+    const auto contents = [&] {
+        QFile f(path);
+        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    };
+    const QByteArray before = contents();
+    QVERIFY(!before.isEmpty());
     c.metadata.caseNumber = QStringLiteral("changed");
-    const QString target = ::geteuid() == 0 ? path : path;
-    SaveResult s = saveCase(c, target, fixedWriter());
+
+    // An unwritable folder (not for root, who may write anyway): the save
+    // fails, says why, and the old file is intact.
     if (::geteuid() != 0) {
-        QVERIFY(!s.ok);
-        QVERIFY2(s.error.contains(QStringLiteral("cannot save")) && s.error.size() > 20, qPrintable(s.error));
+        QVERIFY(QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::ExeOwner));
+        const SaveResult s = saveCase(c, path, fixedWriter());
         QVERIFY(QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner));
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        QCOMPARE(f.readAll(), before);
-        f.close();
+        QVERIFY(!s.ok);
+        QVERIFY2(s.error.contains(QStringLiteral("cannot save")) && s.error.contains(path), qPrintable(s.error));
+        QCOMPARE(contents(), before);
     }
-    // A folder that cannot exist (under a regular file): fails for every user.
-    const QString impossible = path + QStringLiteral("/sub/case.json");
-    s = saveCase(c, impossible, fixedWriter());
+    // A folder that cannot exist (under a regular file) fails for every user.
+    SaveResult s = saveCase(c, path + QStringLiteral("/sub/case.json"), fixedWriter());
     QVERIFY(!s.ok);
     QVERIFY2(s.error.contains(QStringLiteral("cannot save")), qPrintable(s.error));
-    // The target is a directory: the directory and the old file are untouched.
+    QCOMPARE(contents(), before);
+    // The target is a folder: refused, the folder untouched.
     QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("adir")));
     s = saveCase(c, dir.filePath(QStringLiteral("adir")), fixedWriter());
     QVERIFY(!s.ok);
     QVERIFY(QFileInfo(dir.filePath(QStringLiteral("adir"))).isDir());
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    if (::geteuid() == 0) {
-        // root: the permission test above saved the change; check it is complete.
-        const ReadResult r = readCase(f.readAll());
-        QVERIFY(r.ok());
-    } else {
-        QCOMPARE(f.readAll(), before);
-    }
-    f.close();
+    // An invalid case is not written at all.
+    Case bad = c;
+    bad.calculations[0].inputs[0].value = std::numeric_limits<double>::infinity();
+    QVERIFY(!saveCase(bad, path, fixedWriter()).ok);
+    QCOMPARE(contents(), before);
     // No temporary files are left behind.
-    const QStringList left = QDir(dir.path()).entryList(QDir::Files | QDir::Hidden);
-    QCOMPARE(left, QStringList{QStringLiteral("case.json")});
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("case.json")});
+    // And a good save replaces the file completely.
+    QVERIFY(saveCase(c, path, fixedWriter()).ok);
+    const ReadResult r = readCase(contents());
+    QVERIFY(r.ok());
+    QCOMPARE(r.value->metadata.caseNumber, QStringLiteral("changed"));
 }
 
 void TestCaseFile::recoveryFiles() {

@@ -7,6 +7,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QFile>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -963,6 +964,53 @@ private slots:
         const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
         QCOMPARE(r.code, 0);
         QCOMPARE(r.out.count('\n'), qsizetype{20001});
+    }
+
+    // ---- case and report --------------------------------------------------------
+
+    void caseCommand() {
+        const QString examples = QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/");
+        const Run r = run({QStringLiteral("case"), examples + QStringLiteral("batista-fig2.json")});
+        QCOMPARE(r.code, 0);
+        const QJsonObject doc = jsonObject(r.out);
+        QCOMPARE(doc.value(QStringLiteral("format")).toString(), QStringLiteral("crashspeed-case"));
+        const QJsonArray calculations = doc.value(QStringLiteral("calculations")).toArray();
+        QVERIFY(!calculations.isEmpty());
+        // The Fig. 2 case: the analysis form's total throw distance is 16.00 m (paper).
+        bool found = false;
+        for (const auto& c : calculations) {
+            const QJsonObject calc = c.toObject();
+            if (calc.value(QStringLiteral("form")).toString() == QLatin1String("throw-analysis")) {
+                const double sp = calc.value(QStringLiteral("outputs")).toObject().value(QStringLiteral("sp")).toObject().value(QStringLiteral("value")).toDouble();
+                QVERIFY(std::abs(sp - 16.00) <= 0.005);
+                found = true;
+            }
+        }
+        QVERIFY(found);
+        // A damaged file: exit 2, one sentence on stderr.
+        QTemporaryDir dir;
+        QFile bad(dir.filePath(QStringLiteral("bad.json")));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("{\"format\": \"crashspeed-case\", \"version\": 1, \"calculations\": [");
+        bad.close();
+        const Run broken = run({QStringLiteral("case"), bad.fileName()});
+        QCOMPARE(broken.code, 2);
+        QCOMPARE(broken.err.count('\n'), qsizetype{1});
+        QCOMPARE(run({QStringLiteral("case"), dir.filePath(QStringLiteral("missing.json"))}).code, 2);
+    }
+
+    void reportCommand() {
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+        const Run r = run({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
+                           QStringLiteral("-o"), pdf, QStringLiteral("--lang"), QStringLiteral("zh_CN")});
+        QCOMPARE(r.code, 0);
+        QFile file(pdf);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY(file.read(5) == "%PDF-");
+        QCOMPARE(run({QStringLiteral("report"), QStringLiteral("nope.json"), QStringLiteral("-o"), pdf}).code, 2);
+        QCOMPARE(run({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
+                      QStringLiteral("-o"), pdf, QStringLiteral("--lang"), QStringLiteral("fr")}).code, 2);
     }
 
     // ---- eval --mc -------------------------------------------------------------

@@ -269,48 +269,82 @@ void TestUi::undoWithinField() {
 }
 
 void TestUi::annexPickerFillsRange() {
-    // Any form with an Annex B input: the throw forms' μ takes Table B.4.
-    FormPanel* panel = window_->formPanel(QStringLiteral("throw-analysis"));
-    const int mu = panel->form().inputIndex("mu");
-    const AnnexTable* table = findAnnexTable(panel->form().inputs[static_cast<std::size_t>(mu)].annexTable);
-    if (table == nullptr || table->rows.empty()) {
-        QSKIP("the Annex B data is not in the core yet");
-    }
-    window_->showEntry(QStringLiteral("throw-analysis"));
-    // The first cell holding a range (else a value).
-    int row = -1, column = -1;
-    for (std::size_t r = 0; r < table->rows.size() && row < 0; ++r) {
-        for (std::size_t c = 0; c < table->rows[r].cells.size(); ++c) {
-            const auto& cell = table->rows[r].cells[c];
-            if (cell && cell->min < cell->max && cell->min > 0 && cell->max <= 3) {
-                row = static_cast<int>(r);
-                column = static_cast<int>(c);
-                break;
+    // The first coefficient input whose Annex B table has a cell holding a
+    // range (φ of the GB/T forms, Table B.1).
+    const FormSpec* form = nullptr;
+    const AnnexTable* table = nullptr;
+    int input = -1, row = -1, column = -1;
+    for (const auto& f : forms()) {
+        for (std::size_t i = 0; i < f.inputs.size() && form == nullptr; ++i) {
+            const AnnexTable* t = findAnnexTable(f.inputs[i].annexTable);
+            for (std::size_t r = 0; t != nullptr && r < t->rows.size() && form == nullptr; ++r) {
+                for (std::size_t c = 0; c < t->rows[r].cells.size(); ++c) {
+                    const auto& cell = t->rows[r].cells[c];
+                    if (cell && cell->min < cell->max && f.inputs[i].contains(cell->min) && f.inputs[i].contains(cell->max)) {
+                        form = &f;
+                        table = t;
+                        input = static_cast<int>(i);
+                        row = static_cast<int>(r);
+                        column = static_cast<int>(c);
+                        break;
+                    }
+                }
             }
         }
     }
-    QVERIFY(row >= 0);
+    if (form == nullptr) {
+        QSKIP("no Annex B table with a range in the core yet");
+    }
+    const QString id = QString::fromStdString(form->id);
+    FormPanel* panel = window_->formPanel(id);
+    window_->showEntry(id);
+    InputRow* inputRow = panel->row(input);
+    QVERIFY(inputRow->annexButton());
     fixture_->expectDialog([row, column](QDialog* dialog) {
         auto* picker = qobject_cast<AnnexPicker*>(dialog);
         QVERIFY(picker);
         QVERIFY(picker->selectCell(row, column));
         picker->accept();
     });
-    QTest::mouseClick(panel->row("mu")->annexButton(), Qt::LeftButton);
+    QTest::mouseClick(inputRow->annexButton(), Qt::LeftButton);
     QTRY_VERIFY(fixture_->dialogHandled());
     const auto& cell = *table->rows[static_cast<std::size_t>(row)].cells[static_cast<std::size_t>(column)];
-    const InputState& state = panel->model().input(mu);
+    const InputState& state = panel->model().input(input);
     QVERIFY(state.ranged);
     QCOMPARE(*state.value.lo, cell.min);
     QCOMPARE(*state.value.hi, cell.max);
     QVERIFY(state.basis.valid());
     QCOMPARE(state.basis.table, table->id);
-    QCOMPARE(panel->row("mu")->lowEdit()->text(), formatInput(cell.min));
+    QCOMPARE(inputRow->lowEdit()->text(), formatInput(cell.min));
+    QCOMPARE(inputRow->highEdit()->text(), formatInput(cell.max));
+    QVERIFY(panel->model().evaluation().ok());
     QVERIFY(panel->model().evaluation().result.hasBands());
     QVERIFY(panel->resultsText().contains(QStringLiteral("Table ") + QString::fromStdString(table->id)));
+    // The undo of the field takes the picked value back.
+    inputRow->lowEdit()->setFocus();
+    QTest::keySequence(inputRow->lowEdit(), QKeySequence::Undo);
+    QVERIFY(inputRow->lowEdit()->text() != formatInput(cell.min));
     // Editing the value away from the cell drops the basis.
-    typeInto(panel->row("mu")->lowEdit(), formatInput(cell.min * 0.9));
-    QVERIFY(!panel->model().input(mu).basis.valid());
+    typeInto(inputRow->lowEdit(), formatInput(cell.min * 0.9));
+    QVERIFY(!panel->model().input(input).basis.valid());
+    // The pedestrian μ takes Table B.4 (single values): a value, no range.
+    FormPanel* throwPanel = window_->formPanel(QStringLiteral("throw-analysis"));
+    const AnnexTable* b4 = findAnnexTable("B.4");
+    if (b4 != nullptr && !b4->rows.empty() && b4->rows.front().cells.front()) {
+        window_->showEntry(QStringLiteral("throw-analysis"));
+        fixture_->expectDialog([](QDialog* dialog) {
+            auto* picker = qobject_cast<AnnexPicker*>(dialog);
+            QVERIFY(picker);
+            QVERIFY(picker->selectCell(0, 0));
+            picker->accept();
+        });
+        QTest::mouseClick(throwPanel->row("mu")->annexButton(), Qt::LeftButton);
+        QTRY_VERIFY(fixture_->dialogHandled());
+        const InputState& mu = throwPanel->model().input(throwPanel->form().inputIndex("mu"));
+        QCOMPARE(mu.value.value, b4->rows.front().cells.front()->min);
+        QVERIFY(mu.basis.valid());
+        QVERIFY(throwPanel->findChild<QLabel*>(QStringLiteral("name-mu"))->text().contains(QStringLiteral("B.4")));
+    }
 }
 
 void TestUi::switchingLanguageRetranslates() {

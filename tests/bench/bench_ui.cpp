@@ -1,0 +1,170 @@
+// Benchmark of the desktop application (prints figures, asserts nothing; not
+// registered with CTest). Run offscreen:
+//   QT_QPA_PLATFORM=offscreen build/dev/tests/bench_ui
+// 1. Keystroke latency: from a key press in a panel's main input to updated
+//    results and charts (painted), for every panel; the heaviest panel's
+//    median and 99th percentile. Targets: median <= 2 ms, p99 <= 8 ms.
+// 2. Start-up: crashspeed --quit-when-shown against a bare Qt Widgets window
+//    with one chart, in the same run; the ratio of the medians (target <= 1.3).
+#include "app_setup.h"
+#include "charts/chart_tabs.h"
+#include "form_panel.h"
+#include "input_row.h"
+#include "language.h"
+#include "main_window.h"
+#include "registry.h"
+#include "zoom.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QProcess>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+namespace {
+
+struct Stats {
+    double median = 0;
+    double p99 = 0;
+    double max = 0;
+};
+
+Stats stats(std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    Stats s;
+    if (ms.empty()) {
+        return s;
+    }
+    s.median = ms[ms.size() / 2];
+    s.p99 = ms[std::min(ms.size() - 1, static_cast<std::size_t>(static_cast<double>(ms.size()) * 0.99))];
+    s.max = ms.back();
+    return s;
+}
+
+// Types a digit and erases it, again and again, in the panel's main input
+// (so that the value stays valid), timing each key to the painted window.
+std::vector<double> keystrokes(crashspeed::ui::MainWindow& window, crashspeed::ui::FormPanel* panel,
+                               int count) {
+    const auto& form = panel->form();
+    int input = form.inputIndex(form.mainInput);
+    if (input < 0 || panel->row(input)->valueEdit() == nullptr) {
+        input = 0;
+    }
+    QLineEdit* edit = panel->row(input)->valueEdit();
+    if (edit == nullptr) {
+        return {};
+    }
+    edit->setFocus();
+    edit->end(false);
+    if (!edit->text().contains(QLatin1Char('.'))) {
+        QTest::keyClick(edit, Qt::Key_Period);  // digits then change the value a little
+    }
+    QApplication::processEvents();
+    std::vector<double> ms;
+    ms.reserve(static_cast<std::size_t>(count));
+    QElapsedTimer timer;
+    for (int k = 0; k < count; ++k) {
+        const bool type = k % 2 == 0;
+        timer.start();
+        if (type) {
+            QTest::keyClick(edit, static_cast<Qt::Key>(Qt::Key_1 + (k / 2) % 9));
+        } else {
+            QTest::keyClick(edit, Qt::Key_Backspace);
+        }
+        window.repaint();  // the results and the visible chart, painted
+        QApplication::processEvents();
+        ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+    }
+    return ms;
+}
+
+std::vector<double> startups(const QString& program, const QStringList& args, int runs, const QString& config) {
+    std::vector<double> ms;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), config);  // never the user's settings
+    for (int k = 0; k < runs; ++k) {
+        QProcess process;
+        process.setProcessEnvironment(env);
+        QElapsedTimer timer;
+        timer.start();
+        process.start(program, args);
+        if (!process.waitForFinished(30000) || process.exitCode() != 0) {
+            std::fprintf(stderr, "bench_ui: %s failed\n", qPrintable(program));
+            return {};
+        }
+        ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+    }
+    return ms;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QTemporaryDir config;
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, config.path());
+    QCoreApplication::setOrganizationName(QStringLiteral("CrashSpeedBench"));
+    QCoreApplication::setApplicationName(QStringLiteral("CrashSpeedBench"));
+    const int keys = argc > 1 ? std::max(20, QString::fromLocal8Bit(argv[1]).toInt()) : 400;
+
+    crashspeed::ui::Language language;
+    language.apply(QStringLiteral("zh_CN"));
+    crashspeed::ui::Zoom zoom;
+    crashspeed::ui::MainWindow window(language, zoom);
+    window.resize(1440, 900);
+    window.show();
+    QApplication::processEvents();
+
+    std::printf("Keystroke to updated results and charts (ms), %d keys per panel, default chart tab:\n", keys);
+    std::printf("  %-28s %8s %8s %8s\n", "panel", "median", "p99", "max");
+    QString heaviest;
+    Stats worst;
+    for (const auto& form : crashspeed::forms()) {
+        const QString id = QString::fromStdString(form.id);
+        window.showEntry(id);
+        auto* panel = window.formPanel(id);
+        QApplication::processEvents();
+        const Stats s = stats(keystrokes(window, panel, keys));
+        std::printf("  %-28s %8.3f %8.3f %8.3f\n", form.id.c_str(), s.median, s.p99, s.max);
+        if (s.median > worst.median) {
+            worst = s;
+            heaviest = id;
+        }
+    }
+    std::printf("Heaviest panel %s: median %.3f ms (target <= 2), p99 %.3f ms (target <= 8)\n\n",
+                qPrintable(heaviest), worst.median, worst.p99);
+
+    // Every chart of the heaviest throw panel, each as the visible tab.
+    auto* panel = window.formPanel(QStringLiteral("throw-analysis"));
+    window.showEntry(QStringLiteral("throw-analysis"));
+    using Kind = crashspeed::ui::ChartTabs::Kind;
+    for (Kind kind : {Kind::sweep, Kind::trajectory, Kind::grade, Kind::angle}) {
+        panel->charts()->showChart(kind);
+        QApplication::processEvents();
+        const Stats s = stats(keystrokes(window, panel, keys));
+        std::printf("throw-analysis, %-14s tab: median %.3f ms, p99 %.3f ms\n",
+                    qPrintable(crashspeed::ui::ChartTabs::kindName(kind)), s.median, s.p99);
+    }
+    window.hide();
+
+    const int runs = 10;
+    QTemporaryDir childConfig;
+    const Stats bare = stats(startups(QStringLiteral(CRASHSPEED_BARE_WINDOW), {}, runs, childConfig.path()));
+    const Stats en = stats(startups(QStringLiteral(CRASHSPEED_GUI), {QStringLiteral("--quit-when-shown"), QStringLiteral("--lang"), QStringLiteral("en")}, runs, childConfig.path()));
+    const Stats zh = stats(startups(QStringLiteral(CRASHSPEED_GUI), {QStringLiteral("--quit-when-shown"), QStringLiteral("--lang"), QStringLiteral("zh_CN")}, runs, childConfig.path()));
+    std::printf("\nStart-up to the shown window (ms, median of %d, offscreen):\n", runs);
+    std::printf("  bare Qt Widgets window with one chart  %8.1f\n", bare.median);
+    std::printf("  crashspeed --lang en                   %8.1f  ratio %.2f (target <= 1.3)\n", en.median,
+                bare.median > 0 ? en.median / bare.median : 0.0);
+    std::printf("  crashspeed --lang zh_CN                %8.1f  ratio %.2f (target <= 1.3)\n", zh.median,
+                bare.median > 0 ? zh.median / bare.median : 0.0);
+    return 0;
+}

@@ -1,0 +1,14 @@
+# crashspeed_casefile: the case model and its JSON file format (QtCore only).
+add_library(crashspeed_casefile STATIC
+  case_model.cpp case_model.h
+  case_json.cpp case_json.h json_text.cpp
+  case_io.cpp case_io.h
+  case_eval.cpp case_eval.h
+  case_text.cpp case_text.h
+  case_export.cpp case_export.h
+)
+add_dependencies(crashspeed_casefile crashspeed_git_version)
+target_link_libraries(crashspeed_casefile PUBLIC crashspeed_core Qt6::Core PRIVATE crashspeed_warnings)
+target_include_directories(crashspeed_casefile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                               PRIVATE ${CRASHSPEED_GENERATED_DIR})
+target_compile_definitions(crashspeed_casefile PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)

@@ -1,0 +1,40 @@
+// Recomputing a case's results from its inputs, through the core.
+#pragma once
+
+#include "case_model.h"
+
+#include "band.h"
+#include "form.h"
+
+#include <QStringList>
+
+#include <vector>
+
+namespace crashspeed::casefile {
+
+struct CalculationOutcome {
+    const FormSpec* form = nullptr;  // null: unknown form (never for a validated case)
+    std::vector<InputValue> values;  // in the form's input order
+    BandedResult result;             // result.nominal.error set when it failed
+    bool ok() const { return form != nullptr && result.nominal.ok(); }
+};
+
+// The core's input values of a calculation (choices as indices). Inputs that
+// are missing or unknown take the form's defaults (never for a validated case).
+std::vector<InputValue> inputValues(const Calculation& calculation, const FormSpec& form);
+
+// Evaluates one calculation (with bands when an input is a range).
+CalculationOutcome evaluateCalculation(const Calculation& calculation, bool wantSteps = false);
+std::vector<CalculationOutcome> evaluateCase(const Case& c, bool wantSteps = false);
+
+// The results to record in a file.
+RecordedResults recordResults(const CalculationOutcome& outcome, const QString& version,
+                              const QString& commit);
+
+// Differences between the recorded and today's results of calculation
+// `index` (0-based), one sentence each. Values agree when they differ by at
+// most 1e-9 relative (1e-12 absolute near zero).
+QStringList compareWithRecorded(const Calculation& calculation, int index,
+                                const CalculationOutcome& today);
+
+} // namespace crashspeed::casefile

@@ -1,0 +1,188 @@
+// The case model: a forensic case's metadata, its calculations (form, inputs,
+// the basis of every input) and its attachments, as plain values (no QObject),
+// so that the GUI can copy, compare and undo edits of it.
+#pragma once
+
+#include <QByteArray>
+#include <QDate>
+#include <QDateTime>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace crashspeed {
+struct FormSpec;
+}
+
+namespace crashspeed::casefile {
+
+inline constexpr const char* kFormatName = "crashspeed-case";
+inline constexpr int kFormatVersion = 1;
+
+// The limits a case file must respect (docs/case-format.md "Limits"). Opening
+// refuses a file beyond any of them; saving refuses a case beyond them.
+namespace limits {
+inline constexpr qint64 kMaxFileBytes = 32LL * 1024 * 1024;        // the whole file
+inline constexpr int kMaxDepth = 16;                                  // nesting of [ and {
+inline constexpr int kMaxShortText = 500;                             // names, numbers, labels (characters)
+inline constexpr int kMaxLongText = 100000;                           // summary, notes, opinion (characters)
+inline constexpr int kMaxCalculations = 100;
+inline constexpr int kMaxExaminers = 20;
+inline constexpr int kMaxAttachments = 32;
+inline constexpr qint64 kMaxAttachmentBytes = 16LL * 1024 * 1024;  // one attachment, decoded
+} // namespace limits
+
+// Where the value of an input comes from (取值依据).
+struct Basis {
+    enum class Kind { None, Text, Annex, Measured };
+    Kind kind = Kind::None;
+    QString text;     // Text: the basis itself; Measured: the note (may be empty)
+    QString table;    // Annex: "B.1" … "B.5"
+    int row = -1;     // Annex: 0-based row of the table (as `crashspeed-cli tables` lists them)
+    int column = -1;  // Annex: 0-based column
+
+    static Basis none() { return {}; }
+    static Basis fromText(QString text) { return {Kind::Text, std::move(text), {}, -1, -1}; }
+    static Basis measured(QString note) { return {Kind::Measured, std::move(note), {}, -1, -1}; }
+    static Basis annex(QString table, int row, int column) {
+        return {Kind::Annex, {}, std::move(table), row, column};
+    }
+    friend bool operator==(const Basis&, const Basis&) = default;
+};
+
+// One input of a calculation: a number, a range LO..HI or a choice, with its basis.
+struct InputEntry {
+    enum class Kind { Value, Range, Choice };
+    QString parameter;  // parameter id (INTERFACE.md)
+    Kind kind = Kind::Value;
+    double value = 0;   // Kind::Value (display units, INTERFACE.md "Units")
+    double min = 0;     // Kind::Range
+    double max = 0;     // Kind::Range
+    QString choice;     // Kind::Choice: the choice id, e.g. "a2"
+    Basis basis;
+
+    static InputEntry number(QString parameter, double value, Basis basis = {}) {
+        InputEntry e;
+        e.parameter = std::move(parameter);
+        e.value = value;
+        e.basis = std::move(basis);
+        return e;
+    }
+    static InputEntry range(QString parameter, double lo, double hi, Basis basis = {}) {
+        InputEntry e;
+        e.parameter = std::move(parameter);
+        e.kind = Kind::Range;
+        e.min = lo;
+        e.max = hi;
+        e.basis = std::move(basis);
+        return e;
+    }
+    static InputEntry choiceOf(QString parameter, QString choice, Basis basis = {}) {
+        InputEntry e;
+        e.parameter = std::move(parameter);
+        e.kind = Kind::Choice;
+        e.choice = std::move(choice);
+        e.basis = std::move(basis);
+        return e;
+    }
+    friend bool operator==(const InputEntry&, const InputEntry&) = default;
+};
+
+// The results a file says it showed when it was saved (informational: results
+// are always recomputed from the inputs; opening warns when they differ).
+struct RecordedOutput {
+    QString id;
+    std::optional<double> value;  // nullopt: undefined (null)
+    std::optional<double> min;    // present when the calculation had bands
+    std::optional<double> max;
+    friend bool operator==(const RecordedOutput&, const RecordedOutput&) = default;
+};
+
+struct RecordedResults {
+    QString version;  // CrashSpeed version that computed them
+    QString commit;
+    std::vector<RecordedOutput> outputs;  // empty when the calculation failed
+    QString errorCode;                    // non-empty when the calculation failed
+    QString errorMessage;
+    friend bool operator==(const RecordedResults&, const RecordedResults&) = default;
+};
+
+struct Calculation {
+    QString formId;
+    QString label;  // the examiner's short title, e.g. "Car A, braking"; may be empty
+    QString notes;
+    std::vector<InputEntry> inputs;  // exactly one per input of the form, in the form's order
+    std::optional<RecordedResults> recorded;  // as read from a file; saving records fresh ones
+
+    const InputEntry* input(const QString& parameter) const;
+    InputEntry* input(const QString& parameter);
+    friend bool operator==(const Calculation&, const Calculation&) = default;
+};
+
+// A new calculation of the form with every input at its default and no basis.
+Calculation newCalculation(const FormSpec& form);
+
+struct Examiner {
+    QString name;         // 鉴定人
+    QString certificate;  // practising certificate number; may be empty
+    friend bool operator==(const Examiner&, const Examiner&) = default;
+};
+
+struct Metadata {
+    QString caseNumber;          // 案件编号 / 鉴定编号
+    QString commissioningParty;  // 委托方
+    QDate accepted;              // 受理时间; null when not given
+    QString institution;         // 鉴定机构
+    std::vector<Examiner> examiners;
+    QString summary;      // 简要案情
+    QString materials;    // 检材
+    QString vehicleData;  // 车辆相关技术参数
+    QString damage;       // 损坏状况
+    QString opinion;      // 鉴定意见
+    QString notes;        // free notes
+    friend bool operator==(const Metadata&, const Metadata&) = default;
+};
+
+struct Attachment {
+    enum class Role { SceneDiagram, Supplementary, Other };  // 道路交通事故现场图, 补充勘验信息, other
+    Role role = Role::Other;
+    QString name;         // a file name for display and export (no path)
+    QString mimeType;     // image/png, image/jpeg or text/plain (UTF-8)
+    QString description;
+    QByteArray data;
+    friend bool operator==(const Attachment&, const Attachment&) = default;
+};
+
+struct Case {
+    Metadata metadata;
+    std::vector<Calculation> calculations;
+    std::vector<Attachment> attachments;
+    friend bool operator==(const Case&, const Case&) = default;
+};
+
+// Who wrote a file (hash-irrelevant).
+struct WriterInfo {
+    QString software = QStringLiteral("CrashSpeed");
+    QString version;
+    QString commit;
+    QDateTime saved;  // UTC, whole seconds
+    friend bool operator==(const WriterInfo&, const WriterInfo&) = default;
+};
+// This build of CrashSpeed, saving now.
+WriterInfo currentWriter();
+// The version of this build (git_version.h).
+QString softwareVersion();
+QString softwareCommit();
+
+// What a recovery (autosave) file adds to a case file (hash-irrelevant).
+struct RecoveryInfo {
+    QString originalPath;  // the case file it recovers; empty for an unsaved case
+    friend bool operator==(const RecoveryInfo&, const RecoveryInfo&) = default;
+};
+
+// Stable ids of the enumerations, as written in the file.
+QString basisKindId(Basis::Kind kind);
+QString roleId(Attachment::Role role);
+
+} // namespace crashspeed::casefile

@@ -1,0 +1,192 @@
+#include "case_text.h"
+
+#include "case_json.h"
+
+#include "annex_b.h"
+
+#include <QCoreApplication>
+#include <QLocale>
+
+#include <cmath>
+
+namespace crashspeed::casefile {
+
+namespace {
+bool zh(Language lang) { return lang == Language::Chinese; }
+QString pick(Language lang, const char* en, const char* zhText) {
+    return QString::fromUtf8(zh(lang) ? zhText : en);
+}
+} // namespace
+
+std::optional<Language> languageFromCode(const QString& code) {
+    if (code == QLatin1String("en")) {
+        return Language::English;
+    }
+    if (code == QLatin1String("zh_CN") || code == QLatin1String("zh") || code == QLatin1String("zh-CN")) {
+        return Language::Chinese;
+    }
+    return std::nullopt;
+}
+
+QString coreText(const char* text, Language lang) {
+    if (text == nullptr || *text == '\0') {
+        return {};
+    }
+    return zh(lang) ? QCoreApplication::translate("core", text) : QString::fromUtf8(text);
+}
+
+QString formTitle(const FormSpec& form, Language lang) {
+    if (!zh(lang)) {
+        return QString::fromUtf8(form.title);
+    }
+    const QString translated = QCoreApplication::translate("core", form.title);
+    if (translated != QString::fromUtf8(form.title) || form.titleZh.empty()) {
+        return translated;
+    }
+    return QString::fromStdString(form.titleZh);
+}
+
+QString formReference(const FormSpec& form, Language lang) {
+    QString reference = QString::fromStdString(form.reference);
+    if (!zh(lang)) {
+        return reference;
+    }
+    // The references are fixed data; their few words are translated here.
+    reference.replace(QStringLiteral("Table A.1 row "), QStringLiteral("表 A.1 序号 "));
+    reference.replace(QStringLiteral("Table "), QStringLiteral("表 "));
+    reference.replace(QStringLiteral("Appendix A"), QStringLiteral("附录 A"));
+    reference.replace(QStringLiteral("Fig. "), QStringLiteral("图 "));
+    reference.replace(QStringLiteral("eqs. "), QStringLiteral("式 "));
+    reference.replace(QStringLiteral("eq. "), QStringLiteral("式 "));
+    return reference;
+}
+
+QString messageText(const Message& message, const FormSpec* form, Language lang) {
+    std::vector<std::string> args = message.args;
+    if (form != nullptr) {
+        for (auto& arg : args) {
+            if (const int i = form->inputIndex(arg); i >= 0) {
+                arg = form->inputs[static_cast<std::size_t>(i)].symbol;
+            } else if (const int o = form->outputIndex(arg); o >= 0) {
+                arg = form->outputs[static_cast<std::size_t>(o)].symbol;
+            }
+        }
+    }
+    const QString pattern = coreText(message.text, lang);
+    return QString::fromStdString(substitute(pattern.toStdString(), args));
+}
+
+QString erratumText(const Erratum& erratum, Language lang) {
+    return pick(lang, "%1 %2: printed %3; applied: %4", "%1 %2：原文 %3；本软件采用：%4")
+        .arg(QString::fromUtf8(erratum.id), coreText(erratum.where, lang), coreText(erratum.printed, lang),
+             coreText(erratum.applied, lang));
+}
+
+QString unitText(const std::string& unit) {
+    if (unit == "deg") {
+        return QStringLiteral("°");
+    }
+    return QString::fromStdString(unit);
+}
+
+QString exactNumber(double value) {
+    if (!std::isfinite(value)) {
+        return QStringLiteral("—");
+    }
+    return QString::fromLatin1(jsonNumber(value));
+}
+
+QString roundedResult(double value, const std::string& unit) {
+    if (!std::isfinite(value)) {
+        return QStringLiteral("—");
+    }
+    int decimals = 2;  // km/h, m, s, deg, %, m/s² (as the calculation panel)
+    if (unit == "kg") {
+        decimals = 0;
+    } else if (unit.empty()) {
+        decimals = (value != 0 && std::abs(value) < 0.1) ? 4 : 3;
+    }
+    double shown = value;
+    if (std::round(std::abs(shown) * std::pow(10.0, decimals)) == 0) {
+        shown = 0;  // never "-0.00"
+    }
+    return QLocale::c().toString(shown, 'f', decimals);
+}
+
+QString inputValueText(const InputEntry& entry, const InputSpec* spec, Language lang, bool withUnit) {
+    QString text;
+    switch (entry.kind) {
+    case InputEntry::Kind::Value: text = exactNumber(entry.value); break;
+    case InputEntry::Kind::Range: text = exactNumber(entry.min) + QStringLiteral("..") + exactNumber(entry.max); break;
+    case InputEntry::Kind::Choice: {
+        if (spec != nullptr) {
+            const int i = spec->choiceIndex(entry.choice.toStdString());
+            if (i >= 0) {
+                return entry.choice + QStringLiteral(" (") +
+                       coreText(spec->choices[static_cast<std::size_t>(i)].label, lang) + QLatin1Char(')');
+            }
+        }
+        return entry.choice;
+    }
+    }
+    if (withUnit && spec != nullptr && !spec->unit.empty()) {
+        text += QLatin1Char(' ') + unitText(spec->unit);
+    }
+    return text;
+}
+
+QString annexCellText(const QString& tableId, int row, int column, Language lang) {
+    const AnnexTable* table = findAnnexTable(tableId.toStdString());
+    if (table == nullptr || row < 0 || row >= static_cast<int>(table->rows.size()) || column < 0 ||
+        column >= static_cast<int>(table->rows[static_cast<std::size_t>(row)].cells.size())) {
+        return {};
+    }
+    const auto& cell = table->rows[static_cast<std::size_t>(row)].cells[static_cast<std::size_t>(column)];
+    if (!cell) {
+        return {};
+    }
+    QString text = exactNumber(cell->min);
+    if (cell->max != cell->min) {
+        text += QStringLiteral("–") + exactNumber(cell->max);
+    }
+    if (cell->approximate) {
+        text = pick(lang, "about ", "约 ") + text;
+    }
+    return text;
+}
+
+QString basisText(const Basis& basis, Language lang) {
+    switch (basis.kind) {
+    case Basis::Kind::None: return pick(lang, "not given", "未注明");
+    case Basis::Kind::Text: return basis.text;
+    case Basis::Kind::Measured:
+        return basis.text.isEmpty() ? pick(lang, "measured", "实测")
+                                    : pick(lang, "measured: %1", "实测：%1").arg(basis.text);
+    case Basis::Kind::Annex: {
+        const AnnexTable* table = findAnnexTable(basis.table.toStdString());
+        if (table == nullptr || basis.row < 0 || basis.row >= static_cast<int>(table->rows.size()) ||
+            basis.column < 0 || basis.column >= static_cast<int>(table->columns.size())) {
+            return pick(lang, "GB/T 33195-2016 Table %1", "GB/T 33195-2016 表 %1").arg(basis.table);
+        }
+        const AnnexRow& row = table->rows[static_cast<std::size_t>(basis.row)];
+        const AnnexColumn& column = table->columns[static_cast<std::size_t>(basis.column)];
+        QStringList where;
+        const auto add = [&](const std::string& en, const std::string& zhText) {
+            const std::string& s = zh(lang) ? zhText : en;
+            if (!s.empty()) {
+                where << QString::fromStdString(s);
+            }
+        };
+        add(row.group, row.groupZh);
+        add(row.label, row.labelZh);
+        add(column.label, column.labelZh);
+        const QString title = QString::fromStdString(zh(lang) ? table->titleZh : table->title);
+        return pick(lang, "GB/T 33195-2016 Table %1 (%2): %3: %4", "GB/T 33195-2016 表 %1（%2）：%3：%4")
+            .arg(basis.table, title, where.join(zh(lang) ? QStringLiteral("，") : QStringLiteral(", ")),
+                 annexCellText(basis.table, basis.row, basis.column, lang));
+    }
+    }
+    return {};
+}
+
+} // namespace crashspeed::casefile

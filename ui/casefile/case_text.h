@@ -1,0 +1,48 @@
+// Texts of a case in a chosen language (English or Simplified Chinese): core
+// texts, form titles, input values, bases, messages. Shared by the clipboard
+// summary, the CSV export and the report.
+#pragma once
+
+#include "case_model.h"
+
+#include "errata.h"
+#include "form.h"
+#include "message.h"
+
+#include <QString>
+
+#include <optional>
+#include <string>
+
+namespace crashspeed::casefile {
+
+enum class Language { English, Chinese };
+
+// "en" or "zh_CN" (also "zh", "zh-CN"); nullopt for anything else.
+std::optional<Language> languageFromCode(const QString& code);
+
+// A core text (CS_TR-marked, context "core"): the English text as is, or
+// QCoreApplication::translate("core", text) for Chinese (falls back to
+// English while the catalogue lacks it).
+QString coreText(const char* text, Language lang);
+QString formTitle(const FormSpec& form, Language lang);
+QString formReference(const FormSpec& form, Language lang);
+QString messageText(const Message& message, const FormSpec* form, Language lang);
+QString erratumText(const Erratum& erratum, Language lang);
+QString unitText(const std::string& unit);  // "deg" -> "°", "" -> ""
+
+// Numbers for people: inputs exactly as stored (shortest round-trip form);
+// results rounded as the calculation panel shows them (2 decimals; kg 0;
+// dimensionless 3 or 4).
+QString exactNumber(double value);
+QString roundedResult(double value, const std::string& unit);
+
+// "0.7", "0.65..0.75" (with unit when given), or the choice's label.
+QString inputValueText(const InputEntry& entry, const InputSpec* spec, Language lang,
+                       bool withUnit = true);
+// The basis as one sentence: "Table B.1 (…): concrete, new, dry, below 48 km/h: 0.80–1.00".
+QString basisText(const Basis& basis, Language lang);
+// The Annex B cell as "0.80–1.00" / "约 0.5"; empty when it does not exist.
+QString annexCellText(const QString& table, int row, int column, Language lang);
+
+} // namespace crashspeed::casefile

@@ -1,0 +1,32 @@
+// A chart of a calculation for the report: its speed result against the
+// form's main input, the other inputs held at their values, drawn with QPainter.
+#pragma once
+
+#include "case_eval.h"
+#include "case_text.h"
+
+#include <QImage>
+#include <QString>
+
+#include <vector>
+
+namespace crashspeed::report {
+
+struct ChartData {
+    int input = -1;                 // the swept input (form index)
+    std::vector<int> outputs;       // the curves (form output indices)
+    double lo = 0, hi = 0;          // the swept interval
+    std::vector<std::vector<std::pair<double, double>>> curves;  // one per output, defined points only
+    double currentX = 0;
+    std::vector<std::optional<double>> currentY;  // one per output
+    bool valid() const;
+};
+
+// The chart's data; invalid when the form has no numeric main input or the
+// calculation has no result.
+ChartData chartData(const casefile::CalculationOutcome& outcome, int samples = 80);
+
+// The chart drawn on an image of the given size (pixels), ready to embed.
+QImage drawChart(const ChartData& data, const FormSpec& form, casefile::Language lang, QSize size);
+
+} // namespace crashspeed::report

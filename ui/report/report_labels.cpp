@@ -1,0 +1,103 @@
+#include "report_labels.h"
+
+#include <cstring>
+
+namespace crashspeed::report {
+namespace {
+
+struct Label {
+    const char* key;
+    const char* en;
+    const char* zh;
+};
+
+// clang-format off
+const Label kLabels[] = {
+    {"title", "Vehicle speed identification report", "车速鉴定报告"},
+    {"subtitle", "Identification of the speed of vehicles involved in road traffic accidents (GB/T 33195-2016)", "道路交通事故车辆速度鉴定（GB/T 33195-2016）"},
+    {"caseNumber", "Case number", "案件编号"},
+    {"commissioningParty", "Commissioning party", "委托方"},
+    {"accepted", "Date of acceptance", "受理时间"},
+    {"institution", "Identification institution", "鉴定机构"},
+    {"examiners", "Examiners", "鉴定人"},
+    {"certificate", "certificate", "执业证号"},
+    {"materials", "Examination materials", "检材"},
+    {"summary", "Case summary", "简要案情"},
+    {"vehicleData", "Vehicle technical data", "车辆相关技术参数"},
+    {"damage", "Damage", "损坏状况"},
+    {"notes", "Notes", "备注"},
+    {"none", "—", "—"},
+    {"section.case", "1 Case information", "一、基本情况"},
+    {"section.process", "2 Identification process", "二、鉴定过程"},
+    {"section.basis", "3 Technical basis", "三、技术依据"},
+    {"section.opinion", "4 Identification opinion", "四、鉴定意见"},
+    {"section.signature", "5 Signatures", "五、签字盖章"},
+    {"section.attachments", "Attachments", "附件"},
+    {"section.integrity", "Verification data", "数据校验"},
+    {"processIntro", "The speeds were computed with the software named below from the inputs listed for each calculation; every input states its basis. Speeds are in km/h.", "以下各项计算均使用下列软件，根据所列参数进行；每一参数均注明取值依据。车速单位为千米/小时（km/h）。"},
+    {"software", "Software", "软件名称及版本"},
+    {"calculation", "Calculation %1", "计算 %1"},
+    {"form", "Typical accident form / model", "事故形态 / 计算模型"},
+    {"reference", "Reference", "依据"},
+    {"principle", "Calculation principle and formula", "计算原理及公式"},
+    {"formNotes", "Notes of the method", "方法说明"},
+    {"inputs", "Inputs", "使用参数"},
+    {"symbol", "Symbol", "符号"},
+    {"quantity", "Quantity", "参数名称"},
+    {"value", "Value", "取值"},
+    {"unit", "Unit", "单位"},
+    {"basis", "Basis", "取值依据"},
+    {"notUsed", "(not used by this form)", "（本形态未使用）"},
+    {"rangeNote", "A value written a..b is a range; the result is computed at its midpoint and the range of every result covers all combinations of the ranged inputs.", "取值写作 a..b 的为取值范围：结果按其中值计算，结果范围涵盖各取值范围的全部组合。"},
+    {"results", "Results", "计算结果"},
+    {"result", "Result", "结果"},
+    {"range", "Range (min – max)", "范围（最小 – 最大）"},
+    {"noResult", "No result: %1", "无计算结果：%1"},
+    {"warnings", "Warnings", "提示"},
+    {"errata", "Errata of the reference applied", "所依据文献的勘误"},
+    {"calcNotes", "Examiner's notes", "鉴定人说明"},
+    {"chart", "Figure %1: %2 against %3, the other inputs as above; the dot marks this calculation.", "图 %1：%2 随 %3 的变化（其余参数同上），圆点为本次计算。"},
+    {"technicalBasis1", "GB/T 33195-2016 Identification of the speed of vehicles involved in road traffic accidents", "GB/T 33195-2016《道路交通事故车辆速度鉴定》"},
+    {"technicalBasis2", "Batista, M. (2008): A simple throw model for frontal vehicle–pedestrian collisions", "Batista, M. (2008)：车辆与行人正面碰撞的简易抛射模型"},
+    {"opinionEmpty", "(to be completed by the examiners)", "（由鉴定人填写）"},
+    {"examinerSignature", "Examiner (signature)", "鉴定人（签字）"},
+    {"institutionSeal", "Identification institution (seal)", "鉴定机构（盖章）"},
+    {"date", "Date", "日期"},
+    {"attachment", "Attachment %1", "附件 %1"},
+    {"role.scene-diagram", "Accident scene diagram", "道路交通事故现场图"},
+    {"role.supplementary", "Supplementary survey data", "补充勘验信息数据"},
+    {"role.other", "Other material", "其他材料"},
+    {"noAttachments", "No attachments are recorded in the case.", "案件未附材料。"},
+    {"imageUnreadable", "(the image could not be decoded)", "（图像无法解码）"},
+    {"bytes", "%1 bytes, SHA-256 %2", "%1 字节，SHA-256 %2"},
+    {"hashIntro", "SHA-256 of the case's canonical content (docs/case-format.md). Reopen the case file in CrashSpeed, or run `crashspeed-cli case FILE`, and compare: the same value means that the inputs, bases, texts and attachments are those of this report, and the results are recomputed from them.", "案件规范化内容的 SHA-256 校验值（见 docs/case-format.md）。用 CrashSpeed 重新打开案件文件或运行 `crashspeed-cli case 文件` 并比对：校验值相同，即表明案件的参数、取值依据、文字和附件与本报告一致，计算结果由其重新算得。"},
+    {"generated", "Report generated", "报告生成时间"},
+    {"page", "Page %1 of %2", "第 %1 页 共 %2 页"},
+    {"header", "%1 %2 (commit %3)", "%1 %2（提交 %3）"},
+    {"caseShort", "Case %1", "案件 %1"},
+    {"endOfReport", "End of report", "报告结束"},
+};
+// clang-format on
+
+const Label* find(const char* key) {
+    for (const auto& l : kLabels) {
+        if (std::strcmp(l.key, key) == 0) {
+            return &l;
+        }
+    }
+    return nullptr;
+}
+
+} // namespace
+
+bool hasLabel(const char* key) { return find(key) != nullptr; }
+
+QString label(const char* key, casefile::Language lang) {
+    const Label* l = find(key);
+    if (l == nullptr) {
+        return QString::fromUtf8(key);
+    }
+    return QString::fromUtf8(lang == casefile::Language::Chinese ? l->zh : l->en);
+}
+
+} // namespace crashspeed::report
