@@ -14,6 +14,7 @@ add_library(crashspeed_core STATIC
   registry.cpp registry.h
   tr.h units.h
   value_parse.cpp value_parse.h
+  verification.cpp verification.h
 )
 target_include_directories(crashspeed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crashspeed_core PRIVATE crashspeed_warnings Eigen3::Eigen)
