@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     window.restoreSettings();
     QuitWhenShown quitWhenShown;
     if (parser.isSet(quitOption)) {
-        window.installEventFilter(&quitWhenShown);
+        app.installEventFilter(&quitWhenShown);  // the first widget painted
     }
     window.show();
     return QApplication::exec();

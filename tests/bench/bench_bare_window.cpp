@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     window.setCentralWidget(new QChartView(chart));
     window.resize(1280, 800);
     QuitOnPaint quit;
-    window.installEventFilter(&quit);
+    app.installEventFilter(&quit);  // the first widget painted, as crashspeed does
     window.show();
     return QApplication::exec();
 }

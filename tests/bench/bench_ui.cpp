@@ -49,8 +49,12 @@ Stats stats(std::vector<double> ms) {
 
 // Types a digit and erases it, again and again, in the panel's main input
 // (so that the value stays valid), timing each key to the painted window.
-std::vector<double> keystrokes(crashspeed::ui::MainWindow& window, crashspeed::ui::FormPanel* panel,
-                               int count) {
+struct Timings {
+    std::vector<double> update;   // key handled: evaluation, results and chart series updated
+    std::vector<double> painted;  // and the changed widgets repainted
+};
+
+Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
     const auto& form = panel->form();
     int input = form.inputIndex(form.mainInput);
     if (input < 0 || panel->row(input)->valueEdit() == nullptr) {
@@ -66,8 +70,7 @@ std::vector<double> keystrokes(crashspeed::ui::MainWindow& window, crashspeed::u
         QTest::keyClick(edit, Qt::Key_Period);  // digits then change the value a little
     }
     QApplication::processEvents();
-    std::vector<double> ms;
-    ms.reserve(static_cast<std::size_t>(count));
+    Timings t;
     QElapsedTimer timer;
     for (int k = 0; k < count; ++k) {
         const bool type = k % 2 == 0;
@@ -77,11 +80,12 @@ std::vector<double> keystrokes(crashspeed::ui::MainWindow& window, crashspeed::u
         } else {
             QTest::keyClick(edit, Qt::Key_Backspace);
         }
-        window.repaint();  // the results and the visible chart, painted
+        t.update.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+        // The posted events: the repaint of what changed (results, chart).
         QApplication::processEvents();
-        ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+        t.painted.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
     }
-    return ms;
+    return t;
 }
 
 std::vector<double> startups(const QString& program, const QStringList& args, int runs, const QString& config) {
@@ -124,23 +128,27 @@ int main(int argc, char** argv) {
     QApplication::processEvents();
 
     std::printf("Keystroke to updated results and charts (ms), %d keys per panel, default chart tab:\n", keys);
-    std::printf("  %-28s %8s %8s %8s\n", "panel", "median", "p99", "max");
+    std::printf("  %-28s %17s   %17s\n", "", "updated", "updated+painted");
+    std::printf("  %-28s %8s %8s   %8s %8s\n", "panel", "median", "p99", "median", "p99");
     QString heaviest;
-    Stats worst;
+    Stats worst, worstUpdate;
     for (const auto& form : crashspeed::forms()) {
         const QString id = QString::fromStdString(form.id);
         window.showEntry(id);
         auto* panel = window.formPanel(id);
         QApplication::processEvents();
-        const Stats s = stats(keystrokes(window, panel, keys));
-        std::printf("  %-28s %8.3f %8.3f %8.3f\n", form.id.c_str(), s.median, s.p99, s.max);
+        const Timings t = keystrokes(panel, keys);
+        const Stats u = stats(t.update);
+        const Stats s = stats(t.painted);
+        std::printf("  %-28s %8.3f %8.3f   %8.3f %8.3f\n", form.id.c_str(), u.median, u.p99, s.median, s.p99);
         if (s.median > worst.median) {
             worst = s;
+            worstUpdate = u;
             heaviest = id;
         }
     }
-    std::printf("Heaviest panel %s: median %.3f ms (target <= 2), p99 %.3f ms (target <= 8)\n\n",
-                qPrintable(heaviest), worst.median, worst.p99);
+    std::printf("Heaviest panel %s: updated median %.3f ms, p99 %.3f ms; updated and painted median %.3f ms (target <= 2), p99 %.3f ms (target <= 8)\n\n",
+                qPrintable(heaviest), worstUpdate.median, worstUpdate.p99, worst.median, worst.p99);
 
     // Every chart of the heaviest throw panel, each as the visible tab.
     auto* panel = window.formPanel(QStringLiteral("throw-analysis"));
@@ -149,9 +157,11 @@ int main(int argc, char** argv) {
     for (Kind kind : {Kind::sweep, Kind::trajectory, Kind::grade, Kind::angle}) {
         panel->charts()->showChart(kind);
         QApplication::processEvents();
-        const Stats s = stats(keystrokes(window, panel, keys));
-        std::printf("throw-analysis, %-14s tab: median %.3f ms, p99 %.3f ms\n",
-                    qPrintable(crashspeed::ui::ChartTabs::kindName(kind)), s.median, s.p99);
+        const Timings t = keystrokes(panel, keys);
+        const Stats u = stats(t.update);
+        const Stats s = stats(t.painted);
+        std::printf("throw-analysis, %-14s tab: updated median %.3f / p99 %.3f ms; painted median %.3f / p99 %.3f ms\n",
+                    qPrintable(crashspeed::ui::ChartTabs::kindName(kind)), u.median, u.p99, s.median, s.p99);
     }
     window.hide();
 

@@ -1,0 +1,2607 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en">
+<context>
+    <name>core</name>
+    <message>
+        <source>%1 expects %2 inputs, got %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is a choice and cannot be a range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the range %2..%3 is inverted; the lower end must not exceed the upper end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part of the input ranges has no physical solution (%1 of %2 points searched): the bands cover only the part that has one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) eq. (10)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>s1 = v0 cosθ t1 + g sinα t1²/2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>s1 = v0 cosθ t1 − g sinα t1²/2, as eq. (8) gives; Fig. 2&apos;s s1 = 9.90 m needs the minus sign</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) Fig. 2, vy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vy = 10.78 km/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vy = v0 sinθ − g cosα t1 = −19.79 km/h (−5.498 m/s), which Fig. 2&apos;s own vxp = 7.39 m/s needs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) eq. (38)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(s1 p + h)²(1 + μ tanθ)² = 4(p+μ)(s1 tanθ + h)(1 − p tanθ)(1+p²)(sP − s0 − μh)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(s1 + p h)²(1 + μ tanθ)² = 4(p+μ)(s1 tanθ + h)(1 − p tanθ)(sP − s0 − μh), from equating eqs. (36) and (23)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) eq. (42)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>B_θ contains a stray factor h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the coefficients are derived from the corrected eq. (38); eq. (43) follows from it at θ = 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) eqs. (45)–(46)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficients of the quartic partly garbled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the quartic is the corrected eq. (38) with tanθ = μ, expanded (Fig. 8: a0..a4 = 96.432, 83.379, −340.03, −99.674, 95.12)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) eq. (55)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>f_μ = {μ[sP−s0−(2μ+p)h] − [(2μ+p)(sP−s0) − pμh] tanθ} / [2(μ+p)(sP−s0−μh)(1+μ tanθ)]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>f_μ = μ{[sP−s0−(2μ+p)h] − [(μ+2p)(sP−s0) − pμh] tanθ} / [2(μ+p)(sP−s0−μh)(1+μ tanθ)], which equals the finite-difference derivative of eq. (21)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) Fig. 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>f_μ = 0.213, COV out 0.065, vc0 min/max 46.77 / 53.22 km/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>f_μ = 0.272, c_v = 0.0667, vc0 min/max 46.66 / 53.33 km/h (consequence of B6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) eq. (49)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>c_v = sqrt(Σ (f_k c_k)²) / f</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>c_v = sqrt(Σ (f_k c_k)²): the sensitivity coefficients f_k are already relative</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) Table 1 caption</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>s0 = 2 m, η = 0.95, h = 1.1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the table is reproduced by s0 = 1 m, η = 1.0, h = 1.0 m (μ = 0.6, p = 0, mc = 1542 kg, mp = 80 kg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) Table 2 caption</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mc = 1500 kg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the table is reproduced by mc = 1460 kg, mp = 80 kg, η = 1.0, h = 1 m, s0 = 1 m, p = 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) Table 6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reproduced exactly as captioned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) Table 7 caption</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>h = 1.1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the table is reproduced with h = 1.0 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) Table 8 row 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>μ = 0.37, 22.95 / 24.48 km/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the smallest positive quartic root is μ = 0.359, giving 22.68 / 24.10 km/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) Fig. 8 labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“vc0 max 13.61 m/s, 48.99 km/h” labelled as a launch speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>that row is the vehicle impact speed maximum vc0_max = 48.99 km/h, from eq. (30) with the quartic&apos;s μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) §2.1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>g = 9.8 m/s²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the spreadsheets use g = 9.81 m/s², the default of the throw forms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) eq. (23), as transcribed (found by CrashSpeed, not in ERRATA.md)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_P0 = √[2g(p + μ)(1 + tan²θ)(sP − s0 − μh)] / [(1 + μ tanθ)√(1 + p²)]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_P0 = √[2g(p + μ)(1 + tan²θ)(sP − s0 − μh)/√(1 + p²)] / (1 + μ tanθ), which equals eq. (21) since sinα + μ cosα = (p + μ)/√(1 + p²); Fig. 3&apos;s v0 = 11.85 m/s needs it (the printed form gives 11.83 m/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table A.1 row 6, rider term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>m_p·sqrt(2gμ_p)·cosθ_p·(sqrt(h + s_p/μ_p) − sqrt(h))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>m_p·sqrt(2g)·μ_p·cosθ_p·(sqrt(h + s_p/μ_p) − sqrt(h)) (and likewise with sinθ_p): the rider&apos;s throw speed of row 9</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table A.1 row 11</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v = sqrt(2gf(sqrt(h + x/f) − sqrt(h))) × 3.6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v = sqrt(2g)·f·(sqrt(h + x/f) − sqrt(h)) × 3.6: as printed the units do not come out as a speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table A.1 rows 3, 4, 7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angles “单位为度 (rad)”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angles are entered in degrees</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table A.1 row 7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1 = sqrt(2gφks)·sinθ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>used as printed; it ignores the masses, so it is a lower bound for the two-wheeler</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table A.1 row 14 note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“experimental formula”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>11.27 = 3.6·sqrt(9.8): the exact formula of a 45° projectile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table A.1 row 5 note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>valid for motorcycles of 90–219 kg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>outside that range the result is given with a warning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 5.1.2.2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ω′ “千米每小时（rad/s）”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>弧度每秒 (rad/s); no formula is affected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table B.1 header</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>garbled header</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>surface × {dry, wet} × {below 48 km/h, above 48 km/h}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table B.3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“丰田” (Toyota) motorcycle models</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shown as printed; the source probably means another maker, as Toyota makes no motorcycles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2 is not a finite number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: choice number %2 does not exist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>too many inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has no finite value for these inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is undefined for these inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CONSTANTS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>INPUT</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OUTPUT</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SENSITIVITY</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>COEFFICIENTS OF VARIATION</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>acceleration of gravity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gravitational acceleration; the paper&apos;s spreadsheets use 9.81 (erratum B15)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of the striking vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of pedestrian</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of the pedestrian</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>initial speed of vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vehicle impact speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>car-pedestrian launch factor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pedestrian impact factor: launch speed over the common post-impact speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>contact time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time the pedestrian stays in contact with the vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>contact distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distance travelled while in contact with the vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>height of pedestrian COG at launch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch height of the pedestrian&apos;s centre of gravity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angle of launch relative to x axis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pedestrian launch angle, measured from the road surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>road grade = tan(alpha)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>road grade, positive uphill in the direction of travel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of friction over sliding distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pedestrian-ground friction coefficient (GB/T 33195 Table B.4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>total distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>total throw distance, from first contact to the pedestrian&apos;s rest position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distance to impact with ground</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distance from first contact to the pedestrian&apos;s first ground impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of variation (input)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>estimated coefficient of variation of this input, used in eq. (49)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>μ = %1 cannot stop the pedestrian on a %2 % grade: μ must exceed −p = %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sp = %1 m is too short: the throw distance must exceed s0 + μ·h = %2 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The pedestrian stops at landing (eq. (12) gives v_x+ ≤ 0): there is no sliding phase, and the throw model&apos;s sliding assumption does not hold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The flying distance is negative: the pedestrian lands behind the launch point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>common post-impact speed, eq. (3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pedestrian launch speed, eq. (4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flying time, eq. (9)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flying distance, eq. (10) with erratum B1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>horizontal velocity at ground impact, eq. (7)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vertical velocity at ground impact, eq. (7)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>horizontal velocity after ground impact, eq. (12)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding time, eq. (17)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding distance, eq. (18)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>total throw time, eq. (2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>total throw distance, eq. (1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Analysis of pedestrian throw distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_P0 = η·v_C0/(1 + m_P/m_C); t1 = [v_P0 sinθ + √(v_P0² sin²θ + 2gh cosα)]/(g cosα); s1 = v_P0 cosθ·t1 − g sinα·t1²/2; v_x+ = v_x + μ v_y; s2 = (v_x+)²/[2g(sinα + μ cosα)]; s_P = s0 + s1 + s2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch speed of pedestrian</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flying time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flying distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>impact time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>impact distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>horizontal velocity at impact with ground</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vertical velocity at impact with ground (negative = downwards)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>initial horizontal velocity after impact with ground</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>total time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The pedestrian is a mass point launched from height h; air resistance is neglected; the impact with the ground is plastic with Coulomb friction (Batista 2008, §2.1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Road grade p = tan α, positive uphill.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>θ = %1° is too steep downwards: eq. (23) needs 1 + μ·tanθ &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The coefficient of variation is 1 or more: the lower bound vc0·(1 − c_v) is not meaningful</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>throw distance less contact and landing terms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pedestrian launch speed, eq. (23)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vehicle impact speed, eq. (24)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of variation, eq. (49) with erratum B8</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reconstruction from the throw distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_P0 = √[2g(p + μ)(1 + tan²θ)(s_P − s0 − μh)/√(1 + p²)] / (1 + μ tanθ) (21, 23; erratum B16); v_C0 = (1 + m_P/m_C)·v_P0/η; c_v = √Σ(f_k c_k)²; v_C0 min/max = v_C0(1 ∓ c_v)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>initial speed of vehicle, lower bound vc0·(1 − c_v)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>initial speed of vehicle, upper bound vc0·(1 + c_v)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of variation of the result, eq. (49)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sensitivity to h, eq. (50)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sensitivity to sp, eq. (51)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sensitivity to s0, eq. (52)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sensitivity to p, eq. (53)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sensitivity to θ, eq. (54)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sensitivity to μ, eq. (55) corrected (erratum B6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For p = 0 and s0 = 0, eq. (23) is the Searle formula.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sensitivity coefficients are relative: f_k = (ξ_k / v_P0)·∂v_P0/∂ξ_k; they hold for v_C0 as well, which is proportional to v_P0.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>θ* is undefined for μ ≥ 1 (eq. (29)): u_θ &lt; 1 for every angle, and the maximum is at θ = 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The maximum holds for launch angles up to θ* (eq. (30)); steeper launches could need up to 1/μ times more (eq. (31))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch angle of the minimum, eq. (32)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>minimal angle factor, eq. (33)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>grade factor, eq. (26)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reconstruction from the throw distance (Searle method)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_P0 min = √[2g(μ + p)(s_P − s0 − μh) / ((1 + μ²)√(1 + p²))] (34); v_P0 max = √[2g(μ + p)(s_P − s0 − μh)/√(1 + p²)] (30); θ* = arctan[2μ/(1 − μ²)] (29)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angle of launch of the minimum, tanθ = μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>critical launch angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch speed of pedestrian, minimum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>initial speed of vehicle, minimum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch speed of pedestrian, maximum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>initial speed of vehicle, maximum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Searle method brackets the launch speed over the unknown launch angle: the minimum at tanθ = μ, the maximum at θ = 0 (or θ = θ*).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>s_ground = %1 m must exceed the contact distance s0 = %2 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sp = %1 m is shorter than the distance to the first ground impact s_ground = %2 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient A of the quadratic (39) in tanθ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient B of the quadratic (39) in tanθ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient C of the quadratic (39) in tanθ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>discriminant B² − 4AC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>root of (39), admissible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>root of (39), not admissible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No launch angle reconciles the flying distance %1 m with the throw distance %2 m for μ = %3 (eq. (39) has no admissible root)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as theta_alt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is undefined: eq. (39) has only one admissible root</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reconstruction with known flying distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A tan²θ + B tanθ + C = 0 (39) from (s1 + p h)²(1 + μ tanθ)² = 4(p + μ)(s1 tanθ + h)(1 − p tanθ)(s_P − s0 − μh) (38, erratum B3); v_P0 = (s1 + p h)√{g(1 + tan²θ)/[2(s1 tanθ + h)(1 − p tanθ)√(1 + p²)]} (36)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch angle (flatter admissible root)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch angle of the other admissible root</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch speed of pedestrian for the other root</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>initial speed of vehicle for the other root</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A root tanθ is admissible when s1·tanθ + h &gt; 0, 1 − p·tanθ &gt; 0 and 1 + μ·tanθ &gt; 0. Fig. 7 uses the smaller root (tanθ = 0.2873); the other (3.396) is a steep launch.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>quartic coefficient a0, eq. (45)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>quartic coefficient a1, eq. (45)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>quartic coefficient a2, eq. (45)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>quartic coefficient a3, eq. (45)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>quartic coefficient a4, eq. (45)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>real root of the quartic, used as μ_min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>real root of the quartic, not used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The quartic (45) has no positive root usable as a friction coefficient for s_ground = %1 m and sp = %2 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Eq. (43) gives μ = %1 ≥ 1, an unrealistic friction coefficient: the paper recommends its maximum only when μ &lt; 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is undefined: eq. (43) has no positive root for these inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reconstruction with known flying distance (Searle method)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>μ_min: smallest positive root of a0μ⁴ + a1μ³ + a2μ² + a3μ + a4 = 0, eq. (38) with tanθ = μ (errata B3, B5); v_C0 min from (34) and v_C0 max from (30) with μ_min; μ at θ = 0 from (43)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of friction over sliding distance (quartic root)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch angle, tanθ = μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch speed of pedestrian, minimum (34)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>initial speed of vehicle, maximum (30) with the quartic&apos;s μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of friction for a horizontal launch, eq. (43)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch speed of pedestrian, horizontal launch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>initial speed of vehicle, horizontal launch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The quartic is solved for all its roots (companion-matrix eigenvalues); the smallest positive one is μ_min, as the paper&apos;s Newton iteration from 0.5 finds for Fig. 8.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“θ = μ” in §3.3 of the paper means tanθ = μ.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gravitational acceleration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gravitational acceleration; GB/T 33195 prescribes 9.8 m/s²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not used: this row is an empirical formula in km/h that contains no g; the input is kept only for a uniform interface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient of the car on the road (measured at the scene, 7.5.1, or from Table B.1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor: 1 when all wheels brake; 0.5 for a four-wheeled vehicle braking one front and one rear wheel (7.5.2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide distance after the impact, from the tyre or scrape marks (7.5.3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slip deflection angle, in degrees (erratum G3): the angle between the direction of travel before the impact and the line from the centre of mass at impact to the centre of mass at rest (7.5.7)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angles are entered in degrees: the standard&apos;s label “单位为度 (rad)” contradicts itself (erratum G3).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2 km/h is negative: the inputs are inconsistent (check the plastic deformation, the slide distances and the direction after the impact)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fall time from the height h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flight distance before the first ground contact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide distance on the ground</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x10 = %1 m exceeds x11 = %2 m: the minimum plastic deformation x10 must not exceed the maximum x11</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>y11 = %1 m: with shape a1 (Fig. A.1) x1 = y10/y11 × (x10 + x11)/2 needs a width of the deformed side y11 &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>y11 = %1 m is too small: x1 = y10/y11 × (x10 + x11)/2 has no finite value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>y10 = %1 m exceeds the width of the deformed side y11 = %2 m: with Fig. A.1 the deformed length should not exceed the width, and x1 now exceeds the mean deformation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plastic deformation, Fig. A.1: y10/y11 × (x10 + x11)/2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plastic deformation, Fig. A.2: (x10 + x11)/2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>effective collision speed of car 1 (empirical, note 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>effective collision speed of car 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>post-impact speed of car 1, from its slide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>post-impact speed of car 2, from its slide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>momentum-weighted post-impact speed (sign from note 2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Car-to-car frontal collision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1 = 105.3·x1 + [m1·√(2φ1gs1k1) ± m2·√(2φ2gs2k2)]/(m1 + m2) × 3.6; v2 = 105.3·x1·m1/m2 − [m1·√(2φ1gs1k1) ± m2·√(2φ2gs2k2)]/(m1 + m2) × 3.6; Fig. A.1: x1 = y10/y11 × (x10 + x11)/2; Fig. A.2: x1 = (x10 + x11)/2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of car 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of car 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient of car 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient of car 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor of car 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor of car 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide distance of car 1 after the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide distance of car 2 after the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>minimum plastic deformation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>minimum plastic deformation (residual crush) of the deformed front</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>maximum plastic deformation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>maximum plastic deformation (residual crush) of the deformed front</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length from the minimum to the maximum deformation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length from the point of minimum to the point of maximum plastic deformation; used only with shape a1 (Fig. A.1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>width of the deformed side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>width of the deformed side of the car; used only with shape a1 (Fig. A.1), where it must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deformation shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shape of the deformation projected on the ground: Fig. A.1 or Fig. A.2 of the standard</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. A.1: x1 = y10/y11 × (x10 + x11)/2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. A.2: x1 = (x10 + x11)/2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>motion of car 2 after the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>note 2 of row 1: “−” when car 2 keeps moving in its own direction, “+” when it is carried along in car 1&apos;s direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>car 2 keeps its own direction (“−” sign)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>car 2 moves with car 1 in car 1&apos;s direction (“+” sign)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plastic deformation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of car 1 at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of car 2 at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note 1: the formulas use the empirical relation between the effective collision speed and the plastic deformation of cars in frontal collisions (105.3 km/h per metre).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note 2: take “−” when car 2 keeps moving in its original direction after the impact, “+” when car 2 moves with car 1 in car 1&apos;s direction.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A negative speed means that the inputs are inconsistent; it is shown with a warning.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>common post-impact speed of the two cars</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>effective collision speed of the striking car (empirical)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>effective collision speed of the struck car (empirical)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Car-to-car rear-end collision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1 = √[2g(φ1m1s1k1 + f2m2s2)/(m1 + m2)] × 3.6 + m2·[2 × 17.9·x2/(m1 + m2) + 4.6/m1]; v2 = √[2g(φ1m1s1k1 + f2m2s2)/(m1 + m2)] × 3.6 − 2 × 17.9·m1·x2/(m1 + m2) − 4.6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of the striking car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of the struck car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient of the striking car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor of the striking car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide distance of the striking car after the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide distance of the struck car after the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rolling resistance coefficient of the struck car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rolling resistance coefficient of the struck car (measured, or from Table B.5, 7.5.4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plastic deformation of the struck car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plastic deformation (residual crush) of the struck car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the striking car at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the struck car at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note: the formulas use the empirical relation between the effective collision speed and the plastic deformation of cars in rear-end collisions.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A negative v2 means that the inputs are inconsistent; it is shown with a warning.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>post-impact speed of the striking vehicle, from its slide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>post-impact speed of the struck vehicle, from its slide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vehicle-to-vehicle right-angle side collision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1 = [√(2gφ1k1s1)·cosα + (m2/m1)·√(2gφ2k2s2)·sinβ] × 3.6; v2 = [(m1/m2)·√(2φ1gk1s1)·sinα + √(2φ2gk2s2)·cosβ] × 3.6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of the struck vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient of the striking vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient of the struck vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor of the striking vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor of the struck vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide distance of the striking vehicle after the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide distance of the struck vehicle after the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slip deflection angle of the striking vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slip deflection angle of the struck vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the striking vehicle at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the struck vehicle at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>post-impact speed of the car, from its slide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>momentum factor, rider over the roof</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>momentum factor, rider in front of the car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Motorcycle strikes car side, car&apos;s lateral motion changed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1 = √(2gφks)·cosθ × 3.6; rider lands in front of the struck car: v2 = [1 + m1/(m2 + mp)]·√(2gφks)·sinθ × 3.6; rider passes over its roof: v2 = (1 + m1/m2)·√(2gφks)·sinθ × 3.6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of the car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of the motorcycle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of the rider</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of the rider; used only when the rider lands in front of the struck car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient of the car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide distance of the car after the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slip deflection angle of the struck car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>motion of the rider</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>where the rider went: landed in front of the struck car (his mass moves with the motorcycle) or passed over its roof</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rider lands in front of the struck car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rider passes over the struck car&apos;s roof</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the car at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the motorcycle at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>m1 = %1 kg is outside 90–219 kg, the motorcycle masses the empirical formula was derived for (note of row 5, erratum G6): the result is an extrapolation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass factor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed from the wheelbase reduction (empirical)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Motorcycle strikes car side, wheelbase reduced</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v = (1 + m1/m2)/(1 + m1/1950) × (150D + 12)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>wheelbase reduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reduction of the motorcycle&apos;s wheelbase by the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note: the formula applies to collisions of motorcycles of 90–219 kg with cars; outside that range the result is given with a warning (erratum G6).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Empirical formula in km/h: g has no effect.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Printed reading (erratum G1): the rider term uses √(2gμp) as printed, which does not reduce to the slide speed √(2gμp·sp) for h = 0 and falls as μp rises; it exceeds the consistent reading by the factor 1/√μp = %1. Use it for comparison only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>post-impact speed of the two-wheeler, from its slide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>throw speed of the rider, printed reading (erratum G1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>throw speed of the rider (row 9&apos;s formula, erratum G1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Car strikes a two-wheeler&apos;s side at its centre of mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1 = [m1·cosθ1·√(2gμ1s1) + mp·√(2g)·μp·cosθp·(√(h + sp/μp) − √h)]/(m1 + mp) × 3.6; v2 = [m1·sinθ1·√(2gμ1s1) + mp·√(2g)·μp·sinθp·(√(h + sp/μp) − √h) + m2·√(2gφ2k2s2)]/m2 × 3.6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of the two-wheeler</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>friction coefficient of the two-wheeler&apos;s body on the road</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>friction coefficient between the fallen two-wheeler&apos;s body and the road (Table B.2: overturned motorcycle 0.55–0.7)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide distance of the two-wheeler after the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>throw angle of the two-wheeler</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angle at which the two-wheeler is thrown, from its direction of travel, in degrees</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>friction coefficient between the rider and the ground</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>friction coefficient between the clothed rider and the ground (Table B.4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>throw distance of the rider</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distance the rider travels after the impact, from the impact to his rest position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>throw angle of the rider</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angle at which the rider is thrown, from the two-wheeler&apos;s direction of travel, in degrees</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>centre-of-mass height of the rider</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>height of the rider&apos;s centre of mass at the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor of the car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reading of the rider term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>consistent: the rider&apos;s throw speed of row 9, √(2g)·μp·(…) (erratum G1); printed: √(2gμp)·(…) exactly as printed, for comparison, always with a warning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>consistent reading √(2g)·μp (erratum G1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>as printed √(2gμp) (for comparison)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the two-wheeler at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rider term is the rider&apos;s throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). reading=printed reproduces the printed formula for comparison.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1 ignores the masses (erratum G4): it is a lower bound for the two-wheeler&apos;s speed; momentum conservation gives more unless the masses are equal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Car strikes a two-wheeler&apos;s side forward of its centre of mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1 = √(2gφks) × sinθ × 3.6; v2 = √(2gφks) × cosθ × 3.6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slip deflection angle of the car</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the two-wheeler at the instant of the accident (lower bound)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1 does not depend on the masses: it is a lower bound for the two-wheeler&apos;s speed (erratum G4).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Car rear-ends a bicycle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1 = (m2 + m1 + mp)/m1 · √(2gφks1) × 3.6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mass of the bicycle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The momentum balance of the formula treats the bicycle and its rider as at rest before the impact; a bicycle moving ahead in the same direction would give a lower car speed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vehicle strikes a pedestrian, pedestrian thrown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v = √(2g) × μp × (√(h + x/μp) − √h) × 3.6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>friction coefficient between the body and the ground</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>friction coefficient between the clothed body and the ground (Table B.4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>throw distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>straight-line distance from the point of contact to the final rest position of the pedestrian&apos;s centre of mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>centre-of-mass height of the pedestrian</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>height of the pedestrian&apos;s centre of mass at the impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the vehicle at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The formula is that of a body launched horizontally from the height h at the vehicle&apos;s speed that then slides to rest: x = v·√(2h/g) + v²/(2gμp).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>L = %1 m is too small: r = C²/(8L) + L/2 has no finite value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>h = %1 m is too small: v = √(g·r·d/(2h)) × 3.6 has no finite value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Critical rollover speed of a rigid vehicle: valid only if the tyres do not slide sideways first, i.e. if the sliding adhesion coefficient φ ≥ d/(2h) = %1; with a smaller φ the vehicle slides before it reaches this speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>L = %1 m exceeds half the chord C/2 = %2 m: the arc would be more than a semicircle; check the chord and the chord height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>turning radius (radius of the arc mark)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rollover threshold: lateral acceleration in units of g, and the least φ for rollover before sliding</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Critical rollover speed on a level road</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v = √(g·r·d/(2h)) × 3.6, r = C²/(8L) + L/2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>chord length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length of a chord of the arc tyre mark</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>chord height (middle ordinate)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>height of the arc above the middle of the chord; must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>track width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>track width of the vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>centre-of-mass height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>height of the vehicle&apos;s centre of mass; must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>critical rollover speed on a level road</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>r is the turning radius, the radius of the arc mark on the ground, from its chord length C and chord height L (7.3).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The formula gives the speed at which a rigid vehicle tips over (lateral acceleration g·d/(2h)); it holds only if the tyres do not slide first, which needs φ ≥ d/(2h).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Printed reading (erratum G2): v = √(2gf(√(h + x/f) − √h)) × 3.6 as printed has the units m^0.75/s, and its value changes with the length unit; use it for comparison only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run-off-road fall, first landing at the foot of the slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v = √(2g) × f × (√(h + x/f) − √h) × 3.6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rolling resistance coefficient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rolling resistance coefficient between the fallen car and the ground (Table B.5, 7.5.4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>horizontal distance from the fall to the rest position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>horizontal distance from the point where the car left the road to the point where it stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fall height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>height of the fall</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reading of the formula</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>consistent: √(2g)·f·(…), row 9&apos;s formula with f (erratum G2); printed: √(2gf(…)) exactly as printed, for comparison, always with a warning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>consistent reading √(2g)·f·(…) (erratum G2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>as printed √(2gf(…)) (for comparison)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the car at the instant of the fall</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The standard prints v = √(2gf(√(h + x/f) − √h)) × 3.6, whose units are not a speed; CrashSpeed uses √(2g)·f·(√(h + x/f) − √h) × 3.6, row 9&apos;s formula with f (erratum G2). reading=printed reproduces the printed formula for comparison.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Empirical formula from frontal crash tests of cars against a concrete pole 25 cm in diameter (note of row 12): other objects, vehicles or impact configurations may give other speeds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed from the plastic deformation (empirical)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Car strikes a fixed object</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v = 67·l</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plastic deformation (residual crush) of the car&apos;s front</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the car before it struck the fixed object</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note: empirical formula from foreign frontal crash tests of cars against a concrete pole 25 cm in diameter.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>i = %1 %: on this downhill grade the body cannot come to rest with μ = %2; μ + i must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>friction coefficient plus grade</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Body slides on the road after rollover</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v = √(2g(μ ± i) × s) × 3.6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>friction coefficient between the body and the road</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding friction coefficient between the overturned body and the road (Table B.2, 7.5.5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>road grade</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>road grade in percent: positive uphill, negative downhill (7.5.6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide distance of the body</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distance the overturned body slides on the road</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the car before the rollover</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>i is the road grade: “+” uphill, “−” downhill; it is entered in percent and used as a fraction.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>h = %1 m: a rise of −h ≥ s = %2 m cannot be reached by a 45° vault; s + h must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The formula is the take-off speed of a 45° projectile (11.27 = 3.6·√9.8, erratum G5); the standard calls it experimental and allows it to be corrected: another take-off angle gives another speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient (11.27 for g = 9.8)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>horizontal distance plus fall height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rollover or vault after striking an obstacle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v = 11.27·s/√(s ± h), 11.27 = 3.6·√g with g = 9.8 (erratum G5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>horizontal distance of the vault</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>horizontal distance between the centre of mass at the impact and at the first ground contact after the rollover or vault</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vertical distance of the fall or rise</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vertical distance: positive for a fall, negative for a rise; s + h must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the car before the rollover or vault</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note: experimental formula; in practice it may be corrected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>h is positive for a fall and negative for a rise (“+” and “−” of the printed s ± h).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>11.27 = 3.6·√9.8: the formula is exactly the take-off speed of a 45° projectile that lands s ahead and h below (erratum G5); CrashSpeed computes 3.6·√g.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects %2 inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the number of samples must be 1 to 100000000, not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is a choice and cannot be uncertain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a triangular distribution needs min ≤ mode ≤ max and min &lt; max, not %2, %3, %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a normal distribution needs a finite mean and a positive standard deviation, not %2~%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the normal distribution %2~%3 lies almost entirely outside the valid range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a correlation must name two different inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the correlation %1,%2 needs both inputs to be normal (MEAN~SD)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the correlation %1,%2 = %3 must lie strictly between −1 and 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a percentile must be 0 to 100, not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the correlation matrix is not positive definite</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = &quot;%2&quot; is not a number: write a number such as 0.6 or 1e3%3, or a range LO..HI</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = &quot;%2&quot; is not one of the choices: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The throw angles θ1 and θp, for which the row prints no unit, are entered in degrees, like the angles of rows 3, 4 and 7.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table 1 – field tests [4], Searle method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_C0 min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_C0 max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>brake off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table 2 – real collisions [12], Searle method with known flying distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>μ min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>μ max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>μ max marked * in the paper: v_C0 max from eq. (30) with μ min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table 6 – PC-Crash simulations, Searle method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table 7 – PC-Crash simulations, known impact-to-ground distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_C0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table 8 – PC-Crash simulations, Searle method with known flying distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>erratum B13: the smallest positive quartic root is μ = 0.359, giving 22.68 / 24.10 km/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui</name>
+    <message>
+        <source>Table %1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>about %1</source>
+        <extracomment>Prefix of an approximate table value (the standard prints 约).</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table %1: %2: %3</source>
+        <extracomment>Basis of a coefficient: %1 table id, %2 row and column, %3 the value or range.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Erratum %1, %2: printed %3; used: %4</source>
+        <extracomment>An erratum of a reference: %1 erratum id, %2 where, %3 what is printed, %4 what is used.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::About</name>
+    <message>
+        <source>version %1 (git commit %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;CrashSpeed&lt;/h3&gt;&lt;p&gt;Reconstruction of vehicle speeds in road traffic accidents.&lt;/p&gt;&lt;p&gt;%1&lt;br&gt;Qt %2&lt;/p&gt;&lt;p&gt;&lt;b&gt;References&lt;/b&gt;&lt;/p&gt;&lt;ul&gt;&lt;li&gt;M. Batista, &lt;i&gt;A Simple Throw Model for Frontal Vehicle-Pedestrian Collisions&lt;/i&gt;, 2008 (Safety and Security in Traffic): the throw model and its five spreadsheets (Figs. 2, 3, 6, 7, 8), with the errata B1–B15 applied.&lt;/li&gt;&lt;li&gt;GB/T 33195-2016 &lt;i&gt;道路交通事故车辆速度鉴定&lt;/i&gt; (Identification for the speed of vehicle involved in road traffic accident): Annex A Table A.1 (14 typical accident forms) and Annex B Tables B.1–B.5, with the errata G1–G9 applied.&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;Results are computed by the CrashSpeed core; every number shown can be reproduced with &lt;tt&gt;crashspeed-cli eval&lt;/tt&gt;.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::AnnexPanel</name>
+    <message>
+        <source>GB/T 33195-2016 Annex B (informative)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::AnnexPicker</name>
+    <message>
+        <source>GB/T 33195-2016 Annex B — %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Choose the cell that fits the scene for %2; the input takes its range, and the cell is recorded as the value&apos;s basis.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Use this value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::AnnexTableView</name>
+    <message>
+        <source>Group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Condition</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::ChartTabs</name>
+    <message>
+        <source>Result against input</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grade factor (Fig. 4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Launch angle factor (Fig. 5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trajectory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calculation steps</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::FactorChart</name>
+    <message>
+        <source>μ = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>current μ = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>current μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>current case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grade factor u_α(μ, p), eq. (26), Batista (2008) Fig. 4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>road grade p (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>u_α = v_P0(α, θ) / v_P0(0, θ)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Launch angle factor u_θ(μ, θ), eq. (28), Batista (2008) Fig. 5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch angle θ (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>u_θ = v_P0(α, θ) / v_P0(α, 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>critical angle θ* = %1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>critical angle θ* (none for μ ≥ 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::FormModel</name>
+    <message>
+        <source>%1 is empty: enter a number, allowed %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: “%2” has more than one separator. Write one decimal separator (“.” or “,”) and no thousands separators.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2 is outside the allowed range %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the range is inverted; the minimum %2 must not exceed the maximum %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Results are not current: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No result: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::FormPanel</name>
+    <message>
+        <source>Results are current, with bands over the ranges.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Results are current.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Formula:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>INPUT</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::InputRow</name>
+    <message>
+        <source>Allowed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Default: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Source: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference values: GB/T 33195-2016 Table %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not used by this form&apos;s formula.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter id: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Basis: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, minimum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, maximum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter %1 as a range (minimum and maximum); the results then show their band.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose %1 from GB/T 33195-2016 Table %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::MainWindow</name>
+    <message>
+        <source>&amp;File</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Toolbar</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save Panel Image…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the current panel as a PNG image</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit CrashSpeed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo the last edit in the current field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo the last undone edit in the current field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cu&amp;t</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Copy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Paste</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy &amp;Results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy the inputs, results, bands and warnings of this panel as text</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset &amp;Inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set every input of this panel back to its default value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Navigator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show or hide the list of forms and tables</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go to Na&amp;vigator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the keyboard focus to the navigator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ne&amp;xt Form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the next form or table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pre&amp;vious Form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the previous form or table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom &amp;In</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Larger text, fields and charts (for a projector)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom &amp;Out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Smaller text, fields and charts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Actual Size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset the presentation zoom</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Full Screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the whole screen (for a projector)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;About CrashSpeed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Toolbar</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom %1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Presentation zoom: Ctrl+Plus, Ctrl+Minus, Ctrl+0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Results current</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Results not current</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 — CrashSpeed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Results copied to the clipboard.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Panel Image</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The image could not be written to %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>About CrashSpeed</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::MessageView</name>
+    <message>
+        <source>Part of the ranges has no physical solution (%1 of %2 sampled points); the band covers the rest.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Values are at the midpoint of each range; the band is the smallest and largest value over all the ranges.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Basis of the coefficients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Errata of the reference applied here</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::Navigator</name>
+    <message>
+        <source>Pedestrian throw (Batista 2008)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table A.1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Annex B</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::ResultView</name>
+    <message>
+        <source>RESULTS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>band (min – max)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output id: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The bar spans the band of %1 over the ranged inputs; the line marks the nominal value.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::ResultsText</name>
+    <message>
+        <source>Inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>invalid: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Basis of the coefficients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::SolutionsView</name>
+    <message>
+        <source>Solutions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>used by the results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>other root</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No admissible solution for these inputs.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None of the roots is admissible.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::SweepCanvas</name>
+    <message>
+        <source>Result against an input</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>current case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>band of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>range of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 against %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Results are not current</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::SweepChart</name>
+    <message>
+        <source>&amp;Against:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Plot:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (default)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The input swept along the horizontal axis; the other inputs keep their values.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The result drawn on the vertical axis.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::TrajectoryChart</name>
+    <message>
+        <source>Pedestrian throw on the graded road (to scale), Batista (2008) Fig. 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>horizontal distance from first contact (m)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>height (m)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>road</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch, first ground impact, rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>contact s0 = %1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flight s1 = %1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide s2 = %1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>contact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+</TS>

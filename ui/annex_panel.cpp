@@ -1,0 +1,41 @@
+#include "annex_panel.h"
+
+#include "annex_format.h"
+#include "annex_table_view.h"
+
+#include <QEvent>
+#include <QLabel>
+#include <QVBoxLayout>
+
+namespace crashspeed::ui {
+
+AnnexPanel::AnnexPanel(const AnnexTable& table, QWidget* parent)
+    : QWidget(parent), table_(table), title_(new QLabel(this)), view_(new AnnexTableView(table, false, this)),
+      notes_(new QLabel(this)) {
+    setObjectName(QStringLiteral("panel-annex-") + QString::fromStdString(table.id));
+    title_->setWordWrap(true);
+    notes_->setWordWrap(true);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(8, 6, 8, 6);
+    layout->addWidget(title_);
+    layout->addWidget(view_, 1);
+    layout->addWidget(notes_);
+    retranslate();
+}
+
+void AnnexPanel::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void AnnexPanel::retranslate() {
+    title_->setText(QStringLiteral("<span style='font-size:large'><b>%1</b></span>&nbsp;&nbsp;<span style='color:#555'>%2</span>")
+                        .arg(annexTableTitle(table_).toHtmlEscaped(), tr("GB/T 33195-2016 Annex B (informative)").toHtmlEscaped()));
+    const QStringList notes = annexNotes(table_);
+    notes_->setText(notes.join(QLatin1Char('\n')));
+    notes_->setVisible(!notes.isEmpty());
+}
+
+} // namespace crashspeed::ui

@@ -1,0 +1,34 @@
+// The navigator's Annex B entries: one reference table, read-only, with its
+// title and notes.
+#pragma once
+
+#include "annex_b.h"
+
+#include <QWidget>
+
+class QLabel;
+
+namespace crashspeed::ui {
+
+class AnnexTableView;
+
+class AnnexPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit AnnexPanel(const AnnexTable& table, QWidget* parent = nullptr);
+    AnnexTableView* view() const { return view_; }
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void retranslate();
+
+    const AnnexTable& table_;
+    QLabel* title_;
+    AnnexTableView* view_;
+    QLabel* notes_;
+};
+
+} // namespace crashspeed::ui

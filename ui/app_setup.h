@@ -1,0 +1,27 @@
+// Application identity (organisation and application names for QSettings),
+// the settings keys, and the start-up language choice.
+#pragma once
+
+#include <QString>
+
+class QApplication;
+
+namespace crashspeed::ui {
+
+namespace settings_key {
+inline constexpr const char* geometry = "window/geometry";
+inline constexpr const char* state = "window/state";
+inline constexpr const char* splitter = "window/splitter";
+inline constexpr const char* language = "ui/language";
+inline constexpr const char* zoom = "ui/zoom";
+inline constexpr const char* lastEntry = "ui/lastEntry";
+} // namespace settings_key
+
+// Sets organisation, domain, application name and version, and the window icon.
+void setupApplication(QApplication& app);
+
+// The language to start with: the --lang value when given, else the saved
+// choice, else Chinese when the system locale is Chinese, else English.
+QString startupLanguage(const QString& commandLine);
+
+} // namespace crashspeed::ui

@@ -1,0 +1,40 @@
+// The common base of the charts: a QChartView whose chart fonts follow the
+// widget font (presentation zoom) and whose texts follow the language.
+#pragma once
+
+#include <QChartView>
+
+class QAbstractAxis;
+class QLineSeries;
+class QScatterSeries;
+class QValueAxis;
+
+namespace crashspeed::ui {
+
+class ChartCanvas : public QChartView {
+    Q_OBJECT
+
+public:
+    explicit ChartCanvas(QWidget* parent = nullptr);
+
+    QValueAxis* axisX() const { return axisX_; }
+    QValueAxis* axisY() const { return axisY_; }
+    // Every series of the chart, for the tests.
+    QList<QAbstractSeries*> allSeries() const;
+    QSize sizeHint() const override;
+    QSize minimumSizeHint() const override;
+
+protected:
+    void changeEvent(QEvent* event) override;
+    virtual void retranslate() = 0;
+
+    QLineSeries* addLine(const QColor& color, qreal width, Qt::PenStyle style = Qt::SolidLine);
+    QScatterSeries* addPoints(const QColor& color, qreal size);
+    void applyFonts();
+
+private:
+    QValueAxis* axisX_;
+    QValueAxis* axisY_;
+};
+
+} // namespace crashspeed::ui

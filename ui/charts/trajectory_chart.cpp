@@ -1,0 +1,111 @@
+#include "trajectory_chart.h"
+
+#include "number_format.h"
+
+#include <QChart>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crashspeed::ui {
+
+TrajectoryChart::TrajectoryChart(QWidget* parent) : ChartCanvas(parent) {
+    setObjectName(QStringLiteral("chart-trajectory"));
+    road_ = addLine(QColor(0x61, 0x61, 0x61), 3.0);
+    contact_ = addLine(QColor(0xef, 0x6c, 0x00), 3.0);
+    flight_ = addLine(QColor(0x15, 0x65, 0xc0), 2.5);
+    slide_ = addLine(QColor(0x2e, 0x7d, 0x32), 4.0);
+    marks_ = addPoints(QColor(0x21, 0x21, 0x21), 8);
+    axisX()->setLabelFormat(QStringLiteral("%.0f"));
+    axisY()->setLabelFormat(QStringLiteral("%.1f"));
+    connect(chart(), &QChart::plotAreaChanged, this, [this] { fitToScale(); });
+    retranslate();
+}
+
+void TrajectoryChart::setTrajectory(const Trajectory& trajectory) {
+    trajectory_ = trajectory;
+    if (!trajectory.valid) {
+        for (QLineSeries* s : {road_, contact_, flight_, slide_}) {
+            s->clear();
+        }
+        marks_->clear();
+    } else {
+        road_->replace(trajectory.road);
+        contact_->replace(trajectory.contact);
+        flight_->replace(trajectory.flight);
+        slide_->replace(trajectory.slide);
+        QList<QPointF> marks;
+        if (!trajectory.flight.isEmpty()) {
+            marks << trajectory.flight.constFirst() << trajectory.flight.constLast();
+        }
+        if (!trajectory.slide.isEmpty()) {
+            marks << trajectory.slide.constLast();
+        }
+        marks_->replace(marks);
+    }
+    retranslate();
+    fitToScale();
+}
+
+void TrajectoryChart::resizeEvent(QResizeEvent* event) {
+    ChartCanvas::resizeEvent(event);
+    fitToScale();
+}
+
+// Equal metres per pixel on both axes, so that the grade and the launch
+// angle are seen as they are.
+void TrajectoryChart::fitToScale() {
+    if (!trajectory_.valid) {
+        axisX()->setRange(0, 20);
+        axisY()->setRange(-1, 3);
+        return;
+    }
+    double xMin = 0, xMax = 0, yMin = 0, yMax = 0;
+    bool first = true;
+    for (const auto* list : {&trajectory_.road, &trajectory_.contact, &trajectory_.flight, &trajectory_.slide}) {
+        for (const QPointF& p : *list) {
+            xMin = first ? p.x() : std::min(xMin, p.x());
+            xMax = first ? p.x() : std::max(xMax, p.x());
+            yMin = first ? p.y() : std::min(yMin, p.y());
+            yMax = first ? p.y() : std::max(yMax, p.y());
+            first = false;
+        }
+    }
+    yMax += 0.5;
+    yMin -= 0.5;
+    const QRectF plot = chart()->plotArea();
+    if (plot.width() < 10 || plot.height() < 10) {
+        axisX()->setRange(xMin, xMax);
+        axisY()->setRange(yMin, yMax);
+        return;
+    }
+    const double perPixel = std::max((xMax - xMin) / plot.width(), (yMax - yMin) / plot.height());
+    const double xMid = (xMin + xMax) / 2;
+    const double yMid = (yMin + yMax) / 2;
+    const double halfW = perPixel * plot.width() / 2;
+    const double halfH = perPixel * plot.height() / 2;
+    axisX()->setRange(xMid - halfW, xMid + halfW);
+    axisY()->setRange(yMid - halfH, yMid + halfH);
+}
+
+void TrajectoryChart::retranslate() {
+    chart()->setTitle(tr("Pedestrian throw on the graded road (to scale), Batista (2008) Fig. 1"));
+    axisX()->setTitleText(tr("horizontal distance from first contact (m)"));
+    axisY()->setTitleText(tr("height (m)"));
+    road_->setName(tr("road"));
+    marks_->setName(tr("launch, first ground impact, rest"));
+    if (trajectory_.valid) {
+        contact_->setName(tr("contact s0 = %1 m").arg(formatResult(trajectory_.s0, "m")));
+        flight_->setName(tr("flight s1 = %1 m").arg(formatResult(trajectory_.s1, "m")));
+        slide_->setName(tr("slide s2 = %1 m").arg(formatResult(trajectory_.s2, "m")));
+    } else {
+        contact_->setName(tr("contact"));
+        flight_->setName(tr("flight"));
+        slide_->setName(tr("slide"));
+    }
+}
+
+} // namespace crashspeed::ui

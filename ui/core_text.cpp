@@ -1,0 +1,72 @@
+#include "core_text.h"
+
+#include <QCoreApplication>
+#include <QLocale>
+
+namespace crashspeed::ui {
+
+bool chineseActive() { return QLocale().language() == QLocale::Chinese; }
+
+QString coreText(const char* text) {
+    if (text == nullptr || *text == '\0') {
+        return {};
+    }
+    return QCoreApplication::translate("core", text);
+}
+
+QString formTitle(const FormSpec& form) {
+    const QString translated = coreText(form.title);
+    if (chineseActive() && !form.titleZh.empty() && translated == QString::fromUtf8(form.title)) {
+        return QString::fromStdString(form.titleZh);
+    }
+    return translated;
+}
+
+QString formReference(const FormSpec& form) {
+    QString reference = QString::fromStdString(form.reference);
+    if (!chineseActive()) {
+        return reference;
+    }
+    // The references are fixed data ("GB/T 33195-2016 Table A.1 row 9",
+    // "Batista (2008) Fig. 2, eqs. (3)-(20)"); their few words are translated here.
+    reference.replace(QStringLiteral("Table A.1 row "), QStringLiteral("表 A.1 序号 "));
+    reference.replace(QStringLiteral("Table "), QStringLiteral("表 "));
+    reference.replace(QStringLiteral("Appendix A"), QStringLiteral("附录 A"));
+    reference.replace(QStringLiteral("Fig. "), QStringLiteral("图 "));
+    reference.replace(QStringLiteral("eqs. "), QStringLiteral("式 "));
+    reference.replace(QStringLiteral("eq. "), QStringLiteral("式 "));
+    return reference;
+}
+
+QString messageText(const Message& message, const FormSpec* form) {
+    std::vector<std::string> args = message.args;
+    if (form != nullptr) {
+        for (auto& arg : args) {
+            if (const int i = form->inputIndex(arg); i >= 0) {
+                arg = form->inputs[static_cast<std::size_t>(i)].symbol;
+            } else if (const int o = form->outputIndex(arg); o >= 0) {
+                arg = form->outputs[static_cast<std::size_t>(o)].symbol;
+            }
+        }
+    }
+    const QString pattern = coreText(message.text);
+    return QString::fromStdString(substitute(pattern.toStdString(), args));
+}
+
+QString unitText(const std::string& unit) {
+    if (unit == "deg") {
+        return QStringLiteral("°");
+    }
+    return QString::fromStdString(unit);
+}
+
+QString symbolText(const std::string& symbol) { return QString::fromStdString(symbol); }
+
+QString erratumText(const Erratum& erratum) {
+    //: An erratum of a reference: %1 erratum id, %2 where, %3 what is printed, %4 what is used.
+    return QCoreApplication::translate("crashspeed::ui", "Erratum %1, %2: printed %3; used: %4")
+        .arg(QString::fromUtf8(erratum.id), coreText(erratum.where), coreText(erratum.printed),
+             coreText(erratum.applied));
+}
+
+} // namespace crashspeed::ui

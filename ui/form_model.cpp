@@ -1,0 +1,242 @@
+#include "form_model.h"
+
+#include "core_text.h"
+#include "number_format.h"
+#include "number_parse.h"
+
+namespace crashspeed::ui {
+namespace {
+
+struct Checked {
+    std::optional<double> value;
+    InputProblem problem = InputProblem::none;
+};
+
+Checked check(const InputSpec& spec, const QString& text) {
+    const ParsedNumber parsed = parseNumberText(text);
+    switch (parsed.problem) {
+    case ParseProblem::empty:
+        return {std::nullopt, InputProblem::empty};
+    case ParseProblem::notANumber:
+        return {std::nullopt, InputProblem::notANumber};
+    case ParseProblem::twoSeparators:
+        return {std::nullopt, InputProblem::twoSeparators};
+    case ParseProblem::none:
+        break;
+    }
+    if (!spec.contains(*parsed.value)) {
+        return {parsed.value, InputProblem::outOfRange};
+    }
+    return {parsed.value, InputProblem::none};
+}
+
+} // namespace
+
+FormModel::FormModel(const FormSpec& form) : form_(&form), inputs_(form.inputs.size()) {
+    resetDefaults();
+}
+
+void FormModel::resetDefaults() {
+    for (int i = 0; i < inputCount(); ++i) {
+        const InputSpec& s = spec(i);
+        InputState& state = inputs_[static_cast<std::size_t>(i)];
+        state = InputState{};
+        if (s.isChoice()) {
+            state.choice = static_cast<int>(s.defaultValue);
+        } else {
+            state.text = formatInput(s.defaultValue);
+            state.loText = state.text;
+            state.hiText = state.text;
+        }
+        state.value = InputValue::fixed(s.defaultValue);
+    }
+    evaluate();
+}
+
+void FormModel::validate(int i) {
+    const InputSpec& s = spec(i);
+    InputState& state = inputs_[static_cast<std::size_t>(i)];
+    state.problem = InputProblem::none;
+    state.problemText.clear();
+    if (s.isChoice()) {
+        state.value = InputValue::fixed(state.choice);
+        return;
+    }
+    if (!state.ranged) {
+        const Checked c = check(s, state.text);
+        state.problem = c.problem;
+        state.problemText = state.text;
+        if (c.problem == InputProblem::none) {
+            state.value = InputValue::fixed(*c.value);
+        }
+        return;
+    }
+    const Checked lo = check(s, state.loText);
+    const Checked hi = check(s, state.hiText);
+    if (lo.problem != InputProblem::none) {
+        state.problem = lo.problem;
+        state.problemText = state.loText;
+        return;
+    }
+    if (hi.problem != InputProblem::none) {
+        state.problem = hi.problem;
+        state.problemText = state.hiText;
+        return;
+    }
+    if (*lo.value > *hi.value) {
+        state.problem = InputProblem::inverted;
+        return;
+    }
+    state.value = InputValue::range(*lo.value, *hi.value);
+}
+
+void FormModel::dropStaleBasis(int i) {
+    InputState& state = inputs_[static_cast<std::size_t>(i)];
+    if (!state.basis.valid()) {
+        return;
+    }
+    const auto* cell = annexCell(state.basis);
+    const bool matches = cell != nullptr && cell->has_value() && state.valid() &&
+                         ((state.value.ranged() && *state.value.lo == (*cell)->min &&
+                           *state.value.hi == (*cell)->max) ||
+                          (!state.value.ranged() && (*cell)->min == (*cell)->max &&
+                           state.value.value == (*cell)->min));
+    if (!matches) {
+        state.basis = AnnexChoice{};
+    }
+}
+
+bool FormModel::setText(int i, const QString& text) {
+    inputs_[static_cast<std::size_t>(i)].text = text;
+    validate(i);
+    dropStaleBasis(i);
+    return input(i).valid();
+}
+
+bool FormModel::setRanged(int i, bool ranged) {
+    InputState& state = inputs_[static_cast<std::size_t>(i)];
+    if (ranged && !state.ranged && state.valid()) {
+        // A new range starts as the current value at both ends.
+        state.loText = state.text;
+        state.hiText = state.text;
+    }
+    if (!ranged && state.ranged && state.valid() && state.value.ranged()) {
+        state.text = formatInput(state.value.value);  // the midpoint
+    }
+    state.ranged = ranged;
+    validate(i);
+    dropStaleBasis(i);
+    return input(i).valid();
+}
+
+bool FormModel::setRangeText(int i, const QString& lo, const QString& hi) {
+    InputState& state = inputs_[static_cast<std::size_t>(i)];
+    state.loText = lo;
+    state.hiText = hi;
+    validate(i);
+    dropStaleBasis(i);
+    return input(i).valid();
+}
+
+void FormModel::setChoice(int i, int index) {
+    inputs_[static_cast<std::size_t>(i)].choice = index;
+    validate(i);
+}
+
+bool FormModel::applyAnnexChoice(int i, const AnnexChoice& choice) {
+    const auto* cell = annexCell(choice);
+    if (cell == nullptr || !cell->has_value() || spec(i).isChoice()) {
+        return false;
+    }
+    InputState& state = inputs_[static_cast<std::size_t>(i)];
+    const AnnexValue v = **cell;
+    state.loText = formatInput(v.min);
+    state.hiText = formatInput(v.max);
+    state.text = formatInput((v.min + v.max) / 2);
+    state.ranged = v.min != v.max;
+    validate(i);
+    state.basis = state.valid() ? choice : AnnexChoice{};
+    return state.valid();
+}
+
+QString FormModel::problemMessage(int i) const {
+    const InputState& state = input(i);
+    const InputSpec& s = spec(i);
+    const QString allowed = allowedRangeText(s);
+    switch (state.problem) {
+    case InputProblem::none:
+        return {};
+    case InputProblem::empty:
+        return tr("%1 is empty: enter a number, allowed %2.").arg(symbolText(s.symbol), allowed);
+    case InputProblem::notANumber:
+        return tr("%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”.")
+            .arg(symbolText(s.symbol), state.problemText, allowed);
+    case InputProblem::twoSeparators:
+        return tr("%1: “%2” has more than one separator. Write one decimal separator (“.” or “,”) and no thousands separators.")
+            .arg(symbolText(s.symbol), state.problemText);
+    case InputProblem::outOfRange:
+        return tr("%1 = %2 is outside the allowed range %3.")
+            .arg(symbolText(s.symbol), state.problemText, allowed);
+    case InputProblem::inverted:
+        return tr("%1: the range is inverted; the minimum %2 must not exceed the maximum %3.")
+            .arg(symbolText(s.symbol), state.loText, state.hiText);
+    }
+    return {};
+}
+
+int FormModel::firstInvalid() const {
+    for (int i = 0; i < inputCount(); ++i) {
+        if (!input(i).valid()) {
+            return i;
+        }
+    }
+    return -1;
+}
+
+bool FormModel::anyRanged() const {
+    for (int i = 0; i < inputCount(); ++i) {
+        if (!spec(i).isChoice() && input(i).ranged) {
+            return true;
+        }
+    }
+    return false;
+}
+
+std::vector<InputValue> FormModel::values() const {
+    std::vector<InputValue> out;
+    out.reserve(inputs_.size());
+    for (const auto& state : inputs_) {
+        out.push_back(state.value);
+    }
+    return out;
+}
+
+std::vector<double> FormModel::nominalValues() const {
+    std::vector<double> out;
+    out.reserve(inputs_.size());
+    for (const auto& state : inputs_) {
+        out.push_back(state.value.value);
+    }
+    return out;
+}
+
+void FormModel::evaluate() {
+    if (firstInvalid() >= 0) {
+        evaluation_ = Evaluation{};
+        return;
+    }
+    evaluation_.result = evaluateWithBands(*form_, values(), true);
+    evaluation_.current = true;
+}
+
+QString FormModel::evaluationProblem() const {
+    if (const int bad = firstInvalid(); bad >= 0) {
+        return tr("Results are not current: %1").arg(problemMessage(bad));
+    }
+    if (evaluation_.current && evaluation_.result.nominal.error) {
+        return tr("No result: %1").arg(messageText(*evaluation_.result.nominal.error, form_));
+    }
+    return {};
+}
+
+} // namespace crashspeed::ui

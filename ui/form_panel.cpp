@@ -1,0 +1,272 @@
+#include "form_panel.h"
+
+#include "annex_picker.h"
+#include "charts/chart_tabs.h"
+#include "core_text.h"
+#include "input_row.h"
+#include "message_view.h"
+#include "result_view.h"
+#include "results_text.h"
+#include "solutions_view.h"
+
+#include <QEvent>
+#include <QFrame>
+#include <QGridLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cstring>
+
+namespace crashspeed::ui {
+namespace {
+
+// The spreadsheets put their CONSTANTS first; otherwise sections keep the
+// order in which the descriptor lists their inputs.
+std::vector<const char*> inputSections(const FormSpec& form) {
+    std::vector<const char*> sections;
+    auto known = [&](const char* s) {
+        return std::any_of(sections.begin(), sections.end(), [s](const char* t) { return std::strcmp(s, t) == 0; });
+    };
+    for (const auto& in : form.inputs) {
+        if (std::strcmp(in.section, "CONSTANTS") == 0 && !known(in.section)) {
+            sections.push_back(in.section);
+        }
+    }
+    for (const auto& in : form.inputs) {
+        if (!known(in.section)) {
+            sections.push_back(in.section);
+        }
+    }
+    return sections;
+}
+
+QFrame* rule(QWidget* parent) {
+    auto* line = new QFrame(parent);
+    line->setFrameShape(QFrame::HLine);
+    line->setFrameShadow(QFrame::Sunken);
+    return line;
+}
+
+} // namespace
+
+FormPanel::FormPanel(const FormSpec& form, QWidget* parent) : QWidget(parent), model_(form) {
+    setObjectName(QStringLiteral("panel-") + QString::fromStdString(form.id));
+    title_ = new QLabel(this);
+    title_->setObjectName(QStringLiteral("title"));
+    title_->setWordWrap(true);
+    formula_ = new QLabel(this);
+    formula_->setObjectName(QStringLiteral("formula"));
+    formula_->setWordWrap(true);
+    formula_->setTextFormat(Qt::RichText);
+    formula_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    formula_->setFrameShape(QFrame::StyledPanel);
+    formula_->setMargin(6);
+
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("sheet-scroll"));
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(buildSheet());
+
+    charts_ = new ChartTabs(model_, this);
+    splitter_ = new QSplitter(Qt::Horizontal, this);
+    splitter_->addWidget(scroll);
+    splitter_->addWidget(charts_);
+    splitter_->setStretchFactor(0, 3);
+    splitter_->setStretchFactor(1, 2);
+    splitter_->setChildrenCollapsible(false);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(8, 6, 8, 6);
+    layout->addWidget(title_);
+    layout->addWidget(formula_);
+    layout->addWidget(splitter_, 1);
+    retranslate();
+    reevaluate();
+}
+
+FormPanel::~FormPanel() = default;
+
+QWidget* FormPanel::buildSheet() {
+    auto* sheet = new QWidget;
+    sheet->setObjectName(QStringLiteral("sheet"));
+    auto* layout = new QVBoxLayout(sheet);
+    layout->setContentsMargins(0, 0, 6, 0);
+    auto* inputs = new QWidget(sheet);
+    auto* grid = new QGridLayout(inputs);
+    grid->setContentsMargins(0, 0, 0, 0);
+    grid->setHorizontalSpacing(8);
+    grid->setVerticalSpacing(3);
+    grid->setColumnStretch(3, 1);
+    const FormSpec& form = model_.form();
+    rows_.assign(form.inputs.size(), nullptr);
+    int line = 0;
+    for (const char* section : inputSections(form)) {
+        auto* heading = new QLabel(inputs);
+        heading->setObjectName(QStringLiteral("section"));
+        grid->addWidget(heading, line++, 0, 1, 5);
+        sectionLabels_.emplace_back(section, heading);
+        for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+            if (std::strcmp(form.inputs[i].section, section) != 0) {
+                continue;
+            }
+            auto* row = new InputRow(model_, static_cast<int>(i), grid, line++, inputs);
+            rows_[i] = row;
+            connect(row, &InputRow::changed, this, [this] { reevaluate(); });
+            connect(row, &InputRow::annexRequested, this, [this](int input) { pickFromAnnex(input); });
+        }
+    }
+    // Tab order follows the sheet, top to bottom.
+    QWidget* previous = nullptr;
+    for (const char* section : inputSections(form)) {
+        for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+            if (std::strcmp(form.inputs[i].section, section) != 0) {
+                continue;
+            }
+            for (QWidget* w : {static_cast<QWidget*>(rows_[i]->valueEdit()), static_cast<QWidget*>(rows_[i]->lowEdit()),
+                               static_cast<QWidget*>(rows_[i]->highEdit())}) {
+                if (w != nullptr) {
+                    if (previous != nullptr) {
+                        QWidget::setTabOrder(previous, w);
+                    }
+                    previous = w;
+                }
+            }
+        }
+    }
+    layout->addWidget(inputs);
+    layout->addWidget(rule(sheet));
+    status_ = new QLabel(sheet);
+    status_->setObjectName(QStringLiteral("status"));
+    status_->setWordWrap(true);
+    status_->setTextFormat(Qt::RichText);
+    status_->setMargin(4);
+    layout->addWidget(status_);
+    results_ = new ResultView(form, sheet);
+    layout->addWidget(results_);
+    if (formHasSolutions(form)) {
+        layout->addWidget(rule(sheet));
+        solutions_ = new SolutionsView(model_, sheet);
+        layout->addWidget(solutions_);
+    }
+    layout->addWidget(rule(sheet));
+    messages_ = new MessageView(model_, sheet);
+    layout->addWidget(messages_);
+    layout->addStretch(1);
+    return sheet;
+}
+
+InputRow* FormPanel::row(std::string_view inputId) const {
+    const int i = model_.form().inputIndex(inputId);
+    return i < 0 ? nullptr : rows_[static_cast<std::size_t>(i)];
+}
+
+void FormPanel::reevaluate() {
+    model_.evaluate();
+    results_->showEvaluation(model_.evaluation());
+    if (solutions_ != nullptr) {
+        solutions_->refresh();
+    }
+    messages_->refresh();
+    showStatus();
+    charts_->refresh();
+    emit evaluated(model_.evaluation().ok());
+}
+
+void FormPanel::showStatus() {
+    const QString problem = model_.evaluationProblem();
+    QString html;
+    if (!problem.isEmpty()) {
+        html = QStringLiteral("<span style='color:#b71c1c'><b>%1</b></span>").arg(problem.toHtmlEscaped());
+        if (status_->property("problem").toBool() != true) {
+            status_->setStyleSheet(QStringLiteral("QLabel { background: #ffebee; border: 1px solid #e57373; }"));
+            status_->setProperty("problem", true);
+        }
+    } else {
+        html = QStringLiteral("<span style='color:#1b5e20'>%1</span>")
+                   .arg((model_.anyRanged() ? tr("Results are current, with bands over the ranges.")
+                                            : tr("Results are current."))
+                            .toHtmlEscaped());
+        if (status_->property("problem").toBool()) {
+            status_->setStyleSheet(QString());
+            status_->setProperty("problem", false);
+        }
+    }
+    if (html != status_->text()) {
+        status_->setText(html);
+    }
+}
+
+bool FormPanel::pickFromAnnex(int input) {
+    const InputSpec& spec = model_.spec(input);
+    const AnnexTable* table = findAnnexTable(spec.annexTable);
+    if (table == nullptr) {
+        return false;
+    }
+    AnnexPicker picker(*table, symbolText(spec.symbol), this);
+    if (model_.input(input).basis.valid() && model_.input(input).basis.table == table->id) {
+        picker.selectCell(model_.input(input).basis.row, model_.input(input).basis.column);
+    }
+    if (picker.exec() != QDialog::Accepted || !picker.choice().valid()) {
+        return false;
+    }
+    if (!model_.applyAnnexChoice(input, picker.choice())) {
+        return false;
+    }
+    rows_[static_cast<std::size_t>(input)]->refreshFromModel();
+    reevaluate();
+    return true;
+}
+
+void FormPanel::resetInputs() {
+    model_.resetDefaults();
+    for (InputRow* row : rows_) {
+        row->refreshFromModel();
+    }
+    reevaluate();
+}
+
+QString FormPanel::resultsText() const { return crashspeed::ui::resultsText(model_); }
+
+void FormPanel::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    if (!sized_ && splitter_->width() > 0) {
+        // The sheet takes a little more than half, the charts the rest.
+        sized_ = true;
+        const int total = splitter_->width();
+        splitter_->setSizes({total * 60 / 100, total - total * 60 / 100});
+    }
+}
+
+void FormPanel::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void FormPanel::retranslate() {
+    const FormSpec& form = model_.form();
+    title_->setText(QStringLiteral("<span style='font-size:large'><b>%1</b></span>&nbsp;&nbsp;<span style='color:#555'>%2</span>")
+                        .arg(formTitle(form).toHtmlEscaped(), formReference(form).toHtmlEscaped()));
+    formula_->setText(QStringLiteral("<b>%1</b> %2<br><i>%3</i>")
+                          .arg(tr("Formula:").toHtmlEscaped(), coreText(form.formula).toHtmlEscaped(),
+                               formReference(form).toHtmlEscaped()));
+    for (auto& [section, label] : sectionLabels_) {
+        const QString text = *section != '\0' ? coreText(section) : tr("INPUT");
+        label->setText(QStringLiteral("<b>%1</b>").arg(text.toHtmlEscaped()));
+    }
+    for (InputRow* row : rows_) {
+        row->retranslate();
+        row->updateState();
+    }
+    if (status_ != nullptr) {
+        showStatus();
+    }
+}
+
+} // namespace crashspeed::ui

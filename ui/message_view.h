@@ -1,0 +1,41 @@
+// The warnings of the current evaluation, the notes of the form and the
+// errata of its references that touch it, and the basis of its coefficients.
+#pragma once
+
+#include "form_model.h"
+
+#include <QWidget>
+
+class QLabel;
+
+namespace crashspeed::ui {
+
+class MessageView : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit MessageView(const FormModel& model, QWidget* parent = nullptr);
+
+    // Re-reads the model's evaluation (warnings) and bases.
+    void refresh();
+    QLabel* warningsLabel() const { return warnings_; }
+    QLabel* notesLabel() const { return notes_; }
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void retranslateNotes();
+
+    const FormModel& model_;
+    QLabel* warnings_;
+    QLabel* notes_;
+};
+
+// The text of the messages, for the view and the copied results.
+QStringList warningTexts(const FormModel& model);
+QStringList noteTexts(const FormSpec& form);
+QStringList errataTexts(const FormSpec& form);
+QStringList basisTexts(const FormModel& model);
+
+} // namespace crashspeed::ui

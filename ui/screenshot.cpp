@@ -1,0 +1,99 @@
+#include "screenshot.h"
+
+#include "charts/chart_tabs.h"
+#include "form_panel.h"
+#include "main_window.h"
+#include "navigator.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QLayout>
+#include <QPixmap>
+
+namespace crashspeed::ui {
+namespace {
+
+constexpr QSize kWindowSize(1440, 900);
+constexpr QSize kChartSize(960, 600);
+
+bool save(QWidget* widget, const QString& path, QStringList& written) {
+    QApplication::processEvents();
+    if (!widget->grab().save(path, "PNG")) {
+        return false;
+    }
+    written << path;
+    return true;
+}
+
+// A chart alone, at a fixed size, then back into its tab.
+bool saveChart(QWidget* chart, const QString& path, QStringList& written) {
+    QWidget* parent = chart->parentWidget();
+    QLayout* layout = parent != nullptr ? parent->layout() : nullptr;
+    chart->setParent(nullptr);
+    chart->resize(kChartSize);
+    chart->setAttribute(Qt::WA_DontShowOnScreen);
+    chart->show();
+    const bool ok = save(chart, path, written);
+    chart->hide();
+    chart->setParent(parent);
+    if (layout != nullptr) {
+        layout->addWidget(chart);
+    }
+    chart->show();
+    return ok;
+}
+
+} // namespace
+
+QStringList renderScreenshots(MainWindow& window, const QString& dir, QString* error) {
+    QStringList written;
+    if (!QDir().mkpath(dir)) {
+        if (error != nullptr) {
+            *error = QStringLiteral("cannot create %1").arg(dir);
+        }
+        return {};
+    }
+    const QDir out(dir);
+    window.resize(kWindowSize);
+    window.show();
+    auto fail = [&](const QString& path) {
+        if (error != nullptr) {
+            *error = QStringLiteral("cannot write %1").arg(path);
+        }
+        return QStringList{};
+    };
+    for (const QString& id : window.navigator()->entries()) {
+        window.showEntry(id);
+        const QString name = Navigator::isAnnexEntry(id) ? QStringLiteral("annex-") + id.mid(6) : id;
+        const QString path = out.filePath(name + QStringLiteral(".png"));
+        if (!save(&window, path, written)) {
+            return fail(path);
+        }
+    }
+    // Each chart once, from the form it belongs to; the result-against-input
+    // chart from the Searle form (its min and max curves).
+    struct Shot {
+        const char* form;
+        ChartTabs::Kind kind;
+    };
+    const Shot shots[] = {{"throw-searle", ChartTabs::Kind::sweep},
+                          {"throw-analysis", ChartTabs::Kind::trajectory},
+                          {"throw-reconstruction", ChartTabs::Kind::grade},
+                          {"throw-reconstruction", ChartTabs::Kind::angle}};
+    for (const Shot& shot : shots) {
+        FormPanel* panel = window.formPanel(QLatin1String(shot.form));
+        if (panel == nullptr || !panel->charts()->hasChart(shot.kind)) {
+            continue;
+        }
+        window.showEntry(QLatin1String(shot.form));
+        QWidget* chart = panel->charts()->showChart(shot.kind);
+        const QString path = out.filePath(QStringLiteral("chart-%1.png").arg(ChartTabs::kindName(shot.kind)));
+        if (chart == nullptr || !saveChart(chart, path, written)) {
+            return fail(path);
+        }
+        panel->charts()->setCurrentIndex(0);
+    }
+    return written;
+}
+
+} // namespace crashspeed::ui
