@@ -101,8 +101,8 @@ InputSpec inSGround() {
             .defaultValue = 11.9, .min = 0, .max = 500, .minOpen = true, .section = kInput,
             .source = "Batista (2008) eq. (35)"};
 }
-InputSpec inCov(const char* id, const char* symbol) {
-    return {.id = id, .symbol = symbol, .unit = "", .name = CS_TR("coefficient of variation (input)"),
+InputSpec inCov(const char* id, const char* symbol, const char* name) {
+    return {.id = id, .symbol = symbol, .unit = "", .name = name,
             .description = CS_TR("estimated coefficient of variation of this input, used in eq. (49)"),
             .defaultValue = 0.1, .min = 0, .max = 1, .section = kUncertainty,
             .source = "Batista (2008) eq. (49)"};
@@ -275,8 +275,12 @@ FormSpec spec() {
         .group = "batista",
         .formula = CS_TR("v_P0 = √[2g(p + μ)(1 + tan²θ)(s_P − s0 − μh)/√(1 + p²)] / (1 + μ tanθ) (21, 23; erratum B16); v_C0 = (1 + m_P/m_C)·v_P0/η; c_v = √Σ(f_k c_k)²; v_C0 min/max = v_C0(1 ∓ c_v)"),
         .inputs = {inMc(), inMp(), inEta(), inS0(), inH(), inTheta(), inP(), inMu(), inSp(), inG(),
-                   inCov("cov_h", "c_h"), inCov("cov_sp", "c_sp"), inCov("cov_s0", "c_s0"),
-                   inCov("cov_p", "c_p"), inCov("cov_theta", "c_θ"), inCov("cov_mu", "c_μ")},
+                   inCov("cov_h", "c_h", CS_TR("coefficient of variation of h")),
+                   inCov("cov_sp", "c_sp", CS_TR("coefficient of variation of sp")),
+                   inCov("cov_s0", "c_s0", CS_TR("coefficient of variation of s0")),
+                   inCov("cov_p", "c_p", CS_TR("coefficient of variation of p")),
+                   inCov("cov_theta", "c_θ", CS_TR("coefficient of variation of θ")),
+                   inCov("cov_mu", "c_μ", CS_TR("coefficient of variation of μ"))},
         .outputs = {out("v0", "v0", "km/h", CS_TR("launch speed of pedestrian")),
                     out("vc0", "vc0", "km/h", CS_TR("initial speed of vehicle")),
                     out("vc0_min", "vc0 min", "km/h", CS_TR("initial speed of vehicle, lower bound vc0·(1 − c_v)")),
