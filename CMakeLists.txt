@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(CrashSpeed VERSION 0.1.0
         DESCRIPTION "Vehicle speed reconstruction for road traffic accidents"
-        HOMEPAGE_URL "https://example.invalid/crashspeed"
+        HOMEPAGE_URL "https://crashspeed.invalid"
         LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -30,6 +30,8 @@ if(CRASHSPEED_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+add_subdirectory(resources)
+include(cmake/Packaging.cmake)
 
 if(CRASHSPEED_BUILD_TESTS)
   enable_testing()

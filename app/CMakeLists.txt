@@ -17,11 +17,6 @@ if(CRASHSPEED_BUILD_GUI)
   target_include_directories(crashspeed PRIVATE ${CRASHSPEED_GENERATED_DIR})
   target_link_libraries(crashspeed PRIVATE crashspeed_ui crashspeed_core crashspeed_warnings Qt6::Widgets)
   set_target_properties(crashspeed PROPERTIES OUTPUT_NAME crashspeed)
-  if(UNIX AND NOT APPLE)
-    install(FILES ${CMAKE_SOURCE_DIR}/resources/crashspeed.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-    install(FILES ${CMAKE_SOURCE_DIR}/resources/icons/crashspeed.png
-            DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps)
-  endif()
 endif()
 
 install(TARGETS crashspeed-cli RUNTIME)

@@ -29,6 +29,10 @@ add_dependencies(test_cli crashspeed-cli)
 target_compile_definitions(test_cli PRIVATE CRASHSPEED_CLI="$<TARGET_FILE:crashspeed-cli>")
 if(CRASHSPEED_BUILD_GUI)
   crashspeed_add_test(test_ui SOURCES test_ui.cpp ui_test_fixture.h LIBS crashspeed_ui)
+  # The same suite on a real X server (label xcb): .ci/run runs it under xvfb-run.
+  add_test(NAME test_ui_xcb COMMAND test_ui)
+  set_tests_properties(test_ui_xcb PROPERTIES LABELS xcb TIMEOUT 600
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CRASHSPEED_TEST_RUNTIME};LC_ALL=C.UTF-8")
 endif()
 crashspeed_add_test(test_casefile SOURCES test_casefile.cpp LIBS crashspeed_casefile)
 crashspeed_add_test(test_report SOURCES test_report.cpp LIBS crashspeed_report)

@@ -14,7 +14,7 @@ void setupApplication(QApplication& app) {
     QCoreApplication::setOrganizationName(QStringLiteral("CrashSpeed"));
     QCoreApplication::setOrganizationDomain(QStringLiteral("crashspeed.invalid"));
     QCoreApplication::setApplicationName(QStringLiteral("CrashSpeed"));
-    QCoreApplication::setApplicationVersion(QStringLiteral(CRASHSPEED_VERSION));
+    QCoreApplication::setApplicationVersion(QStringLiteral(CRASHSPEED_VERSION " (" CRASHSPEED_GIT_COMMIT ")"));
     QGuiApplication::setApplicationDisplayName(QStringLiteral("CrashSpeed"));
     QGuiApplication::setDesktopFileName(QStringLiteral("crashspeed"));
     app.setWindowIcon(QIcon(QStringLiteral(":/icons/crashspeed.png")));
