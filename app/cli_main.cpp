@@ -264,7 +264,7 @@ int main(int argc, char* argv[]) {
         print(stderr, parser.helpText());
         return kExitUsage;
     }
-    const QString command = positional.first();
+    const QString& command = positional.first();
     if (command == QLatin1String("help")) {
         if (positional.size() < 2) {
             print(stdout, parser.helpText());

@@ -50,7 +50,7 @@ InputSpec inVc0() {
 InputSpec inEta() {
     return {.id = "eta", .symbol = "η", .unit = "", .name = CS_TR("car-pedestrian launch factor"),
             .description = CS_TR("pedestrian impact factor: launch speed over the common post-impact speed"),
-            .defaultValue = 0.9, .min = 0, .max = 2, .minOpen = true, .section = kInput,
+            .defaultValue = 0.9, .min = 0.2, .max = 2, .section = kInput,
             .source = "Batista (2008) eq. (4)"};
 }
 InputSpec inT0() {

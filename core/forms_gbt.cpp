@@ -94,8 +94,9 @@ InputSpec inAngle(const char* id, const char* symbol, const char* name, const ch
 
 InputSpec inChoice(const char* id, const char* name, const char* description,
                    std::vector<Choice> choices, int value, int row) {
+    const auto last = static_cast<double>(choices.size() - 1);  // read before the move below
     return {.id = id, .symbol = id, .unit = "", .name = name, .description = description,
-            .defaultValue = static_cast<double>(value), .min = 0, .max = static_cast<double>(choices.size() - 1),
+            .defaultValue = static_cast<double>(value), .min = 0, .max = last,
             .choices = std::move(choices), .section = kInput, .source = rowRef(row)};
 }
 

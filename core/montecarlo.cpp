@@ -15,6 +15,11 @@ namespace {
 
 constexpr std::uint64_t kBlock = 4096;       // samples per generator block
 constexpr int kMaxRejections = 10000;        // truncated-normal draws per sample
+// Truncated-normal draws per sample on average over a block. Each normal input
+// alone has at least 1e-3 of its mass inside its range (validate()), but
+// together they may have almost none; without this budget every sample would
+// then make kMaxRejections draws (minutes for --mc 100000).
+constexpr std::uint64_t kMeanRejections = 1000;
 
 std::uint64_t splitmix64(std::uint64_t& state) {
     std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
@@ -180,7 +185,13 @@ double percentileOf(std::vector<double>& values, double percent) {
         return low;
     }
     const double high = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(k) + 1, values.end());
-    return low + (rank - static_cast<double>(k)) * (high - low);
+    const double fraction = rank - static_cast<double>(k);
+    if (!std::isfinite(high - low)) {
+        // The order statistics are finite but so far apart that their
+        // difference overflows: the same interpolation, written without it.
+        return (1 - fraction) * low + fraction * high;
+    }
+    return low + fraction * (high - low);
 }
 
 MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setup,
@@ -218,11 +229,12 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
     std::atomic<std::uint64_t> nextBlock{0};
     std::atomic<std::uint64_t> doneBlocks{0};
     std::atomic<bool> cancelled{false};
+    std::atomic<bool> exhausted{false};  // a block ran out of truncated-normal draws
 
     auto worker = [&] {
         std::vector<double> values(nIn);
         Eigen::VectorXd z(m), x(m);
-        while (!cancelled.load(std::memory_order_relaxed)) {
+        while (!cancelled.load(std::memory_order_relaxed) && !exhausted.load(std::memory_order_relaxed)) {
             const std::uint64_t b = nextBlock.fetch_add(1);
             if (b >= blocks) {
                 return;
@@ -236,7 +248,8 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
             for (auto& v : block.values) {
                 v.reserve(count);
             }
-            for (std::uint64_t s = 0; s < count; ++s) {
+            std::uint64_t budget = kMaxRejections + kMeanRejections * count;
+            for (std::uint64_t s = 0; s < count && !exhausted.load(std::memory_order_relaxed); ++s) {
                 bool drawn = true;
                 for (std::size_t i = 0; i < nIn; ++i) {
                     const Distribution& d = setup.inputs[i];
@@ -251,6 +264,11 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
                     // Truncation by rejection of the whole correlated vector.
                     drawn = false;
                     for (int attempt = 0; attempt < kMaxRejections && !drawn; ++attempt) {
+                        if (budget == 0) {
+                            exhausted = true;
+                            break;
+                        }
+                        --budget;
                         for (Eigen::Index k = 0; k < m; ++k) {
                             z(k) = rng.normal();
                         }
@@ -302,6 +320,11 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
     for (auto& t : pool) {
         t.join();
     }
+    if (exhausted) {
+        out.error = makeMessage(code::outOfRange, "",
+                                CS_TR("the normal distributions together lie almost entirely outside the valid ranges: almost no sample falls inside all of them"));
+        return out;
+    }
     out.samples = setup.samples;
     if (cancelled) {
         out.cancelled = true;
@@ -329,29 +352,44 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
         OutputStatistics st;
         st.used = all.size();
         st.failed = undefined;
+        st.min = *std::min_element(all.begin(), all.end());
+        st.max = *std::max_element(all.begin(), all.end());
         // Mean and standard deviation by Welford's method, in sample order.
-        double mean = 0, m2 = 0;
-        std::uint64_t k = 0;
-        st.min = all.front();
-        st.max = all.front();
-        for (double v : all) {
-            ++k;
-            const double delta = v - mean;
-            mean += delta / static_cast<double>(k);
-            m2 += delta * (v - mean);
-            st.min = std::min(st.min, v);
-            st.max = std::max(st.max, v);
+        auto welford = [&all](double scale, double& mean, double& sd) {
+            double running = 0, m2 = 0;
+            std::uint64_t k = 0;
+            for (double value : all) {
+                const double v = value / scale;
+                ++k;
+                const double delta = v - running;
+                running += delta / static_cast<double>(k);
+                m2 += delta * (v - running);
+            }
+            mean = running * scale;
+            sd = k > 1 ? std::sqrt(m2 / static_cast<double>(k - 1)) * scale : 0.0;
+        };
+        welford(1.0, st.mean, st.sd);
+        if (!std::isfinite(st.mean) || !std::isfinite(st.sd)) {
+            // Finite outputs beyond about 1e154 overflow the squared deviations:
+            // the same sums over the values scaled into [−1, 1].
+            welford(std::max(std::abs(st.min), std::abs(st.max)), st.mean, st.sd);
+            if (!std::isfinite(st.sd)) {
+                continue;  // a spread beyond the largest double: no statistics
+            }
         }
-        st.mean = mean;
-        st.sd = k > 1 ? std::sqrt(m2 / static_cast<double>(k - 1)) : 0.0;
         const int bins = std::max(1, setup.histogramBins);
         st.histogram.low = st.min;
         st.histogram.high = st.max;
         st.histogram.counts.assign(static_cast<std::size_t>(bins), 0);
         const double width = (st.max - st.min) / bins;
+        // Halves where max − min overflows (max/2 − min/2 cannot).
+        const double halfWidth = std::isfinite(width) ? 0.0 : (st.max / 2 - st.min / 2) / bins;
         for (double v : all) {
-            auto bin = width > 0 ? static_cast<std::size_t>((v - st.min) / width) : 0;
-            ++st.histogram.counts[std::min(bin, static_cast<std::size_t>(bins - 1))];
+            const double position = halfWidth > 0 ? (v / 2 - st.min / 2) / halfWidth
+                                    : width > 0   ? (v - st.min) / width
+                                                  : 0.0;
+            const auto bin = static_cast<std::size_t>(std::min(position, static_cast<double>(bins - 1)));
+            ++st.histogram.counts[bin];
         }
         for (double p : setup.percentiles) {
             st.percentiles.push_back(percentileOf(all, p));

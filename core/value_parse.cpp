@@ -37,9 +37,18 @@ std::optional<double> parseNumber(std::string_view text) {
 
 namespace {
 
+// At most 40 bytes of the text, cut at a UTF-8 character boundary (a cut
+// inside a character would make the message invalid UTF-8).
 std::string shown(std::string_view text) {
     constexpr std::size_t kShown = 40;
-    return text.size() <= kShown ? std::string(text) : std::string(text.substr(0, kShown)) + "…";
+    if (text.size() <= kShown) {
+        return std::string(text);
+    }
+    std::size_t cut = kShown;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
+        --cut;
+    }
+    return std::string(text.substr(0, cut)) + "…";
 }
 
 Message notANumber(const InputSpec& input, std::string_view text) {

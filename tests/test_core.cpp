@@ -2,6 +2,7 @@
 // the promise that no NaN or infinity ever leaves an evaluation.
 #include "errata.h"
 #include "message.h"
+#include "montecarlo.h"
 #include "polynomial.h"
 #include "test_support.h"
 #include "value_parse.h"
@@ -68,6 +69,9 @@ private slots:
         QTest::newRow("zero-open-minimum") << "0" << code::outOfRange << 0.0;
         QTest::newRow("comma") << "0,6" << code::invalidNumber << 0.0;
         QTest::newRow("mean-sd") << "0.6~0.05" << code::invalidNumber << 0.0;
+        // fuzz_value_parse: the text quoted in the message was cut inside a
+        // character, so the message was not valid UTF-8.
+        QTest::newRow("fuzz-long-utf8") << QString(41, QChar(0x03BC)) << code::invalidNumber << 0.0;
     }
     void parseInputValue() {
         QFETCH(QString, text);
@@ -85,6 +89,9 @@ private slots:
             QCOMPARE(parsed.error->parameter, std::string("mu"));
             // The sentence names the parameter and the value.
             QVERIFY(QString::fromStdString(parsed.error->english()).contains(QStringLiteral("mu")));
+            // ... and is valid UTF-8 (it survives a round trip through QString).
+            const std::string sentence = parsed.error->english();
+            QCOMPARE(QString::fromUtf8(sentence.data(), static_cast<qsizetype>(sentence.size())).toStdString(), sentence);
         }
     }
 
@@ -196,6 +203,59 @@ private slots:
                 }
             }
         }
+    }
+
+    void fuzzMonteCarloHugeOutputs() {
+        // fuzz_montecarlo: η ~ N(1e-275, 5e-276) (η > 0 is valid) gives finite
+        // vc0 near 1e277 km/h, whose squared deviations overflowed: sd was inf.
+        const FormSpec& form = formById("throw-flight");
+        MonteCarloSetup setup;
+        for (double v : form.defaults()) {
+            setup.inputs.push_back(Distribution::fixed(v));
+        }
+        setup.inputs[static_cast<std::size_t>(form.inputIndex("eta"))] = Distribution::normal(1e-275, 5e-276);
+        setup.samples = 151;
+        setup.seed = 768;
+        const MonteCarloResult r = runMonteCarlo(form, setup);
+        QVERIFY(!r.error);
+        for (const char* id : {"vc0", "vc0_alt"}) {
+            const auto& st = r.outputs[static_cast<std::size_t>(form.outputIndex(id))];
+            QVERIFY2(st.has_value(), id);
+            for (double x : {st->mean, st->sd, st->min, st->max}) {
+                QVERIFY2(std::isfinite(x), id);
+            }
+            QVERIFY(st->mean > 1e276 && st->sd > 1e276);
+            QVERIFY(st->min <= st->mean && st->mean <= st->max);
+            std::uint64_t counted = 0;
+            for (auto c : st->histogram.counts) {
+                counted += c;
+            }
+            QCOMPARE(counted, st->used);
+        }
+        // Order statistics whose difference overflows still interpolate.
+        std::vector<double> v{-1.7e308, 1.7e308};
+        QCOMPARE(percentileOf(v, 50), 0.0);
+        QVERIFY(std::isfinite(percentileOf(v, 25)));
+    }
+
+    void fuzzMonteCarloJointTruncationIsBounded() {
+        // fuzz_montecarlo (timeout): each normal input has just over 1e-3 of its
+        // mass inside its range, so each passes validation, but all three
+        // together have ~2.5e-9: every sample made 10,000 rejected draws (a hang
+        // for --mc 100000). Now the set-up is an error, found quickly.
+        const FormSpec& form = formById("throw-searle");
+        MonteCarloSetup setup;
+        for (double v : form.defaults()) {
+            setup.inputs.push_back(Distribution::fixed(v));
+        }
+        for (const char* id : {"mu", "eta", "g"}) {
+            const InputSpec& in = form.inputs[static_cast<std::size_t>(form.inputIndex(id))];
+            setup.inputs[static_cast<std::size_t>(form.inputIndex(id))] = Distribution::normal(in.min - 0.3, 0.1);
+        }
+        setup.samples = 20000;
+        const MonteCarloResult r = runMonteCarlo(form, setup);
+        QVERIFY(r.error.has_value());
+        QCOMPARE(QString::fromStdString(r.error->code), QString::fromLatin1(code::outOfRange));
     }
 
     void polynomialRoots() {

@@ -12,16 +12,26 @@
 #include <limits>
 #include <string_view>
 
-#define FUZZ_CHECK(condition, what)                                                            \
-    do {                                                                                       \
-        if (!(condition)) {                                                                    \
-            std::fprintf(stderr, "FUZZ_CHECK failed at %s:%d: %s (%s)\n", __FILE__, __LINE__, \
-                         #condition, what);                                                    \
-            std::abort();                                                                      \
-        }                                                                                      \
+#include <sanitizer/common_interface_defs.h>
+
+// The message goes through the sanitizers' report channel, which libFuzzer
+// keeps open under -close_fd_mask=2 (fuzz_csv needs that: runBatch writes to
+// stderr).
+#define FUZZ_CHECK(condition, what)                                                      \
+    do {                                                                                 \
+        if (!(condition)) {                                                              \
+            ::crashspeed::fuzz::fail(__FILE__, __LINE__, #condition, what);              \
+        }                                                                                \
     } while (false)
 
 namespace crashspeed::fuzz {
+
+[[noreturn]] inline void fail(const char* file, int line, const char* condition, const char* what) {
+    char text[1024];
+    std::snprintf(text, sizeof text, "FUZZ_CHECK failed at %s:%d: %s (%s)", file, line, condition, what);
+    __sanitizer_report_error_summary(text);
+    std::abort();
+}
 
 class Bytes {
 public:
