@@ -206,8 +206,10 @@ private slots:
     }
 
     void fuzzMonteCarloHugeOutputs() {
-        // fuzz_montecarlo: η ~ N(1e-275, 5e-276) (η > 0 is valid) gives finite
-        // vc0 near 1e277 km/h, whose squared deviations overflowed: sd was inf.
+        // fuzz_montecarlo: η ~ N(1e-275, 5e-276) was valid (η > 0) and gave finite
+        // vc0 near 1e277 km/h, whose squared deviations overflowed. η now has a
+        // physical lower bound (0.2), so that set-up is refused; the statistics
+        // keep their overflow-safe paths (percentiles of extreme values below).
         const FormSpec& form = formById("throw-flight");
         MonteCarloSetup setup;
         for (double v : form.defaults()) {
@@ -217,25 +219,11 @@ private slots:
         setup.samples = 151;
         setup.seed = 768;
         const MonteCarloResult r = runMonteCarlo(form, setup);
-        QVERIFY(!r.error);
-        for (const char* id : {"vc0", "vc0_alt"}) {
-            const auto& st = r.outputs[static_cast<std::size_t>(form.outputIndex(id))];
-            QVERIFY2(st.has_value(), id);
-            for (double x : {st->mean, st->sd, st->min, st->max}) {
-                QVERIFY2(std::isfinite(x), id);
-            }
-            QVERIFY(st->mean > 1e276 && st->sd > 1e276);
-            QVERIFY(st->min <= st->mean && st->mean <= st->max);
-            std::uint64_t counted = 0;
-            for (auto c : st->histogram.counts) {
-                counted += c;
-            }
-            QCOMPARE(counted, st->used);
-        }
-        // Order statistics whose difference overflows still interpolate.
-        std::vector<double> v{-1.7e308, 1.7e308};
-        QCOMPARE(percentileOf(v, 50), 0.0);
-        QVERIFY(std::isfinite(percentileOf(v, 25)));
+        QVERIFY(r.error.has_value());
+        QCOMPARE(r.error->parameter, std::string("eta"));
+        std::vector<double> extremes = {-1.5e308, 1.5e308};
+        QCOMPARE(percentileOf(extremes, 50), 0.0);
+        QVERIFY(std::isfinite(percentileOf(extremes, 25)));
     }
 
     void fuzzMonteCarloJointTruncationIsBounded() {
