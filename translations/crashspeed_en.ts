@@ -2,6 +2,465 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
+    <name>casefile</name>
+    <message>
+        <source>undefined</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calculation %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 computed results when the case was saved; today it fails: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: it failed when the case was saved with %2 (%3); today it computes results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the recorded output &quot;%2&quot; is no longer computed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 was %3 with %4, today it is %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no band</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the band of %2 was %3 with %4, today it is %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the output &quot;%2&quot; was not recorded by %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the file does not exist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this is not a regular file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the file is %1 MiB, larger than the %2 MiB a case file may have</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot read the file: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the case cannot be saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the case cannot be saved: it would be %1 MiB, larger than the %2 MiB a case file may have (make the attachments smaller)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot save %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>field &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>found null</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>found the number %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>found the text %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>found an array</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>found an object</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected an object {…}, %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected an array […], %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected at most %1 items, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the text is not valid Unicode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected at most %1 characters, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a text &quot;…&quot;, %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a number, %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a finite number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a whole number from %1 to %2, found %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown field %1 (the fields here are: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the required field &quot;%1&quot; is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the required field &quot;kind&quot; is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected &quot;text&quot;, &quot;annex&quot;, &quot;measured&quot; or &quot;none&quot;, found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected {&quot;value&quot;: n}, {&quot;min&quot;: a, &quot;max&quot;: b} or {&quot;choice&quot;: &quot;id&quot;}; none of them is given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected only one of &quot;value&quot;, &quot;min&quot;/&quot;max&quot; and &quot;choice&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>basis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected at most %1 outputs, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>output %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected both &quot;min&quot; and &quot;max&quot;, or neither</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a non-empty error code</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown form %1 (the forms are: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown parameter %1 of form %2 (its parameters are: %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the input &quot;%1&quot; (%2) is missing: a case file gives every input of the form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>input %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recorded results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a date YYYY-MM-DD (or &quot;&quot;), found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>metadata, examiner %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected &quot;scene-diagram&quot;, &quot;supplementary&quot; or &quot;other&quot;, found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the attachment is larger than %1 MiB</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected the data in base64 (RFC 4648, standard alphabet, padded, no line breaks)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>line %1, column %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the field %1 is given twice in the same object</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the document is nested more than %1 levels deep</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an object is not closed with } (is the file truncated?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected : after a field name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an array is not closed with ] (is the file truncated?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected , or a closing bracket</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a value (text, number, true, false, null, object or array)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the file ends inside a number (is it truncated?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not a valid finite number (NaN, Infinity and numbers beyond ±1.8e308 or below 2.2e-308 are not allowed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>invalid escape sequence in a text</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the text is not valid UTF-8</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a text is not closed with &quot; (is the file truncated?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected an object {…} (is the file empty?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the document is nested too deeply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the document is too large</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unexpected text after the end of the document</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not valid JSON</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>metadata</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected at most %1 examiners, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected the examiner&apos;s name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the list of calculations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected at most %1 calculations, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown form %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown parameter %1 of form %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the input is given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a choice {&quot;choice&quot;: …} (one of %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown choice %1 (the choices are: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a number {&quot;value&quot;: n} or a range {&quot;min&quot;: a, &quot;max&quot;: b}, found a choice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected finite numbers for &quot;min&quot; and &quot;max&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected min ≤ max, found min %1 &gt; max %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected the basis as text (use kind &quot;none&quot; for no basis)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown Annex B table %1 (the tables are B.1 to B.5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>table %1 has rows 0 to %2, found %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>table %1 has columns 0 to %2, found %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>table %1 has no value in row %2, column %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the list of attachments</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected at most %1 attachments, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>attachment %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a file name without / or \ or control characters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the attachment is empty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the data is not a PNG image</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the data is not a JPEG image</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected &quot;image/png&quot;, &quot;image/jpeg&quot; or &quot;text/plain&quot;, found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a scene diagram must be a PNG or JPEG image</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the file is larger than %1 MiB</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the file is empty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not a valid JSON document: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a CrashSpeed case file (a JSON object with &quot;format&quot;: &quot;%1&quot;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this is not a CrashSpeed case file: expected &quot;format&quot;: &quot;%1&quot;, %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the required field &quot;version&quot; is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (written by CrashSpeed %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this case file has format version %1%2; this CrashSpeed %3 reads format version %4 and older. Open it with a newer CrashSpeed; it has not been changed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>written_by</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a date and time YYYY-MM-DDTHH:MM:SSZ, found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recovery</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calculation %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>attachment %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calculation %1 (%2), input %3: the value %4 lies outside the Annex B cell it cites (%5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>core</name>
     <message>
         <source>%1 expects %2 inputs, got %3</source>
@@ -465,10 +924,6 @@
     </message>
     <message>
         <source>distance from first contact to the pedestrian&apos;s first ground impact</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>coefficient of variation (input)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1927,6 +2382,34 @@
         <source>erratum B13: the smallest positive quartic root is μ = 0.359, giving 22.68 / 24.10 km/h</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>coefficient of variation of h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of variation of sp</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of variation of s0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of variation of p</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of variation of θ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of variation of μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the normal distributions together lie almost entirely outside the valid ranges: almost no sample falls inside all of them</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>
@@ -1995,6 +2478,334 @@
     </message>
     <message>
         <source>Condition</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::BasisDialog</name>
+    <message>
+        <source>&amp;Note on the measurement (optional):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Basis:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Basis of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;Where does this value come from? The basis is saved with the case and printed in the report.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Not given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Text (a document, a record, a reference)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Annex B: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Annex B</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::CaseDocument</name>
+    <message>
+        <source>Untitled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no file name given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add %1 to the case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove calculation %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open calculation %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename calculation %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit the case information</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make %1 a range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make %1 a single value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Take %1 from Annex B</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change the basis of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset the inputs of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calculation %1, %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create a recovery file in %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::CaseInfoDialog</name>
+    <message>
+        <source>Case &amp;number:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Commissioning party:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date of &amp;acceptance:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Institution:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Examiners:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Case &amp;summary:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Examination &amp;materials:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Vehicle technical data:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Damage:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Opinion:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No&amp;tes:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This text is longer than %1 characters, the most a case file takes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A case holds at most %1 attachments.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is larger than %2 MiB, the most an attachment may have.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The scene diagram must be a PNG or JPEG image.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An attachment must be a PNG or JPEG image or a UTF-8 text file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Road traffic accident scene diagram</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add the Scene Diagram</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add an Attachment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Images and texts (*.png *.jpg *.jpeg *.txt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>scene diagram</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>supplementary survey data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>other</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No attachment. Add the road traffic accident scene diagram here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Case Information</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Facts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Attach&amp;ments</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Certificate number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add Scene &amp;Diagram…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add &amp;Other…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Remove</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::CaseView</name>
+    <message>
+        <source>no result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no case number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open in its panel: edits of the panel change this calculation.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show this calculation in its form&apos;s panel, where its edits go</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Add Current Panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Store the current panel&apos;s values as a new calculation of the case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>La&amp;bel and Notes…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Case &amp;Information…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Case number, commissioning party, examiners, summary, damage, the scene diagram…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calculation and main result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No calculations yet. “Add to Case” in a form&apos;s panel stores its values here; the case file saves them with their bases.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2121,6 +2932,26 @@
         <source>INPUT</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Not in the case: these values are not saved until you add them to the case.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add as New Calculation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add to Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Store these values as another calculation of the case, and edit that one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Store these values as a calculation of the case</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::InputRow</name>
@@ -2184,6 +3015,22 @@
         <source>Choose %1 from GB/T 33195-2016 Table %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Basis…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record where the value of %1 comes from: a text, a measurement, or the Annex B cell</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::MainWindow</name>
@@ -2212,10 +3059,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&amp;Save Panel Image…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Save the current panel as a PNG image</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2232,15 +3075,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Undo the last edit in the current field</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Redo the last undone edit in the current field</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2356,19 +3191,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>CrashSpeed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Results current</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Results not current</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 — CrashSpeed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2393,6 +3220,405 @@
     </message>
     <message>
         <source>About CrashSpeed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;New Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start a new, empty case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open Case…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a case file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the case under another name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export &amp;Report (PDF)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the speed identification report of the case as PDF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export &amp;CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the inputs and results of every calculation as CSV (Excel, WPS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Print Report…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print the speed identification report of the case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Clear List</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Add to Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Store the current panel&apos;s values as a new calculation of the case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open Calculation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the calculation selected in the case view in its panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Label and Notes…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The label and notes of the selected calculation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Remove Calculation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the selected calculation from the case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Case &amp;Information…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Case number, commissioning party, examiners, facts and the scene diagram</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Copy Case Results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy the results of every calculation of the case as text</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Case View</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show or hide the case&apos;s calculations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Panel &amp;Image…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo the last edit (values, ranges, choices, bases, the case)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo the last undone edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add to Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed — %1[*] — %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed — %1[*]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calculation %1 of the case: your edits here change it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calculation %1 of the case, “%2”: your edits here change it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case “%1” has changes that are not saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save them before you go on?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Don&apos;t Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New case.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed cases (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case file cannot be opened.
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case is open. Please note:
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Case As</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed cases (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case could not be saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1
+
+Any file already there is unchanged. Your changes are still here, and in the recovery file until they are saved; save them somewhere else with File ▸ Save As.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1. Invalid fields kept their last valid value: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Case: %1
+File: %2
+Calculations: %3
+Autosaved: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no case number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>never saved</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recovery file cannot be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Restore Unsaved Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed did not close normally last time. A case with unsaved changes was kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Restore</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Delete It</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Not Now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case was restored; save it to keep it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case is full: a case holds at most %1 calculations.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Added as calculation %1 of the case.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calculation %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>e.g. Car A, braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Label:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Notes (printed in the report):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calculation %1 removed (Edit ▸ Undo brings it back).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case has no calculations yet. Add the current panel&apos;s values with Case ▸ Add to Case.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report could not be written.
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Report written to %1 (%n page(s)).</source>
+        <translation>
+            <numerusform>Report written to %1 (%n page).</numerusform>
+            <numerusform>Report written to %1 (%n pages).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 could not be written: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV written to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case&apos;s results were copied to the clipboard.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print Report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report could not be printed.
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Report sent to the printer (%n page(s)).</source>
+        <translation>
+            <numerusform>Report sent to the printer (%n page).</numerusform>
+            <numerusform>Report sent to the printer (%n pages).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2,346 +2,805 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>casefile</name>
+    <message>
+        <source>undefined</source>
+        <translation>未定义</translation>
+    </message>
+    <message>
+        <source>CrashSpeed %1 (%2)</source>
+        <translation>CrashSpeed %1（%2）</translation>
+    </message>
+    <message>
+        <source>calculation %1 (%2)</source>
+        <translation>计算 %1（%2）</translation>
+    </message>
+    <message>
+        <source>%1: %2 computed results when the case was saved; today it fails: %3</source>
+        <translation>%1：保存案件时 %2 得出了结果；现在计算失败：%3</translation>
+    </message>
+    <message>
+        <source>%1: it failed when the case was saved with %2 (%3); today it computes results</source>
+        <translation>%1：保存案件时 %2 计算失败（%3）；现在可以得出结果</translation>
+    </message>
+    <message>
+        <source>%1: the recorded output &quot;%2&quot; is no longer computed</source>
+        <translation>%1：记录的结果“%2”已不再计算</translation>
+    </message>
+    <message>
+        <source>%1: %2 was %3 with %4, today it is %5</source>
+        <translation>%1：%4 计算的 %2 为 %3，现在为 %5</translation>
+    </message>
+    <message>
+        <source>no band</source>
+        <translation>无取值区间</translation>
+    </message>
+    <message>
+        <source>%1: the band of %2 was %3 with %4, today it is %5</source>
+        <translation>%1：%4 计算的 %2 取值区间为 %3，现在为 %5</translation>
+    </message>
+    <message>
+        <source>%1: the output &quot;%2&quot; was not recorded by %3</source>
+        <translation>%1：结果“%2”未由 %3 记录</translation>
+    </message>
+    <message>
+        <source>the file does not exist</source>
+        <translation>文件不存在</translation>
+    </message>
+    <message>
+        <source>this is not a regular file</source>
+        <translation>不是普通文件</translation>
+    </message>
+    <message>
+        <source>the file is %1 MiB, larger than the %2 MiB a case file may have</source>
+        <translation>文件大小为 %1 MiB，超过案件文件允许的 %2 MiB</translation>
+    </message>
+    <message>
+        <source>cannot read the file: %1</source>
+        <translation>无法读取文件：%1</translation>
+    </message>
+    <message>
+        <source>the case cannot be saved: %1</source>
+        <translation>无法保存案件：%1</translation>
+    </message>
+    <message>
+        <source>the case cannot be saved: it would be %1 MiB, larger than the %2 MiB a case file may have (make the attachments smaller)</source>
+        <translation>无法保存案件：文件将达 %1 MiB，超过案件文件允许的 %2 MiB（请减小附件）</translation>
+    </message>
+    <message>
+        <source>cannot save %1: %2</source>
+        <translation>无法保存 %1：%2</translation>
+    </message>
+    <message>
+        <source>field &quot;%1&quot;</source>
+        <translation>字段 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>found null</source>
+        <translation>实际为 null</translation>
+    </message>
+    <message>
+        <source>found %1</source>
+        <translation>实际为 %1</translation>
+    </message>
+    <message>
+        <source>found the number %1</source>
+        <translation>实际为数值 %1</translation>
+    </message>
+    <message>
+        <source>found the text %1</source>
+        <translation>实际为文本 %1</translation>
+    </message>
+    <message>
+        <source>found an array</source>
+        <translation>实际为数组</translation>
+    </message>
+    <message>
+        <source>found an object</source>
+        <translation>实际为对象</translation>
+    </message>
+    <message>
+        <source>it is missing</source>
+        <translation>该项缺失</translation>
+    </message>
+    <message>
+        <source>expected an object {…}, %1</source>
+        <translation>应为对象 {…}，%1</translation>
+    </message>
+    <message>
+        <source>expected an array […], %1</source>
+        <translation>应为数组 […]，%1</translation>
+    </message>
+    <message>
+        <source>expected at most %1 items, found %2</source>
+        <translation>最多允许 %1 项，实际为 %2 项</translation>
+    </message>
+    <message>
+        <source>the text is not valid Unicode</source>
+        <translation>文本不是有效的 Unicode</translation>
+    </message>
+    <message>
+        <source>expected at most %1 characters, found %2</source>
+        <translation>最多允许 %1 个字符，实际为 %2 个</translation>
+    </message>
+    <message>
+        <source>expected a text &quot;…&quot;, %1</source>
+        <translation>应为文本 &quot;…&quot;，%1</translation>
+    </message>
+    <message>
+        <source>expected a number, %1</source>
+        <translation>应为数值，%1</translation>
+    </message>
+    <message>
+        <source>expected a finite number</source>
+        <translation>应为有限数值</translation>
+    </message>
+    <message>
+        <source>expected a whole number from %1 to %2, found %3</source>
+        <translation>应为 %1 至 %2 之间的整数，实际为 %3</translation>
+    </message>
+    <message>
+        <source>unknown field %1 (the fields here are: %2)</source>
+        <translation>未知字段 %1（此处的字段为：%2）</translation>
+    </message>
+    <message>
+        <source>the required field &quot;%1&quot; is missing</source>
+        <translation>缺少必需字段 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>the required field &quot;kind&quot; is missing</source>
+        <translation>缺少必需字段 &quot;kind&quot;</translation>
+    </message>
+    <message>
+        <source>expected &quot;text&quot;, &quot;annex&quot;, &quot;measured&quot; or &quot;none&quot;, found %1</source>
+        <translation>应为 &quot;text&quot;、&quot;annex&quot;、&quot;measured&quot; 或 &quot;none&quot;，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected {&quot;value&quot;: n}, {&quot;min&quot;: a, &quot;max&quot;: b} or {&quot;choice&quot;: &quot;id&quot;}; none of them is given</source>
+        <translation>应为 {&quot;value&quot;: n}、{&quot;min&quot;: a, &quot;max&quot;: b} 或 {&quot;choice&quot;: &quot;id&quot;} 之一；均未给出</translation>
+    </message>
+    <message>
+        <source>expected only one of &quot;value&quot;, &quot;min&quot;/&quot;max&quot; and &quot;choice&quot;</source>
+        <translation>&quot;value&quot;、&quot;min&quot;/&quot;max&quot; 与 &quot;choice&quot; 只能给出其中一种</translation>
+    </message>
+    <message>
+        <source>basis</source>
+        <translation>取值依据</translation>
+    </message>
+    <message>
+        <source>expected at most %1 outputs, found %2</source>
+        <translation>最多允许 %1 个结果，实际为 %2 个</translation>
+    </message>
+    <message>
+        <source>output %1</source>
+        <translation>结果 %1</translation>
+    </message>
+    <message>
+        <source>expected both &quot;min&quot; and &quot;max&quot;, or neither</source>
+        <translation>&quot;min&quot; 与 &quot;max&quot; 应同时给出或同时省略</translation>
+    </message>
+    <message>
+        <source>expected a non-empty error code</source>
+        <translation>应为非空的错误代码</translation>
+    </message>
+    <message>
+        <source>unknown form %1 (the forms are: %2)</source>
+        <translation>未知的计算形态 %1（可用的形态为：%2）</translation>
+    </message>
+    <message>
+        <source>unknown parameter %1 of form %2 (its parameters are: %3)</source>
+        <translation>形态 %2 没有参数 %1（其参数为：%3）</translation>
+    </message>
+    <message>
+        <source>the input &quot;%1&quot; (%2) is missing: a case file gives every input of the form</source>
+        <translation>缺少输入“%1”（%2）：案件文件须给出该形态的全部输入</translation>
+    </message>
+    <message>
+        <source>input %1</source>
+        <translation>输入 %1</translation>
+    </message>
+    <message>
+        <source>recorded results</source>
+        <translation>记录的结果</translation>
+    </message>
+    <message>
+        <source>expected a date YYYY-MM-DD (or &quot;&quot;), found %1</source>
+        <translation>应为 YYYY-MM-DD 格式的日期（或 &quot;&quot;），实际为 %1</translation>
+    </message>
+    <message>
+        <source>metadata, examiner %1</source>
+        <translation>元数据，鉴定人 %1</translation>
+    </message>
+    <message>
+        <source>expected &quot;scene-diagram&quot;, &quot;supplementary&quot; or &quot;other&quot;, found %1</source>
+        <translation>应为 &quot;scene-diagram&quot;、&quot;supplementary&quot; 或 &quot;other&quot;，实际为 %1</translation>
+    </message>
+    <message>
+        <source>the attachment is larger than %1 MiB</source>
+        <translation>附件大于 %1 MiB</translation>
+    </message>
+    <message>
+        <source>expected the data in base64 (RFC 4648, standard alphabet, padded, no line breaks)</source>
+        <translation>数据应为 base64 编码（RFC 4648 标准字母表，带填充，无换行）</translation>
+    </message>
+    <message>
+        <source>line %1, column %2</source>
+        <translation>第 %1 行，第 %2 列</translation>
+    </message>
+    <message>
+        <source>the field %1 is given twice in the same object</source>
+        <translation>同一对象中字段 %1 出现了两次</translation>
+    </message>
+    <message>
+        <source>the document is nested more than %1 levels deep</source>
+        <translation>文档嵌套超过 %1 层</translation>
+    </message>
+    <message>
+        <source>an object is not closed with } (is the file truncated?)</source>
+        <translation>对象未以 } 结束（文件是否被截断？）</translation>
+    </message>
+    <message>
+        <source>expected : after a field name</source>
+        <translation>字段名后应为 :</translation>
+    </message>
+    <message>
+        <source>an array is not closed with ] (is the file truncated?)</source>
+        <translation>数组未以 ] 结束（文件是否被截断？）</translation>
+    </message>
+    <message>
+        <source>expected , or a closing bracket</source>
+        <translation>应为 , 或右括号</translation>
+    </message>
+    <message>
+        <source>expected a value (text, number, true, false, null, object or array)</source>
+        <translation>应为一个值（文本、数值、true、false、null、对象或数组）</translation>
+    </message>
+    <message>
+        <source>the file ends inside a number (is it truncated?)</source>
+        <translation>文件在数值中间结束（是否被截断？）</translation>
+    </message>
+    <message>
+        <source>not a valid finite number (NaN, Infinity and numbers beyond ±1.8e308 or below 2.2e-308 are not allowed)</source>
+        <translation>不是有效的有限数值（不允许 NaN、Infinity 以及绝对值大于 ±1.8e308 或小于 2.2e-308 的数）</translation>
+    </message>
+    <message>
+        <source>invalid escape sequence in a text</source>
+        <translation>文本中有无效的转义序列</translation>
+    </message>
+    <message>
+        <source>the text is not valid UTF-8</source>
+        <translation>文本不是有效的 UTF-8</translation>
+    </message>
+    <message>
+        <source>a text is not closed with &quot; (is the file truncated?)</source>
+        <translation>文本未以 &quot; 结束（文件是否被截断？）</translation>
+    </message>
+    <message>
+        <source>expected an object {…} (is the file empty?)</source>
+        <translation>应为对象 {…}（文件是否为空？）</translation>
+    </message>
+    <message>
+        <source>the document is nested too deeply</source>
+        <translation>文档嵌套层数过多</translation>
+    </message>
+    <message>
+        <source>the document is too large</source>
+        <translation>文档过大</translation>
+    </message>
+    <message>
+        <source>unexpected text after the end of the document</source>
+        <translation>文档结束后有多余的文本</translation>
+    </message>
+    <message>
+        <source>not valid JSON</source>
+        <translation>不是有效的 JSON</translation>
+    </message>
+    <message>
+        <source>metadata</source>
+        <translation>元数据</translation>
+    </message>
+    <message>
+        <source>expected at most %1 examiners, found %2</source>
+        <translation>最多允许 %1 名鉴定人，实际为 %2 名</translation>
+    </message>
+    <message>
+        <source>expected the examiner&apos;s name</source>
+        <translation>应填写鉴定人姓名</translation>
+    </message>
+    <message>
+        <source>the list of calculations</source>
+        <translation>计算列表</translation>
+    </message>
+    <message>
+        <source>expected at most %1 calculations, found %2</source>
+        <translation>最多允许 %1 项计算，实际为 %2 项</translation>
+    </message>
+    <message>
+        <source>unknown form %1</source>
+        <translation>未知的计算形态 %1</translation>
+    </message>
+    <message>
+        <source>unknown parameter %1 of form %2</source>
+        <translation>形态 %2 没有参数 %1</translation>
+    </message>
+    <message>
+        <source>the input is given twice</source>
+        <translation>该输入给出了两次</translation>
+    </message>
+    <message>
+        <source>expected a choice {&quot;choice&quot;: …} (one of %1)</source>
+        <translation>应为选项 {&quot;choice&quot;: …}（可选：%1）</translation>
+    </message>
+    <message>
+        <source>unknown choice %1 (the choices are: %2)</source>
+        <translation>未知选项 %1（可选项为：%2）</translation>
+    </message>
+    <message>
+        <source>expected a number {&quot;value&quot;: n} or a range {&quot;min&quot;: a, &quot;max&quot;: b}, found a choice</source>
+        <translation>应为数值 {&quot;value&quot;: n} 或范围 {&quot;min&quot;: a, &quot;max&quot;: b}，实际为选项</translation>
+    </message>
+    <message>
+        <source>expected finite numbers for &quot;min&quot; and &quot;max&quot;</source>
+        <translation>&quot;min&quot; 与 &quot;max&quot; 应为有限数值</translation>
+    </message>
+    <message>
+        <source>expected min ≤ max, found min %1 &gt; max %2</source>
+        <translation>应满足 min ≤ max，实际 min %1 &gt; max %2</translation>
+    </message>
+    <message>
+        <source>expected the basis as text (use kind &quot;none&quot; for no basis)</source>
+        <translation>取值依据应为文本（无依据时用 kind &quot;none&quot;）</translation>
+    </message>
+    <message>
+        <source>unknown Annex B table %1 (the tables are B.1 to B.5)</source>
+        <translation>未知的附录 B 表 %1（可用的表为 B.1 至 B.5）</translation>
+    </message>
+    <message>
+        <source>table %1 has rows 0 to %2, found %3</source>
+        <translation>表 %1 的行号为 0 至 %2，实际为 %3</translation>
+    </message>
+    <message>
+        <source>table %1 has columns 0 to %2, found %3</source>
+        <translation>表 %1 的列号为 0 至 %2，实际为 %3</translation>
+    </message>
+    <message>
+        <source>table %1 has no value in row %2, column %3</source>
+        <translation>表 %1 第 %2 行第 %3 列没有数值</translation>
+    </message>
+    <message>
+        <source>the list of attachments</source>
+        <translation>附件列表</translation>
+    </message>
+    <message>
+        <source>expected at most %1 attachments, found %2</source>
+        <translation>最多允许 %1 个附件，实际为 %2 个</translation>
+    </message>
+    <message>
+        <source>attachment %1 (%2)</source>
+        <translation>附件 %1（%2）</translation>
+    </message>
+    <message>
+        <source>expected a file name without / or \ or control characters</source>
+        <translation>文件名不得含有 /、\ 或控制字符</translation>
+    </message>
+    <message>
+        <source>the attachment is empty</source>
+        <translation>附件为空</translation>
+    </message>
+    <message>
+        <source>the data is not a PNG image</source>
+        <translation>数据不是 PNG 图像</translation>
+    </message>
+    <message>
+        <source>the data is not a JPEG image</source>
+        <translation>数据不是 JPEG 图像</translation>
+    </message>
+    <message>
+        <source>expected &quot;image/png&quot;, &quot;image/jpeg&quot; or &quot;text/plain&quot;, found %1</source>
+        <translation>应为 &quot;image/png&quot;、&quot;image/jpeg&quot; 或 &quot;text/plain&quot;，实际为 %1</translation>
+    </message>
+    <message>
+        <source>a scene diagram must be a PNG or JPEG image</source>
+        <translation>道路交通事故现场图必须为 PNG 或 JPEG 图像</translation>
+    </message>
+    <message>
+        <source>the file is larger than %1 MiB</source>
+        <translation>文件大于 %1 MiB</translation>
+    </message>
+    <message>
+        <source>the file is empty</source>
+        <translation>文件为空</translation>
+    </message>
+    <message>
+        <source>not a valid JSON document: %1</source>
+        <translation>不是有效的 JSON 文档：%1</translation>
+    </message>
+    <message>
+        <source>expected a CrashSpeed case file (a JSON object with &quot;format&quot;: &quot;%1&quot;)</source>
+        <translation>应为 CrashSpeed 案件文件（含 &quot;format&quot;: &quot;%1&quot; 的 JSON 对象）</translation>
+    </message>
+    <message>
+        <source>this is not a CrashSpeed case file: expected &quot;format&quot;: &quot;%1&quot;, %2</source>
+        <translation>不是 CrashSpeed 案件文件：应为 &quot;format&quot;: &quot;%1&quot;，%2</translation>
+    </message>
+    <message>
+        <source>the required field &quot;version&quot; is missing</source>
+        <translation>缺少必需字段 &quot;version&quot;</translation>
+    </message>
+    <message>
+        <source> (written by CrashSpeed %1)</source>
+        <translation>（由 CrashSpeed %1 写入）</translation>
+    </message>
+    <message>
+        <source>this case file has format version %1%2; this CrashSpeed %3 reads format version %4 and older. Open it with a newer CrashSpeed; it has not been changed</source>
+        <translation>此案件文件的格式版本为 %1%2；本 CrashSpeed %3 可读取格式版本 %4 及更早版本。请用更新版本的 CrashSpeed 打开；文件未被修改</translation>
+    </message>
+    <message>
+        <source>written_by</source>
+        <translation>写入信息（written_by）</translation>
+    </message>
+    <message>
+        <source>expected a date and time YYYY-MM-DDTHH:MM:SSZ, found %1</source>
+        <translation>应为 YYYY-MM-DDTHH:MM:SSZ 格式的日期时间，实际为 %1</translation>
+    </message>
+    <message>
+        <source>recovery</source>
+        <translation>恢复信息（recovery）</translation>
+    </message>
+    <message>
+        <source>calculation %1</source>
+        <translation>计算 %1</translation>
+    </message>
+    <message>
+        <source>attachment %1</source>
+        <translation>附件 %1</translation>
+    </message>
+    <message>
+        <source>calculation %1 (%2), input %3: the value %4 lies outside the Annex B cell it cites (%5)</source>
+        <translation>计算 %1（%2），输入 %3：取值 %4 超出其所引用的附录 B 单元格（%5）</translation>
+    </message>
+</context>
+<context>
     <name>core</name>
     <message>
         <source>%1 expects %2 inputs, got %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 需要 %2 个输入，实际为 %3 个</translation>
     </message>
     <message>
         <source>%1 is a choice and cannot be a range</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 为选项，不能取范围</translation>
     </message>
     <message>
         <source>%1: the range %2..%3 is inverted; the lower end must not exceed the upper end</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：范围 %2..%3 上下限颠倒；下限不得大于上限</translation>
     </message>
     <message>
         <source>Part of the input ranges has no physical solution (%1 of %2 points searched): the bands cover only the part that has one</source>
-        <translation type="unfinished"></translation>
+        <translation>部分输入范围无物理解（已搜索 %2 个点，其中 %1 个无解）：取值区间只涵盖有解的部分</translation>
     </message>
     <message>
         <source>Batista (2008) eq. (10)</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 式 (10)</translation>
     </message>
     <message>
         <source>s1 = v0 cosθ t1 + g sinα t1²/2</source>
-        <translation type="unfinished"></translation>
+        <translation>s1 = v0 cosθ t1 + g sinα t1²/2</translation>
     </message>
     <message>
         <source>s1 = v0 cosθ t1 − g sinα t1²/2, as eq. (8) gives; Fig. 2&apos;s s1 = 9.90 m needs the minus sign</source>
-        <translation type="unfinished"></translation>
+        <translation>s1 = v0 cosθ t1 − g sinα t1²/2，与式 (8) 一致；图 2 的 s1 = 9.90 m 需取减号</translation>
     </message>
     <message>
         <source>Batista (2008) Fig. 2, vy</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 图 2，vy</translation>
     </message>
     <message>
         <source>vy = 10.78 km/h</source>
-        <translation type="unfinished"></translation>
+        <translation>vy = 10.78 km/h</translation>
     </message>
     <message>
         <source>vy = v0 sinθ − g cosα t1 = −19.79 km/h (−5.498 m/s), which Fig. 2&apos;s own vxp = 7.39 m/s needs</source>
-        <translation type="unfinished"></translation>
+        <translation>vy = v0 sinθ − g cosα t1 = −19.79 km/h（−5.498 m/s），图 2 自身的 vxp = 7.39 m/s 需要此值</translation>
     </message>
     <message>
         <source>Batista (2008) eq. (38)</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 式 (38)</translation>
     </message>
     <message>
         <source>(s1 p + h)²(1 + μ tanθ)² = 4(p+μ)(s1 tanθ + h)(1 − p tanθ)(1+p²)(sP − s0 − μh)</source>
-        <translation type="unfinished"></translation>
+        <translation>(s1 p + h)²(1 + μ tanθ)² = 4(p+μ)(s1 tanθ + h)(1 − p tanθ)(1+p²)(sP − s0 − μh)</translation>
     </message>
     <message>
         <source>(s1 + p h)²(1 + μ tanθ)² = 4(p+μ)(s1 tanθ + h)(1 − p tanθ)(sP − s0 − μh), from equating eqs. (36) and (23)</source>
-        <translation type="unfinished"></translation>
+        <translation>(s1 + p h)²(1 + μ tanθ)² = 4(p+μ)(s1 tanθ + h)(1 − p tanθ)(sP − s0 − μh)，由式 (36) 与式 (23) 联立得出</translation>
     </message>
     <message>
         <source>Batista (2008) eq. (42)</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 式 (42)</translation>
     </message>
     <message>
         <source>B_θ contains a stray factor h</source>
-        <translation type="unfinished"></translation>
+        <translation>B_θ 中多出一个因子 h</translation>
     </message>
     <message>
         <source>the coefficients are derived from the corrected eq. (38); eq. (43) follows from it at θ = 0</source>
-        <translation type="unfinished"></translation>
+        <translation>各系数由修正后的式 (38) 导出；式 (43) 为其在 θ = 0 时的结果</translation>
     </message>
     <message>
         <source>Batista (2008) eqs. (45)–(46)</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 式 (45)–(46)</translation>
     </message>
     <message>
         <source>coefficients of the quartic partly garbled</source>
-        <translation type="unfinished"></translation>
+        <translation>四次方程的系数部分有误</translation>
     </message>
     <message>
         <source>the quartic is the corrected eq. (38) with tanθ = μ, expanded (Fig. 8: a0..a4 = 96.432, 83.379, −340.03, −99.674, 95.12)</source>
-        <translation type="unfinished"></translation>
+        <translation>四次方程为修正后的式 (38) 代入 tanθ = μ 后展开所得（图 8：a0..a4 = 96.432, 83.379, −340.03, −99.674, 95.12）</translation>
     </message>
     <message>
         <source>Batista (2008) eq. (55)</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 式 (55)</translation>
     </message>
     <message>
         <source>f_μ = {μ[sP−s0−(2μ+p)h] − [(2μ+p)(sP−s0) − pμh] tanθ} / [2(μ+p)(sP−s0−μh)(1+μ tanθ)]</source>
-        <translation type="unfinished"></translation>
+        <translation>f_μ = {μ[sP−s0−(2μ+p)h] − [(2μ+p)(sP−s0) − pμh] tanθ} / [2(μ+p)(sP−s0−μh)(1+μ tanθ)]</translation>
     </message>
     <message>
         <source>f_μ = μ{[sP−s0−(2μ+p)h] − [(μ+2p)(sP−s0) − pμh] tanθ} / [2(μ+p)(sP−s0−μh)(1+μ tanθ)], which equals the finite-difference derivative of eq. (21)</source>
-        <translation type="unfinished"></translation>
+        <translation>f_μ = μ{[sP−s0−(2μ+p)h] − [(μ+2p)(sP−s0) − pμh] tanθ} / [2(μ+p)(sP−s0−μh)(1+μ tanθ)]，与式 (21) 的有限差分导数相等</translation>
     </message>
     <message>
         <source>Batista (2008) Fig. 3</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 图 3</translation>
     </message>
     <message>
         <source>f_μ = 0.213, COV out 0.065, vc0 min/max 46.77 / 53.22 km/h</source>
-        <translation type="unfinished"></translation>
+        <translation>f_μ = 0.213，输出变异系数 0.065，vc0 最小/最大 46.77 / 53.22 km/h</translation>
     </message>
     <message>
         <source>f_μ = 0.272, c_v = 0.0667, vc0 min/max 46.66 / 53.33 km/h (consequence of B6)</source>
-        <translation type="unfinished"></translation>
+        <translation>f_μ = 0.272，c_v = 0.0667，vc0 最小/最大 46.66 / 53.33 km/h（勘误 B6 的结果）</translation>
     </message>
     <message>
         <source>Batista (2008) eq. (49)</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 式 (49)</translation>
     </message>
     <message>
         <source>c_v = sqrt(Σ (f_k c_k)²) / f</source>
-        <translation type="unfinished"></translation>
+        <translation>c_v = sqrt(Σ (f_k c_k)²) / f</translation>
     </message>
     <message>
         <source>c_v = sqrt(Σ (f_k c_k)²): the sensitivity coefficients f_k are already relative</source>
-        <translation type="unfinished"></translation>
+        <translation>c_v = sqrt(Σ (f_k c_k)²)：灵敏系数 f_k 已是相对值</translation>
     </message>
     <message>
         <source>Batista (2008) Table 1 caption</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 表 1 标题</translation>
     </message>
     <message>
         <source>s0 = 2 m, η = 0.95, h = 1.1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>s0 = 2 m，η = 0.95，h = 1.1 m</translation>
     </message>
     <message>
         <source>the table is reproduced by s0 = 1 m, η = 1.0, h = 1.0 m (μ = 0.6, p = 0, mc = 1542 kg, mp = 80 kg)</source>
-        <translation type="unfinished"></translation>
+        <translation>取 s0 = 1 m、η = 1.0、h = 1.0 m（μ = 0.6，p = 0，mc = 1542 kg，mp = 80 kg）可复现该表</translation>
     </message>
     <message>
         <source>Batista (2008) Table 2 caption</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 表 2 标题</translation>
     </message>
     <message>
         <source>mc = 1500 kg</source>
-        <translation type="unfinished"></translation>
+        <translation>mc = 1500 kg</translation>
     </message>
     <message>
         <source>the table is reproduced by mc = 1460 kg, mp = 80 kg, η = 1.0, h = 1 m, s0 = 1 m, p = 0</source>
-        <translation type="unfinished"></translation>
+        <translation>取 mc = 1460 kg、mp = 80 kg、η = 1.0、h = 1 m、s0 = 1 m、p = 0 可复现该表</translation>
     </message>
     <message>
         <source>Batista (2008) Table 6</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 表 6</translation>
     </message>
     <message>
         <source>—</source>
-        <translation type="unfinished"></translation>
+        <translation>—</translation>
     </message>
     <message>
         <source>reproduced exactly as captioned</source>
-        <translation type="unfinished"></translation>
+        <translation>按标题所列参数可完全复现</translation>
     </message>
     <message>
         <source>Batista (2008) Table 7 caption</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 表 7 标题</translation>
     </message>
     <message>
         <source>h = 1.1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>h = 1.1 m</translation>
     </message>
     <message>
         <source>the table is reproduced with h = 1.0 m</source>
-        <translation type="unfinished"></translation>
+        <translation>取 h = 1.0 m 可复现该表</translation>
     </message>
     <message>
         <source>Batista (2008) Table 8 row 1</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 表 8 第 1 行</translation>
     </message>
     <message>
         <source>μ = 0.37, 22.95 / 24.48 km/h</source>
-        <translation type="unfinished"></translation>
+        <translation>μ = 0.37，22.95 / 24.48 km/h</translation>
     </message>
     <message>
         <source>the smallest positive quartic root is μ = 0.359, giving 22.68 / 24.10 km/h</source>
-        <translation type="unfinished"></translation>
+        <translation>四次方程的最小正根为 μ = 0.359，得 22.68 / 24.10 km/h</translation>
     </message>
     <message>
         <source>Batista (2008) Fig. 8 labels</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 图 8 标注</translation>
     </message>
     <message>
         <source>“vc0 max 13.61 m/s, 48.99 km/h” labelled as a launch speed</source>
-        <translation type="unfinished"></translation>
+        <translation>“vc0 max 13.61 m/s, 48.99 km/h”被标注为抛射速度</translation>
     </message>
     <message>
         <source>that row is the vehicle impact speed maximum vc0_max = 48.99 km/h, from eq. (30) with the quartic&apos;s μ</source>
-        <translation type="unfinished"></translation>
+        <translation>该行为碰撞瞬间车速最大值 vc0_max = 48.99 km/h，由式 (30) 以四次方程所得 μ 计算</translation>
     </message>
     <message>
         <source>Batista (2008) §2.1</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) §2.1</translation>
     </message>
     <message>
         <source>g = 9.8 m/s²</source>
-        <translation type="unfinished"></translation>
+        <translation>g = 9.8 m/s²</translation>
     </message>
     <message>
         <source>the spreadsheets use g = 9.81 m/s², the default of the throw forms</source>
-        <translation type="unfinished"></translation>
+        <translation>计算表采用 g = 9.81 m/s²，即抛射模型各形态的默认值</translation>
     </message>
     <message>
         <source>Batista (2008) eq. (23), as transcribed (found by CrashSpeed, not in ERRATA.md)</source>
-        <translation type="unfinished"></translation>
+        <translation>Batista (2008) 式 (23)（据转录本；由 CrashSpeed 发现，ERRATA.md 未列）</translation>
     </message>
     <message>
         <source>v_P0 = √[2g(p + μ)(1 + tan²θ)(sP − s0 − μh)] / [(1 + μ tanθ)√(1 + p²)]</source>
-        <translation type="unfinished"></translation>
+        <translation>v_P0 = √[2g(p + μ)(1 + tan²θ)(sP − s0 − μh)] / [(1 + μ tanθ)√(1 + p²)]</translation>
     </message>
     <message>
         <source>v_P0 = √[2g(p + μ)(1 + tan²θ)(sP − s0 − μh)/√(1 + p²)] / (1 + μ tanθ), which equals eq. (21) since sinα + μ cosα = (p + μ)/√(1 + p²); Fig. 3&apos;s v0 = 11.85 m/s needs it (the printed form gives 11.83 m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>v_P0 = √[2g(p + μ)(1 + tan²θ)(sP − s0 − μh)/√(1 + p²)] / (1 + μ tanθ)，因 sinα + μ cosα = (p + μ)/√(1 + p²)，与式 (21) 相等；图 3 的 v0 = 11.85 m/s 需用此式（按原文公式得 11.83 m/s）</translation>
     </message>
     <message>
         <source>GB/T 33195-2016 Table A.1 row 6, rider term</source>
-        <translation type="unfinished"></translation>
+        <translation>GB/T 33195-2016 表 A.1 序号 6，骑车人项</translation>
     </message>
     <message>
         <source>m_p·sqrt(2gμ_p)·cosθ_p·(sqrt(h + s_p/μ_p) − sqrt(h))</source>
-        <translation type="unfinished"></translation>
+        <translation>m_p·sqrt(2gμ_p)·cosθ_p·(sqrt(h + s_p/μ_p) − sqrt(h))</translation>
     </message>
     <message>
         <source>m_p·sqrt(2g)·μ_p·cosθ_p·(sqrt(h + s_p/μ_p) − sqrt(h)) (and likewise with sinθ_p): the rider&apos;s throw speed of row 9</source>
-        <translation type="unfinished"></translation>
+        <translation>m_p·sqrt(2g)·μ_p·cosθ_p·(sqrt(h + s_p/μ_p) − sqrt(h))（含 sinθ_p 的项同理）：即序号 9 的骑车人抛出速度</translation>
     </message>
     <message>
         <source>GB/T 33195-2016 Table A.1 row 11</source>
-        <translation type="unfinished"></translation>
+        <translation>GB/T 33195-2016 表 A.1 序号 11</translation>
     </message>
     <message>
         <source>v = sqrt(2gf(sqrt(h + x/f) − sqrt(h))) × 3.6</source>
-        <translation type="unfinished"></translation>
+        <translation>v = sqrt(2gf(sqrt(h + x/f) − sqrt(h))) × 3.6</translation>
     </message>
     <message>
         <source>v = sqrt(2g)·f·(sqrt(h + x/f) − sqrt(h)) × 3.6: as printed the units do not come out as a speed</source>
-        <translation type="unfinished"></translation>
+        <translation>v = sqrt(2g)·f·(sqrt(h + x/f) − sqrt(h)) × 3.6：原文公式所得结果的单位不是速度单位</translation>
     </message>
     <message>
         <source>GB/T 33195-2016 Table A.1 rows 3, 4, 7</source>
-        <translation type="unfinished"></translation>
+        <translation>GB/T 33195-2016 表 A.1 序号 3、4、7</translation>
     </message>
     <message>
         <source>angles “单位为度 (rad)”</source>
-        <translation type="unfinished"></translation>
+        <translation>角度的单位标注“单位为度 (rad)”</translation>
     </message>
     <message>
         <source>angles are entered in degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>角度按度输入</translation>
     </message>
     <message>
         <source>GB/T 33195-2016 Table A.1 row 7</source>
-        <translation type="unfinished"></translation>
+        <translation>GB/T 33195-2016 表 A.1 序号 7</translation>
     </message>
     <message>
         <source>v1 = sqrt(2gφks)·sinθ</source>
-        <translation type="unfinished"></translation>
+        <translation>v1 = sqrt(2gφks)·sinθ</translation>
     </message>
     <message>
         <source>used as printed; it ignores the masses, so it is a lower bound for the two-wheeler</source>
-        <translation type="unfinished"></translation>
+        <translation>按原文公式使用；该式未考虑质量，所得为二轮车车速的下限</translation>
     </message>
     <message>
         <source>GB/T 33195-2016 Table A.1 row 14 note</source>
-        <translation type="unfinished"></translation>
+        <translation>GB/T 33195-2016 表 A.1 序号 14 注</translation>
     </message>
     <message>
         <source>“experimental formula”</source>
-        <translation type="unfinished"></translation>
+        <translation>“实验得到的经验公式”</translation>
     </message>
     <message>
         <source>11.27 = 3.6·sqrt(9.8): the exact formula of a 45° projectile</source>
-        <translation type="unfinished"></translation>
+        <translation>11.27 = 3.6·sqrt(9.8)：即 45° 抛射的精确公式</translation>
     </message>
     <message>
         <source>GB/T 33195-2016 Table A.1 row 5 note</source>
-        <translation type="unfinished"></translation>
+        <translation>GB/T 33195-2016 表 A.1 序号 5 注</translation>
     </message>
     <message>
         <source>valid for motorcycles of 90–219 kg</source>
-        <translation type="unfinished"></translation>
+        <translation>适用于质量在 90–219 kg 的摩托车</translation>
     </message>
     <message>
         <source>outside that range the result is given with a warning</source>
-        <translation type="unfinished"></translation>
+        <translation>超出该范围时给出结果并附警告</translation>
     </message>
     <message>
         <source>GB/T 33195-2016 5.1.2.2</source>
-        <translation type="unfinished"></translation>
+        <translation>GB/T 33195-2016 5.1.2.2</translation>
     </message>
     <message>
         <source>ω′ “千米每小时（rad/s）”</source>
-        <translation type="unfinished"></translation>
+        <translation>ω′“千米每小时（rad/s）”</translation>
     </message>
     <message>
         <source>弧度每秒 (rad/s); no formula is affected</source>
-        <translation type="unfinished"></translation>
+        <translation>弧度每秒（rad/s）；不影响任何公式</translation>
     </message>
     <message>
         <source>GB/T 33195-2016 Table B.1 header</source>
-        <translation type="unfinished"></translation>
+        <translation>GB/T 33195-2016 表 B.1 表头</translation>
     </message>
     <message>
         <source>garbled header</source>
-        <translation type="unfinished"></translation>
+        <translation>表头错乱</translation>
     </message>
     <message>
         <source>surface × {dry, wet} × {below 48 km/h, above 48 km/h}</source>
-        <translation type="unfinished"></translation>
+        <translation>路面状况 × {干燥, 潮湿} × {48 km/h 以下, 48 km/h 以上}</translation>
     </message>
     <message>
         <source>GB/T 33195-2016 Table B.3</source>
-        <translation type="unfinished"></translation>
+        <translation>GB/T 33195-2016 表 B.3</translation>
     </message>
     <message>
         <source>“丰田” (Toyota) motorcycle models</source>
-        <translation type="unfinished"></translation>
+        <translation>“丰田”摩托车型号</translation>
     </message>
     <message>
         <source>shown as printed; the source probably means another maker, as Toyota makes no motorcycles</source>
-        <translation type="unfinished"></translation>
+        <translation>按原文列出；丰田不生产摩托车，原文所指应为其他厂家</translation>
     </message>
     <message>
         <source>%1 = %2 is not a finite number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 = %2 不是有限数值</translation>
     </message>
     <message>
         <source>%1: choice number %2 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：选项编号 %2 不存在</translation>
     </message>
     <message>
         <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 = %2%3 超出有效范围：应 %4 且 %5%3</translation>
     </message>
     <message>
         <source>too many inputs</source>
-        <translation type="unfinished"></translation>
+        <translation>输入过多</translation>
     </message>
     <message>
         <source>%1 has no finite value for these inputs</source>
-        <translation type="unfinished"></translation>
+        <translation>对这些输入，%1 没有有限值</translation>
     </message>
     <message>
         <source>%1 is undefined for these inputs</source>
-        <translation type="unfinished"></translation>
+        <translation>对这些输入，%1 无定义</translation>
     </message>
     <message>
         <source>CONSTANTS</source>
@@ -365,175 +824,171 @@
     </message>
     <message>
         <source>acceleration of gravity</source>
-        <translation type="unfinished"></translation>
+        <translation>重力加速度</translation>
     </message>
     <message>
         <source>gravitational acceleration; the paper&apos;s spreadsheets use 9.81 (erratum B15)</source>
-        <translation type="unfinished"></translation>
+        <translation>重力加速度；该文献的计算表取 9.81（勘误 B15）</translation>
     </message>
     <message>
         <source>mass of vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>车辆质量</translation>
     </message>
     <message>
         <source>mass of the striking vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞车辆的质量</translation>
     </message>
     <message>
         <source>mass of pedestrian</source>
-        <translation type="unfinished"></translation>
+        <translation>行人质量</translation>
     </message>
     <message>
         <source>mass of the pedestrian</source>
-        <translation type="unfinished"></translation>
+        <translation>行人的质量</translation>
     </message>
     <message>
         <source>initial speed of vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞瞬间车速</translation>
     </message>
     <message>
         <source>vehicle impact speed</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞瞬间车速（道路交通事故瞬间车辆速度）</translation>
     </message>
     <message>
         <source>car-pedestrian launch factor</source>
-        <translation type="unfinished"></translation>
+        <translation>行人碰撞系数</translation>
     </message>
     <message>
         <source>pedestrian impact factor: launch speed over the common post-impact speed</source>
-        <translation type="unfinished"></translation>
+        <translation>行人碰撞系数：行人抛射速度与碰撞后共同速度之比</translation>
     </message>
     <message>
         <source>contact time</source>
-        <translation type="unfinished"></translation>
+        <translation>接触时间</translation>
     </message>
     <message>
         <source>time the pedestrian stays in contact with the vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>行人与车辆保持接触的时间</translation>
     </message>
     <message>
         <source>contact distance</source>
-        <translation type="unfinished"></translation>
+        <translation>接触距离</translation>
     </message>
     <message>
         <source>distance travelled while in contact with the vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>与车辆接触期间行人移动的距离</translation>
     </message>
     <message>
         <source>height of pedestrian COG at launch</source>
-        <translation type="unfinished"></translation>
+        <translation>抛射时人体质心高度</translation>
     </message>
     <message>
         <source>launch height of the pedestrian&apos;s centre of gravity</source>
-        <translation type="unfinished"></translation>
+        <translation>抛射时行人人体质心的高度</translation>
     </message>
     <message>
         <source>angle of launch relative to x axis</source>
-        <translation type="unfinished"></translation>
+        <translation>抛射角（相对 x 轴）</translation>
     </message>
     <message>
         <source>pedestrian launch angle, measured from the road surface</source>
-        <translation type="unfinished"></translation>
+        <translation>行人抛射角，自路面起量</translation>
     </message>
     <message>
         <source>road grade = tan(alpha)</source>
-        <translation type="unfinished"></translation>
+        <translation>道路坡度 = tan(α)</translation>
     </message>
     <message>
         <source>road grade, positive uphill in the direction of travel</source>
-        <translation type="unfinished"></translation>
+        <translation>道路坡度，沿行驶方向上坡为正</translation>
     </message>
     <message>
         <source>coefficient of friction over sliding distance</source>
-        <translation type="unfinished"></translation>
+        <translation>人体与地面的摩擦系数</translation>
     </message>
     <message>
         <source>pedestrian-ground friction coefficient (GB/T 33195 Table B.4)</source>
-        <translation type="unfinished"></translation>
+        <translation>人体与地面的摩擦系数（GB/T 33195 表 B.4）</translation>
     </message>
     <message>
         <source>total distance</source>
-        <translation type="unfinished"></translation>
+        <translation>抛距</translation>
     </message>
     <message>
         <source>total throw distance, from first contact to the pedestrian&apos;s rest position</source>
-        <translation type="unfinished"></translation>
+        <translation>总抛距：从首次接触点至行人停止位置的距离</translation>
     </message>
     <message>
         <source>distance to impact with ground</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞点至第一落地点距离</translation>
     </message>
     <message>
         <source>distance from first contact to the pedestrian&apos;s first ground impact</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>coefficient of variation (input)</source>
-        <translation type="unfinished"></translation>
+        <translation>从首次接触点至行人第一落地点的距离</translation>
     </message>
     <message>
         <source>estimated coefficient of variation of this input, used in eq. (49)</source>
-        <translation type="unfinished"></translation>
+        <translation>该输入的变异系数估计值，用于式 (49)</translation>
     </message>
     <message>
         <source>μ = %1 cannot stop the pedestrian on a %2 % grade: μ must exceed −p = %3</source>
-        <translation type="unfinished"></translation>
+        <translation>μ = %1 时行人在 %2 % 的坡道上无法停止：μ 必须大于 −p = %3</translation>
     </message>
     <message>
         <source>sp = %1 m is too short: the throw distance must exceed s0 + μ·h = %2 m</source>
-        <translation type="unfinished"></translation>
+        <translation>sp = %1 m 过短：抛距必须大于 s0 + μ·h = %2 m</translation>
     </message>
     <message>
         <source>The pedestrian stops at landing (eq. (12) gives v_x+ ≤ 0): there is no sliding phase, and the throw model&apos;s sliding assumption does not hold</source>
-        <translation type="unfinished"></translation>
+        <translation>行人落地即停止（式 (12) 得 v_x+ ≤ 0）：没有滑移阶段，抛射模型的滑移假设不成立</translation>
     </message>
     <message>
         <source>The flying distance is negative: the pedestrian lands behind the launch point</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行距离为负：行人落在抛出点后方</translation>
     </message>
     <message>
         <source>common post-impact speed, eq. (3)</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞后共同速度，式 (3)</translation>
     </message>
     <message>
         <source>pedestrian launch speed, eq. (4)</source>
-        <translation type="unfinished"></translation>
+        <translation>行人抛射速度，式 (4)</translation>
     </message>
     <message>
         <source>flying time, eq. (9)</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行时间，式 (9)</translation>
     </message>
     <message>
         <source>flying distance, eq. (10) with erratum B1</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行距离，式 (10)（按勘误 B1）</translation>
     </message>
     <message>
         <source>horizontal velocity at ground impact, eq. (7)</source>
-        <translation type="unfinished"></translation>
+        <translation>落地时水平速度，式 (7)</translation>
     </message>
     <message>
         <source>vertical velocity at ground impact, eq. (7)</source>
-        <translation type="unfinished"></translation>
+        <translation>落地时竖直速度，式 (7)</translation>
     </message>
     <message>
         <source>horizontal velocity after ground impact, eq. (12)</source>
-        <translation type="unfinished"></translation>
+        <translation>落地后水平速度，式 (12)</translation>
     </message>
     <message>
         <source>sliding time, eq. (17)</source>
-        <translation type="unfinished"></translation>
+        <translation>滑移时间，式 (17)</translation>
     </message>
     <message>
         <source>sliding distance, eq. (18)</source>
-        <translation type="unfinished"></translation>
+        <translation>滑移距离，式 (18)</translation>
     </message>
     <message>
         <source>total throw time, eq. (2)</source>
-        <translation type="unfinished"></translation>
+        <translation>总抛射时间，式 (2)</translation>
     </message>
     <message>
         <source>total throw distance, eq. (1)</source>
-        <translation type="unfinished"></translation>
+        <translation>总抛距，式 (1)</translation>
     </message>
     <message>
         <source>Analysis of pedestrian throw distance</source>
@@ -541,83 +996,83 @@
     </message>
     <message>
         <source>v_P0 = η·v_C0/(1 + m_P/m_C); t1 = [v_P0 sinθ + √(v_P0² sin²θ + 2gh cosα)]/(g cosα); s1 = v_P0 cosθ·t1 − g sinα·t1²/2; v_x+ = v_x + μ v_y; s2 = (v_x+)²/[2g(sinα + μ cosα)]; s_P = s0 + s1 + s2</source>
-        <translation type="unfinished"></translation>
+        <translation>v_P0 = η·v_C0/(1 + m_P/m_C)；t1 = [v_P0 sinθ + √(v_P0² sin²θ + 2gh cosα)]/(g cosα)；s1 = v_P0 cosθ·t1 − g sinα·t1²/2；v_x+ = v_x + μ v_y；s2 = (v_x+)²/[2g(sinα + μ cosα)]；s_P = s0 + s1 + s2</translation>
     </message>
     <message>
         <source>launch speed of pedestrian</source>
-        <translation type="unfinished"></translation>
+        <translation>行人抛射速度</translation>
     </message>
     <message>
         <source>flying time</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行时间</translation>
     </message>
     <message>
         <source>flying distance</source>
-        <translation type="unfinished"></translation>
+        <translation>飞行距离</translation>
     </message>
     <message>
         <source>impact time</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞至第一次落地时间</translation>
     </message>
     <message>
         <source>impact distance</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞点至第一落地点距离</translation>
     </message>
     <message>
         <source>horizontal velocity at impact with ground</source>
-        <translation type="unfinished"></translation>
+        <translation>落地时水平速度</translation>
     </message>
     <message>
         <source>vertical velocity at impact with ground (negative = downwards)</source>
-        <translation type="unfinished"></translation>
+        <translation>落地时竖直速度（负值向下）</translation>
     </message>
     <message>
         <source>initial horizontal velocity after impact with ground</source>
-        <translation type="unfinished"></translation>
+        <translation>落地后初始水平速度</translation>
     </message>
     <message>
         <source>sliding time</source>
-        <translation type="unfinished"></translation>
+        <translation>滑移时间</translation>
     </message>
     <message>
         <source>sliding distance</source>
-        <translation type="unfinished"></translation>
+        <translation>滑移距离</translation>
     </message>
     <message>
         <source>total time</source>
-        <translation type="unfinished"></translation>
+        <translation>总抛射时间</translation>
     </message>
     <message>
         <source>The pedestrian is a mass point launched from height h; air resistance is neglected; the impact with the ground is plastic with Coulomb friction (Batista 2008, §2.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>将行人视为从高度 h 抛出的质点；忽略空气阻力；与地面的碰撞为带库仑摩擦的塑性碰撞（Batista 2008，§2.1）。</translation>
     </message>
     <message>
         <source>Road grade p = tan α, positive uphill.</source>
-        <translation type="unfinished"></translation>
+        <translation>道路坡度 p = tan α，上坡为正。</translation>
     </message>
     <message>
         <source>θ = %1° is too steep downwards: eq. (23) needs 1 + μ·tanθ &gt; 0</source>
-        <translation type="unfinished"></translation>
+        <translation>θ = %1° 向下过陡：式 (23) 要求 1 + μ·tanθ &gt; 0</translation>
     </message>
     <message>
         <source>The coefficient of variation is 1 or more: the lower bound vc0·(1 − c_v) is not meaningful</source>
-        <translation type="unfinished"></translation>
+        <translation>变异系数不小于 1：下限 vc0·(1 − c_v) 没有意义</translation>
     </message>
     <message>
         <source>throw distance less contact and landing terms</source>
-        <translation type="unfinished"></translation>
+        <translation>抛距减去接触项与落地项</translation>
     </message>
     <message>
         <source>pedestrian launch speed, eq. (23)</source>
-        <translation type="unfinished"></translation>
+        <translation>行人抛射速度，式 (23)</translation>
     </message>
     <message>
         <source>vehicle impact speed, eq. (24)</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞瞬间车速，式 (24)</translation>
     </message>
     <message>
         <source>coefficient of variation, eq. (49) with erratum B8</source>
-        <translation type="unfinished"></translation>
+        <translation>变异系数，式 (49)（按勘误 B8）</translation>
     </message>
     <message>
         <source>Reconstruction from the throw distance</source>
@@ -625,71 +1080,71 @@
     </message>
     <message>
         <source>v_P0 = √[2g(p + μ)(1 + tan²θ)(s_P − s0 − μh)/√(1 + p²)] / (1 + μ tanθ) (21, 23; erratum B16); v_C0 = (1 + m_P/m_C)·v_P0/η; c_v = √Σ(f_k c_k)²; v_C0 min/max = v_C0(1 ∓ c_v)</source>
-        <translation type="unfinished"></translation>
+        <translation>v_P0 = √[2g(p + μ)(1 + tan²θ)(s_P − s0 − μh)/√(1 + p²)] / (1 + μ tanθ)（式 (21)、(23)；勘误 B16）；v_C0 = (1 + m_P/m_C)·v_P0/η；c_v = √Σ(f_k c_k)²；v_C0 最小/最大 = v_C0(1 ∓ c_v)</translation>
     </message>
     <message>
         <source>initial speed of vehicle, lower bound vc0·(1 − c_v)</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞瞬间车速下限 vc0·(1 − c_v)</translation>
     </message>
     <message>
         <source>initial speed of vehicle, upper bound vc0·(1 + c_v)</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞瞬间车速上限 vc0·(1 + c_v)</translation>
     </message>
     <message>
         <source>coefficient of variation of the result, eq. (49)</source>
-        <translation type="unfinished"></translation>
+        <translation>结果的变异系数，式 (49)</translation>
     </message>
     <message>
         <source>sensitivity to h, eq. (50)</source>
-        <translation type="unfinished"></translation>
+        <translation>对 h 的灵敏系数，式 (50)</translation>
     </message>
     <message>
         <source>sensitivity to sp, eq. (51)</source>
-        <translation type="unfinished"></translation>
+        <translation>对 sp 的灵敏系数，式 (51)</translation>
     </message>
     <message>
         <source>sensitivity to s0, eq. (52)</source>
-        <translation type="unfinished"></translation>
+        <translation>对 s0 的灵敏系数，式 (52)</translation>
     </message>
     <message>
         <source>sensitivity to p, eq. (53)</source>
-        <translation type="unfinished"></translation>
+        <translation>对 p 的灵敏系数，式 (53)</translation>
     </message>
     <message>
         <source>sensitivity to θ, eq. (54)</source>
-        <translation type="unfinished"></translation>
+        <translation>对 θ 的灵敏系数，式 (54)</translation>
     </message>
     <message>
         <source>sensitivity to μ, eq. (55) corrected (erratum B6)</source>
-        <translation type="unfinished"></translation>
+        <translation>对 μ 的灵敏系数，式 (55) 修正式（勘误 B6）</translation>
     </message>
     <message>
         <source>For p = 0 and s0 = 0, eq. (23) is the Searle formula.</source>
-        <translation type="unfinished"></translation>
+        <translation>p = 0 且 s0 = 0 时，式 (23) 即 Searle 公式。</translation>
     </message>
     <message>
         <source>The sensitivity coefficients are relative: f_k = (ξ_k / v_P0)·∂v_P0/∂ξ_k; they hold for v_C0 as well, which is proportional to v_P0.</source>
-        <translation type="unfinished"></translation>
+        <translation>灵敏系数为相对值：f_k = (ξ_k / v_P0)·∂v_P0/∂ξ_k；由于 v_C0 与 v_P0 成正比，这些系数对 v_C0 同样适用。</translation>
     </message>
     <message>
         <source>θ* is undefined for μ ≥ 1 (eq. (29)): u_θ &lt; 1 for every angle, and the maximum is at θ = 0</source>
-        <translation type="unfinished"></translation>
+        <translation>μ ≥ 1 时 θ* 无定义（式 (29)）：对任何抛射角均有 u_θ &lt; 1，最大值在 θ = 0 处</translation>
     </message>
     <message>
         <source>The maximum holds for launch angles up to θ* (eq. (30)); steeper launches could need up to 1/μ times more (eq. (31))</source>
-        <translation type="unfinished"></translation>
+        <translation>该最大值适用于不超过 θ* 的抛射角（式 (30)）；更陡的抛射可能需要最多 1/μ 倍的速度（式 (31)）</translation>
     </message>
     <message>
         <source>launch angle of the minimum, eq. (32)</source>
-        <translation type="unfinished"></translation>
+        <translation>最小值对应的抛射角，式 (32)</translation>
     </message>
     <message>
         <source>minimal angle factor, eq. (33)</source>
-        <translation type="unfinished"></translation>
+        <translation>最小抛射角系数，式 (33)</translation>
     </message>
     <message>
         <source>grade factor, eq. (26)</source>
-        <translation type="unfinished"></translation>
+        <translation>坡度系数，式 (26)</translation>
     </message>
     <message>
         <source>Reconstruction from the throw distance (Searle method)</source>
@@ -697,79 +1152,79 @@
     </message>
     <message>
         <source>v_P0 min = √[2g(μ + p)(s_P − s0 − μh) / ((1 + μ²)√(1 + p²))] (34); v_P0 max = √[2g(μ + p)(s_P − s0 − μh)/√(1 + p²)] (30); θ* = arctan[2μ/(1 − μ²)] (29)</source>
-        <translation type="unfinished"></translation>
+        <translation>v_P0 最小 = √[2g(μ + p)(s_P − s0 − μh) / ((1 + μ²)√(1 + p²))] (34)；v_P0 最大 = √[2g(μ + p)(s_P − s0 − μh)/√(1 + p²)] (30)；θ* = arctan[2μ/(1 − μ²)] (29)</translation>
     </message>
     <message>
         <source>angle of launch of the minimum, tanθ = μ</source>
-        <translation type="unfinished"></translation>
+        <translation>最小值对应的抛射角，tanθ = μ</translation>
     </message>
     <message>
         <source>critical launch angle</source>
-        <translation type="unfinished"></translation>
+        <translation>临界抛射角</translation>
     </message>
     <message>
         <source>launch speed of pedestrian, minimum</source>
-        <translation type="unfinished"></translation>
+        <translation>行人抛射速度最小值</translation>
     </message>
     <message>
         <source>initial speed of vehicle, minimum</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞瞬间车速最小值</translation>
     </message>
     <message>
         <source>launch speed of pedestrian, maximum</source>
-        <translation type="unfinished"></translation>
+        <translation>行人抛射速度最大值</translation>
     </message>
     <message>
         <source>initial speed of vehicle, maximum</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞瞬间车速最大值</translation>
     </message>
     <message>
         <source>The Searle method brackets the launch speed over the unknown launch angle: the minimum at tanθ = μ, the maximum at θ = 0 (or θ = θ*).</source>
-        <translation type="unfinished"></translation>
+        <translation>Searle 法按未知的抛射角给出抛射速度的范围：最小值在 tanθ = μ 处，最大值在 θ = 0（或 θ = θ*）处。</translation>
     </message>
     <message>
         <source>s_ground = %1 m must exceed the contact distance s0 = %2 m</source>
-        <translation type="unfinished"></translation>
+        <translation>s_ground = %1 m 必须大于接触距离 s0 = %2 m</translation>
     </message>
     <message>
         <source>sp = %1 m is shorter than the distance to the first ground impact s_ground = %2 m</source>
-        <translation type="unfinished"></translation>
+        <translation>sp = %1 m 小于碰撞点至第一落地点距离 s_ground = %2 m</translation>
     </message>
     <message>
         <source>coefficient A of the quadratic (39) in tanθ</source>
-        <translation type="unfinished"></translation>
+        <translation>关于 tanθ 的二次方程 (39) 的系数 A</translation>
     </message>
     <message>
         <source>coefficient B of the quadratic (39) in tanθ</source>
-        <translation type="unfinished"></translation>
+        <translation>关于 tanθ 的二次方程 (39) 的系数 B</translation>
     </message>
     <message>
         <source>coefficient C of the quadratic (39) in tanθ</source>
-        <translation type="unfinished"></translation>
+        <translation>关于 tanθ 的二次方程 (39) 的系数 C</translation>
     </message>
     <message>
         <source>discriminant B² − 4AC</source>
-        <translation type="unfinished"></translation>
+        <translation>判别式 B² − 4AC</translation>
     </message>
     <message>
         <source>root of (39), admissible</source>
-        <translation type="unfinished"></translation>
+        <translation>式 (39) 的根，可接受</translation>
     </message>
     <message>
         <source>root of (39), not admissible</source>
-        <translation type="unfinished"></translation>
+        <translation>式 (39) 的根，不可接受</translation>
     </message>
     <message>
         <source>No launch angle reconciles the flying distance %1 m with the throw distance %2 m for μ = %3 (eq. (39) has no admissible root)</source>
-        <translation type="unfinished"></translation>
+        <translation>μ = %3 时，没有抛射角能使飞行距离 %1 m 与抛距 %2 m 相符（式 (39) 无可接受的根）</translation>
     </message>
     <message>
         <source>Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as theta_alt</source>
-        <translation type="unfinished"></translation>
+        <translation>式 (39) 有两个可接受的根：结果采用较平缓的抛射 θ = %1°；较陡的根（θ = %2°）作为 theta_alt 给出</translation>
     </message>
     <message>
         <source>%1 is undefined: eq. (39) has only one admissible root</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 无定义：式 (39) 只有一个可接受的根</translation>
     </message>
     <message>
         <source>Reconstruction with known flying distance</source>
@@ -777,67 +1232,67 @@
     </message>
     <message>
         <source>A tan²θ + B tanθ + C = 0 (39) from (s1 + p h)²(1 + μ tanθ)² = 4(p + μ)(s1 tanθ + h)(1 − p tanθ)(s_P − s0 − μh) (38, erratum B3); v_P0 = (s1 + p h)√{g(1 + tan²θ)/[2(s1 tanθ + h)(1 − p tanθ)√(1 + p²)]} (36)</source>
-        <translation type="unfinished"></translation>
+        <translation>A tan²θ + B tanθ + C = 0 (39)，由 (s1 + p h)²(1 + μ tanθ)² = 4(p + μ)(s1 tanθ + h)(1 − p tanθ)(s_P − s0 − μh)（式 (38)，勘误 B3）；v_P0 = (s1 + p h)√{g(1 + tan²θ)/[2(s1 tanθ + h)(1 − p tanθ)√(1 + p²)]} (36)</translation>
     </message>
     <message>
         <source>launch angle (flatter admissible root)</source>
-        <translation type="unfinished"></translation>
+        <translation>抛射角（较平缓的可接受根）</translation>
     </message>
     <message>
         <source>launch angle of the other admissible root</source>
-        <translation type="unfinished"></translation>
+        <translation>另一个可接受根对应的抛射角</translation>
     </message>
     <message>
         <source>launch speed of pedestrian for the other root</source>
-        <translation type="unfinished"></translation>
+        <translation>另一个根对应的行人抛射速度</translation>
     </message>
     <message>
         <source>initial speed of vehicle for the other root</source>
-        <translation type="unfinished"></translation>
+        <translation>另一个根对应的碰撞瞬间车速</translation>
     </message>
     <message>
         <source>A root tanθ is admissible when s1·tanθ + h &gt; 0, 1 − p·tanθ &gt; 0 and 1 + μ·tanθ &gt; 0. Fig. 7 uses the smaller root (tanθ = 0.2873); the other (3.396) is a steep launch.</source>
-        <translation type="unfinished"></translation>
+        <translation>当 s1·tanθ + h &gt; 0、1 − p·tanθ &gt; 0 且 1 + μ·tanθ &gt; 0 时，根 tanθ 可接受。图 7 采用较小的根（tanθ = 0.2873）；另一个根（3.396）为陡角抛射。</translation>
     </message>
     <message>
         <source>quartic coefficient a0, eq. (45)</source>
-        <translation type="unfinished"></translation>
+        <translation>四次方程系数 a0，式 (45)</translation>
     </message>
     <message>
         <source>quartic coefficient a1, eq. (45)</source>
-        <translation type="unfinished"></translation>
+        <translation>四次方程系数 a1，式 (45)</translation>
     </message>
     <message>
         <source>quartic coefficient a2, eq. (45)</source>
-        <translation type="unfinished"></translation>
+        <translation>四次方程系数 a2，式 (45)</translation>
     </message>
     <message>
         <source>quartic coefficient a3, eq. (45)</source>
-        <translation type="unfinished"></translation>
+        <translation>四次方程系数 a3，式 (45)</translation>
     </message>
     <message>
         <source>quartic coefficient a4, eq. (45)</source>
-        <translation type="unfinished"></translation>
+        <translation>四次方程系数 a4，式 (45)</translation>
     </message>
     <message>
         <source>real root of the quartic, used as μ_min</source>
-        <translation type="unfinished"></translation>
+        <translation>四次方程的实根，作为 μ_min</translation>
     </message>
     <message>
         <source>real root of the quartic, not used</source>
-        <translation type="unfinished"></translation>
+        <translation>四次方程的实根，未采用</translation>
     </message>
     <message>
         <source>The quartic (45) has no positive root usable as a friction coefficient for s_ground = %1 m and sp = %2 m</source>
-        <translation type="unfinished"></translation>
+        <translation>s_ground = %1 m、sp = %2 m 时，四次方程 (45) 没有可作为摩擦系数的正根</translation>
     </message>
     <message>
         <source>Eq. (43) gives μ = %1 ≥ 1, an unrealistic friction coefficient: the paper recommends its maximum only when μ &lt; 1</source>
-        <translation type="unfinished"></translation>
+        <translation>式 (43) 得 μ = %1 ≥ 1，该摩擦系数不符合实际：该文献仅建议在 μ &lt; 1 时采用其最大值</translation>
     </message>
     <message>
         <source>%1 is undefined: eq. (43) has no positive root for these inputs</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 无定义：对这些输入，式 (43) 没有正根</translation>
     </message>
     <message>
         <source>Reconstruction with known flying distance (Searle method)</source>
@@ -845,135 +1300,135 @@
     </message>
     <message>
         <source>μ_min: smallest positive root of a0μ⁴ + a1μ³ + a2μ² + a3μ + a4 = 0, eq. (38) with tanθ = μ (errata B3, B5); v_C0 min from (34) and v_C0 max from (30) with μ_min; μ at θ = 0 from (43)</source>
-        <translation type="unfinished"></translation>
+        <translation>μ_min：a0μ⁴ + a1μ³ + a2μ² + a3μ + a4 = 0 的最小正根，即式 (38) 代入 tanθ = μ（勘误 B3、B5）；v_C0 最小值由式 (34)、v_C0 最大值由式 (30) 以 μ_min 计算；θ = 0 时的 μ 由式 (43) 计算</translation>
     </message>
     <message>
         <source>coefficient of friction over sliding distance (quartic root)</source>
-        <translation type="unfinished"></translation>
+        <translation>人体与地面的摩擦系数（四次方程的根）</translation>
     </message>
     <message>
         <source>launch angle, tanθ = μ</source>
-        <translation type="unfinished"></translation>
+        <translation>抛射角，tanθ = μ</translation>
     </message>
     <message>
         <source>launch speed of pedestrian, minimum (34)</source>
-        <translation type="unfinished"></translation>
+        <translation>行人抛射速度最小值 (34)</translation>
     </message>
     <message>
         <source>initial speed of vehicle, maximum (30) with the quartic&apos;s μ</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞瞬间车速最大值（式 (30)，取四次方程的 μ）</translation>
     </message>
     <message>
         <source>coefficient of friction for a horizontal launch, eq. (43)</source>
-        <translation type="unfinished"></translation>
+        <translation>水平抛射时的摩擦系数，式 (43)</translation>
     </message>
     <message>
         <source>launch speed of pedestrian, horizontal launch</source>
-        <translation type="unfinished"></translation>
+        <translation>水平抛射时的行人抛射速度</translation>
     </message>
     <message>
         <source>initial speed of vehicle, horizontal launch</source>
-        <translation type="unfinished"></translation>
+        <translation>水平抛射时的碰撞瞬间车速</translation>
     </message>
     <message>
         <source>The quartic is solved for all its roots (companion-matrix eigenvalues); the smallest positive one is μ_min, as the paper&apos;s Newton iteration from 0.5 finds for Fig. 8.</source>
-        <translation type="unfinished"></translation>
+        <translation>求出四次方程的全部根（伴随矩阵特征值）；最小正根即 μ_min，与该文献对图 8 自 0.5 起的牛顿迭代结果一致。</translation>
     </message>
     <message>
         <source>“θ = μ” in §3.3 of the paper means tanθ = μ.</source>
-        <translation type="unfinished"></translation>
+        <translation>该文献 §3.3 中的“θ = μ”指 tanθ = μ。</translation>
     </message>
     <message>
         <source>gravitational acceleration</source>
-        <translation type="unfinished"></translation>
+        <translation>重力加速度</translation>
     </message>
     <message>
         <source>gravitational acceleration; GB/T 33195 prescribes 9.8 m/s²</source>
-        <translation type="unfinished"></translation>
+        <translation>重力加速度；GB/T 33195 规定取 9.8 m/s²</translation>
     </message>
     <message>
         <source>not used: this row is an empirical formula in km/h that contains no g; the input is kept only for a uniform interface</source>
-        <translation type="unfinished"></translation>
+        <translation>未使用：本序号为以 km/h 表示的经验公式，不含 g；保留此输入仅为界面统一</translation>
     </message>
     <message>
         <source>sliding adhesion coefficient of the car on the road (measured at the scene, 7.5.1, or from Table B.1)</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车滑动附着系数（现场测定，见 7.5.1，或查表 B.1）</translation>
     </message>
     <message>
         <source>adhesion coefficient correction factor: 1 when all wheels brake; 0.5 for a four-wheeled vehicle braking one front and one rear wheel (7.5.2)</source>
-        <translation type="unfinished"></translation>
+        <translation>附着系数修正值：全轮制动时取 1；四轮汽车一前轮和一后轮制动时取 0.5（7.5.2）</translation>
     </message>
     <message>
         <source>slide distance after the impact, from the tyre or scrape marks (7.5.3)</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞后的滑移距离，由轮胎痕迹或刮擦痕迹确定（7.5.3）</translation>
     </message>
     <message>
         <source>slip deflection angle, in degrees (erratum G3): the angle between the direction of travel before the impact and the line from the centre of mass at impact to the centre of mass at rest (7.5.7)</source>
-        <translation type="unfinished"></translation>
+        <translation>滑移偏向角，单位为度（勘误 G3）：车辆碰撞前的行驶方向与碰撞时车辆质心投影点和停止时车辆质心投影点连线的夹角（7.5.7）</translation>
     </message>
     <message>
         <source>Angles are entered in degrees: the standard&apos;s label “单位为度 (rad)” contradicts itself (erratum G3).</source>
-        <translation type="unfinished"></translation>
+        <translation>角度按度输入：标准中“单位为度 (rad)”的标注自相矛盾（勘误 G3）。</translation>
     </message>
     <message>
         <source>%1 = %2 km/h is negative: the inputs are inconsistent (check the plastic deformation, the slide distances and the direction after the impact)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 = %2 km/h 为负值：输入相互矛盾（请检查塑性变形量、滑移距离和碰撞后的运动方向）</translation>
     </message>
     <message>
         <source>fall time from the height h</source>
-        <translation type="unfinished"></translation>
+        <translation>从高度 h 落下的时间</translation>
     </message>
     <message>
         <source>flight distance before the first ground contact</source>
-        <translation type="unfinished"></translation>
+        <translation>第一次接触地面前的飞行距离</translation>
     </message>
     <message>
         <source>slide distance on the ground</source>
-        <translation type="unfinished"></translation>
+        <translation>在地面上的滑移距离</translation>
     </message>
     <message>
         <source>x10 = %1 m exceeds x11 = %2 m: the minimum plastic deformation x10 must not exceed the maximum x11</source>
-        <translation type="unfinished"></translation>
+        <translation>x10 = %1 m 大于 x11 = %2 m：塑性变形量最小值 x10 不得大于最大值 x11</translation>
     </message>
     <message>
         <source>y11 = %1 m: with shape a1 (Fig. A.1) x1 = y10/y11 × (x10 + x11)/2 needs a width of the deformed side y11 &gt; 0</source>
-        <translation type="unfinished"></translation>
+        <translation>y11 = %1 m：按形态 a1（图 A.1），x1 = y10/y11 × (x10 + x11)/2 要求车辆被撞变形一侧的宽度 y11 &gt; 0</translation>
     </message>
     <message>
         <source>y11 = %1 m is too small: x1 = y10/y11 × (x10 + x11)/2 has no finite value</source>
-        <translation type="unfinished"></translation>
+        <translation>y11 = %1 m 过小：x1 = y10/y11 × (x10 + x11)/2 没有有限值</translation>
     </message>
     <message>
         <source>y10 = %1 m exceeds the width of the deformed side y11 = %2 m: with Fig. A.1 the deformed length should not exceed the width, and x1 now exceeds the mean deformation</source>
-        <translation type="unfinished"></translation>
+        <translation>y10 = %1 m 大于车辆被撞变形一侧的宽度 y11 = %2 m：按图 A.1，变形长度不应超过该宽度，此时 x1 已大于平均变形量</translation>
     </message>
     <message>
         <source>plastic deformation, Fig. A.1: y10/y11 × (x10 + x11)/2</source>
-        <translation type="unfinished"></translation>
+        <translation>塑性变形量，图 A.1：y10/y11 × (x10 + x11)/2</translation>
     </message>
     <message>
         <source>plastic deformation, Fig. A.2: (x10 + x11)/2</source>
-        <translation type="unfinished"></translation>
+        <translation>塑性变形量，图 A.2：(x10 + x11)/2</translation>
     </message>
     <message>
         <source>effective collision speed of car 1 (empirical, note 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>1 车的有效碰撞速度（经验公式，注 1）</translation>
     </message>
     <message>
         <source>effective collision speed of car 2</source>
-        <translation type="unfinished"></translation>
+        <translation>2 车的有效碰撞速度</translation>
     </message>
     <message>
         <source>post-impact speed of car 1, from its slide</source>
-        <translation type="unfinished"></translation>
+        <translation>1 车碰撞后的速度，由其滑移计算</translation>
     </message>
     <message>
         <source>post-impact speed of car 2, from its slide</source>
-        <translation type="unfinished"></translation>
+        <translation>2 车碰撞后的速度，由其滑移计算</translation>
     </message>
     <message>
         <source>momentum-weighted post-impact speed (sign from note 2)</source>
-        <translation type="unfinished"></translation>
+        <translation>按动量加权的碰撞后速度（符号按注 2）</translation>
     </message>
     <message>
         <source>Car-to-car frontal collision</source>
@@ -981,139 +1436,139 @@
     </message>
     <message>
         <source>v1 = 105.3·x1 + [m1·√(2φ1gs1k1) ± m2·√(2φ2gs2k2)]/(m1 + m2) × 3.6; v2 = 105.3·x1·m1/m2 − [m1·√(2φ1gs1k1) ± m2·√(2φ2gs2k2)]/(m1 + m2) × 3.6; Fig. A.1: x1 = y10/y11 × (x10 + x11)/2; Fig. A.2: x1 = (x10 + x11)/2</source>
-        <translation type="unfinished"></translation>
+        <translation>v1 = 105.3·x1 + [m1·√(2φ1gs1k1) ± m2·√(2φ2gs2k2)]/(m1 + m2) × 3.6；v2 = 105.3·x1·m1/m2 − [m1·√(2φ1gs1k1) ± m2·√(2φ2gs2k2)]/(m1 + m2) × 3.6；图 A.1：x1 = y10/y11 × (x10 + x11)/2；图 A.2：x1 = (x10 + x11)/2</translation>
     </message>
     <message>
         <source>mass of car 1</source>
-        <translation type="unfinished"></translation>
+        <translation>1 车质量</translation>
     </message>
     <message>
         <source>mass of car 2</source>
-        <translation type="unfinished"></translation>
+        <translation>2 车质量</translation>
     </message>
     <message>
         <source>sliding adhesion coefficient of car 1</source>
-        <translation type="unfinished"></translation>
+        <translation>1 车滑动附着系数</translation>
     </message>
     <message>
         <source>sliding adhesion coefficient of car 2</source>
-        <translation type="unfinished"></translation>
+        <translation>2 车滑动附着系数</translation>
     </message>
     <message>
         <source>adhesion coefficient correction factor of car 1</source>
-        <translation type="unfinished"></translation>
+        <translation>1 车附着系数修正值</translation>
     </message>
     <message>
         <source>adhesion coefficient correction factor of car 2</source>
-        <translation type="unfinished"></translation>
+        <translation>2 车附着系数修正值</translation>
     </message>
     <message>
         <source>slide distance of car 1 after the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>1 车碰撞后的滑移距离</translation>
     </message>
     <message>
         <source>slide distance of car 2 after the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>2 车碰撞后的滑移距离</translation>
     </message>
     <message>
         <source>minimum plastic deformation</source>
-        <translation type="unfinished"></translation>
+        <translation>车辆塑性变形量最小值</translation>
     </message>
     <message>
         <source>minimum plastic deformation (residual crush) of the deformed front</source>
-        <translation type="unfinished"></translation>
+        <translation>车辆前部变形处的塑性变形量（残余变形）最小值</translation>
     </message>
     <message>
         <source>maximum plastic deformation</source>
-        <translation type="unfinished"></translation>
+        <translation>车辆塑性变形量最大值</translation>
     </message>
     <message>
         <source>maximum plastic deformation (residual crush) of the deformed front</source>
-        <translation type="unfinished"></translation>
+        <translation>车辆前部变形处的塑性变形量（残余变形）最大值</translation>
     </message>
     <message>
         <source>length from the minimum to the maximum deformation</source>
-        <translation type="unfinished"></translation>
+        <translation>车辆塑性变形量最小值处距最大值处长度</translation>
     </message>
     <message>
         <source>length from the point of minimum to the point of maximum plastic deformation; used only with shape a1 (Fig. A.1)</source>
-        <translation type="unfinished"></translation>
+        <translation>塑性变形量最小值处至最大值处的长度；仅用于形态 a1（图 A.1）</translation>
     </message>
     <message>
         <source>width of the deformed side</source>
-        <translation type="unfinished"></translation>
+        <translation>车辆被撞变形一侧的宽度</translation>
     </message>
     <message>
         <source>width of the deformed side of the car; used only with shape a1 (Fig. A.1), where it must be &gt; 0</source>
-        <translation type="unfinished"></translation>
+        <translation>车辆被撞变形一侧的宽度；仅用于形态 a1（图 A.1），此时必须 &gt; 0</translation>
     </message>
     <message>
         <source>deformation shape</source>
-        <translation type="unfinished"></translation>
+        <translation>变形投影形态</translation>
     </message>
     <message>
         <source>shape of the deformation projected on the ground: Fig. A.1 or Fig. A.2 of the standard</source>
-        <translation type="unfinished"></translation>
+        <translation>事故车辆变形在地面上的垂直投影形态：标准的图 A.1 或图 A.2</translation>
     </message>
     <message>
         <source>Fig. A.1: x1 = y10/y11 × (x10 + x11)/2</source>
-        <translation type="unfinished"></translation>
+        <translation>图 A.1：x1 = y10/y11 × (x10 + x11)/2</translation>
     </message>
     <message>
         <source>Fig. A.2: x1 = (x10 + x11)/2</source>
-        <translation type="unfinished"></translation>
+        <translation>图 A.2：x1 = (x10 + x11)/2</translation>
     </message>
     <message>
         <source>motion of car 2 after the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞后 2 车的运动</translation>
     </message>
     <message>
         <source>note 2 of row 1: “−” when car 2 keeps moving in its own direction, “+” when it is carried along in car 1&apos;s direction</source>
-        <translation type="unfinished"></translation>
+        <translation>序号 1 注 2：碰撞后 2 车沿原有方向运动时取“−”号，碰撞后 2 车随 1 车沿 1 车方向运动时取“+”号</translation>
     </message>
     <message>
         <source>car 2 keeps its own direction (“−” sign)</source>
-        <translation type="unfinished"></translation>
+        <translation>2 车沿原方向运动（“−”号）</translation>
     </message>
     <message>
         <source>car 2 moves with car 1 in car 1&apos;s direction (“+” sign)</source>
-        <translation type="unfinished"></translation>
+        <translation>2 车随 1 车运动（“+”号）</translation>
     </message>
     <message>
         <source>plastic deformation</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车塑性变形量</translation>
     </message>
     <message>
         <source>speed of car 1 at the instant of the accident</source>
-        <translation type="unfinished"></translation>
+        <translation>1 车事故瞬间车速</translation>
     </message>
     <message>
         <source>speed of car 2 at the instant of the accident</source>
-        <translation type="unfinished"></translation>
+        <translation>2 车事故瞬间车速</translation>
     </message>
     <message>
         <source>Note 1: the formulas use the empirical relation between the effective collision speed and the plastic deformation of cars in frontal collisions (105.3 km/h per metre).</source>
-        <translation type="unfinished"></translation>
+        <translation>注 1：上式中采用了轿车正面碰撞道路交通事故车辆有效碰撞速度和塑性变形量的经验公式（每米 105.3 km/h）。</translation>
     </message>
     <message>
         <source>Note 2: take “−” when car 2 keeps moving in its original direction after the impact, “+” when car 2 moves with car 1 in car 1&apos;s direction.</source>
-        <translation type="unfinished"></translation>
+        <translation>注 2：碰撞后 2 车沿原有方向运动时，取“−”号；碰撞后 2 车随 1 车沿 1 车方向运动时，取“+”号。</translation>
     </message>
     <message>
         <source>A negative speed means that the inputs are inconsistent; it is shown with a warning.</source>
-        <translation type="unfinished"></translation>
+        <translation>速度为负值表示输入相互矛盾；结果照常显示并附警告。</translation>
     </message>
     <message>
         <source>common post-impact speed of the two cars</source>
-        <translation type="unfinished"></translation>
+        <translation>两车碰撞后的共同速度</translation>
     </message>
     <message>
         <source>effective collision speed of the striking car (empirical)</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞车的有效碰撞速度（经验公式）</translation>
     </message>
     <message>
         <source>effective collision speed of the struck car (empirical)</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车的有效碰撞速度（经验公式）</translation>
     </message>
     <message>
         <source>Car-to-car rear-end collision</source>
@@ -1121,71 +1576,71 @@
     </message>
     <message>
         <source>v1 = √[2g(φ1m1s1k1 + f2m2s2)/(m1 + m2)] × 3.6 + m2·[2 × 17.9·x2/(m1 + m2) + 4.6/m1]; v2 = √[2g(φ1m1s1k1 + f2m2s2)/(m1 + m2)] × 3.6 − 2 × 17.9·m1·x2/(m1 + m2) − 4.6</source>
-        <translation type="unfinished"></translation>
+        <translation>v1 = √[2g(φ1m1s1k1 + f2m2s2)/(m1 + m2)] × 3.6 + m2·[2 × 17.9·x2/(m1 + m2) + 4.6/m1]；v2 = √[2g(φ1m1s1k1 + f2m2s2)/(m1 + m2)] × 3.6 − 2 × 17.9·m1·x2/(m1 + m2) − 4.6</translation>
     </message>
     <message>
         <source>mass of the striking car</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞车质量</translation>
     </message>
     <message>
         <source>mass of the struck car</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车质量</translation>
     </message>
     <message>
         <source>sliding adhesion coefficient of the striking car</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞车滑动附着系数</translation>
     </message>
     <message>
         <source>adhesion coefficient correction factor of the striking car</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞车附着系数修正值</translation>
     </message>
     <message>
         <source>slide distance of the striking car after the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞车碰撞后的滑移距离</translation>
     </message>
     <message>
         <source>slide distance of the struck car after the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车碰撞后的滑移距离</translation>
     </message>
     <message>
         <source>rolling resistance coefficient of the struck car</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车的滚动阻力系数</translation>
     </message>
     <message>
         <source>rolling resistance coefficient of the struck car (measured, or from Table B.5, 7.5.4)</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车的滚动阻力系数（实测，或查表 B.5，见 7.5.4）</translation>
     </message>
     <message>
         <source>plastic deformation of the struck car</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车塑性变形量</translation>
     </message>
     <message>
         <source>plastic deformation (residual crush) of the struck car</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车的塑性变形量（残余变形）</translation>
     </message>
     <message>
         <source>speed of the striking car at the instant of the accident</source>
-        <translation type="unfinished"></translation>
+        <translation>交通事故瞬间碰撞车速度</translation>
     </message>
     <message>
         <source>speed of the struck car at the instant of the accident</source>
-        <translation type="unfinished"></translation>
+        <translation>交通事故瞬间被碰撞车速度</translation>
     </message>
     <message>
         <source>Note: the formulas use the empirical relation between the effective collision speed and the plastic deformation of cars in rear-end collisions.</source>
-        <translation type="unfinished"></translation>
+        <translation>注：上式中采用了轿车追尾碰撞道路交通事故车辆有效碰撞速度和塑性变形量的经验公式。</translation>
     </message>
     <message>
         <source>A negative v2 means that the inputs are inconsistent; it is shown with a warning.</source>
-        <translation type="unfinished"></translation>
+        <translation>v2 为负值表示输入相互矛盾；结果照常显示并附警告。</translation>
     </message>
     <message>
         <source>post-impact speed of the striking vehicle, from its slide</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞车碰撞后的速度，由其滑移计算</translation>
     </message>
     <message>
         <source>post-impact speed of the struck vehicle, from its slide</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车碰撞后的速度，由其滑移计算</translation>
     </message>
     <message>
         <source>Vehicle-to-vehicle right-angle side collision</source>
@@ -1193,63 +1648,63 @@
     </message>
     <message>
         <source>v1 = [√(2gφ1k1s1)·cosα + (m2/m1)·√(2gφ2k2s2)·sinβ] × 3.6; v2 = [(m1/m2)·√(2φ1gk1s1)·sinα + √(2φ2gk2s2)·cosβ] × 3.6</source>
-        <translation type="unfinished"></translation>
+        <translation>v1 = [√(2gφ1k1s1)·cosα + (m2/m1)·√(2gφ2k2s2)·sinβ] × 3.6；v2 = [(m1/m2)·√(2φ1gk1s1)·sinα + √(2φ2gk2s2)·cosβ] × 3.6</translation>
     </message>
     <message>
         <source>mass of the struck vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车质量</translation>
     </message>
     <message>
         <source>sliding adhesion coefficient of the striking vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞车滑动附着系数</translation>
     </message>
     <message>
         <source>sliding adhesion coefficient of the struck vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车滑动附着系数</translation>
     </message>
     <message>
         <source>adhesion coefficient correction factor of the striking vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞车附着系数修正值</translation>
     </message>
     <message>
         <source>adhesion coefficient correction factor of the struck vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车附着系数修正值</translation>
     </message>
     <message>
         <source>slide distance of the striking vehicle after the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞车碰撞后的滑移距离</translation>
     </message>
     <message>
         <source>slide distance of the struck vehicle after the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车碰撞后的滑移距离</translation>
     </message>
     <message>
         <source>slip deflection angle of the striking vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞车滑移偏向角</translation>
     </message>
     <message>
         <source>slip deflection angle of the struck vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车滑移偏向角</translation>
     </message>
     <message>
         <source>speed of the striking vehicle at the instant of the accident</source>
-        <translation type="unfinished"></translation>
+        <translation>交通事故瞬间碰撞车速度</translation>
     </message>
     <message>
         <source>speed of the struck vehicle at the instant of the accident</source>
-        <translation type="unfinished"></translation>
+        <translation>交通事故瞬间被碰撞车速度</translation>
     </message>
     <message>
         <source>post-impact speed of the car, from its slide</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车碰撞后的速度，由其滑移计算</translation>
     </message>
     <message>
         <source>momentum factor, rider over the roof</source>
-        <translation type="unfinished"></translation>
+        <translation>动量系数（骑车人越过车顶）</translation>
     </message>
     <message>
         <source>momentum factor, rider in front of the car</source>
-        <translation type="unfinished"></translation>
+        <translation>动量系数（骑车人落在车前）</translation>
     </message>
     <message>
         <source>Motorcycle strikes car side, car&apos;s lateral motion changed</source>
@@ -1257,75 +1712,75 @@
     </message>
     <message>
         <source>v1 = √(2gφks)·cosθ × 3.6; rider lands in front of the struck car: v2 = [1 + m1/(m2 + mp)]·√(2gφks)·sinθ × 3.6; rider passes over its roof: v2 = (1 + m1/m2)·√(2gφks)·sinθ × 3.6</source>
-        <translation type="unfinished"></translation>
+        <translation>v1 = √(2gφks)·cosθ × 3.6；骑车人落在被碰撞车前时：v2 = [1 + m1/(m2 + mp)]·√(2gφks)·sinθ × 3.6；骑车人越过被碰撞车顶时：v2 = (1 + m1/m2)·√(2gφks)·sinθ × 3.6</translation>
     </message>
     <message>
         <source>mass of the car</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车质量</translation>
     </message>
     <message>
         <source>mass of the motorcycle</source>
-        <translation type="unfinished"></translation>
+        <translation>摩托车质量</translation>
     </message>
     <message>
         <source>mass of the rider</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人质量</translation>
     </message>
     <message>
         <source>mass of the rider; used only when the rider lands in front of the struck car</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人质量；仅在骑车人落在被碰撞车前时使用</translation>
     </message>
     <message>
         <source>sliding adhesion coefficient of the car</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车的滑动附着系数</translation>
     </message>
     <message>
         <source>adhesion coefficient correction factor</source>
-        <translation type="unfinished"></translation>
+        <translation>附着系数修正值</translation>
     </message>
     <message>
         <source>slide distance of the car after the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车碰撞后的滑移距离</translation>
     </message>
     <message>
         <source>slip deflection angle of the struck car</source>
-        <translation type="unfinished"></translation>
+        <translation>被碰撞车滑移偏向角</translation>
     </message>
     <message>
         <source>motion of the rider</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人的运动</translation>
     </message>
     <message>
         <source>where the rider went: landed in front of the struck car (his mass moves with the motorcycle) or passed over its roof</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人的去向：落在被碰撞车前（其质量随摩托车运动）或越过被碰撞车顶</translation>
     </message>
     <message>
         <source>rider lands in front of the struck car</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人落在被碰撞车前</translation>
     </message>
     <message>
         <source>rider passes over the struck car&apos;s roof</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人越过被碰撞车顶</translation>
     </message>
     <message>
         <source>speed of the car at the instant of the accident</source>
-        <translation type="unfinished"></translation>
+        <translation>交通事故瞬间汽车速度</translation>
     </message>
     <message>
         <source>speed of the motorcycle at the instant of the accident</source>
-        <translation type="unfinished"></translation>
+        <translation>交通事故瞬间摩托车速度</translation>
     </message>
     <message>
         <source>m1 = %1 kg is outside 90–219 kg, the motorcycle masses the empirical formula was derived for (note of row 5, erratum G6): the result is an extrapolation</source>
-        <translation type="unfinished"></translation>
+        <translation>m1 = %1 kg 超出 90–219 kg，即该经验公式所依据的摩托车质量范围（序号 5 注，勘误 G6）：结果为外推值</translation>
     </message>
     <message>
         <source>mass factor</source>
-        <translation type="unfinished"></translation>
+        <translation>质量系数</translation>
     </message>
     <message>
         <source>speed from the wheelbase reduction (empirical)</source>
-        <translation type="unfinished"></translation>
+        <translation>由轴距减少量计算的速度（经验公式）</translation>
     </message>
     <message>
         <source>Motorcycle strikes car side, wheelbase reduced</source>
@@ -1333,39 +1788,39 @@
     </message>
     <message>
         <source>v = (1 + m1/m2)/(1 + m1/1950) × (150D + 12)</source>
-        <translation type="unfinished"></translation>
+        <translation>v = (1 + m1/m2)/(1 + m1/1950) × (150D + 12)</translation>
     </message>
     <message>
         <source>wheelbase reduction</source>
-        <translation type="unfinished"></translation>
+        <translation>摩托车轴距减少量</translation>
     </message>
     <message>
         <source>reduction of the motorcycle&apos;s wheelbase by the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞造成的摩托车轴距减少量</translation>
     </message>
     <message>
         <source>Note: the formula applies to collisions of motorcycles of 90–219 kg with cars; outside that range the result is given with a warning (erratum G6).</source>
-        <translation type="unfinished"></translation>
+        <translation>注：上式适用于质量在 90–219 kg 的摩托车与轿车的碰撞；超出该范围时给出结果并附警告（勘误 G6）。</translation>
     </message>
     <message>
         <source>Empirical formula in km/h: g has no effect.</source>
-        <translation type="unfinished"></translation>
+        <translation>以 km/h 表示的经验公式：g 不起作用。</translation>
     </message>
     <message>
         <source>Printed reading (erratum G1): the rider term uses √(2gμp) as printed, which does not reduce to the slide speed √(2gμp·sp) for h = 0 and falls as μp rises; it exceeds the consistent reading by the factor 1/√μp = %1. Use it for comparison only.</source>
-        <translation type="unfinished"></translation>
+        <translation>原文读法（勘误 G1）：骑车人项按原文使用 √(2gμp)，当 h = 0 时不能化为滑移速度 √(2gμp·sp)，且随 μp 增大而减小；其值为一致读法的 1/√μp = %1 倍。仅供比较。</translation>
     </message>
     <message>
         <source>post-impact speed of the two-wheeler, from its slide</source>
-        <translation type="unfinished"></translation>
+        <translation>二轮车碰撞后的速度，由其滑移计算</translation>
     </message>
     <message>
         <source>throw speed of the rider, printed reading (erratum G1)</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人抛出速度，原文读法（勘误 G1）</translation>
     </message>
     <message>
         <source>throw speed of the rider (row 9&apos;s formula, erratum G1)</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人抛出速度（序号 9 的公式，勘误 G1）</translation>
     </message>
     <message>
         <source>Car strikes a two-wheeler&apos;s side at its centre of mass</source>
@@ -1373,95 +1828,95 @@
     </message>
     <message>
         <source>v1 = [m1·cosθ1·√(2gμ1s1) + mp·√(2g)·μp·cosθp·(√(h + sp/μp) − √h)]/(m1 + mp) × 3.6; v2 = [m1·sinθ1·√(2gμ1s1) + mp·√(2g)·μp·sinθp·(√(h + sp/μp) − √h) + m2·√(2gφ2k2s2)]/m2 × 3.6</source>
-        <translation type="unfinished"></translation>
+        <translation>v1 = [m1·cosθ1·√(2gμ1s1) + mp·√(2g)·μp·cosθp·(√(h + sp/μp) − √h)]/(m1 + mp) × 3.6；v2 = [m1·sinθ1·√(2gμ1s1) + mp·√(2g)·μp·sinθp·(√(h + sp/μp) − √h) + m2·√(2gφ2k2s2)]/m2 × 3.6</translation>
     </message>
     <message>
         <source>mass of the two-wheeler</source>
-        <translation type="unfinished"></translation>
+        <translation>二轮摩托车或自行车质量</translation>
     </message>
     <message>
         <source>friction coefficient of the two-wheeler&apos;s body on the road</source>
-        <translation type="unfinished"></translation>
+        <translation>二轮摩托车或自行车车体与路面摩擦系数</translation>
     </message>
     <message>
         <source>friction coefficient between the fallen two-wheeler&apos;s body and the road (Table B.2: overturned motorcycle 0.55–0.7)</source>
-        <translation type="unfinished"></translation>
+        <translation>倒地的二轮摩托车或自行车车体与路面的摩擦系数（表 B.2：翻倒摩托车的滑行 0.55–0.7）</translation>
     </message>
     <message>
         <source>slide distance of the two-wheeler after the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>二轮摩托车或自行车碰撞后的滑移距离</translation>
     </message>
     <message>
         <source>throw angle of the two-wheeler</source>
-        <translation type="unfinished"></translation>
+        <translation>二轮摩托车或自行车被抛出的角度</translation>
     </message>
     <message>
         <source>angle at which the two-wheeler is thrown, from its direction of travel, in degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>二轮摩托车或自行车被抛出的角度，自其行驶方向起量，单位为度</translation>
     </message>
     <message>
         <source>friction coefficient between the rider and the ground</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人与地面的摩擦系数</translation>
     </message>
     <message>
         <source>friction coefficient between the clothed rider and the ground (Table B.4)</source>
-        <translation type="unfinished"></translation>
+        <translation>着装骑车人与地面的摩擦系数（表 B.4）</translation>
     </message>
     <message>
         <source>throw distance of the rider</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人碰撞后的滑移距离（抛距）</translation>
     </message>
     <message>
         <source>distance the rider travels after the impact, from the impact to his rest position</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞后骑车人移动的距离，自碰撞点至其停止位置</translation>
     </message>
     <message>
         <source>throw angle of the rider</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人被抛出的角度</translation>
     </message>
     <message>
         <source>angle at which the rider is thrown, from the two-wheeler&apos;s direction of travel, in degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人被抛出的角度，自二轮车行驶方向起量，单位为度</translation>
     </message>
     <message>
         <source>centre-of-mass height of the rider</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞时骑车人的质心高度</translation>
     </message>
     <message>
         <source>height of the rider&apos;s centre of mass at the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞时骑车人质心的高度</translation>
     </message>
     <message>
         <source>adhesion coefficient correction factor of the car</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车附着系数修正值</translation>
     </message>
     <message>
         <source>reading of the rider term</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人项的读法</translation>
     </message>
     <message>
         <source>consistent: the rider&apos;s throw speed of row 9, √(2g)·μp·(…) (erratum G1); printed: √(2gμp)·(…) exactly as printed, for comparison, always with a warning</source>
-        <translation type="unfinished"></translation>
+        <translation>一致读法：采用序号 9 的骑车人抛出速度 √(2g)·μp·(…)（勘误 G1）；原文读法：完全按原文 √(2gμp)·(…)，仅供比较，始终附警告</translation>
     </message>
     <message>
         <source>consistent reading √(2g)·μp (erratum G1)</source>
-        <translation type="unfinished"></translation>
+        <translation>一致读法 √(2g)·μp（勘误 G1）</translation>
     </message>
     <message>
         <source>as printed √(2gμp) (for comparison)</source>
-        <translation type="unfinished"></translation>
+        <translation>原文读法 √(2gμp)（仅供比较）</translation>
     </message>
     <message>
         <source>speed of the two-wheeler at the instant of the accident</source>
-        <translation type="unfinished"></translation>
+        <translation>交通事故瞬间二轮摩托车或自行车速度</translation>
     </message>
     <message>
         <source>The rider term is the rider&apos;s throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). reading=printed reproduces the printed formula for comparison.</source>
-        <translation type="unfinished"></translation>
+        <translation>骑车人项为序号 9 的骑车人抛出速度 √(2g)·μp·(√(h + sp/μp) − √h)；标准原文以 √(2gμp) 代替了 √(2g)·μp（勘误 G1）。reading=printed 按原文公式计算，供比较。</translation>
     </message>
     <message>
         <source>v1 ignores the masses (erratum G4): it is a lower bound for the two-wheeler&apos;s speed; momentum conservation gives more unless the masses are equal</source>
-        <translation type="unfinished"></translation>
+        <translation>v1 未考虑质量（勘误 G4）：所得为二轮车车速的下限；除非两者质量相等，按动量守恒计算的结果更大</translation>
     </message>
     <message>
         <source>Car strikes a two-wheeler&apos;s side forward of its centre of mass</source>
@@ -1469,19 +1924,19 @@
     </message>
     <message>
         <source>v1 = √(2gφks) × sinθ × 3.6; v2 = √(2gφks) × cosθ × 3.6</source>
-        <translation type="unfinished"></translation>
+        <translation>v1 = √(2gφks) × sinθ × 3.6；v2 = √(2gφks) × cosθ × 3.6</translation>
     </message>
     <message>
         <source>slip deflection angle of the car</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车滑移偏向角</translation>
     </message>
     <message>
         <source>speed of the two-wheeler at the instant of the accident (lower bound)</source>
-        <translation type="unfinished"></translation>
+        <translation>交通事故瞬间二轮摩托车或自行车速度（下限）</translation>
     </message>
     <message>
         <source>v1 does not depend on the masses: it is a lower bound for the two-wheeler&apos;s speed (erratum G4).</source>
-        <translation type="unfinished"></translation>
+        <translation>v1 与质量无关：所得为二轮车车速的下限（勘误 G4）。</translation>
     </message>
     <message>
         <source>Car rear-ends a bicycle</source>
@@ -1489,15 +1944,15 @@
     </message>
     <message>
         <source>v1 = (m2 + m1 + mp)/m1 · √(2gφks1) × 3.6</source>
-        <translation type="unfinished"></translation>
+        <translation>v1 = (m2 + m1 + mp)/m1 · √(2gφks1) × 3.6</translation>
     </message>
     <message>
         <source>mass of the bicycle</source>
-        <translation type="unfinished"></translation>
+        <translation>自行车质量</translation>
     </message>
     <message>
         <source>The momentum balance of the formula treats the bicycle and its rider as at rest before the impact; a bicycle moving ahead in the same direction would give a lower car speed.</source>
-        <translation type="unfinished"></translation>
+        <translation>该公式的动量平衡将自行车及骑车人视为碰撞前静止；若自行车在前方同向行驶，汽车车速应更低。</translation>
     </message>
     <message>
         <source>Vehicle strikes a pedestrian, pedestrian thrown</source>
@@ -1505,63 +1960,63 @@
     </message>
     <message>
         <source>v = √(2g) × μp × (√(h + x/μp) − √h) × 3.6</source>
-        <translation type="unfinished"></translation>
+        <translation>v = √(2g) × μp × (√(h + x/μp) − √h) × 3.6</translation>
     </message>
     <message>
         <source>friction coefficient between the body and the ground</source>
-        <translation type="unfinished"></translation>
+        <translation>人体与地面的摩擦系数</translation>
     </message>
     <message>
         <source>friction coefficient between the clothed body and the ground (Table B.4)</source>
-        <translation type="unfinished"></translation>
+        <translation>着装人体与地面的摩擦系数（表 B.4）</translation>
     </message>
     <message>
         <source>throw distance</source>
-        <translation type="unfinished"></translation>
+        <translation>抛距</translation>
     </message>
     <message>
         <source>straight-line distance from the point of contact to the final rest position of the pedestrian&apos;s centre of mass</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞接触到人体质心最终停留位置的直线距离</translation>
     </message>
     <message>
         <source>centre-of-mass height of the pedestrian</source>
-        <translation type="unfinished"></translation>
+        <translation>行人质心高度</translation>
     </message>
     <message>
         <source>height of the pedestrian&apos;s centre of mass at the impact</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞时行人质心高度</translation>
     </message>
     <message>
         <source>speed of the vehicle at the instant of the accident</source>
-        <translation type="unfinished"></translation>
+        <translation>交通事故瞬间汽车速度</translation>
     </message>
     <message>
         <source>The formula is that of a body launched horizontally from the height h at the vehicle&apos;s speed that then slides to rest: x = v·√(2h/g) + v²/(2gμp).</source>
-        <translation type="unfinished"></translation>
+        <translation>该公式对应人体以车速自高度 h 水平抛出、落地后滑移至停止的运动：x = v·√(2h/g) + v²/(2gμp)。</translation>
     </message>
     <message>
         <source>L = %1 m is too small: r = C²/(8L) + L/2 has no finite value</source>
-        <translation type="unfinished"></translation>
+        <translation>L = %1 m 过小：r = C²/(8L) + L/2 没有有限值</translation>
     </message>
     <message>
         <source>h = %1 m is too small: v = √(g·r·d/(2h)) × 3.6 has no finite value</source>
-        <translation type="unfinished"></translation>
+        <translation>h = %1 m 过小：v = √(g·r·d/(2h)) × 3.6 没有有限值</translation>
     </message>
     <message>
         <source>Critical rollover speed of a rigid vehicle: valid only if the tyres do not slide sideways first, i.e. if the sliding adhesion coefficient φ ≥ d/(2h) = %1; with a smaller φ the vehicle slides before it reaches this speed</source>
-        <translation type="unfinished"></translation>
+        <translation>刚性车辆的侧翻临界速度：仅当轮胎不先发生侧滑时成立，即滑动附着系数 φ ≥ d/(2h) = %1；φ 较小时，车辆在达到该速度之前即发生侧滑</translation>
     </message>
     <message>
         <source>L = %1 m exceeds half the chord C/2 = %2 m: the arc would be more than a semicircle; check the chord and the chord height</source>
-        <translation type="unfinished"></translation>
+        <translation>L = %1 m 大于半弦长 C/2 = %2 m：圆弧将超过半圆；请检查弦长和弦高</translation>
     </message>
     <message>
         <source>turning radius (radius of the arc mark)</source>
-        <translation type="unfinished"></translation>
+        <translation>转弯半径（地面弧形痕迹半径）</translation>
     </message>
     <message>
         <source>rollover threshold: lateral acceleration in units of g, and the least φ for rollover before sliding</source>
-        <translation type="unfinished"></translation>
+        <translation>侧翻阈值：以 g 为单位的侧向加速度，也是侧翻先于侧滑所需的最小 φ</translation>
     </message>
     <message>
         <source>Critical rollover speed on a level road</source>
@@ -1569,55 +2024,55 @@
     </message>
     <message>
         <source>v = √(g·r·d/(2h)) × 3.6, r = C²/(8L) + L/2</source>
-        <translation type="unfinished"></translation>
+        <translation>v = √(g·r·d/(2h)) × 3.6，r = C²/(8L) + L/2</translation>
     </message>
     <message>
         <source>chord length</source>
-        <translation type="unfinished"></translation>
+        <translation>弦长</translation>
     </message>
     <message>
         <source>length of a chord of the arc tyre mark</source>
-        <translation type="unfinished"></translation>
+        <translation>地面弧形轮胎痕迹的弦长</translation>
     </message>
     <message>
         <source>chord height (middle ordinate)</source>
-        <translation type="unfinished"></translation>
+        <translation>弦高</translation>
     </message>
     <message>
         <source>height of the arc above the middle of the chord; must be &gt; 0</source>
-        <translation type="unfinished"></translation>
+        <translation>弦的中点至圆弧的高度；必须 &gt; 0</translation>
     </message>
     <message>
         <source>track width</source>
-        <translation type="unfinished"></translation>
+        <translation>轮距</translation>
     </message>
     <message>
         <source>track width of the vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>车辆轮距</translation>
     </message>
     <message>
         <source>centre-of-mass height</source>
-        <translation type="unfinished"></translation>
+        <translation>质心高度</translation>
     </message>
     <message>
         <source>height of the vehicle&apos;s centre of mass; must be &gt; 0</source>
-        <translation type="unfinished"></translation>
+        <translation>车辆质心高度；必须 &gt; 0</translation>
     </message>
     <message>
         <source>critical rollover speed on a level road</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车在水平路面侧翻的临界速度</translation>
     </message>
     <message>
         <source>r is the turning radius, the radius of the arc mark on the ground, from its chord length C and chord height L (7.3).</source>
-        <translation type="unfinished"></translation>
+        <translation>r 为转弯半径（或地面弧形痕迹半径），由弦长 C 和弦高 L 计算（7.3）。</translation>
     </message>
     <message>
         <source>The formula gives the speed at which a rigid vehicle tips over (lateral acceleration g·d/(2h)); it holds only if the tyres do not slide first, which needs φ ≥ d/(2h).</source>
-        <translation type="unfinished"></translation>
+        <translation>该公式给出刚性车辆发生侧翻的速度（侧向加速度 g·d/(2h)）；仅当轮胎不先侧滑时成立，即需 φ ≥ d/(2h)。</translation>
     </message>
     <message>
         <source>Printed reading (erratum G2): v = √(2gf(√(h + x/f) − √h)) × 3.6 as printed has the units m^0.75/s, and its value changes with the length unit; use it for comparison only</source>
-        <translation type="unfinished"></translation>
+        <translation>原文读法（勘误 G2）：按原文的 v = √(2gf(√(h + x/f) − √h)) × 3.6，单位为 m^0.75/s，其数值随长度单位而变；仅供比较</translation>
     </message>
     <message>
         <source>Run-off-road fall, first landing at the foot of the slope</source>
@@ -1625,63 +2080,63 @@
     </message>
     <message>
         <source>v = √(2g) × f × (√(h + x/f) − √h) × 3.6</source>
-        <translation type="unfinished"></translation>
+        <translation>v = √(2g) × f × (√(h + x/f) − √h) × 3.6</translation>
     </message>
     <message>
         <source>rolling resistance coefficient</source>
-        <translation type="unfinished"></translation>
+        <translation>滚动阻力系数</translation>
     </message>
     <message>
         <source>rolling resistance coefficient between the fallen car and the ground (Table B.5, 7.5.4)</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车坠落后与地面的滚动阻力系数（表 B.5，7.5.4）</translation>
     </message>
     <message>
         <source>horizontal distance from the fall to the rest position</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车坠落地点至停止地点的水平距离</translation>
     </message>
     <message>
         <source>horizontal distance from the point where the car left the road to the point where it stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车驶离路面处至停止处的水平距离</translation>
     </message>
     <message>
         <source>fall height</source>
-        <translation type="unfinished"></translation>
+        <translation>落下高度</translation>
     </message>
     <message>
         <source>height of the fall</source>
-        <translation type="unfinished"></translation>
+        <translation>坠落的高度</translation>
     </message>
     <message>
         <source>reading of the formula</source>
-        <translation type="unfinished"></translation>
+        <translation>公式的读法</translation>
     </message>
     <message>
         <source>consistent: √(2g)·f·(…), row 9&apos;s formula with f (erratum G2); printed: √(2gf(…)) exactly as printed, for comparison, always with a warning</source>
-        <translation type="unfinished"></translation>
+        <translation>一致读法：√(2g)·f·(…)，即以 f 代入的序号 9 公式（勘误 G2）；原文读法：完全按原文 √(2gf(…))，仅供比较，始终附警告</translation>
     </message>
     <message>
         <source>consistent reading √(2g)·f·(…) (erratum G2)</source>
-        <translation type="unfinished"></translation>
+        <translation>一致读法 √(2g)·f·(…)</translation>
     </message>
     <message>
         <source>as printed √(2gf(…)) (for comparison)</source>
-        <translation type="unfinished"></translation>
+        <translation>原文读法 √(2gf(…))</translation>
     </message>
     <message>
         <source>speed of the car at the instant of the fall</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车坠车前的瞬间速度</translation>
     </message>
     <message>
         <source>The standard prints v = √(2gf(√(h + x/f) − √h)) × 3.6, whose units are not a speed; CrashSpeed uses √(2g)·f·(√(h + x/f) − √h) × 3.6, row 9&apos;s formula with f (erratum G2). reading=printed reproduces the printed formula for comparison.</source>
-        <translation type="unfinished"></translation>
+        <translation>标准原文为 v = √(2gf(√(h + x/f) − √h)) × 3.6，其单位不是速度单位；CrashSpeed 采用 √(2g)·f·(√(h + x/f) − √h) × 3.6，即以 f 代入的序号 9 公式（勘误 G2）。reading=printed 按原文公式计算，供比较。</translation>
     </message>
     <message>
         <source>Empirical formula from frontal crash tests of cars against a concrete pole 25 cm in diameter (note of row 12): other objects, vehicles or impact configurations may give other speeds</source>
-        <translation type="unfinished"></translation>
+        <translation>该式为国外在轿车与直径 25 cm 的混凝土柱发生正面碰撞实验得到的经验公式（序号 12 注）：其他物体、车辆或碰撞形态可能得出不同的速度</translation>
     </message>
     <message>
         <source>speed from the plastic deformation (empirical)</source>
-        <translation type="unfinished"></translation>
+        <translation>由塑性变形量计算的速度（经验公式）</translation>
     </message>
     <message>
         <source>Car strikes a fixed object</source>
@@ -1689,27 +2144,27 @@
     </message>
     <message>
         <source>v = 67·l</source>
-        <translation type="unfinished"></translation>
+        <translation>v = 67·l</translation>
     </message>
     <message>
         <source>plastic deformation (residual crush) of the car&apos;s front</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车前部的塑性变形量（残余变形）</translation>
     </message>
     <message>
         <source>speed of the car before it struck the fixed object</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车撞固定物前的瞬间速度</translation>
     </message>
     <message>
         <source>Note: empirical formula from foreign frontal crash tests of cars against a concrete pole 25 cm in diameter.</source>
-        <translation type="unfinished"></translation>
+        <translation>注：该式为国外在轿车与直径25cm的混凝土柱发生正面碰撞实验得到的经验公式。</translation>
     </message>
     <message>
         <source>i = %1 %: on this downhill grade the body cannot come to rest with μ = %2; μ + i must be &gt; 0</source>
-        <translation type="unfinished"></translation>
+        <translation>i = %1 %：在此下坡上，μ = %2 时车体无法停止；μ + i 必须 &gt; 0</translation>
     </message>
     <message>
         <source>friction coefficient plus grade</source>
-        <translation type="unfinished"></translation>
+        <translation>摩擦系数与坡度之和</translation>
     </message>
     <message>
         <source>Body slides on the road after rollover</source>
@@ -1717,55 +2172,55 @@
     </message>
     <message>
         <source>v = √(2g(μ ± i) × s) × 3.6</source>
-        <translation type="unfinished"></translation>
+        <translation>v = √(2g(μ ± i) × s) × 3.6</translation>
     </message>
     <message>
         <source>friction coefficient between the body and the road</source>
-        <translation type="unfinished"></translation>
+        <translation>车体与路面的摩擦系数</translation>
     </message>
     <message>
         <source>sliding friction coefficient between the overturned body and the road (Table B.2, 7.5.5)</source>
-        <translation type="unfinished"></translation>
+        <translation>翻车车身与路面的滑动摩擦系数（表 B.2，7.5.5）</translation>
     </message>
     <message>
         <source>road grade</source>
-        <translation type="unfinished"></translation>
+        <translation>坡度</translation>
     </message>
     <message>
         <source>road grade in percent: positive uphill, negative downhill (7.5.6)</source>
-        <translation type="unfinished"></translation>
+        <translation>路面坡度，以百分数输入：上坡为正，下坡为负（7.5.6）</translation>
     </message>
     <message>
         <source>slide distance of the body</source>
-        <translation type="unfinished"></translation>
+        <translation>车体在路面上的滑移距离</translation>
     </message>
     <message>
         <source>distance the overturned body slides on the road</source>
-        <translation type="unfinished"></translation>
+        <translation>翻车后车体在路面上滑行的距离</translation>
     </message>
     <message>
         <source>speed of the car before the rollover</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车翻车前的瞬间速度</translation>
     </message>
     <message>
         <source>i is the road grade: “+” uphill, “−” downhill; it is entered in percent and used as a fraction.</source>
-        <translation type="unfinished"></translation>
+        <translation>i 为坡度，上坡取“+”号，下坡取“−”号；以百分数输入，按小数计算。</translation>
     </message>
     <message>
         <source>h = %1 m: a rise of −h ≥ s = %2 m cannot be reached by a 45° vault; s + h must be &gt; 0</source>
-        <translation type="unfinished"></translation>
+        <translation>h = %1 m：上升高度 −h ≥ s = %2 m，45° 跳跃无法达到；s + h 必须 &gt; 0</translation>
     </message>
     <message>
         <source>The formula is the take-off speed of a 45° projectile (11.27 = 3.6·√9.8, erratum G5); the standard calls it experimental and allows it to be corrected: another take-off angle gives another speed</source>
-        <translation type="unfinished"></translation>
+        <translation>该公式为 45° 抛射的起跳速度（11.27 = 3.6·√9.8，勘误 G5）；标准称其为实验得到的经验公式，并允许修正：起跳角不同，速度也不同</translation>
     </message>
     <message>
         <source>coefficient (11.27 for g = 9.8)</source>
-        <translation type="unfinished"></translation>
+        <translation>系数（g = 9.8 时为 11.27）</translation>
     </message>
     <message>
         <source>horizontal distance plus fall height</source>
-        <translation type="unfinished"></translation>
+        <translation>水平距离与跌落高度之和</translation>
     </message>
     <message>
         <source>Rollover or vault after striking an obstacle</source>
@@ -1773,159 +2228,187 @@
     </message>
     <message>
         <source>v = 11.27·s/√(s ± h), 11.27 = 3.6·√g with g = 9.8 (erratum G5)</source>
-        <translation type="unfinished"></translation>
+        <translation>v = 11.27·s/√(s ± h)，11.27 = 3.6·√g，g = 9.8（勘误 G5）</translation>
     </message>
     <message>
         <source>horizontal distance of the vault</source>
-        <translation type="unfinished"></translation>
+        <translation>翻滚或跳跃的水平距离</translation>
     </message>
     <message>
         <source>horizontal distance between the centre of mass at the impact and at the first ground contact after the rollover or vault</source>
-        <translation type="unfinished"></translation>
+        <translation>发生碰撞时车辆的质心位置与翻滚或跳跃后首次接触地面的质心位置之间的水平距离</translation>
     </message>
     <message>
         <source>vertical distance of the fall or rise</source>
-        <translation type="unfinished"></translation>
+        <translation>跌落或上升的垂直距离</translation>
     </message>
     <message>
         <source>vertical distance: positive for a fall, negative for a rise; s + h must be &gt; 0</source>
-        <translation type="unfinished"></translation>
+        <translation>垂直距离：跌落取正值，上升取负值；s + h 必须 &gt; 0</translation>
     </message>
     <message>
         <source>speed of the car before the rollover or vault</source>
-        <translation type="unfinished"></translation>
+        <translation>汽车翻滚或跳跃前的瞬间速度</translation>
     </message>
     <message>
         <source>Note: experimental formula; in practice it may be corrected.</source>
-        <translation type="unfinished"></translation>
+        <translation>注：该式为实验得到的经验公式，实际工作中可对其进行修正。</translation>
     </message>
     <message>
         <source>h is positive for a fall and negative for a rise (“+” and “−” of the printed s ± h).</source>
-        <translation type="unfinished"></translation>
+        <translation>h 跌落时取正值，上升时取负值（对应原文 s ± h 中的“+”号和“−”号）。</translation>
     </message>
     <message>
         <source>11.27 = 3.6·√9.8: the formula is exactly the take-off speed of a 45° projectile that lands s ahead and h below (erratum G5); CrashSpeed computes 3.6·√g.</source>
-        <translation type="unfinished"></translation>
+        <translation>11.27 = 3.6·√9.8：该公式恰为落点在前方 s、下方 h 处的 45° 抛射的起跳速度（勘误 G5）；CrashSpeed 按 3.6·√g 计算。</translation>
     </message>
     <message>
         <source>%1 expects %2 inputs</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 需要 %2 个输入</translation>
     </message>
     <message>
         <source>the number of samples must be 1 to 100000000, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>样本数必须为 1 至 100000000，而不是 %1</translation>
     </message>
     <message>
         <source>%1 is a choice and cannot be uncertain</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 为选项，不能设为不确定量</translation>
     </message>
     <message>
         <source>%1: a triangular distribution needs min ≤ mode ≤ max and min &lt; max, not %2, %3, %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：三角分布要求 min ≤ mode ≤ max 且 min &lt; max，而给出的是 %2、%3、%4</translation>
     </message>
     <message>
         <source>%1: a normal distribution needs a finite mean and a positive standard deviation, not %2~%3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：正态分布要求均值有限、标准差为正，而给出的是 %2~%3</translation>
     </message>
     <message>
         <source>%1: the normal distribution %2~%3 lies almost entirely outside the valid range</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：正态分布 %2~%3 几乎完全落在有效范围之外</translation>
     </message>
     <message>
         <source>a correlation must name two different inputs</source>
-        <translation type="unfinished"></translation>
+        <translation>相关系数必须指定两个不同的输入</translation>
     </message>
     <message>
         <source>the correlation %1,%2 needs both inputs to be normal (MEAN~SD)</source>
-        <translation type="unfinished"></translation>
+        <translation>相关 %1,%2 要求两个输入均为正态分布（MEAN~SD）</translation>
     </message>
     <message>
         <source>the correlation %1,%2 = %3 must lie strictly between −1 and 1</source>
-        <translation type="unfinished"></translation>
+        <translation>相关系数 %1,%2 = %3 必须严格介于 −1 与 1 之间</translation>
     </message>
     <message>
         <source>a percentile must be 0 to 100, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>百分位数必须为 0 至 100，而不是 %1</translation>
     </message>
     <message>
         <source>the correlation matrix is not positive definite</source>
-        <translation type="unfinished"></translation>
+        <translation>相关系数矩阵不是正定矩阵</translation>
     </message>
     <message>
         <source>%1 = &quot;%2&quot; is not a number: write a number such as 0.6 or 1e3%3, or a range LO..HI</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 = &quot;%2&quot; 不是数值：请输入数值，如 0.6 或 1e3%3，或范围 LO..HI</translation>
     </message>
     <message>
         <source>%1 = &quot;%2&quot; is not one of the choices: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 = &quot;%2&quot; 不是可选项之一：%3</translation>
     </message>
     <message>
         <source>The throw angles θ1 and θp, for which the row prints no unit, are entered in degrees, like the angles of rows 3, 4 and 7.</source>
-        <translation type="unfinished"></translation>
+        <translation>本序号未注明被抛出的角度 θ1、θp 的单位，与序号 3、4、7 的角度一样按度输入。</translation>
     </message>
     <message>
         <source>Table 1 – field tests [4], Searle method</source>
-        <translation type="unfinished"></translation>
+        <translation>表 1 – 现场试验 [4]，Searle 法</translation>
     </message>
     <message>
         <source>v_C0 min</source>
-        <translation type="unfinished"></translation>
+        <translation>v_C0 最小</translation>
     </message>
     <message>
         <source>v_C0 max</source>
-        <translation type="unfinished"></translation>
+        <translation>v_C0 最大</translation>
     </message>
     <message>
         <source>measured</source>
-        <translation type="unfinished"></translation>
+        <translation>实测</translation>
     </message>
     <message>
         <source>brake off</source>
-        <translation type="unfinished"></translation>
+        <translation>未制动</translation>
     </message>
     <message>
         <source>Table 2 – real collisions [12], Searle method with known flying distance</source>
-        <translation type="unfinished"></translation>
+        <translation>表 2 – 实际碰撞事故 [12]，已知飞行距离的 Searle 法</translation>
     </message>
     <message>
         <source>μ min</source>
-        <translation type="unfinished"></translation>
+        <translation>μ 最小</translation>
     </message>
     <message>
         <source>μ max</source>
-        <translation type="unfinished"></translation>
+        <translation>μ 最大</translation>
     </message>
     <message>
         <source>μ max marked * in the paper: v_C0 max from eq. (30) with μ min</source>
-        <translation type="unfinished"></translation>
+        <translation>文献中标 * 的 μ 最大值：v_C0 最大值由式 (30) 以 μ 最小值计算</translation>
     </message>
     <message>
         <source>Table 6 – PC-Crash simulations, Searle method</source>
-        <translation type="unfinished"></translation>
+        <translation>表 6 – PC-Crash 仿真，Searle 法</translation>
     </message>
     <message>
         <source>simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>仿真</translation>
     </message>
     <message>
         <source>Table 7 – PC-Crash simulations, known impact-to-ground distance</source>
-        <translation type="unfinished"></translation>
+        <translation>表 7 – PC-Crash 仿真，已知碰撞点至第一落地点距离</translation>
     </message>
     <message>
         <source>v_C0</source>
-        <translation type="unfinished"></translation>
+        <translation>v_C0</translation>
     </message>
     <message>
         <source>Table 8 – PC-Crash simulations, Searle method with known flying distance</source>
-        <translation type="unfinished"></translation>
+        <translation>表 8 – PC-Crash 仿真，已知飞行距离的 Searle 法</translation>
     </message>
     <message>
         <source>μ</source>
-        <translation type="unfinished"></translation>
+        <translation>μ</translation>
     </message>
     <message>
         <source>erratum B13: the smallest positive quartic root is μ = 0.359, giving 22.68 / 24.10 km/h</source>
-        <translation type="unfinished"></translation>
+        <translation>勘误 B13：四次方程的最小正根为 μ = 0.359，得 22.68 / 24.10 km/h</translation>
+    </message>
+    <message>
+        <source>coefficient of variation of h</source>
+        <translation>h 的变异系数</translation>
+    </message>
+    <message>
+        <source>coefficient of variation of sp</source>
+        <translation>sp 的变异系数</translation>
+    </message>
+    <message>
+        <source>coefficient of variation of s0</source>
+        <translation>s0 的变异系数</translation>
+    </message>
+    <message>
+        <source>coefficient of variation of p</source>
+        <translation>p 的变异系数</translation>
+    </message>
+    <message>
+        <source>coefficient of variation of θ</source>
+        <translation>θ 的变异系数</translation>
+    </message>
+    <message>
+        <source>coefficient of variation of μ</source>
+        <translation>μ 的变异系数</translation>
+    </message>
+    <message>
+        <source>the normal distributions together lie almost entirely outside the valid ranges: almost no sample falls inside all of them</source>
+        <translation>这些正态分布合起来几乎完全落在有效范围之外：几乎没有样本同时落在全部有效范围内</translation>
     </message>
 </context>
 <context>
@@ -1996,6 +2479,334 @@
     <message>
         <source>Condition</source>
         <translation>条件</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::BasisDialog</name>
+    <message>
+        <source>&amp;Note on the measurement (optional):</source>
+        <translation>测量说明（可选）(&amp;N)：</translation>
+    </message>
+    <message>
+        <source>&amp;Basis:</source>
+        <translation>取值依据(&amp;B)：</translation>
+    </message>
+    <message>
+        <source>Basis of %1</source>
+        <translation>%1 的取值依据</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;Where does this value come from? The basis is saved with the case and printed in the report.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;该取值从何而来？取值依据随案件保存，并打印在车速鉴定报告中。</translation>
+    </message>
+    <message>
+        <source>&amp;Not given</source>
+        <translation>未注明(&amp;N)</translation>
+    </message>
+    <message>
+        <source>&amp;Text (a document, a record, a reference)</source>
+        <translation>文字说明（文件、记录或文献）(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Measured</source>
+        <translation>实测(&amp;M)</translation>
+    </message>
+    <message>
+        <source>&amp;Annex B: %1</source>
+        <translation>附录 B(&amp;A)：%1</translation>
+    </message>
+    <message>
+        <source>&amp;Annex B</source>
+        <translation>附录 B(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::CaseDocument</name>
+    <message>
+        <source>Untitled</source>
+        <translation>未命名</translation>
+    </message>
+    <message>
+        <source>no file name given</source>
+        <translation>未给出文件名</translation>
+    </message>
+    <message>
+        <source>Add %1 to the case</source>
+        <translation>将 %1 加入案件</translation>
+    </message>
+    <message>
+        <source>Remove calculation %1 (%2)</source>
+        <translation>删除计算 %1（%2）</translation>
+    </message>
+    <message>
+        <source>Open calculation %1</source>
+        <translation>打开计算 %1</translation>
+    </message>
+    <message>
+        <source>Rename calculation %1</source>
+        <translation>重命名计算 %1</translation>
+    </message>
+    <message>
+        <source>Edit the case information</source>
+        <translation>编辑案件信息</translation>
+    </message>
+    <message>
+        <source>Edit %1</source>
+        <translation>编辑 %1</translation>
+    </message>
+    <message>
+        <source>Make %1 a range</source>
+        <translation>将 %1 改为范围</translation>
+    </message>
+    <message>
+        <source>Make %1 a single value</source>
+        <translation>将 %1 改为单值</translation>
+    </message>
+    <message>
+        <source>Choose %1</source>
+        <translation>选择 %1</translation>
+    </message>
+    <message>
+        <source>Take %1 from Annex B</source>
+        <translation>从附录 B 选取 %1</translation>
+    </message>
+    <message>
+        <source>Change the basis of %1</source>
+        <translation>修改 %1 的取值依据</translation>
+    </message>
+    <message>
+        <source>Reset the inputs of %1</source>
+        <translation>恢复 %1 的默认输入</translation>
+    </message>
+    <message>
+        <source>calculation %1, %2</source>
+        <translation>计算 %1，%2</translation>
+    </message>
+    <message>
+        <source>cannot create a recovery file in %1</source>
+        <translation>无法在 %1 中创建恢复文件</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::CaseInfoDialog</name>
+    <message>
+        <source>Case &amp;number:</source>
+        <translation>案件编号(&amp;N)：</translation>
+    </message>
+    <message>
+        <source>&amp;Commissioning party:</source>
+        <translation>委托方(&amp;C)：</translation>
+    </message>
+    <message>
+        <source>Date of &amp;acceptance:</source>
+        <translation>受理时间(&amp;A)：</translation>
+    </message>
+    <message>
+        <source>&amp;Institution:</source>
+        <translation>鉴定机构(&amp;I)：</translation>
+    </message>
+    <message>
+        <source>&amp;Examiners:</source>
+        <translation>鉴定人(&amp;E)：</translation>
+    </message>
+    <message>
+        <source>Case &amp;summary:</source>
+        <translation>简要案情(&amp;S)：</translation>
+    </message>
+    <message>
+        <source>Examination &amp;materials:</source>
+        <translation>检材(&amp;M)：</translation>
+    </message>
+    <message>
+        <source>&amp;Vehicle technical data:</source>
+        <translation>车辆相关技术参数(&amp;V)：</translation>
+    </message>
+    <message>
+        <source>&amp;Damage:</source>
+        <translation>损坏状况(&amp;D)：</translation>
+    </message>
+    <message>
+        <source>&amp;Opinion:</source>
+        <translation>鉴定意见(&amp;O)：</translation>
+    </message>
+    <message>
+        <source>No&amp;tes:</source>
+        <translation>备注(&amp;T)：</translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation>说明(&amp;D)：</translation>
+    </message>
+    <message>
+        <source>This text is longer than %1 characters, the most a case file takes.</source>
+        <translation>文字超过 %1 个字符，即案件文件允许的最大长度。</translation>
+    </message>
+    <message>
+        <source>A case holds at most %1 attachments.</source>
+        <translation>一个案件最多可有 %1 个附件。</translation>
+    </message>
+    <message>
+        <source>%1 is larger than %2 MiB, the most an attachment may have.</source>
+        <translation>%1 大于 %2 MiB，即单个附件允许的最大大小。</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+    <message>
+        <source>The scene diagram must be a PNG or JPEG image.</source>
+        <translation>道路交通事故现场图必须为 PNG 或 JPEG 图像。</translation>
+    </message>
+    <message>
+        <source>An attachment must be a PNG or JPEG image or a UTF-8 text file.</source>
+        <translation>附件必须为 PNG 或 JPEG 图像，或 UTF-8 文本文件。</translation>
+    </message>
+    <message>
+        <source>Road traffic accident scene diagram</source>
+        <translation>道路交通事故现场图</translation>
+    </message>
+    <message>
+        <source>Add the Scene Diagram</source>
+        <translation>添加道路交通事故现场图</translation>
+    </message>
+    <message>
+        <source>Add an Attachment</source>
+        <translation>添加附件</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg)</source>
+        <translation>图像 (*.png *.jpg *.jpeg)</translation>
+    </message>
+    <message>
+        <source>Images and texts (*.png *.jpg *.jpeg *.txt)</source>
+        <translation>图像和文本 (*.png *.jpg *.jpeg *.txt)</translation>
+    </message>
+    <message>
+        <source>scene diagram</source>
+        <translation>现场图</translation>
+    </message>
+    <message>
+        <source>supplementary survey data</source>
+        <translation>补充勘验信息数据</translation>
+    </message>
+    <message>
+        <source>other</source>
+        <translation>其他</translation>
+    </message>
+    <message>
+        <source>No attachment. Add the road traffic accident scene diagram here.</source>
+        <translation>尚无附件。请在此添加道路交通事故现场图。</translation>
+    </message>
+    <message>
+        <source>Case Information</source>
+        <translation>案件信息</translation>
+    </message>
+    <message>
+        <source>&amp;Case</source>
+        <translation>案件(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Facts</source>
+        <translation>案情(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Attach&amp;ments</source>
+        <translation>附件(&amp;M)</translation>
+    </message>
+    <message>
+        <source>given</source>
+        <translation>已填写</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>姓名</translation>
+    </message>
+    <message>
+        <source>Certificate number</source>
+        <translation>执业证号</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>添加</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>Add Scene &amp;Diagram…</source>
+        <translation>添加现场图(&amp;D)…</translation>
+    </message>
+    <message>
+        <source>Add &amp;Other…</source>
+        <translation>添加其他附件(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>&amp;Remove</source>
+        <translation>删除(&amp;R)</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::CaseView</name>
+    <message>
+        <source>no result</source>
+        <translation>无结果</translation>
+    </message>
+    <message>
+        <source>no case number</source>
+        <translation>无案件编号</translation>
+    </message>
+    <message>
+        <source>Open in its panel: edits of the panel change this calculation.</source>
+        <translation>在其面板中打开：在面板中的编辑将修改此项计算。</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>&amp;Open</source>
+        <translation>打开(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Show this calculation in its form&apos;s panel, where its edits go</source>
+        <translation>在对应形态的面板中显示此项计算，编辑将作用于该计算</translation>
+    </message>
+    <message>
+        <source>&amp;Add Current Panel</source>
+        <translation>添加当前面板(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Store the current panel&apos;s values as a new calculation of the case</source>
+        <translation>将当前面板的取值保存为案件的一项新计算</translation>
+    </message>
+    <message>
+        <source>La&amp;bel and Notes…</source>
+        <translation>标签与说明(&amp;B)…</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>删除(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Case &amp;Information…</source>
+        <translation>案件信息(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>Case number, commissioning party, examiners, summary, damage, the scene diagram…</source>
+        <translation>案件编号、委托方、鉴定人、简要案情、损坏状况、道路交通事故现场图…</translation>
+    </message>
+    <message>
+        <source>Calculation and main result</source>
+        <translation>计算及主要结果</translation>
+    </message>
+    <message>
+        <source>No calculations yet. “Add to Case” in a form&apos;s panel stores its values here; the case file saves them with their bases.</source>
+        <translation>尚无计算。在形态面板中点击“加入案件”，即可将其取值保存到此处；案件文件连同取值依据一并保存。</translation>
     </message>
 </context>
 <context>
@@ -2121,6 +2932,26 @@
         <source>INPUT</source>
         <translation>输入</translation>
     </message>
+    <message>
+        <source>Not in the case: these values are not saved until you add them to the case.</source>
+        <translation>未加入案件：这些取值在加入案件之前不会保存。</translation>
+    </message>
+    <message>
+        <source>Add as New Calculation</source>
+        <translation>作为新计算加入</translation>
+    </message>
+    <message>
+        <source>Add to Case</source>
+        <translation>加入案件</translation>
+    </message>
+    <message>
+        <source>Store these values as another calculation of the case, and edit that one</source>
+        <translation>将这些取值保存为案件的另一项计算，并编辑该项计算</translation>
+    </message>
+    <message>
+        <source>Store these values as a calculation of the case</source>
+        <translation>将这些取值保存为案件的一项计算</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::InputRow</name>
@@ -2184,6 +3015,22 @@
         <source>Choose %1 from GB/T 33195-2016 Table %2</source>
         <translation>从 GB/T 33195-2016 表 %2 选取 %1</translation>
     </message>
+    <message>
+        <source>measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <source>measured: %1</source>
+        <translation>实测：%1</translation>
+    </message>
+    <message>
+        <source>Basis…</source>
+        <translation>取值依据…</translation>
+    </message>
+    <message>
+        <source>Record where the value of %1 comes from: a text, a measurement, or the Annex B cell</source>
+        <translation>记录 %1 的取值来源：文字说明、实测，或附录 B 的单元格</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::MainWindow</name>
@@ -2212,10 +3059,6 @@
         <translation>工具栏</translation>
     </message>
     <message>
-        <source>&amp;Save Panel Image…</source>
-        <translation>保存面板图像(&amp;S)…</translation>
-    </message>
-    <message>
         <source>Save the current panel as a PNG image</source>
         <translation>将当前面板保存为 PNG 图像</translation>
     </message>
@@ -2232,16 +3075,8 @@
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <source>Undo the last edit in the current field</source>
-        <translation>撤销当前输入框中的上一次编辑</translation>
-    </message>
-    <message>
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
-    </message>
-    <message>
-        <source>Redo the last undone edit in the current field</source>
-        <translation>重做当前输入框中上一次撤销的编辑</translation>
     </message>
     <message>
         <source>Cu&amp;t</source>
@@ -2356,20 +3191,12 @@
         <translation>演示缩放：Ctrl+加号、Ctrl+减号、Ctrl+0</translation>
     </message>
     <message>
-        <source>CrashSpeed</source>
-        <translation>CrashSpeed</translation>
-    </message>
-    <message>
         <source>Results current</source>
         <translation>结果为当前结果</translation>
     </message>
     <message>
         <source>Results not current</source>
         <translation>结果不是当前结果</translation>
-    </message>
-    <message>
-        <source>%1 — CrashSpeed</source>
-        <translation>%1 — CrashSpeed</translation>
     </message>
     <message>
         <source>Results copied to the clipboard.</source>
@@ -2394,6 +3221,416 @@
     <message>
         <source>About CrashSpeed</source>
         <translation>关于 CrashSpeed</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>自动保存失败：%1</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>撤销“%1”(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>重做“%1”(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Case</source>
+        <translation>案件(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;New Case</source>
+        <translation>新建案件(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Start a new, empty case</source>
+        <translation>新建一个空白案件</translation>
+    </message>
+    <message>
+        <source>&amp;Open Case…</source>
+        <translation>打开案件(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Open a case file</source>
+        <translation>打开案件文件</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>保存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save the case</source>
+        <translation>保存案件</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>Save the case under another name</source>
+        <translation>以其他文件名保存案件</translation>
+    </message>
+    <message>
+        <source>Export &amp;Report (PDF)…</source>
+        <translation>导出车速鉴定报告 (PDF)(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>Write the speed identification report of the case as PDF</source>
+        <translation>将案件的车速鉴定报告导出为 PDF</translation>
+    </message>
+    <message>
+        <source>Export &amp;CSV…</source>
+        <translation>导出 CSV(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>Write the inputs and results of every calculation as CSV (Excel, WPS)</source>
+        <translation>将各项计算的输入与结果导出为 CSV（Excel、WPS）</translation>
+    </message>
+    <message>
+        <source>&amp;Print Report…</source>
+        <translation>打印车速鉴定报告(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Print the speed identification report of the case</source>
+        <translation>打印案件的车速鉴定报告</translation>
+    </message>
+    <message>
+        <source>&amp;Clear List</source>
+        <translation>清除列表(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Add to Case</source>
+        <translation>加入案件(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Store the current panel&apos;s values as a new calculation of the case</source>
+        <translation>将当前面板的取值保存为案件的一项新计算</translation>
+    </message>
+    <message>
+        <source>&amp;Open Calculation</source>
+        <translation>打开计算(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Show the calculation selected in the case view in its panel</source>
+        <translation>在面板中显示案件视图中选定的计算</translation>
+    </message>
+    <message>
+        <source>&amp;Label and Notes…</source>
+        <translation>标签与说明(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>The label and notes of the selected calculation</source>
+        <translation>选定计算的标签与说明</translation>
+    </message>
+    <message>
+        <source>&amp;Remove Calculation</source>
+        <translation>删除计算(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Remove the selected calculation from the case</source>
+        <translation>从案件中删除选定的计算</translation>
+    </message>
+    <message>
+        <source>Case &amp;Information…</source>
+        <translation>案件信息(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>Case number, commissioning party, examiners, facts and the scene diagram</source>
+        <translation>案件编号、委托方、鉴定人、案情及道路交通事故现场图</translation>
+    </message>
+    <message>
+        <source>&amp;Copy Case Results</source>
+        <translation>复制案件结果(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Copy the results of every calculation of the case as text</source>
+        <translation>以文本形式复制案件中各项计算的结果</translation>
+    </message>
+    <message>
+        <source>&amp;Case View</source>
+        <translation>案件视图(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Show or hide the case&apos;s calculations</source>
+        <translation>显示或隐藏案件的计算列表</translation>
+    </message>
+    <message>
+        <source>Save Panel &amp;Image…</source>
+        <translation>保存面板图像(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>Undo the last edit (values, ranges, choices, bases, the case)</source>
+        <translation>撤销上一次编辑（取值、范围、选项、取值依据、案件）</translation>
+    </message>
+    <message>
+        <source>Redo the last undone edit</source>
+        <translation>重做上一次撤销的编辑</translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation>新建</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>打开</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>保存</translation>
+    </message>
+    <message>
+        <source>Add to Case</source>
+        <translation>加入案件</translation>
+    </message>
+    <message>
+        <source>CrashSpeed — %1[*] — %2</source>
+        <translation>CrashSpeed — %1[*] — %2</translation>
+    </message>
+    <message>
+        <source>CrashSpeed — %1[*]</source>
+        <translation>CrashSpeed — %1[*]</translation>
+    </message>
+    <message>
+        <source>Calculation %1 of the case: your edits here change it.</source>
+        <translation>案件的计算 %1：在此处的编辑将修改该项计算。</translation>
+    </message>
+    <message>
+        <source>Calculation %1 of the case, “%2”: your edits here change it.</source>
+        <translation>案件的计算 %1“%2”：在此处的编辑将修改该项计算。</translation>
+    </message>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation>未保存的修改</translation>
+    </message>
+    <message>
+        <source>The case “%1” has changes that are not saved.</source>
+        <translation>案件“%1”有尚未保存的修改。</translation>
+    </message>
+    <message>
+        <source>Save them before you go on?</source>
+        <translation>是否先保存？</translation>
+    </message>
+    <message>
+        <source>&amp;Don&apos;t Save</source>
+        <translation>不保存(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>New case.</source>
+        <translation>已新建案件。</translation>
+    </message>
+    <message>
+        <source>Open Case</source>
+        <translation>打开案件</translation>
+    </message>
+    <message>
+        <source>CrashSpeed cases (*.json);;All files (*)</source>
+        <translation>CrashSpeed 案件 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>The case file cannot be opened.
+
+%1</source>
+        <translation>无法打开案件文件。
+
+%1</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>已打开 %1</translation>
+    </message>
+    <message>
+        <source>The case is open. Please note:
+
+%1</source>
+        <translation>案件已打开。请注意：
+
+%1</translation>
+    </message>
+    <message>
+        <source>case</source>
+        <translation>案件</translation>
+    </message>
+    <message>
+        <source>Save Case As</source>
+        <translation>案件另存为</translation>
+    </message>
+    <message>
+        <source>CrashSpeed cases (*.json)</source>
+        <translation>CrashSpeed 案件 (*.json)</translation>
+    </message>
+    <message>
+        <source>Save Case</source>
+        <translation>保存案件</translation>
+    </message>
+    <message>
+        <source>The case could not be saved.</source>
+        <translation>无法保存案件。</translation>
+    </message>
+    <message>
+        <source>%1
+
+Any file already there is unchanged. Your changes are still here, and in the recovery file until they are saved; save them somewhere else with File ▸ Save As.</source>
+        <translation>%1
+
+原有文件未被改动。您的修改仍保留在此处，并在保存之前保留在恢复文件中；请用“文件 ▸ 另存为”保存到其他位置。</translation>
+    </message>
+    <message>
+        <source>Saved %1. Invalid fields kept their last valid value: %2</source>
+        <translation>已保存 %1。无效的输入框保留了其最近一次的有效值：%2</translation>
+    </message>
+    <message>
+        <source>Case: %1
+File: %2
+Calculations: %3
+Autosaved: %4</source>
+        <translation>案件：%1
+文件：%2
+计算：%3
+自动保存：%4</translation>
+    </message>
+    <message>
+        <source>no case number</source>
+        <translation>无案件编号</translation>
+    </message>
+    <message>
+        <source>never saved</source>
+        <translation>从未保存</translation>
+    </message>
+    <message>
+        <source>The recovery file cannot be read: %1</source>
+        <translation>无法读取恢复文件：%1</translation>
+    </message>
+    <message>
+        <source>Restore Unsaved Case</source>
+        <translation>恢复未保存的案件</translation>
+    </message>
+    <message>
+        <source>CrashSpeed did not close normally last time. A case with unsaved changes was kept.</source>
+        <translation>CrashSpeed 上次未正常关闭，保留了一个有未保存修改的案件。</translation>
+    </message>
+    <message>
+        <source>&amp;Restore</source>
+        <translation>恢复(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Delete It</source>
+        <translation>删除(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Not Now</source>
+        <translation>暂不处理(&amp;N)</translation>
+    </message>
+    <message>
+        <source>The case was restored; save it to keep it.</source>
+        <translation>案件已恢复；请保存以保留该案件。</translation>
+    </message>
+    <message>
+        <source>The case is full: a case holds at most %1 calculations.</source>
+        <translation>案件已满：一个案件最多可有 %1 项计算。</translation>
+    </message>
+    <message>
+        <source>Added as calculation %1 of the case.</source>
+        <translation>已作为案件的计算 %1 加入。</translation>
+    </message>
+    <message>
+        <source>Calculation %1</source>
+        <translation>计算 %1</translation>
+    </message>
+    <message>
+        <source>e.g. Car A, braking</source>
+        <translation>例如：甲车，制动</translation>
+    </message>
+    <message>
+        <source>&amp;Label:</source>
+        <translation>标签(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>&amp;Notes (printed in the report):</source>
+        <translation>说明（打印在报告中）(&amp;N)：</translation>
+    </message>
+    <message>
+        <source>Calculation %1 removed (Edit ▸ Undo brings it back).</source>
+        <translation>已删除计算 %1（“编辑 ▸ 撤销”可恢复）。</translation>
+    </message>
+    <message>
+        <source>The case has no calculations yet. Add the current panel&apos;s values with Case ▸ Add to Case.</source>
+        <translation>案件中尚无计算。请用“案件 ▸ 加入案件”加入当前面板的取值。</translation>
+    </message>
+    <message>
+        <source>Export Report</source>
+        <translation>导出车速鉴定报告</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF 文档 (*.pdf)</translation>
+    </message>
+    <message>
+        <source>The report could not be written.
+
+%1</source>
+        <translation>无法写入车速鉴定报告。
+
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Report written to %1 (%n page(s)).</source>
+        <translation>
+            <numerusform>车速鉴定报告已写入 %1（共 %n 页）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>导出 CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 文件 (*.csv)</translation>
+    </message>
+    <message>
+        <source>%1 could not be written: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>CSV written to %1</source>
+        <translation>CSV 已写入 %1</translation>
+    </message>
+    <message>
+        <source>The case&apos;s results were copied to the clipboard.</source>
+        <translation>案件结果已复制到剪贴板。</translation>
+    </message>
+    <message>
+        <source>Print Report</source>
+        <translation>打印车速鉴定报告</translation>
+    </message>
+    <message>
+        <source>The report could not be printed.
+
+%1</source>
+        <translation>无法打印车速鉴定报告。
+
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Report sent to the printer (%n page(s)).</source>
+        <translation>
+            <numerusform>车速鉴定报告已发送到打印机（共 %n 页）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>撤销</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>重做</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,7 @@
 #include "trajectory_chart.h"
 
+#include <QScopedValueRollback>
+
 #include "number_format.h"
 
 #include <QChart>
@@ -58,6 +60,13 @@ void TrajectoryChart::resizeEvent(QResizeEvent* event) {
 // Equal metres per pixel on both axes, so that the grade and the launch
 // angle are seen as they are.
 void TrajectoryChart::fitToScale() {
+    // New ranges change the axis labels' widths, hence the plot area, whose
+    // plotAreaChanged calls this again: without the guard the two sizes can
+    // alternate for ever (a stack overflow, seen with the zh_CN texts).
+    if (fitting_) {
+        return;
+    }
+    const QScopedValueRollback<bool> guard(fitting_, true);
     if (!trajectory_.valid) {
         axisX()->setRange(0, 20);
         axisY()->setRange(-1, 3);

@@ -25,6 +25,7 @@ protected:
 
 private:
     void fitToScale();
+    bool fitting_ = false;  // fitToScale() changes the plot area, which calls it again
 
     QLineSeries* road_;
     QLineSeries* contact_;

@@ -2,6 +2,7 @@
 
 #include "report_chart.h"
 #include "report_labels.h"
+#include "report_language.h"
 
 #include "case_eval.h"
 #include "case_json.h"
@@ -368,6 +369,7 @@ void keepHeadingsWithNext(QTextDocument& doc, double pageHeight) {
 } // namespace
 
 QString reportHtml(const casefile::Case& c, const ReportOptions& options) {
+    const CoreTextLanguage coreTexts(options.language);
     Builder b{c, options.language, casefile::canonicalSha256(c), casefile::evaluateCase(c), {}, 600};
     return b.html();
 }
@@ -383,6 +385,7 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
         return result;
     }
     const Language lang = options.language;
+    const CoreTextLanguage coreTexts(lang);
     device.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
     const double dpm = device.logicalDpiX() / 25.4;  // device pixels per millimetre
     const QRectF page(0, 0, device.width(), device.height());

@@ -1,5 +1,7 @@
 #include "report_chart.h"
 
+#include "report_language.h"
+
 #include <QFont>
 #include <QPainter>
 #include <QPainterPath>
@@ -107,6 +109,7 @@ ChartData chartData(const casefile::CalculationOutcome& outcome, int samples) {
 }
 
 QImage drawChart(const ChartData& data, const FormSpec& form, casefile::Language lang, QSize size) {
+    const CoreTextLanguage coreTexts(lang);
     QImage image(size, QImage::Format_RGB32);
     image.fill(Qt::white);
     if (!data.valid()) {
