@@ -471,7 +471,7 @@ int runBatch(const BatchRequest& request) {
                 banded = evaluateWithBands(*form, ranged);
                 r = &banded.nominal;
             } else {
-                result = evaluate(*form, values);
+                result = evaluate(*form, values, false, true);  // the CSV has no warnings column
                 r = &result;
             }
             if (!r->ok()) {

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
     const QCommandLineOption quitOption(QStringLiteral("quit-when-shown"),
                                         QStringLiteral("Exit as soon as the main window has been shown."));
     parser.addOptions({langOption, shotOption, quitOption});
+    parser.addPositionalArgument(QStringLiteral("case"), QStringLiteral("A case file to open."), QStringLiteral("[case.json]"));
     parser.process(app);
 
     const QString lang = parser.value(langOption);
@@ -81,5 +82,16 @@ int main(int argc, char** argv) {
         app.installEventFilter(&quitWhenShown);  // the first widget painted
     }
     window.show();
+    if (!parser.isSet(quitOption)) {
+        // Once the window is up: first a case left by a crash, then the
+        // file named on the command line.
+        const QStringList files = parser.positionalArguments();
+        QTimer::singleShot(0, &window, [&window, files] {
+            const bool restored = window.offerRecovery();
+            if (!restored && !files.isEmpty()) {
+                window.openCase(files.front());
+            }
+        });
+    }
     return QApplication::exec();
 }

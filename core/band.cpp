@@ -30,7 +30,7 @@ public:
         for (std::size_t k = 0; k < coords.size(); ++k) {
             point_[static_cast<std::size_t>(box_.dims[k])] = coords[k];
         }
-        last_ = evaluate(form_, point_);
+        last_ = evaluate(form_, point_, false, true);
         ++samples;
         if (!last_.ok()) {
             ++failed;

@@ -91,8 +91,9 @@ std::optional<Message> validateInput(const InputSpec& input, double value) {
                        {input.id, formatNumber(value), unit, lower, upper});
 }
 
-EvalResult evaluate(const FormSpec& form, const std::vector<double>& values, bool wantSteps) {
+EvalResult evaluate(const FormSpec& form, const std::vector<double>& values, bool wantSteps, bool quiet) {
     EvalResult result;
+    result.quiet = quiet;
     if (values.size() != form.inputs.size()) {
         result.fail(makeMessage(code::unknownParameter, "",
                                 CS_TR("%1 expects %2 inputs, got %3"),
@@ -130,7 +131,7 @@ EvalResult evaluate(const FormSpec& form, const std::vector<double>& values, boo
                                     {form.outputs[i].id}));
             return result;
         }
-        if (result.definedMask != all && !result.defined(index)) {
+        if (!quiet && result.definedMask != all && !result.defined(index)) {
             bool explained = false;
             for (const auto& w : result.warnings) {
                 explained = explained || (w.code == code::undefinedOutput && w.parameter == form.outputs[i].id);

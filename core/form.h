@@ -70,8 +70,10 @@ struct EvalResult {
     std::vector<Message> warnings;
     std::vector<Step> steps;
     std::optional<Message> error;
+    bool quiet = false;  // warnings are not collected (band search, Monte Carlo, batch)
 
     bool ok() const { return !error.has_value(); }
+    bool wantsWarnings() const { return !quiet; }
     bool defined(int i) const { return (definedMask >> i) & 1U; }
     std::optional<double> output(int i) const {
         return defined(i) ? std::optional<double>(values[static_cast<std::size_t>(i)])
@@ -81,7 +83,11 @@ struct EvalResult {
         values[static_cast<std::size_t>(i)] = v;
         definedMask |= 1U << i;
     }
-    void warn(Message m) { warnings.push_back(std::move(m)); }
+    void warn(Message m) {
+        if (!quiet) {
+            warnings.push_back(std::move(m));
+        }
+    }
     void fail(Message m) { error = std::move(m); }
     void step(std::string symbol, const char* name, double value, std::string unit) {
         steps.push_back(Step{std::move(symbol), name, value, std::move(unit)});
@@ -114,8 +120,10 @@ struct FormSpec {
 // Validates the inputs (display units, choices as indices) against their
 // ranges, converts them to SI and evaluates. Never returns a non-finite output:
 // a non-finite value becomes an error.
+// quiet: warnings are not collected, for callers that evaluate many points
+// and show none of them (the band search, Monte Carlo samples).
 EvalResult evaluate(const FormSpec& form, const std::vector<double>& values,
-                    bool wantSteps = false);
+                    bool wantSteps = false, bool quiet = false);
 
 // Checks one input value against its parameter; nullopt when valid.
 std::optional<Message> validateInput(const InputSpec& input, double value);

@@ -253,7 +253,9 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
     r.set(sens_p, f.p);
     r.set(sens_theta, f.theta);
     r.set(sens_mu, f.mu);
-    warnIfStopsAtLanding(bt::throwPhases(launch, in[theta], 0, in[s0], in[h], in[p], in[mu], in[g]), r);
+    if (r.wantsWarnings()) {
+        warnIfStopsAtLanding(bt::throwPhases(launch, in[theta], 0, in[s0], in[h], in[p], in[mu], in[g]), r);
+    }
     if (variation >= 1.0) {
         r.warn(makeMessage(code::applicability, "cv",
                            CS_TR("The coefficient of variation is 1 or more: the lower bound vc0·(1 − c_v) is not meaningful")));
@@ -436,14 +438,16 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
         return launch;
     };
     const double launch = fill(admissible.front(), theta, v0, vc0);
-    warnIfStopsAtLanding(bt::throwPhases(launch, std::atan(admissible.front()), 0, in[s0], in[h], in[p], in[mu], in[g]), r);
+    if (r.wantsWarnings()) {
+        warnIfStopsAtLanding(bt::throwPhases(launch, std::atan(admissible.front()), 0, in[s0], in[h], in[p], in[mu], in[g]), r);
+    }
     if (admissible.size() > 1) {
         fill(admissible.back(), theta_alt, v0_alt, vc0_alt);
-        r.warn(makeMessage(code::applicability, "theta",
+        if (r.wantsWarnings()) r.warn(makeMessage(code::applicability, "theta",
                            CS_TR("Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as theta_alt"),
                            {formatNumber(std::round(degrees(std::atan(admissible.front())) * 100) / 100),
                             formatNumber(std::round(degrees(std::atan(admissible.back())) * 100) / 100)}));
-    } else {
+    } else if (r.wantsWarnings()) {
         for (const char* id : {"theta_alt", "v0_alt", "vc0_alt"}) {
             r.warn(makeMessage(code::undefinedOutput, id,
                                CS_TR("%1 is undefined: eq. (39) has only one admissible root"), {id}));
@@ -543,12 +547,12 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
         r.set(mu_horizontal, *muHorizontal);
         r.set(v0_max_horizontal, kmh(vh));
         r.set(vc0_max_horizontal, kmh(bt::impactSpeed(vh, in[mc], in[mp], in[eta])));
-        if (*muHorizontal >= 1.0) {
+        if (*muHorizontal >= 1.0 && r.wantsWarnings()) {
             r.warn(makeMessage(code::applicability, "mu_horizontal",
                                CS_TR("Eq. (43) gives μ = %1 ≥ 1, an unrealistic friction coefficient: the paper recommends its maximum only when μ < 1"),
                                {formatNumber(std::round(*muHorizontal * 1000) / 1000)}));
         }
-    } else {
+    } else if (r.wantsWarnings()) {
         for (const char* id : {"mu_horizontal", "v0_max_horizontal", "vc0_max_horizontal"}) {
             r.warn(makeMessage(code::undefinedOutput, id,
                                CS_TR("%1 is undefined: eq. (43) has no positive root for these inputs"), {id}));

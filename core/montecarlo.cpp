@@ -13,8 +13,8 @@
 namespace crashspeed {
 namespace {
 
-constexpr std::uint64_t kBlock = 4096;       // samples per generator block
-constexpr int kMaxRejections = 10000;        // truncated-normal draws per sample
+constexpr std::uint64_t kBlock = 4096; // samples per generator block
+constexpr int kMaxRejections = 10000;  // truncated-normal draws per sample
 // Truncated-normal draws per sample on average over a block. Each normal input
 // alone has at least 1e-3 of its mass inside its range (validate()), but
 // together they may have almost none; without this budget every sample would
@@ -30,7 +30,7 @@ std::uint64_t splitmix64(std::uint64_t& state) {
 
 // xoshiro256**: fast, and the same sequence on every platform.
 class Generator {
-public:
+  public:
     Generator(std::uint64_t seed, std::uint64_t block) {
         std::uint64_t state = seed ^ (block * 0xD1B54A32D192ED03ULL);
         for (auto& word : s_) {
@@ -63,7 +63,7 @@ public:
         return r * std::cos(phi);
     }
 
-private:
+  private:
     static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
     std::uint64_t s_[4];
     double spare_ = 0;
@@ -88,7 +88,8 @@ std::optional<Message> validate(const FormSpec& form, const MonteCarloSetup& set
                            {form.id, std::to_string(form.inputs.size())});
     }
     if (setup.samples == 0 || setup.samples > 100'000'000) {
-        return makeMessage(code::outOfRange, "mc", CS_TR("the number of samples must be 1 to 100000000, not %1"),
+        return makeMessage(code::outOfRange, "mc",
+                           CS_TR("the number of samples must be 1 to 100000000, not %1"),
                            {std::to_string(setup.samples)});
     }
     for (std::size_t i = 0; i < form.inputs.size(); ++i) {
@@ -97,35 +98,50 @@ std::optional<Message> validate(const FormSpec& form, const MonteCarloSetup& set
         auto check = [&](double v) { return validateInput(input, v); };
         using K = Distribution::Kind;
         if (input.isChoice() && d.kind != K::Fixed) {
-            return makeMessage(code::invalidChoice, input.id, CS_TR("%1 is a choice and cannot be uncertain"), {input.id});
+            return makeMessage(code::invalidChoice, input.id,
+                               CS_TR("%1 is a choice and cannot be uncertain"), {input.id});
         }
         switch (d.kind) {
         case K::Fixed:
-            if (auto m = check(d.a)) return m;
+            if (auto m = check(d.a))
+                return m;
             break;
         case K::Uniform:
-            if (auto m = check(d.a)) return m;
-            if (auto m = check(d.b)) return m;
+            if (auto m = check(d.a))
+                return m;
+            if (auto m = check(d.b))
+                return m;
             if (d.a > d.b) {
-                return makeMessage(code::outOfRange, input.id, CS_TR("%1: the range %2..%3 is inverted; the lower end must not exceed the upper end"),
+                return makeMessage(code::outOfRange, input.id,
+                                   CS_TR("%1: the range %2..%3 is inverted; the lower end must not "
+                                         "exceed the upper end"),
                                    {input.id, formatNumber(d.a), formatNumber(d.b)});
             }
             break;
         case K::Triangular:
-            if (auto m = check(d.a)) return m;
-            if (auto m = check(d.c)) return m;
+            if (auto m = check(d.a))
+                return m;
+            if (auto m = check(d.c))
+                return m;
             if (!(d.a <= d.b && d.b <= d.c) || d.a == d.c) {
-                return makeMessage(code::outOfRange, input.id, CS_TR("%1: a triangular distribution needs min ≤ mode ≤ max and min < max, not %2, %3, %4"),
-                                   {input.id, formatNumber(d.a), formatNumber(d.b), formatNumber(d.c)});
+                return makeMessage(
+                    code::outOfRange, input.id,
+                    CS_TR("%1: a triangular distribution needs min ≤ mode ≤ max and min < max, not "
+                          "%2, %3, %4"),
+                    {input.id, formatNumber(d.a), formatNumber(d.b), formatNumber(d.c)});
             }
             break;
         case K::Normal:
             if (!std::isfinite(d.a) || !std::isfinite(d.b) || d.b <= 0) {
-                return makeMessage(code::outOfRange, input.id, CS_TR("%1: a normal distribution needs a finite mean and a positive standard deviation, not %2~%3"),
+                return makeMessage(code::outOfRange, input.id,
+                                   CS_TR("%1: a normal distribution needs a finite mean and a "
+                                         "positive standard deviation, not %2~%3"),
                                    {input.id, formatNumber(d.a), formatNumber(d.b)});
             }
             if (massInside(input, d.a, d.b) < 1e-3) {
-                return makeMessage(code::outOfRange, input.id, CS_TR("%1: the normal distribution %2~%3 lies almost entirely outside the valid range"),
+                return makeMessage(code::outOfRange, input.id,
+                                   CS_TR("%1: the normal distribution %2~%3 lies almost entirely "
+                                         "outside the valid range"),
                                    {input.id, formatNumber(d.a), formatNumber(d.b)});
             }
             break;
@@ -134,30 +150,37 @@ std::optional<Message> validate(const FormSpec& form, const MonteCarloSetup& set
     for (const auto& c : setup.correlations) {
         const auto n = static_cast<int>(form.inputs.size());
         if (c.first < 0 || c.second < 0 || c.first >= n || c.second >= n || c.first == c.second) {
-            return makeMessage(code::unknownParameter, "", CS_TR("a correlation must name two different inputs"));
+            return makeMessage(code::unknownParameter, "",
+                               CS_TR("a correlation must name two different inputs"));
         }
         const auto& id1 = form.inputs[static_cast<std::size_t>(c.first)].id;
         const auto& id2 = form.inputs[static_cast<std::size_t>(c.second)].id;
         if (setup.inputs[static_cast<std::size_t>(c.first)].kind != Distribution::Kind::Normal ||
             setup.inputs[static_cast<std::size_t>(c.second)].kind != Distribution::Kind::Normal) {
-            return makeMessage(code::invalidNumber, id1, CS_TR("the correlation %1,%2 needs both inputs to be normal (MEAN~SD)"), {id1, id2});
+            return makeMessage(
+                code::invalidNumber, id1,
+                CS_TR("the correlation %1,%2 needs both inputs to be normal (MEAN~SD)"),
+                {id1, id2});
         }
         if (!(c.r > -1 && c.r < 1)) {
-            return makeMessage(code::outOfRange, id1, CS_TR("the correlation %1,%2 = %3 must lie strictly between −1 and 1"),
-                               {id1, id2, formatNumber(c.r)});
+            return makeMessage(
+                code::outOfRange, id1,
+                CS_TR("the correlation %1,%2 = %3 must lie strictly between −1 and 1"),
+                {id1, id2, formatNumber(c.r)});
         }
     }
     for (double p : setup.percentiles) {
         if (!(p >= 0 && p <= 100)) {
-            return makeMessage(code::outOfRange, "", CS_TR("a percentile must be 0 to 100, not %1"), {formatNumber(p)});
+            return makeMessage(code::outOfRange, "", CS_TR("a percentile must be 0 to 100, not %1"),
+                               {formatNumber(p)});
         }
     }
     return std::nullopt;
 }
 
 struct BlockResult {
-    std::vector<std::vector<double>> values;  // per output, in sample order
-    std::vector<std::uint64_t> undefined;     // per output
+    std::vector<std::vector<double>> values; // per output, in sample order
+    std::vector<std::uint64_t> undefined;    // per output
     std::uint64_t failed = 0;
 };
 
@@ -165,33 +188,61 @@ struct BlockResult {
 
 double Distribution::nominal() const {
     switch (kind) {
-    case Kind::Uniform: return (a + b) / 2;
-    case Kind::Triangular: return b;
+    case Kind::Uniform:
+        return (a + b) / 2;
+    case Kind::Triangular:
+        return b;
     case Kind::Fixed:
-    case Kind::Normal: break;
+    case Kind::Normal:
+        break;
     }
     return a;
 }
 
-double percentileOf(std::vector<double>& values, double percent) {
-    if (values.empty()) {
-        return 0;
-    }
-    const double rank = percent / 100.0 * static_cast<double>(values.size() - 1);
-    const auto k = static_cast<std::size_t>(std::floor(rank));
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-    const double low = values[k];
-    if (k + 1 >= values.size()) {
-        return low;
-    }
-    const double high = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(k) + 1, values.end());
-    const double fraction = rank - static_cast<double>(k);
+namespace {
+
+// Interpolates between the order statistics low (rank k) and high (k + 1).
+double interpolate(double low, double high, double fraction) {
     if (!std::isfinite(high - low)) {
         // The order statistics are finite but so far apart that their
         // difference overflows: the same interpolation, written without it.
         return (1 - fraction) * low + fraction * high;
     }
     return low + fraction * (high - low);
+}
+
+} // namespace
+
+std::vector<double> percentilesOf(std::vector<double>& values,
+                                  const std::vector<double>& percents) {
+    std::vector<double> out(percents.size(), 0.0);
+    if (values.empty()) {
+        return out;
+    }
+    // Ascending ranks: each nth_element then works only on the part of the
+    // vector above the previous rank.
+    std::vector<std::size_t> order(percents.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return percents[a] < percents[b]; });
+    auto from = values.begin();
+    for (std::size_t i : order) {
+        const double rank = percents[i] / 100.0 * static_cast<double>(values.size() - 1);
+        const auto k = static_cast<std::ptrdiff_t>(std::floor(rank));
+        const auto kth = values.begin() + k;
+        if (kth >= from) {
+            std::nth_element(from, kth, values.end());
+            from = kth;
+        }
+        const double low = *kth;
+        const double high = kth + 1 < values.end() ? *std::min_element(kth + 1, values.end()) : low;
+        out[i] = interpolate(low, high, rank - static_cast<double>(k));
+    }
+    return out;
+}
+
+double percentileOf(std::vector<double>& values, double percent) {
+    return percentilesOf(values, {percent}).front();
 }
 
 MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setup,
@@ -213,13 +264,18 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
     const auto m = static_cast<Eigen::Index>(normals.size());
     Eigen::MatrixXd corr = Eigen::MatrixXd::Identity(m, m);
     for (const auto& c : setup.correlations) {
-        const auto p = static_cast<Eigen::Index>(std::find(normals.begin(), normals.end(), static_cast<std::size_t>(c.first)) - normals.begin());
-        const auto q = static_cast<Eigen::Index>(std::find(normals.begin(), normals.end(), static_cast<std::size_t>(c.second)) - normals.begin());
+        const auto p = static_cast<Eigen::Index>(
+            std::find(normals.begin(), normals.end(), static_cast<std::size_t>(c.first)) -
+            normals.begin());
+        const auto q = static_cast<Eigen::Index>(
+            std::find(normals.begin(), normals.end(), static_cast<std::size_t>(c.second)) -
+            normals.begin());
         corr(p, q) = corr(q, p) = c.r;
     }
     Eigen::LLT<Eigen::MatrixXd> llt(corr);
     if (llt.info() != Eigen::Success) {
-        out.error = makeMessage(code::outOfRange, "", CS_TR("the correlation matrix is not positive definite"));
+        out.error = makeMessage(code::outOfRange, "",
+                                CS_TR("the correlation matrix is not positive definite"));
         return out;
     }
     const Eigen::MatrixXd lower = llt.matrixL();
@@ -229,12 +285,13 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
     std::atomic<std::uint64_t> nextBlock{0};
     std::atomic<std::uint64_t> doneBlocks{0};
     std::atomic<bool> cancelled{false};
-    std::atomic<bool> exhausted{false};  // a block ran out of truncated-normal draws
+    std::atomic<bool> exhausted{false}; // a block ran out of truncated-normal draws
 
     auto worker = [&] {
         std::vector<double> values(nIn);
         Eigen::VectorXd z(m), x(m);
-        while (!cancelled.load(std::memory_order_relaxed) && !exhausted.load(std::memory_order_relaxed)) {
+        while (!cancelled.load(std::memory_order_relaxed) &&
+               !exhausted.load(std::memory_order_relaxed)) {
             const std::uint64_t b = nextBlock.fetch_add(1);
             if (b >= blocks) {
                 return;
@@ -249,15 +306,23 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
                 v.reserve(count);
             }
             std::uint64_t budget = kMaxRejections + kMeanRejections * count;
-            for (std::uint64_t s = 0; s < count && !exhausted.load(std::memory_order_relaxed); ++s) {
+            for (std::uint64_t s = 0; s < count && !exhausted.load(std::memory_order_relaxed);
+                 ++s) {
                 bool drawn = true;
                 for (std::size_t i = 0; i < nIn; ++i) {
                     const Distribution& d = setup.inputs[i];
                     switch (d.kind) {
-                    case Distribution::Kind::Fixed: values[i] = d.a; break;
-                    case Distribution::Kind::Uniform: values[i] = d.a + (d.b - d.a) * rng.uniform(); break;
-                    case Distribution::Kind::Triangular: values[i] = triangular(rng.uniform(), d.a, d.b, d.c); break;
-                    case Distribution::Kind::Normal: break;  // below, jointly
+                    case Distribution::Kind::Fixed:
+                        values[i] = d.a;
+                        break;
+                    case Distribution::Kind::Uniform:
+                        values[i] = d.a + (d.b - d.a) * rng.uniform();
+                        break;
+                    case Distribution::Kind::Triangular:
+                        values[i] = triangular(rng.uniform(), d.a, d.b, d.c);
+                        break;
+                    case Distribution::Kind::Normal:
+                        break; // below, jointly
                     }
                 }
                 if (m > 0) {
@@ -288,7 +353,7 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
                     }
                     continue;
                 }
-                const EvalResult r = evaluate(form, values);
+                const EvalResult r = evaluate(form, values, false, true);
                 if (!r.ok()) {
                     ++block.failed;
                     for (auto& u : block.undefined) {
@@ -310,7 +375,8 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
             }
         }
     };
-    unsigned threads = setup.threads > 0 ? static_cast<unsigned>(setup.threads) : std::thread::hardware_concurrency();
+    unsigned threads = setup.threads > 0 ? static_cast<unsigned>(setup.threads)
+                                         : std::thread::hardware_concurrency();
     threads = std::clamp(threads, 1U, static_cast<unsigned>(std::min<std::uint64_t>(blocks, 64)));
     std::vector<std::thread> pool;
     for (unsigned t = 1; t < threads; ++t) {
@@ -321,8 +387,10 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
         t.join();
     }
     if (exhausted) {
-        out.error = makeMessage(code::outOfRange, "",
-                                CS_TR("the normal distributions together lie almost entirely outside the valid ranges: almost no sample falls inside all of them"));
+        out.error =
+            makeMessage(code::outOfRange, "",
+                        CS_TR("the normal distributions together lie almost entirely outside the "
+                              "valid ranges: almost no sample falls inside all of them"));
         return out;
     }
     out.samples = setup.samples;
@@ -334,67 +402,83 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
     for (const auto& block : results) {
         out.failedSamples += block.failed;
     }
-    for (std::size_t o = 0; o < nOut; ++o) {
-        std::vector<double> all;
-        std::uint64_t undefined = 0;
-        std::size_t total = 0;
-        for (const auto& block : results) {
-            total += block.values[o].size();
-        }
-        all.reserve(total);
-        for (const auto& block : results) {  // block order: independent of threads
-            all.insert(all.end(), block.values[o].begin(), block.values[o].end());
-            undefined += block.undefined[o];
-        }
-        if (all.empty()) {
-            continue;
-        }
-        OutputStatistics st;
-        st.used = all.size();
-        st.failed = undefined;
-        st.min = *std::min_element(all.begin(), all.end());
-        st.max = *std::max_element(all.begin(), all.end());
-        // Mean and standard deviation by Welford's method, in sample order.
-        auto welford = [&all](double scale, double& mean, double& sd) {
-            double running = 0, m2 = 0;
-            std::uint64_t k = 0;
-            for (double value : all) {
-                const double v = value / scale;
-                ++k;
-                const double delta = v - running;
-                running += delta / static_cast<double>(k);
-                m2 += delta * (v - running);
+    // The statistics of each output are independent: one output per worker,
+    // each gathered in block order, so the digits do not depend on threads.
+    std::atomic<std::size_t> nextOutput{0};
+    auto statistics = [&] {
+        for (std::size_t o = nextOutput.fetch_add(1); o < nOut; o = nextOutput.fetch_add(1)) {
+            std::vector<double> all;
+            std::uint64_t undefined = 0;
+            std::size_t total = 0;
+            for (const auto& block : results) {
+                total += block.values[o].size();
             }
-            mean = running * scale;
-            sd = k > 1 ? std::sqrt(m2 / static_cast<double>(k - 1)) * scale : 0.0;
-        };
-        welford(1.0, st.mean, st.sd);
-        if (!std::isfinite(st.mean) || !std::isfinite(st.sd)) {
-            // Finite outputs beyond about 1e154 overflow the squared deviations:
-            // the same sums over the values scaled into [−1, 1].
-            welford(std::max(std::abs(st.min), std::abs(st.max)), st.mean, st.sd);
-            if (!std::isfinite(st.sd)) {
-                continue;  // a spread beyond the largest double: no statistics
+            all.reserve(total);
+            for (const auto& block : results) { // block order: independent of threads
+                all.insert(all.end(), block.values[o].begin(), block.values[o].end());
+                undefined += block.undefined[o];
             }
+            if (all.empty()) {
+                continue;
+            }
+            OutputStatistics st;
+            st.used = all.size();
+            st.failed = undefined;
+            st.min = *std::min_element(all.begin(), all.end());
+            st.max = *std::max_element(all.begin(), all.end());
+            // Mean and standard deviation by Welford's method, in sample order.
+            auto welford = [&all](double scale, double& mean, double& sd) {
+                double running = 0, m2 = 0;
+                std::uint64_t k = 0;
+                for (double value : all) {
+                    const double v = value / scale;
+                    ++k;
+                    const double delta = v - running;
+                    running += delta / static_cast<double>(k);
+                    m2 += delta * (v - running);
+                }
+                mean = running * scale;
+                sd = k > 1 ? std::sqrt(m2 / static_cast<double>(k - 1)) * scale : 0.0;
+            };
+            welford(1.0, st.mean, st.sd);
+            if (!std::isfinite(st.mean) || !std::isfinite(st.sd)) {
+                // Finite outputs beyond about 1e154 overflow the squared deviations:
+                // the same sums over the values scaled into [−1, 1].
+                welford(std::max(std::abs(st.min), std::abs(st.max)), st.mean, st.sd);
+                if (!std::isfinite(st.sd)) {
+                    continue; // a spread beyond the largest double: no statistics
+                }
+            }
+            const int bins = std::max(1, setup.histogramBins);
+            st.histogram.low = st.min;
+            st.histogram.high = st.max;
+            st.histogram.counts.assign(static_cast<std::size_t>(bins), 0);
+            const double width = (st.max - st.min) / bins;
+            // Halves where max − min overflows (max/2 − min/2 cannot).
+            const double halfWidth = std::isfinite(width) ? 0.0 : (st.max / 2 - st.min / 2) / bins;
+            for (double v : all) {
+                const double position = halfWidth > 0 ? (v / 2 - st.min / 2) / halfWidth
+                                        : width > 0   ? (v - st.min) / width
+                                                      : 0.0;
+                const auto bin =
+                    static_cast<std::size_t>(std::min(position, static_cast<double>(bins - 1)));
+                ++st.histogram.counts[bin];
+            }
+            for (double p : setup.percentiles) {
+                st.percentiles.push_back(percentileOf(all, p));
+            }
+            out.outputs[o] = std::move(st);
         }
-        const int bins = std::max(1, setup.histogramBins);
-        st.histogram.low = st.min;
-        st.histogram.high = st.max;
-        st.histogram.counts.assign(static_cast<std::size_t>(bins), 0);
-        const double width = (st.max - st.min) / bins;
-        // Halves where max − min overflows (max/2 − min/2 cannot).
-        const double halfWidth = std::isfinite(width) ? 0.0 : (st.max / 2 - st.min / 2) / bins;
-        for (double v : all) {
-            const double position = halfWidth > 0 ? (v / 2 - st.min / 2) / halfWidth
-                                    : width > 0   ? (v - st.min) / width
-                                                  : 0.0;
-            const auto bin = static_cast<std::size_t>(std::min(position, static_cast<double>(bins - 1)));
-            ++st.histogram.counts[bin];
-        }
-        for (double p : setup.percentiles) {
-            st.percentiles.push_back(percentileOf(all, p));
-        }
-        out.outputs[o] = std::move(st);
+    };
+    pool.clear();
+    const unsigned statThreads =
+        std::clamp(threads, 1U, static_cast<unsigned>(std::max<std::size_t>(nOut, 1)));
+    for (unsigned t = 1; t < statThreads; ++t) {
+        pool.emplace_back(statistics);
+    }
+    statistics();
+    for (auto& t : pool) {
+        t.join();
     }
     return out;
 }

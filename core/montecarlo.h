@@ -73,5 +73,7 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
 // Percentile (0..100) of sorted-or-not values by linear interpolation between
 // order statistics (Hyndman–Fan type 7); reorders the vector.
 double percentileOf(std::vector<double>& values, double percent);
+// Several percentiles at once (in the order given); reorders the vector.
+std::vector<double> percentilesOf(std::vector<double>& values, const std::vector<double>& percents);
 
 } // namespace crashspeed

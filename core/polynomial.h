@@ -6,7 +6,8 @@
 
 namespace crashspeed {
 
-// All complex roots of c[0] xⁿ + c[1] xⁿ⁻¹ + … + c[n] (leading zeros dropped).
+// All complex roots of c[0] xⁿ + c[1] xⁿ⁻¹ + … + c[n] (leading zeros dropped),
+// degree 16 at most (empty beyond).
 std::vector<std::complex<double>> polynomialRoots(const std::vector<double>& descending);
 
 // The real roots, polished with Newton steps and sorted ascending.

@@ -65,3 +65,9 @@ endif()
 if(CRASHSPEED_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+if(CRASHSPEED_BUILD_GUI)
+  # The case in the GUI: files, the case view, undo and redo, recovery, exports.
+  crashspeed_add_test(test_ui_case SOURCES test_ui_case.cpp ui_test_fixture.h LIBS crashspeed_ui)
+  set_target_properties(test_ui_case PROPERTIES AUTOUIC OFF)
+endif()

@@ -351,14 +351,14 @@ void TestUi::switchingLanguageRetranslates() {
     FormPanel* panel = window_->formPanel(QStringLiteral("throw-analysis"));
     window_->showEntry(QStringLiteral("throw-analysis"));
     const auto menus = window_->menuBar()->actions();
-    QVERIFY(menus.size() >= 4);
+    QVERIFY(menus.size() >= 5);  // File, Edit, Case, View, Help
     QCOMPARE(menus[0]->text(), QStringLiteral("&File"));
     QVERIFY(fixture_->language().apply(QStringLiteral("zh_CN")));
     QCoreApplication::processEvents();
     QVERIFY2(menus[0]->text().contains(QStringLiteral("文件")), qPrintable(menus[0]->text()));
     QVERIFY(menus[1]->text().contains(QStringLiteral("编辑")));
-    QVERIFY(menus[2]->text().contains(QStringLiteral("视图")));
-    QVERIFY(menus[3]->text().contains(QStringLiteral("帮助")));
+    QVERIFY(menus[3]->text().contains(QStringLiteral("视图")));
+    QVERIFY(menus[4]->text().contains(QStringLiteral("帮助")));
     const auto* group = window_->navigator()->topLevelItem(0);
     QVERIFY2(group->text(0).contains(QStringLiteral("行人")), qPrintable(group->text(0)));
     QVERIFY(panel->findChild<QLabel*>(QStringLiteral("title"))->text().contains(QString::fromStdString(panel->form().titleZh)));

@@ -1,14 +1,20 @@
 // Shared fixture of the GUI tests (offscreen): throwaway settings in a
 // temporary directory, the application identity, the English language, and a
-// watchdog that closes any modal dialog a test did not expect and fails it.
+// watchdog that closes any modal dialog a test did not expect and fails it;
+// a throwaway folder for the recovery (autosave) files; and helpers that
+// answer an expected message box.
 #pragma once
 
 #include "app_setup.h"
+#include "case_document.h"
 #include "language.h"
 #include "zoom.h"
 
 #include <QApplication>
+#include <QAbstractButton>
 #include <QDialog>
+#include <QDir>
+#include <QMessageBox>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -29,19 +35,40 @@ public:
         QSettings::setPath(QSettings::IniFormat, QSettings::SystemScope, settingsDir_.path());
         QCoreApplication::setOrganizationName(QStringLiteral("CrashSpeedTest"));
         QCoreApplication::setApplicationName(QStringLiteral("CrashSpeedTest"));
+        ui::CaseDocument::setRecoveryDirectory(recoveryPath());
         watchdog_.setInterval(50);
         QObject::connect(&watchdog_, &QTimer::timeout, this, [this] { check(); });
         watchdog_.start();
     }
 
     QString settingsPath() const { return settingsDir_.path(); }
+    QString recoveryPath() const { return settingsDir_.filePath(QStringLiteral("recovery")); }
+    // The recovery files there now (not their locks).
+    QStringList recoveryFiles() const {
+        QStringList out;
+        for (const QFileInfo& info : QDir(recoveryPath()).entryInfoList({QStringLiteral("*.json")}, QDir::Files)) {
+            out << info.absoluteFilePath();
+        }
+        return out;
+    }
+    void clearRecovery() { QDir(recoveryPath()).removeRecursively(); }
     ui::Language& language() { return language_; }
     ui::Zoom& zoom() { return zoom_; }
 
     // The next modal dialog is expected: handler runs on it (and should
     // accept or reject it).
-    void expectDialog(std::function<void(QDialog*)> handler) { handler_ = std::move(handler); }
+    void expectDialog(std::function<void(QDialog*)> handler) {
+        handler_ = std::move(handler);
+        handled_ = false;
+    }
     bool dialogHandled() const { return handled_; }
+    // The next modal dialog is a message box: clicks its standard button, or
+    // the button whose text (without "&") is buttonText. messageText() then
+    // holds its text and informative text.
+    void answerMessageBox(QMessageBox::StandardButton button) { answer(button, QString()); }
+    void answerMessageBox(const QString& buttonText) { answer(QMessageBox::NoButton, buttonText); }
+    QString messageText() const { return message_; }
+    QString messageObjectName() const { return messageName_; }
     // Unexpected dialogs seen since the last call (each was closed).
     QStringList takeUnexpected() {
         QStringList out = unexpected_;
@@ -51,6 +78,33 @@ public:
     }
 
 private:
+    void answer(QMessageBox::StandardButton button, const QString& buttonText) {
+        message_.clear();
+        messageName_.clear();
+        expectDialog([this, button, buttonText](QDialog* dialog) {
+            auto* box = qobject_cast<QMessageBox*>(dialog);
+            if (box == nullptr) {
+                unexpected_ << QStringLiteral("expected a message box, got ") + dialog->metaObject()->className();
+                dialog->reject();
+                return;
+            }
+            message_ = box->text() + QLatin1Char('\n') + box->informativeText();
+            messageName_ = box->objectName();
+            QAbstractButton* target = button != QMessageBox::NoButton ? box->button(button) : nullptr;
+            for (QAbstractButton* b : box->buttons()) {
+                if (target == nullptr && !buttonText.isEmpty() && b->text().remove(QLatin1Char('&')) == buttonText) {
+                    target = b;
+                }
+            }
+            if (target == nullptr) {
+                unexpected_ << QStringLiteral("message box \"%1\" has no such button").arg(box->text());
+                box->reject();
+                return;
+            }
+            target->click();
+        });
+    }
+
     void check() {
         QWidget* modal = QApplication::activeModalWidget();
         if (modal == nullptr) {
@@ -78,6 +132,8 @@ private:
     ui::Zoom zoom_;
     std::function<void(QDialog*)> handler_;
     bool handled_ = false;
+    QString message_;
+    QString messageName_;
     QStringList unexpected_;
 };
 

@@ -10,7 +10,14 @@ set(CRASHSPEED_UI_SOURCES
   about.cpp about.h
   app_setup.cpp app_setup.h
   band_bar.cpp band_bar.h
+  basis_dialog.cpp basis_dialog.h
+  case_bridge.cpp case_bridge.h
+  case_document.cpp case_document.h
+  case_info_dialog.cpp case_info_dialog.h
+  case_view.cpp case_view.h
   core_text.cpp core_text.h
+  errata_demo.cpp errata_demo.h
+  errata_view.cpp errata_view.h
   form_model.cpp form_model.h
   form_panel.cpp form_panel.h
   input_row.cpp input_row.h
@@ -24,6 +31,12 @@ set(CRASHSPEED_UI_SOURCES
   results_text.cpp results_text.h
   screenshot.cpp screenshot.h
   solutions_view.cpp solutions_view.h
+  teaching_entries.cpp teaching_entries.h
+  uncertainty_inputs.cpp uncertainty_inputs.h
+  uncertainty_model.cpp uncertainty_model.h
+  uncertainty_runner.cpp uncertainty_runner.h
+  uncertainty_view.cpp uncertainty_view.h
+  verification_view.cpp verification_view.h
   zoom.cpp zoom.h
   charts/chart_canvas.cpp charts/chart_canvas.h
   charts/chart_series.cpp charts/chart_series.h
@@ -31,12 +44,17 @@ set(CRASHSPEED_UI_SOURCES
   charts/factor_chart.cpp charts/factor_chart.h
   charts/sweep_chart.cpp charts/sweep_chart.h
   charts/trajectory_chart.cpp charts/trajectory_chart.h
+  charts/cdf_chart.cpp charts/cdf_chart.h
+  charts/histogram_chart.cpp charts/histogram_chart.h
+  charts/tornado_chart.cpp charts/tornado_chart.h
+  charts/verification_chart.cpp charts/verification_chart.h
 )
 add_library(crashspeed_ui STATIC ${CRASHSPEED_UI_SOURCES})
 add_dependencies(crashspeed_ui crashspeed_git_version)
 target_include_directories(crashspeed_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                          PRIVATE ${CRASHSPEED_GENERATED_DIR})
-target_link_libraries(crashspeed_ui PUBLIC crashspeed_core Qt6::Widgets Qt6::Charts
+target_link_libraries(crashspeed_ui PUBLIC crashspeed_core crashspeed_casefile crashspeed_report
+                                           Qt6::Widgets Qt6::Charts Qt6::PrintSupport
                                     PRIVATE crashspeed_warnings)
 target_compile_definitions(crashspeed_ui PRIVATE QT_NO_CAST_TO_ASCII QT_NO_URL_CAST_FROM_STRING)
 
@@ -59,10 +77,13 @@ add_custom_target(crashspeed_core_strings
   COMMENT "Listing the core's translatable strings for lupdate"
   VERBATIM)
 list(TRANSFORM CRASHSPEED_UI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+# The case-file and report libraries' tr() texts (context "casefile").
+file(GLOB CRASHSPEED_CASEFILE_TR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/casefile/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
 qt_add_translations(crashspeed_ui
   TS_FILES ${CMAKE_SOURCE_DIR}/translations/crashspeed_en.ts
            ${CMAKE_SOURCE_DIR}/translations/crashspeed_zh_CN.ts
-  SOURCES ${CRASHSPEED_UI_SOURCES} ${CRASHSPEED_CORE_STRINGS}
+  SOURCES ${CRASHSPEED_UI_SOURCES} ${CRASHSPEED_CASEFILE_TR_SOURCES} ${CRASHSPEED_CORE_STRINGS}
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -no-obsolete -locations none)
 add_dependencies(crashspeed_ui_lupdate crashspeed_core_strings)

@@ -15,6 +15,8 @@ inline constexpr const char* splitter = "window/splitter";
 inline constexpr const char* language = "ui/language";
 inline constexpr const char* zoom = "ui/zoom";
 inline constexpr const char* lastEntry = "ui/lastEntry";
+inline constexpr const char* recentFiles = "files/recent";
+inline constexpr const char* lastFolder = "files/lastFolder";
 } // namespace settings_key
 
 // Sets organisation, domain, application name and version, and the window icon.

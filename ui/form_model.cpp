@@ -156,7 +156,34 @@ bool FormModel::applyAnnexChoice(int i, const AnnexChoice& choice) {
     state.ranged = v.min != v.max;
     validate(i);
     state.basis = state.valid() ? choice : AnnexChoice{};
+    if (state.basis.valid()) {
+        state.measured = false;
+        state.basisNote.clear();
+    }
     return state.valid();
+}
+
+void FormModel::setBasisNote(int i, bool measured, const QString& note) {
+    InputState& state = inputs_[static_cast<std::size_t>(i)];
+    state.basis = AnnexChoice{};
+    state.measured = measured;
+    state.basisNote = note;
+}
+
+void FormModel::restoreInput(int i, const InputState& from) {
+    InputState& state = inputs_[static_cast<std::size_t>(i)];
+    state.text = from.text;
+    state.ranged = from.ranged;
+    state.loText = from.loText;
+    state.hiText = from.hiText;
+    state.choice = from.choice;
+    state.basis = from.basis;
+    state.measured = from.measured;
+    state.basisNote = from.basisNote;
+    // The last valid value too, so that an invalid text restores the value
+    // it had (and the case keeps).
+    state.value = from.value;
+    validate(i);
 }
 
 QString FormModel::problemMessage(int i) const {

@@ -26,9 +26,16 @@ struct InputState {
     QString problemText;  // the offending text (for the message)
     InputValue value;     // the last valid value
     AnnexChoice basis;    // where the value came from, when from Annex B
+    // The basis in words (取值依据) when it is not an Annex B cell: measured
+    // (basisNote is then the optional note) or free text (basisNote).
+    bool measured = false;
+    QString basisNote;
 
     bool valid() const { return problem == InputProblem::none; }
 };
+
+// Which part of an input an edit changed (names and merges undo steps).
+enum class InputEdit { text, low, high, range, choice, annex, basis };
 
 class FormModel {
     Q_DECLARE_TR_FUNCTIONS(crashspeed::ui::FormModel)
@@ -49,7 +56,16 @@ public:
     // Fills the input from an Annex B cell (a range, or a value when the cell
     // holds one number) and records the cell as the value's basis.
     bool applyAnnexChoice(int i, const AnnexChoice& choice);
+    // Sets the basis given in words: free text, or measured with a note; an
+    // Annex B basis is dropped. measured false and an empty note: no basis.
+    void setBasisNote(int i, bool measured, const QString& note);
     void resetDefaults();
+
+    // Puts back what the user entered in input i (texts, range, choice,
+    // basis) as recorded in state, and re-validates it (undo, opening a
+    // case's calculation).
+    void restoreInput(int i, const InputState& state);
+    const std::vector<InputState>& inputs() const { return inputs_; }
 
     // Why input i is invalid, in the current language; empty when valid.
     QString problemMessage(int i) const;

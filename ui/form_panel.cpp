@@ -1,6 +1,7 @@
 #include "form_panel.h"
 
 #include "annex_picker.h"
+#include "basis_dialog.h"
 #include "charts/chart_tabs.h"
 #include "core_text.h"
 #include "input_row.h"
@@ -12,10 +13,14 @@
 #include <QEvent>
 #include <QFrame>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QStyle>
+#include <QToolButton>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -53,7 +58,15 @@ QFrame* rule(QWidget* parent) {
 
 } // namespace
 
-FormPanel::FormPanel(const FormSpec& form, QWidget* parent) : QWidget(parent), model_(form) {
+FormPanel::FormPanel(const FormSpec& form, QWidget* parent)
+    : QWidget(parent), ownModel_(std::make_unique<FormModel>(form)), model_(ownModel_.get()) {
+    init();
+}
+
+FormPanel::FormPanel(FormModel& model, QWidget* parent) : QWidget(parent), model_(&model) { init(); }
+
+void FormPanel::init() {
+    const FormSpec& form = model_->form();
     setObjectName(QStringLiteral("panel-") + QString::fromStdString(form.id));
     title_ = new QLabel(this);
     title_->setObjectName(QStringLiteral("title"));
@@ -72,7 +85,7 @@ FormPanel::FormPanel(const FormSpec& form, QWidget* parent) : QWidget(parent), m
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setWidget(buildSheet());
 
-    charts_ = new ChartTabs(model_, this);
+    charts_ = new ChartTabs(*model_, this);
     splitter_ = new QSplitter(Qt::Horizontal, this);
     splitter_->addWidget(scroll);
     splitter_->addWidget(charts_);
@@ -80,9 +93,26 @@ FormPanel::FormPanel(const FormSpec& form, QWidget* parent) : QWidget(parent), m
     splitter_->setStretchFactor(1, 2);
     splitter_->setChildrenCollapsible(false);
 
+    caseLabel_ = new QLabel(this);
+    caseLabel_->setObjectName(QStringLiteral("case-binding"));
+    caseLabel_->setTextFormat(Qt::RichText);
+    caseLabel_->setWordWrap(true);
+    addButton_ = new QToolButton(this);
+    addButton_->setObjectName(QStringLiteral("add-to-case"));
+    addButton_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    addButton_->setIcon(style()->standardIcon(QStyle::SP_FileDialogNewFolder));
+    connect(addButton_, &QToolButton::clicked, this, &FormPanel::addToCaseRequested);
+    caseLabel_->hide();  // shown once the panel belongs to a case document
+    addButton_->hide();
+    auto* caseLine = new QHBoxLayout;
+    caseLine->setContentsMargins(0, 0, 0, 0);
+    caseLine->addWidget(caseLabel_, 1);
+    caseLine->addWidget(addButton_);
+
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(8, 6, 8, 6);
     layout->addWidget(title_);
+    layout->addLayout(caseLine);
     layout->addWidget(formula_);
     layout->addWidget(splitter_, 1);
     retranslate();
@@ -102,7 +132,7 @@ QWidget* FormPanel::buildSheet() {
     grid->setHorizontalSpacing(8);
     grid->setVerticalSpacing(3);
     grid->setColumnStretch(3, 1);
-    const FormSpec& form = model_.form();
+    const FormSpec& form = model_->form();
     rows_.assign(form.inputs.size(), nullptr);
     int line = 0;
     for (const char* section : inputSections(form)) {
@@ -114,10 +144,22 @@ QWidget* FormPanel::buildSheet() {
             if (std::strcmp(form.inputs[i].section, section) != 0) {
                 continue;
             }
-            auto* row = new InputRow(model_, static_cast<int>(i), grid, line++, inputs);
+            auto* row = new InputRow(*model_, static_cast<int>(i), grid, line++, inputs);
             rows_[i] = row;
             connect(row, &InputRow::changed, this, [this] { reevaluate(); });
             connect(row, &InputRow::annexRequested, this, [this](int input) { pickFromAnnex(input); });
+            connect(row, &InputRow::basisRequested, this, [this](int input) { editBasis(input); });
+            connect(row, &InputRow::edited, this, &FormPanel::recordInput);
+            connect(row, &InputRow::undoRequested, this, [this] {
+                if (stack_ != nullptr) {
+                    stack_->undo();
+                }
+            });
+            connect(row, &InputRow::redoRequested, this, [this] {
+                if (stack_ != nullptr) {
+                    stack_->redo();
+                }
+            });
         }
     }
     // Tab order follows the sheet, top to bottom.
@@ -150,35 +192,35 @@ QWidget* FormPanel::buildSheet() {
     layout->addWidget(results_);
     if (formHasSolutions(form)) {
         layout->addWidget(rule(sheet));
-        solutions_ = new SolutionsView(model_, sheet);
+        solutions_ = new SolutionsView(*model_, sheet);
         layout->addWidget(solutions_);
     }
     layout->addWidget(rule(sheet));
-    messages_ = new MessageView(model_, sheet);
+    messages_ = new MessageView(*model_, sheet);
     layout->addWidget(messages_);
     layout->addStretch(1);
     return sheet;
 }
 
 InputRow* FormPanel::row(std::string_view inputId) const {
-    const int i = model_.form().inputIndex(inputId);
+    const int i = model_->form().inputIndex(inputId);
     return i < 0 ? nullptr : rows_[static_cast<std::size_t>(i)];
 }
 
 void FormPanel::reevaluate() {
-    model_.evaluate();
-    results_->showEvaluation(model_.evaluation());
+    model_->evaluate();
+    results_->showEvaluation(model_->evaluation());
     if (solutions_ != nullptr) {
         solutions_->refresh();
     }
     messages_->refresh();
     showStatus();
     charts_->refresh();
-    emit evaluated(model_.evaluation().ok());
+    emit evaluated(model_->evaluation().ok());
 }
 
 void FormPanel::showStatus() {
-    const QString problem = model_.evaluationProblem();
+    const QString problem = model_->evaluationProblem();
     QString html;
     if (!problem.isEmpty()) {
         html = QStringLiteral("<span style='color:#b71c1c'><b>%1</b></span>").arg(problem.toHtmlEscaped());
@@ -188,7 +230,7 @@ void FormPanel::showStatus() {
         }
     } else {
         html = QStringLiteral("<span style='color:#1b5e20'>%1</span>")
-                   .arg((model_.anyRanged() ? tr("Results are current, with bands over the ranges.")
+                   .arg((model_->anyRanged() ? tr("Results are current, with bands over the ranges.")
                                             : tr("Results are current."))
                             .toHtmlEscaped());
         if (status_->property("problem").toBool()) {
@@ -202,35 +244,90 @@ void FormPanel::showStatus() {
 }
 
 bool FormPanel::pickFromAnnex(int input) {
-    const InputSpec& spec = model_.spec(input);
+    const InputSpec& spec = model_->spec(input);
     const AnnexTable* table = findAnnexTable(spec.annexTable);
     if (table == nullptr) {
         return false;
     }
     AnnexPicker picker(*table, symbolText(spec.symbol), this);
-    if (model_.input(input).basis.valid() && model_.input(input).basis.table == table->id) {
-        picker.selectCell(model_.input(input).basis.row, model_.input(input).basis.column);
+    if (model_->input(input).basis.valid() && model_->input(input).basis.table == table->id) {
+        picker.selectCell(model_->input(input).basis.row, model_->input(input).basis.column);
     }
     if (picker.exec() != QDialog::Accepted || !picker.choice().valid()) {
         return false;
     }
-    if (!model_.applyAnnexChoice(input, picker.choice())) {
+    const InputState before = model_->input(input);
+    if (!model_->applyAnnexChoice(input, picker.choice())) {
+        model_->restoreInput(input, before);
         return false;
     }
     rows_[static_cast<std::size_t>(input)]->refreshFromModel();
     reevaluate();
+    recordInput(input, before, InputEdit::annex, -1);
+    return true;
+}
+
+bool FormPanel::editBasis(int input) {
+    BasisDialog dialog(*model_, input, this);
+    if (dialog.exec() != QDialog::Accepted) {
+        return false;
+    }
+    const InputState after = dialog.result();
+    if (edits_.basis) {
+        edits_.basis(input, after);  // through the document, which refreshes the panel
+    } else {
+        model_->restoreInput(input, after);
+        refreshFromModel(input);
+    }
     return true;
 }
 
 void FormPanel::resetInputs() {
-    model_.resetDefaults();
+    const std::vector<InputState> before = model_->inputs();
+    model_->resetDefaults();
     for (InputRow* row : rows_) {
         row->refreshFromModel();
     }
     reevaluate();
+    if (edits_.reset) {
+        edits_.reset(before);
+    }
 }
 
-QString FormPanel::resultsText() const { return crashspeed::ui::resultsText(model_); }
+void FormPanel::recordInput(int input, const InputState& before, InputEdit kind, int session) {
+    if (edits_.input) {
+        edits_.input(input, before, kind, session);
+    }
+}
+
+void FormPanel::setEdits(Edits edits, QUndoStack* stack) {
+    edits_ = std::move(edits);
+    stack_ = stack;
+    for (InputRow* row : rows_) {
+        row->setUndoRedirected(stack_ != nullptr);
+    }
+}
+
+void FormPanel::refreshFromModel(int input) {
+    if (input >= 0 && input < static_cast<int>(rows_.size())) {
+        rows_[static_cast<std::size_t>(input)]->refreshFromModel();
+    } else {
+        for (InputRow* row : rows_) {
+            row->refreshFromModel();
+        }
+    }
+    reevaluate();
+}
+
+void FormPanel::setCaseBinding(const QString& text, bool bound) {
+    caseText_ = text;
+    bound_ = bound;
+    caseLabel_->show();
+    addButton_->show();
+    retranslate();
+}
+
+QString FormPanel::resultsText() const { return crashspeed::ui::resultsText(*model_); }
 
 void FormPanel::showEvent(QShowEvent* event) {
     QWidget::showEvent(event);
@@ -250,7 +347,7 @@ void FormPanel::changeEvent(QEvent* event) {
 }
 
 void FormPanel::retranslate() {
-    const FormSpec& form = model_.form();
+    const FormSpec& form = model_->form();
     title_->setText(QStringLiteral("<span style='font-size:large'><b>%1</b></span>&nbsp;&nbsp;<span style='color:#555'>%2</span>")
                         .arg(formTitle(form).toHtmlEscaped(), formReference(form).toHtmlEscaped()));
     formula_->setText(QStringLiteral("<b>%1</b> %2<br><i>%3</i>")
@@ -263,6 +360,14 @@ void FormPanel::retranslate() {
     for (InputRow* row : rows_) {
         row->retranslate();
         row->updateState();
+    }
+    if (caseLabel_ != nullptr) {
+        caseLabel_->setText(bound_ ? QStringLiteral("<span style='color:#1565c0'>%1</span>").arg(caseText_.toHtmlEscaped())
+                                   : QStringLiteral("<span style='color:#555'>%1</span>")
+                                         .arg(tr("Not in the case: these values are not saved until you add them to the case.").toHtmlEscaped()));
+        addButton_->setText(bound_ ? tr("Add as New Calculation") : tr("Add to Case"));
+        addButton_->setToolTip(bound_ ? tr("Store these values as another calculation of the case, and edit that one")
+                                      : tr("Store these values as a calculation of the case"));
     }
     if (status_ != nullptr) {
         showStatus();

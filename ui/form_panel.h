@@ -8,11 +8,14 @@
 
 #include <QWidget>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
 class QLabel;
 class QSplitter;
+class QToolButton;
+class QUndoStack;
 
 namespace crashspeed::ui {
 
@@ -27,11 +30,32 @@ class FormPanel : public QWidget {
 
 public:
     explicit FormPanel(const FormSpec& form, QWidget* parent = nullptr);
+    // A panel of a model kept elsewhere (the case document's).
+    explicit FormPanel(FormModel& model, QWidget* parent = nullptr);
     ~FormPanel() override;
 
-    const FormSpec& form() const { return model_.form(); }
-    FormModel& model() { return model_; }
-    const FormModel& model() const { return model_; }
+    const FormSpec& form() const { return model_->form(); }
+    FormModel& model() { return *model_; }
+    const FormModel& model() const { return *model_; }
+
+    // Where the panel's edits go: input edits with the state they replaced,
+    // and resets with all the states before. Without them the panel just
+    // edits its model (and the fields keep their own undo).
+    struct Edits {
+        std::function<void(int input, const InputState& before, InputEdit kind, int session)> input;
+        std::function<void(const std::vector<InputState>& before)> reset;
+        std::function<void(int input, const InputState& after)> basis;  // the basis dialog's result
+    };
+    void setEdits(Edits edits, QUndoStack* stack);
+    // Re-reads input i (-1: all) from the model and re-evaluates.
+    void refreshFromModel(int input = -1);
+    // The line above the sheet saying which calculation of the case the
+    // panel edits (empty: none), with the "Add to Case" button.
+    void setCaseBinding(const QString& text, bool bound);
+    QLabel* caseLabel() const { return caseLabel_; }
+    QToolButton* addToCaseButton() const { return addButton_; }
+    // Opens the basis dialog of an input; true when a basis was chosen.
+    bool editBasis(int input);
 
     InputRow* row(int input) const { return rows_[static_cast<std::size_t>(input)]; }
     InputRow* row(std::string_view inputId) const;
@@ -50,6 +74,7 @@ public:
 signals:
     // After every evaluation; current says whether results are shown.
     void evaluated(bool current);
+    void addToCaseRequested();
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -60,8 +85,17 @@ private:
     void reevaluate();
     void showStatus();
     void retranslate();
+    void init();
+    void recordInput(int input, const InputState& before, InputEdit kind, int session);
 
-    FormModel model_;
+    std::unique_ptr<FormModel> ownModel_;
+    FormModel* model_;
+    Edits edits_;
+    QUndoStack* stack_ = nullptr;
+    QLabel* caseLabel_ = nullptr;
+    QToolButton* addButton_ = nullptr;
+    QString caseText_;
+    bool bound_ = false;
     std::vector<InputRow*> rows_;
     std::vector<std::pair<const char*, QLabel*>> sectionLabels_;
     QLabel* title_ = nullptr;

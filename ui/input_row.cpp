@@ -10,6 +10,7 @@
 #include <QButtonGroup>
 #include <QComboBox>
 #include <QEvent>
+#include <QKeyEvent>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -92,6 +93,12 @@ InputRow::InputRow(FormModel& model, int index, QGridLayout* grid, int row, QWid
     auto* actionsLayout = new QHBoxLayout(actions);
     actionsLayout->setContentsMargins(0, 0, 0, 0);
     actionsLayout->setSpacing(2);
+    // The basis first: it lines up in every row, choices included.
+    basis_ = new QToolButton(parent);
+    basis_->setObjectName(QStringLiteral("basis-") + id);
+    basis_->setAutoRaise(true);
+    connect(basis_, &QToolButton::clicked, this, [this] { emit basisRequested(index_); });
+    actionsLayout->addWidget(basis_);
     if (range_ != nullptr) {
         actionsLayout->addWidget(range_);
     }
@@ -125,6 +132,9 @@ void InputRow::buildNumeric(QWidget* parent) {
         connect(edit, &QLineEdit::textEdited, this, &InputRow::onTextEdited);
         // Enter moves on to the next field, as in a spreadsheet.
         connect(edit, &QLineEdit::returnPressed, edit, [edit] { focusNext(edit); });
+        // Leaving the field ends the typing session (one undo step).
+        connect(edit, &QLineEdit::editingFinished, this, [this] { ++session_; });
+        edit->installEventFilter(this);
     }
     range_ = new QToolButton(parent);
     range_->setObjectName(QStringLiteral("range-") + id);
@@ -189,6 +199,24 @@ bool InputRow::eventFilter(QObject* watched, QEvent* event) {
     if (watched == editor_ && event->type() == QEvent::FontChange && value_ != nullptr) {
         updateWidths();
     }
+    if (redirectUndo_ && watched != editor_ &&
+        (event->type() == QEvent::ShortcutOverride || event->type() == QEvent::KeyPress)) {
+        auto* key = static_cast<QKeyEvent*>(event);
+        const bool undo = key->matches(QKeySequence::Undo);
+        const bool redo = key->matches(QKeySequence::Redo);
+        if (undo || redo) {
+            if (event->type() == QEvent::ShortcutOverride) {
+                event->accept();  // the key press comes here, not to a window shortcut
+                return true;
+            }
+            ++session_;
+            emit undo ? undoRequested() : redoRequested();
+            return true;
+        }
+    }
+    if (event->type() == QEvent::FocusIn && watched != editor_) {
+        ++session_;
+    }
     return QObject::eventFilter(watched, event);
 }
 
@@ -213,13 +241,19 @@ void InputRow::onTextEdited() {
     if (refreshing_) {
         return;  // insert() by refreshFromModel() reports itself as an edit
     }
-    const bool ranged = model_.input(index_).ranged;
-    if (ranged) {
+    const InputState before = model_.input(index_);
+    InputEdit kind = InputEdit::text;
+    if (before.ranged) {
+        kind = sender() == high_ ? InputEdit::high : InputEdit::low;
         model_.setRangeText(index_, low_->text(), high_->text());
     } else {
         model_.setText(index_, value_->text());
     }
     updateState();
+    if (before.basis != model_.input(index_).basis) {
+        retranslate();  // the basis went with the value
+    }
+    emit edited(index_, before, kind, session_);
     emit changed(index_);
 }
 
@@ -227,15 +261,23 @@ void InputRow::onRangeToggled(bool on) {
     if (model_.input(index_).ranged == on) {
         return;
     }
+    const InputState before = model_.input(index_);
     model_.setRanged(index_, on);
     refreshFromModel();
     (on ? low_ : value_)->setFocus();
+    ++session_;
+    emit edited(index_, before, InputEdit::range, session_);
     emit changed(index_);
 }
 
 void InputRow::onChoice(int choice) {
+    const InputState before = model_.input(index_);
+    if (before.choice == choice) {
+        return;
+    }
     model_.setChoice(index_, choice);
     retranslate();
+    emit edited(index_, before, InputEdit::choice, session_);
     emit changed(index_);
 }
 
@@ -332,6 +374,16 @@ void InputRow::updateState() {
     retranslate();
 }
 
+QString InputRow::basisText(const InputState& state) {
+    if (state.basis.valid()) {
+        return annexBasisText(state.basis);
+    }
+    if (state.measured) {
+        return state.basisNote.trimmed().isEmpty() ? tr("measured") : tr("measured: %1").arg(state.basisNote.trimmed());
+    }
+    return state.basisNote.trimmed();
+}
+
 QString InputRow::tooltip() const {
     const InputSpec& spec = model_.spec(index_);
     QString tip = QStringLiteral("<b>%1</b> — %2").arg(symbolText(spec.symbol).toHtmlEscaped(),
@@ -363,10 +415,13 @@ void InputRow::retranslate() {
     const InputSpec& spec = model_.spec(index_);
     const InputState& state = model_.input(index_);
     QString name = coreText(spec.name).toHtmlEscaped();
-    if (state.basis.valid()) {
+    if (const QString basis = basisText(state); !basis.isEmpty()) {
         name += QStringLiteral("<br><small style='color:#1565c0'>%1</small>")
-                    .arg(tr("Basis: %1").arg(annexBasisText(state.basis)).toHtmlEscaped());
+                    .arg(tr("Basis: %1").arg(basis).toHtmlEscaped());
     }
+    basis_->setText(tr("Basis…"));
+    basis_->setToolTip(tr("Record where the value of %1 comes from: a text, a measurement, or the Annex B cell")
+                           .arg(symbolText(spec.symbol)));
     name_->setText(name);
     const QString tip = tooltip();
     symbol_->setToolTip(tip);

@@ -1,6 +1,10 @@
 // One input of a form panel, laid out as a spreadsheet row: symbol, value,
-// unit, description, then the range toggle and the Annex B action.
+// unit, description, then the range toggle, the Annex B action and the
+// basis (取值依据). Each edit is reported with the state it replaced, for the
+// case document's undo stack.
 #pragma once
+
+#include "form_model.h"
 
 #include <QObject>
 #include <QPointer>
@@ -16,8 +20,6 @@ class QWidget;
 
 namespace crashspeed::ui {
 
-class FormModel;
-
 class InputRow : public QObject {
     Q_OBJECT
 
@@ -31,22 +33,34 @@ public:
     // Marks the field valid or invalid, as the model says.
     void updateState();
     void retranslate();
+    // The basis as the row shows it ("measured: tape, 3 readings"); empty for none.
+    static QString basisText(const InputState& state);
 
     QLineEdit* valueEdit() const { return value_; }
     QLineEdit* lowEdit() const { return low_; }
     QLineEdit* highEdit() const { return high_; }
     QToolButton* rangeButton() const { return range_; }
     QToolButton* annexButton() const { return annex_; }
+    QToolButton* basisButton() const { return basis_; }
     QComboBox* choiceCombo() const { return combo_; }
     QButtonGroup* choiceGroup() const { return group_; }
     QWidget* focusWidget() const;
+    // Ctrl+Z / Ctrl+Shift+Z in the fields ask for undoRequested() and
+    // redoRequested() (the document's stack) instead of the field's own undo.
+    void setUndoRedirected(bool on) { redirectUndo_ = on; }
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 signals:
     void changed(int index);
+    // After the model took an edit: the input was `before`. Keystrokes of one
+    // typing session (until the field is left or Enter) share `session`.
+    void edited(int index, const crashspeed::ui::InputState& before, crashspeed::ui::InputEdit kind, int session);
     void annexRequested(int index);
+    void basisRequested(int index);
+    void undoRequested();
+    void redoRequested();
 
 private:
     void buildNumeric(QWidget* parent);
@@ -71,10 +85,13 @@ private:
     QLabel* name_ = nullptr;
     QToolButton* range_ = nullptr;
     QToolButton* annex_ = nullptr;
+    QToolButton* basis_ = nullptr;
     QComboBox* combo_ = nullptr;
     QButtonGroup* group_ = nullptr;
     bool filled_ = false;  // the fields have their first text
     bool refreshing_ = false;
+    bool redirectUndo_ = false;
+    int session_ = 0;
 };
 
 } // namespace crashspeed::ui

@@ -1,6 +1,8 @@
-// The main window: navigator, one panel per entry (built on first use and
-// kept, so that each keeps its values), menus, toolbar, status bar, and the
-// settings (geometry, language, zoom, last entry).
+// The main window: navigator and case view, one panel per entry (built on
+// first use and kept, so that each keeps its values), menus, toolbar, status
+// bar, the settings (geometry, language, zoom, last entry, recent files), and
+// the case document's file commands (new, open, save, export, print) with
+// their questions (unsaved changes, recovery after a crash).
 #pragma once
 
 #include <QMainWindow>
@@ -12,12 +14,15 @@ class QActionGroup;
 class QLabel;
 class QLineEdit;
 class QMenu;
+class QUndoStack;
 class QSplitter;
 class QStackedWidget;
 class QToolBar;
 
 namespace crashspeed::ui {
 
+class CaseDocument;
+class CaseView;
 class FormPanel;
 class Language;
 class Navigator;
@@ -42,6 +47,33 @@ public:
     void restoreSettings();
     void saveSettings() const;
 
+    CaseDocument* document() const { return document_; }
+    CaseView* caseView() const { return caseView_; }
+
+    // File commands without their file dialogs (the menus ask for the name).
+    // Each asks about unsaved changes where it replaces the case; false when
+    // cancelled or failed (an error was shown).
+    bool newCase();
+    bool openCase(const QString& path);
+    bool saveCase();  // to the case's file (asks for a name when it has none)
+    bool saveCaseAs(const QString& path);
+    bool exportPdf(const QString& path);
+    bool exportCsv(const QString& path);
+    void copyCaseResults();
+    // Asks to save unsaved changes: true when the case may be replaced.
+    bool maybeSave();
+
+    // The current panel's values as a new calculation of the case; its index or -1.
+    int addCurrentToCase();
+    // Shows calculation `index` in its panel, which then edits it.
+    bool openCalculation(int index);
+    bool editCaseInfo();  // the case information dialog; true when accepted
+
+    // At start-up: a recovery file left by a crash is offered for restoring;
+    // true when a case was restored.
+    bool offerRecovery();
+    QStringList recentFiles() const;
+
 protected:
     void closeEvent(QCloseEvent* event) override;
     void changeEvent(QEvent* event) override;
@@ -55,10 +87,29 @@ private:
     void savePanelImage();
     void about();
     void editFocused(void (*op)(QLineEdit*));
+    void updateTitle();
+    void updateBinding(const QString& formId);
+    void updateCaseActions();
+    void updateRecentMenu();
+    void addRecentFile(const QString& path);
+    void openDialog();
+    bool saveAsDialog();
+    void exportPdfDialog();
+    void exportCsvDialog();
+    void printCase();
+    void renameCalculation(int index);
+    void removeCalculation(int index);
+    bool caseHasCalculations(const QString& title);
+    QString suggestedName(const QString& suffix) const;
+    void undoRedo(bool undo);
 
     Language& language_;
     Zoom& zoom_;
+    CaseDocument* document_;
     Navigator* navigator_;
+    CaseView* caseView_;
+    QSplitter* leftColumn_;
+    bool followChanges_ = false;  // undo and redo from the menu show the panel they change
     QStackedWidget* stack_;
     QSplitter* splitter_;
     QToolBar* toolbar_ = nullptr;
@@ -67,7 +118,9 @@ private:
     QLabel* stateLabel_;
 
     QMenu* fileMenu_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
     QMenu* editMenu_ = nullptr;
+    QMenu* caseMenu_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QMenu* languageMenu_ = nullptr;
     QMenu* helpMenu_ = nullptr;

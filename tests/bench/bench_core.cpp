@@ -18,7 +18,7 @@ volatile double sink = 0;
 
 // Evaluations per second of a form at its defaults, with sp varied a little
 // so that nothing is constant-folded.
-double evalsPerSecond(const FormSpec& form, double seconds) {
+double evalsPerSecond(const FormSpec& form, double seconds, bool quiet) {
     std::vector<double> values = form.defaults();
     const int sp = form.inputIndex(form.mainInput);
     const double base = values[static_cast<std::size_t>(sp)];
@@ -28,7 +28,7 @@ double evalsPerSecond(const FormSpec& form, double seconds) {
     while (elapsed() < seconds) {
         for (int k = 0; k < 1000; ++k) {
             values[static_cast<std::size_t>(sp)] = base + 1e-6 * (k & 63);
-            const EvalResult r = evaluate(form, values);
+            const EvalResult r = evaluate(form, values, false, quiet);
             sink = sink + r.values[0];
         }
         n += 1000;
@@ -61,8 +61,9 @@ int main() {
     std::printf("  reference (eq. (34) inline, no descriptor): %12.0f /s\n", reference);
     for (const char* id : {"throw-searle", "throw-flight-searle", "throw-reconstruction", "throw-analysis", "throw-flight"}) {
         if (const FormSpec* form = findForm(id)) {
-            const double rate = evalsPerSecond(*form, seconds);
-            std::printf("  %-22s %12.0f /s  (%.1f %% of the reference)\n", id, rate, 100 * rate / reference);
+            const double rate = evalsPerSecond(*form, seconds, false);
+            const double quiet = evalsPerSecond(*form, seconds, true);
+            std::printf("  %-22s %12.0f /s with warnings, %12.0f /s without (batch, bands, Monte Carlo)\n", id, rate, quiet);
         }
     }
     // Bands: one ranged input, one evaluation with its band search.

@@ -6,6 +6,7 @@
 #include "number_format.h"
 #include "sweep_chart.h"
 #include "trajectory_chart.h"
+#include "uncertainty_view.h"
 
 #include <QEvent>
 #include <QLabel>
@@ -55,6 +56,8 @@ QString ChartTabs::kindName(Kind kind) {
         return QStringLiteral("angle-factor");
     case Kind::trajectory:
         return QStringLiteral("trajectory");
+    case Kind::uncertainty:
+        return QStringLiteral("uncertainty");
     case Kind::steps:
         return QStringLiteral("steps");
     }
@@ -72,6 +75,7 @@ ChartTabs::ChartTabs(const FormModel& model, QWidget* parent) : QTabWidget(paren
         kinds.push_back(Kind::grade);
         kinds.push_back(Kind::angle);
     }
+    kinds.push_back(Kind::uncertainty);
     kinds.push_back(Kind::steps);
     for (Kind kind : kinds) {
         auto* page = new QWidget(this);
@@ -121,6 +125,9 @@ void ChartTabs::ensureBuilt(int tab) {
         break;
     case Kind::trajectory:
         p.content = trajectory_ = new TrajectoryChart(p.page);
+        break;
+    case Kind::uncertainty:
+        p.content = uncertainty_ = new UncertaintyView(model_, p.page);
         break;
     case Kind::steps: {
         auto* scroll = new QScrollArea(p.page);
@@ -172,6 +179,9 @@ void ChartTabs::update(int tab) {
         break;
     case Kind::trajectory:
         trajectory_->setTrajectory(ok ? throwTrajectory(model_.form(), model_.nominalValues()) : Trajectory{});
+        break;
+    case Kind::uncertainty:
+        uncertainty_->refresh();
         break;
     case Kind::steps: {
         if (!ok) {
@@ -225,6 +235,9 @@ void ChartTabs::retranslate() {
             break;
         case Kind::trajectory:
             title = tr("Trajectory");
+            break;
+        case Kind::uncertainty:
+            title = tr("Uncertainty");
             break;
         case Kind::steps:
             title = tr("Calculation steps");

@@ -1,6 +1,7 @@
 // The charts of a form panel, as tabs: the result-against-input chart for
 // every form, Fig. 4 and Fig. 5 for the throw forms, the trajectory for the
-// analysis form, and the calculation steps. A chart is built when its tab is
+// analysis form, the uncertainty section (Monte Carlo, tornado), and the
+// calculation steps. A chart is built when its tab is
 // first shown and redrawn only while it is visible.
 #pragma once
 
@@ -17,12 +18,13 @@ namespace crashspeed::ui {
 class FactorChart;
 class SweepChart;
 class TrajectoryChart;
+class UncertaintyView;
 
 class ChartTabs : public QTabWidget {
     Q_OBJECT
 
 public:
-    enum class Kind { sweep, grade, angle, trajectory, steps };
+    enum class Kind { sweep, grade, angle, trajectory, uncertainty, steps };
     explicit ChartTabs(const FormModel& model, QWidget* parent = nullptr);
 
     // The model changed: redraw the visible tab, the others when shown.
@@ -34,6 +36,7 @@ public:
     FactorChart* gradeChart() const { return grade_; }
     FactorChart* angleChart() const { return angle_; }
     TrajectoryChart* trajectoryChart() const { return trajectory_; }
+    UncertaintyView* uncertaintyView() const { return uncertainty_; }
     static QString kindName(Kind kind);  // "sweep", "grade-factor", …
 
 protected:
@@ -57,6 +60,7 @@ private:
     FactorChart* grade_ = nullptr;
     FactorChart* angle_ = nullptr;
     TrajectoryChart* trajectory_ = nullptr;
+    UncertaintyView* uncertainty_ = nullptr;
     QLabel* steps_ = nullptr;
 };
 

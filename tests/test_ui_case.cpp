@@ -1,0 +1,699 @@
+// GUI tests (offscreen) of the case in the application: a case built in the
+// panels, saved and opened again; undo and redo of every kind of edit; the
+// recovery file after a crash; a failed save; the unsaved-changes question;
+// the exports. Through the shared UiTestFixture.
+#include "ui_test_fixture.h"
+
+#include "annex_picker.h"
+#include "basis_dialog.h"
+#include "case_bridge.h"
+#include "case_document.h"
+#include "case_info_dialog.h"
+#include "case_io.h"
+#include "case_view.h"
+#include "form_model.h"
+#include "form_panel.h"
+#include "input_row.h"
+#include "main_window.h"
+#include "number_format.h"
+#include "registry.h"
+
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QClipboard>
+#include <QComboBox>
+#include <QDateEdit>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <memory>
+#include <unistd.h>
+
+using namespace crashspeed;
+using namespace crashspeed::ui;
+
+namespace {
+
+const QString kFrontal = QStringLiteral("gbt-frontal");
+const QString kThrow = QStringLiteral("throw-analysis");
+
+void typeInto(QLineEdit* edit, const QString& text) {
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClick(edit, Qt::Key_Backspace);
+    QTest::keyClicks(edit, text);
+    QTest::keyClick(edit, Qt::Key_Tab);  // leaves the field: the typing is one undo step
+}
+
+void chooseChoice(InputRow* row, int index) {
+    if (QButtonGroup* group = row->choiceGroup()) {
+        QTest::mouseClick(group->button(index), Qt::LeftButton);
+    } else {
+        row->choiceCombo()->setCurrentIndex(index);
+        emit row->choiceCombo()->activated(index);
+    }
+}
+
+QByteArray fileBytes(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// A small PNG for the scene diagram.
+QString writeDiagram(const QString& dir) {
+    QImage image(64, 48, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    const QString path = QDir(dir).filePath(QStringLiteral("现场图.png"));
+    image.save(path, "PNG");
+    return path;
+}
+
+} // namespace
+
+class TestUiCase : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+
+    void titleShowsFileAndModifiedMark();
+    void roundTripThroughTheGui();
+    void undoRedoValueRangeChoiceBasis();
+    void undoRedoCaseEdits();
+    void openingACalculationPutsItBack();
+    void recoveryAfterCrash();
+    void autosaveTimerWritesRecovery();
+    void failedSaveKeepsTheOldFile();
+    void unsavedChangesPromptOnClose();
+    void openAsksAboutUnsavedChanges();
+    void recentFiles();
+    void exports();
+
+private:
+    MainWindow* makeWindow();
+    FormPanel* show(const QString& formId);
+    void pickAnnex(FormPanel* panel, const char* input, int row, int column);
+    void setBasis(FormPanel* panel, const char* input, BasisDialog::Kind kind, const QString& note);
+    void fillCaseInfo(const QString& diagram);
+
+    std::unique_ptr<test::UiTestFixture> fixture_;
+    std::unique_ptr<MainWindow> window_;
+    QTemporaryDir dir_;
+};
+
+void TestUiCase::initTestCase() {
+    fixture_ = std::make_unique<test::UiTestFixture>();
+    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
+}
+
+void TestUiCase::init() {
+    fixture_->language().apply(QStringLiteral("en"));
+    fixture_->clearRecovery();
+    window_.reset(makeWindow());
+}
+
+void TestUiCase::cleanup() {
+    if (window_) {
+        window_->document()->discard();  // no question, no recovery file left
+        window_.reset();
+    }
+    const QStringList unexpected = fixture_->takeUnexpected();
+    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+}
+
+MainWindow* TestUiCase::makeWindow() {
+    auto* window = new MainWindow(fixture_->language(), fixture_->zoom());
+    window->show();
+    [[maybe_unused]] const bool exposed = QTest::qWaitForWindowExposed(window);
+    return window;
+}
+
+FormPanel* TestUiCase::show(const QString& formId) {
+    window_->showEntry(formId);
+    return window_->formPanel(formId);
+}
+
+void TestUiCase::pickAnnex(FormPanel* panel, const char* input, int row, int column) {
+    fixture_->expectDialog([row, column](QDialog* dialog) {
+        auto* picker = qobject_cast<AnnexPicker*>(dialog);
+        QVERIFY(picker);
+        QVERIFY(picker->selectCell(row, column));
+        picker->accept();
+    });
+    QTest::mouseClick(panel->row(input)->annexButton(), Qt::LeftButton);
+    QTRY_VERIFY(fixture_->dialogHandled());
+}
+
+void TestUiCase::setBasis(FormPanel* panel, const char* input, BasisDialog::Kind kind, const QString& note) {
+    fixture_->expectDialog([kind, note](QDialog* dialog) {
+        auto* basis = qobject_cast<BasisDialog*>(dialog);
+        QVERIFY(basis);
+        basis->setKind(kind);
+        basis->setNote(note);
+        basis->accept();
+    });
+    QTest::mouseClick(panel->row(input)->basisButton(), Qt::LeftButton);
+    QTRY_VERIFY(fixture_->dialogHandled());
+}
+
+void TestUiCase::fillCaseInfo(const QString& diagram) {
+    fixture_->expectDialog([diagram](QDialog* dialog) {
+        auto* info = qobject_cast<CaseInfoDialog*>(dialog);
+        QVERIFY(info);
+        auto text = [info](const char* name, const QString& value) {
+            if (auto* edit = info->findChild<QLineEdit*>(QLatin1String(name))) {
+                edit->setText(value);
+            } else {
+                auto* plain = info->findChild<QPlainTextEdit*>(QLatin1String(name));
+                QVERIFY2(plain, name);
+                plain->setPlainText(value);
+            }
+        };
+        text("case-number", QStringLiteral("示例鉴〔2024〕车速 017 号"));
+        text("commissioning-party", QStringLiteral("某市公安局交通警察支队"));
+        text("institution", QStringLiteral("某司法鉴定所"));
+        text("summary", QStringLiteral("两车正面碰撞。"));
+        text("vehicle-data", QStringLiteral("车1：1520 kg"));
+        text("damage", QStringLiteral("车1 前部变形"));
+        text("notes", QStringLiteral("free notes"));
+        info->findChild<QCheckBox*>(QStringLiteral("accepted-given"))->setChecked(true);
+        info->findChild<QDateEdit*>(QStringLiteral("accepted"))->setDate(QDate(2024, 3, 12));
+        QTest::mouseClick(info->findChild<QPushButton*>(QStringLiteral("add-examiner")), Qt::LeftButton);
+        auto* examiners = info->findChild<QTableWidget*>(QStringLiteral("examiners"));
+        examiners->item(0, 0)->setText(QStringLiteral("张三"));
+        examiners->item(0, 1)->setText(QStringLiteral("310000000001"));
+        QString error;
+        QVERIFY2(info->addAttachment(diagram, casefile::Attachment::Role::SceneDiagram, &error), qPrintable(error));
+        info->accept();
+    });
+    QVERIFY(window_->editCaseInfo());
+    QVERIFY(fixture_->dialogHandled());
+}
+
+void TestUiCase::titleShowsFileAndModifiedMark() {
+    QVERIFY(window_->windowTitle().contains(QStringLiteral("Untitled")));
+    QVERIFY(!window_->isWindowModified());
+    // A scratch panel is not the case: no unsaved changes.
+    FormPanel* panel = show(kThrow);
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("60"));
+    QVERIFY(!window_->isWindowModified());
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    QVERIFY(window_->isWindowModified());
+    QVERIFY(window_->windowTitle().contains(QStringLiteral("[*]")));
+    const QString path = QDir(dir_.path()).filePath(QStringLiteral("title.json"));
+    QVERIFY(window_->saveCaseAs(path));
+    QVERIFY(!window_->isWindowModified());
+    QVERIFY2(window_->windowTitle().startsWith(QStringLiteral("CrashSpeed — title.json[*]")), qPrintable(window_->windowTitle()));
+    // The panel now edits the case's calculation: an edit marks the case.
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("61"));
+    QVERIFY(window_->isWindowModified());
+    QCOMPARE(window_->document()->calculation(0).input(QStringLiteral("vc0"))->value, 61.0);
+    // Typed back to the saved value: nothing unsaved.
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("60"));
+    QVERIFY(!window_->isWindowModified());
+    QVERIFY(panel->caseLabel()->text().contains(QStringLiteral("Calculation 1")));
+}
+
+void TestUiCase::roundTripThroughTheGui() {
+    const QString diagram = writeDiagram(dir_.path());
+    // Calculation 1: the frontal collision, with a value, a range from
+    // Annex B, a choice and bases of every kind.
+    FormPanel* frontal = show(kFrontal);
+    typeInto(frontal->row("m1")->valueEdit(), QStringLiteral("1520"));
+    setBasis(frontal, "m1", BasisDialog::Kind::text, QStringLiteral("车辆检验记录"));
+    typeInto(frontal->row("s1")->valueEdit(), QStringLiteral("3,2"));  // decimal comma
+    setBasis(frontal, "s1", BasisDialog::Kind::measured, QStringLiteral("现场图"));
+    pickAnnex(frontal, "phi1", 4, 1);
+    InputRow* m2 = frontal->row("m2");
+    QTest::mouseClick(m2->rangeButton(), Qt::LeftButton);
+    typeInto(m2->lowEdit(), QStringLiteral("1290"));
+    typeInto(m2->highEdit(), QStringLiteral("1330"));
+    chooseChoice(frontal->row("shape"), 0);
+    QVERIFY(frontal->model().evaluation().ok());
+    QTest::mouseClick(frontal->addToCaseButton(), Qt::LeftButton);
+    QCOMPARE(window_->document()->calculationCount(), 1);
+    // Its label through the case view's dialog.
+    fixture_->expectDialog([](QDialog* dialog) {
+        auto* label = dialog->findChild<QLineEdit*>(QStringLiteral("calculation-label"));
+        QVERIFY(label);
+        label->setText(QStringLiteral("车1 与车2 正面碰撞"));
+        dialog->findChild<QPlainTextEdit*>(QStringLiteral("calculation-notes"))->setPlainText(QStringLiteral("note"));
+        dialog->accept();
+    });
+    QTest::mouseClick(window_->caseView()->findChild<QPushButton*>(QStringLiteral("case-rename")), Qt::LeftButton);
+    QTRY_VERIFY(fixture_->dialogHandled());
+    // Calculation 2: the pedestrian throw, μ from Table B.4.
+    FormPanel* throwPanel = show(kThrow);
+    typeInto(throwPanel->row("vc0")->valueEdit(), QStringLiteral("52"));
+    pickAnnex(throwPanel, "mu", 0, 0);
+    QCOMPARE(window_->addCurrentToCase(), 1);
+    fillCaseInfo(diagram);
+
+    const casefile::Case built = window_->document()->caseData();
+    QCOMPARE(built.calculations.size(), std::size_t(2));
+    const casefile::Calculation& c1 = built.calculations[0];
+    QCOMPARE(c1.label, QStringLiteral("车1 与车2 正面碰撞"));
+    QCOMPARE(c1.input(QStringLiteral("m1"))->value, 1520.0);
+    QCOMPARE(c1.input(QStringLiteral("m1"))->basis, casefile::Basis::fromText(QStringLiteral("车辆检验记录")));
+    QCOMPARE(c1.input(QStringLiteral("s1"))->value, 3.2);
+    QCOMPARE(c1.input(QStringLiteral("s1"))->basis, casefile::Basis::measured(QStringLiteral("现场图")));
+    QCOMPARE(c1.input(QStringLiteral("phi1"))->kind, casefile::InputEntry::Kind::Range);
+    QCOMPARE(c1.input(QStringLiteral("phi1"))->basis, casefile::Basis::annex(QStringLiteral("B.1"), 4, 1));
+    QCOMPARE(c1.input(QStringLiteral("m2"))->kind, casefile::InputEntry::Kind::Range);
+    QCOMPARE(c1.input(QStringLiteral("m2"))->min, 1290.0);
+    QCOMPARE(c1.input(QStringLiteral("m2"))->max, 1330.0);
+    QCOMPARE(c1.input(QStringLiteral("shape"))->choice, QStringLiteral("a1"));
+    QCOMPARE(built.metadata.examiners.size(), std::size_t(1));
+    QCOMPARE(built.metadata.accepted, QDate(2024, 3, 12));
+    QCOMPARE(built.attachments.size(), std::size_t(1));
+    QCOMPARE(built.attachments[0].role, casefile::Attachment::Role::SceneDiagram);
+
+    const QString path = QDir(dir_.path()).filePath(QStringLiteral("round-trip.json"));
+    QVERIFY(window_->saveCaseAs(path));
+    QVERIFY(!window_->isWindowModified());
+    window_.reset();
+    QVERIFY(fixture_->recoveryFiles().isEmpty());  // saved: nothing to recover
+
+    // A new window opens it: the same case, and the panels show it.
+    window_.reset(makeWindow());
+    QVERIFY(window_->openCase(path));
+    QVERIFY(window_->document()->caseData() == built ||
+            (window_->document()->caseData().metadata == built.metadata &&
+             window_->document()->caseData().attachments == built.attachments));
+    const casefile::Case& opened = window_->document()->caseData();
+    QCOMPARE(opened.calculations.size(), built.calculations.size());
+    for (std::size_t i = 0; i < opened.calculations.size(); ++i) {
+        QCOMPARE(opened.calculations[i].formId, built.calculations[i].formId);
+        QCOMPARE(opened.calculations[i].label, built.calculations[i].label);
+        QCOMPARE(opened.calculations[i].notes, built.calculations[i].notes);
+        QVERIFY2(opened.calculations[i].inputs == built.calculations[i].inputs, qPrintable(QString::number(i)));
+    }
+    QCOMPARE(window_->currentEntry(), kFrontal);  // opening shows the first calculation
+    FormPanel* reopened = window_->formPanel(kFrontal);
+    QCOMPARE(reopened->row("m1")->valueEdit()->text(), QStringLiteral("1520"));
+    QCOMPARE(reopened->row("s1")->valueEdit()->text(), QStringLiteral("3.2"));
+    QVERIFY(reopened->row("m2")->rangeButton()->isChecked());
+    QCOMPARE(reopened->row("m2")->lowEdit()->text(), QStringLiteral("1290"));
+    QVERIFY(reopened->findChild<QLabel*>(QStringLiteral("name-m1"))->text().contains(QStringLiteral("车辆检验记录")));
+    QVERIFY(reopened->findChild<QLabel*>(QStringLiteral("name-s1"))->text().contains(QStringLiteral("measured")));
+    QVERIFY(reopened->findChild<QLabel*>(QStringLiteral("name-phi1"))->text().contains(QStringLiteral("B.1")));
+    QCOMPARE(reopened->model().input(reopened->form().inputIndex("shape")).choice, 0);
+    QVERIFY(!window_->isWindowModified());
+    QCOMPARE(window_->caseView()->list()->topLevelItemCount(), 2);
+}
+
+void TestUiCase::undoRedoValueRangeChoiceBasis() {
+    FormPanel* panel = show(kFrontal);
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    CaseDocument* doc = window_->document();
+    QAction* undo = window_->action(QStringLiteral("undo"));
+    QAction* redo = window_->action(QStringLiteral("redo"));
+    auto entry = [doc](const char* id) { return *doc->calculation(0).input(QLatin1String(id)); };
+
+    // A value: the keystrokes of one field are one step.
+    QLineEdit* m1 = panel->row("m1")->valueEdit();
+    const int before = doc->undoStack()->index();
+    typeInto(m1, QStringLiteral("1525"));
+    QCOMPARE(doc->undoStack()->index(), before + 1);
+    QCOMPARE(entry("m1").value, 1525.0);
+    undo->trigger();
+    QCOMPARE(m1->text(), QStringLiteral("1500"));
+    QCOMPARE(entry("m1").value, 1500.0);
+    redo->trigger();
+    QCOMPARE(m1->text(), QStringLiteral("1525"));
+    QCOMPARE(entry("m1").value, 1525.0);
+    // Ctrl+Z in the field is the document's undo too.
+    m1->setFocus();
+    QTest::keySequence(m1, QKeySequence::Undo);
+    QCOMPARE(m1->text(), QStringLiteral("1500"));
+    QTest::keySequence(m1, QKeySequence::Redo);
+    QCOMPARE(m1->text(), QStringLiteral("1525"));
+
+    // A range: the toggle, then each end.
+    InputRow* s1 = panel->row("s1");
+    QTest::mouseClick(s1->rangeButton(), Qt::LeftButton);
+    typeInto(s1->lowEdit(), QStringLiteral("2.8"));
+    typeInto(s1->highEdit(), QStringLiteral("3.4"));
+    QCOMPARE(entry("s1").kind, casefile::InputEntry::Kind::Range);
+    QCOMPARE(entry("s1").max, 3.4);
+    undo->trigger();
+    QCOMPARE(s1->highEdit()->text(), QStringLiteral("3"));
+    QCOMPARE(entry("s1").max, 3.0);
+    undo->trigger();
+    QCOMPARE(entry("s1").min, 3.0);
+    undo->trigger();
+    QVERIFY(!s1->rangeButton()->isChecked());
+    QCOMPARE(entry("s1").kind, casefile::InputEntry::Kind::Value);
+    redo->trigger();
+    redo->trigger();
+    redo->trigger();
+    QCOMPARE(entry("s1").kind, casefile::InputEntry::Kind::Range);
+    QCOMPARE(s1->lowEdit()->text(), QStringLiteral("2.8"));
+    QCOMPARE(s1->highEdit()->text(), QStringLiteral("3.4"));
+
+    // A choice.
+    const int shape = panel->form().inputIndex("shape");
+    chooseChoice(panel->row("shape"), 0);
+    QCOMPARE(entry("shape").choice, QStringLiteral("a1"));
+    undo->trigger();
+    QCOMPARE(entry("shape").choice, QStringLiteral("a2"));
+    QCOMPARE(panel->model().input(shape).choice, 1);
+    redo->trigger();
+    QCOMPARE(panel->model().input(shape).choice, 0);
+
+    // Bases: an Annex B pick, then a text basis replacing it.
+    pickAnnex(panel, "phi1", 4, 1);
+    QCOMPARE(entry("phi1").basis.kind, casefile::Basis::Kind::Annex);
+    setBasis(panel, "phi1", BasisDialog::Kind::text, QStringLiteral("现场勘验"));
+    QCOMPARE(entry("phi1").basis, casefile::Basis::fromText(QStringLiteral("现场勘验")));
+    undo->trigger();
+    QCOMPARE(entry("phi1").basis, casefile::Basis::annex(QStringLiteral("B.1"), 4, 1));
+    QVERIFY(panel->findChild<QLabel*>(QStringLiteral("name-phi1"))->text().contains(QStringLiteral("B.1")));
+    undo->trigger();  // the pick itself
+    QCOMPARE(entry("phi1").basis.kind, casefile::Basis::Kind::None);
+    QCOMPARE(entry("phi1").value, 0.7);
+    redo->trigger();
+    redo->trigger();
+    QCOMPARE(entry("phi1").basis.text, QStringLiteral("现场勘验"));
+    setBasis(panel, "m1", BasisDialog::Kind::measured, QString());
+    QCOMPARE(entry("m1").basis, casefile::Basis::measured(QString()));
+    undo->trigger();
+    QCOMPARE(entry("m1").basis.kind, casefile::Basis::Kind::None);
+
+    // Reset of the panel: one step.
+    window_->action(QStringLiteral("reset"))->trigger();
+    QCOMPARE(entry("m1").value, 1500.0);
+    QCOMPARE(entry("s1").kind, casefile::InputEntry::Kind::Value);
+    undo->trigger();
+    QCOMPARE(entry("m1").value, 1525.0);
+    QCOMPARE(entry("s1").kind, casefile::InputEntry::Kind::Range);
+    QCOMPARE(s1->lowEdit()->text(), QStringLiteral("2.8"));
+
+    // Undo all the way: the case as it was when the calculation was added.
+    while (doc->undoStack()->canUndo() && doc->undoStack()->index() > 1) {
+        undo->trigger();
+    }
+    QVERIFY(doc->calculation(0) == casefile::newCalculation(panel->form()));
+}
+
+void TestUiCase::undoRedoCaseEdits() {
+    CaseDocument* doc = window_->document();
+    QAction* undo = window_->action(QStringLiteral("undo"));
+    QAction* redo = window_->action(QStringLiteral("redo"));
+    show(kThrow);
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    show(kFrontal);
+    QCOMPARE(window_->addCurrentToCase(), 1);
+    fillCaseInfo(writeDiagram(dir_.path()));
+    QCOMPARE(doc->caseData().metadata.commissioningParty, QStringLiteral("某市公安局交通警察支队"));
+    QCOMPARE(doc->caseData().attachments.size(), std::size_t(1));
+    undo->trigger();
+    QVERIFY(doc->caseData().metadata == casefile::Metadata{});
+    QVERIFY(doc->caseData().attachments.empty());
+    redo->trigger();
+    QCOMPARE(doc->caseData().metadata.caseNumber, QStringLiteral("示例鉴〔2024〕车速 017 号"));
+    QCOMPARE(doc->caseData().attachments.size(), std::size_t(1));
+    // Remove a calculation: its panel no longer edits the case; undo brings both back.
+    QCOMPARE(doc->panelCalculation(kFrontal), 1);
+    window_->caseView()->selectCalculation(1);
+    QTest::mouseClick(window_->caseView()->findChild<QPushButton*>(QStringLiteral("case-remove")), Qt::LeftButton);
+    QCOMPARE(doc->calculationCount(), 1);
+    QCOMPARE(doc->panelCalculation(kFrontal), -1);
+    QVERIFY(window_->formPanel(kFrontal)->caseLabel()->text().contains(QStringLiteral("Not in the case")));
+    undo->trigger();
+    QCOMPARE(doc->calculationCount(), 2);
+    QCOMPARE(doc->panelCalculation(kFrontal), 1);
+    // Undo the additions: an empty case, not modified.
+    undo->trigger();  // case information
+    undo->trigger();  // add frontal
+    undo->trigger();  // add throw
+    QCOMPARE(doc->calculationCount(), 0);
+    QVERIFY(!doc->isModified());
+    QVERIFY(!window_->isWindowModified());
+}
+
+void TestUiCase::openingACalculationPutsItBack() {
+    CaseDocument* doc = window_->document();
+    FormPanel* panel = show(kThrow);
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("45"));
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    // Another calculation of the same form: the panel edits that one now.
+    QCOMPARE(window_->addCurrentToCase(), 1);
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("55"));
+    QCOMPARE(doc->calculation(0).input(QStringLiteral("vc0"))->value, 45.0);
+    QCOMPARE(doc->calculation(1).input(QStringLiteral("vc0"))->value, 55.0);
+    window_->showEntry(kFrontal);
+    // Opening calculation 1 from the case view puts it in its panel.
+    auto* list = window_->caseView()->list();
+    list->setCurrentItem(list->topLevelItem(0));
+    QTest::mouseClick(window_->caseView()->findChild<QPushButton*>(QStringLiteral("case-open")), Qt::LeftButton);
+    QCOMPARE(window_->currentEntry(), kThrow);
+    QCOMPARE(panel->row("vc0")->valueEdit()->text(), QStringLiteral("45"));
+    QCOMPARE(doc->panelCalculation(kThrow), 0);
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("46"));
+    QCOMPARE(doc->calculation(0).input(QStringLiteral("vc0"))->value, 46.0);
+    QCOMPARE(doc->calculation(1).input(QStringLiteral("vc0"))->value, 55.0);
+    // Undo goes back through the opening: the panel edits calculation 2 again.
+    window_->action(QStringLiteral("undo"))->trigger();
+    window_->action(QStringLiteral("undo"))->trigger();
+    QCOMPARE(doc->panelCalculation(kThrow), 1);
+    QCOMPARE(panel->row("vc0")->valueEdit()->text(), QStringLiteral("55"));
+}
+
+void TestUiCase::recoveryAfterCrash() {
+    CaseDocument* doc = window_->document();
+    FormPanel* panel = show(kThrow);
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("47"));
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    setBasis(panel, "vc0", BasisDialog::Kind::text, QStringLiteral("监控视频"));
+    QVERIFY(doc->autosaveNow());
+    const QString recovery = doc->recoveryFile();
+    QVERIFY(QFile::exists(recovery));
+    QVERIFY(casefile::loadRecovery(recovery).ok());
+    const casefile::Case before = doc->caseData();
+    // The crash: the process ends without closing the window. The running
+    // window's recovery file is not offered while it lives.
+    QVERIFY(CaseDocument::orphanedRecoveryFiles().isEmpty());
+    window_.reset();
+    QCOMPARE(CaseDocument::orphanedRecoveryFiles(), QStringList{recovery});
+
+    // The next start offers it; restore.
+    window_.reset(makeWindow());
+    QVERIFY(!window_->document()->isModified());
+    fixture_->answerMessageBox(QStringLiteral("Restore"));
+    QVERIFY(window_->offerRecovery());
+    QVERIFY(fixture_->dialogHandled());
+    QCOMPARE(fixture_->messageObjectName(), QStringLiteral("offer-recovery"));
+    QVERIFY(fixture_->messageText().contains(QStringLiteral("Calculations: 1")));
+    CaseDocument* restored = window_->document();
+    QCOMPARE(restored->calculationCount(), 1);
+    QVERIFY(restored->calculation(0).inputs == before.calculations[0].inputs);
+    QCOMPARE(restored->calculation(0).input(QStringLiteral("vc0"))->basis.text, QStringLiteral("监控视频"));
+    QVERIFY(restored->isModified());
+    QVERIFY(window_->isWindowModified());
+    QCOMPARE(window_->formPanel(kThrow)->row("vc0")->valueEdit()->text(), QStringLiteral("47"));
+    // The old file went once this window had its own.
+    QVERIFY(!QFile::exists(recovery));
+    QVERIFY(QFile::exists(restored->recoveryFile()));
+    QVERIFY(CaseDocument::orphanedRecoveryFiles().isEmpty());
+
+    // "Not now" keeps a recovery file for later; "Delete it" removes it.
+    window_.reset();  // modified: its recovery file stays
+    window_.reset(makeWindow());
+    fixture_->answerMessageBox(QStringLiteral("Not Now"));
+    QVERIFY(!window_->offerRecovery());
+    QCOMPARE(CaseDocument::orphanedRecoveryFiles().size(), 1);
+    fixture_->answerMessageBox(QStringLiteral("Delete It"));
+    QVERIFY(!window_->offerRecovery());
+    QVERIFY(CaseDocument::orphanedRecoveryFiles().isEmpty());
+    QVERIFY(!window_->offerRecovery());  // nothing left: no question
+}
+
+void TestUiCase::autosaveTimerWritesRecovery() {
+    CaseDocument* doc = window_->document();
+    doc->setAutosaveInterval(50);
+    show(kThrow);
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    QTRY_VERIFY(!doc->recoveryFile().isEmpty() && QFile::exists(doc->recoveryFile()));
+    const QString recovery = doc->recoveryFile();
+    // A clean save removes it.
+    QVERIFY(window_->saveCaseAs(QDir(dir_.path()).filePath(QStringLiteral("autosave.json"))));
+    QVERIFY(!QFile::exists(recovery));
+    FormPanel* panel = window_->formPanel(kThrow);
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("58"));
+    QTRY_VERIFY(!doc->recoveryFile().isEmpty() && QFile::exists(doc->recoveryFile()));
+    const casefile::ReadResult r = casefile::loadRecovery(doc->recoveryFile());
+    QVERIFY(r.ok());
+    QCOMPARE(r.value->calculations[0].input(QStringLiteral("vc0"))->value, 58.0);
+    QVERIFY(r.recovery);
+    QVERIFY(r.recovery->originalPath.endsWith(QStringLiteral("autosave.json")));
+}
+
+void TestUiCase::failedSaveKeepsTheOldFile() {
+    const QString path = QDir(dir_.path()).filePath(QStringLiteral("kept.json"));
+    show(kThrow);
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    QVERIFY(window_->saveCaseAs(path));
+    const QByteArray saved = fileBytes(path);
+    QVERIFY(!saved.isEmpty());
+    typeInto(window_->formPanel(kThrow)->row("vc0")->valueEdit(), QStringLiteral("70"));
+    QVERIFY(window_->isWindowModified());
+
+    // Save As into a folder that cannot be: the path's parent is a file.
+    const QString notAFolder = QDir(dir_.path()).filePath(QStringLiteral("not-a-folder.txt"));
+    {
+        QFile f(notAFolder);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("x");
+    }
+    fixture_->answerMessageBox(QMessageBox::Ok);
+    QVERIFY(!window_->saveCaseAs(notAFolder + QStringLiteral("/case.json")));
+    QVERIFY(fixture_->dialogHandled());
+    QCOMPARE(fixture_->messageObjectName(), QStringLiteral("save-failed"));
+    QVERIFY(fixture_->messageText().contains(QStringLiteral("could not be saved")));
+    QCOMPARE(fileBytes(path), saved);
+    QCOMPARE(fileBytes(notAFolder), QByteArray("x"));
+    QCOMPARE(window_->document()->filePath(), QFileInfo(path).absoluteFilePath());
+    QVERIFY(window_->isWindowModified());
+    // The unsaved edit is in the recovery file meanwhile.
+    QVERIFY(QFile::exists(window_->document()->recoveryFile()));
+
+    // Save over the file in a folder that became read-only (not for root,
+    // who may write anyway).
+    if (::geteuid() != 0) {
+        QVERIFY(QFile::setPermissions(dir_.path(), QFileDevice::ReadOwner | QFileDevice::ExeOwner));
+        fixture_->answerMessageBox(QMessageBox::Ok);
+        QVERIFY(!window_->saveCase());
+        QVERIFY(fixture_->dialogHandled());
+        QFile::setPermissions(dir_.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+        QCOMPARE(fileBytes(path), saved);
+        QVERIFY(window_->isWindowModified());
+    }
+    // And a good save still works afterwards.
+    QVERIFY(window_->saveCase());
+    QVERIFY(!window_->isWindowModified());
+    QCOMPARE(casefile::loadCase(path).value->calculations[0].input(QStringLiteral("vc0"))->value, 70.0);
+}
+
+void TestUiCase::unsavedChangesPromptOnClose() {
+    show(kThrow);
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    // Cancel: the window stays, with its changes.
+    fixture_->answerMessageBox(QMessageBox::Cancel);
+    QVERIFY(!window_->close());
+    QVERIFY(fixture_->dialogHandled());
+    QCOMPARE(fixture_->messageObjectName(), QStringLiteral("unsaved-changes"));
+    QVERIFY(window_->isVisible());
+    QVERIFY(window_->document()->isModified());
+    const QString recovery = window_->document()->recoveryFile();
+    QVERIFY(QFile::exists(recovery));  // written before the question
+    // Save (the case has a file): saved, then closed.
+    const QString path = QDir(dir_.path()).filePath(QStringLiteral("on-close.json"));
+    QVERIFY(window_->saveCaseAs(path));
+    typeInto(window_->formPanel(kThrow)->row("vc0")->valueEdit(), QStringLiteral("65"));
+    fixture_->answerMessageBox(QMessageBox::Save);
+    QVERIFY(window_->close());
+    QCOMPARE(casefile::loadCase(path).value->calculations[0].input(QStringLiteral("vc0"))->value, 65.0);
+    QVERIFY(fixture_->recoveryFiles().isEmpty());
+    // Don't save: closed, and no recovery file is left behind.
+    window_.reset(makeWindow());
+    show(kThrow);
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    window_->document()->autosaveNow();
+    fixture_->answerMessageBox(QMessageBox::Discard);
+    QVERIFY(window_->close());
+    window_.reset();
+    QVERIFY(fixture_->recoveryFiles().isEmpty());
+    // A case without changes closes without a question (the watchdog would
+    // reject one, and the close with it).
+    window_.reset(makeWindow());
+    QVERIFY(window_->close());
+}
+
+void TestUiCase::openAsksAboutUnsavedChanges() {
+    const QString path = QDir(dir_.path()).filePath(QStringLiteral("other.json"));
+    casefile::Case other;
+    other.metadata.caseNumber = QStringLiteral("B-2");
+    other.calculations.push_back(casefile::newCalculation(*findForm(kFrontal.toStdString())));
+    QVERIFY(casefile::saveCase(other, path).ok);
+    show(kThrow);
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    fixture_->answerMessageBox(QMessageBox::Cancel);
+    QVERIFY(!window_->openCase(path));
+    QCOMPARE(window_->document()->calculation(0).formId, kThrow);
+    fixture_->answerMessageBox(QMessageBox::Discard);
+    QVERIFY(window_->openCase(path));
+    QCOMPARE(window_->document()->caseData().metadata.caseNumber, QStringLiteral("B-2"));
+    QVERIFY(!window_->document()->isModified());
+    // A file that does not open: an error, and the open case stays.
+    const QString bad = QDir(dir_.path()).filePath(QStringLiteral("bad.json"));
+    {
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"format\": \"crashspeed-case\", \"version\": 1,");
+    }
+    fixture_->answerMessageBox(QMessageBox::Ok);
+    QVERIFY(!window_->openCase(bad));
+    QCOMPARE(window_->document()->caseData().metadata.caseNumber, QStringLiteral("B-2"));
+    // New: an empty case (no question: nothing unsaved).
+    QVERIFY(window_->newCase());
+    QCOMPARE(window_->document()->calculationCount(), 0);
+    QVERIFY(window_->windowTitle().contains(QStringLiteral("Untitled")));
+}
+
+void TestUiCase::recentFiles() {
+    QSettings().remove(QStringLiteral("files/recent"));
+    show(kThrow);
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    QStringList paths;
+    for (int i = 0; i < 10; ++i) {
+        paths << QDir(dir_.path()).filePath(QStringLiteral("recent-%1.json").arg(i));
+        QVERIFY(window_->saveCaseAs(paths.back()));
+    }
+    const QStringList recent = window_->recentFiles();
+    QCOMPARE(recent.size(), 8);
+    QCOMPARE(recent.front(), QFileInfo(paths.back()).absoluteFilePath());
+    QVERIFY(!recent.contains(QFileInfo(paths.front()).absoluteFilePath()));
+    // The menu opens them.
+    QAction* second = window_->findChild<QAction*>(QStringLiteral("recent-1"));
+    QVERIFY(second);
+    second->trigger();
+    QCOMPARE(window_->document()->filePath(), recent[1]);
+    QCOMPARE(window_->recentFiles().front(), recent[1]);
+}
+
+void TestUiCase::exports() {
+    FormPanel* panel = show(kThrow);
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("50"));
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    fillCaseInfo(writeDiagram(dir_.path()));
+    const QString pdf = QDir(dir_.path()).filePath(QStringLiteral("report.pdf"));
+    QVERIFY(window_->exportPdf(pdf));
+    QVERIFY(fileBytes(pdf).startsWith("%PDF"));
+    const QString csv = QDir(dir_.path()).filePath(QStringLiteral("case.csv"));
+    QVERIFY(window_->exportCsv(csv));
+    const QByteArray csvBytes = fileBytes(csv);
+    QVERIFY(csvBytes.startsWith("\xEF\xBB\xBF"));
+    QVERIFY(csvBytes.contains("throw-analysis"));
+    QVERIFY(csvBytes.contains("vc0"));
+    window_->copyCaseResults();
+    QVERIFY(QApplication::clipboard()->text().contains(QStringLiteral("示例鉴〔2024〕车速 017 号")));
+    // A failed export says so.
+    fixture_->answerMessageBox(QMessageBox::Ok);
+    QVERIFY(!window_->exportCsv(QDir(dir_.path()).filePath(QStringLiteral("no/such/folder/case.csv"))));
+    QVERIFY(fixture_->dialogHandled());
+    QVERIFY(window_->action(QStringLiteral("print")));
+}
+
+QTEST_MAIN(TestUiCase)
+#include "test_ui_case.moc"

@@ -1,0 +1,155 @@
+// The open case as a document, apart from the widgets: the casefile::Case,
+// its file, the undo stack every edit goes through, whether it has unsaved
+// changes, the autosave (recovery) file; and the state of each form's panel
+// with the case calculation the panel edits.
+//
+// Panels and the case: a panel shows one state of its form. It is either a
+// scratch state (not in the case) or bound to one calculation of the case, and
+// then every edit of the panel is also an edit of that calculation. "Add to
+// case" stores the panel's state as a new calculation and binds the panel to
+// it; opening a calculation puts it in its form's panel and binds it. Every
+// change of a panel or of the case is a command on the one undo stack, so
+// that undo and redo always find the panels and the case as they were.
+#pragma once
+
+#include "case_io.h"
+#include "case_model.h"
+#include "form_model.h"
+
+#include <QLockFile>
+#include <QObject>
+#include <QStringList>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+class QTimer;
+class QUndoStack;
+
+namespace crashspeed::ui {
+
+class CaseDocument : public QObject {
+    Q_OBJECT
+
+public:
+    // One form's panel: what it shows, and the calculation it edits (0: none).
+    struct Panel {
+        explicit Panel(const FormSpec& form) : model(form) {}
+        FormModel model;
+        quint64 calculation = 0;
+    };
+    struct PanelState {
+        std::vector<InputState> inputs;
+        quint64 calculation = 0;
+    };
+
+    explicit CaseDocument(QObject* parent = nullptr);
+    ~CaseDocument() override;
+
+    const casefile::Case& caseData() const { return case_; }
+    QString filePath() const { return path_; }
+    QString displayName() const;  // the file's name, or "Untitled"
+    bool isModified() const { return modified_; }
+    QUndoStack* undoStack() const { return stack_; }
+
+    // ---- Files (the window asks about unsaved changes first)
+    void newCase();
+    // On success the case replaces the current one (the undo history is cleared).
+    casefile::ReadResult open(const QString& path);
+    // A case read already (loadCase) replaces the current one, as saved at path.
+    void setCase(casefile::Case c, const QString& path);
+    casefile::SaveResult save() { return saveAs(path_); }
+    // Atomic: on failure the file at path is intact and nothing changes here.
+    casefile::SaveResult saveAs(const QString& path);
+    // Closing without saving: the recovery file goes too.
+    void discard();
+
+    // ---- Calculations
+    int calculationCount() const { return static_cast<int>(case_.calculations.size()); }
+    const casefile::Calculation& calculation(int index) const { return case_.calculations[static_cast<std::size_t>(index)]; }
+    quint64 calculationId(int index) const { return ids_[static_cast<std::size_t>(index)]; }
+    int indexOfCalculation(quint64 id) const;
+    // Stores the panel's current state as a new calculation and binds the
+    // panel to it; returns its index, -1 for an unknown form or a full case.
+    int addToCase(const QString& formId);
+    void removeCalculation(int index);
+    // Puts the calculation back in its form's panel (which then edits it).
+    void openCalculation(int index);
+    void setCalculationText(int index, const QString& label, const QString& notes);
+    void setCaseInfo(const casefile::Metadata& metadata, const std::vector<casefile::Attachment>& attachments);
+
+    // ---- Panels
+    Panel* panel(const QString& formId);  // created when needed; null for an unknown form
+    const Panel* findPanel(const QString& formId) const;
+    // The index of the calculation the form's panel edits, or -1.
+    int panelCalculation(const QString& formId) const;
+    // The panel changed input `input` from `before` (the model has it already).
+    void inputEdited(const QString& formId, int input, const InputState& before, InputEdit kind, int session);
+    // Sets an input to `after` through the undo stack (the basis dialog).
+    void editInput(const QString& formId, int input, const InputState& after, InputEdit kind);
+    // The panel reset all its inputs (the model has the defaults already).
+    void panelReset(const QString& formId, const std::vector<InputState>& before);
+    // Inputs of bound panels that hold invalid text (the case keeps their
+    // last valid value), as "calculation 2, μ".
+    QStringList invalidInputs() const;
+
+    // ---- Recovery (autosave)
+    // Where recovery files go: QStandardPaths::AppDataLocation/recovery, or
+    // the folder set here (tests).
+    static void setRecoveryDirectory(const QString& dir);
+    static QString recoveryDirectory();
+    // Recovery files that no running CrashSpeed owns (left by a crash), newest first.
+    static QStringList orphanedRecoveryFiles();
+    static bool removeRecoveryFile(const QString& file);
+    // Replaces the case with a recovery file's (modified, named after the
+    // file it recovers); the recovery file is removed once this document has
+    // its own. False with error set when it cannot be read.
+    bool restoreRecovery(const QString& file, QString* error);
+    QString recoveryFile() const { return recoveryPath_; }
+    // Autosave after a change: every interval ms while there are unsaved changes.
+    void setAutosaveInterval(int ms);
+    // Writes the recovery file now (when modified; removes it when not).
+    bool autosaveNow();
+
+signals:
+    void modifiedChanged(bool modified);
+    void fileChanged(const QString& path);
+    void caseReplaced();                       // new, open, restore
+    void calculationsChanged();                // added, removed, relabelled, or a panel (un)bound
+    void calculationEdited(int index);         // an input of it changed
+    void caseInfoChanged();
+    // A panel's state was changed by the document (undo, redo, open): the
+    // panel re-reads input `input` (-1: all inputs and its binding).
+    void panelChanged(const QString& formId, int input);
+    void autosaveFailed(const QString& error);
+
+private:
+    friend class InputCommand;
+    friend class DocumentCommand;
+
+    void replaceCase(casefile::Case c, const QString& path, bool modified);
+    void applyInput(const QString& formId, int input, const InputState& state, bool refresh);
+    PanelState panelState(const Panel& panel) const;
+    void applyPanelState(const QString& formId, const PanelState& state);
+    void syncCalculation(const Panel& panel);
+    void changed();
+    bool ensureRecoveryFile();
+    void removeOwnRecovery();
+
+    casefile::Case case_;
+    casefile::Case saved_;
+    std::vector<quint64> ids_;  // parallel to case_.calculations
+    quint64 nextId_ = 1;
+    QString path_;
+    bool modified_ = false;
+    bool forceModified_ = false;  // restored from recovery: unsaved until saved
+    bool discarded_ = false;      // the user chose not to save: no recovery file
+    QUndoStack* stack_;
+    std::map<QString, std::unique_ptr<Panel>> panels_;
+    QTimer* autosave_;
+    QString recoveryPath_;
+    std::unique_ptr<QLockFile> recoveryLock_;
+};
+
+} // namespace crashspeed::ui

@@ -1,0 +1,123 @@
+#include "histogram_chart.h"
+
+#include "core_text.h"
+#include "number_format.h"
+
+#include <QAreaSeries>
+#include <QChart>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crashspeed::ui {
+namespace {
+
+// The percentiles marked on the charts (the median and the 90 % interval).
+constexpr double kMarked[] = {5, 50, 95};
+const QColor kMarkerColor[] = {QColor(0xef, 0x6c, 0x00), QColor(0xc6, 0x28, 0x28), QColor(0xef, 0x6c, 0x00),
+                               QColor(0x2e, 0x7d, 0x32)};
+
+} // namespace
+
+QString outputAxisLabel(const OutputSpec& out) {
+    return out.unit.empty() ? symbolText(out.symbol)
+                            : QStringLiteral("%1 (%2)").arg(symbolText(out.symbol), unitText(out.unit));
+}
+
+QString valueWithUnit(double value, const std::string& unit) {
+    const QString v = formatResult(value, unit);
+    return unit.empty() ? v : QStringLiteral("%1 %2").arg(v, unitText(unit));
+}
+
+QString percentileName(double percent) {
+    //: An ordinal percentile, e.g. "5th" or "97.5th" percentile.
+    return HistogramChart::tr("%1th").arg(QLocale().toString(percent, 'g', 4));
+}
+
+HistogramChart::HistogramChart(QWidget* parent) : ChartCanvas(parent), outline_(new QLineSeries) {
+    setObjectName(QStringLiteral("chart-histogram"));
+    outline_->setPen(QPen(QColor(0x15, 0x65, 0xc0), 1.2));
+    bars_ = new QAreaSeries(outline_);
+    bars_->setPen(QPen(QColor(0x15, 0x65, 0xc0), 1.2));
+    bars_->setBrush(QColor(0x64, 0xb5, 0xf6, 150));
+    chart()->addSeries(bars_);
+    bars_->attachAxis(axisX());
+    bars_->attachAxis(axisY());
+    for (std::size_t k = 0; k < std::size(kMarkerColor); ++k) {
+        markers_.append(addLine(kMarkerColor[k], 2.0, k == 1 ? Qt::SolidLine : (k == 3 ? Qt::DotLine : Qt::DashLine)));
+    }
+    axisX()->setLabelFormat(QStringLiteral("%.4g"));
+    axisY()->setLabelFormat(QStringLiteral("%.3g"));
+    retranslate();
+}
+
+void HistogramChart::setData(const OutputSpec* out, const OutputStatistics* stats, const std::vector<double>& percents) {
+    markerValues_.clear();
+    QList<QPointF> points;
+    double top = 0;
+    if (out != nullptr && stats != nullptr && !stats->histogram.counts.empty() && stats->used > 0) {
+        const auto& h = stats->histogram;
+        const auto bins = static_cast<double>(h.counts.size());
+        const double width = (h.high - h.low) / bins;
+        const double total = static_cast<double>(stats->used);
+        points.append({h.low, 0.0});
+        for (std::size_t b = 0; b < h.counts.size(); ++b) {
+            const double share = 100.0 * static_cast<double>(h.counts[b]) / total;
+            const double x0 = h.low + width * static_cast<double>(b);
+            points.append({x0, share});
+            points.append({x0 + width, share});
+            top = std::max(top, share);
+        }
+        points.append({h.high, 0.0});
+        for (double p : kMarked) {
+            const auto at = std::find(percents.begin(), percents.end(), p);
+            const auto k = static_cast<std::size_t>(at - percents.begin());
+            markerValues_.append(at != percents.end() && k < stats->percentiles.size() ? stats->percentiles[k] : std::numeric_limits<double>::quiet_NaN());
+        }
+        markerValues_.append(stats->mean);
+        double lo = h.low, hi = h.high;
+        if (!(hi > lo)) {
+            const double pad = std::max(std::abs(lo) * 0.01, 1e-6);
+            lo -= pad;
+            hi += pad;
+        }
+        axisX()->setRange(lo, hi);
+        axisX()->applyNiceNumbers();
+        axisY()->setRange(0, std::max(1.0, top * 1.1));
+        axisY()->applyNiceNumbers();
+    }
+    outline_->replace(points);
+    for (int k = 0; k < markers_.size(); ++k) {
+        const double x = k < markerValues_.size() ? markerValues_[k] : std::numeric_limits<double>::quiet_NaN();
+        markers_[k]->replace(std::isfinite(x) ? QList<QPointF>{{x, 0.0}, {x, top * 1.05}} : QList<QPointF>{});
+    }
+    outputName_ = out != nullptr ? outputAxisLabel(*out) : QString();
+    unit_ = out != nullptr ? out->unit : std::string();
+    retranslate();
+}
+
+void HistogramChart::retranslate() {
+    chart()->setTitle(outputName_.isEmpty() ? tr("Histogram (no run yet)") : tr("Histogram of %1").arg(outputName_));
+    axisX()->setTitleText(outputName_);
+    axisY()->setTitleText(tr("share of the samples (%)"));
+    bars_->setName(tr("samples"));
+    for (int k = 0; k < markers_.size(); ++k) {
+        const double x = k < markerValues_.size() ? markerValues_[k] : std::numeric_limits<double>::quiet_NaN();
+        const QString value = std::isfinite(x) ? valueWithUnit(x, unit_) : missingValue();
+        markers_[k]->setName(k < static_cast<int>(std::size(kMarked))
+                                 ? tr("%1 percentile %2").arg(percentileName(kMarked[k]), value)
+                                 : tr("mean %1").arg(value));
+    }
+    const auto legendMarkers = chart()->legend()->markers();
+    for (auto* marker : legendMarkers) {
+        auto* series = qobject_cast<QXYSeries*>(marker->series());
+        marker->setVisible(series == nullptr || series->count() > 0);
+    }
+}
+
+} // namespace crashspeed::ui

@@ -1,0 +1,102 @@
+#include "verification_chart.h"
+
+#include "core_text.h"
+#include "verification.h"
+
+#include <QChart>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crashspeed::ui {
+namespace {
+
+const QColor kTableColor[] = {QColor(0x15, 0x65, 0xc0), QColor(0x2e, 0x7d, 0x32), QColor(0x6a, 0x1b, 0x9a),
+                              QColor(0xef, 0x6c, 0x00), QColor(0xc6, 0x28, 0x28)};
+
+} // namespace
+
+VerificationChart::VerificationChart(QWidget* parent) : ChartCanvas(parent) {
+    setObjectName(QStringLiteral("chart-verification"));
+    equal_ = addLine(QColor(0x33, 0x33, 0x33), 1.5);
+    upper_ = addLine(QColor(0x75, 0x75, 0x75), 1.2, Qt::DashLine);
+    lower_ = addLine(QColor(0x75, 0x75, 0x75), 1.2, Qt::DashLine);
+    const auto& tables = paperTables();
+    for (std::size_t t = 0; t < tables.size(); ++t) {
+        points_.append(addPoints(kTableColor[t % std::size(kTableColor)], 10));
+    }
+    axisX()->setLabelFormat(QStringLiteral("%.0f"));
+    axisY()->setLabelFormat(QStringLiteral("%.0f"));
+    rebuild();
+}
+
+void VerificationChart::rebuild() {
+    for (QLineSeries* s : ranges_) {
+        chart()->removeSeries(s);
+        delete s;
+    }
+    ranges_.clear();
+    double top = 0;
+    const auto& tables = paperTables();
+    for (std::size_t t = 0; t < tables.size() && t < static_cast<std::size_t>(points_.size()); ++t) {
+        QList<QPointF> pts;
+        for (const auto& row : tables[t].rows) {
+            const ComputedRow c = computePaperRow(tables[t], row);
+            if (!c.mean) {
+                continue;
+            }
+            pts.append({row.reference, *c.mean});
+            top = std::max({top, row.reference, *c.mean});
+            // The computed bounds (v_C0 min … max) as a vertical bar.
+            std::vector<double> speeds;
+            for (std::size_t k = 0; k < c.values.size(); ++k) {
+                if (c.values[k] && tables[t].columns[k].output.rfind("vc0", 0) == 0) {
+                    speeds.push_back(*c.values[k]);
+                }
+            }
+            if (speeds.size() > 1) {
+                const auto [lo, hi] = std::minmax_element(speeds.begin(), speeds.end());
+                QLineSeries* bar = addLine(kTableColor[t % std::size(kTableColor)], 2.0);
+                bar->replace({{row.reference, *lo}, {row.reference, *hi}});
+                ranges_.append(bar);
+                top = std::max(top, *hi);
+            }
+        }
+        points_[static_cast<int>(t)]->replace(pts);
+    }
+    const double axisTop = std::ceil(top * 1.05 / 10) * 10;
+    equal_->replace({{0, 0}, {axisTop, axisTop}});
+    upper_->replace({{0, 0}, {axisTop / (1 + kBand), axisTop}});
+    lower_->replace({{0, 0}, {axisTop, axisTop * (1 - kBand)}});
+    axisX()->setRange(0, axisTop);
+    axisY()->setRange(0, axisTop);
+    axisX()->setTickCount(static_cast<int>(axisTop / 10) + 1 > 13 ? 7 : static_cast<int>(axisTop / 10) + 1);
+    axisY()->setTickCount(axisX()->tickCount());
+    retranslate();
+}
+
+void VerificationChart::retranslate() {
+    chart()->setTitle(tr("Computed against measured or simulated impact speed, Batista (2008) Tables 1, 2, 6, 7, 8"));
+    axisX()->setTitleText(tr("measured or simulated impact speed (km/h)"));
+    axisY()->setTitleText(tr("computed v_C0 (km/h): mean of the bounds, bar from min to max"));
+    equal_->setName(tr("computed = reference"));
+    upper_->setName(tr("±15 %"));
+    lower_->setName(QString());
+    const auto& tables = paperTables();
+    for (int t = 0; t < points_.size(); ++t) {
+        QString caption = coreText(tables[static_cast<std::size_t>(t)].caption);
+        points_[t]->setName(caption.section(QStringLiteral(" – "), 0, 0));
+    }
+    const auto markers = chart()->legend()->markers();
+    for (auto* marker : markers) {
+        auto* line = qobject_cast<QLineSeries*>(marker->series());
+        marker->setVisible(!(line != nullptr && (ranges_.contains(line) || line == lower_)));
+    }
+}
+
+} // namespace crashspeed::ui

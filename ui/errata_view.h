@@ -1,0 +1,40 @@
+// The navigator's "Errata" entry (group "Teaching and verification"): every
+// erratum of the two references that CrashSpeed applies, with the printed and
+// the applied formula (core/errata.h), the forms it touches and, where a
+// number shows it, its computation done live by the core (errata_demo.h).
+#pragma once
+
+#include <QWidget>
+
+class QLabel;
+class QListWidget;
+class QTextBrowser;
+
+namespace crashspeed::ui {
+
+class ErrataView : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit ErrataView(QWidget* parent = nullptr);
+
+    QListWidget* list() const { return list_; }
+    QTextBrowser* browser() const { return browser_; }
+    // Scrolls to an erratum ("B1"); false when unknown.
+    bool showErratum(const QString& id);
+    // The HTML of one erratum as the view shows it (empty when unknown).
+    static QString erratumHtml(const QString& id);
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void rebuild();
+
+    QLabel* title_;
+    QLabel* intro_;
+    QListWidget* list_;
+    QTextBrowser* browser_;
+};
+
+} // namespace crashspeed::ui

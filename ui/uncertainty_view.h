@@ -1,0 +1,100 @@
+// The uncertainty section of a form panel (its "Uncertainty" chart tab): the
+// distribution of every input, N, the seed and the correlations; a Monte
+// Carlo run off the GUI thread with a progress bar and Cancel; the chosen
+// output's statistics, histogram and cumulative distribution; and the
+// tornado of each uncertain input's effect on that output.
+#pragma once
+
+#include "uncertainty_model.h"
+
+#include <QWidget>
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTabWidget;
+class QTableWidget;
+
+namespace crashspeed::ui {
+
+class CdfChart;
+class HistogramChart;
+class TornadoChart;
+class UncertaintyInputs;
+class UncertaintyRunner;
+
+class UncertaintyView : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit UncertaintyView(const FormModel& panel, QWidget* parent = nullptr);
+    ~UncertaintyView() override;
+
+    // The panel's values changed: the set-up follows them, the tornado is
+    // redrawn, and a finished run is marked as belonging to the old values.
+    void refresh();
+    // Starts a run with the current set-up; false (with the reason shown)
+    // when the set-up is invalid or a run is going on.
+    bool run();
+    void cancel();
+
+    UncertaintyModel& model() { return model_; }
+    UncertaintyRunner* runner() const { return runner_; }
+    UncertaintyInputs* inputs() const { return inputs_; }
+    QSpinBox* samplesBox() const { return samples_; }
+    QSpinBox* seedBox() const { return seed_; }
+    QPushButton* runButton() const { return run_; }
+    QPushButton* cancelButton() const { return cancel_; }
+    QProgressBar* progressBar() const { return progress_; }
+    QComboBox* outputCombo() const { return output_; }
+    int selectedOutput() const;
+    QLabel* status() const { return status_; }
+    QLabel* summary() const { return summary_; }
+    // Statistics of the selected output: one row per statistic (mean, sd,
+    // each percentile, min, max); column 1 holds the value (Qt::UserRole: the number).
+    QTableWidget* statistics() const { return stats_; }
+    HistogramChart* histogram() const { return histogram_; }
+    CdfChart* cdf() const { return cdf_; }
+    TornadoChart* tornado() const { return tornado_; }
+    QTabWidget* resultTabs() const { return tabs_; }
+
+signals:
+    void runFinished();
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void setupChanged();
+    void finished();
+    void showResult();
+    void updateTornado();
+    void retranslate();
+
+    const FormModel& panel_;
+    UncertaintyModel model_;
+    UncertaintyRunner* runner_;
+    UncertaintyInputs* inputs_;
+    QLabel* samplesLabel_;
+    QSpinBox* samples_;
+    QLabel* seedLabel_;
+    QSpinBox* seed_;
+    QPushButton* run_;
+    QPushButton* cancel_;
+    QProgressBar* progress_;
+    QLabel* outputLabel_;
+    QComboBox* output_;
+    QLabel* status_;
+    QLabel* summary_;
+    QTabWidget* tabs_;
+    HistogramChart* histogram_;
+    CdfChart* cdf_;
+    TornadoChart* tornado_;
+    QTableWidget* stats_;
+    QString runText_;     // what the last run said
+    bool stale_ = false;  // the shown run belongs to other values or another set-up
+};
+
+} // namespace crashspeed::ui
