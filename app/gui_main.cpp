@@ -1,11 +1,13 @@
 // main() of crashspeed, the desktop application.
 #include "app_setup.h"
+#include "git_version.h"
 #include "language.h"
 #include "main_window.h"
 #include "screenshot.h"
 #include "zoom.h"
 
 #include <QApplication>
+#include <QCoreApplication>
 #include <QCommandLineParser>
 #include <QSettings>
 #include <QTimer>
@@ -32,26 +34,56 @@ private:
     bool done_ = false;
 };
 
+
+struct Options {
+    QCommandLineOption lang{QStringLiteral("lang"), QStringLiteral("Interface language for this run: en or zh_CN."),
+                            QStringLiteral("code")};
+    QCommandLineOption shot{QStringLiteral("screenshot-dir"),
+                            QStringLiteral("Render every panel and chart to DIR/<id>.png and exit."), QStringLiteral("DIR")};
+    QCommandLineOption quit{QStringLiteral("quit-when-shown"), QStringLiteral("Exit as soon as the main window has been shown.")};
+
+    void addTo(QCommandLineParser& parser) const {
+        parser.setApplicationDescription(QStringLiteral("CrashSpeed: vehicle speed reconstruction for road traffic accidents"));
+        parser.addHelpOption();
+        parser.addVersionOption();
+        parser.addOptions({lang, shot, quit});
+        parser.addPositionalArgument(QStringLiteral("case"), QStringLiteral("A case file to open."), QStringLiteral("[case.json]"));
+    }
+};
+
+// --help and --version need no display: they are answered before the GUI starts.
+bool asksForInformationOnly(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray arg(argv[i]);
+        if (arg == "-h" || arg == "--help" || arg == "--help-all" || arg == "-v" || arg == "--version") {
+            return true;
+        }
+    }
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
+    const Options options;
+    if (asksForInformationOnly(argc, argv)) {
+        QCoreApplication core(argc, argv);
+        QCoreApplication::setApplicationName(QStringLiteral("crashspeed"));
+        QCoreApplication::setApplicationVersion(QStringLiteral(CRASHSPEED_VERSION " (" CRASHSPEED_GIT_COMMIT ")"));
+        QCommandLineParser parser;
+        options.addTo(parser);
+        parser.process(core);  // prints and exits
+        return 0;
+    }
     QApplication app(argc, argv);
     crashspeed::ui::setupApplication(app);
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("CrashSpeed: vehicle speed reconstruction for road traffic accidents"));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    const QCommandLineOption langOption(QStringLiteral("lang"), QStringLiteral("Interface language for this run: en or zh_CN."),
-                                        QStringLiteral("code"));
-    const QCommandLineOption shotOption(QStringLiteral("screenshot-dir"),
-                                        QStringLiteral("Render every panel and chart to DIR/<id>.png and exit."),
-                                        QStringLiteral("DIR"));
-    const QCommandLineOption quitOption(QStringLiteral("quit-when-shown"),
-                                        QStringLiteral("Exit as soon as the main window has been shown."));
-    parser.addOptions({langOption, shotOption, quitOption});
-    parser.addPositionalArgument(QStringLiteral("case"), QStringLiteral("A case file to open."), QStringLiteral("[case.json]"));
+    options.addTo(parser);
     parser.process(app);
+    const QCommandLineOption& langOption = options.lang;
+    const QCommandLineOption& shotOption = options.shot;
+    const QCommandLineOption& quitOption = options.quit;
 
     const QString lang = parser.value(langOption);
     if (parser.isSet(langOption) && !crashspeed::ui::Language::isKnown(lang)) {
