@@ -25,18 +25,6 @@ std::string utf8(const QString& text) {
     return std::string(bytes.constData(), static_cast<std::size_t>(bytes.size()));
 }
 
-// At most 40 bytes of a user-supplied text, cut at a UTF-8 boundary.
-std::string shown(std::string_view text) {
-    constexpr std::size_t kShown = 40;
-    if (text.size() <= kShown) {
-        return std::string(text);
-    }
-    std::size_t cut = kShown;
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
-        --cut;
-    }
-    return std::string(text.substr(0, cut)) + "…";
-}
 
 std::string joinIds(const std::vector<InputSpec>& inputs) {
     std::string out;
@@ -53,13 +41,13 @@ Message unknownFormMessage(std::string_view id) {
     }
     return makeMessage(code::unknownForm, "",
                        "form = \"%1\" is not a known form: the forms are %2 (see crashspeed-cli list)",
-                       {shown(id), all});
+                       {excerpt(id), all});
 }
 
 Message unknownParameterMessage(const FormSpec& form, std::string_view name) {
-    return makeMessage(code::unknownParameter, shown(name),
+    return makeMessage(code::unknownParameter, excerpt(name),
                        "\"%1\" is not a parameter of %2: its parameters are %3",
-                       {shown(name), form.id, joinIds(form.inputs)});
+                       {excerpt(name), form.id, joinIds(form.inputs)});
 }
 
 bool isRangeText(const InputSpec& input, std::string_view text) {
@@ -73,7 +61,7 @@ ParsedValue parseValue(const InputSpec& input, std::string_view text) {
         out.error = makeMessage(
             code::invalidNumber, input.id,
             "%1 = \"%2\" is a distribution (MEAN~SD or tri:MIN,MODE,MAX), which needs Monte Carlo sampling: add --mc N, or write a number such as 0.6 or a range LO..HI",
-            {input.id, shown(text)});
+            {input.id, excerpt(text)});
         return out;
     }
     return parseInputValue(input, text);
@@ -155,7 +143,7 @@ int runEval(const EvalRequest& request) {
         if (eq == std::string::npos || eq == 0) {
             return evalFailure(formId, makeMessage(kUsageCode, "",
                                                    "\"%1\" is not of the form NAME=VALUE: write for example mu=0.6 or mu=0.55..0.65",
-                                                   {shown(text)}));
+                                                   {excerpt(text)}));
         }
         const std::string name = text.substr(0, eq);
         const std::string_view value = std::string_view(text).substr(eq + 1);
@@ -167,7 +155,7 @@ int runEval(const EvalRequest& request) {
         if (isGiven[i]) {
             return evalFailure(formId, makeMessage(kUsageCode, name,
                                                    "%1 is given twice (%1=%2 and %1=%3): give each parameter at most once",
-                                                   {name, shown(given[i]), shown(value)}));
+                                                   {name, excerpt(given[i]), excerpt(value)}));
         }
         isGiven[i] = true;
         given[i] = std::string(value);
@@ -186,7 +174,7 @@ int runEval(const EvalRequest& request) {
         }
         if (!parsed.value) {
             return evalFailure(formId, makeMessage(code::invalidNumber, name, "%1 = \"%2\" could not be read",
-                                                   {name, shown(value)}));
+                                                   {name, excerpt(value)}));
         }
         values[i] = *parsed.value;
     }

@@ -35,6 +35,18 @@ std::string substitute(const std::string& pattern, const std::vector<std::string
     return out;
 }
 
+std::string excerpt(std::string_view text) {
+    constexpr std::size_t kShown = 40;
+    if (text.size() <= kShown) {
+        return std::string(text);
+    }
+    std::size_t cut = kShown;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
+        --cut;
+    }
+    return std::string(text.substr(0, cut)) + "…";
+}
+
 std::string Message::english() const { return substitute(text, args); }
 
 Message makeMessage(std::string code, std::string parameter, const char* text,

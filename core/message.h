@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace crashspeed {
@@ -39,6 +40,10 @@ std::string formatNumber(double value);
 
 Message makeMessage(std::string code, std::string parameter, const char* text,
                     std::vector<std::string> args = {});
+
+// At most 40 bytes of a user-supplied text for a message, cut at a UTF-8
+// character boundary ("…" marks the cut).
+std::string excerpt(std::string_view text);
 
 // Substitutes %1..%9 in a template (shared by english() and the UI).
 std::string substitute(const std::string& pattern, const std::vector<std::string>& args);

@@ -37,25 +37,12 @@ std::optional<double> parseNumber(std::string_view text) {
 
 namespace {
 
-// At most 40 bytes of the text, cut at a UTF-8 character boundary (a cut
-// inside a character would make the message invalid UTF-8).
-std::string shown(std::string_view text) {
-    constexpr std::size_t kShown = 40;
-    if (text.size() <= kShown) {
-        return std::string(text);
-    }
-    std::size_t cut = kShown;
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
-        --cut;
-    }
-    return std::string(text.substr(0, cut)) + "…";
-}
 
 Message notANumber(const InputSpec& input, std::string_view text) {
     const std::string unit = input.unit.empty() ? std::string() : " (" + input.unit + ")";
     return makeMessage(code::invalidNumber, input.id,
                        CS_TR("%1 = \"%2\" is not a number: write a number such as 0.6 or 1e3%3, or a range LO..HI"),
-                       {input.id, shown(text), unit});
+                       {input.id, excerpt(text), unit});
 }
 
 } // namespace
@@ -71,7 +58,7 @@ ParsedValue parseInputValue(const InputSpec& input, std::string_view text) {
             }
             out.error = makeMessage(code::invalidChoice, input.id,
                                     CS_TR("%1 = \"%2\" is not one of the choices: %3"),
-                                    {input.id, shown(text), allowed});
+                                    {input.id, excerpt(text), allowed});
             return out;
         }
         out.value = InputValue::fixed(index);

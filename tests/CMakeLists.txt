@@ -71,3 +71,9 @@ if(CRASHSPEED_BUILD_GUI)
   crashspeed_add_test(test_ui_case SOURCES test_ui_case.cpp ui_test_fixture.h LIBS crashspeed_ui)
   set_target_properties(test_ui_case PROPERTIES AUTOUIC OFF)
 endif()
+
+if(CRASHSPEED_BUILD_GUI)
+  # Teaching and verification: the uncertainty section, the paper verification and the errata views.
+  crashspeed_add_test(test_ui_teaching SOURCES test_ui_teaching.cpp LIBS crashspeed_ui)
+  set_target_properties(test_ui_teaching PROPERTIES AUTOUIC OFF)
+endif()

@@ -22,8 +22,10 @@
 #include "verification_view.h"
 
 #include <QAreaSeries>
+#include <QCategoryAxis>
 #include <QComboBox>
 #include <QDir>
+#include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
 #include <QListWidget>
@@ -61,6 +63,9 @@ QString shotPath(const QString& name) {
     dir.mkpath(QStringLiteral("teaching-shots"));
     return dir.filePath(QStringLiteral("teaching-shots/") + name);
 }
+
+// Lets the charts' scenes lay out and repaint before a picture is taken.
+void settle() { QTest::qWait(80); }
 
 } // namespace
 
@@ -536,28 +541,36 @@ void TestUiTeaching::pictures() {
         QSignalSpy finished(view->runner(), &UncertaintyRunner::finished);
         QVERIFY(view->run());
         QVERIFY(finished.wait(60000));
+        settle();
         QVERIFY(panel.grab().save(shotPath(QStringLiteral("uncertainty-histogram.png"))));
         view->resultTabs()->setCurrentIndex(1);
+        settle();
         QVERIFY(view->grab().save(shotPath(QStringLiteral("uncertainty-cdf.png"))));
         view->resultTabs()->setCurrentIndex(2);
+        settle();
         QVERIFY(view->grab().save(shotPath(QStringLiteral("uncertainty-tornado.png"))));
         view->resultTabs()->setCurrentIndex(3);
+        settle();
         QVERIFY(view->grab().save(shotPath(QStringLiteral("uncertainty-statistics.png"))));
     }
     {
         VerificationView view;
         view.resize(1300, 950);
         view.show();
+        settle();
         QVERIFY(view.grab().save(shotPath(QStringLiteral("verification.png"))));
         view.tabs()->setCurrentIndex(4);
+        settle();
         QVERIFY(view.grab().save(shotPath(QStringLiteral("verification-table8.png"))));
     }
     {
         ErrataView view;
         view.resize(1200, 900);
         view.show();
+        settle();
         QVERIFY(view.grab().save(shotPath(QStringLiteral("errata.png"))));
         view.showErratum(QStringLiteral("B6"));
+        settle();
         QVERIFY(view.grab().save(shotPath(QStringLiteral("errata-b6.png"))));
     }
 }

@@ -1,5 +1,7 @@
 #include "core_text.h"
 
+#include "case_text.h"
+
 #include <QCoreApplication>
 #include <QLocale>
 
@@ -23,19 +25,7 @@ QString formTitle(const FormSpec& form) {
 }
 
 QString formReference(const FormSpec& form) {
-    QString reference = QString::fromStdString(form.reference);
-    if (!chineseActive()) {
-        return reference;
-    }
-    // The references are fixed data ("GB/T 33195-2016 Table A.1 row 9",
-    // "Batista (2008) Fig. 2, eqs. (3)-(20)"); their few words are translated here.
-    reference.replace(QStringLiteral("Table A.1 row "), QStringLiteral("表 A.1 序号 "));
-    reference.replace(QStringLiteral("Table "), QStringLiteral("表 "));
-    reference.replace(QStringLiteral("Appendix A"), QStringLiteral("附录 A"));
-    reference.replace(QStringLiteral("Fig. "), QStringLiteral("图 "));
-    reference.replace(QStringLiteral("eqs. "), QStringLiteral("式 "));
-    reference.replace(QStringLiteral("eq. "), QStringLiteral("式 "));
-    return reference;
+    return casefile::formReference(form, chineseActive() ? casefile::Language::Chinese : casefile::Language::English);
 }
 
 QString messageText(const Message& message, const FormSpec* form) {

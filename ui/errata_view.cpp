@@ -58,7 +58,8 @@ ErrataView::ErrataView(QWidget* parent)
     split->addWidget(list_);
     split->addWidget(browser_);
     split->setStretchFactor(0, 1);
-    split->setStretchFactor(1, 4);
+    split->setStretchFactor(1, 3);
+    list_->setMinimumWidth(list_->fontMetrics().horizontalAdvance(QStringLiteral("G1  GB/T 33195-2016 Table A.1 row 11")));
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(title_);
     layout->addWidget(intro_);

@@ -1,5 +1,7 @@
 #include "main_window.h"
 
+#include "teaching_entries.h"
+
 #include "about.h"
 #include "annex_panel.h"
 #include "app_setup.h"
@@ -435,6 +437,8 @@ QWidget* MainWindow::panel(const QString& id) {
         if (const AnnexTable* table = findAnnexTable(id.mid(6).toStdString())) {
             created = new AnnexPanel(*table, stack_);
         }
+    } else if (TeachingEntries::contains(id)) {
+        created = TeachingEntries::create(id, stack_);
     } else if (CaseDocument::Panel* slot = document_->panel(id)) {
         // The panel shows the document's state of its form; its edits go
         // through the document's undo stack.

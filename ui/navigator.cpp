@@ -2,6 +2,7 @@
 
 #include "annex_b.h"
 #include "annex_format.h"
+#include "teaching_entries.h"
 #include "core_text.h"
 #include "registry.h"
 
@@ -52,7 +53,8 @@ void Navigator::build() {
     batista_ = new QTreeWidgetItem(this);
     gbt_ = new QTreeWidgetItem(this);
     annex_ = new QTreeWidgetItem(this);
-    for (QTreeWidgetItem* group : {batista_, gbt_, annex_}) {
+    teaching_ = new QTreeWidgetItem(this);
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
         group->setFlags(Qt::ItemIsEnabled);
         QFont bold = group->font(0);
         bold.setBold(true);
@@ -66,7 +68,11 @@ void Navigator::build() {
         auto* item = new QTreeWidgetItem(annex_);
         item->setData(0, kIdRole, annexEntry(table.id));
     }
-    for (QTreeWidgetItem* group : {batista_, gbt_, annex_}) {
+    for (const QString& id : TeachingEntries::all()) {
+        auto* item = new QTreeWidgetItem(teaching_);
+        item->setData(0, kIdRole, id);
+    }
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
         group->setHidden(group->childCount() == 0);
     }
 }
@@ -82,10 +88,16 @@ void Navigator::retranslate() {
     batista_->setText(0, tr("Pedestrian throw (Batista 2008)"));
     gbt_->setText(0, tr("GB/T 33195-2016 Table A.1"));
     annex_->setText(0, tr("GB/T 33195-2016 Annex B"));
-    for (QTreeWidgetItem* group : {batista_, gbt_, annex_}) {
+    teaching_->setText(0, TeachingEntries::groupTitle());
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
         for (int k = 0; k < group->childCount(); ++k) {
             QTreeWidgetItem* item = group->child(k);
             const QString id = item->data(0, kIdRole).toString();
+            if (TeachingEntries::contains(id)) {
+                item->setText(0, TeachingEntries::title(id));
+                item->setToolTip(0, TeachingEntries::title(id));
+                continue;
+            }
             if (isAnnexEntry(id)) {
                 if (const AnnexTable* table = findAnnexTable(id.mid(kAnnexPrefix.size()).toStdString())) {
                     item->setText(0, annexTableTitle(*table));
@@ -109,7 +121,7 @@ void Navigator::retranslate() {
 
 QStringList Navigator::entries() const {
     QStringList out;
-    for (QTreeWidgetItem* group : {batista_, gbt_, annex_}) {
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
         for (int k = 0; k < group->childCount(); ++k) {
             out << group->child(k)->data(0, kIdRole).toString();
         }
@@ -118,7 +130,7 @@ QStringList Navigator::entries() const {
 }
 
 QTreeWidgetItem* Navigator::itemFor(const QString& id) const {
-    for (QTreeWidgetItem* group : {batista_, gbt_, annex_}) {
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
         for (int k = 0; k < group->childCount(); ++k) {
             if (group->child(k)->data(0, kIdRole).toString() == id) {
                 return group->child(k);

@@ -37,6 +37,7 @@ private:
     QTreeWidgetItem* batista_ = nullptr;
     QTreeWidgetItem* gbt_ = nullptr;
     QTreeWidgetItem* annex_ = nullptr;
+    QTreeWidgetItem* teaching_ = nullptr;  // paper verification, errata
 };
 
 // The row number of a Table A.1 form from its reference ("… row 9"), or 0.

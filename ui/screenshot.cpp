@@ -64,7 +64,9 @@ QStringList renderScreenshots(MainWindow& window, const QString& dir, QString* e
     };
     for (const QString& id : window.navigator()->entries()) {
         window.showEntry(id);
-        const QString name = Navigator::isAnnexEntry(id) ? QStringLiteral("annex-") + id.mid(6) : id;
+        // Entry ids such as "annex:B.1" and "teaching:errata" become annex-B.1.png, teaching-errata.png.
+        QString name = id;
+        name.replace(QLatin1Char(':'), QLatin1Char('-'));
         const QString path = out.filePath(name + QStringLiteral(".png"));
         if (!save(&window, path, written)) {
             return fail(path);

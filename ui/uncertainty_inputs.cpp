@@ -52,7 +52,6 @@ UncertaintyInputs::UncertaintyInputs(UncertaintyModel& model, const FormModel& p
     for (int i : model.eligibleInputs()) {
         buildRow(i);
     }
-    grid_->setColumnStretch(0, 2);
     for (int k = 0; k < 3; ++k) {
         grid_->setColumnStretch(2 + k, 1);
     }

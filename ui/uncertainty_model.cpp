@@ -26,6 +26,16 @@ double spread(const InputSpec& spec, double value, double fraction) {
     return s > 0 ? s : (spec.max - spec.min) * fraction / 10;
 }
 
+// A suggested parameter without the binary noise of the arithmetic (0.66,
+// not 0.6599999999999999): 12 significant digits.
+double tidy(double x) {
+    if (x == 0 || !std::isfinite(x)) {
+        return x;
+    }
+    const double scale = std::pow(10.0, 11 - std::floor(std::log10(std::abs(x))));
+    return std::round(x * scale) / scale;
+}
+
 double normalCdf(double x, double mean, double sd) { return 0.5 * std::erfc(-(x - mean) / (sd * std::sqrt(2.0))); }
 
 } // namespace
@@ -83,6 +93,14 @@ void UncertaintyModel::resetAll() {
 }
 
 Distribution UncertaintyModel::suggested(DistributionKind kind, const InputSpec& spec, const InputValue& panel) {
+    Distribution d = suggestedRaw(kind, spec, panel);
+    d.a = tidy(d.a);
+    d.b = tidy(d.b);
+    d.c = tidy(d.c);
+    return d;
+}
+
+Distribution UncertaintyModel::suggestedRaw(DistributionKind kind, const InputSpec& spec, const InputValue& panel) {
     const double v = panel.value;
     const bool ranged = panel.ranged();
     switch (kind) {

@@ -73,6 +73,8 @@ public:
     Built build(const FormModel& panel) const;
 
 private:
+    static Distribution suggestedRaw(DistributionKind kind, const InputSpec& spec, const InputValue& panel);
+
     const FormSpec* form_;
     std::vector<InputUncertainty> inputs_;
 };

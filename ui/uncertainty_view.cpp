@@ -252,6 +252,7 @@ void UncertaintyView::showResult() {
     stats_->setItem(static_cast<int>(rows.size()), 1,
                     new QTableWidgetItem(QStringLiteral("%1 / %2").arg(QLocale().toString(static_cast<qulonglong>(st->used)),
                                                                        QLocale().toString(static_cast<qulonglong>(st->failed)))));
+    stats_->resizeColumnToContents(0);
     auto at = [&](double p) {
         const auto it = std::find(percents.begin(), percents.end(), p);
         const auto k = static_cast<std::size_t>(it - percents.begin());

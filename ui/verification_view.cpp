@@ -84,8 +84,8 @@ VerificationView::VerificationView(QWidget* parent)
     split->setChildrenCollapsible(false);
     split->addWidget(tabs_);
     split->addWidget(chart_);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
+    split->setStretchFactor(0, 2);
+    split->setStretchFactor(1, 3);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(title_);
     layout->addWidget(intro_);
@@ -100,7 +100,8 @@ void VerificationView::rebuild() {
     title_->setText(tr("Paper verification: Batista (2008) Tables 1, 2, 6, 7, 8"));
     intro_->setText(tr("Each row is computed now from its inputs by the same form the panels use, with the corrected "
                        "captions of the errata. Δ = |computed − printed|; up to %1 it is the printed rounding (green), "
-                       "beyond it the print differs (orange, see the note). Err is the paper's (reference − mean)/reference.")
+                       "beyond it the print differs (orange, see the note). Err is the paper's (reference − mean)/reference. "
+                       "The chart shows the mean of each row's computed bounds, with a bar from the lower to the upper bound.")
                         .arg(QLocale().toString(kTolerance)));
     const auto& all = paperTables();
     for (std::size_t t = 0; t < all.size(); ++t) {

@@ -69,21 +69,21 @@ void VerificationChart::rebuild() {
         }
         points_[static_cast<int>(t)]->replace(pts);
     }
-    const double axisTop = std::ceil(top * 1.05 / 10) * 10;
+    const double axisTop = std::ceil(top * 1.02 / 20) * 20;
     equal_->replace({{0, 0}, {axisTop, axisTop}});
     upper_->replace({{0, 0}, {axisTop / (1 + kBand), axisTop}});
     lower_->replace({{0, 0}, {axisTop, axisTop * (1 - kBand)}});
     axisX()->setRange(0, axisTop);
     axisY()->setRange(0, axisTop);
-    axisX()->setTickCount(static_cast<int>(axisTop / 10) + 1 > 13 ? 7 : static_cast<int>(axisTop / 10) + 1);
-    axisY()->setTickCount(axisX()->tickCount());
+    axisX()->setTickCount(static_cast<int>(axisTop / 10) + 1);
+    axisY()->setTickCount(static_cast<int>(axisTop / 20) + 1);
     retranslate();
 }
 
 void VerificationChart::retranslate() {
     chart()->setTitle(tr("Computed against measured or simulated impact speed, Batista (2008) Tables 1, 2, 6, 7, 8"));
     axisX()->setTitleText(tr("measured or simulated impact speed (km/h)"));
-    axisY()->setTitleText(tr("computed v_C0 (km/h): mean of the bounds, bar from min to max"));
+    axisY()->setTitleText(tr("computed v_C0 (km/h)"));
     equal_->setName(tr("computed = reference"));
     upper_->setName(tr("±15 %"));
     lower_->setName(QString());
