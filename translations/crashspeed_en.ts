@@ -2275,18 +2275,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1: a triangular distribution needs min ≤ mode ≤ max and min &lt; max, not %2, %3, %4</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: a normal distribution needs a finite mean and a positive standard deviation, not %2~%3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: the normal distribution %2~%3 lies almost entirely outside the valid range</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>a correlation must name two different inputs</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2404,10 +2392,6 @@
     </message>
     <message>
         <source>coefficient of variation of μ</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the normal distributions together lie almost entirely outside the valid ranges: almost no sample falls inside all of them</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2810,6 +2794,29 @@
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::CdfChart</name>
+    <message>
+        <source>Cumulative distribution (no run yet)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cumulative distribution of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>samples at or below (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cumulative share (from the histogram)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>percentiles (from the samples)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::ChartTabs</name>
     <message>
         <source>Result against input</source>
@@ -2829,6 +2836,292 @@
     </message>
     <message>
         <source>Calculation steps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Uncertainty</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::ErrataDemos</name>
+    <message>
+        <source>as printed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>check</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the paper prints</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (the defaults of “%2”): %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. 2&apos;s data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>s1 with “+” (eq. (10) as printed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>s1 with “−” (as eq. (8) gives)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>s1 in Fig. 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vy in Fig. 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vy = v0 sinθ − g cosα t1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vy in m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_x+ = vx + μ·vy with this vy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_x+ = vx + μ·vy with Fig. 2&apos;s vy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_x+ in Fig. 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sP with g = 9.81 m/s² (the spreadsheets)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sP with g = 9.8 m/s² (§2.1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sP in Fig. 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. 7&apos;s data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tanθ, the root of (39) used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>corrected (38): right side / left side at that θ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>printed (38): right side / left side at that θ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. 8&apos;s data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a%1 of the quartic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>its smallest positive root μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vc0 max, eq. (30) with the quartic&apos;s μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the same in m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. 8&apos;s row labelled a launch speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. 3&apos;s data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>f_μ, eq. (55) as printed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>f_μ, eq. (55) corrected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>f_μ = (μ/v_P0)·∂v_P0/∂μ, central difference of eq. (21)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>f_μ in Fig. 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>c_v</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vc0 min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vc0 max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>c_v in Fig. 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vc0 min in Fig. 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vc0 max in Fig. 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>c_v = √Σ(f_k c_k)²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>with the trailing “/ f” (f = v_P0 in m/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_P0, eq. (23) as transcribed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_P0, eq. (21)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v0 in Fig. 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, every printed value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>largest |computed − printed| with the caption as printed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>largest |computed − printed| with CrashSpeed&apos;s parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, row %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 in Table 8</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 computed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the defaults of “%1”: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1, printed reading √(2gμp)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v1, consistent reading √(2g)·μp</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v2, printed reading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v2, consistent reading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>printed / consistent rider term = 1/√μp</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v, printed reading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v, consistent reading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v, printed reading, computed in cm and converted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v, consistent reading, computed in cm and converted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>g = 9.8 m/s², the standard&apos;s value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>3.6·√g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the constant of row 14</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::ErrataView</name>
+    <message>
+        <source>Printed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Applied:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Applied in: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computed now by CrashSpeed&apos;s core for %1:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Errata of the references</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every correction CrashSpeed applies to Batista (2008) and to GB/T 33195-2016, with the printed and the applied formula. The numbers are computed now, by the same functions the forms use: red is what the printed formula gives, green what CrashSpeed uses, blue an independent check, grey what the paper prints.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2950,6 +3243,38 @@
     </message>
     <message>
         <source>Store these values as a calculation of the case</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::HistogramChart</name>
+    <message>
+        <source>%1th</source>
+        <extracomment>An ordinal percentile, e.g. &quot;5th&quot; or &quot;97.5th&quot; percentile.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Histogram (no run yet)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Histogram of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>share of the samples (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 percentile %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3784,6 +4109,48 @@ Autosaved: %4</source>
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::TeachingEntries</name>
+    <message>
+        <source>Teaching and verification</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paper verification (Batista 2008 Tables 1, 2, 6–8)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Errata of the references</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::TornadoChart</name>
+    <message>
+        <source>Tornado: no uncertain input</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Effect of each uncertain input on %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>input at its %1 … %2 percentile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nominal %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nominal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>input at its %1 percentile</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::TrajectoryChart</name>
     <message>
         <source>Pedestrian throw on the graded road (to scale), Batista (2008) Fig. 1</source>
@@ -3827,6 +4194,289 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>slide</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::UncertaintyInputs</name>
+    <message>
+        <source>value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>low</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>high</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sd</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fixed at the panel&apos;s value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, as typed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, from the panel&apos;s value; type to set it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not a number: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correlation coefficient, strictly between −1 and 1; both inputs must be normal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fixed (panel&apos;s value)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>uniform</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>normal, truncated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>triangular</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distribution of %1 in the Monte Carlo run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back to the panel&apos;s value or range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correlations between normal inputs:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::UncertaintyModel</name>
+    <message>
+        <source>The uncertainty set-up belongs to another form.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correct %1 first: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::UncertaintyView</name>
+    <message>
+        <source>The values or the set-up changed since this run: run again to update it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Running %1 samples…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The run did not start: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled: run again for results.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 samples, seed %2; %3 without a physical solution.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no sample gave a value.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>standard deviation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 percentile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>minimum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>maximum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>samples used / without a value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: mean %2, sd %3; median %4; 90 % interval %5 … %6; 95 % interval %7 … %8 %9</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Samples N:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of Monte Carlo samples (up to %1 here)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The same N, seed and set-up give the same digits on every computer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Histogram</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cumulative</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tornado</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Statistic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::VerificationChart</name>
+    <message>
+        <source>Computed against measured or simulated impact speed, Batista (2008) Tables 1, 2, 6, 7, 8</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured or simulated impact speed (km/h)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>computed v_C0 (km/h)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>computed = reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>±15 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::VerificationView</name>
+    <message>
+        <source>Paper verification: Batista (2008) Tables 1, 2, 6, 7, 8</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each row is computed now from its inputs by the same form the panels use, with the corrected captions of the errata. Δ = |computed − printed|; up to %1 it is the printed rounding (green), beyond it the print differs (orange, see the note). Err is the paper&apos;s (reference − mean)/reference. The chart shows the mean of each row&apos;s computed bounds, with a bar from the lower to the upper bound.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Form: %2. Inputs: %3 (errata %4).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_C0 %1 (km/h)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 printed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 computed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Δ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean (km/h)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Err (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2275,18 +2275,6 @@
         <translation>%1 为选项，不能设为不确定量</translation>
     </message>
     <message>
-        <source>%1: a triangular distribution needs min ≤ mode ≤ max and min &lt; max, not %2, %3, %4</source>
-        <translation>%1：三角分布要求 min ≤ mode ≤ max 且 min &lt; max，而给出的是 %2、%3、%4</translation>
-    </message>
-    <message>
-        <source>%1: a normal distribution needs a finite mean and a positive standard deviation, not %2~%3</source>
-        <translation>%1：正态分布要求均值有限、标准差为正，而给出的是 %2~%3</translation>
-    </message>
-    <message>
-        <source>%1: the normal distribution %2~%3 lies almost entirely outside the valid range</source>
-        <translation>%1：正态分布 %2~%3 几乎完全落在有效范围之外</translation>
-    </message>
-    <message>
         <source>a correlation must name two different inputs</source>
         <translation>相关系数必须指定两个不同的输入</translation>
     </message>
@@ -2405,10 +2393,6 @@
     <message>
         <source>coefficient of variation of μ</source>
         <translation>μ 的变异系数</translation>
-    </message>
-    <message>
-        <source>the normal distributions together lie almost entirely outside the valid ranges: almost no sample falls inside all of them</source>
-        <translation>这些正态分布合起来几乎完全落在有效范围之外：几乎没有样本同时落在全部有效范围内</translation>
     </message>
 </context>
 <context>
@@ -2810,6 +2794,29 @@
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::CdfChart</name>
+    <message>
+        <source>Cumulative distribution (no run yet)</source>
+        <translation>累积分布（尚未运行）</translation>
+    </message>
+    <message>
+        <source>Cumulative distribution of %1</source>
+        <translation>%1 的累积分布</translation>
+    </message>
+    <message>
+        <source>samples at or below (%)</source>
+        <translation>不大于该值的样本占比 (%)</translation>
+    </message>
+    <message>
+        <source>cumulative share (from the histogram)</source>
+        <translation>累积占比（据直方图）</translation>
+    </message>
+    <message>
+        <source>percentiles (from the samples)</source>
+        <translation>百分位数（据样本）</translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::ChartTabs</name>
     <message>
         <source>Result against input</source>
@@ -2830,6 +2837,292 @@
     <message>
         <source>Calculation steps</source>
         <translation>计算步骤</translation>
+    </message>
+    <message>
+        <source>Uncertainty</source>
+        <translation>不确定度</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::ErrataDemos</name>
+    <message>
+        <source>as printed</source>
+        <translation>按原文</translation>
+    </message>
+    <message>
+        <source>CrashSpeed</source>
+        <translation>CrashSpeed</translation>
+    </message>
+    <message>
+        <source>check</source>
+        <translation>校核</translation>
+    </message>
+    <message>
+        <source>the paper prints</source>
+        <translation>文献所载</translation>
+    </message>
+    <message>
+        <source>%1 (the defaults of “%2”): %3</source>
+        <translation>%1（“%2”的默认值）：%3</translation>
+    </message>
+    <message>
+        <source>Fig. 2&apos;s data</source>
+        <translation>图 2 的数据</translation>
+    </message>
+    <message>
+        <source>s1 with “+” (eq. (10) as printed)</source>
+        <translation>s1 取“+”号（按原文式 (10)）</translation>
+    </message>
+    <message>
+        <source>s1 with “−” (as eq. (8) gives)</source>
+        <translation>s1 取“−”号（与式 (8) 一致）</translation>
+    </message>
+    <message>
+        <source>s1 in Fig. 2</source>
+        <translation>图 2 中的 s1</translation>
+    </message>
+    <message>
+        <source>vy in Fig. 2</source>
+        <translation>图 2 中的 vy</translation>
+    </message>
+    <message>
+        <source>vy = v0 sinθ − g cosα t1</source>
+        <translation>vy = v0 sinθ − g cosα t1</translation>
+    </message>
+    <message>
+        <source>vy in m/s</source>
+        <translation>vy，单位 m/s</translation>
+    </message>
+    <message>
+        <source>v_x+ = vx + μ·vy with this vy</source>
+        <translation>v_x+ = vx + μ·vy，取上述 vy</translation>
+    </message>
+    <message>
+        <source>v_x+ = vx + μ·vy with Fig. 2&apos;s vy</source>
+        <translation>v_x+ = vx + μ·vy，取图 2 的 vy</translation>
+    </message>
+    <message>
+        <source>v_x+ in Fig. 2</source>
+        <translation>图 2 中的 v_x+</translation>
+    </message>
+    <message>
+        <source>sP with g = 9.81 m/s² (the spreadsheets)</source>
+        <translation>g = 9.81 m/s² 时的 sP（文献计算表所用）</translation>
+    </message>
+    <message>
+        <source>sP with g = 9.8 m/s² (§2.1)</source>
+        <translation>g = 9.8 m/s² 时的 sP（§2.1）</translation>
+    </message>
+    <message>
+        <source>sP in Fig. 2</source>
+        <translation>图 2 中的 sP</translation>
+    </message>
+    <message>
+        <source>Fig. 7&apos;s data</source>
+        <translation>图 7 的数据</translation>
+    </message>
+    <message>
+        <source>tanθ, the root of (39) used</source>
+        <translation>tanθ，所采用的式 (39) 的根</translation>
+    </message>
+    <message>
+        <source>corrected (38): right side / left side at that θ</source>
+        <translation>修正后的式 (38)：该 θ 下的右边 / 左边</translation>
+    </message>
+    <message>
+        <source>printed (38): right side / left side at that θ</source>
+        <translation>原文式 (38)：该 θ 下的右边 / 左边</translation>
+    </message>
+    <message>
+        <source>Fig. 8&apos;s data</source>
+        <translation>图 8 的数据</translation>
+    </message>
+    <message>
+        <source>a%1 of the quartic</source>
+        <translation>四次方程系数 a%1</translation>
+    </message>
+    <message>
+        <source>its smallest positive root μ</source>
+        <translation>其最小正根 μ</translation>
+    </message>
+    <message>
+        <source>vc0 max, eq. (30) with the quartic&apos;s μ</source>
+        <translation>vc0 最大值，式 (30)，取四次方程的 μ</translation>
+    </message>
+    <message>
+        <source>the same in m/s</source>
+        <translation>同上，单位 m/s</translation>
+    </message>
+    <message>
+        <source>Fig. 8&apos;s row labelled a launch speed</source>
+        <translation>图 8 中标注为抛射速度的行</translation>
+    </message>
+    <message>
+        <source>Fig. 3&apos;s data</source>
+        <translation>图 3 的数据</translation>
+    </message>
+    <message>
+        <source>f_μ, eq. (55) as printed</source>
+        <translation>f_μ，原文式 (55)</translation>
+    </message>
+    <message>
+        <source>f_μ, eq. (55) corrected</source>
+        <translation>f_μ，修正后的式 (55)</translation>
+    </message>
+    <message>
+        <source>f_μ = (μ/v_P0)·∂v_P0/∂μ, central difference of eq. (21)</source>
+        <translation>f_μ = (μ/v_P0)·∂v_P0/∂μ，对式 (21) 作中心差分</translation>
+    </message>
+    <message>
+        <source>f_μ in Fig. 3</source>
+        <translation>图 3 中的 f_μ</translation>
+    </message>
+    <message>
+        <source>c_v</source>
+        <translation>c_v</translation>
+    </message>
+    <message>
+        <source>vc0 min</source>
+        <translation>vc0 最小值</translation>
+    </message>
+    <message>
+        <source>vc0 max</source>
+        <translation>vc0 最大值</translation>
+    </message>
+    <message>
+        <source>c_v in Fig. 3</source>
+        <translation>图 3 中的 c_v</translation>
+    </message>
+    <message>
+        <source>vc0 min in Fig. 3</source>
+        <translation>图 3 中的 vc0 最小值</translation>
+    </message>
+    <message>
+        <source>vc0 max in Fig. 3</source>
+        <translation>图 3 中的 vc0 最大值</translation>
+    </message>
+    <message>
+        <source>c_v = √Σ(f_k c_k)²</source>
+        <translation>c_v = √Σ(f_k c_k)²</translation>
+    </message>
+    <message>
+        <source>with the trailing “/ f” (f = v_P0 in m/s)</source>
+        <translation>带末尾的“/ f”（f = v_P0，单位 m/s）</translation>
+    </message>
+    <message>
+        <source>v_P0, eq. (23) as transcribed</source>
+        <translation>v_P0，式 (23)（据转录本）</translation>
+    </message>
+    <message>
+        <source>v_P0, eq. (21)</source>
+        <translation>v_P0，式 (21)</translation>
+    </message>
+    <message>
+        <source>v0 in Fig. 3</source>
+        <translation>图 3 中的 v0</translation>
+    </message>
+    <message>
+        <source>%1, every printed value</source>
+        <translation>%1，所载全部数值</translation>
+    </message>
+    <message>
+        <source>largest |computed − printed| with the caption as printed</source>
+        <translation>最大 |计算值 − 原文值|，按原文标题的参数</translation>
+    </message>
+    <message>
+        <source>largest |computed − printed| with CrashSpeed&apos;s parameters</source>
+        <translation>最大 |计算值 − 原文值|，按 CrashSpeed 的参数</translation>
+    </message>
+    <message>
+        <source>%1, row %2</source>
+        <translation>%1，第 %2 行</translation>
+    </message>
+    <message>
+        <source>%1 in Table 8</source>
+        <translation>表 8 中的 %1</translation>
+    </message>
+    <message>
+        <source>%1 computed</source>
+        <translation>%1 计算值</translation>
+    </message>
+    <message>
+        <source>the defaults of “%1”: %2</source>
+        <translation>“%1”的默认值：%2</translation>
+    </message>
+    <message>
+        <source>v1, printed reading √(2gμp)</source>
+        <translation>v1，原文读法 √(2gμp)</translation>
+    </message>
+    <message>
+        <source>v1, consistent reading √(2g)·μp</source>
+        <translation>v1，一致读法 √(2g)·μp</translation>
+    </message>
+    <message>
+        <source>v2, printed reading</source>
+        <translation>v2，原文读法</translation>
+    </message>
+    <message>
+        <source>v2, consistent reading</source>
+        <translation>v2，一致读法</translation>
+    </message>
+    <message>
+        <source>printed / consistent rider term = 1/√μp</source>
+        <translation>骑车人项之比 原文读法 / 一致读法 = 1/√μp</translation>
+    </message>
+    <message>
+        <source>v, printed reading</source>
+        <translation>v，原文读法</translation>
+    </message>
+    <message>
+        <source>v, consistent reading</source>
+        <translation>v，一致读法</translation>
+    </message>
+    <message>
+        <source>v, printed reading, computed in cm and converted</source>
+        <translation>v，原文读法，以 cm 计算后换算</translation>
+    </message>
+    <message>
+        <source>v, consistent reading, computed in cm and converted</source>
+        <translation>v，一致读法，以 cm 计算后换算</translation>
+    </message>
+    <message>
+        <source>g = 9.8 m/s², the standard&apos;s value</source>
+        <translation>g = 9.8 m/s²（标准取值）</translation>
+    </message>
+    <message>
+        <source>3.6·√g</source>
+        <translation>3.6·√g</translation>
+    </message>
+    <message>
+        <source>the constant of row 14</source>
+        <translation>序号 14 的常数</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::ErrataView</name>
+    <message>
+        <source>Printed:</source>
+        <translation>原文：</translation>
+    </message>
+    <message>
+        <source>Applied:</source>
+        <translation>采用：</translation>
+    </message>
+    <message>
+        <source>Applied in: %1</source>
+        <translation>应用于：%1</translation>
+    </message>
+    <message>
+        <source>Computed now by CrashSpeed&apos;s core for %1:</source>
+        <translation>CrashSpeed 计算核心即时计算，依据%1：</translation>
+    </message>
+    <message>
+        <source>Errata of the references</source>
+        <translation>参考文献勘误</translation>
+    </message>
+    <message>
+        <source>Every correction CrashSpeed applies to Batista (2008) and to GB/T 33195-2016, with the printed and the applied formula. The numbers are computed now, by the same functions the forms use: red is what the printed formula gives, green what CrashSpeed uses, blue an independent check, grey what the paper prints.</source>
+        <translation>CrashSpeed 对 Batista (2008) 和 GB/T 33195-2016 所作的全部修正，列出原文公式与采用的公式。数值均由各计算形态所用的同一函数即时计算：红色为原文公式所得，绿色为 CrashSpeed 采用的值，蓝色为独立校核，灰色为文献所载的值。</translation>
     </message>
 </context>
 <context>
@@ -2951,6 +3244,38 @@
     <message>
         <source>Store these values as a calculation of the case</source>
         <translation>将这些取值保存为案件的一项计算</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::HistogramChart</name>
+    <message>
+        <source>%1th</source>
+        <extracomment>An ordinal percentile, e.g. &quot;5th&quot; or &quot;97.5th&quot; percentile.</extracomment>
+        <translation>第 %1</translation>
+    </message>
+    <message>
+        <source>Histogram (no run yet)</source>
+        <translation>直方图（尚未运行）</translation>
+    </message>
+    <message>
+        <source>Histogram of %1</source>
+        <translation>%1 的直方图</translation>
+    </message>
+    <message>
+        <source>share of the samples (%)</source>
+        <translation>样本占比 (%)</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>样本</translation>
+    </message>
+    <message>
+        <source>%1 percentile %2</source>
+        <translation>%1 百分位数 %2</translation>
+    </message>
+    <message>
+        <source>mean %1</source>
+        <translation>均值 %1</translation>
     </message>
 </context>
 <context>
@@ -3795,6 +4120,48 @@ Autosaved: %4</source>
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::TeachingEntries</name>
+    <message>
+        <source>Teaching and verification</source>
+        <translation>教学与验证</translation>
+    </message>
+    <message>
+        <source>Paper verification (Batista 2008 Tables 1, 2, 6–8)</source>
+        <translation>文献验证（Batista 2008 表 1、2、6–8）</translation>
+    </message>
+    <message>
+        <source>Errata of the references</source>
+        <translation>参考文献勘误</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::TornadoChart</name>
+    <message>
+        <source>Tornado: no uncertain input</source>
+        <translation>龙卷风图：无不确定输入</translation>
+    </message>
+    <message>
+        <source>Effect of each uncertain input on %1</source>
+        <translation>各不确定输入对 %1 的影响</translation>
+    </message>
+    <message>
+        <source>input at its %1 … %2 percentile</source>
+        <translation>输入取%1 … %2 百分位数</translation>
+    </message>
+    <message>
+        <source>nominal %1</source>
+        <translation>名义值 %1</translation>
+    </message>
+    <message>
+        <source>nominal</source>
+        <translation>名义值</translation>
+    </message>
+    <message>
+        <source>input at its %1 percentile</source>
+        <translation>输入取%1 百分位数</translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::TrajectoryChart</name>
     <message>
         <source>Pedestrian throw on the graded road (to scale), Batista (2008) Fig. 1</source>
@@ -3839,6 +4206,289 @@ Autosaved: %4</source>
     <message>
         <source>slide</source>
         <translation>滑移</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::UncertaintyInputs</name>
+    <message>
+        <source>value</source>
+        <translation>取值</translation>
+    </message>
+    <message>
+        <source>low</source>
+        <translation>下限</translation>
+    </message>
+    <message>
+        <source>high</source>
+        <translation>上限</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>均值</translation>
+    </message>
+    <message>
+        <source>sd</source>
+        <translation>标准差</translation>
+    </message>
+    <message>
+        <source>min</source>
+        <translation>最小值</translation>
+    </message>
+    <message>
+        <source>mode</source>
+        <translation>众数</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation>最大值</translation>
+    </message>
+    <message>
+        <source>Fixed at the panel&apos;s value</source>
+        <translation>固定为面板中的取值</translation>
+    </message>
+    <message>
+        <source>%1, as typed</source>
+        <translation>%1，按输入值</translation>
+    </message>
+    <message>
+        <source>%1, from the panel&apos;s value; type to set it</source>
+        <translation>%1，取自面板中的取值；输入数值可另行设定</translation>
+    </message>
+    <message>
+        <source>Not a number: %1</source>
+        <translation>不是数值：%1</translation>
+    </message>
+    <message>
+        <source>Correlation coefficient, strictly between −1 and 1; both inputs must be normal</source>
+        <translation>相关系数，须严格介于 −1 与 1 之间；两个输入均须为正态分布</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>fixed (panel&apos;s value)</source>
+        <translation>固定（面板取值）</translation>
+    </message>
+    <message>
+        <source>uniform</source>
+        <translation>均匀分布</translation>
+    </message>
+    <message>
+        <source>normal, truncated</source>
+        <translation>截断正态分布</translation>
+    </message>
+    <message>
+        <source>triangular</source>
+        <translation>三角分布</translation>
+    </message>
+    <message>
+        <source>Distribution of %1 in the Monte Carlo run</source>
+        <translation>蒙特卡罗模拟中 %1 的分布</translation>
+    </message>
+    <message>
+        <source>Back to the panel&apos;s value or range</source>
+        <translation>恢复为面板中的取值或范围</translation>
+    </message>
+    <message>
+        <source>Correlations between normal inputs:</source>
+        <translation>正态分布输入之间的相关系数：</translation>
+    </message>
+    <message>
+        <source>Add correlation</source>
+        <translation>添加相关系数</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::UncertaintyModel</name>
+    <message>
+        <source>The uncertainty set-up belongs to another form.</source>
+        <translation>该不确定度设置属于另一计算形态。</translation>
+    </message>
+    <message>
+        <source>Correct %1 first: %2</source>
+        <translation>请先更正 %1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::UncertaintyView</name>
+    <message>
+        <source>The values or the set-up changed since this run: run again to update it.</source>
+        <translation>自本次运行以来取值或设置已更改：请重新运行以更新结果。</translation>
+    </message>
+    <message>
+        <source>Running %1 samples…</source>
+        <translation>正在运行 %1 个样本…</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>正在取消…</translation>
+    </message>
+    <message>
+        <source>The run did not start: %1</source>
+        <translation>未能开始运行：%1</translation>
+    </message>
+    <message>
+        <source>Cancelled: run again for results.</source>
+        <translation>已取消：请重新运行以获得结果。</translation>
+    </message>
+    <message>
+        <source>%1 samples, seed %2; %3 without a physical solution.</source>
+        <translation>样本数 %1，随机种子 %2；其中 %3 个无物理解。</translation>
+    </message>
+    <message>
+        <source>%1: no sample gave a value.</source>
+        <translation>%1：没有样本得出数值。</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>均值</translation>
+    </message>
+    <message>
+        <source>standard deviation</source>
+        <translation>标准差</translation>
+    </message>
+    <message>
+        <source>%1 percentile</source>
+        <translation>%1 百分位数</translation>
+    </message>
+    <message>
+        <source>minimum</source>
+        <translation>最小值</translation>
+    </message>
+    <message>
+        <source>maximum</source>
+        <translation>最大值</translation>
+    </message>
+    <message>
+        <source>samples used / without a value</source>
+        <translation>有效样本数 / 无值样本数</translation>
+    </message>
+    <message>
+        <source>%1: mean %2, sd %3; median %4; 90 % interval %5 … %6; 95 % interval %7 … %8 %9</source>
+        <translation>%1：均值 %2，标准差 %3；中位数 %4；90 % 区间 %5 … %6；95 % 区间 %7 … %8 %9</translation>
+    </message>
+    <message>
+        <source>Samples N:</source>
+        <translation>样本数 N：</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>随机种子：</translation>
+    </message>
+    <message>
+        <source>Number of Monte Carlo samples (up to %1 here)</source>
+        <translation>蒙特卡罗样本数（此处最多 %1）</translation>
+    </message>
+    <message>
+        <source>The same N, seed and set-up give the same digits on every computer</source>
+        <translation>相同的 N、随机种子和设置在任何计算机上都得出相同的数字</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>运行(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Output:</source>
+        <translation>结果：</translation>
+    </message>
+    <message>
+        <source>Histogram</source>
+        <translation>直方图</translation>
+    </message>
+    <message>
+        <source>Cumulative</source>
+        <translation>累积分布</translation>
+    </message>
+    <message>
+        <source>Tornado</source>
+        <translation>龙卷风图（敏感性）</translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation>统计量</translation>
+    </message>
+    <message>
+        <source>Statistic</source>
+        <translation>统计量</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>数值</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::VerificationChart</name>
+    <message>
+        <source>Computed against measured or simulated impact speed, Batista (2008) Tables 1, 2, 6, 7, 8</source>
+        <translation>计算值与实测或仿真碰撞速度对比，Batista (2008) 表 1、2、6、7、8</translation>
+    </message>
+    <message>
+        <source>measured or simulated impact speed (km/h)</source>
+        <translation>实测或仿真碰撞速度 (km/h)</translation>
+    </message>
+    <message>
+        <source>computed v_C0 (km/h)</source>
+        <translation>v_C0 计算值 (km/h)</translation>
+    </message>
+    <message>
+        <source>computed = reference</source>
+        <translation>计算值 = 参考值</translation>
+    </message>
+    <message>
+        <source>±15 %</source>
+        <translation>±15 %</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::VerificationView</name>
+    <message>
+        <source>Paper verification: Batista (2008) Tables 1, 2, 6, 7, 8</source>
+        <translation>文献验证：Batista (2008) 表 1、2、6、7、8</translation>
+    </message>
+    <message>
+        <source>Each row is computed now from its inputs by the same form the panels use, with the corrected captions of the errata. Δ = |computed − printed|; up to %1 it is the printed rounding (green), beyond it the print differs (orange, see the note). Err is the paper&apos;s (reference − mean)/reference. The chart shows the mean of each row&apos;s computed bounds, with a bar from the lower to the upper bound.</source>
+        <translation>每一行均由其输入、以各面板所用的同一计算形态即时计算，并采用按勘误修正的表标题参数。Δ = |计算值 − 原文值|；Δ 不超过 %1 时为原文的舍入误差（绿色），超过时为原文数值有出入（橙色，见备注）。Err 为该文献的 (参考值 − 均值)/参考值。图中显示每行计算所得上下限的均值，并以误差棒标出从下限到上限的范围。</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Form: %2. Inputs: %3 (errata %4).</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;计算形态：%2。输入：%3（勘误 %4）。</translation>
+    </message>
+    <message>
+        <source>Row</source>
+        <translation>行</translation>
+    </message>
+    <message>
+        <source>v_C0 %1 (km/h)</source>
+        <translation>v_C0 %1 (km/h)</translation>
+    </message>
+    <message>
+        <source>%1 printed</source>
+        <translation>%1 原文值</translation>
+    </message>
+    <message>
+        <source>%1 computed</source>
+        <translation>%1 计算值</translation>
+    </message>
+    <message>
+        <source>Δ</source>
+        <translation>Δ</translation>
+    </message>
+    <message>
+        <source>mean (km/h)</source>
+        <translation>均值 (km/h)</translation>
+    </message>
+    <message>
+        <source>Err (%)</source>
+        <translation>Err (%)</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>备注</translation>
     </message>
 </context>
 </TS>
