@@ -43,6 +43,7 @@ HistogramChart::HistogramChart(QWidget* parent) : ChartCanvas(parent), outline_(
     setObjectName(QStringLiteral("chart-histogram"));
     outline_->setPen(QPen(QColor(0x15, 0x65, 0xc0), 1.2));
     bars_ = new QAreaSeries(outline_);
+    outline_->setParent(bars_);  // a QAreaSeries does not own its boundary series
     bars_->setPen(QPen(QColor(0x15, 0x65, 0xc0), 1.2));
     bars_->setBrush(QColor(0x64, 0xb5, 0xf6, 150));
     chart()->addSeries(bars_);
