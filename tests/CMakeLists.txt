@@ -77,3 +77,11 @@ if(CRASHSPEED_BUILD_GUI)
   crashspeed_add_test(test_ui_teaching SOURCES test_ui_teaching.cpp LIBS crashspeed_ui)
   set_target_properties(test_ui_teaching PROPERTIES AUTOUIC OFF)
 endif()
+
+if(CRASHSPEED_BUILD_GUI)
+  # One table of hostile inputs through the CLI and the GUI panel.
+  crashspeed_add_test(test_bad_input SOURCES test_bad_input.cpp ui_test_fixture.h LIBS crashspeed_ui)
+  set_target_properties(test_bad_input PROPERTIES AUTOUIC OFF)
+  add_dependencies(test_bad_input crashspeed-cli)
+  target_compile_definitions(test_bad_input PRIVATE CRASHSPEED_CLI="$<TARGET_FILE:crashspeed-cli>")
+endif()
