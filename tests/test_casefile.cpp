@@ -97,6 +97,20 @@ Case fullCase() {
     return c;
 }
 
+// A throw-reconstruction set-up with every kind of distribution and a correlation.
+Uncertainty fullUncertainty() {
+    Uncertainty u;
+    u.samples = 5000;
+    u.seed = 42;
+    u.percentiles = {5, 50, 95};
+    u.inputs = {{QStringLiteral("h"), Distribution::Kind::Uniform, 0.9, 1.1, 0},  // in the form's order
+                {QStringLiteral("theta"), Distribution::Kind::Triangular, 10, 16, 25},
+                {QStringLiteral("mu"), Distribution::Kind::Normal, 0.6, 0.05, 0},
+                {QStringLiteral("sp"), Distribution::Kind::Normal, 16.000000000000004, 0.5, 0}};
+    u.correlations = {{QStringLiteral("sp"), QStringLiteral("mu"), -0.3}};
+    return u;
+}
+
 QJsonObject fileObject(const Case& c) {
     return QJsonDocument::fromJson(serializeCase(c, fixedWriter())).object();
 }
@@ -127,6 +141,10 @@ private slots:
     void examples_data();
     void examples();
     void csvAndSummary();
+    void uncertaintyRoundTrip();
+    void uncertaintyRefused_data();
+    void uncertaintyRefused();
+    void uncertaintyRun();
 };
 
 void TestCaseFile::jsonNumbers_data() {
@@ -511,7 +529,7 @@ void TestCaseFile::hostileSizes() {
 
 void TestCaseFile::newerVersionRefused() {
     QJsonObject o = fileObject(fullCase());
-    o[QStringLiteral("version")] = 2;
+    o[QStringLiteral("version")] = 3;
     o[QStringLiteral("something_new")] = QJsonObject();
     QJsonObject w = o[QStringLiteral("written_by")].toObject();
     w[QStringLiteral("version")] = QStringLiteral("3.0.0");
@@ -519,8 +537,8 @@ void TestCaseFile::newerVersionRefused() {
     const ReadResult r = readCase(bytesOf(o));
     QVERIFY(!r.ok());
     QCOMPARE(r.error.pointer, QStringLiteral("/version"));
-    QVERIFY2(r.error.text().contains(QStringLiteral("format version 2 (written by CrashSpeed 3.0.0)")) &&
-                 r.error.text().contains(QStringLiteral("reads format version 1")) &&
+    QVERIFY2(r.error.text().contains(QStringLiteral("format version 3 (written by CrashSpeed 3.0.0)")) &&
+                 r.error.text().contains(QStringLiteral("reads format version 2")) &&
                  r.error.text().contains(QStringLiteral("newer CrashSpeed")),
              qPrintable(r.error.text()));
     o[QStringLiteral("version")] = 0;
@@ -673,6 +691,153 @@ void TestCaseFile::csvAndSummary() {
     QVERIFY(zh.contains(QStringLiteral("轿车与轿车正面碰撞")));
     QVERIFY(zh.contains(QStringLiteral("表 A.1 序号 1")));
     QVERIFY(zh.contains(QStringLiteral("GB/T 33195-2016 表 B.1（汽车滑动附着系数参考值）")));
+}
+
+
+void TestCaseFile::uncertaintyRoundTrip() {
+    Case c = fullCase();
+    const QByteArray v1 = serializeCase(c, fixedWriter());
+    QCOMPARE(QJsonDocument::fromJson(v1).object().value(QStringLiteral("version")).toInt(), 1);
+    const QString hashWithout = canonicalSha256(c);
+    c.calculations[1].uncertainty = fullUncertainty();
+    const QByteArray v2 = serializeCase(c, fixedWriter());
+    const QJsonObject o = QJsonDocument::fromJson(v2).object();
+    QCOMPARE(o.value(QStringLiteral("version")).toInt(), 2);  // a set-up needs format version 2
+    const QJsonObject u = o[QStringLiteral("calculations")].toArray()[1].toObject()[QStringLiteral("uncertainty")].toObject();
+    QCOMPARE(u[QStringLiteral("samples")].toInt(), 5000);
+    QCOMPARE(u[QStringLiteral("inputs")].toObject()[QStringLiteral("theta")].toObject()[QStringLiteral("mode")].toDouble(), 16.0);
+    QCOMPARE(u[QStringLiteral("inputs")].toObject()[QStringLiteral("sp")].toObject()[QStringLiteral("distribution")].toString(),
+             QStringLiteral("normal"));
+    // Written in a readable order: the set-up after the inputs, N first.
+    QVERIFY(v2.indexOf("\"uncertainty\"") > v2.indexOf("\"inputs\""));
+    QVERIFY(v2.indexOf("\"samples\"", v2.indexOf("\"uncertainty\"")) < v2.indexOf("\"correlations\""));
+    const ReadResult r = readCase(v2);
+    QVERIFY2(r.ok(), qPrintable(r.error.text()));
+    QVERIFY(r.value->calculations[1].uncertainty.has_value());
+    QCOMPARE(*r.value->calculations[1].uncertainty, fullUncertainty());  // every digit, in the form's order
+    QVERIFY(sameBits(r.value->calculations[1].uncertainty->inputs[3].a, 16.000000000000004));
+    QCOMPARE(serializeCase(*r.value, fixedWriter()), v2);
+    QVERIFY(canonicalSha256(c) != hashWithout);  // the set-up is content: the report prints it
+    QCOMPARE(canonicalSha256(*r.value), canonicalSha256(c));
+}
+
+void TestCaseFile::uncertaintyRefused_data() {
+    QTest::addColumn<QByteArray>("bytes");
+    QTest::addColumn<QString>("pointer");
+    QTest::addColumn<QString>("expected");
+    Case c = fullCase();
+    c.calculations[1].uncertainty = fullUncertainty();
+    const QJsonObject base = fileObject(c);
+    const auto edit = [&](auto change, int version = 2) {
+        QJsonObject o = base;
+        QJsonArray a = o[QStringLiteral("calculations")].toArray();
+        QJsonObject calc = a[1].toObject();
+        QJsonObject u = calc[QStringLiteral("uncertainty")].toObject();
+        change(u);
+        calc[QStringLiteral("uncertainty")] = u;
+        a[1] = calc;
+        o[QStringLiteral("calculations")] = a;
+        o[QStringLiteral("version")] = version;
+        return bytesOf(o);
+    };
+    const auto editInput = [&](const char* id, auto change) {
+        return edit([&](QJsonObject& u) {
+            QJsonObject inputs = u[QStringLiteral("inputs")].toObject();
+            QJsonObject in = inputs[QString::fromLatin1(id)].toObject();
+            change(in);
+            inputs[QString::fromLatin1(id)] = in;
+            u[QStringLiteral("inputs")] = inputs;
+        });
+    };
+    const QString at = QStringLiteral("/calculations/1/uncertainty");
+    QTest::newRow("version-1") << edit([](QJsonObject&) {}, 1) << at << "needs format version 2";
+    QTest::newRow("samples-low") << edit([](QJsonObject& u) { u[QStringLiteral("samples")] = 99; }) << at + "/samples"
+                                 << "whole number from 100 to 1000000";
+    QTest::newRow("seed-fraction") << edit([](QJsonObject& u) { u[QStringLiteral("seed")] = 1.5; }) << at + "/seed"
+                                   << "whole number from 1";
+    QTest::newRow("no-percentiles") << edit([](QJsonObject& u) { u[QStringLiteral("percentiles")] = QJsonArray(); })
+                                    << at + "/percentiles" << "1 to 20 percentiles";
+    QTest::newRow("percentile-101") << edit([](QJsonObject& u) { u[QStringLiteral("percentiles")] = QJsonArray{5, 101}; })
+                                    << at + "/percentiles" << "0 to 100, not 101";
+    QTest::newRow("unknown-field") << edit([](QJsonObject& u) { u[QStringLiteral("threads")] = 2; }) << at
+                                   << "unknown field \"threads\"";
+    QTest::newRow("unknown-input") << editInput("zz", [](QJsonObject& in) {
+        in[QStringLiteral("distribution")] = QStringLiteral("uniform");
+        in[QStringLiteral("min")] = 1;
+        in[QStringLiteral("max")] = 2;
+    }) << at + "/inputs/zz" << "unknown parameter \"zz\"";
+    QTest::newRow("fixed-listed") << editInput("s0", [](QJsonObject& in) {
+        in[QStringLiteral("distribution")] = QStringLiteral("fixed");
+        in[QStringLiteral("value")] = 2;
+    }) << at + "/inputs/s0/distribution" << "an input that is not listed is fixed";
+    QTest::newRow("sd-zero") << editInput("mu", [](QJsonObject& in) { in[QStringLiteral("sd")] = 0; })
+                             << at + "/inputs/mu/sd" << "standard deviation above 0";
+    QTest::newRow("uniform-reversed") << editInput("h", [](QJsonObject& in) { in[QStringLiteral("min")] = 2; })
+                                      << at + "/inputs/h" << "min ≤ max";
+    QTest::newRow("triangular-mode-outside") << editInput("theta", [](QJsonObject& in) { in[QStringLiteral("mode")] = 30; })
+                                             << at + "/inputs/theta" << "min ≤ mode ≤ max";
+    QTest::newRow("normal-with-mode") << editInput("mu", [](QJsonObject& in) { in[QStringLiteral("mode")] = 1; })
+                                      << at + "/inputs/mu" << "unknown field \"mode\"";
+    QTest::newRow("correlated-uniform") << edit([](QJsonObject& u) {
+        u[QStringLiteral("correlations")] = QJsonArray{QJsonObject{{"first", "h"}, {"second", "mu"}, {"r", 0.2}}};
+    }) << at + "/correlations/0" << "only normal inputs can be correlated";
+    QTest::newRow("r-one") << edit([](QJsonObject& u) {
+        u[QStringLiteral("correlations")] = QJsonArray{QJsonObject{{"first", "sp"}, {"second", "mu"}, {"r", 1}}};
+    }) << at + "/correlations/0/r" << "strictly between −1 and 1";
+    QTest::newRow("pair-twice") << edit([](QJsonObject& u) {
+        u[QStringLiteral("correlations")] = QJsonArray{QJsonObject{{"first", "sp"}, {"second", "mu"}, {"r", 0.1}},
+                                                       QJsonObject{{"first", "mu"}, {"second", "sp"}, {"r", 0.2}}};
+    }) << at + "/correlations/1" << "given twice";
+}
+
+void TestCaseFile::uncertaintyRefused() {
+    QFETCH(QByteArray, bytes);
+    QFETCH(QString, pointer);
+    QFETCH(QString, expected);
+    const ReadResult r = readCase(bytes);
+    QVERIFY(!r.ok());
+    QVERIFY2(r.error.text().contains(expected), qPrintable(r.error.text()));
+    QCOMPARE(r.error.pointer, pointer);
+    QVERIFY2(r.error.where.contains(QStringLiteral("calculation 2")), qPrintable(r.error.text()));
+}
+
+void TestCaseFile::uncertaintyRun() {
+    // throw-searle with only sp uncertain: v0_min is increasing in sp, so its
+    // percentiles are the formula at sp's percentiles. Eq. (34) with the
+    // form's defaults (mu 0.6, s0 2, h 1, p 8 %, g 9.81):
+    // v0_min = sqrt(2 g (mu + p) (sp - s0 - mu h) / ((1 + mu²) sqrt(1 + p²))).
+    Calculation calc = newCalculation(*findForm("throw-searle"));
+    calc.input(QStringLiteral("mu"))->value = 0.6;
+    Uncertainty u;
+    u.samples = 200000;
+    u.seed = 7;
+    u.percentiles = {10, 50, 90};
+    u.inputs = {{QStringLiteral("sp"), Distribution::Kind::Uniform, 14, 18, 0}};
+    calc.uncertainty = u;
+    const auto one = runUncertainty(calc, 1);
+    const auto two = runUncertainty(calc, 2);
+    QVERIFY(one && two && !one->error);
+    const FormSpec& form = *findForm("throw-searle");
+    const int out = form.outputIndex("v0_min");
+    QVERIFY(out >= 0 && one->outputs[static_cast<std::size_t>(out)]);
+    const OutputStatistics& st = *one->outputs[static_cast<std::size_t>(out)];
+    QCOMPARE(st.mean, two->outputs[static_cast<std::size_t>(out)]->mean);  // the same digits on any thread count
+    const double g = 9.81, mu = 0.6, p = 0.08, s0 = 2, h = 1;
+    const auto v0min = [&](double sp) {
+        return 3.6 * std::sqrt(2 * g * (mu + p) * (sp - s0 - mu * h) / ((1 + mu * mu) * std::sqrt(1 + p * p)));
+    };
+    for (const auto& [k, q] : {std::pair{0, 0.1}, {1, 0.5}, {2, 0.9}}) {
+        const double sp = 14 + 4 * q;
+        const double expected = v0min(sp);
+        // The sample quantile's standard error: sqrt(q (1 − q) / N) × the
+        // range of sp, times dv0_min/dsp; allowed 4 of them.
+        const double se = std::sqrt(q * (1 - q) / 200000.0) * 4 * (v0min(sp + 1e-4) - v0min(sp - 1e-4)) / 2e-4;
+        QVERIFY2(std::abs(st.percentiles[static_cast<std::size_t>(k)] - expected) < 4 * se,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(st.percentiles[static_cast<std::size_t>(k)]).arg(expected)));
+    }
+    QCOMPARE(st.failed, std::uint64_t(0));
+    calc.uncertainty.reset();
+    QVERIFY(!runUncertainty(calc));
 }
 
 QTEST_GUILESS_MAIN(TestCaseFile)

@@ -70,6 +70,34 @@ std::vector<CalculationOutcome> evaluateCase(const Case& c, bool wantSteps) {
     return all;
 }
 
+MonteCarloSetup monteCarloSetup(const Uncertainty& uncertainty, const FormSpec& form,
+                                const std::vector<InputValue>& values, int threads) {
+    MonteCarloSetup setup;
+    setup.inputs.reserve(form.inputs.size());
+    for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+        const UncertainInput* in = uncertainty.input(QString::fromStdString(form.inputs[i].id));
+        setup.inputs.push_back(in != nullptr ? in->distribution()
+                                             : Distribution::fixed(i < values.size() ? values[i].value : form.inputs[i].defaultValue));
+    }
+    for (const auto& c : uncertainty.correlations) {
+        setup.correlations.push_back(
+            {form.inputIndex(c.first.toStdString()), form.inputIndex(c.second.toStdString()), c.r});
+    }
+    setup.samples = static_cast<std::uint64_t>(uncertainty.samples);
+    setup.seed = static_cast<std::uint64_t>(uncertainty.seed);
+    setup.percentiles = uncertainty.percentiles;
+    setup.threads = threads;
+    return setup;
+}
+
+std::optional<MonteCarloResult> runUncertainty(const Calculation& calculation, int threads) {
+    const FormSpec* form = findForm(calculation.formId.toStdString());
+    if (form == nullptr || !calculation.uncertainty) {
+        return std::nullopt;
+    }
+    return runMonteCarlo(*form, monteCarloSetup(*calculation.uncertainty, *form, inputValues(calculation, *form), threads));
+}
+
 RecordedResults recordResults(const CalculationOutcome& outcome, const QString& version,
                               const QString& commit) {
     RecordedResults r;

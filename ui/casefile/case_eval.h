@@ -5,6 +5,7 @@
 
 #include "band.h"
 #include "form.h"
+#include "montecarlo.h"
 
 #include <QStringList>
 
@@ -26,6 +27,16 @@ std::vector<InputValue> inputValues(const Calculation& calculation, const FormSp
 // Evaluates one calculation (with bands when an input is a range).
 CalculationOutcome evaluateCalculation(const Calculation& calculation, bool wantSteps = false);
 std::vector<CalculationOutcome> evaluateCase(const Case& c, bool wantSteps = false);
+
+// The Monte Carlo set-up of a calculation's uncertainty: its listed inputs
+// with their distributions, the others fixed at their nominal values (a
+// choice at its index, a range at its midpoint); correlations by input index.
+// threads 0: every core. The result is the same for any thread count.
+MonteCarloSetup monteCarloSetup(const Uncertainty& uncertainty, const FormSpec& form,
+                                const std::vector<InputValue>& values, int threads = 0);
+// Runs the calculation's kept uncertainty set-up (nullopt: it keeps none, or
+// its form is unknown).
+std::optional<MonteCarloResult> runUncertainty(const Calculation& calculation, int threads = 0);
 
 // The results to record in a file.
 RecordedResults recordResults(const CalculationOutcome& outcome, const QString& version,

@@ -17,6 +17,7 @@
 #include <QStringDecoder>
 #include <QTimeZone>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -94,6 +95,50 @@ QJsonObject recordedJson(const RecordedResults& r) {
     return o;
 }
 
+QJsonObject uncertaintyJson(const Uncertainty& u) {
+    QJsonObject o;
+    o[QStringLiteral("samples")] = u.samples;
+    o[QStringLiteral("seed")] = u.seed;
+    QJsonArray percentiles;
+    for (double p : u.percentiles) {
+        percentiles.append(p);
+    }
+    o[QStringLiteral("percentiles")] = percentiles;
+    QJsonObject inputs;
+    for (const auto& in : u.inputs) {
+        QJsonObject d;
+        d[QStringLiteral("distribution")] = distributionId(in.kind);
+        switch (in.kind) {
+        case Distribution::Kind::Fixed: break;  // never kept (validateCase)
+        case Distribution::Kind::Uniform:
+            d[QStringLiteral("min")] = in.a;
+            d[QStringLiteral("max")] = in.b;
+            break;
+        case Distribution::Kind::Normal:
+            d[QStringLiteral("mean")] = in.a;
+            d[QStringLiteral("sd")] = in.b;
+            break;
+        case Distribution::Kind::Triangular:
+            d[QStringLiteral("min")] = in.a;
+            d[QStringLiteral("mode")] = in.b;
+            d[QStringLiteral("max")] = in.c;
+            break;
+        }
+        inputs[in.parameter] = d;
+    }
+    o[QStringLiteral("inputs")] = inputs;
+    QJsonArray correlations;
+    for (const auto& c : u.correlations) {
+        QJsonObject x;
+        x[QStringLiteral("first")] = c.first;
+        x[QStringLiteral("second")] = c.second;
+        x[QStringLiteral("r")] = c.r;
+        correlations.append(x);
+    }
+    o[QStringLiteral("correlations")] = correlations;
+    return o;
+}
+
 QJsonObject metadataJson(const Metadata& m) {
     QJsonObject o;
     o[QStringLiteral("case_number")] = m.caseNumber;
@@ -121,7 +166,7 @@ QJsonObject metadataJson(const Metadata& m) {
 QJsonObject caseJson(const Case& c, const std::vector<RecordedResults>* recorded) {
     QJsonObject root;
     root[QStringLiteral("format")] = QString::fromLatin1(kFormatName);
-    root[QStringLiteral("version")] = kFormatVersion;
+    root[QStringLiteral("version")] = formatVersionFor(c);
     root[QStringLiteral("metadata")] = metadataJson(c.metadata);
     QJsonArray calculations;
     for (std::size_t i = 0; i < c.calculations.size(); ++i) {
@@ -135,6 +180,9 @@ QJsonObject caseJson(const Case& c, const std::vector<RecordedResults>* recorded
             inputs[e.parameter] = inputJson(e);
         }
         o[QStringLiteral("inputs")] = inputs;
+        if (calc.uncertainty) {
+            o[QStringLiteral("uncertainty")] = uncertaintyJson(*calc.uncertainty);
+        }
         if (recorded != nullptr && i < recorded->size()) {
             o[QStringLiteral("recorded")] = recordedJson((*recorded)[i]);
         }
@@ -402,7 +450,74 @@ RecordedResults readRecorded(const QJsonValue& v, const Loc& loc) {
     return r;
 }
 
-Calculation readCalculation(const QJsonValue& v, const Loc& at) {
+// The set-up's types and fields; what they mean is checked by validateCase.
+Uncertainty readUncertainty(const QJsonValue& v, const Loc& loc) {
+    const QJsonObject o = object(v, loc);
+    checkKeys(o, loc, {QStringLiteral("samples"), QStringLiteral("seed"), QStringLiteral("percentiles"), QStringLiteral("inputs")},
+              {QStringLiteral("correlations")});
+    Uncertainty u;
+    u.samples = integer(o.value(QStringLiteral("samples")), loc.field(QStringLiteral("samples")), limits::kMinSamples,
+                        limits::kMaxSamples);
+    u.seed = integer(o.value(QStringLiteral("seed")), loc.field(QStringLiteral("seed")), 1, limits::kMaxSeed);
+    const Loc pLoc = loc.field(QStringLiteral("percentiles"));
+    const QJsonArray percentiles = array(o.value(QStringLiteral("percentiles")), pLoc, limits::kMaxPercentiles);
+    u.percentiles.clear();
+    for (int k = 0; k < percentiles.size(); ++k) {
+        u.percentiles.push_back(number(percentiles.at(k), pLoc.item(k, pLoc.where)));
+    }
+    const Loc inLoc = loc.child(QStringLiteral("inputs"), QString());
+    const QJsonObject inputs = object(o.value(QStringLiteral("inputs")), inLoc);
+    constexpr int kMaxUncertainInputs = 64;
+    if (inputs.size() > kMaxUncertainInputs) {
+        inLoc.fail(Text::tr("expected at most %1 inputs, found %2").arg(kMaxUncertainInputs).arg(inputs.size()));
+    }
+    for (auto it = inputs.begin(); it != inputs.end(); ++it) {
+        checkText(it.key(), inLoc, limits::kMaxShortText);
+        const Loc l = inLoc.child(it.key(), Text::tr("input %1").arg(it.key()));
+        const QJsonObject d = object(it.value(), l);
+        if (!d.contains(QStringLiteral("distribution"))) {
+            l.fail(Text::tr("the required field \"distribution\" is missing"));
+        }
+        const Loc kLoc = l.field(QStringLiteral("distribution"));
+        const QString kind = text(d.value(QStringLiteral("distribution")), kLoc, 20);
+        UncertainInput in;
+        in.parameter = it.key();
+        const auto at = [&](const char* key) {
+            const QString k = QString::fromLatin1(key);
+            return number(d.value(k), l.field(k));
+        };
+        const QString dist = QStringLiteral("distribution");
+        if (kind == distributionId(Distribution::Kind::Uniform)) {
+            checkKeys(d, l, {dist, QStringLiteral("min"), QStringLiteral("max")});
+            in = {in.parameter, Distribution::Kind::Uniform, at("min"), at("max"), 0};
+        } else if (kind == distributionId(Distribution::Kind::Normal)) {
+            checkKeys(d, l, {dist, QStringLiteral("mean"), QStringLiteral("sd")});
+            in = {in.parameter, Distribution::Kind::Normal, at("mean"), at("sd"), 0};
+        } else if (kind == distributionId(Distribution::Kind::Triangular)) {
+            checkKeys(d, l, {dist, QStringLiteral("min"), QStringLiteral("mode"), QStringLiteral("max")});
+            in = {in.parameter, Distribution::Kind::Triangular, at("min"), at("mode"), at("max")};
+        } else {
+            kLoc.fail(Text::tr("expected \"uniform\", \"normal\" or \"triangular\" (an input that is not listed is fixed), found %1")
+                          .arg(shortQuote(kind)));
+        }
+        u.inputs.push_back(in);
+    }
+    if (o.contains(QStringLiteral("correlations"))) {
+        const Loc cLoc = loc.field(QStringLiteral("correlations"));
+        const QJsonArray correlations = array(o.value(QStringLiteral("correlations")), cLoc, limits::kMaxCorrelations);
+        for (int k = 0; k < correlations.size(); ++k) {
+            const Loc l = cLoc.item(k, Text::tr("%1, correlation %2").arg(loc.where).arg(k + 1));
+            const QJsonObject x = object(correlations.at(k), l);
+            checkKeys(x, l, {QStringLiteral("first"), QStringLiteral("second"), QStringLiteral("r")});
+            u.correlations.push_back({text(x.value(QStringLiteral("first")), l.field(QStringLiteral("first")), limits::kMaxShortText),
+                                      text(x.value(QStringLiteral("second")), l.field(QStringLiteral("second")), limits::kMaxShortText),
+                                      number(x.value(QStringLiteral("r")), l.field(QStringLiteral("r")))});
+        }
+    }
+    return u;
+}
+
+Calculation readCalculation(const QJsonValue& v, const Loc& at, int version) {
     Loc loc = at;
     const QJsonObject o = object(v, loc);
     if (o.value(QStringLiteral("form")).isString()) {
@@ -410,7 +525,7 @@ Calculation readCalculation(const QJsonValue& v, const Loc& at) {
         loc.where += QStringLiteral(" (%1)").arg(o.value(QStringLiteral("form")).toString().left(40));
     }
     checkKeys(o, loc, {QStringLiteral("form"), QStringLiteral("inputs")},
-              {QStringLiteral("label"), QStringLiteral("notes"), QStringLiteral("recorded")});
+              {QStringLiteral("label"), QStringLiteral("notes"), QStringLiteral("recorded"), QStringLiteral("uncertainty")});
     Calculation c;
     const Loc formLoc = loc.field(QStringLiteral("form"));
     c.formId = text(o.value(QStringLiteral("form")), formLoc, limits::kMaxShortText);
@@ -449,6 +564,18 @@ Calculation readCalculation(const QJsonValue& v, const Loc& at) {
                            .arg(id, QString::fromUtf8(spec.name)));
         }
         c.inputs.push_back(readInput(id, inputs.value(id), inLoc.child(id, Text::tr("input %1").arg(id))));
+    }
+    if (o.contains(QStringLiteral("uncertainty"))) {
+        const Loc l = loc.child(QStringLiteral("uncertainty"), Text::tr("uncertainty set-up"));
+        if (version < 2) {
+            l.fail(Text::tr("an uncertainty set-up needs format version 2 (this file says version %1)").arg(version));
+        }
+        c.uncertainty = readUncertainty(o.value(QStringLiteral("uncertainty")), l);
+        // A JSON object has no order: the set-up lists its inputs in the form's.
+        std::stable_sort(c.uncertainty->inputs.begin(), c.uncertainty->inputs.end(),
+                         [form](const UncertainInput& a, const UncertainInput& b) {
+                             return form->inputIndex(a.parameter.toStdString()) < form->inputIndex(b.parameter.toStdString());
+                         });
     }
     if (o.contains(QStringLiteral("recorded"))) {
         c.recorded = readRecorded(o.value(QStringLiteral("recorded")),
@@ -661,6 +788,95 @@ QString parseErrorText(QJsonParseError::ParseError e) {
     return Text::tr("not valid JSON");
 }
 
+QString numberText(double x) { return QString::fromLatin1(jsonNumber(x)); }
+
+// What an uncertainty set-up means: numeric inputs of the form, each once, in
+// the form's order; parameters that make a distribution; correlations
+// between two different listed normal inputs. Whether the parameters suit the
+// input's valid range is the Monte Carlo run's to say (like an input value
+// out of range, it is not a file error).
+void validateUncertainty(const Uncertainty& u, const FormSpec& form, const Loc& loc) {
+    if (u.samples < limits::kMinSamples || u.samples > limits::kMaxSamples) {
+        loc.field(QStringLiteral("samples")).fail(Text::tr("expected a whole number from %1 to %2, found %3").arg(limits::kMinSamples).arg(limits::kMaxSamples).arg(u.samples));
+    }
+    if (u.seed < 1 || u.seed > limits::kMaxSeed) {
+        loc.field(QStringLiteral("seed")).fail(Text::tr("expected a whole number from %1 to %2, found %3").arg(1).arg(limits::kMaxSeed).arg(u.seed));
+    }
+    const Loc pLoc = loc.field(QStringLiteral("percentiles"));
+    if (u.percentiles.empty() || static_cast<int>(u.percentiles.size()) > limits::kMaxPercentiles) {
+        pLoc.fail(Text::tr("expected 1 to %1 percentiles, found %2").arg(limits::kMaxPercentiles).arg(u.percentiles.size()));
+    }
+    for (double p : u.percentiles) {
+        if (!std::isfinite(p) || p < 0 || p > 100) {
+            pLoc.fail(Text::tr("a percentile must be 0 to 100, not %1").arg(numberText(p)));
+        }
+    }
+    const Loc inLoc = loc.child(QStringLiteral("inputs"), QString());
+    int previous = -1;
+    for (const auto& in : u.inputs) {
+        const Loc l = inLoc.child(in.parameter, Text::tr("input %1").arg(in.parameter.left(40)));
+        const int index = form.inputIndex(in.parameter.toStdString());
+        if (index < 0) {
+            l.fail(Text::tr("unknown parameter %1 of form %2").arg(shortQuote(in.parameter), qs(form.id)));
+        }
+        const InputSpec& spec = form.inputs[static_cast<std::size_t>(index)];
+        if (spec.isChoice() || !spec.used) {
+            l.fail(spec.isChoice() ? Text::tr("a choice cannot be uncertain") : Text::tr("this form does not use the input"));
+        }
+        if (index <= previous) {
+            l.fail(Text::tr("the inputs are given twice or out of the form's order"));
+        }
+        previous = index;
+        if (!std::isfinite(in.a) || !std::isfinite(in.b) || !std::isfinite(in.c)) {
+            l.fail(Text::tr("expected finite numbers"));
+        }
+        switch (in.kind) {
+        case Distribution::Kind::Fixed:
+            l.fail(Text::tr("a fixed input is not listed (it keeps its value)"));
+        case Distribution::Kind::Uniform:
+            if (in.a > in.b) {
+                l.fail(Text::tr("expected min ≤ max, found min %1 > max %2").arg(numberText(in.a), numberText(in.b)));
+            }
+            break;
+        case Distribution::Kind::Normal:
+            if (!(in.b > 0)) {
+                l.field(QStringLiteral("sd")).fail(Text::tr("expected a standard deviation above 0, found %1").arg(numberText(in.b)));
+            }
+            break;
+        case Distribution::Kind::Triangular:
+            if (!(in.a <= in.b && in.b <= in.c)) {
+                l.fail(Text::tr("expected min ≤ mode ≤ max, found %1, %2, %3").arg(numberText(in.a), numberText(in.b), numberText(in.c)));
+            }
+            break;
+        }
+    }
+    if (static_cast<int>(u.correlations.size()) > limits::kMaxCorrelations) {
+        loc.field(QStringLiteral("correlations")).fail(Text::tr("expected at most %1 correlations, found %2").arg(limits::kMaxCorrelations).arg(u.correlations.size()));
+    }
+    QSet<QString> pairs;
+    for (std::size_t k = 0; k < u.correlations.size(); ++k) {
+        const UncertainCorrelation& c = u.correlations[k];
+        const Loc l = loc.field(QStringLiteral("correlations")).item(static_cast<int>(k), Text::tr("%1, correlation %2").arg(loc.where).arg(k + 1));
+        for (const QString* id : {&c.first, &c.second}) {
+            const UncertainInput* in = u.input(*id);
+            if (in == nullptr || in->kind != Distribution::Kind::Normal) {
+                l.fail(Text::tr("%1 is not a normal input of the set-up: only normal inputs can be correlated").arg(shortQuote(*id)));
+            }
+        }
+        if (c.first == c.second) {
+            l.fail(Text::tr("an input cannot be correlated with itself"));
+        }
+        if (!std::isfinite(c.r) || c.r <= -1 || c.r >= 1) {
+            l.field(QStringLiteral("r")).fail(Text::tr("expected a correlation strictly between −1 and 1, found %1").arg(numberText(c.r)));
+        }
+        const QString key = c.first < c.second ? c.first + QLatin1Char('/') + c.second : c.second + QLatin1Char('/') + c.first;
+        if (pairs.contains(key)) {
+            l.fail(Text::tr("the pair %1, %2 is given twice").arg(c.first, c.second));
+        }
+        pairs.insert(key);
+    }
+}
+
 } // namespace
 
 QString CaseError::text() const {
@@ -776,6 +992,9 @@ CaseError validateCase(const Case& c) {
                     inLoc.fail(Text::tr("the input \"%1\" (%2) is missing: a case file gives every input of the form")
                                    .arg(qs(spec.id), QString::fromUtf8(spec.name)));
                 }
+            }
+            if (calc.uncertainty) {
+                validateUncertainty(*calc.uncertainty, *form, loc.child(QStringLiteral("uncertainty"), Text::tr("uncertainty set-up")));
             }
         }
 
@@ -954,7 +1173,7 @@ ReadResult readCase(const QByteArray& input) {
         const Loc cl = root.child(QStringLiteral("calculations"), Text::tr("the list of calculations"));
         const QJsonArray calculations = array(o.value(QStringLiteral("calculations")), cl, limits::kMaxCalculations);
         for (int i = 0; i < calculations.size(); ++i) {
-            c.calculations.push_back(readCalculation(calculations.at(i), cl.item(i, Text::tr("calculation %1").arg(i + 1))));
+            c.calculations.push_back(readCalculation(calculations.at(i), cl.item(i, Text::tr("calculation %1").arg(i + 1)), version));
         }
         if (o.contains(QStringLiteral("attachments"))) {
             const Loc al = root.child(QStringLiteral("attachments"), Text::tr("the list of attachments"));

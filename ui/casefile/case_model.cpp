@@ -5,6 +5,7 @@
 
 #include <QTimeZone>
 
+#include <algorithm>
 #include <cmath>
 
 namespace crashspeed::casefile {
@@ -25,6 +26,21 @@ InputEntry* Calculation::input(const QString& parameter) {
         }
     }
     return nullptr;
+}
+
+const UncertainInput* Uncertainty::input(const QString& parameter) const {
+    for (const auto& u : inputs) {
+        if (u.parameter == parameter) {
+            return &u;
+        }
+    }
+    return nullptr;
+}
+
+int formatVersionFor(const Case& c) {
+    const bool uncertain = std::any_of(c.calculations.begin(), c.calculations.end(),
+                                       [](const Calculation& calc) { return calc.uncertainty.has_value(); });
+    return uncertain ? 2 : 1;
 }
 
 Calculation newCalculation(const FormSpec& form) {
@@ -64,6 +80,16 @@ QString basisKindId(Basis::Kind kind) {
     case Basis::Kind::Measured: return QStringLiteral("measured");
     }
     return QStringLiteral("none");
+}
+
+QString distributionId(Distribution::Kind kind) {
+    switch (kind) {
+    case Distribution::Kind::Fixed: return QStringLiteral("fixed");
+    case Distribution::Kind::Uniform: return QStringLiteral("uniform");
+    case Distribution::Kind::Normal: return QStringLiteral("normal");
+    case Distribution::Kind::Triangular: return QStringLiteral("triangular");
+    }
+    return QStringLiteral("fixed");
 }
 
 QString roleId(Attachment::Role role) {

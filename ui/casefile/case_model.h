@@ -8,6 +8,8 @@
 #include <QDateTime>
 #include <QString>
 
+#include "montecarlo.h"
+
 #include <optional>
 #include <vector>
 
@@ -18,7 +20,11 @@ struct FormSpec;
 namespace crashspeed::casefile {
 
 inline constexpr const char* kFormatName = "crashspeed-case";
-inline constexpr int kFormatVersion = 1;
+// The newest format version this program reads and writes. A case is written
+// with the lowest version that holds it: 1, or 2 when a calculation keeps an
+// uncertainty set-up (older programs then refuse it with a clear message
+// instead of failing on an unknown field).
+inline constexpr int kFormatVersion = 2;
 
 // The limits a case file must respect (docs/case-format.md "Limits"). Opening
 // refuses a file beyond any of them; saving refuses a case beyond them.
@@ -31,6 +37,11 @@ inline constexpr int kMaxCalculations = 100;
 inline constexpr int kMaxExaminers = 20;
 inline constexpr int kMaxAttachments = 32;
 inline constexpr qint64 kMaxAttachmentBytes = 16LL * 1024 * 1024;  // one attachment, decoded
+inline constexpr int kMinSamples = 100;                               // Monte Carlo N (the GUI's range)
+inline constexpr int kMaxSamples = 1000000;
+inline constexpr int kMaxSeed = 999999999;                            // Monte Carlo seed, 1 … this
+inline constexpr int kMaxPercentiles = 20;
+inline constexpr int kMaxCorrelations = 50;
 } // namespace limits
 
 // Where the value of an input comes from (取值依据).
@@ -108,12 +119,43 @@ struct RecordedResults {
     friend bool operator==(const RecordedResults&, const RecordedResults&) = default;
 };
 
+// The Monte Carlo set-up kept with a calculation (format version 2): the
+// distribution of every uncertain input, the correlations between normal
+// inputs, N, the seed and the percentiles to report. An input it does not
+// list is fixed at its nominal value (its value, or the midpoint of its range).
+struct UncertainInput {
+    QString parameter;  // a numeric input of the form
+    Distribution::Kind kind = Distribution::Kind::Uniform;  // never Fixed
+    double a = 0;  // uniform: low; normal: mean; triangular: min (display units)
+    double b = 0;  // uniform: high; normal: standard deviation; triangular: mode
+    double c = 0;  // triangular: max
+    Distribution distribution() const { return {kind, a, b, c}; }
+    friend bool operator==(const UncertainInput&, const UncertainInput&) = default;
+};
+
+struct UncertainCorrelation {
+    QString first, second;  // two listed normal inputs
+    double r = 0;           // in (−1, 1)
+    friend bool operator==(const UncertainCorrelation&, const UncertainCorrelation&) = default;
+};
+
+struct Uncertainty {
+    std::vector<UncertainInput> inputs;  // in the form's input order
+    std::vector<UncertainCorrelation> correlations;
+    int samples = 20000;
+    int seed = 1;
+    std::vector<double> percentiles = {2.5, 5, 25, 50, 75, 95, 97.5};  // in percent
+    const UncertainInput* input(const QString& parameter) const;
+    friend bool operator==(const Uncertainty&, const Uncertainty&) = default;
+};
+
 struct Calculation {
     QString formId;
     QString label;  // the examiner's short title, e.g. "Car A, braking"; may be empty
     QString notes;
     std::vector<InputEntry> inputs;  // exactly one per input of the form, in the form's order
     std::optional<RecordedResults> recorded;  // as read from a file; saving records fresh ones
+    std::optional<Uncertainty> uncertainty;   // the Monte Carlo set-up the examiner kept, if any
 
     const InputEntry* input(const QString& parameter) const;
     InputEntry* input(const QString& parameter);
@@ -181,8 +223,12 @@ struct RecoveryInfo {
     friend bool operator==(const RecoveryInfo&, const RecoveryInfo&) = default;
 };
 
+// The format version a case needs (1, or 2 with an uncertainty set-up).
+int formatVersionFor(const Case& c);
+
 // Stable ids of the enumerations, as written in the file.
 QString basisKindId(Basis::Kind kind);
+QString distributionId(Distribution::Kind kind);  // "fixed", "uniform", "normal", "triangular"
 QString roleId(Attachment::Role role);
 
 } // namespace crashspeed::casefile

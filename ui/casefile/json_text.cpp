@@ -163,10 +163,16 @@ int keyRank(const QString& key) {
         // examiner, calculation, attachment
         QStringLiteral("name"), QStringLiteral("certificate"), QStringLiteral("form"),
         QStringLiteral("label"), QStringLiteral("role"), QStringLiteral("mime"),
-        QStringLiteral("description"), QStringLiteral("notes"), QStringLiteral("inputs"),
+        QStringLiteral("description"), QStringLiteral("notes"),
+        // uncertainty (samples … correlations) inside a calculation
+        QStringLiteral("samples"), QStringLiteral("seed"), QStringLiteral("percentiles"),
+        QStringLiteral("inputs"), QStringLiteral("uncertainty"), QStringLiteral("correlations"),
         QStringLiteral("recorded"),
+        // uncertain input, correlation
+        QStringLiteral("distribution"), QStringLiteral("mean"), QStringLiteral("sd"),
+        QStringLiteral("first"), QStringLiteral("second"), QStringLiteral("r"),
         // input, basis, recorded output
-        QStringLiteral("value"), QStringLiteral("min"), QStringLiteral("max"), QStringLiteral("choice"),
+        QStringLiteral("value"), QStringLiteral("min"), QStringLiteral("mode"), QStringLiteral("max"), QStringLiteral("choice"),
         QStringLiteral("basis"), QStringLiteral("kind"), QStringLiteral("text"), QStringLiteral("table"),
         QStringLiteral("row"), QStringLiteral("column"), QStringLiteral("note"),
         QStringLiteral("outputs"), QStringLiteral("error"), QStringLiteral("code"),
