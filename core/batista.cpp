@@ -9,10 +9,6 @@ double launchSpeed(double vc0, double mc, double mp, double eta) {
     return eta * vc0 / (1.0 + mp / mc);  // eqs. (3), (4)
 }
 
-double impactSpeed(double v0, double mc, double mp, double eta) {
-    return (1.0 + mp / mc) * v0 / eta;  // eq. (24)
-}
-
 Phases throwPhases(double v0, double theta, double t0, double s0, double h, double p, double mu,
                    double g) {
     const double alpha = std::atan(p);
@@ -76,24 +72,6 @@ double gradeFactor(double mu, double p) {
 
 double angleFactor(double mu, double theta) {
     return 1.0 / (std::cos(theta) + mu * std::sin(theta));  // eq. (28)
-}
-
-std::optional<double> criticalAngle(double mu) {
-    if (mu >= 1.0) {
-        return std::nullopt;
-    }
-    return std::atan(2.0 * mu / (1.0 - mu * mu));  // eq. (29)
-}
-
-double searleMinLaunchSpeed(double sp, double s0, double h, double p, double mu, double g) {
-    // Eq. (34).
-    return std::sqrt(2.0 * g * (mu + p) * (sp - s0 - mu * h) /
-                     ((1.0 + mu * mu) * std::sqrt(1.0 + p * p)));
-}
-
-double searleMaxLaunchSpeed(double sp, double s0, double h, double p, double mu, double g) {
-    // Eq. (30).
-    return std::sqrt(2.0 * g * (mu + p) / std::sqrt(1.0 + p * p) * (sp - s0 - mu * h));
 }
 
 Sensitivities sensitivities(double sp, double s0, double h, double theta, double p, double mu) {

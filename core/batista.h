@@ -2,6 +2,7 @@
 // (m, s, m/s, rad; road grade p = tan α as a fraction).
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -10,7 +11,10 @@ namespace crashspeed::batista {
 // Eq. (3)-(4): pedestrian launch speed from the vehicle impact speed.
 double launchSpeed(double vc0, double mc, double mp, double eta);
 // Eq. (24): vehicle impact speed from the pedestrian launch speed.
-double impactSpeed(double v0, double mc, double mp, double eta);
+// (The one-line formulas are inline: the forms call them on every evaluation.)
+inline double impactSpeed(double v0, double mc, double mp, double eta) {
+    return (1.0 + mp / mc) * v0 / eta;
+}
 
 struct Phases {
     double t1, s1;        // flying time and distance, eqs. (9), (10) with erratum B1
@@ -39,12 +43,23 @@ double launchSpeedForThrow(double sp, double s0, double h, double theta, double 
 
 double gradeFactor(double mu, double p);         // u_α, eq. (26)
 double angleFactor(double mu, double theta);     // u_θ, eq. (28)
-std::optional<double> criticalAngle(double mu);  // θ*, eq. (29); none when μ ≥ 1
+// θ*, eq. (29); none when μ ≥ 1.
+inline std::optional<double> criticalAngle(double mu) {
+    if (mu >= 1.0) {
+        return std::nullopt;
+    }
+    return std::atan(2.0 * mu / (1.0 - mu * mu));
+}
 
 // Eq. (34): Searle minimum launch speed (tanθ = μ).
-double searleMinLaunchSpeed(double sp, double s0, double h, double p, double mu, double g);
+inline double searleMinLaunchSpeed(double sp, double s0, double h, double p, double mu, double g) {
+    return std::sqrt(2.0 * g * (mu + p) * (sp - s0 - mu * h) /
+                     ((1.0 + mu * mu) * std::sqrt(1.0 + p * p)));
+}
 // Eq. (30): Searle maximum launch speed (θ = 0, or θ = θ*).
-double searleMaxLaunchSpeed(double sp, double s0, double h, double p, double mu, double g);
+inline double searleMaxLaunchSpeed(double sp, double s0, double h, double p, double mu, double g) {
+    return std::sqrt(2.0 * g * (mu + p) / std::sqrt(1.0 + p * p) * (sp - s0 - mu * h));
+}
 
 // Relative sensitivity coefficients f_k = (ξ_k / f) ∂f/∂ξ_k of eq. (23),
 // eqs. (50)-(55) with the corrected f_μ of erratum B6.

@@ -20,19 +20,6 @@ double InputSpec::unitFactor(std::string_view unit) {
     return 1.0;
 }
 
-bool InputSpec::contains(double value) const {
-    if (!std::isfinite(value)) {
-        return false;
-    }
-    if (isChoice()) {
-        return value >= 0 && value < static_cast<double>(choices.size()) &&
-               value == std::floor(value);
-    }
-    const bool aboveMin = minOpen ? value > min : value >= min;
-    const bool belowMax = maxOpen ? value < max : value <= max;
-    return aboveMin && belowMax;
-}
-
 int InputSpec::choiceIndex(std::string_view choiceId) const {
     for (std::size_t i = 0; i < choices.size(); ++i) {
         if (choices[i].id == choiceId) {

@@ -5,6 +5,7 @@
 #include "message.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -42,7 +43,19 @@ struct InputSpec {
     double toSI() const { return siFactor > 0 ? siFactor : unitFactor(unit); }
     static double unitFactor(std::string_view unit);
     double siFactor = 0;  // cached unitFactor(unit), filled in by the registry
-    bool contains(double value) const;
+    // Inline: evaluate() checks every input of every evaluation with it.
+    bool contains(double value) const {
+        if (!std::isfinite(value)) {
+            return false;
+        }
+        if (isChoice()) {
+            return value >= 0 && value < static_cast<double>(choices.size()) &&
+                   value == std::floor(value);
+        }
+        const bool aboveMin = minOpen ? value > min : value >= min;
+        const bool belowMax = maxOpen ? value < max : value <= max;
+        return aboveMin && belowMax;
+    }
     int choiceIndex(std::string_view choiceId) const;  // -1 when unknown
 };
 
@@ -65,12 +78,22 @@ struct Step {
 
 // The result of one evaluation. Output values are in display units.
 struct EvalResult {
-    std::array<double, kMaxOutputs> values{};
+    std::array<double, kMaxOutputs> values;  // zeroed by the constructor
     std::uint32_t definedMask = 0;
     std::vector<Message> warnings;
     std::vector<Step> steps;
     std::optional<Message> error;
     bool quiet = false;  // warnings are not collected (band search, Monte Carlo, batch)
+
+    // Zeroes the values two at a time: a plain values{} becomes a `rep stos`
+    // of the whole object, which cost about 8 % of a throw-searle evaluation.
+    static_assert(kMaxOutputs % 2 == 0);
+    EvalResult() noexcept {
+        for (std::size_t i = 0; i < kMaxOutputs; i += 2) {
+            values[i] = 0.0;
+            values[i + 1] = 0.0;
+        }
+    }
 
     bool ok() const { return !error.has_value(); }
     bool wantsWarnings() const { return !quiet; }
