@@ -4,10 +4,17 @@
 
 #include <Eigen/Cholesky>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <numeric>
+#include <span>
 #include <thread>
 
 namespace crashspeed {
@@ -179,10 +186,55 @@ std::optional<Message> validate(const FormSpec& form, const MonteCarloSetup& set
 }
 
 struct BlockResult {
-    std::vector<std::vector<double>> values; // per output, in sample order
-    std::vector<std::uint64_t> undefined;    // per output
+    std::vector<std::uint64_t> undefined; // per output
     std::uint64_t failed = 0;
 };
+
+// Uninitialised storage for the per-output sample arrays. A million samples
+// of eleven outputs is 88 MB: touched in 4 KiB pages that is 22,000 page
+// faults, which cost more than the sampling itself on a virtual machine. On
+// Linux the storage asks for transparent huge pages (2 MiB), when the system
+// allows them on request; elsewhere, or without them, it is ordinary memory.
+class SampleStorage {
+  public:
+    explicit SampleStorage(std::size_t count) {
+        const std::size_t bytes = std::max<std::size_t>(count, 1) * sizeof(double);
+#ifdef __linux__
+        constexpr std::size_t kHuge = std::size_t{1} << 21;
+        if (bytes >= kHuge) {
+            bytes_ = (bytes + kHuge - 1) / kHuge * kHuge;
+            void* p = mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+            if (p != MAP_FAILED) {
+                madvise(p, bytes_, MADV_HUGEPAGE);  // advice only: failure is harmless
+                data_ = static_cast<double*>(p);
+                return;
+            }
+        }
+        bytes_ = 0;
+#endif
+        heap_.reset(new double[bytes / sizeof(double)]);  // NOLINT(cppcoreguidelines-owning-memory)
+        data_ = heap_.get();
+    }
+    ~SampleStorage() {
+#ifdef __linux__
+        if (bytes_ > 0) {
+            munmap(data_, bytes_);
+        }
+#endif
+    }
+    SampleStorage(const SampleStorage&) = delete;
+    SampleStorage& operator=(const SampleStorage&) = delete;
+    double* data() const { return data_; }
+
+  private:
+    double* data_ = nullptr;
+    std::size_t bytes_ = 0;  // mmap'ed size, 0 when on the heap
+    std::unique_ptr<double[]> heap_;
+};
+
+// Marks a sample without a value in the per-output arrays: evaluate() never
+// returns a non-finite output, so NaN cannot be a real value.
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 } // namespace
 
@@ -213,8 +265,11 @@ double interpolate(double low, double high, double fraction) {
 
 } // namespace
 
-std::vector<double> percentilesOf(std::vector<double>& values,
-                                  const std::vector<double>& percents) {
+namespace {
+
+// percentilesOf() on any contiguous range (the Monte Carlo sample arrays).
+std::vector<double> percentilesOfRange(std::span<double> values,
+                                       const std::vector<double>& percents) {
     std::vector<double> out(percents.size(), 0.0);
     if (values.empty()) {
         return out;
@@ -239,6 +294,13 @@ std::vector<double> percentilesOf(std::vector<double>& values,
         out[i] = interpolate(low, high, rank - static_cast<double>(k));
     }
     return out;
+}
+
+} // namespace
+
+std::vector<double> percentilesOf(std::vector<double>& values,
+                                  const std::vector<double>& percents) {
+    return percentilesOfRange(values, percents);
 }
 
 double percentileOf(std::vector<double>& values, double percent) {
@@ -282,6 +344,15 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
 
     const std::uint64_t blocks = (setup.samples + kBlock - 1) / kBlock;
     std::vector<BlockResult> results(blocks);
+    // One array per output, indexed by sample (kNoValue where there is none):
+    // the workers write their blocks in place, and the statistics read the
+    // values in sample order without gathering copies. Not zeroed here: each
+    // worker touches (and page-faults) its own blocks.
+    SampleStorage storage(nOut * setup.samples);
+    std::vector<double*> samples(nOut);
+    for (std::size_t o = 0; o < nOut; ++o) {
+        samples[o] = storage.data() + o * setup.samples;
+    }
     std::atomic<std::uint64_t> nextBlock{0};
     std::atomic<std::uint64_t> doneBlocks{0};
     std::atomic<bool> cancelled{false};
@@ -298,13 +369,9 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
             }
             Generator rng(setup.seed, b);
             BlockResult& block = results[b];
-            block.values.assign(nOut, {});
             block.undefined.assign(nOut, 0);
             const std::uint64_t first = b * kBlock;
             const std::uint64_t count = std::min(kBlock, setup.samples - first);
-            for (auto& v : block.values) {
-                v.reserve(count);
-            }
             std::uint64_t budget = kMaxRejections + kMeanRejections * count;
             for (std::uint64_t s = 0; s < count && !exhausted.load(std::memory_order_relaxed);
                  ++s) {
@@ -346,26 +413,21 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
                         }
                     }
                 }
-                if (!drawn) {
+                const EvalResult r = drawn ? evaluate(form, values, false, true) : EvalResult();
+                if (!drawn || !r.ok()) {
                     ++block.failed;
-                    for (auto& u : block.undefined) {
-                        ++u;
-                    }
-                    continue;
-                }
-                const EvalResult r = evaluate(form, values, false, true);
-                if (!r.ok()) {
-                    ++block.failed;
-                    for (auto& u : block.undefined) {
-                        ++u;
+                    for (std::size_t o = 0; o < nOut; ++o) {
+                        ++block.undefined[o];
+                        samples[o][first + s] = kNoValue;
                     }
                     continue;
                 }
                 for (std::size_t o = 0; o < nOut; ++o) {
                     if (r.defined(static_cast<int>(o))) {
-                        block.values[o].push_back(r.values[o]);
+                        samples[o][first + s] = r.values[o];
                     } else {
                         ++block.undefined[o];
+                        samples[o][first + s] = kNoValue;
                     }
                 }
             }
@@ -407,17 +469,16 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
     std::atomic<std::size_t> nextOutput{0};
     auto statistics = [&] {
         for (std::size_t o = nextOutput.fetch_add(1); o < nOut; o = nextOutput.fetch_add(1)) {
-            std::vector<double> all;
             std::uint64_t undefined = 0;
-            std::size_t total = 0;
             for (const auto& block : results) {
-                total += block.values[o].size();
-            }
-            all.reserve(total);
-            for (const auto& block : results) { // block order: independent of threads
-                all.insert(all.end(), block.values[o].begin(), block.values[o].end());
                 undefined += block.undefined[o];
             }
+            // The defined values in sample order (independent of threads),
+            // moved to the front of the output's array.
+            double* const column = samples[o];
+            const std::span<double> all(
+                column, std::remove_if(column, column + setup.samples,
+                                       [](double v) { return std::isnan(v); }));
             if (all.empty()) {
                 continue;
             }
@@ -427,7 +488,7 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
             st.min = *std::min_element(all.begin(), all.end());
             st.max = *std::max_element(all.begin(), all.end());
             // Mean and standard deviation by Welford's method, in sample order.
-            auto welford = [&all](double scale, double& mean, double& sd) {
+            auto welford = [all](double scale, double& mean, double& sd) {
                 double running = 0, m2 = 0;
                 std::uint64_t k = 0;
                 for (double value : all) {
@@ -464,9 +525,9 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
                     static_cast<std::size_t>(std::min(position, static_cast<double>(bins - 1)));
                 ++st.histogram.counts[bin];
             }
-            for (double p : setup.percentiles) {
-                st.percentiles.push_back(percentileOf(all, p));
-            }
+            // All percentiles in one pass over ascending ranks: the same order
+            // statistics, so the same values, as one percentileOf() each.
+            st.percentiles = percentilesOfRange(all, setup.percentiles);
             out.outputs[o] = std::move(st);
         }
     };
