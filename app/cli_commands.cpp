@@ -322,6 +322,7 @@ int runBatch(const BatchRequest& request) {
 
     // Pass 1: the header, and whether any cell holds a range.
     BatchColumns columns;
+    bool maybeRange = false;
     bool anyRange = false;
     {
         CsvReader reader(in, spool.get());
@@ -339,14 +340,36 @@ int runBatch(const BatchRequest& request) {
             printError(*problem);
             return kExitUsage;
         }
+        // Every range is written with "..": when the rest of the bytes hold
+        // none, no cell is a range, and the rows need no parsing here.
+        maybeRange = reader.restContains("..");
+        if (reader.readError()) {
+            printError("cannot read " + inName + ": " + systemError());
+            return kExitUsage;
+        }
+        if (reader.copyError()) {
+            printError("cannot spool standard input to a temporary file: " + systemError());
+            return kExitUsage;
+        }
+    }
+    std::FILE* source = fromStdin ? spool.get() : in;
+    auto rewind = [&] {
+        if (std::fflush(source) != 0 || std::fseek(source, 0, SEEK_SET) != 0) {
+            printError("cannot read " + inName + " a second time: " + systemError());
+            return false;
+        }
+        return true;
+    };
+    if (maybeRange) {
+        // Pass 1b: whether a cell of an input column really is a range.
+        if (!rewind()) {
+            return kExitUsage;
+        }
+        CsvReader reader(source);
+        reader.setMaxFields(form->inputs.size() + 1);
+        reader.next();  // the header, validated above
         reader.setMaxFields(columns.input.size());
-        while (reader.next()) {
-            if (anyRange) {
-                if (!fromStdin) {
-                    break;  // a file is read again anyway
-                }
-                continue;
-            }
+        while (!anyRange && reader.next()) {
             for (std::size_t k = 0; k < reader.storedCount(); ++k) {
                 if (isRangeText(form->inputs[columns.input[k]], reader.fields()[k])) {
                     anyRange = true;
@@ -358,14 +381,8 @@ int runBatch(const BatchRequest& request) {
             printError("cannot read " + inName + ": " + systemError());
             return kExitUsage;
         }
-        if (reader.copyError()) {
-            printError("cannot spool standard input to a temporary file: " + systemError());
-            return kExitUsage;
-        }
     }
-    std::FILE* source = fromStdin ? spool.get() : in;
-    if (std::fflush(source) != 0 || std::fseek(source, 0, SEEK_SET) != 0) {
-        printError("cannot read " + inName + " a second time: " + systemError());
+    if (!rewind()) {
         return kExitUsage;
     }
 
@@ -442,6 +459,16 @@ int runBatch(const BatchRequest& request) {
                     continue;  // default
                 }
                 const std::size_t i = columns.input[k];
+                // The common cell, a plain number in range, without building a
+                // ParsedValue: parseValue() gives the same value for it.
+                if (!form->inputs[i].isChoice()) {
+                    const auto number = parseNumber(cell);
+                    if (number && form->inputs[i].contains(*number)) {
+                        ranged[i] = InputValue::fixed(*number);
+                        values[i] = *number;
+                        continue;
+                    }
+                }
                 ParsedValue parsed = parseValue(form->inputs[i], cell);
                 if (parsed.error || !parsed.value) {
                     error = parsed.error ? parsed.error->english()

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <string_view>
 
 namespace crashspeed::cli {
 
@@ -33,6 +34,19 @@ bool CsvReader::fill() {
         }
     }
     return pos_ < len_;
+}
+
+bool CsvReader::restContains(const char (&pair)[3]) {
+    bool found = false;
+    char previous = '\0';
+    while (pos_ < len_ || fill()) {
+        const std::string_view chunk(buffer_.data() + pos_, len_ - pos_);
+        found = found || (previous == pair[0] && chunk.front() == pair[1]) ||
+                chunk.find(std::string_view(pair, 2)) != std::string_view::npos;
+        previous = chunk.back();
+        pos_ = len_;
+    }
+    return found;
 }
 
 void CsvReader::startField() {

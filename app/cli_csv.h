@@ -31,6 +31,11 @@ public:
     void setMaxFields(std::size_t n) { maxFields_ = n; }
     std::size_t maxFields() const { return maxFields_; }
 
+    // Reads (and copies) the rest of the input without parsing it; true when
+    // its bytes contain `pair` (two bytes) anywhere. A cheap pre-check before
+    // a record-by-record search for it.
+    bool restContains(const char (&pair)[3]);
+
     bool fieldTooLong() const { return tooLong_; }          // some field exceeded kMaxFieldBytes
     std::size_t tooLongIndex() const { return tooLongIndex_; }
     bool unterminatedQuote() const { return unterminated_; }  // the input ended inside quotes
