@@ -138,12 +138,22 @@ void TestReport::reportText_data() {
                                    << QStringList{QStringLiteral("汽车与行人碰撞且行人碰撞后被抛出"), QStringLiteral("表 A.1 序号 9"),
                                                   QStringLiteral("由抛距再现碰撞车速"), QStringLiteral("Searle"),
                                                   QStringLiteral("着装人体与地面摩擦系数参考值"), QStringLiteral("补充勘验信息数据"),
-                                                  QStringLiteral("行人鞋底擦痕起点距碰撞点 11.2 m")};
+                                                  QStringLiteral("行人鞋底擦痕起点距碰撞点 11.2 m"),
+                                                  QStringLiteral("不确定度分析（蒙特卡洛法）"), QStringLiteral("以随机种子 2024 抽取"),
+                                                  QStringLiteral("三角分布"), QStringLiteral("最小 10，众数 16，最大 25"),
+                                                  QStringLiteral("样本中 vc0 的分布")};
     QTest::newRow("pedestrian-en") << "pedestrian.json" << "en"
                                    << QStringList{QStringLiteral("Vehicle strikes a pedestrian, pedestrian thrown"),
                                                   QStringLiteral("GB/T 33195-2016 Table A.1 row 9"),
                                                   QStringLiteral("Table B.4 (Friction coefficients between a clothed body and the ground)"),
-                                                  QStringLiteral("Supplementary survey data"), QStringLiteral("Examiner (signature)")};
+                                                  QStringLiteral("Supplementary survey data"), QStringLiteral("Examiner (signature)"),
+                                                  // The kept uncertainty set-up of calculation 2 (format version 2).
+                                                  QStringLiteral("Uncertainty (Monte Carlo)"),
+                                                  QStringLiteral("100,000 samples drawn with seed 2024"),
+                                                  QStringLiteral("normal, truncated to the valid range"),
+                                                  QStringLiteral("min 10, mode 16, max 25"), QStringLiteral("P97.5"),
+                                                  QStringLiteral("Every sample has a physical solution."),
+                                                  QStringLiteral("distribution of vc0 over the samples")};
 }
 
 void TestReport::reportText() {
@@ -164,6 +174,9 @@ void TestReport::reportText() {
     for (const auto& e : expected) {
         QVERIFY2(flat.contains(squeeze(e)), qPrintable(QStringLiteral("missing: ") + e));
     }
+    // Always to the end: a long document laid out incrementally once lost its last pages.
+    QVERIFY2(flat.contains(squeeze(report::label("endOfReport", options.language))), "the end of the report");
+    QVERIFY(flat.contains(squeeze(report::label("section.integrity", options.language))));
     // Always: the version, the commit, the hash, every input's basis, every km/h result.
     QVERIFY(flat.contains(squeeze(QStringLiteral("CrashSpeed %1").arg(softwareVersion()))));
     QVERIFY(flat.contains(softwareCommit()));

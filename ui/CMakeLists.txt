@@ -32,6 +32,7 @@ set(CRASHSPEED_UI_SOURCES
   screenshot.cpp screenshot.h
   solutions_view.cpp solutions_view.h
   teaching_entries.cpp teaching_entries.h
+  uncertainty_case.cpp uncertainty_case.h
   uncertainty_inputs.cpp uncertainty_inputs.h
   uncertainty_model.cpp uncertainty_model.h
   uncertainty_runner.cpp uncertainty_runner.h

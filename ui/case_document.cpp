@@ -1,8 +1,10 @@
 #include "case_document.h"
 
 #include "case_bridge.h"
+#include "case_eval.h"
 #include "core_text.h"
 #include "registry.h"
+#include "uncertainty_case.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -115,6 +117,37 @@ private:
     bool applied_;
 };
 
+// An edit of a panel's uncertainty set-up (and of its calculation's).
+class UncertaintyCommand : public QUndoCommand {
+public:
+    UncertaintyCommand(CaseDocument* doc, QString formId, UncertaintyModel::State before, UncertaintyModel::State after,
+                       QString what, const QString& text)
+        : QUndoCommand(text), doc_(doc), formId_(std::move(formId)), before_(std::move(before)), after_(std::move(after)),
+          what_(std::move(what)) {}
+    void redo() override {
+        doc_->applyUncertainty(formId_, after_, !first_);  // the first time, the panel has it already
+        first_ = false;
+    }
+    void undo() override { doc_->applyUncertainty(formId_, before_, true); }
+    int id() const override { return 2; }
+    bool mergeWith(const QUndoCommand* other) override {
+        const auto* o = static_cast<const UncertaintyCommand*>(other);
+        if (what_.isEmpty() || o->formId_ != formId_ || o->what_ != what_) {
+            return false;
+        }
+        after_ = o->after_;
+        setObsolete(before_ == after_);
+        return true;
+    }
+
+private:
+    CaseDocument* doc_;
+    QString formId_;
+    UncertaintyModel::State before_, after_;
+    QString what_;
+    bool first_ = true;
+};
+
 CaseDocument::CaseDocument(QObject* parent)
     : QObject(parent), stack_(new QUndoStack(this)), autosave_(new QTimer(this)) {
     autosave_->setSingleShot(true);
@@ -224,7 +257,8 @@ int CaseDocument::addToCase(const QString& formId) {
     if (p == nullptr || calculationCount() >= casefile::limits::kMaxCalculations) {
         return -1;
     }
-    const casefile::Calculation calc = calculationFromModel(p->model);
+    casefile::Calculation calc = calculationFromModel(p->model);
+    calc.uncertainty = keptUncertainty(p->uncertainty, p->model.values());
     const int index = calculationCount();
     const quint64 id = nextId_++;
     const quint64 previous = p->calculation;
@@ -294,8 +328,10 @@ void CaseDocument::openCalculation(int index) {
         return;
     }
     const PanelState before = panelState(*p);
-    const PanelState after{statesFromCalculation(p->model.form(), calc), calculationId(index)};
-    bool same = before.calculation == after.calculation && before.inputs.size() == after.inputs.size();
+    const PanelState after{statesFromCalculation(p->model.form(), calc), calculationId(index),
+                           uncertaintyState(p->model.form(), calc.uncertainty, casefile::inputValues(calc, p->model.form()))};
+    bool same = before.calculation == after.calculation && before.inputs.size() == after.inputs.size() &&
+                before.uncertainty == after.uncertainty;
     for (std::size_t i = 0; same && i < before.inputs.size(); ++i) {
         same = sameUserState(before.inputs[i], after.inputs[i]);
     }
@@ -375,7 +411,7 @@ int CaseDocument::panelCalculation(const QString& formId) const {
 }
 
 CaseDocument::PanelState CaseDocument::panelState(const Panel& panel) const {
-    return PanelState{panel.model.inputs(), panel.calculation};
+    return PanelState{panel.model.inputs(), panel.calculation, panel.uncertainty.state()};
 }
 
 void CaseDocument::applyPanelState(const QString& formId, const PanelState& state) {
@@ -383,10 +419,12 @@ void CaseDocument::applyPanelState(const QString& formId, const PanelState& stat
     for (int i = 0; i < p->model.inputCount() && i < static_cast<int>(state.inputs.size()); ++i) {
         p->model.restoreInput(i, state.inputs[static_cast<std::size_t>(i)]);
     }
+    p->uncertainty.setState(state.uncertainty);
     const bool rebound = p->calculation != state.calculation;
     p->calculation = state.calculation;
     syncCalculation(*p);
     emit panelChanged(formId, -1);
+    emit uncertaintyChanged(formId);
     if (rebound) {
         emit calculationsChanged();
     }
@@ -404,7 +442,36 @@ void CaseDocument::syncCalculation(const Panel& p) {
             *entry = entryFromState(spec, p.model.input(i));
         }
     }
+    calc.uncertainty = keptUncertainty(p.uncertainty, p.model.values());
     emit calculationEdited(index);
+}
+
+void CaseDocument::applyUncertainty(const QString& formId, const UncertaintyModel::State& state, bool refresh) {
+    Panel* p = panel(formId);
+    if (p == nullptr) {
+        return;
+    }
+    if (refresh) {
+        p->uncertainty.setState(state);
+    }
+    syncCalculation(*p);
+    if (refresh) {
+        emit uncertaintyChanged(formId);
+    }
+    changed();
+}
+
+void CaseDocument::uncertaintyEdited(const QString& formId, const UncertaintyModel::State& before, const QString& what) {
+    Panel* p = panel(formId);
+    if (p == nullptr || before == p->uncertainty.state()) {
+        return;
+    }
+    const UncertaintyModel::State after = p->uncertainty.state();
+    const QString text = after.kept != before.kept
+                             ? (after.kept ? tr("Keep the uncertainty set-up of %1") : tr("Drop the uncertainty set-up of %1"))
+                                   .arg(formTitle(p->model.form()))
+                             : tr("Edit the uncertainty set-up of %1").arg(formTitle(p->model.form()));
+    stack_->push(new UncertaintyCommand(this, formId, before, after, what, text));
 }
 
 void CaseDocument::applyInput(const QString& formId, int input, const InputState& state, bool refresh) {
@@ -421,6 +488,7 @@ void CaseDocument::applyInput(const QString& formId, int input, const InputState
         if (casefile::InputEntry* entry = calc.input(QString::fromStdString(spec.id))) {
             *entry = entryFromState(spec, p->model.input(input));
         }
+        calc.uncertainty = keptUncertainty(p->uncertainty, p->model.values());  // its parameters may follow the input
         emit calculationEdited(index);
     }
     if (refresh) {
@@ -472,7 +540,7 @@ void CaseDocument::panelReset(const QString& formId, const std::vector<InputStat
         return;
     }
     const PanelState after = panelState(*p);
-    const PanelState old{before, p->calculation};
+    const PanelState old{before, p->calculation, p->uncertainty.state()};
     syncCalculation(*p);
     bool first = true;
     stack_->push(new DocumentCommand(

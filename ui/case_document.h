@@ -15,6 +15,7 @@
 #include "case_io.h"
 #include "case_model.h"
 #include "form_model.h"
+#include "uncertainty_model.h"
 
 #include <QLockFile>
 #include <QObject>
@@ -35,13 +36,15 @@ class CaseDocument : public QObject {
 public:
     // One form's panel: what it shows, and the calculation it edits (0: none).
     struct Panel {
-        explicit Panel(const FormSpec& form) : model(form) {}
+        explicit Panel(const FormSpec& form) : model(form), uncertainty(form) {}
         FormModel model;
+        UncertaintyModel uncertainty;  // its uncertainty set-up (kept in the calculation when marked so)
         quint64 calculation = 0;
     };
     struct PanelState {
         std::vector<InputState> inputs;
         quint64 calculation = 0;
+        UncertaintyModel::State uncertainty;
     };
 
     explicit CaseDocument(QObject* parent = nullptr);
@@ -90,6 +93,10 @@ public:
     void editInput(const QString& formId, int input, const InputState& after, InputEdit kind);
     // The panel reset all its inputs (the model has the defaults already).
     void panelReset(const QString& formId, const std::vector<InputState>& before);
+    // The panel's uncertainty set-up changed from `before` (the model has
+    // the change already). Consecutive edits of the same `what` (a field, N,
+    // the seed) merge into one undo step.
+    void uncertaintyEdited(const QString& formId, const UncertaintyModel::State& before, const QString& what);
     // Inputs of bound panels that hold invalid text (the case keeps their
     // last valid value), as "calculation 2, μ".
     QStringList invalidInputs() const;
@@ -122,10 +129,13 @@ signals:
     // A panel's state was changed by the document (undo, redo, open): the
     // panel re-reads input `input` (-1: all inputs and its binding).
     void panelChanged(const QString& formId, int input);
+    // A panel's uncertainty set-up was changed by the document (undo, redo, open).
+    void uncertaintyChanged(const QString& formId);
     void autosaveFailed(const QString& error);
 
 private:
     friend class InputCommand;
+    friend class UncertaintyCommand;
     friend class DocumentCommand;
 
     void replaceCase(casefile::Case c, const QString& path, bool modified);
@@ -133,6 +143,7 @@ private:
     PanelState panelState(const Panel& panel) const;
     void applyPanelState(const QString& formId, const PanelState& state);
     void syncCalculation(const Panel& panel);
+    void applyUncertainty(const QString& formId, const UncertaintyModel::State& state, bool refresh);
     void changed();
     bool ensureRecoveryFile();
     void removeOwnRecovery();

@@ -9,6 +9,7 @@
 #include "case_export.h"
 #include "case_info_dialog.h"
 #include "case_view.h"
+#include "charts/chart_tabs.h"
 #include "core_text.h"
 #include "form_model.h"
 #include "form_panel.h"
@@ -109,6 +110,13 @@ MainWindow::MainWindow(Language& language, Zoom& zoom, QWidget* parent)
         }
         if (followChanges_) {
             showEntry(formId);
+        }
+    });
+    connect(document_, &CaseDocument::uncertaintyChanged, this, [this](const QString& formId) {
+        if (const auto it = panels_.find(formId); it != panels_.end()) {
+            if (auto* p = qobject_cast<FormPanel*>(it->second); p != nullptr && p->charts()->uncertaintyView() != nullptr) {
+                p->charts()->uncertaintyView()->reload();
+            }
         }
     });
     connect(document_, &CaseDocument::autosaveFailed, this, [this](const QString& error) {
@@ -452,6 +460,9 @@ QWidget* MainWindow::panel(const QString& id) {
             document_->editInput(id, input, after, InputEdit::basis);
         };
         formPanel->setEdits(std::move(edits), document_->undoStack());
+        formPanel->charts()->setUncertainty(&slot->uncertainty, [this, id](const UncertaintyModel::State& before, const QString& what) {
+            document_->uncertaintyEdited(id, before, what);
+        });
         connect(formPanel, &FormPanel::evaluated, this, [this] { updateStatus(); });
         connect(formPanel, &FormPanel::addToCaseRequested, this, [this] { addCurrentToCase(); });
         created = formPanel;

@@ -200,6 +200,25 @@ void UncertaintyInputs::fieldsEdited(const Row& row) {
 }
 
 void UncertaintyInputs::addCorrelation(int first, int second, double r) {
+    addPairRow(first, second, r);
+    pairEdited();
+}
+
+void UncertaintyInputs::reload() {
+    loading_ = true;
+    for (const PairRow& p : pairs_) {
+        p.box->hide();
+        p.box->deleteLater();
+    }
+    pairs_.clear();
+    for (const auto& c : model_.correlations) {
+        addPairRow(c.first, c.second, c.r);
+    }
+    refresh();
+    loading_ = false;
+}
+
+void UncertaintyInputs::addPairRow(int first, int second, double r) {
     PairRow pair;
     pair.box = new QWidget(this);
     auto* layout = new QHBoxLayout(pair.box);
@@ -232,7 +251,6 @@ void UncertaintyInputs::addCorrelation(int first, int second, double r) {
     QWidget* box = pair.box;
     connect(remove, &QToolButton::clicked, this, [this, box] { removePair(box); });
     pair.r->setToolTip(tr("Correlation coefficient, strictly between −1 and 1; both inputs must be normal"));
-    pairEdited();
 }
 
 void UncertaintyInputs::removePair(QWidget* box) {
@@ -247,6 +265,9 @@ void UncertaintyInputs::removePair(QWidget* box) {
 }
 
 void UncertaintyInputs::pairEdited() {
+    if (loading_) {
+        return;
+    }
     model_.correlations.clear();
     for (const PairRow& p : pairs_) {
         const ParsedNumber r = parseNumberText(p.r->text());

@@ -28,6 +28,9 @@ public:
 
     // The panel's values changed: the parameters that follow them are redrawn.
     void refresh();
+    // The model was changed from outside: rows and correlations show it again
+    // (without emitting changed()).
+    void reload();
 
     struct Row {
         int input = -1;
@@ -60,6 +63,7 @@ private:
     void fieldsEdited(const Row& row);
     void pairEdited();
     void removePair(QWidget* box);
+    void addPairRow(int first, int second, double r);
     void retranslate();
     InputValue panelValue(int input) const;
 
@@ -72,6 +76,7 @@ private:
     QVBoxLayout* pairsLayout_;
     QPushButton* addPair_;
     std::vector<PairRow> pairs_;
+    bool loading_ = false;  // reload(): no changed()
 };
 
 } // namespace crashspeed::ui

@@ -40,6 +40,23 @@ double normalCdf(double x, double mean, double sd) { return 0.5 * std::erfc(-(x 
 
 } // namespace
 
+bool operator==(const InputUncertainty& a, const InputUncertainty& b) {
+    const auto same = [](const Distribution& x, const Distribution& y) {
+        return x.kind == y.kind && x.a == y.a && x.b == y.b && x.c == y.c;
+    };
+    return a.kind == b.kind && a.custom.has_value() == b.custom.has_value() && (!a.custom || same(*a.custom, *b.custom));
+}
+
+void UncertaintyModel::setState(const State& s) {
+    if (s.inputs.size() == inputs_.size()) {
+        inputs_ = s.inputs;
+    }
+    correlations = s.correlations;
+    samples = s.samples;
+    seed = s.seed;
+    kept = s.kept;
+}
+
 UncertaintyModel::UncertaintyModel(const FormSpec& form) : form_(&form), inputs_(form.inputs.size()) {}
 
 bool UncertaintyModel::eligible(int i) const {

@@ -23,6 +23,7 @@ using DistributionKind = Distribution::Kind;
 struct InputUncertainty {
     std::optional<DistributionKind> kind;  // nullopt: as the panel says (fixed or its range)
     std::optional<Distribution> custom;    // the parameters typed by the user
+    friend bool operator==(const InputUncertainty& a, const InputUncertainty& b);
 };
 
 class UncertaintyModel {
@@ -57,11 +58,27 @@ public:
     struct Pair {
         int first = -1, second = -1;  // input indices
         double r = 0;
+        friend bool operator==(const Pair&, const Pair&) = default;
     };
     std::vector<Pair> correlations;
     std::uint64_t samples = 20000;
     std::uint64_t seed = 1;
     int threads = 0;  // 0: every core
+    // Whether the set-up is kept with the panel's case calculation (saved in
+    // the case file and printed in the report).
+    bool kept = false;
+
+    // Everything the user set, for undo and for the case (not the threads).
+    struct State {
+        std::vector<InputUncertainty> inputs;
+        std::vector<Pair> correlations;
+        std::uint64_t samples = 20000;
+        std::uint64_t seed = 1;
+        bool kept = false;
+        friend bool operator==(const State&, const State&) = default;
+    };
+    State state() const { return {inputs_, correlations, samples, seed, kept}; }
+    void setState(const State& s);
     static std::vector<double> percentiles();  // 2.5, 5, 25, 50, 75, 95, 97.5
 
     struct Built {

@@ -9,6 +9,7 @@
 #include "uncertainty_inputs.h"
 #include "uncertainty_runner.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QEvent>
 #include <QHBoxLayout>
@@ -45,11 +46,12 @@ constexpr int kMaxSamples = 1'000'000;  // the GUI's limit (the CLI allows more)
 
 } // namespace
 
-UncertaintyView::UncertaintyView(const FormModel& panel, QWidget* parent)
-    : QWidget(parent), panel_(panel), model_(panel.form()), runner_(new UncertaintyRunner(this)),
+UncertaintyView::UncertaintyView(const FormModel& panel, UncertaintyModel* shared, QWidget* parent)
+    : QWidget(parent), panel_(panel), own_(shared == nullptr ? std::make_unique<UncertaintyModel>(panel.form()) : nullptr),
+      model_(shared != nullptr ? *shared : *own_), last_(model_.state()), runner_(new UncertaintyRunner(this)),
       inputs_(new UncertaintyInputs(model_, panel, this)), samplesLabel_(new QLabel(this)), samples_(new QSpinBox(this)),
       seedLabel_(new QLabel(this)), seed_(new QSpinBox(this)), run_(new QPushButton(this)),
-      cancel_(new QPushButton(this)), progress_(new QProgressBar(this)), outputLabel_(new QLabel(this)),
+      cancel_(new QPushButton(this)), keep_(new QCheckBox(this)), progress_(new QProgressBar(this)), outputLabel_(new QLabel(this)),
       output_(new QComboBox(this)), status_(new QLabel(this)), summary_(new QLabel(this)), tabs_(new QTabWidget(this)),
       histogram_(new HistogramChart(this)), cdf_(new CdfChart(this)), tornado_(new TornadoChart(this)),
       stats_(new QTableWidget(this)) {
@@ -65,6 +67,8 @@ UncertaintyView::UncertaintyView(const FormModel& panel, QWidget* parent)
     run_->setObjectName(QStringLiteral("mc-run"));
     cancel_->setObjectName(QStringLiteral("mc-cancel"));
     cancel_->setEnabled(false);
+    keep_->setObjectName(QStringLiteral("mc-keep"));
+    keep_->setChecked(model_.kept);
     progress_->setObjectName(QStringLiteral("mc-progress"));
     progress_->setRange(0, 1000);
     progress_->setValue(0);
@@ -105,6 +109,7 @@ UncertaintyView::UncertaintyView(const FormModel& panel, QWidget* parent)
     controls->addWidget(run_);
     controls->addWidget(cancel_);
     controls->addWidget(progress_, 1);
+    controls->addWidget(keep_);
     auto* outputs = new QHBoxLayout;
     outputs->addWidget(outputLabel_);
     outputs->addWidget(output_, 1);
@@ -126,14 +131,29 @@ UncertaintyView::UncertaintyView(const FormModel& panel, QWidget* parent)
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(split);
 
-    connect(inputs_, &UncertaintyInputs::changed, this, &UncertaintyView::setupChanged);
+    connect(inputs_, &UncertaintyInputs::changed, this, [this] {
+        userEdited(QString());
+        setupChanged();
+    });
     connect(samples_, &QSpinBox::valueChanged, this, [this](int n) {
         model_.samples = static_cast<std::uint64_t>(n);
+        userEdited(QStringLiteral("samples"));
         setupChanged();
     });
     connect(seed_, &QSpinBox::valueChanged, this, [this](int s) {
         model_.seed = static_cast<std::uint64_t>(s);
+        userEdited(QStringLiteral("seed"));
         setupChanged();
+    });
+    connect(keep_, &QCheckBox::toggled, this, [this](bool on) {
+        if (on != model_.kept) {
+            const UncertaintyModel::State before = last_;
+            model_.kept = on;
+            last_ = model_.state();
+            if (edited_) {
+                edited_(before, QString());
+            }
+        }
     });
     connect(run_, &QPushButton::clicked, this, &UncertaintyView::run);
     connect(cancel_, &QPushButton::clicked, this, &UncertaintyView::cancel);
@@ -149,6 +169,29 @@ UncertaintyView::UncertaintyView(const FormModel& panel, QWidget* parent)
 }
 
 UncertaintyView::~UncertaintyView() = default;
+
+void UncertaintyView::userEdited(const QString& what) {
+    if (model_.state() == last_) {
+        return;
+    }
+    const UncertaintyModel::State before = last_;
+    model_.kept = true;  // set up on purpose: kept with the calculation until unchecked
+    keep_->setChecked(true);
+    last_ = model_.state();
+    if (edited_) {
+        edited_(before, what);
+    }
+}
+
+void UncertaintyView::reload() {
+    last_ = model_.state();
+    const QSignalBlocker s(samples_), t(seed_), k(keep_);
+    samples_->setValue(static_cast<int>(model_.samples));
+    seed_->setValue(static_cast<int>(model_.seed));
+    keep_->setChecked(model_.kept);
+    inputs_->reload();
+    setupChanged();
+}
 
 int UncertaintyView::selectedOutput() const { return output_->currentData().toInt(); }
 
@@ -181,6 +224,9 @@ bool UncertaintyView::run() {
     progress_->setValue(0);
     if (!runner_->start(panel_.form(), std::move(*built.setup))) {
         return false;
+    }
+    if (!model_.kept) {
+        keep_->setChecked(true);  // a run is meant for the case: kept (the check box undoes it)
     }
     run_->setEnabled(false);
     cancel_->setEnabled(true);
@@ -287,6 +333,9 @@ void UncertaintyView::retranslate() {
     seed_->setToolTip(tr("The same N, seed and set-up give the same digits on every computer"));
     run_->setText(tr("&Run"));
     cancel_->setText(tr("Cancel"));
+    keep_->setText(tr("&Keep in the case and report"));
+    keep_->setToolTip(tr("Save this set-up (distributions, N, seed, correlations) with the panel's calculation in the case file, "
+                         "and print it with its statistics and charts in the report"));
     outputLabel_->setText(tr("Output:"));
     const FormSpec& form = panel_.form();
     for (int k = 0; k < output_->count(); ++k) {

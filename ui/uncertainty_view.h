@@ -9,6 +9,10 @@
 
 #include <QWidget>
 
+#include <functional>
+#include <memory>
+
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QProgressBar;
@@ -29,8 +33,18 @@ class UncertaintyView : public QWidget {
     Q_OBJECT
 
 public:
-    explicit UncertaintyView(const FormModel& panel, QWidget* parent = nullptr);
+    // Called after every edit of the set-up with the state before it and
+    // what was edited ("samples", "seed", a field's name; merging key).
+    using EditHandler = std::function<void(const UncertaintyModel::State& before, const QString& what)>;
+
+    // The view edits `shared` (the case document's, for undo and the case)
+    // or, when null, a set-up of its own.
+    explicit UncertaintyView(const FormModel& panel, UncertaintyModel* shared = nullptr, QWidget* parent = nullptr);
     ~UncertaintyView() override;
+    void setEditHandler(EditHandler handler) { edited_ = std::move(handler); }
+    // The set-up was changed from outside (undo, redo, an opened calculation):
+    // every widget shows it again.
+    void reload();
 
     // The panel's values changed: the set-up follows them, the tornado is
     // redrawn, and a finished run is marked as belonging to the old values.
@@ -47,6 +61,10 @@ public:
     QSpinBox* seedBox() const { return seed_; }
     QPushButton* runButton() const { return run_; }
     QPushButton* cancelButton() const { return cancel_; }
+    // "Keep in the case and the report": the set-up is saved with the
+    // panel's calculation and printed in its report. Checked by the first
+    // edit or run.
+    QCheckBox* keepBox() const { return keep_; }
     QProgressBar* progressBar() const { return progress_; }
     QComboBox* outputCombo() const { return output_; }
     int selectedOutput() const;
@@ -68,13 +86,18 @@ protected:
 
 private:
     void setupChanged();
+    // The user changed the set-up: it is kept, and the edit is reported.
+    void userEdited(const QString& what);
     void finished();
     void showResult();
     void updateTornado();
     void retranslate();
 
     const FormModel& panel_;
-    UncertaintyModel model_;
+    std::unique_ptr<UncertaintyModel> own_;  // when no shared model is given
+    UncertaintyModel& model_;
+    EditHandler edited_;
+    UncertaintyModel::State last_;  // the state the last edit left
     UncertaintyRunner* runner_;
     UncertaintyInputs* inputs_;
     QLabel* samplesLabel_;
@@ -83,6 +106,7 @@ private:
     QSpinBox* seed_;
     QPushButton* run_;
     QPushButton* cancel_;
+    QCheckBox* keep_;
     QProgressBar* progress_;
     QLabel* outputLabel_;
     QComboBox* output_;

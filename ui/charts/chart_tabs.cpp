@@ -108,6 +108,14 @@ QWidget* ChartTabs::showChart(Kind kind) {
     return nullptr;
 }
 
+void ChartTabs::setUncertainty(UncertaintyModel* model, UncertaintyView::EditHandler edited) {
+    uncertaintyModel_ = model;
+    uncertaintyEdited_ = std::move(edited);
+    if (uncertainty_ != nullptr) {
+        uncertainty_->setEditHandler(uncertaintyEdited_);
+    }
+}
+
 void ChartTabs::ensureBuilt(int tab) {
     Page& p = pages_[static_cast<std::size_t>(tab)];
     if (p.content != nullptr) {
@@ -127,7 +135,8 @@ void ChartTabs::ensureBuilt(int tab) {
         p.content = trajectory_ = new TrajectoryChart(p.page);
         break;
     case Kind::uncertainty:
-        p.content = uncertainty_ = new UncertaintyView(model_, p.page);
+        p.content = uncertainty_ = new UncertaintyView(model_, uncertaintyModel_, p.page);
+        uncertainty_->setEditHandler(uncertaintyEdited_);
         break;
     case Kind::steps: {
         auto* scroll = new QScrollArea(p.page);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "form_model.h"
+#include "uncertainty_view.h"
 
 #include <QTabWidget>
 
@@ -18,7 +19,6 @@ namespace crashspeed::ui {
 class FactorChart;
 class SweepChart;
 class TrajectoryChart;
-class UncertaintyView;
 
 class ChartTabs : public QTabWidget {
     Q_OBJECT
@@ -27,6 +27,9 @@ public:
     enum class Kind { sweep, grade, angle, trajectory, uncertainty, steps };
     explicit ChartTabs(const FormModel& model, QWidget* parent = nullptr);
 
+    // The uncertainty tab, when built, edits `model` (not a set-up of its own)
+    // and reports each edit to `edited`. Call before the tab is first shown.
+    void setUncertainty(UncertaintyModel* model, UncertaintyView::EditHandler edited);
     // The model changed: redraw the visible tab, the others when shown.
     void refresh();
     bool hasChart(Kind kind) const;
@@ -61,6 +64,8 @@ private:
     FactorChart* angle_ = nullptr;
     TrajectoryChart* trajectory_ = nullptr;
     UncertaintyView* uncertainty_ = nullptr;
+    UncertaintyModel* uncertaintyModel_ = nullptr;
+    UncertaintyView::EditHandler uncertaintyEdited_;
     QLabel* steps_ = nullptr;
 };
 

@@ -16,6 +16,7 @@
 #include <QFont>
 #include <QGuiApplication>
 #include <QImage>
+#include <QLocale>
 #include <QPageLayout>
 #include <QPainter>
 #include <QPdfWriter>
@@ -51,6 +52,39 @@ struct Builder {
     std::vector<casefile::CalculationOutcome> outcomes;
     std::vector<QImage> charts;  // report://chart/i (null: none)
     double bodyWidth = 0;        // layout pixels, for image widths
+    std::vector<std::optional<MonteCarloResult>> mc;  // per calculation: its kept uncertainty set-up, run
+    std::vector<QImage> mcCharts;                      // report://mc/i (null: none)
+
+    // Runs every kept uncertainty set-up (same digits as the GUI and the CLI
+    // for the same N and seed) and draws the chosen output's distribution.
+    void runUncertainty(bool draw) {
+        for (std::size_t i = 0; i < c.calculations.size(); ++i) {
+            mc.push_back(casefile::runUncertainty(c.calculations[i]));
+            QImage image;
+            const auto& r = mc.back();
+            if (draw && r && !r->error && outcomes[i].form != nullptr) {
+                const FormSpec& form = *outcomes[i].form;
+                if (const int k = distributionOutput(form, *r); k >= 0) {
+                    image = drawDistribution(*r->outputs[static_cast<std::size_t>(k)], form.outputs[static_cast<std::size_t>(k)],
+                                             percentileMarks(c.calculations[i].uncertainty->percentiles, *r->outputs[static_cast<std::size_t>(k)]),
+                                             lang, QSize(1800, 900));
+                }
+            }
+            mcCharts.push_back(image);
+        }
+    }
+
+    // The 5th, 50th and 95th percentiles when kept, else all of them.
+    static std::vector<std::pair<double, double>> percentileMarks(const std::vector<double>& percents, const OutputStatistics& st) {
+        std::vector<std::pair<double, double>> all, main;
+        for (std::size_t k = 0; k < percents.size() && k < st.percentiles.size(); ++k) {
+            all.emplace_back(percents[k], st.percentiles[k]);
+            if (percents[k] == 5 || percents[k] == 50 || percents[k] == 95) {
+                main.emplace_back(percents[k], st.percentiles[k]);
+            }
+        }
+        return main.size() == 3 ? main : all;
+    }
 
     QString L(const char* key) const { return label(key, lang); }
     QString orNone(const QString& s) const { return s.trimmed().isEmpty() ? L("none") : para(s); }
@@ -243,6 +277,111 @@ struct Builder {
                      .arg(static_cast<int>(bodyWidth * 0.8))
                      .arg(esc(L("chart").arg(QString::number(figure), ys.join(QStringLiteral(", ")), qs(x.symbol))));
         }
+        if (calc.uncertainty) {
+            uncertaintySection(h, i, figure);
+        }
+    }
+
+    QString number(double v) const { return casefile::exactNumber(v); }
+
+    // The kept Monte Carlo set-up (distributions, correlations, N, seed) and
+    // its statistics for every output, with the main output's distribution.
+    void uncertaintySection(QString& h, std::size_t i, int& figure) const {
+        const casefile::Uncertainty& u = *c.calculations[i].uncertainty;
+        const FormSpec& form = *outcomes[i].form;
+        h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("mc.title")));
+        h += QStringLiteral("<p>%1</p>").arg(esc(L("mc.intro").arg(QLocale(lang == Language::Chinese ? QLocale::Chinese : QLocale::English).toString(u.samples),
+                                                               QString::number(u.seed))));
+        if (u.inputs.empty()) {
+            h += QStringLiteral("<p>%1</p>").arg(esc(L("mc.noInputs")));
+        } else {
+            h += tableStart() + headerRow({L("symbol"), L("quantity"), L("mc.distribution"), L("mc.parameters"), L("unit")}, {11, 30, 24, 27, 8});
+            for (const auto& in : u.inputs) {
+                const int index = form.inputIndex(in.parameter.toStdString());
+                const InputSpec& spec = form.inputs[static_cast<std::size_t>(index)];
+                QString kind, params;
+                switch (in.kind) {
+                case Distribution::Kind::Fixed: break;
+                case Distribution::Kind::Uniform:
+                    kind = L("mc.uniform");
+                    params = L("mc.uniformParams").arg(number(in.a), number(in.b));
+                    break;
+                case Distribution::Kind::Normal:
+                    kind = L("mc.normal");
+                    params = L("mc.normalParams").arg(number(in.a), number(in.b));
+                    break;
+                case Distribution::Kind::Triangular:
+                    kind = L("mc.triangular");
+                    params = L("mc.triangularParams").arg(number(in.a), number(in.b), number(in.c));
+                    break;
+                }
+                h += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td></tr>")
+                         .arg(esc(qs(spec.symbol)), esc(casefile::coreText(spec.name, lang)), esc(kind), esc(params),
+                              esc(casefile::unitText(spec.unit)));
+            }
+            h += QStringLiteral("</table>");
+        }
+        if (!u.correlations.empty()) {
+            QStringList pairs;
+            for (const auto& cor : u.correlations) {
+                const auto symbol = [&](const QString& id) {
+                    return qs(form.inputs[static_cast<std::size_t>(form.inputIndex(id.toStdString()))].symbol);
+                };
+                pairs << QStringLiteral("r(%1, %2) = %3").arg(symbol(cor.first), symbol(cor.second), number(cor.r));
+            }
+            h += QStringLiteral("<p><b>%1:</b> %2</p>").arg(esc(L("mc.correlations")), esc(pairs.join(QStringLiteral("; "))));
+        }
+        const auto& r = mc[i];
+        if (!r) {
+            return;
+        }
+        if (r->error) {
+            h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("mc.error").arg(casefile::messageText(*r->error, &form, lang))));
+            return;
+        }
+        h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("mc.statistics")));
+        QStringList head{L("symbol"), L("mc.mean"), L("mc.sd")};
+        for (double p : u.percentiles) {
+            head << L("mc.percentile").arg(QLocale::c().toString(p, 'g', 6));
+        }
+        head << L("unit");
+        h += tableStart() + headerRow(head);
+        for (std::size_t k = 0; k < form.outputs.size(); ++k) {
+            const OutputSpec& o = form.outputs[k];
+            h += QStringLiteral("<tr><td>%1</td>").arg(esc(qs(o.symbol)));
+            const auto& st = k < r->outputs.size() ? r->outputs[k] : std::nullopt;
+            if (!st) {
+                h += QStringLiteral("<td colspan=\"%1\">%2</td>").arg(static_cast<int>(u.percentiles.size()) + 2).arg(esc(L("mc.noValue")));
+            } else {
+                const auto cell = [&](double v) {
+                    const QString text = casefile::roundedResult(v, o.unit);
+                    return QStringLiteral("<td align=\"right\">%1</td>").arg(o.unit == "km/h" ? QStringLiteral("<b>%1</b>").arg(text) : text);
+                };
+                h += cell(st->mean) + cell(st->sd);
+                for (const double v : st->percentiles) {
+                    h += cell(v);
+                }
+            }
+            h += QStringLiteral("<td>%1</td></tr>").arg(esc(casefile::unitText(o.unit)));
+        }
+        h += QStringLiteral("</table>");
+        h += QStringLiteral("<p><small>%1</small></p>")
+                 .arg(esc(r->failedSamples == 0 ? L("mc.allOk")
+                                                : L("mc.failed").arg(QString::number(r->failedSamples), QString::number(r->samples))));
+        if (i < mcCharts.size() && !mcCharts[i].isNull()) {
+            ++figure;
+            const int k = distributionOutput(form, *r);
+            const auto marks = percentileMarks(u.percentiles, *r->outputs[static_cast<std::size_t>(k)]);
+            QStringList names;
+            for (const auto& m : marks) {
+                names << QLocale::c().toString(m.first, 'g', 6);
+            }
+            h += QStringLiteral("<p align=\"center\"><img src=\"report://mc/%1\" width=\"%2\"/><br/><small>%3</small></p>")
+                     .arg(i)
+                     .arg(static_cast<int>(bodyWidth * 0.8))
+                     .arg(esc(L("mc.chart").arg(QString::number(figure), qs(form.outputs[static_cast<std::size_t>(k)].symbol),
+                                                names.join(QStringLiteral(", ")))));
+        }
     }
 
     void basisSection(QString& h) const {
@@ -337,6 +476,15 @@ const char* kStyle =
     " th { font-weight: bold; } code { font-family: 'DejaVu Sans Mono'; font-size: 8pt; }"
     " pre { font-family: 'DejaVu Sans Mono', 'WenQuanYi Micro Hei'; font-size: 8.5pt; }";
 
+// Lays the whole document out again. After a change of one block's format,
+// QTextDocumentLayout relays out incrementally and may leave the blocks below
+// where they were and the document's size stale: the pages after would come
+// out blank. setPageSize() starts a full layout; pageCount() finishes it.
+void relayout(QTextDocument& doc) {
+    doc.setPageSize(doc.pageSize());
+    doc.pageCount();
+}
+
 // A heading left at the bottom of a page, its text on the next, moves to the
 // next page too (QTextDocument has no "keep with next").
 void keepHeadingsWithNext(QTextDocument& doc, double pageHeight) {
@@ -356,6 +504,7 @@ void keepHeadingsWithNext(QTextDocument& doc, double pageHeight) {
                 QTextBlockFormat format = block.blockFormat();
                 format.setPageBreakPolicy(QTextFormat::PageBreak_AlwaysBefore);
                 cursor.setBlockFormat(format);
+                relayout(doc);
                 moved = true;
                 break;  // the layout below has changed
             }
@@ -371,6 +520,7 @@ void keepHeadingsWithNext(QTextDocument& doc, double pageHeight) {
 QString reportHtml(const casefile::Case& c, const ReportOptions& options) {
     const CoreTextLanguage coreTexts(options.language);
     Builder b{c, options.language, casefile::canonicalSha256(c), casefile::evaluateCase(c), {}, 600};
+    b.runUncertainty(false);
     return b.html();
 }
 
@@ -401,6 +551,7 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
         const ChartData data = chartData(outcome);
         b.charts.push_back(data.valid() ? drawChart(data, *outcome.form, lang, QSize(1800, 950)) : QImage());
     }
+    b.runUncertainty(true);
 
     QTextDocument doc;
     doc.documentLayout()->setPaintDevice(&device);
@@ -413,6 +564,11 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
             doc.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("report://chart/%1").arg(i)), b.charts[i]);
         }
     }
+    for (std::size_t i = 0; i < b.mcCharts.size(); ++i) {
+        if (!b.mcCharts[i].isNull()) {
+            doc.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("report://mc/%1").arg(i)), b.mcCharts[i]);
+        }
+    }
     for (std::size_t i = 0; i < c.attachments.size(); ++i) {
         if (c.attachments[i].mimeType.startsWith(QLatin1String("image/"))) {
             doc.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("report://attachment/%1").arg(i)),
@@ -420,6 +576,7 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
         }
     }
     doc.setHtml(b.html());
+    relayout(doc);
     keepHeadingsWithNext(doc, body.height());
     const int pages = doc.pageCount();
 

@@ -3,6 +3,7 @@
 #include "report_language.h"
 
 #include <QFont>
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -212,6 +213,124 @@ QImage drawChart(const ChartData& data, const FormSpec& form, casefile::Language
         p.drawText(QPointF(plot.right() - fh * 4.2, ly + fh * 0.85), names[static_cast<qsizetype>(k)]);
         ly += fh * 1.2;
     }
+    p.end();
+    return image;
+}
+
+int distributionOutput(const FormSpec& form, const MonteCarloResult& result) {
+    const auto has = [&](int k) {
+        return k >= 0 && static_cast<std::size_t>(k) < result.outputs.size() && result.outputs[static_cast<std::size_t>(k)];
+    };
+    if (const int x = form.mainInput.empty() ? -1 : form.inputIndex(form.mainInput); x >= 0) {
+        for (const int k : chartOutputs(form, form.inputs[static_cast<std::size_t>(x)])) {
+            if (has(k)) {
+                return k;
+            }
+        }
+    }
+    for (std::size_t k = 0; k < form.outputs.size(); ++k) {
+        if (has(static_cast<int>(k))) {
+            return static_cast<int>(k);
+        }
+    }
+    return -1;
+}
+
+QImage drawDistribution(const OutputStatistics& st, const OutputSpec& out,
+                        const std::vector<std::pair<double, double>>& percentiles, casefile::Language lang, QSize size) {
+    const CoreTextLanguage coreTexts(lang);
+    QImage image(size, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    const Histogram& hist = st.histogram;
+    const std::size_t bins = hist.counts.size();
+    std::uint64_t total = 0;
+    std::uint64_t highest = 0;
+    for (const auto n : hist.counts) {
+        total += n;
+        highest = std::max(highest, n);
+    }
+    if (bins == 0 || total == 0) {
+        return image;
+    }
+    double lo = hist.low;
+    double hi = hist.high;
+    if (!(hi - lo > 1e-12 * std::max(1.0, std::abs(lo)))) {
+        lo -= 0.5;
+        hi += 0.5;
+    }
+    const double ytop = static_cast<double>(highest) / static_cast<double>(total) * 1.1;
+    const double ystep = niceStep(ytop, 5);
+    const double ymax = std::ceil(ytop / ystep) * ystep;
+    const double xstep = niceStep(hi - lo, 8);
+
+    QPainter p(&image);
+    p.setRenderHint(QPainter::Antialiasing);
+    QFont font;
+    font.setFamilies({QStringLiteral("DejaVu Sans"), QStringLiteral("WenQuanYi Micro Hei")});
+    font.setPixelSize(std::max(10, size.height() / 28));
+    p.setFont(font);
+    const int fh = p.fontMetrics().height();
+    const QRectF plot(fh * 5.0, fh * 1.5, size.width() - fh * 9.0, size.height() - fh * 5.0);
+    const auto px = [&](double x) { return plot.left() + (x - lo) / (hi - lo) * plot.width(); };
+    const auto py = [&](double share) { return plot.bottom() - share / ymax * plot.height(); };
+    const auto pc = [&](double cumulative) { return plot.bottom() - cumulative * plot.height(); };
+
+    p.setPen(QPen(QColor(220, 220, 220), 1));
+    for (double y = 0; y <= ymax + ystep / 2; y += ystep) {
+        p.drawLine(QPointF(plot.left(), py(y)), QPointF(plot.right(), py(y)));
+    }
+    // Bars.
+    const double width = (hist.high - hist.low) / static_cast<double>(bins);
+    p.setPen(QPen(QColor(0, 60, 120), 1));
+    p.setBrush(QColor(120, 170, 220));
+    for (std::size_t b = 0; b < bins; ++b) {
+        const double share = static_cast<double>(hist.counts[b]) / static_cast<double>(total);
+        const double x0 = hist.low + width * static_cast<double>(b);
+        const double x1 = bins == 1 ? hi : x0 + width;
+        p.drawRect(QRectF(QPointF(px(bins == 1 ? lo : x0), py(share)), QPointF(px(x1), plot.bottom())));
+    }
+    // The cumulative distribution at the bins' edges.
+    QPainterPath cdf;
+    cdf.moveTo(px(bins == 1 ? lo : hist.low), pc(0));
+    std::uint64_t running = 0;
+    for (std::size_t b = 0; b < bins; ++b) {
+        running += hist.counts[b];
+        const double x1 = bins == 1 ? hi : hist.low + width * static_cast<double>(b + 1);
+        cdf.lineTo(px(x1), pc(static_cast<double>(running) / static_cast<double>(total)));
+    }
+    p.setBrush(Qt::NoBrush);
+    p.setPen(QPen(QColor(200, 80, 0), std::max(2, size.height() / 200)));
+    p.drawPath(cdf);
+    // Percentiles.
+    for (const auto& [percent, value] : percentiles) {
+        if (value < lo || value > hi) {
+            continue;
+        }
+        p.setPen(QPen(QColor(60, 60, 60), 2, Qt::DashLine));
+        p.drawLine(QPointF(px(value), plot.top()), QPointF(px(value), plot.bottom()));
+        p.setPen(Qt::black);
+        p.drawText(QRectF(px(value) - fh * 3, plot.top() - fh * 1.4, fh * 6, fh * 1.3), Qt::AlignHCenter | Qt::AlignBottom,
+                   QStringLiteral("P%1").arg(QLocale::c().toString(percent, 'g', 4)));
+    }
+    // Frame, ticks, labels.
+    p.setPen(QPen(Qt::black, 2));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(plot);
+    for (double y = 0; y <= ymax + ystep / 2; y += ystep) {
+        p.drawText(QRectF(0, py(y) - fh, plot.left() - fh * 0.4, 2.0 * fh), Qt::AlignRight | Qt::AlignVCenter,
+                   QStringLiteral("%1 %").arg(tickText(y * 100, ystep * 100)));
+    }
+    for (int k = 0; k <= 4; ++k) {
+        p.drawText(QRectF(plot.right() + fh * 0.4, pc(k / 4.0) - fh, fh * 3.5, 2.0 * fh), Qt::AlignLeft | Qt::AlignVCenter,
+                   QString::number(k / 4.0, 'f', 2));
+    }
+    const double x0 = std::ceil(lo / xstep) * xstep;
+    for (double x = x0; x <= hi + xstep / 1e6; x += xstep) {
+        p.drawText(QRectF(px(x) - fh * 3, plot.bottom() + fh * 0.2, fh * 6, fh * 1.2), Qt::AlignHCenter | Qt::AlignTop, tickText(x, xstep));
+    }
+    const QString unit = out.unit.empty() ? QString() : QStringLiteral(" (%1)").arg(casefile::unitText(out.unit));
+    p.drawText(QRectF(plot.left(), plot.bottom() + fh * 1.6, plot.width(), fh * 1.4), Qt::AlignHCenter,
+               QString::fromStdString(out.symbol) + QStringLiteral(" — ") + casefile::coreText(out.name, lang) + unit);
     p.end();
     return image;
 }

@@ -29,4 +29,15 @@ ChartData chartData(const casefile::CalculationOutcome& outcome, int samples = 8
 // The chart drawn on an image of the given size (pixels), ready to embed.
 QImage drawChart(const ChartData& data, const FormSpec& form, casefile::Language lang, QSize size);
 
+// The output whose distribution the report draws for a Monte Carlo run: the
+// chart's first curve (a speed), else the first output with a value; -1: none.
+int distributionOutput(const FormSpec& form, const MonteCarloResult& result);
+
+// An output's distribution over the Monte Carlo samples: the histogram as
+// bars (share of samples, left axis), the empirical cumulative distribution
+// at the bins' edges as a line (right axis, 0 to 1), and dashed lines at the
+// given percentiles (percent, value).
+QImage drawDistribution(const OutputStatistics& st, const OutputSpec& out,
+                        const std::vector<std::pair<double, double>>& percentiles, casefile::Language lang, QSize size);
+
 } // namespace crashspeed::report
