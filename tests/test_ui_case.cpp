@@ -11,12 +11,15 @@
 #include "case_info_dialog.h"
 #include "case_io.h"
 #include "case_view.h"
+#include "charts/chart_tabs.h"
 #include "form_model.h"
 #include "form_panel.h"
 #include "input_row.h"
 #include "main_window.h"
 #include "number_format.h"
 #include "registry.h"
+#include "uncertainty_inputs.h"
+#include "uncertainty_view.h"
 
 #include <QButtonGroup>
 #include <QCheckBox>
@@ -26,7 +29,9 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QRadioButton>
 #include <QTableWidget>
 #include <QToolButton>
@@ -98,6 +103,7 @@ private slots:
     void openAsksAboutUnsavedChanges();
     void recentFiles();
     void exports();
+    void uncertaintyKeptUndoneAndReopened();
 
 private:
     MainWindow* makeWindow();
@@ -693,6 +699,98 @@ void TestUiCase::exports() {
     QVERIFY(!window_->exportCsv(QDir(dir_.path()).filePath(QStringLiteral("no/such/folder/case.csv"))));
     QVERIFY(fixture_->dialogHandled());
     QVERIFY(window_->action(QStringLiteral("print")));
+}
+
+void TestUiCase::uncertaintyKeptUndoneAndReopened() {
+    const QString form = QStringLiteral("throw-searle");
+    CaseDocument* doc = window_->document();
+    QAction* undo = window_->action(QStringLiteral("undo"));
+    QAction* redo = window_->action(QStringLiteral("redo"));
+    FormPanel* panel = show(form);
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    auto* view = qobject_cast<UncertaintyView*>(panel->charts()->showChart(ChartTabs::Kind::uncertainty));
+    QVERIFY(view);
+    QVERIFY(!view->keepBox()->isChecked());
+    QVERIFY(!doc->calculation(0).uncertainty);  // nothing set up: nothing kept
+    const auto kept = [doc] { return doc->calculation(0).uncertainty; };
+    const auto chooseKind = [view](const char* input, DistributionKind kind) {
+        QComboBox* combo = view->inputs()->row(input)->kind;
+        const int index = combo->findData(static_cast<int>(kind));
+        combo->setCurrentIndex(index);
+        emit combo->activated(index);
+    };
+
+    // The first edit keeps the set-up with the calculation. sp uniform
+    // follows the panel's value: 16 m ± 10 %.
+    chooseKind("sp", DistributionKind::Uniform);
+    QVERIFY(view->keepBox()->isChecked());
+    QVERIFY(kept());
+    QCOMPARE(kept()->inputs.size(), std::size_t(1));
+    QCOMPARE(kept()->inputs[0].parameter, QStringLiteral("sp"));
+    QCOMPARE(kept()->inputs[0].a, 14.4);
+    QCOMPARE(kept()->inputs[0].b, 17.6);
+    // mu normal: suggested mean 0.6 (the panel's) and sd 5 % of it; then typed.
+    chooseKind("mu", DistributionKind::Normal);
+    QCOMPARE(kept()->input(QStringLiteral("mu"))->b, 0.03);
+    QLineEdit* sd = view->inputs()->row("mu")->fields[1];
+    typeInto(sd, QStringLiteral("0.04"));
+    QCOMPARE(kept()->input(QStringLiteral("mu"))->b, 0.04);
+    view->samplesBox()->setValue(50000);
+    view->samplesBox()->setValue(60000);  // one step with the previous (the same field)
+    QCOMPARE(kept()->samples, 60000);
+    // The panel's sp moves: the uniform that follows it moves too.
+    typeInto(panel->row("sp")->valueEdit(), QStringLiteral("20"));
+    QCOMPARE(kept()->input(QStringLiteral("sp"))->a, 18.0);
+    QCOMPARE(kept()->input(QStringLiteral("sp"))->b, 22.0);
+
+    // Undo, step by step: sp, N, the typed sd, mu's kind, sp's kind.
+    undo->trigger();
+    QCOMPARE(kept()->input(QStringLiteral("sp"))->b, 17.6);
+    undo->trigger();
+    QCOMPARE(kept()->samples, 20000);
+    QCOMPARE(view->samplesBox()->value(), 20000);
+    undo->trigger();
+    QCOMPARE(kept()->input(QStringLiteral("mu"))->b, 0.03);
+    QCOMPARE(sd->text(), QStringLiteral("0.03"));
+    undo->trigger();
+    QVERIFY(!kept()->input(QStringLiteral("mu")));
+    QCOMPARE(view->inputs()->row("mu")->kind->currentData().toInt(), static_cast<int>(DistributionKind::Fixed));
+    undo->trigger();
+    QVERIFY(!kept());
+    QVERIFY(!view->keepBox()->isChecked());
+    for (int k = 0; k < 5; ++k) {
+        redo->trigger();
+    }
+    QCOMPARE(kept()->input(QStringLiteral("mu"))->b, 0.04);
+    QCOMPARE(kept()->samples, 60000);
+    QCOMPARE(kept()->input(QStringLiteral("sp"))->a, 18.0);
+    QVERIFY(view->keepBox()->isChecked());
+
+    // Saved and opened again: the panel shows the set-up as it was.
+    const QString path = QDir(dir_.path()).filePath(QStringLiteral("uncertainty.json"));
+    QVERIFY(window_->saveCaseAs(path));
+    QVERIFY(fileBytes(path).contains("\"uncertainty\""));
+    const casefile::Uncertainty saved = *kept();
+    window_.reset(makeWindow());
+    QVERIFY(window_->openCase(path));
+    QCOMPARE(window_->document()->calculation(0).uncertainty, std::optional<casefile::Uncertainty>(saved));
+    panel = window_->formPanel(form);
+    QVERIFY(panel);
+    view = qobject_cast<UncertaintyView*>(panel->charts()->showChart(ChartTabs::Kind::uncertainty));
+    QVERIFY(view->keepBox()->isChecked());
+    QCOMPARE(view->samplesBox()->value(), 60000);
+    QCOMPARE(view->inputs()->row("mu")->fields[1]->text(), QStringLiteral("0.04"));
+    QCOMPARE(view->inputs()->row("sp")->kind->currentData().toInt(), static_cast<int>(DistributionKind::Uniform));
+    QCOMPARE(view->inputs()->row("sp")->fields[0]->text(), QStringLiteral("18"));
+    // The uniform still follows the panel (it was the suggested one).
+    typeInto(panel->row("sp")->valueEdit(), QStringLiteral("10"));
+    QCOMPARE(window_->document()->calculation(0).uncertainty->input(QStringLiteral("sp"))->a, 9.0);
+    // Unchecked: the calculation keeps no set-up; undo brings it back.
+    view->keepBox()->click();
+    QVERIFY(!window_->document()->calculation(0).uncertainty);
+    window_->action(QStringLiteral("undo"))->trigger();
+    QVERIFY(window_->document()->calculation(0).uncertainty);
+    QVERIFY(view->keepBox()->isChecked());
 }
 
 QTEST_MAIN(TestUiCase)
