@@ -1,16 +1,14 @@
-// Roots of real polynomials via the eigenvalues of the companion matrix (Eigen).
+// Real roots of real polynomials (the quartic (45) of throw-flight-searle).
 #pragma once
 
-#include <complex>
 #include <vector>
 
 namespace crashspeed {
 
-// All complex roots of c[0] xⁿ + c[1] xⁿ⁻¹ + … + c[n] (leading zeros dropped),
-// degree 16 at most (empty beyond).
-std::vector<std::complex<double>> polynomialRoots(const std::vector<double>& descending);
-
-// The real roots, polished with Newton steps and sorted ascending.
+// The real roots of c[0] xⁿ + c[1] xⁿ⁻¹ + … + c[n] (leading zeros dropped,
+// degree 16 at most: empty beyond), ascending, each to the last bits. A
+// multiple root (an extremum touching zero, or a complex pair whose
+// imaginary part is below 1e-7·max(1, |x|)) is listed as often as it counts.
 std::vector<double> realPolynomialRoots(const std::vector<double>& descending);
 
 // Horner evaluation.

@@ -254,6 +254,89 @@ private slots:
         QVERIFY(realPolynomialRoots({1, 0, 1}).empty());     // x² + 1
         QCOMPARE(realPolynomialRoots({0, 0, 2, -4}).size(), std::size_t(1));  // leading zeros dropped
         QVERIFY(realPolynomialRoots({5}).empty());
+        // A double root touches zero: counted twice, as the eigenvalue method did.
+        const auto twice = realPolynomialRoots({1, -4, 4});  // (x − 2)²
+        QCOMPARE(twice.size(), std::size_t(2));
+        QCOMPARE(twice[0], 2.0);
+        QCOMPARE(twice[1], 2.0);
+        QCOMPARE(realPolynomialRoots({1, 0, 0, 0, 0}).size(), std::size_t(4));  // x⁴: a quadruple root
+    }
+
+    void quarticRootsByConstruction() {
+        // Quartics built from their roots: four real ones, two real and a
+        // complex pair, two complex pairs, a double root; scaled as in (45).
+        // Every real root is found to 1e-12 of its scale and no other.
+        std::mt19937_64 random(45);
+        std::uniform_real_distribution<double> u(-4, 4);
+        for (int trial = 0; trial < 20000; ++trial) {
+            const int kind = trial % 4;
+            std::vector<double> real;
+            // Coefficients of Π(x − r) · Π(x² − 2 a x + a² + b²), descending.
+            std::vector<double> c{u(random) > 0 ? 50.0 : -0.02};
+            const auto times = [&c](std::vector<double> factor) {
+                std::vector<double> out(c.size() + factor.size() - 1, 0.0);
+                for (std::size_t i = 0; i < c.size(); ++i) {
+                    for (std::size_t j = 0; j < factor.size(); ++j) {
+                        out[i + j] += c[i] * factor[j];
+                    }
+                }
+                c = out;
+            };
+            const int realCount = kind == 0 ? 4 : kind == 1 ? 2 : 0;
+            for (int k = 0; k < realCount; ++k) {
+                real.push_back(u(random));
+                times({1, -real.back()});
+            }
+            for (int k = realCount; k < 4 && kind != 3; k += 2) {
+                const double a = u(random), b = 0.05 + std::abs(u(random));
+                times({1, -2 * a, a * a + b * b});
+            }
+            if (kind == 3) {  // (x − r)² (x − s)(x − t)
+                const double r = u(random);
+                real = {r, r, u(random), u(random)};
+                for (double x : real) {
+                    times({1, -x});
+                }
+            }
+            std::sort(real.begin(), real.end());
+            const auto found = realPolynomialRoots(c);
+            // Well separated simple roots only (others are ill-conditioned).
+            bool separated = true;
+            for (std::size_t k = 1; k < real.size(); ++k) {
+                separated = separated && (real[k] - real[k - 1] > 1e-3 || (kind == 3 && real[k] == real[k - 1]));
+            }
+            if (!separated) {
+                continue;
+            }
+            // The coefficients are rounded products: a constructed double
+            // root may become a complex pair with an imaginary part beyond
+            // the tolerance, so the pair is found twice or not at all.
+            std::vector<double> expected = real;
+            if (kind == 3 && found.size() == 2) {
+                expected.erase(std::remove(expected.begin(), expected.end(), real[std::adjacent_find(real.begin(), real.end()) - real.begin()]),
+                               expected.end());
+            }
+            QVERIFY2(found.size() == expected.size(),
+                     qPrintable(QStringLiteral("trial %1: %2 roots, expected %3").arg(trial).arg(found.size()).arg(expected.size())));
+            for (std::size_t k = 0; k < expected.size(); ++k) {
+                const double x = expected[k];
+                const bool doubled = std::count(expected.begin(), expected.end(), x) == 2;
+                // The forward error of a simple root: the rounding of the
+                // coefficients and of Horner's rule, Σ|c_i xⁱ|·ε, over |p'(x)|.
+                // A double root moves by the square root of that over |p''(x)/2|.
+                double size = 0, slope = 0, half = 0;
+                for (std::size_t i = 0; i < c.size(); ++i) {
+                    const auto power = static_cast<double>(c.size() - 1 - i);
+                    size += std::abs(c[i]) * std::pow(std::abs(x), power);
+                    slope += power > 0 ? c[i] * power * std::pow(x, power - 1) : 0;
+                    half += power > 1 ? c[i] * power * (power - 1) / 2 * std::pow(x, power - 2) : 0;
+                }
+                const double noise = 100 * std::numeric_limits<double>::epsilon() * size;
+                const double tolerance = doubled ? std::sqrt(noise / std::abs(half)) : noise / std::abs(slope) + 1e-15;
+                QVERIFY2(std::abs(found[k] - x) <= tolerance,
+                         qPrintable(QStringLiteral("trial %1: root %2 vs %3").arg(trial).arg(found[k], 0, 'g', 17).arg(x, 0, 'g', 17)));
+            }
+        }
     }
 
     void errataComplete() {
