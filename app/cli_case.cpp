@@ -2,6 +2,7 @@
 
 #include "cli_commands.h"
 #include "cli_json.h"
+#include "cli_montecarlo.h"
 
 #include "case_eval.h"
 #include "case_io.h"
@@ -53,7 +54,8 @@ int runCaseCommand(const QStringList& args) {
         printText("Usage: crashspeed-cli case CASE.json\n"
                   "Opens a case file, recomputes every calculation and prints the results as JSON:\n"
                   "{\"file\", \"format\", \"version\", \"case_number\", \"sha256\", \"calculations\": [...], \"warnings\": [...]},\n"
-                  "each calculation in the shape of `crashspeed-cli eval` (plus \"index\" and \"label\").\n"
+                  "each calculation in the shape of `crashspeed-cli eval` (plus \"index\" and \"label\"); a calculation that keeps\n"
+                  "an uncertainty set-up also carries its Monte Carlo run, as `eval --mc` prints it.\n"
                   "Exit status: 0 success; 2 the file is not a valid case file; 3 a calculation has no result.\n");
         return kExitOk;
     }
@@ -69,7 +71,7 @@ int runCaseCommand(const QStringList& args) {
     QJsonObject o;
     o[QStringLiteral("file")] = args[0];
     o[QStringLiteral("format")] = QString::fromLatin1(casefile::kFormatName);
-    o[QStringLiteral("version")] = casefile::kFormatVersion;
+    o[QStringLiteral("version")] = casefile::formatVersionFor(c);
     o[QStringLiteral("case_number")] = c.metadata.caseNumber;
     o[QStringLiteral("sha256")] = casefile::canonicalSha256(c);
     QJsonArray calculations;
@@ -93,6 +95,18 @@ int runCaseCommand(const QStringList& args) {
                 inputs[e.parameter] = in;
             }
             one[QStringLiteral("inputs")] = inputs;
+            // A kept uncertainty set-up: its run, in the shape of eval --mc.
+            if (calc.uncertainty) {
+                const MonteCarloSetup setup = casefile::monteCarloSetup(*calc.uncertainty, *outcome.form, outcome.values);
+                const MonteCarloResult mc = runMonteCarlo(*outcome.form, setup);
+                if (mc.error) {
+                    failed = true;
+                    one[QStringLiteral("monte_carlo")] = QJsonObject{
+                        {QStringLiteral("error"), errorJson(calc.formId.toStdString(), *mc.error)[QStringLiteral("error")]}};
+                } else {
+                    addMonteCarloResult(*outcome.form, setup, mc, one);
+                }
+            }
         }
         one[QStringLiteral("index")] = static_cast<int>(i + 1);
         one[QStringLiteral("label")] = calc.label;

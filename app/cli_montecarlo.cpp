@@ -130,6 +130,13 @@ std::optional<Message> addMonteCarlo(const FormSpec& form, const std::vector<Dis
     if (result.error) {
         return result.error;
     }
+    addMonteCarloResult(form, setup, result, document);
+    return std::nullopt;
+}
+
+void addMonteCarloResult(const FormSpec& form, const MonteCarloSetup& setup, const MonteCarloResult& result,
+                         QJsonObject& document) {
+    const std::vector<Distribution>& distributions = setup.inputs;
     QJsonObject outputs = document[QStringLiteral("outputs")].toObject();
     for (std::size_t o = 0; o < form.outputs.size(); ++o) {
         const auto& stats = result.outputs[o];
@@ -174,10 +181,9 @@ std::optional<Message> addMonteCarlo(const FormSpec& form, const std::vector<Dis
     }
     document[QStringLiteral("inputs")] = inputs;
     QJsonObject run{{QStringLiteral("samples"), static_cast<double>(result.samples)},
-                    {QStringLiteral("seed"), static_cast<double>(options.seed)},
+                    {QStringLiteral("seed"), static_cast<double>(setup.seed)},
                     {QStringLiteral("failed"), static_cast<double>(result.failedSamples)}};
     document[QStringLiteral("monte_carlo")] = run;
-    return std::nullopt;
 }
 
 } // namespace crashspeed::cli

@@ -41,5 +41,9 @@ bool usesSamplingSyntax(std::string_view text);
 // returns the error.
 std::optional<Message> addMonteCarlo(const FormSpec& form, const std::vector<Distribution>& distributions,
                                      const McOptions& options, QJsonObject& document);
+// Adds a finished run's "mc" statistics, "distribution"s and "monte_carlo"
+// to an eval document (shared by eval --mc and case).
+void addMonteCarloResult(const FormSpec& form, const MonteCarloSetup& setup, const MonteCarloResult& result,
+                         QJsonObject& document);
 
 } // namespace crashspeed::cli

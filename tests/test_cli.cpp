@@ -999,6 +999,37 @@ private slots:
         QCOMPARE(run({QStringLiteral("case"), dir.filePath(QStringLiteral("missing.json"))}).code, 2);
     }
 
+    void caseRunsTheKeptUncertainty() {
+        // pedestrian.json keeps a Monte Carlo set-up with calculation 2
+        // (format version 2): `case` prints its run, the same digits as
+        // `eval --mc` with the same distributions, N and seed.
+        const QString examples = QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/");
+        const Run r = run({QStringLiteral("case"), examples + QStringLiteral("pedestrian.json")});
+        QCOMPARE(r.code, 0);
+        const QJsonObject doc = jsonObject(r.out);
+        QCOMPARE(doc.value(QStringLiteral("version")).toInt(), 2);
+        const QJsonObject calc = doc.value(QStringLiteral("calculations")).toArray().at(1).toObject();
+        QCOMPARE(calc.value(QStringLiteral("monte_carlo")).toObject().value(QStringLiteral("samples")).toInt(), 100000);
+        QCOMPARE(calc.value(QStringLiteral("monte_carlo")).toObject().value(QStringLiteral("seed")).toInt(), 2024);
+        QCOMPARE(doc.value(QStringLiteral("calculations")).toArray().at(0).toObject().contains(QStringLiteral("monte_carlo")), false);
+        const Run e = run({QStringLiteral("eval"), QStringLiteral("throw-reconstruction"), QStringLiteral("mu=0.44..0.6"),
+                           QStringLiteral("sp=16~0.3"), QStringLiteral("s0=2~0.3"), QStringLiteral("h=0.95..1.05"),
+                           QStringLiteral("theta=tri:10,16,25"), QStringLiteral("p=0"), QStringLiteral("--mc"), QStringLiteral("100000"),
+                           QStringLiteral("--seed"), QStringLiteral("2024"), QStringLiteral("--percentile"), QStringLiteral("2.5"),
+                           QStringLiteral("--percentile"), QStringLiteral("25"), QStringLiteral("--percentile"), QStringLiteral("75"),
+                           QStringLiteral("--percentile"), QStringLiteral("97.5")});
+        QCOMPARE(e.code, 0);
+        const QJsonObject outputs = jsonObject(e.out).value(QStringLiteral("outputs")).toObject();
+        const QJsonObject caseOutputs = calc.value(QStringLiteral("outputs")).toObject();
+        for (const char* id : {"v0", "vc0", "vc0_min", "vc0_max", "cv"}) {
+            const QJsonObject a = caseOutputs.value(QLatin1String(id)).toObject().value(QStringLiteral("mc")).toObject();
+            const QJsonObject b = outputs.value(QLatin1String(id)).toObject().value(QStringLiteral("mc")).toObject();
+            QVERIFY2(!a.isEmpty() && a == b, id);
+        }
+        QCOMPARE(calc.value(QStringLiteral("inputs")).toObject().value(QStringLiteral("theta")).toObject()
+                     .value(QStringLiteral("distribution")).toObject().value(QStringLiteral("mode")).toDouble(), 16.0);
+    }
+
     void reportCommand() {
         QTemporaryDir dir;
         const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
