@@ -267,31 +267,87 @@ double interpolate(double low, double high, double fraction) {
 
 namespace {
 
-// percentilesOf() on any contiguous range (the Monte Carlo sample arrays).
+// The values at 0-based positions `ranks` of the sorted order, without
+// sorting. A large range is cut into 4096 bins between its minimum and
+// maximum: the bin of a value is monotone in the value, so one counting pass
+// tells which bin holds each rank; a second pass gathers the values of those
+// bins only, and nth_element picks within them. The same order statistics,
+// so the same values, as nth_element over the whole range, in two passes.
+std::vector<double> orderStatistics(std::span<double> values, const std::vector<std::size_t>& ranks) {
+    std::vector<double> out(ranks.size(), 0.0);
+    constexpr std::size_t kBins = 4096;
+    const auto [minIt, maxIt] = std::minmax_element(values.begin(), values.end());
+    const double lo = *minIt;
+    const double hi = *maxIt;
+    const double scale = static_cast<double>(kBins) / (hi - lo);
+    if (values.size() < 4 * kBins || !(hi > lo) || !std::isfinite(scale) || !(scale > 0)) {
+        // Small, constant, or spread beyond what the bins resolve: select directly.
+        for (std::size_t i = 0; i < ranks.size(); ++i) {
+            const auto kth = values.begin() + static_cast<std::ptrdiff_t>(ranks[i]);
+            std::nth_element(values.begin(), kth, values.end());
+            out[i] = *kth;
+        }
+        return out;
+    }
+    const auto binOf = [lo, scale](double v) {
+        const double position = (v - lo) * scale;
+        return position >= static_cast<double>(kBins - 1) ? kBins - 1 : static_cast<std::size_t>(position);
+    };
+    std::vector<std::size_t> count(kBins, 0);
+    for (const double v : values) {
+        ++count[binOf(v)];
+    }
+    std::vector<std::size_t> first(kBins, 0);  // the rank of each bin's smallest value
+    for (std::size_t b = 1; b < kBins; ++b) {
+        first[b] = first[b - 1] + count[b - 1];
+    }
+    std::vector<std::size_t> binOfRank(ranks.size());
+    std::vector<std::vector<double>> gathered(kBins);
+    std::vector<char> wanted(kBins, 0);
+    for (std::size_t i = 0; i < ranks.size(); ++i) {
+        const auto b = static_cast<std::size_t>(std::upper_bound(first.begin(), first.end(), ranks[i]) - first.begin()) - 1;
+        binOfRank[i] = b;
+        if (!wanted[b]) {
+            wanted[b] = 1;
+            gathered[b].reserve(count[b]);
+        }
+    }
+    for (const double v : values) {
+        const std::size_t b = binOf(v);
+        if (wanted[b]) {
+            gathered[b].push_back(v);
+        }
+    }
+    for (std::size_t i = 0; i < ranks.size(); ++i) {
+        std::vector<double>& bin = gathered[binOfRank[i]];
+        const auto kth = bin.begin() + static_cast<std::ptrdiff_t>(ranks[i] - first[binOfRank[i]]);
+        std::nth_element(bin.begin(), kth, bin.end());
+        out[i] = *kth;
+    }
+    return out;
+}
+
+// percentilesOf() on any contiguous range (the Monte Carlo sample arrays):
+// each percentile interpolates between the order statistics at floor(rank)
+// and the next one.
 std::vector<double> percentilesOfRange(std::span<double> values,
                                        const std::vector<double>& percents) {
     std::vector<double> out(percents.size(), 0.0);
     if (values.empty()) {
         return out;
     }
-    // Ascending ranks: each nth_element then works only on the part of the
-    // vector above the previous rank.
-    std::vector<std::size_t> order(percents.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return percents[a] < percents[b]; });
-    auto from = values.begin();
-    for (std::size_t i : order) {
+    std::vector<std::size_t> ranks;
+    ranks.reserve(2 * percents.size());
+    for (const double percent : percents) {
+        const double rank = percent / 100.0 * static_cast<double>(values.size() - 1);
+        const auto k = static_cast<std::size_t>(std::floor(rank));
+        ranks.push_back(k);
+        ranks.push_back(std::min(k + 1, values.size() - 1));
+    }
+    const std::vector<double> at = orderStatistics(values, ranks);
+    for (std::size_t i = 0; i < percents.size(); ++i) {
         const double rank = percents[i] / 100.0 * static_cast<double>(values.size() - 1);
-        const auto k = static_cast<std::ptrdiff_t>(std::floor(rank));
-        const auto kth = values.begin() + k;
-        if (kth >= from) {
-            std::nth_element(from, kth, values.end());
-            from = kth;
-        }
-        const double low = *kth;
-        const double high = kth + 1 < values.end() ? *std::min_element(kth + 1, values.end()) : low;
-        out[i] = interpolate(low, high, rank - static_cast<double>(k));
+        out[i] = interpolate(at[2 * i], at[2 * i + 1], rank - std::floor(rank));
     }
     return out;
 }
