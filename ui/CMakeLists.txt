@@ -10,6 +10,7 @@ set(CRASHSPEED_UI_SOURCES
   about.cpp about.h
   app_setup.cpp app_setup.h
   band_bar.cpp band_bar.h
+  cached_label.cpp cached_label.h
   basis_dialog.cpp basis_dialog.h
   case_bridge.cpp case_bridge.h
   case_document.cpp case_document.h

@@ -2,6 +2,7 @@
 
 #include "annex_picker.h"
 #include "basis_dialog.h"
+#include "cached_label.h"
 #include "charts/chart_tabs.h"
 #include "core_text.h"
 #include "input_row.h"
@@ -182,7 +183,7 @@ QWidget* FormPanel::buildSheet() {
     }
     layout->addWidget(inputs);
     layout->addWidget(rule(sheet));
-    status_ = new QLabel(sheet);
+    status_ = new CachedLabel(sheet);
     status_->setObjectName(QStringLiteral("status"));
     status_->setWordWrap(true);
     status_->setTextFormat(Qt::RichText);
@@ -201,6 +202,8 @@ QWidget* FormPanel::buildSheet() {
     layout->addStretch(1);
     return sheet;
 }
+
+QLabel* FormPanel::status() const { return status_; }
 
 InputRow* FormPanel::row(std::string_view inputId) const {
     const int i = model_->form().inputIndex(inputId);
@@ -238,9 +241,7 @@ void FormPanel::showStatus() {
             status_->setProperty("problem", false);
         }
     }
-    if (html != status_->text()) {
-        status_->setText(html);
-    }
+    status_->setTextCached(html);
 }
 
 bool FormPanel::pickFromAnnex(int input) {

@@ -19,6 +19,7 @@ class QUndoStack;
 
 namespace crashspeed::ui {
 
+class CachedLabel;
 class ChartTabs;
 class InputRow;
 class MessageView;
@@ -63,7 +64,7 @@ public:
     ChartTabs* charts() const { return charts_; }
     SolutionsView* solutions() const { return solutions_; }
     MessageView* messages() const { return messages_; }
-    QLabel* status() const { return status_; }
+    QLabel* status() const;
     QSplitter* splitter() const { return splitter_; }
 
     // Opens the Annex B picker for an input; true when a cell was chosen.
@@ -100,7 +101,7 @@ private:
     std::vector<std::pair<const char*, QLabel*>> sectionLabels_;
     QLabel* title_ = nullptr;
     QLabel* formula_ = nullptr;
-    QLabel* status_ = nullptr;
+    CachedLabel* status_ = nullptr;
     ResultView* results_ = nullptr;
     SolutionsView* solutions_ = nullptr;
     MessageView* messages_ = nullptr;

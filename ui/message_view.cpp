@@ -1,5 +1,6 @@
 #include "message_view.h"
 
+#include "cached_label.h"
 #include "core_text.h"
 
 #include <QEvent>
@@ -68,15 +69,19 @@ QStringList basisTexts(const FormModel& model) {
 }
 
 MessageView::MessageView(const FormModel& model, QWidget* parent)
-    : QWidget(parent), model_(model), warnings_(new QLabel(this)), notes_(new QLabel(this)) {
+    : QWidget(parent), model_(model), warnings_(new CachedLabel(this)), notes_(new QLabel(this)) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    for (QLabel* label : {warnings_, notes_}) {
+    for (QLabel* label : {static_cast<QLabel*>(warnings_), notes_}) {
         label->setWordWrap(true);
         label->setTextFormat(Qt::RichText);
         label->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        layout->addWidget(label);
     }
+    // The warnings change with the values: held so that a new text reaches
+    // the panel's layout only when it changes the size.
+    warningsHolder_ = new LabelHolder(warnings_, this);
+    layout->addWidget(warningsHolder_);
+    layout->addWidget(notes_);
     warnings_->setObjectName(QStringLiteral("warnings"));
     notes_->setObjectName(QStringLiteral("notes"));
     retranslateNotes();
@@ -101,10 +106,9 @@ void MessageView::refresh() {
     if (!bases.isEmpty()) {
         html += QStringLiteral("<b>%1</b>").arg(tr("Basis of the coefficients").toHtmlEscaped()) + htmlList(bases);
     }
-    if (html != warnings_->text()) {
-        warnings_->setText(html);
-    }
-    warnings_->setVisible(!html.isEmpty());
+    warnings_->setTextCached(html);
+    warningsHolder_->setVisible(!html.isEmpty());
+    warningsHolder_->checkHints();
 }
 
 void MessageView::retranslateNotes() {

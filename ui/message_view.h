@@ -2,6 +2,7 @@
 // errata of its references that touch it, and the basis of its coefficients.
 #pragma once
 
+#include "cached_label.h"
 #include "form_model.h"
 
 #include <QWidget>
@@ -28,7 +29,8 @@ private:
     void retranslateNotes();
 
     const FormModel& model_;
-    QLabel* warnings_;
+    CachedLabel* warnings_;
+    LabelHolder* warningsHolder_ = nullptr;
     QLabel* notes_;
 };
 

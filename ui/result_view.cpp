@@ -1,6 +1,7 @@
 #include "result_view.h"
 
 #include "band_bar.h"
+#include "cached_label.h"
 #include "core_text.h"
 #include "number_format.h"
 
@@ -40,29 +41,34 @@ ResultView::ResultView(const FormSpec& form, QWidget* parent) : QWidget(parent),
         Row& row = rows_[o];
         const QString id = QString::fromStdString(out.id);
         row.symbol = new QLabel(symbolText(out.symbol), this);
-        row.value = new QLabel(this);
+        row.value = new CachedLabel(this);
         row.value->setObjectName(QStringLiteral("result-") + id);
         row.value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
         row.value->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        row.value->setMinimumWidth(row.value->fontMetrics().horizontalAdvance(QStringLiteral("00000.00")));
+        row.value->setGrowOnly(true, row.value->fontMetrics().horizontalAdvance(QStringLiteral("00000.00")));
         row.unit = new QLabel(unitText(out.unit), this);
         row.name = new QLabel(this);
         row.name->setWordWrap(true);
-        row.band = new QLabel(this);
+        row.band = new CachedLabel(this);
         row.band->setObjectName(QStringLiteral("band-") + id);
         row.band->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        row.band->setGrowOnly(true);
         row.bar = new BandBar(this);
         row.bar->setObjectName(QStringLiteral("bar-") + id);
         grid->addWidget(row.symbol, line, 0);
-        grid->addWidget(row.value, line, 1);
+        // Fixed, grow-only sizes: a new value repaints its label only.
+        grid->addWidget(row.value, line, 1, Qt::AlignRight | Qt::AlignVCenter);
         grid->addWidget(row.unit, line, 2);
         grid->addWidget(row.name, line, 3);
-        grid->addWidget(row.band, line, 4);
+        grid->addWidget(row.band, line, 4, Qt::AlignLeft | Qt::AlignVCenter);
         grid->addWidget(row.bar, line, 5);
         ++line;
     }
     retranslate();
 }
+
+QLabel* ResultView::valueLabel(int output) const { return rows_[static_cast<std::size_t>(output)].value; }
+QLabel* ResultView::bandLabel(int output) const { return rows_[static_cast<std::size_t>(output)].band; }
 
 void ResultView::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) {
@@ -108,17 +114,17 @@ void ResultView::showEvaluation(const FormModel::Evaluation& evaluation) {
         const std::string& unit = form_.outputs[o].unit;
         Row& row = rows_[o];
         const std::optional<double> value = ok ? result.nominal.output(index) : std::nullopt;
-        row.value->setText(formatResult(value, unit));
+        row.value->setTextCached(formatResult(value, unit));
         row.value->setEnabled(ok);
         std::optional<Band> band;
         if (banded && o < result.bands.size()) {
             band = result.bands[o];
         }
         if (band && value) {
-            row.band->setText(QStringLiteral("%1 – %2").arg(formatResult(band->min, unit), formatResult(band->max, unit)));
+            row.band->setTextCached(QStringLiteral("%1 – %2").arg(formatResult(band->min, unit), formatResult(band->max, unit)));
             row.bar->setBand(value, band->min, band->max);
         } else {
-            row.band->setText(banded ? missingValue() : QString());
+            row.band->setTextCached(banded ? missingValue() : QString());
             row.bar->setBand(std::nullopt, std::nullopt, std::nullopt);
         }
         row.band->setVisible(banded);

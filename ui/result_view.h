@@ -14,6 +14,7 @@ class QLabel;
 namespace crashspeed::ui {
 
 class BandBar;
+class CachedLabel;
 
 class ResultView : public QWidget {
     Q_OBJECT
@@ -24,8 +25,8 @@ public:
     void showEvaluation(const FormModel::Evaluation& evaluation);
     void retranslate();
 
-    QLabel* valueLabel(int output) const { return rows_[static_cast<std::size_t>(output)].value; }
-    QLabel* bandLabel(int output) const { return rows_[static_cast<std::size_t>(output)].band; }
+    QLabel* valueLabel(int output) const;
+    QLabel* bandLabel(int output) const;
     BandBar* bandBar(int output) const { return rows_[static_cast<std::size_t>(output)].bar; }
 
 protected:
@@ -34,10 +35,10 @@ protected:
 private:
     struct Row {
         QLabel* symbol = nullptr;
-        QLabel* value = nullptr;
+        CachedLabel* value = nullptr;
         QLabel* unit = nullptr;
         QLabel* name = nullptr;
-        QLabel* band = nullptr;
+        CachedLabel* band = nullptr;
         BandBar* bar = nullptr;
     };
     struct Section {

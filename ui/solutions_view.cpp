@@ -1,5 +1,6 @@
 #include "solutions_view.h"
 
+#include "cached_label.h"
 #include "core_text.h"
 #include "number_format.h"
 
@@ -45,14 +46,15 @@ bool formHasSolutions(const FormSpec& form) {
 }
 
 SolutionsView::SolutionsView(const FormModel& model, QWidget* parent)
-    : QWidget(parent), model_(model), label_(new QLabel(this)) {
+    : QWidget(parent), model_(model), label_(new CachedLabel(this)) {
     setObjectName(QStringLiteral("solutions"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     label_->setWordWrap(true);
     label_->setTextFormat(Qt::RichText);
     label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    layout->addWidget(label_);
+    holder_ = new LabelHolder(label_, this);
+    layout->addWidget(holder_);
     refresh();
 }
 
@@ -67,7 +69,8 @@ void SolutionsView::refresh() {
     const auto& evaluation = model_.evaluation();
     const FormSpec& form = model_.form();
     if (!evaluation.current) {
-        label_->setText(QStringLiteral("<b>%1</b><br>%2").arg(tr("Solutions").toHtmlEscaped(), missingValue()));
+        label_->setTextCached(QStringLiteral("<b>%1</b><br>%2").arg(tr("Solutions").toHtmlEscaped(), missingValue()));
+        holder_->checkHints();
         return;
     }
     const EvalResult& r = evaluation.result.nominal;
@@ -117,9 +120,8 @@ void SolutionsView::refresh() {
     } else if (!roots.isEmpty() && used == 0 && pairs.isEmpty()) {
         html += QStringLiteral("<br>") + tr("None of the roots is admissible.").toHtmlEscaped();
     }
-    if (html != label_->text()) {
-        label_->setText(html);
-    }
+    label_->setTextCached(html);
+    holder_->checkHints();
 }
 
 } // namespace crashspeed::ui

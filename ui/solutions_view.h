@@ -3,6 +3,7 @@
 // them and says which one the results use.
 #pragma once
 
+#include "cached_label.h"
 #include "form_model.h"
 
 #include <QWidget>
@@ -29,7 +30,8 @@ protected:
 
 private:
     const FormModel& model_;
-    QLabel* label_;
+    CachedLabel* label_;
+    LabelHolder* holder_ = nullptr;
 };
 
 } // namespace crashspeed::ui

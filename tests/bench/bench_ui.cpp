@@ -118,6 +118,8 @@ int main(int argc, char** argv) {
     QCoreApplication::setOrganizationName(QStringLiteral("CrashSpeedBench"));
     QCoreApplication::setApplicationName(QStringLiteral("CrashSpeedBench"));
     const int keys = argc > 1 ? std::max(20, QString::fromLocal8Bit(argv[1]).toInt()) : 400;
+    // bench_ui KEYS FORM-ID: only that panel's keystrokes (for profiling).
+    const QString only = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
 
     crashspeed::ui::Language language;
     language.apply(QStringLiteral("zh_CN"));
@@ -134,6 +136,9 @@ int main(int argc, char** argv) {
     Stats worst, worstUpdate;
     for (const auto& form : crashspeed::forms()) {
         const QString id = QString::fromStdString(form.id);
+        if (!only.isEmpty() && id != only) {
+            continue;
+        }
         window.showEntry(id);
         auto* panel = window.formPanel(id);
         QApplication::processEvents();
@@ -149,6 +154,9 @@ int main(int argc, char** argv) {
     }
     std::printf("Heaviest panel %s: updated median %.3f ms, p99 %.3f ms; updated and painted median %.3f ms (target <= 2), p99 %.3f ms (target <= 8)\n\n",
                 qPrintable(heaviest), worstUpdate.median, worstUpdate.p99, worst.median, worst.p99);
+    if (!only.isEmpty()) {
+        return 0;
+    }
 
     // Every chart of the heaviest throw panel, each as the visible tab.
     auto* panel = window.formPanel(QStringLiteral("throw-analysis"));
