@@ -9,12 +9,14 @@
 
 #include <QFileInfo>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <optional>
 #include <string_view>
+#include <thread>
 
 namespace crashspeed::cli {
 
@@ -269,6 +271,172 @@ std::vector<std::string> bandColumnNames(const FormSpec& form,
     return names;
 }
 
+// One record of the input, as the evaluation of pass 2 needs it.
+struct BatchRecord {
+    std::vector<std::string> fields;  // the stored fields
+    std::size_t fieldCount = 0;
+    bool unterminated = false;
+    bool tooLong = false;
+    std::size_t tooLongIndex = 0;
+    long long line = 0;
+};
+
+// The output rows of a run of records, and its failures.
+struct BatchChunk {
+    std::vector<BatchRecord> records;
+    std::size_t size = 0;  // records in use (the vector is reused)
+    std::string csv;
+    long long failed = 0;
+    long long firstFailedLine = 0;
+    std::string firstFailure;
+};
+
+// Evaluates the chunk's records into its CSV rows (input cells as given,
+// the outputs, the bands with ranges, the error).
+void evaluateChunk(const FormSpec& form, const BatchColumns& columns, bool anyRange, BatchChunk& chunk) {
+    CsvWriter writer;  // in memory
+    writer.text().swap(chunk.csv);
+    writer.text().clear();
+    chunk.failed = 0;
+    chunk.firstFailure.clear();
+    const std::size_t nCols = columns.input.size();
+    const std::size_t nOut = form.outputs.size();
+    const std::vector<double> defaults = form.defaults();
+    std::vector<double> values(defaults.size());
+    std::vector<InputValue> ranged(defaults.size());
+    std::string error;
+    EvalResult result;
+    BandedResult banded;
+    for (std::size_t row = 0; row < chunk.size; ++row) {
+        const BatchRecord& record = chunk.records[row];
+        error.clear();
+        values.assign(defaults.begin(), defaults.end());
+        bool rowRanged = false;
+        if (record.unterminated) {
+            error = "a quoted cell of this row is not closed before the end of the input";
+        } else if (record.tooLong) {
+            error = "the cell in column " + std::to_string(record.tooLongIndex + 1) + " is longer than 1 MB";
+        } else if (record.fieldCount != nCols) {
+            error = "this row has " + std::to_string(record.fieldCount) + (record.fieldCount == 1 ? " cell" : " cells") +
+                    " but the header has " + std::to_string(nCols);
+        } else {
+            for (std::size_t i = 0; i < defaults.size(); ++i) {
+                ranged[i] = InputValue::fixed(defaults[i]);
+            }
+            for (std::size_t k = 0; k < nCols; ++k) {
+                const std::string_view cell = trimmed(record.fields[k]);
+                if (cell.empty()) {
+                    continue;  // default
+                }
+                const std::size_t i = columns.input[k];
+                // The common cell, a plain number in range, without building a
+                // ParsedValue: parseValue() gives the same value for it.
+                if (!form.inputs[i].isChoice()) {
+                    const auto number = parseNumber(cell);
+                    if (number && form.inputs[i].contains(*number)) {
+                        ranged[i] = InputValue::fixed(*number);
+                        values[i] = *number;
+                        continue;
+                    }
+                }
+                ParsedValue parsed = parseValue(form.inputs[i], cell);
+                if (parsed.error || !parsed.value) {
+                    error = parsed.error ? parsed.error->english() : form.inputs[i].id + " could not be read";
+                    break;
+                }
+                ranged[i] = *parsed.value;
+                values[i] = parsed.value->value;
+                rowRanged = rowRanged || parsed.value->ranged();
+            }
+        }
+        const EvalResult* r = nullptr;
+        if (error.empty()) {
+            if (rowRanged) {
+                banded = evaluateWithBands(form, ranged);
+                r = &banded.nominal;
+            } else {
+                result = evaluate(form, values, false, true);  // the CSV has no warnings column
+                r = &result;
+            }
+            if (!r->ok()) {
+                error = r->error->english();
+            }
+        }
+        // The input cells as given.
+        for (std::size_t k = 0; k < nCols; ++k) {
+            const bool cellTooLong = record.tooLong && record.tooLongIndex == k;
+            if (k < record.fields.size() && k < record.fieldCount && !cellTooLong) {
+                writer.field(record.fields[k]);
+            } else {
+                writer.empty();
+            }
+        }
+        const bool ok = error.empty();
+        for (std::size_t o = 0; o < nOut; ++o) {
+            const auto value = ok ? r->output(static_cast<int>(o)) : std::nullopt;
+            if (value) {
+                writer.number(*value);
+            } else {
+                writer.empty();
+            }
+        }
+        if (anyRange) {
+            for (std::size_t o = 0; o < nOut; ++o) {
+                std::optional<Band> band;
+                if (ok && rowRanged) {
+                    band = o < banded.bands.size() ? banded.bands[o] : std::nullopt;
+                } else if (ok) {
+                    if (const auto value = r->output(static_cast<int>(o))) {
+                        band = Band{*value, *value};  // no range in this row: the band is the value
+                    }
+                }
+                if (band) {
+                    writer.number(band->min);
+                    writer.number(band->max);
+                } else {
+                    writer.empty();
+                    writer.empty();
+                }
+            }
+        }
+        if (ok) {
+            writer.empty();
+        } else {
+            ++chunk.failed;
+            const std::string message = oneLine(error);
+            if (chunk.firstFailure.empty()) {
+                chunk.firstFailure = message;
+                chunk.firstFailedLine = record.line;
+            }
+            writer.field(message);
+        }
+        writer.endRow();
+    }
+    writer.text().swap(chunk.csv);
+}
+
+// Reads up to `capacity` records into the chunk; false when none is left.
+bool readChunk(CsvReader& reader, BatchChunk& chunk, std::size_t capacity) {
+    chunk.size = 0;
+    if (chunk.records.size() < capacity) {
+        chunk.records.resize(capacity);
+    }
+    while (chunk.size < capacity && reader.next()) {
+        BatchRecord& record = chunk.records[chunk.size++];
+        const std::size_t stored = reader.storedCount();
+        record.fields.resize(stored);
+        for (std::size_t k = 0; k < stored; ++k) {
+            record.fields[k].assign(reader.fields()[k]);
+        }
+        record.fieldCount = reader.fieldCount();
+        record.unterminated = reader.unterminatedQuote();
+        record.tooLong = reader.fieldTooLong();
+        record.tooLongIndex = reader.tooLongIndex();
+        record.line = reader.line();
+    }
+    return chunk.size > 0;
+}
+
 std::string pathText(const QString& path) { return utf8(path); }
 
 } // namespace
@@ -406,7 +574,6 @@ int runBatch(const BatchRequest& request) {
     reader.setMaxFields(columns.input.size());
 
     const std::size_t nCols = columns.input.size();
-    const std::size_t nOut = form->outputs.size();
     std::vector<std::string> header;
     for (std::size_t k = 0; k < nCols; ++k) {
         header.push_back(form->inputs[columns.input[k]].id);
@@ -425,125 +592,46 @@ int runBatch(const BatchRequest& request) {
     }
     writer.endRow();
 
-    std::vector<double> defaults = form->defaults();
-    std::vector<double> values(defaults.size());
-    std::vector<InputValue> ranged(defaults.size());
+    if (!writer.flush()) {
+        printError("cannot write " + (toStdout ? std::string("standard output") : pathText(request.outPath)) +
+                   ": " + systemError());
+        return kExitUsage;
+    }
+
+    // Pass 2 proper: one chunk of rows per core is read, the chunks are
+    // evaluated at once, one on each core, and written in input order; the
+    // output is the same for any number of threads.
+    constexpr std::size_t kChunkRows = 4096;
+    const unsigned threads = std::max(1U, std::thread::hardware_concurrency());
+    std::vector<BatchChunk> chunks(threads);
     long long rows = 0;
     long long failed = 0;
     long long firstFailedLine = 0;
     std::string firstFailure;
-    std::string error;
-    EvalResult result;
-    BandedResult banded;
-    while (reader.next()) {
-        ++rows;
-        error.clear();
-        values.assign(defaults.begin(), defaults.end());
-        bool rowRanged = false;
-        if (reader.unterminatedQuote()) {
-            error = "a quoted cell of this row is not closed before the end of the input";
-        } else if (reader.fieldTooLong()) {
-            error = "the cell in column " + std::to_string(reader.tooLongIndex() + 1) +
-                    " is longer than 1 MB";
-        } else if (reader.fieldCount() != nCols) {
-            error = "this row has " + std::to_string(reader.fieldCount()) +
-                    (reader.fieldCount() == 1 ? " cell" : " cells") + " but the header has " +
-                    std::to_string(nCols);
-        } else {
-            for (std::size_t i = 0; i < defaults.size(); ++i) {
-                ranged[i] = InputValue::fixed(defaults[i]);
-            }
-            for (std::size_t k = 0; k < nCols; ++k) {
-                const std::string_view cell = trimmed(reader.fields()[k]);
-                if (cell.empty()) {
-                    continue;  // default
-                }
-                const std::size_t i = columns.input[k];
-                // The common cell, a plain number in range, without building a
-                // ParsedValue: parseValue() gives the same value for it.
-                if (!form->inputs[i].isChoice()) {
-                    const auto number = parseNumber(cell);
-                    if (number && form->inputs[i].contains(*number)) {
-                        ranged[i] = InputValue::fixed(*number);
-                        values[i] = *number;
-                        continue;
-                    }
-                }
-                ParsedValue parsed = parseValue(form->inputs[i], cell);
-                if (parsed.error || !parsed.value) {
-                    error = parsed.error ? parsed.error->english()
-                                         : form->inputs[i].id + " could not be read";
-                    break;
-                }
-                ranged[i] = *parsed.value;
-                values[i] = parsed.value->value;
-                rowRanged = rowRanged || parsed.value->ranged();
-            }
+    bool more = true;
+    while (more && !writer.failed()) {
+        std::size_t filled = 0;
+        while (filled < chunks.size() && (more = readChunk(reader, chunks[filled], kChunkRows))) {
+            ++filled;
         }
-        const EvalResult* r = nullptr;
-        if (error.empty()) {
-            if (rowRanged) {
-                banded = evaluateWithBands(*form, ranged);
-                r = &banded.nominal;
-            } else {
-                result = evaluate(*form, values, false, true);  // the CSV has no warnings column
-                r = &result;
-            }
-            if (!r->ok()) {
-                error = r->error->english();
-            }
+        std::vector<std::thread> pool;
+        for (std::size_t c = 1; c < filled; ++c) {
+            pool.emplace_back([&, c] { evaluateChunk(*form, columns, anyRange, chunks[c]); });
         }
-        // The input cells as given.
-        for (std::size_t k = 0; k < nCols; ++k) {
-            const bool cellTooLong = reader.fieldTooLong() && reader.tooLongIndex() == k;
-            if (k < reader.storedCount() && !cellTooLong) {
-                writer.field(reader.fields()[k]);
-            } else {
-                writer.empty();
-            }
+        if (filled > 0) {
+            evaluateChunk(*form, columns, anyRange, chunks[0]);
         }
-        const bool ok = error.empty();
-        for (std::size_t o = 0; o < nOut; ++o) {
-            const auto value = ok ? r->output(static_cast<int>(o)) : std::nullopt;
-            if (value) {
-                writer.number(*value);
-            } else {
-                writer.empty();
-            }
+        for (auto& t : pool) {
+            t.join();
         }
-        if (anyRange) {
-            for (std::size_t o = 0; o < nOut; ++o) {
-                std::optional<Band> band;
-                if (ok && rowRanged) {
-                    band = o < banded.bands.size() ? banded.bands[o] : std::nullopt;
-                } else if (ok) {
-                    if (const auto value = r->output(static_cast<int>(o))) {
-                        band = Band{*value, *value};  // no range in this row: the band is the value
-                    }
-                }
-                if (band) {
-                    writer.number(band->min);
-                    writer.number(band->max);
-                } else {
-                    writer.empty();
-                    writer.empty();
-                }
+        for (std::size_t c = 0; c < filled; ++c) {
+            rows += static_cast<long long>(chunks[c].size);
+            failed += chunks[c].failed;
+            if (firstFailure.empty() && !chunks[c].firstFailure.empty()) {
+                firstFailure = chunks[c].firstFailure;
+                firstFailedLine = chunks[c].firstFailedLine;
             }
-        }
-        if (ok) {
-            writer.empty();
-        } else {
-            ++failed;
-            const std::string message = oneLine(error);
-            if (firstFailure.empty()) {
-                firstFailure = message;
-                firstFailedLine = reader.line();
-            }
-            writer.field(message);
-        }
-        writer.endRow();
-        if (writer.failed()) {
-            break;
+            writer.raw(chunks[c].csv);
         }
     }
     const bool written = writer.flush();

@@ -168,7 +168,22 @@ std::string_view trimmed(std::string_view text) {
 
 CsvWriter::CsvWriter(std::FILE* out) : out_(out) { buffer_.reserve(kFlushAt + 4096); }
 
+CsvWriter::CsvWriter() : out_(nullptr) {}
+
 CsvWriter::~CsvWriter() { flush(); }
+
+void CsvWriter::raw(std::string_view rows) {
+    if (out_ == nullptr) {
+        buffer_.append(rows);
+        return;
+    }
+    if (!flush()) {
+        return;
+    }
+    if (std::fwrite(rows.data(), 1, rows.size(), out_) != rows.size()) {
+        failed_ = true;
+    }
+}
 
 void CsvWriter::separator() {
     if (!rowStart_) {
@@ -202,11 +217,11 @@ void CsvWriter::number(double value) {
     if (value == 0) {
         value = 0;  // no "-0"
     }
-    char text[32];
-    const auto [end, ec] = std::to_chars(text, text + sizeof text, value);
-    if (ec == std::errc()) {
-        buffer_.append(text, end);
-    }
+    // Straight into the buffer (24 characters hold any double's shortest form).
+    const std::size_t at = buffer_.size();
+    buffer_.resize(at + 32);
+    const auto [end, ec] = std::to_chars(buffer_.data() + at, buffer_.data() + buffer_.size(), value);
+    buffer_.resize(ec == std::errc() ? static_cast<std::size_t>(end - buffer_.data()) : at);
 }
 
 void CsvWriter::empty() { separator(); }
@@ -218,6 +233,9 @@ void CsvWriter::endRow() {
 }
 
 bool CsvWriter::flush() {
+    if (out_ == nullptr) {
+        return true;
+    }
     if (!buffer_.empty()) {
         if (std::fwrite(buffer_.data(), 1, buffer_.size(), out_) != buffer_.size()) {
             failed_ = true;

@@ -103,6 +103,8 @@ private:
 class CsvWriter {
 public:
     explicit CsvWriter(std::FILE* out);
+    CsvWriter();  // in memory: text() holds what is written
+    std::string& text() { return buffer_; }
     ~CsvWriter();
     CsvWriter(const CsvWriter&) = delete;
     CsvWriter& operator=(const CsvWriter&) = delete;
@@ -111,13 +113,14 @@ public:
     void number(double value);          // shortest round-trip form; empty if not finite
     void empty();
     void endRow();
+    void raw(std::string_view rows);  // whole rows written elsewhere
     bool flush();  // false on a write error
     bool failed() const { return failed_; }
 
 private:
     void separator();
     void maybeFlush() {
-        if (buffer_.size() >= kFlushAt) {
+        if (out_ != nullptr && buffer_.size() >= kFlushAt) {
             flush();
         }
     }

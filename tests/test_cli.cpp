@@ -745,6 +745,38 @@ private slots:
         QVERIFY(!hasNonFinite(r.out));
     }
 
+    void batchManyRowsKeepTheirOrder() {
+        // 20,000 rows are evaluated in chunks on every core: the output keeps
+        // the input's order, every row its own values, and the first failure
+        // reported is the first in the file (line 12,003), not the first a
+        // thread met.
+        QByteArray input = "sp,mu\n";
+        for (int i = 0; i < 20000; ++i) {
+            const bool bad = i == 12001 || i == 17500 || i == 19999;
+            input += bad ? QByteArray("1,0.6\n") : QByteArray::number(10 + i / 1000.0, 'f', 3) + ",0.6\n";
+        }
+        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("3 of 20000 rows failed; the first, on line 12003"), r.err.constData());
+        const auto rows = parseCsv(r.out);
+        QCOMPARE(rows.size(), qsizetype{20001});
+        const int err = column(rows[0], QStringLiteral("error"));
+        const int v = column(rows[0], QStringLiteral("v0_min"));
+        // Eq. (34) with mu 0.6, s0 2, h 1, p 8 %, g 9.81.
+        const auto v0min = [](double sp) {
+            return 3.6 * std::sqrt(2 * 9.81 * 0.68 * (sp - 2.6) / (1.36 * std::sqrt(1.0064)));
+        };
+        for (int i = 0; i < 20000; ++i) {
+            const auto& row = rows[i + 1];
+            const bool bad = i == 12001 || i == 17500 || i == 19999;
+            QVERIFY2(row[err].isEmpty() != bad, qPrintable(QString::number(i)));
+            if (!bad) {
+                QCOMPARE(row[0], QString::number(10 + i / 1000.0, 'f', 3));
+                QVERIFY2(std::abs(row[v].toDouble() - v0min(10 + i / 1000.0)) < 1e-9, qPrintable(QString::number(i)));
+            }
+        }
+    }
+
     void batchAllGood() {
         const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-analysis")}, "vc0\n50\n60\n");
         QCOMPARE(r.code, 0);
