@@ -104,6 +104,7 @@ private slots:
     void recentFiles();
     void exports();
     void uncertaintyKeptUndoneAndReopened();
+    void uncertaintyFromAFileSurvivesThePanel();
 
 private:
     MainWindow* makeWindow();
@@ -791,6 +792,41 @@ void TestUiCase::uncertaintyKeptUndoneAndReopened() {
     window_->action(QStringLiteral("undo"))->trigger();
     QVERIFY(window_->document()->calculation(0).uncertainty);
     QVERIFY(view->keepBox()->isChecked());
+}
+
+void TestUiCase::uncertaintyFromAFileSurvivesThePanel() {
+    // A set-up written by another program (other percentiles, a correlation,
+    // parameters the panel would not suggest, a range kept fixed) goes
+    // through the panel and is saved again unchanged: nothing is lost.
+    casefile::Case c;
+    casefile::Calculation calc = casefile::newCalculation(*findForm("throw-reconstruction"));
+    *calc.input(QStringLiteral("mu")) = casefile::InputEntry::range(QStringLiteral("mu"), 0.5, 0.7);
+    *calc.input(QStringLiteral("h")) = casefile::InputEntry::range(QStringLiteral("h"), 0.9, 1.1);
+    casefile::Uncertainty u;
+    u.samples = 12345;
+    u.seed = 77;
+    u.percentiles = {10, 90};
+    u.inputs = {{QStringLiteral("s0"), Distribution::Kind::Normal, 2.1, 0.25, 0},
+                {QStringLiteral("theta"), Distribution::Kind::Triangular, 12, 15, 24},
+                {QStringLiteral("mu"), Distribution::Kind::Uniform, 0.5, 0.7, 0},  // the panel's default for the range
+                {QStringLiteral("sp"), Distribution::Kind::Normal, 16, 0.4, 0}};
+    u.correlations = {{QStringLiteral("s0"), QStringLiteral("sp"), 0.3}};
+    calc.uncertainty = u;  // h is a range but kept fixed
+    c.calculations.push_back(calc);
+    CaseDocument* doc = window_->document();
+    doc->setCase(c, QString());
+    doc->openCalculation(0);
+    QVERIFY(window_->formPanel(QStringLiteral("throw-reconstruction")));
+    QCOMPARE(doc->calculation(0).uncertainty, std::optional<casefile::Uncertainty>(u));
+    // An edit of an input the set-up does not follow changes nothing in it.
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-reconstruction"));
+    typeInto(panel->row("mc")->valueEdit(), QStringLiteral("1500"));
+    QCOMPARE(doc->calculation(0).uncertainty, std::optional<casefile::Uncertainty>(u));
+    const QString path = QDir(dir_.path()).filePath(QStringLiteral("foreign.json"));
+    QVERIFY(window_->saveCaseAs(path));
+    const casefile::ReadResult back = casefile::loadCase(path);
+    QVERIFY(back.ok());
+    QCOMPARE(back.value->calculations[0].uncertainty, std::optional<casefile::Uncertainty>(u));
 }
 
 QTEST_MAIN(TestUiCase)

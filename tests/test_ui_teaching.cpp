@@ -139,7 +139,7 @@ void TestUiTeaching::setupFollowsThePanel() {
     QCOMPARE(built.setup->correlations.size(), std::size_t(1));
     QCOMPARE(built.setup->correlations[0].first, sp);
     QCOMPARE(built.setup->correlations[0].r, 0.3);
-    QCOMPARE(built.setup->percentiles, UncertaintyModel::percentiles());
+    QCOMPARE(built.setup->percentiles, UncertaintyModel::defaultPercentiles());
     panel.setText(theta, QStringLiteral("20"));
     panel.evaluate();
     built = model.build(panel);

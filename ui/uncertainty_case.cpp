@@ -19,7 +19,7 @@ std::optional<casefile::Uncertainty> keptUncertainty(const UncertaintyModel& mod
     casefile::Uncertainty u;
     u.samples = static_cast<int>(std::clamp<std::uint64_t>(model.samples, casefile::limits::kMinSamples, casefile::limits::kMaxSamples));
     u.seed = static_cast<int>(std::clamp<std::uint64_t>(model.seed, 1, casefile::limits::kMaxSeed));
-    u.percentiles = UncertaintyModel::percentiles();
+    u.percentiles = model.percentiles;
     std::vector<bool> normal(form.inputs.size(), false);
     for (int i : model.eligibleInputs()) {
         const Distribution d = model.distribution(i, values[static_cast<std::size_t>(i)]);
@@ -75,6 +75,7 @@ UncertaintyModel::State uncertaintyState(const FormSpec& form, const std::option
     }
     model.samples = static_cast<std::uint64_t>(kept->samples);
     model.seed = static_cast<std::uint64_t>(kept->seed);
+    model.percentiles = kept->percentiles;  // as the file says, also when they are not the panel's usual ones
     model.kept = true;
     return model.state();
 }

@@ -55,6 +55,7 @@ void UncertaintyModel::setState(const State& s) {
     samples = s.samples;
     seed = s.seed;
     kept = s.kept;
+    percentiles = s.percentiles;
 }
 
 UncertaintyModel::UncertaintyModel(const FormSpec& form) : form_(&form), inputs_(form.inputs.size()) {}
@@ -151,7 +152,7 @@ Distribution UncertaintyModel::distribution(int i, const InputValue& panel) cons
     return suggested(kind(i, panel), form_->inputs[static_cast<std::size_t>(i)], panel);
 }
 
-std::vector<double> UncertaintyModel::percentiles() { return {2.5, 5, 25, 50, 75, 95, 97.5}; }
+std::vector<double> UncertaintyModel::defaultPercentiles() { return {2.5, 5, 25, 50, 75, 95, 97.5}; }
 
 UncertaintyModel::Built UncertaintyModel::build(const FormModel& panel) const {
     Built out;
@@ -177,7 +178,7 @@ UncertaintyModel::Built UncertaintyModel::build(const FormModel& panel) const {
     setup.samples = samples;
     setup.seed = seed;
     setup.threads = threads;
-    setup.percentiles = percentiles();
+    setup.percentiles = percentiles;
     setup.histogramBins = 40;
     out.setup = std::move(setup);
     return out;

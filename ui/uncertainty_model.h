@@ -75,11 +75,13 @@ public:
         std::uint64_t samples = 20000;
         std::uint64_t seed = 1;
         bool kept = false;
+        std::vector<double> percentiles = defaultPercentiles();
         friend bool operator==(const State&, const State&) = default;
     };
-    State state() const { return {inputs_, correlations, samples, seed, kept}; }
+    State state() const { return {inputs_, correlations, samples, seed, kept, percentiles}; }
     void setState(const State& s);
-    static std::vector<double> percentiles();  // 2.5, 5, 25, 50, 75, 95, 97.5
+    static std::vector<double> defaultPercentiles();  // 2.5, 5, 25, 50, 75, 95, 97.5
+    std::vector<double> percentiles = defaultPercentiles();  // reported (a case file may keep others)
 
     struct Built {
         std::optional<MonteCarloSetup> setup;
