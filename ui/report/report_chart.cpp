@@ -54,6 +54,17 @@ QString tickText(double v, double step) {
     return QString::number(std::abs(v) < step / 1e6 ? 0.0 : v, 'f', decimals);
 }
 
+// What the report's charts share: antialiasing and a font scaled to the
+// image. Returns the font's line height.
+int setUpPainter(QPainter& p, QSize size) {
+    p.setRenderHint(QPainter::Antialiasing);
+    QFont font;
+    font.setFamilies({QStringLiteral("DejaVu Sans"), QStringLiteral("WenQuanYi Micro Hei")});
+    font.setPixelSize(std::max(10, size.height() / 28));
+    p.setFont(font);
+    return p.fontMetrics().height();
+}
+
 } // namespace
 
 bool ChartData::valid() const {
@@ -134,12 +145,7 @@ QImage drawChart(const ChartData& data, const FormSpec& form, casefile::Language
     const double xstep = niceStep(data.hi - data.lo, 8);
 
     QPainter p(&image);
-    p.setRenderHint(QPainter::Antialiasing);
-    QFont font;
-    font.setFamilies({QStringLiteral("DejaVu Sans"), QStringLiteral("WenQuanYi Micro Hei")});
-    font.setPixelSize(std::max(10, size.height() / 28));
-    p.setFont(font);
-    const int fh = p.fontMetrics().height();
+    const int fh = setUpPainter(p, size);
     const QRectF plot(fh * 5.0, fh * 1.5, size.width() - fh * 6.5, size.height() - fh * 5.0);
     const auto px = [&](double x) { return plot.left() + (x - data.lo) / (data.hi - data.lo) * plot.width(); };
     const auto py = [&](double y) { return plot.bottom() - (y - ymin) / (ymax - ymin) * plot.height(); };
@@ -264,12 +270,7 @@ QImage drawDistribution(const OutputStatistics& st, const OutputSpec& out,
     const double xstep = niceStep(hi - lo, 8);
 
     QPainter p(&image);
-    p.setRenderHint(QPainter::Antialiasing);
-    QFont font;
-    font.setFamilies({QStringLiteral("DejaVu Sans"), QStringLiteral("WenQuanYi Micro Hei")});
-    font.setPixelSize(std::max(10, size.height() / 28));
-    p.setFont(font);
-    const int fh = p.fontMetrics().height();
+    const int fh = setUpPainter(p, size);
     const QRectF plot(fh * 5.0, fh * 1.5, size.width() - fh * 9.0, size.height() - fh * 5.0);
     const auto px = [&](double x) { return plot.left() + (x - lo) / (hi - lo) * plot.width(); };
     const auto py = [&](double share) { return plot.bottom() - share / ymax * plot.height(); };
