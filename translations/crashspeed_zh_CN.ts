@@ -459,6 +459,86 @@
         <source>calculation %1 (%2), input %3: the value %4 lies outside the Annex B cell it cites (%5)</source>
         <translation>计算 %1（%2），输入 %3：取值 %4 超出其所引用的附录 B 单元格（%5）</translation>
     </message>
+    <message>
+        <source>expected at most %1 inputs, found %2</source>
+        <translation>最多应有 %1 个参数，实有 %2 个</translation>
+    </message>
+    <message>
+        <source>the required field &quot;distribution&quot; is missing</source>
+        <translation>缺少必需字段 &quot;distribution&quot;</translation>
+    </message>
+    <message>
+        <source>expected &quot;uniform&quot;, &quot;normal&quot; or &quot;triangular&quot; (an input that is not listed is fixed), found %1</source>
+        <translation>应为 &quot;uniform&quot;、&quot;normal&quot; 或 &quot;triangular&quot;（未列出的参数取固定值），实为 %1</translation>
+    </message>
+    <message>
+        <source>%1, correlation %2</source>
+        <translation>%1，相关系数 %2</translation>
+    </message>
+    <message>
+        <source>uncertainty set-up</source>
+        <translation>不确定度设置</translation>
+    </message>
+    <message>
+        <source>an uncertainty set-up needs format version 2 (this file says version %1)</source>
+        <translation>不确定度设置需要格式版本 2（本文件为版本 %1）</translation>
+    </message>
+    <message>
+        <source>expected 1 to %1 percentiles, found %2</source>
+        <translation>应有 1 至 %1 个百分位数，实有 %2 个</translation>
+    </message>
+    <message>
+        <source>a percentile must be 0 to 100, not %1</source>
+        <translation>百分位数应在 0 至 100 之间，不能为 %1</translation>
+    </message>
+    <message>
+        <source>a choice cannot be uncertain</source>
+        <translation>选项类参数不能设为不确定</translation>
+    </message>
+    <message>
+        <source>this form does not use the input</source>
+        <translation>本计算模型不使用该参数</translation>
+    </message>
+    <message>
+        <source>the inputs are given twice or out of the form&apos;s order</source>
+        <translation>参数重复或未按计算模型的顺序给出</translation>
+    </message>
+    <message>
+        <source>expected finite numbers</source>
+        <translation>应为有限数值</translation>
+    </message>
+    <message>
+        <source>a fixed input is not listed (it keeps its value)</source>
+        <translation>固定取值的参数不列出（其取原值）</translation>
+    </message>
+    <message>
+        <source>expected a standard deviation above 0, found %1</source>
+        <translation>标准差应大于 0，实为 %1</translation>
+    </message>
+    <message>
+        <source>expected min ≤ mode ≤ max, found %1, %2, %3</source>
+        <translation>应满足 最小 ≤ 众数 ≤ 最大，实为 %1、%2、%3</translation>
+    </message>
+    <message>
+        <source>expected at most %1 correlations, found %2</source>
+        <translation>最多应有 %1 个相关系数，实有 %2 个</translation>
+    </message>
+    <message>
+        <source>%1 is not a normal input of the set-up: only normal inputs can be correlated</source>
+        <translation>%1 不是设置中的正态分布参数：只有正态分布参数可以相关</translation>
+    </message>
+    <message>
+        <source>an input cannot be correlated with itself</source>
+        <translation>参数不能与自身相关</translation>
+    </message>
+    <message>
+        <source>expected a correlation strictly between −1 and 1, found %1</source>
+        <translation>相关系数应严格介于 −1 与 1 之间，实为 %1</translation>
+    </message>
+    <message>
+        <source>the pair %1, %2 is given twice</source>
+        <translation>参数对 %1、%2 重复给出</translation>
+    </message>
 </context>
 <context>
     <name>core</name>
@@ -2574,6 +2654,18 @@
         <source>cannot create a recovery file in %1</source>
         <translation>无法在 %1 中创建恢复文件</translation>
     </message>
+    <message>
+        <source>Keep the uncertainty set-up of %1</source>
+        <translation>保留 %1 的不确定度设置</translation>
+    </message>
+    <message>
+        <source>Drop the uncertainty set-up of %1</source>
+        <translation>取消保留 %1 的不确定度设置</translation>
+    </message>
+    <message>
+        <source>Edit the uncertainty set-up of %1</source>
+        <translation>编辑 %1 的不确定度设置</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::CaseInfoDialog</name>
@@ -4419,6 +4511,14 @@ Autosaved: %4</source>
     <message>
         <source>Value</source>
         <translation>数值</translation>
+    </message>
+    <message>
+        <source>&amp;Keep in the case and report</source>
+        <translation>保存到案件和报告(&amp;K)</translation>
+    </message>
+    <message>
+        <source>Save this set-up (distributions, N, seed, correlations) with the panel&apos;s calculation in the case file, and print it with its statistics and charts in the report</source>
+        <translation>将此设置（分布、样本数、种子、相关系数）随本面板的计算保存到案件文件，并连同统计结果和图表打印在报告中</translation>
     </message>
 </context>
 <context>
