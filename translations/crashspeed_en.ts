@@ -459,6 +459,86 @@
         <source>calculation %1 (%2), input %3: the value %4 lies outside the Annex B cell it cites (%5)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>expected at most %1 inputs, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the required field &quot;distribution&quot; is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected &quot;uniform&quot;, &quot;normal&quot; or &quot;triangular&quot; (an input that is not listed is fixed), found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, correlation %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>uncertainty set-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an uncertainty set-up needs format version 2 (this file says version %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected 1 to %1 percentiles, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a percentile must be 0 to 100, not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a choice cannot be uncertain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this form does not use the input</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the inputs are given twice or out of the form&apos;s order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected finite numbers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a fixed input is not listed (it keeps its value)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a standard deviation above 0, found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected min ≤ mode ≤ max, found %1, %2, %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected at most %1 correlations, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not a normal input of the set-up: only normal inputs can be correlated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an input cannot be correlated with itself</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a correlation strictly between −1 and 1, found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the pair %1, %2 is given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>core</name>
@@ -2574,6 +2654,18 @@
         <source>cannot create a recovery file in %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Keep the uncertainty set-up of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drop the uncertainty set-up of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit the uncertainty set-up of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::CaseInfoDialog</name>
@@ -4407,6 +4499,14 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Keep in the case and report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save this set-up (distributions, N, seed, correlations) with the panel&apos;s calculation in the case file, and print it with its statistics and charts in the report</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
