@@ -13,6 +13,25 @@
 #include <cmath>
 
 namespace crashspeed::ui {
+namespace {
+
+// Ticks at whole multiples of a 1-2-5 step, anchored at 0: the to-scale
+// ranges start anywhere, and ticks counted from the range's start gave
+// labels such as "-0.0". The step is never finer than the labels show.
+void setTicks(QValueAxis* axis, double span, double finest) {
+    double step = finest;
+    if (span > 0 && std::isfinite(span)) {
+        const double raw = span / 5;
+        const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+        const double f = raw / decade;
+        step = std::max(finest, (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * decade);
+    }
+    axis->setTickType(QValueAxis::TicksDynamic);
+    axis->setTickAnchor(0);
+    axis->setTickInterval(step);
+}
+
+} // namespace
 
 TrajectoryChart::TrajectoryChart(QWidget* parent) : ChartCanvas(parent) {
     setObjectName(QStringLiteral("chart-trajectory"));
@@ -70,6 +89,8 @@ void TrajectoryChart::fitToScale() {
     if (!trajectory_.valid) {
         axisX()->setRange(0, 20);
         axisY()->setRange(-1, 3);
+        setTicks(axisX(), 20, 1.0);
+        setTicks(axisY(), 4, 0.1);
         return;
     }
     double xMin = 0, xMax = 0, yMin = 0, yMax = 0;
@@ -89,6 +110,8 @@ void TrajectoryChart::fitToScale() {
     if (plot.width() < 10 || plot.height() < 10) {
         axisX()->setRange(xMin, xMax);
         axisY()->setRange(yMin, yMax);
+        setTicks(axisX(), xMax - xMin, 1.0);
+        setTicks(axisY(), yMax - yMin, 0.1);
         return;
     }
     const double perPixel = std::max((xMax - xMin) / plot.width(), (yMax - yMin) / plot.height());
@@ -98,6 +121,8 @@ void TrajectoryChart::fitToScale() {
     const double halfH = perPixel * plot.height() / 2;
     axisX()->setRange(xMid - halfW, xMid + halfW);
     axisY()->setRange(yMid - halfH, yMid + halfH);
+    setTicks(axisX(), 2 * halfW, 1.0);   // labels "%.0f"
+    setTicks(axisY(), 2 * halfH, 0.1);   // labels "%.1f"
 }
 
 void TrajectoryChart::retranslate() {
