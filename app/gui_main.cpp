@@ -114,6 +114,8 @@ int main(int argc, char** argv) {
         app.installEventFilter(&quitWhenShown);  // the first widget painted
     }
     window.show();
+    // Not needed for the first paint: the icon follows at once after it.
+    QTimer::singleShot(0, &app, [&app] { crashspeed::ui::setApplicationIcon(app); });
     if (!parser.isSet(quitOption)) {
         // Once the window is up: first a case left by a crash, then the
         // file named on the command line.

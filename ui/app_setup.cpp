@@ -17,8 +17,10 @@ void setupApplication(QApplication& app) {
     QCoreApplication::setApplicationVersion(QStringLiteral(CRASHSPEED_VERSION " (" CRASHSPEED_GIT_COMMIT ")"));
     QGuiApplication::setApplicationDisplayName(QStringLiteral("CrashSpeed"));
     QGuiApplication::setDesktopFileName(QStringLiteral("crashspeed"));
-    app.setWindowIcon(QIcon(QStringLiteral(":/icons/crashspeed.png")));
+    (void)app;
 }
+
+void setApplicationIcon(QApplication& app) { app.setWindowIcon(QIcon(QStringLiteral(":/icons/crashspeed.png"))); }
 
 QString startupLanguage(const QString& commandLine) {
     if (Language::isKnown(commandLine)) {

@@ -19,8 +19,11 @@ inline constexpr const char* recentFiles = "files/recent";
 inline constexpr const char* lastFolder = "files/lastFolder";
 } // namespace settings_key
 
-// Sets organisation, domain, application name and version, and the window icon.
+// Sets organisation, domain, application name and version.
 void setupApplication(QApplication& app);
+// Sets the window icon. Decoding the PNG (all its sizes) costs a few
+// milliseconds of start-up: main() calls it once the window is up.
+void setApplicationIcon(QApplication& app);
 
 // The language to start with: the --lang value when given, else the saved
 // choice, else Chinese when the system locale is Chinese, else English.
