@@ -7,7 +7,47 @@
 #include <QScatterSeries>
 #include <QValueAxis>
 
+#include <cmath>
+
 namespace crashspeed::ui {
+
+namespace {
+
+// The "nice number" of Heckbert's graph labelling (Graphics Gems, 1990):
+// 1, 2, 5 or 10 × 10ⁿ, the next above x (up) or the nearest (!up).
+double niceNumber(double x, bool up) {
+    const double power = std::pow(10.0, std::floor(std::log10(x)));
+    const double f = x / power;
+    double nice = 10;
+    if (up) {
+        nice = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10;
+    } else {
+        nice = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
+    }
+    return nice * power;
+}
+
+} // namespace
+
+void ChartCanvas::setNiceRange(QValueAxis* axis, double lo, double hi, int ticks) {
+    double min = lo;
+    double max = hi;
+    int count = ticks;
+    if (hi > lo && std::isfinite(hi - lo) && ticks > 1) {
+        const double step = niceNumber(niceNumber(hi - lo, true) / (ticks - 1), false);
+        const double first = std::floor(lo / step);
+        const double last = std::ceil(hi / step);
+        min = first * step;
+        max = last * step;
+        count = static_cast<int>(last - first) + 1;
+    }
+    if (axis->tickCount() != count) {
+        axis->setTickCount(count);
+    }
+    if (axis->min() != min || axis->max() != max) {
+        axis->setRange(min, max);
+    }
+}
 
 ChartCanvas::ChartCanvas(QWidget* parent)
     : QChartView(new QChart, parent), axisX_(new QValueAxis), axisY_(new QValueAxis) {

@@ -29,6 +29,12 @@ protected:
     virtual void retranslate() = 0;
 
     QLineSeries* addLine(const QColor& color, qreal width, Qt::PenStyle style = Qt::SolidLine);
+    // Sets the axis to [lo, hi] widened to "nice" ticks (steps of 1, 2 or 5
+    // × 10ⁿ, about `ticks` of them), as QValueAxis::applyNiceNumbers() does,
+    // but in one step and only when the range or the tick count changes: each
+    // change makes Qt Charts lay the axis labels out again (most of a
+    // keystroke's time in a panel).
+    static void setNiceRange(QValueAxis* axis, double lo, double hi, int ticks);
     QScatterSeries* addPoints(const QColor& color, qreal size);
     void applyFonts();
 

@@ -115,14 +115,10 @@ void SweepCanvas::setData(const FormModel& model, int input, const std::vector<i
         xLo = std::min(xLo, *state.value.lo);
         xHi = std::max(xHi, *state.value.hi);
     }
-    axisX()->setRange(xLo, xHi);
-    axisX()->setTickCount(6);
-    axisX()->applyNiceNumbers();
+    setNiceRange(axisX(), xLo, xHi, 6);
     if (any) {
         const auto [lo, hi] = niceRange(yLo, yHi);
-        axisY()->setRange(lo, hi);
-        axisY()->setTickCount(6);
-        axisY()->applyNiceNumbers();
+        setNiceRange(axisY(), lo, hi, 6);
     }
     retranslate();
 }
