@@ -544,7 +544,8 @@ void TestUi::screenshotsAreWritten() {
     for (const auto& form : forms()) {
         QVERIFY(QFile::exists(dir.filePath(QString::fromStdString(form.id) + QStringLiteral(".png"))));
     }
-    for (const char* chart : {"chart-sweep.png", "chart-trajectory.png", "chart-grade-factor.png", "chart-angle-factor.png"}) {
+    for (const char* chart : {"chart-sweep.png", "chart-trajectory.png", "chart-grade-factor.png", "chart-angle-factor.png",
+                              "uncertainty.png"}) {
         QVERIFY2(QFile::exists(dir.filePath(QLatin1String(chart))), chart);
     }
     QImage image(dir.filePath(QStringLiteral("throw-analysis.png")));

@@ -4,10 +4,13 @@
 #include "form_panel.h"
 #include "main_window.h"
 #include "navigator.h"
+#include "uncertainty_view.h"
 
 #include <QApplication>
 #include <QDir>
+#include <QEventLoop>
 #include <QLayout>
+#include <QTimer>
 #include <QPixmap>
 
 namespace crashspeed::ui {
@@ -94,6 +97,35 @@ QStringList renderScreenshots(MainWindow& window, const QString& dir, QString* e
             return fail(path);
         }
         panel->charts()->setCurrentIndex(0);
+    }
+    // The uncertainty tab after a run: the reconstruction with its measured
+    // quantities uncertain (its own set-up, reset afterwards).
+    if (FormPanel* panel = window.formPanel(QStringLiteral("throw-reconstruction"))) {
+        window.showEntry(QStringLiteral("throw-reconstruction"));
+        auto* view = qobject_cast<UncertaintyView*>(panel->charts()->showChart(ChartTabs::Kind::uncertainty));
+        if (view != nullptr) {
+            const UncertaintyModel::State before = view->model().state();
+            const FormSpec& form = panel->form();
+            view->model().setKind(form.inputIndex("sp"), DistributionKind::Normal);
+            view->model().setKind(form.inputIndex("mu"), DistributionKind::Uniform);
+            view->model().setKind(form.inputIndex("theta"), DistributionKind::Triangular);
+            view->model().setKind(form.inputIndex("s0"), DistributionKind::Normal);
+            view->reload();
+            QEventLoop loop;
+            QObject::connect(view, &UncertaintyView::runFinished, &loop, &QEventLoop::quit);
+            QTimer::singleShot(60000, &loop, &QEventLoop::quit);
+            if (view->run()) {
+                loop.exec();
+            }
+            const QString path = out.filePath(QStringLiteral("uncertainty.png"));
+            const bool ok = save(&window, path, written);
+            view->model().setState(before);
+            view->reload();
+            panel->charts()->setCurrentIndex(0);
+            if (!ok) {
+                return fail(path);
+            }
+        }
     }
     return written;
 }
