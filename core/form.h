@@ -70,10 +70,14 @@ struct OutputSpec {
 
 // One intermediate quantity of a calculation, for the step-by-step view.
 struct Step {
+    // A root of an equation the form solves (the quartic (45), the quadratic
+    // (39)) is listed with its status, for the panel's "Solutions".
+    enum class Kind { quantity, root, usedRoot };
     std::string symbol;
     const char* name;  // CS_TR-marked
     double value;
     std::string unit;
+    Kind kind = Kind::quantity;
 };
 
 // The result of one evaluation. Output values are in display units.
@@ -112,8 +116,9 @@ struct EvalResult {
         }
     }
     void fail(Message m) { error = std::move(m); }
-    void step(std::string symbol, const char* name, double value, std::string unit) {
-        steps.push_back(Step{std::move(symbol), name, value, std::move(unit)});
+    void step(std::string symbol, const char* name, double value, std::string unit,
+              Step::Kind kind = Step::Kind::quantity) {
+        steps.push_back(Step{std::move(symbol), name, value, std::move(unit), kind});
     }
 };
 

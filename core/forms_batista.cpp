@@ -419,7 +419,7 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
             r.step("tanθ", bt::admissibleFlightRoot(t, flying, in[h], in[p], in[mu])
                                ? CS_TR("root of (39), admissible")
                                : CS_TR("root of (39), not admissible"),
-                   t, "");
+                   t, "", Step::Kind::root);
         }
     }
     if (admissible.empty()) {
@@ -514,9 +514,9 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
             r.step("a" + std::to_string(i), names[i], quartic[i], "m²");
         }
         for (double mu : roots) {
-            r.step("μ", muMin && mu == *muMin ? CS_TR("real root of the quartic, used as μ_min")
-                                              : CS_TR("real root of the quartic, not used"),
-                   mu, "");
+            const bool used = muMin && mu == *muMin;
+            r.step("μ", used ? CS_TR("real root of the quartic, used as μ_min") : CS_TR("real root of the quartic, not used"),
+                   mu, "", used ? Step::Kind::usedRoot : Step::Kind::root);
         }
     }
     if (!muMin) {

@@ -286,6 +286,7 @@ void TestBatista::fig7Quadratic() {
     int roots = 0;
     for (const auto& step : r.steps) {
         roots += step.symbol == "tanθ";
+        QCOMPARE(step.kind == Step::Kind::root, step.symbol == "tanθ");  // the panel's "Solutions" list them
     }
     QCOMPARE(roots, 2);
 }
@@ -302,6 +303,16 @@ void TestBatista::fig8Quartic() {
     const auto roots = realPolynomialRoots(a);
     QCOMPARE(roots.size(), std::size_t(4));
     const double expected[4] = {-2.1725, -0.6802, 0.4278, 1.5602};
+    // The form's steps list the four roots; the one used is μ_min = 0.4278.
+    const EvalResult r = run("throw-flight-searle", {}, true);
+    int listed = 0;
+    for (const auto& step : r.steps) {
+        listed += step.kind != Step::Kind::quantity;
+        if (step.kind == Step::Kind::usedRoot) {
+            QVERIFY(std::abs(step.value - 0.4278) <= 0.00005);
+        }
+    }
+    QCOMPARE(listed, 4);
     for (int i = 0; i < 4; ++i) {
         QVERIFY(std::abs(roots[static_cast<std::size_t>(i)] - expected[i]) <= 0.00005);
         QVERIFY(std::abs(evaluatePolynomial(a, roots[static_cast<std::size_t>(i)])) < 1e-9);

@@ -11,17 +11,13 @@
 #include <QLocale>
 
 #include <cmath>
-#include <cstring>
 
 namespace crashspeed::ui {
 namespace {
 
-// The steps that report a root: their English names say "root" (core).
-bool isRootStep(const Step& step) { return std::strstr(step.name, "root") != nullptr; }
+bool isRootStep(const Step& step) { return step.kind != Step::Kind::quantity; }
 
-bool isUsedRoot(const Step& step) {
-    return std::strstr(step.name, "used as") != nullptr;
-}
+bool isUsedRoot(const Step& step) { return step.kind == Step::Kind::usedRoot; }
 
 constexpr std::string_view kAlt = "_alt";
 
