@@ -3362,11 +3362,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 percentile %2</source>
+        <source>mean %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>mean %1</source>
+        <source>P%1 %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -3362,12 +3362,12 @@
         <translation>样本</translation>
     </message>
     <message>
-        <source>%1 percentile %2</source>
-        <translation>%1 百分位数 %2</translation>
-    </message>
-    <message>
         <source>mean %1</source>
         <translation>均值 %1</translation>
+    </message>
+    <message>
+        <source>P%1 %2</source>
+        <translation>P%1 %2</translation>
     </message>
 </context>
 <context>

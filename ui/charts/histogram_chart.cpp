@@ -7,6 +7,7 @@
 #include <QChart>
 #include <QLegend>
 #include <QLegendMarker>
+#include <QLocale>
 #include <QLineSeries>
 #include <QValueAxis>
 
@@ -111,9 +112,11 @@ void HistogramChart::retranslate() {
         const double x = k < markerValues_.size() ? markerValues_[k] : std::numeric_limits<double>::quiet_NaN();
         const QString value = std::isfinite(x) ? valueWithUnit(x, unit_) : missingValue();
         markers_[k]->setName(k < static_cast<int>(std::size(kMarked))
-                                 ? tr("%1 percentile %2").arg(percentileName(kMarked[k]), value)
+                                 //: The legend of a percentile line, compact: "P5 47.16 km/h".
+                                 ? tr("P%1 %2").arg(QLocale().toString(kMarked[k]), value)
                                  : tr("mean %1").arg(value));
     }
+    chart()->legend()->setShowToolTips(true);  // a label cut short by a narrow chart shows in full
     const auto legendMarkers = chart()->legend()->markers();
     for (auto* marker : legendMarkers) {
         auto* series = qobject_cast<QXYSeries*>(marker->series());
