@@ -736,6 +736,15 @@ void TestUiCase::uncertaintyKeptUndoneAndReopened() {
     QLineEdit* sd = view->inputs()->row("mu")->fields[1];
     typeInto(sd, QStringLiteral("0.04"));
     QCOMPARE(kept()->input(QStringLiteral("mu"))->b, 0.04);
+    // A wrong shape is marked and not taken (the case stays savable).
+    const int steps = doc->undoStack()->count();
+    typeInto(sd, QStringLiteral("-1"));
+    QVERIFY(sd->styleSheet().contains(QStringLiteral("background")));
+    QVERIFY(sd->toolTip().contains(QStringLiteral("above 0")));
+    QCOMPARE(kept()->input(QStringLiteral("mu"))->b, 0.04);
+    QCOMPARE(doc->undoStack()->count(), steps);
+    typeInto(sd, QStringLiteral("0.04"));
+    QVERIFY(sd->styleSheet().isEmpty());  // corrected: no longer marked
     view->samplesBox()->setValue(50000);
     view->samplesBox()->setValue(60000);  // one step with the previous (the same field)
     QCOMPARE(kept()->samples, 60000);

@@ -4379,6 +4379,18 @@ Autosaved: %4</source>
         <source>Add correlation</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The low end must not exceed the high end.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The standard deviation must be above 0.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The values must satisfy min ≤ mode ≤ max.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::UncertaintyModel</name>

@@ -4390,6 +4390,18 @@ Autosaved: %4</source>
         <source>Add correlation</source>
         <translation>添加相关系数</translation>
     </message>
+    <message>
+        <source>The low end must not exceed the high end.</source>
+        <translation>下限不得大于上限。</translation>
+    </message>
+    <message>
+        <source>The standard deviation must be above 0.</source>
+        <translation>标准差必须大于 0。</translation>
+    </message>
+    <message>
+        <source>The values must satisfy min ≤ mode ≤ max.</source>
+        <translation>数值必须满足 最小 ≤ 众数 ≤ 最大。</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::UncertaintyModel</name>

@@ -14,6 +14,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <vector>
+
 namespace crashspeed::ui {
 namespace {
 
@@ -192,7 +194,40 @@ void UncertaintyInputs::fieldsEdited(const Row& row) {
         changedAny = changedAny || formatInput(p[k]) != formatInput(parameter(current, k));
     }
     if (!changedAny) {
-        return;  // focus left a field that still shows the panel's suggestion
+        refreshRow(row);  // the fields show the set-up again (a wrong entry corrected back)
+        return;           // focus left a field that still shows the set-up's value
+    }
+    // The shape of the distribution (the case file's rules): a wrong one is
+    // marked and not taken, so the set-up always has a valid shape.
+    QString problem;
+    std::vector<int> bad;
+    switch (kind) {
+    case DistributionKind::Fixed: break;
+    case DistributionKind::Uniform:
+        if (p[0] > p[1]) {
+            problem = tr("The low end must not exceed the high end.");
+            bad = {0, 1};
+        }
+        break;
+    case DistributionKind::Normal:
+        if (!(p[1] > 0)) {
+            problem = tr("The standard deviation must be above 0.");
+            bad = {1};
+        }
+        break;
+    case DistributionKind::Triangular:
+        if (!(p[0] <= p[1] && p[1] <= p[2])) {
+            problem = tr("The values must satisfy min ≤ mode ≤ max.");
+            bad = {0, 1, 2};
+        }
+        break;
+    }
+    if (!problem.isEmpty()) {
+        for (int k : bad) {
+            row.fields[k]->setStyleSheet(QStringLiteral("background: #ffd7d7"));
+            row.fields[k]->setToolTip(problem);
+        }
+        return;
     }
     model_.setCustom(row.input, Distribution{kind, p[0], p[1], p[2]});
     refreshRow(row);
