@@ -18,6 +18,39 @@
 #include <thread>
 
 namespace crashspeed {
+std::optional<Message> shapeProblem(const Distribution& d, const std::string& inputId) {
+    switch (d.kind) {
+    case Distribution::Kind::Fixed:
+        break;
+    case Distribution::Kind::Uniform:
+        if (!(d.a <= d.b)) {
+            return makeMessage(code::outOfRange, inputId,
+                               CS_TR("%1: the range %2..%3 is inverted; the lower end must not "
+                                     "exceed the upper end"),
+                               {inputId, formatNumber(d.a), formatNumber(d.b)});
+        }
+        break;
+    case Distribution::Kind::Triangular:
+        if (!(d.a <= d.b && d.b <= d.c) || d.a == d.c) {
+            return makeMessage(
+                code::outOfRange, inputId,
+                CS_TR("%1: a triangular distribution needs min ≤ mode ≤ max and min < max, not "
+                      "%2, %3, %4"),
+                {inputId, formatNumber(d.a), formatNumber(d.b), formatNumber(d.c)});
+        }
+        break;
+    case Distribution::Kind::Normal:
+        if (!std::isfinite(d.a) || !std::isfinite(d.b) || d.b <= 0) {
+            return makeMessage(code::outOfRange, inputId,
+                               CS_TR("%1: a normal distribution needs a finite mean and a "
+                                     "positive standard deviation, not %2~%3"),
+                               {inputId, formatNumber(d.a), formatNumber(d.b)});
+        }
+        break;
+    }
+    return std::nullopt;
+}
+
 namespace {
 
 constexpr std::uint64_t kBlock = 4096; // samples per generator block
@@ -118,33 +151,20 @@ std::optional<Message> validate(const FormSpec& form, const MonteCarloSetup& set
                 return m;
             if (auto m = check(d.b))
                 return m;
-            if (d.a > d.b) {
-                return makeMessage(code::outOfRange, input.id,
-                                   CS_TR("%1: the range %2..%3 is inverted; the lower end must not "
-                                         "exceed the upper end"),
-                                   {input.id, formatNumber(d.a), formatNumber(d.b)});
-            }
+            if (auto m = shapeProblem(d, input.id))
+                return m;
             break;
         case K::Triangular:
             if (auto m = check(d.a))
                 return m;
             if (auto m = check(d.c))
                 return m;
-            if (!(d.a <= d.b && d.b <= d.c) || d.a == d.c) {
-                return makeMessage(
-                    code::outOfRange, input.id,
-                    CS_TR("%1: a triangular distribution needs min ≤ mode ≤ max and min < max, not "
-                          "%2, %3, %4"),
-                    {input.id, formatNumber(d.a), formatNumber(d.b), formatNumber(d.c)});
-            }
+            if (auto m = shapeProblem(d, input.id))
+                return m;
             break;
         case K::Normal:
-            if (!std::isfinite(d.a) || !std::isfinite(d.b) || d.b <= 0) {
-                return makeMessage(code::outOfRange, input.id,
-                                   CS_TR("%1: a normal distribution needs a finite mean and a "
-                                         "positive standard deviation, not %2~%3"),
-                                   {input.id, formatNumber(d.a), formatNumber(d.b)});
-            }
+            if (auto m = shapeProblem(d, input.id))
+                return m;
             if (massInside(input, d.a, d.b) < 1e-3) {
                 return makeMessage(code::outOfRange, input.id,
                                    CS_TR("%1: the normal distribution %2~%3 lies almost entirely "

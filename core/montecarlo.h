@@ -65,6 +65,12 @@ struct MonteCarloResult {
     bool cancelled = false;
 };
 
+// Whether the parameters make a distribution, whatever the input's valid
+// range: a uniform's ends in order, a normal's finite mean and positive
+// standard deviation, a triangular's min ≤ mode ≤ max with min < max. The
+// one rule for the Monte Carlo run, case files and the GUI's fields.
+std::optional<Message> shapeProblem(const Distribution& d, const std::string& inputId);
+
 // progress(fraction) is called from worker threads now and then; returning
 // false cancels the run (the result then says cancelled).
 MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setup,

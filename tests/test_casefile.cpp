@@ -771,11 +771,11 @@ void TestCaseFile::uncertaintyRefused_data() {
         in[QStringLiteral("value")] = 2;
     }) << at + "/inputs/s0/distribution" << "an input that is not listed is fixed";
     QTest::newRow("sd-zero") << editInput("mu", [](QJsonObject& in) { in[QStringLiteral("sd")] = 0; })
-                             << at + "/inputs/mu/sd" << "standard deviation above 0";
+                             << at + "/inputs/mu" << "positive standard deviation";
     QTest::newRow("uniform-reversed") << editInput("h", [](QJsonObject& in) { in[QStringLiteral("min")] = 2; })
-                                      << at + "/inputs/h" << "min ≤ max";
+                                      << at + "/inputs/h" << "the lower end must not exceed the upper end";
     QTest::newRow("triangular-mode-outside") << editInput("theta", [](QJsonObject& in) { in[QStringLiteral("mode")] = 30; })
-                                             << at + "/inputs/theta" << "min ≤ mode ≤ max";
+                                             << at + "/inputs/theta" << "min ≤ mode ≤ max and min < max";
     QTest::newRow("normal-with-mode") << editInput("mu", [](QJsonObject& in) { in[QStringLiteral("mode")] = 1; })
                                       << at + "/inputs/mu" << "unknown field \"mode\"";
     QTest::newRow("correlated-uniform") << edit([](QJsonObject& u) {

@@ -740,7 +740,7 @@ void TestUiCase::uncertaintyKeptUndoneAndReopened() {
     const int steps = doc->undoStack()->count();
     typeInto(sd, QStringLiteral("-1"));
     QVERIFY(sd->styleSheet().contains(QStringLiteral("background")));
-    QVERIFY(sd->toolTip().contains(QStringLiteral("above 0")));
+    QVERIFY(sd->toolTip().contains(QStringLiteral("positive standard deviation")));
     QCOMPARE(kept()->input(QStringLiteral("mu"))->b, 0.04);
     QCOMPARE(doc->undoStack()->count(), steps);
     typeInto(sd, QStringLiteral("0.04"));

@@ -512,14 +512,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a standard deviation above 0, found %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>expected min ≤ mode ≤ max, found %1, %2, %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>expected at most %1 correlations, found %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -4377,18 +4369,6 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Add correlation</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The low end must not exceed the high end.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The standard deviation must be above 0.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The values must satisfy min ≤ mode ≤ max.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -512,14 +512,6 @@
         <translation>固定取值的参数不列出（其取原值）</translation>
     </message>
     <message>
-        <source>expected a standard deviation above 0, found %1</source>
-        <translation>标准差应大于 0，实为 %1</translation>
-    </message>
-    <message>
-        <source>expected min ≤ mode ≤ max, found %1, %2, %3</source>
-        <translation>应满足 最小 ≤ 众数 ≤ 最大，实为 %1、%2、%3</translation>
-    </message>
-    <message>
         <source>expected at most %1 correlations, found %2</source>
         <translation>最多应有 %1 个相关系数，实有 %2 个</translation>
     </message>
@@ -4389,18 +4381,6 @@ Autosaved: %4</source>
     <message>
         <source>Add correlation</source>
         <translation>添加相关系数</translation>
-    </message>
-    <message>
-        <source>The low end must not exceed the high end.</source>
-        <translation>下限不得大于上限。</translation>
-    </message>
-    <message>
-        <source>The standard deviation must be above 0.</source>
-        <translation>标准差必须大于 0。</translation>
-    </message>
-    <message>
-        <source>The values must satisfy min ≤ mode ≤ max.</source>
-        <translation>数值必须满足 最小 ≤ 众数 ≤ 最大。</translation>
     </message>
 </context>
 <context>

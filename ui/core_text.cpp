@@ -28,27 +28,9 @@ QString formReference(const FormSpec& form) {
     return casefile::formReference(form, chineseActive() ? casefile::Language::Chinese : casefile::Language::English);
 }
 
-QString messageText(const Message& message, const FormSpec* form) {
-    std::vector<std::string> args = message.args;
-    if (form != nullptr) {
-        for (auto& arg : args) {
-            if (const int i = form->inputIndex(arg); i >= 0) {
-                arg = form->inputs[static_cast<std::size_t>(i)].symbol;
-            } else if (const int o = form->outputIndex(arg); o >= 0) {
-                arg = form->outputs[static_cast<std::size_t>(o)].symbol;
-            }
-        }
-    }
-    const QString pattern = coreText(message.text);
-    return QString::fromStdString(substitute(pattern.toStdString(), args));
-}
+QString messageText(const Message& message, const FormSpec* form) { return casefile::messageText(message, form); }
 
-QString unitText(const std::string& unit) {
-    if (unit == "deg") {
-        return QStringLiteral("°");
-    }
-    return QString::fromStdString(unit);
-}
+QString unitText(const std::string& unit) { return casefile::unitText(unit); }
 
 QString symbolText(const std::string& symbol) { return QString::fromStdString(symbol); }
 

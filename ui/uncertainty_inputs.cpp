@@ -14,8 +14,6 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include <vector>
-
 namespace crashspeed::ui {
 namespace {
 
@@ -197,39 +195,18 @@ void UncertaintyInputs::fieldsEdited(const Row& row) {
         refreshRow(row);  // the fields show the set-up again (a wrong entry corrected back)
         return;           // focus left a field that still shows the set-up's value
     }
-    // The shape of the distribution (the case file's rules): a wrong one is
-    // marked and not taken, so the set-up always has a valid shape.
-    QString problem;
-    std::vector<int> bad;
-    switch (kind) {
-    case DistributionKind::Fixed: break;
-    case DistributionKind::Uniform:
-        if (p[0] > p[1]) {
-            problem = tr("The low end must not exceed the high end.");
-            bad = {0, 1};
-        }
-        break;
-    case DistributionKind::Normal:
-        if (!(p[1] > 0)) {
-            problem = tr("The standard deviation must be above 0.");
-            bad = {1};
-        }
-        break;
-    case DistributionKind::Triangular:
-        if (!(p[0] <= p[1] && p[1] <= p[2])) {
-            problem = tr("The values must satisfy min ≤ mode ≤ max.");
-            bad = {0, 1, 2};
-        }
-        break;
-    }
-    if (!problem.isEmpty()) {
-        for (int k : bad) {
+    // The shape of the distribution (the rule of the Monte Carlo run and of
+    // case files): a wrong one is marked and not taken, so the set-up always
+    // has a valid shape.
+    const Distribution typed{kind, p[0], p[1], p[2]};
+    if (const auto problem = shapeProblem(typed, model_.form().inputs[static_cast<std::size_t>(row.input)].id)) {
+        for (int k = 0; k < parameterCount(kind); ++k) {
             row.fields[k]->setStyleSheet(QStringLiteral("background: #ffd7d7"));
-            row.fields[k]->setToolTip(problem);
+            row.fields[k]->setToolTip(messageText(*problem, &model_.form()));
         }
         return;
     }
-    model_.setCustom(row.input, Distribution{kind, p[0], p[1], p[2]});
+    model_.setCustom(row.input, typed);
     refreshRow(row);
     emit changed();
 }

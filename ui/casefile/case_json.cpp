@@ -830,24 +830,11 @@ void validateUncertainty(const Uncertainty& u, const FormSpec& form, const Loc& 
         if (!std::isfinite(in.a) || !std::isfinite(in.b) || !std::isfinite(in.c)) {
             l.fail(Text::tr("expected finite numbers"));
         }
-        switch (in.kind) {
-        case Distribution::Kind::Fixed:
+        if (in.kind == Distribution::Kind::Fixed) {
             l.fail(Text::tr("a fixed input is not listed (it keeps its value)"));
-        case Distribution::Kind::Uniform:
-            if (in.a > in.b) {
-                l.fail(Text::tr("expected min ≤ max, found min %1 > max %2").arg(numberText(in.a), numberText(in.b)));
-            }
-            break;
-        case Distribution::Kind::Normal:
-            if (!(in.b > 0)) {
-                l.field(QStringLiteral("sd")).fail(Text::tr("expected a standard deviation above 0, found %1").arg(numberText(in.b)));
-            }
-            break;
-        case Distribution::Kind::Triangular:
-            if (!(in.a <= in.b && in.b <= in.c)) {
-                l.fail(Text::tr("expected min ≤ mode ≤ max, found %1, %2, %3").arg(numberText(in.a), numberText(in.b), numberText(in.c)));
-            }
-            break;
+        }
+        if (const auto problem = shapeProblem(in.distribution(), spec.id)) {
+            l.fail(messageText(*problem, &form));
         }
     }
     if (static_cast<int>(u.correlations.size()) > limits::kMaxCorrelations) {

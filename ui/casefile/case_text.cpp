@@ -61,7 +61,9 @@ QString formReference(const FormSpec& form, Language lang) {
     return reference;
 }
 
-QString messageText(const Message& message, const FormSpec* form, Language lang) {
+namespace {
+// The message's pattern filled in, parameter and output ids shown as their symbols.
+QString filledIn(const Message& message, const FormSpec* form, const QString& pattern) {
     std::vector<std::string> args = message.args;
     if (form != nullptr) {
         for (auto& arg : args) {
@@ -72,8 +74,19 @@ QString messageText(const Message& message, const FormSpec* form, Language lang)
             }
         }
     }
-    const QString pattern = coreText(message.text, lang);
     return QString::fromStdString(substitute(pattern.toStdString(), args));
+}
+} // namespace
+
+QString messageText(const Message& message, const FormSpec* form, Language lang) {
+    return filledIn(message, form, coreText(message.text, lang));
+}
+
+QString messageText(const Message& message, const FormSpec* form) {
+    const QString pattern = message.text == nullptr || *message.text == '\0'
+                                ? QString()
+                                : QCoreApplication::translate("core", message.text);
+    return filledIn(message, form, pattern);
 }
 
 QString erratumText(const Erratum& erratum, Language lang) {

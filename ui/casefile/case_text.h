@@ -28,6 +28,8 @@ QString coreText(const char* text, Language lang);
 QString formTitle(const FormSpec& form, Language lang);
 QString formReference(const FormSpec& form, Language lang);
 QString messageText(const Message& message, const FormSpec* form, Language lang);
+// The same in the language of the catalogue installed now (the interface's).
+QString messageText(const Message& message, const FormSpec* form);
 QString erratumText(const Erratum& erratum, Language lang);
 QString unitText(const std::string& unit);  // "deg" -> "°", "" -> ""
 

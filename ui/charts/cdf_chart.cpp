@@ -40,14 +40,7 @@ void CdfChart::setData(const OutputSpec* out, const OutputStatistics* stats, con
         for (std::size_t k = 0; k < percents.size() && k < stats->percentiles.size(); ++k) {
             marks.append({stats->percentiles[k], percents[k]});
         }
-        double lo = h.low, hi = h.high;
-        if (!(hi > lo)) {
-            const double pad = std::max(std::abs(lo) * 0.01, 1e-6);
-            lo -= pad;
-            hi += pad;
-        }
-        axisX()->setRange(lo, hi);
-        axisX()->applyNiceNumbers();
+        setNiceRange(axisX(), h.low, h.high, 7);
     }
     curve_->replace(curve);
     points_->replace(marks);

@@ -7,6 +7,7 @@
 #include <QScatterSeries>
 #include <QValueAxis>
 
+#include <algorithm>
 #include <cmath>
 
 namespace crashspeed::ui {
@@ -30,6 +31,11 @@ double niceNumber(double x, bool up) {
 } // namespace
 
 void ChartCanvas::setNiceRange(QValueAxis* axis, double lo, double hi, int ticks) {
+    if (!(hi > lo)) {  // a single value: a small interval around it
+        const double pad = std::max(std::abs(lo) * 0.01, 1e-6);
+        lo -= pad;
+        hi += pad;
+    }
     double min = lo;
     double max = hi;
     int count = ticks;

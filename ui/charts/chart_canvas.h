@@ -33,7 +33,8 @@ protected:
     // × 10ⁿ, about `ticks` of them), as QValueAxis::applyNiceNumbers() does,
     // but in one step and only when the range or the tick count changes: each
     // change makes Qt Charts lay the axis labels out again (most of a
-    // keystroke's time in a panel).
+    // keystroke's time in a panel). A single value (lo = hi) gets a small
+    // interval around it.
     static void setNiceRange(QValueAxis* axis, double lo, double hi, int ticks);
     QScatterSeries* addPoints(const QColor& color, qreal size);
     void applyFonts();

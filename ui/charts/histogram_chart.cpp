@@ -82,16 +82,8 @@ void HistogramChart::setData(const OutputSpec* out, const OutputStatistics* stat
             markerValues_.append(at != percents.end() && k < stats->percentiles.size() ? stats->percentiles[k] : std::numeric_limits<double>::quiet_NaN());
         }
         markerValues_.append(stats->mean);
-        double lo = h.low, hi = h.high;
-        if (!(hi > lo)) {
-            const double pad = std::max(std::abs(lo) * 0.01, 1e-6);
-            lo -= pad;
-            hi += pad;
-        }
-        axisX()->setRange(lo, hi);
-        axisX()->applyNiceNumbers();
-        axisY()->setRange(0, std::max(1.0, top * 1.1));
-        axisY()->applyNiceNumbers();
+        setNiceRange(axisX(), h.low, h.high, 7);
+        setNiceRange(axisY(), 0, std::max(1.0, top * 1.1), 6);
     }
     outline_->replace(points);
     for (int k = 0; k < markers_.size(); ++k) {
