@@ -1,5 +1,6 @@
 // main() of crashspeed, the desktop application.
 #include "app_setup.h"
+#include "first_frame.h"
 #include "git_version.h"
 #include "language.h"
 #include "main_window.h"
@@ -10,30 +11,10 @@
 #include <QCoreApplication>
 #include <QCommandLineParser>
 #include <QSettings>
-#include <QTimer>
 
 #include <cstdio>
 
 namespace {
-
-// Quits once the window has painted for the first time (--quit-when-shown).
-class QuitWhenShown : public QObject {
-public:
-    using QObject::QObject;
-
-protected:
-    bool eventFilter(QObject* watched, QEvent* event) override {
-        if (event->type() == QEvent::Paint && !done_) {
-            done_ = true;
-            QTimer::singleShot(0, qApp, &QCoreApplication::quit);
-        }
-        return QObject::eventFilter(watched, event);
-    }
-
-private:
-    bool done_ = false;
-};
-
 
 struct Options {
     QCommandLineOption lang{QStringLiteral("lang"), QStringLiteral("Interface language for this run: en or zh_CN."),
@@ -65,6 +46,7 @@ bool asksForInformationOnly(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
+    crashspeed::ui::startupMark("main");
     const Options options;
     if (asksForInformationOnly(argc, argv)) {
         QCoreApplication core(argc, argv);
@@ -76,6 +58,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     QApplication app(argc, argv);
+    crashspeed::ui::startupMark("application");
     crashspeed::ui::setupApplication(app);
 
     QCommandLineParser parser;
@@ -95,6 +78,7 @@ int main(int argc, char** argv) {
     crashspeed::ui::Zoom zoom;
 
     crashspeed::ui::MainWindow window(language, zoom);
+    crashspeed::ui::startupMark("main-window");
     if (parser.isSet(shotOption)) {
         QString error;
         const QStringList files = crashspeed::ui::renderScreenshots(window, parser.value(shotOption), &error);
@@ -109,23 +93,24 @@ int main(int argc, char** argv) {
     }
     zoom.setFactor(QSettings().value(QLatin1String(crashspeed::ui::settings_key::zoom), 1.0).toDouble());
     window.restoreSettings();
-    QuitWhenShown quitWhenShown;
+    crashspeed::ui::startupMark("first-panel");
+    // After the first frame: the window icon (a PNG to decode), then a case
+    // left by a crash, then the file named on the command line. With
+    // --quit-when-shown, nothing but the exit.
+    crashspeed::ui::FirstFrame firstFrame;
     if (parser.isSet(quitOption)) {
-        app.installEventFilter(&quitWhenShown);  // the first widget painted
-    }
-    window.show();
-    // Not needed for the first paint: the icon follows at once after it.
-    QTimer::singleShot(0, &app, [&app] { crashspeed::ui::setApplicationIcon(app); });
-    if (!parser.isSet(quitOption)) {
-        // Once the window is up: first a case left by a crash, then the
-        // file named on the command line.
+        firstFrame.then([] { QCoreApplication::quit(); });
+    } else {
         const QStringList files = parser.positionalArguments();
-        QTimer::singleShot(0, &window, [&window, files] {
+        firstFrame.then([&app, &window, files] {
+            crashspeed::ui::setApplicationIcon(app);
             const bool restored = window.offerRecovery();
             if (!restored && !files.isEmpty()) {
                 window.openCase(files.front());
             }
         });
     }
+    window.show();
+    crashspeed::ui::startupMark("shown");
     return QApplication::exec();
 }

@@ -51,6 +51,7 @@ if(CRASHSPEED_BUILD_GUI)
   # assert nothing). bench_bare_window is the start-up reference: a bare Qt
   # Widgets window with one chart.
   add_executable(bench_bare_window bench/bench_bare_window.cpp)
+  target_include_directories(bench_bare_window PRIVATE ${CMAKE_SOURCE_DIR}/ui)  # first_frame.h
   target_link_libraries(bench_bare_window PRIVATE crashspeed_warnings Qt6::Widgets Qt6::Charts)
   add_executable(bench_ui bench/bench_ui.cpp)
   set_target_properties(bench_ui PROPERTIES AUTOUIC OFF)

@@ -14,6 +14,7 @@
 #include "charts/trajectory_chart.h"
 #include "core_text.h"
 #include "form_model.h"
+#include "first_frame.h"
 #include "form_panel.h"
 #include "input_row.h"
 #include "main_window.h"
@@ -92,6 +93,8 @@ private slots:
     void zoomScalesTheFont();
     void settingsStayInTheFixture();
     void screenshotsAreWritten();
+    void firstFrameRunsAfterThePaint();
+    void firstFrameFallsBackWithoutPaint();
 
 private:
     std::unique_ptr<test::UiTestFixture> fixture_;
@@ -550,6 +553,46 @@ void TestUi::screenshotsAreWritten() {
     }
     QImage image(dir.filePath(QStringLiteral("throw-analysis.png")));
     QVERIFY(image.width() >= 1000);
+}
+
+// main() sets the window icon, offers a recovery and opens the file named on
+// the command line once the first frame is complete.
+void TestUi::firstFrameRunsAfterThePaint() {
+    window_.reset();
+    int painted = 0;
+    QWidget widget;
+    struct Watch : QObject {
+        int* count;
+        explicit Watch(int* c) : count(c) {}
+        bool eventFilter(QObject*, QEvent* e) override {
+            *count += e->type() == QEvent::Paint ? 1 : 0;
+            return false;
+        }
+    } watch(&painted);
+    widget.installEventFilter(&watch);
+    FirstFrame frame(60000);
+    int runs = 0;
+    int paintedWhenRun = -1;
+    frame.then([&] {
+        ++runs;
+        paintedWhenRun = painted;
+    });
+    QCOMPARE(runs, 0);
+    widget.resize(200, 100);
+    widget.show();
+    QTRY_COMPARE(runs, 1);
+    QVERIFY(paintedWhenRun >= 1);  // the frame was painted before the callbacks
+    widget.update();
+    QTest::qWait(50);
+    QCOMPARE(runs, 1);  // once only
+}
+
+void TestUi::firstFrameFallsBackWithoutPaint() {
+    window_.reset();
+    FirstFrame frame(30);
+    bool ran = false;
+    frame.then([&] { ran = true; });
+    QTRY_VERIFY_WITH_TIMEOUT(ran, 2000);  // nothing is ever painted: the fallback runs them
 }
 
 QTEST_MAIN(TestUi)

@@ -10,7 +10,7 @@ set(CRASHSPEED_UI_SOURCES
   about.cpp about.h
   app_setup.cpp app_setup.h
   band_bar.cpp band_bar.h
-  cached_label.cpp cached_label.h
+  cached_label.cpp cached_label.h first_frame.h
   basis_dialog.cpp basis_dialog.h
   case_bridge.cpp case_bridge.h
   case_document.cpp case_document.h
@@ -63,7 +63,9 @@ target_compile_definitions(crashspeed_ui PRIVATE QT_NO_CAST_TO_ASCII QT_NO_URL_C
 qt_add_resources(crashspeed_ui crashspeed_resources
   PREFIX /
   BASE ${CMAKE_SOURCE_DIR}/resources
-  FILES ${CMAKE_SOURCE_DIR}/resources/icons/crashspeed.png)
+  FILES ${CMAKE_SOURCE_DIR}/resources/icons/hicolor/32x32/crashspeed.png
+        ${CMAKE_SOURCE_DIR}/resources/icons/hicolor/64x64/crashspeed.png
+        ${CMAKE_SOURCE_DIR}/resources/icons/hicolor/256x256/crashspeed.png)
 
 # The translation catalogues. lupdate scans the ui sources and the core's
 # strings, marked CS_TR(...) = QT_TRANSLATE_NOOP("core", ...) in core/tr.h;

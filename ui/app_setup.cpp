@@ -20,7 +20,15 @@ void setupApplication(QApplication& app) {
     (void)app;
 }
 
-void setApplicationIcon(QApplication& app) { app.setWindowIcon(QIcon(QStringLiteral(":/icons/crashspeed.png"))); }
+void setApplicationIcon(QApplication& app) {
+    // The installed icon theme's 8-bit images (resources/icons/hicolor, made
+    // from crashspeed.svg), at the sizes window managers and the About box use.
+    QIcon icon;
+    for (const char* size : {"32x32", "64x64", "256x256"}) {
+        icon.addFile(QStringLiteral(":/icons/hicolor/%1/crashspeed.png").arg(QLatin1String(size)));
+    }
+    app.setWindowIcon(icon);
+}
 
 QString startupLanguage(const QString& commandLine) {
     if (Language::isKnown(commandLine)) {

@@ -21,8 +21,8 @@ inline constexpr const char* lastFolder = "files/lastFolder";
 
 // Sets organisation, domain, application name and version.
 void setupApplication(QApplication& app);
-// Sets the window icon. Decoding the PNG (all its sizes) costs a few
-// milliseconds of start-up: main() calls it once the window is up.
+// Sets the window icon. Decoding its PNGs costs a millisecond or two:
+// main() calls it once the first frame is complete.
 void setApplicationIcon(QApplication& app);
 
 // The language to start with: the --lang value when given, else the saved

@@ -1,5 +1,7 @@
 #include "case_view.h"
 
+#include "cached_label.h"
+
 #include "case_document.h"
 #include "case_eval.h"
 #include "case_text.h"
@@ -55,7 +57,7 @@ QString mainResult(const casefile::Calculation& calc) {
 } // namespace
 
 CaseView::CaseView(CaseDocument& document, QWidget* parent)
-    : QWidget(parent), document_(document), header_(new QLabel(this)), empty_(new QLabel(this)),
+    : QWidget(parent), document_(document), header_(new CachedLabel(this)), empty_(new CachedLabel(this)),
       list_(new QTreeWidget(this)),
       open_(new QPushButton(this)), add_(new QPushButton(this)), rename_(new QPushButton(this)),
       remove_(new QPushButton(this)), info_(new QPushButton(this)), refreshTimer_(new QTimer(this)) {

@@ -69,10 +69,10 @@ FormPanel::FormPanel(FormModel& model, QWidget* parent) : QWidget(parent), model
 void FormPanel::init() {
     const FormSpec& form = model_->form();
     setObjectName(QStringLiteral("panel-") + QString::fromStdString(form.id));
-    title_ = new QLabel(this);
+    title_ = new CachedLabel(this);
     title_->setObjectName(QStringLiteral("title"));
     title_->setWordWrap(true);
-    formula_ = new QLabel(this);
+    formula_ = new CachedLabel(this);
     formula_->setObjectName(QStringLiteral("formula"));
     formula_->setWordWrap(true);
     formula_->setTextFormat(Qt::RichText);
@@ -94,7 +94,7 @@ void FormPanel::init() {
     splitter_->setStretchFactor(1, 2);
     splitter_->setChildrenCollapsible(false);
 
-    caseLabel_ = new QLabel(this);
+    caseLabel_ = new CachedLabel(this);
     caseLabel_->setObjectName(QStringLiteral("case-binding"));
     caseLabel_->setTextFormat(Qt::RichText);
     caseLabel_->setWordWrap(true);

@@ -1,5 +1,7 @@
 #include "input_row.h"
 
+#include "cached_label.h"
+
 #include "annex_format.h"
 #include "core_text.h"
 #include "form_model.h"
@@ -58,7 +60,7 @@ InputRow::InputRow(FormModel& model, int index, QGridLayout* grid, int row, QWid
     symbol_ = new QLabel(symbolText(spec.symbol), parent);
     symbol_->setObjectName(QStringLiteral("symbol-") + id);
     unit_ = new QLabel(unitText(spec.unit), parent);
-    name_ = new QLabel(parent);
+    name_ = new CachedLabel(parent);
     name_->setObjectName(QStringLiteral("name-") + id);
     name_->setWordWrap(true);
     name_->setTextFormat(Qt::RichText);

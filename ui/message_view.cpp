@@ -69,7 +69,7 @@ QStringList basisTexts(const FormModel& model) {
 }
 
 MessageView::MessageView(const FormModel& model, QWidget* parent)
-    : QWidget(parent), model_(model), warnings_(new CachedLabel(this)), notes_(new QLabel(this)) {
+    : QWidget(parent), model_(model), warnings_(new CachedLabel(this)), notes_(new CachedLabel(this)) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     for (QLabel* label : {static_cast<QLabel*>(warnings_), notes_}) {

@@ -47,7 +47,7 @@ ResultView::ResultView(const FormSpec& form, QWidget* parent) : QWidget(parent),
         row.value->setTextInteractionFlags(Qt::TextSelectableByMouse);
         row.value->setGrowOnly(true, row.value->fontMetrics().horizontalAdvance(QStringLiteral("00000.00")));
         row.unit = new QLabel(unitText(out.unit), this);
-        row.name = new QLabel(this);
+        row.name = new CachedLabel(this);
         row.name->setWordWrap(true);
         row.band = new CachedLabel(this);
         row.band->setObjectName(QStringLiteral("band-") + id);

@@ -1,35 +1,18 @@
 // Start-up reference for bench_ui: a bare Qt Widgets window with one chart,
-// which quits as soon as it has been painted (like crashspeed --quit-when-shown).
+// which quits as soon as its first frame is complete (like crashspeed
+// --quit-when-shown, through the same FirstFrame).
+#include "first_frame.h"
+
 #include <QApplication>
 #include <QChart>
 #include <QChartView>
 #include <QLineSeries>
 #include <QMainWindow>
-#include <QTimer>
-
-namespace {
-
-class QuitOnPaint : public QObject {
-public:
-    using QObject::QObject;
-
-protected:
-    bool eventFilter(QObject* watched, QEvent* event) override {
-        if (event->type() == QEvent::Paint && !done_) {
-            done_ = true;
-            QTimer::singleShot(0, qApp, &QCoreApplication::quit);
-        }
-        return QObject::eventFilter(watched, event);
-    }
-
-private:
-    bool done_ = false;
-};
-
-} // namespace
 
 int main(int argc, char** argv) {
+    crashspeed::ui::startupMark("main");
     QApplication app(argc, argv);
+    crashspeed::ui::startupMark("application");
     QMainWindow window;
     auto* series = new QLineSeries;
     for (int k = 0; k < 100; ++k) {
@@ -40,8 +23,10 @@ int main(int argc, char** argv) {
     chart->createDefaultAxes();
     window.setCentralWidget(new QChartView(chart));
     window.resize(1280, 800);
-    QuitOnPaint quit;
-    app.installEventFilter(&quit);  // the first widget painted, as crashspeed does
+    crashspeed::ui::startupMark("main-window");
+    crashspeed::ui::FirstFrame firstFrame;
+    firstFrame.then([] { QCoreApplication::quit(); });
     window.show();
+    crashspeed::ui::startupMark("shown");
     return QApplication::exec();
 }

@@ -5,7 +5,9 @@
 //    results and charts (painted), for every panel; the heaviest panel's
 //    median and 99th percentile. Targets: median <= 2 ms, p99 <= 8 ms.
 // 2. Start-up: crashspeed --quit-when-shown against a bare Qt Widgets window
-//    with one chart, in the same run; the ratio of the medians (target <= 1.3).
+//    with one chart, in the same run; the ratio of the medians (target <= 1.3),
+//    and the median of each start-up stage (CRASHSPEED_STARTUP_TRACE).
+//    `bench_ui --startup` prints these only.
 #include "app_setup.h"
 #include "charts/chart_tabs.h"
 #include "form_panel.h"
@@ -24,6 +26,8 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <map>
+#include <string>
 #include <cstdio>
 #include <vector>
 
@@ -88,24 +92,89 @@ Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
     return t;
 }
 
-std::vector<double> startups(const QString& program, const QStringList& args, int runs, const QString& config) {
-    std::vector<double> ms;
+// One start-up: the process's wall time, from start to exit, and the stages
+// it marks with CRASHSPEED_STARTUP_TRACE (first_frame.h), in ms since main().
+struct Startup {
+    double wall = -1;
+    std::map<std::string, double> stages;
+};
+
+Startup startup(const QString& program, const QStringList& args, const QString& config) {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
     env.insert(QStringLiteral("XDG_CONFIG_HOME"), config);  // never the user's settings
-    for (int k = 0; k < runs; ++k) {
-        QProcess process;
-        process.setProcessEnvironment(env);
-        QElapsedTimer timer;
-        timer.start();
-        process.start(program, args);
-        if (!process.waitForFinished(30000) || process.exitCode() != 0) {
-            std::fprintf(stderr, "bench_ui: %s failed\n", qPrintable(program));
-            return {};
-        }
-        ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+    env.insert(QStringLiteral("CRASHSPEED_STARTUP_TRACE"), QStringLiteral("1"));
+    QProcess process;
+    process.setProcessEnvironment(env);
+    QElapsedTimer timer;
+    timer.start();
+    process.start(program, args);
+    if (!process.waitForFinished(30000) || process.exitCode() != 0) {
+        std::fprintf(stderr, "bench_ui: %s failed\n", qPrintable(program));
+        return {};
     }
-    return ms;
+    Startup s;
+    s.wall = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+    for (const QByteArray& line : process.readAllStandardError().split('\n')) {
+        const QList<QByteArray> f = line.simplified().split(' ');
+        if (f.size() == 3 && f[0] == "startup") {
+            s.stages[f[1].toStdString()] = f[2].toDouble();
+        }
+    }
+    return s;
+}
+
+// The start-up figures: the three programs in turn, `runs` times each.
+void startupFigures(int runs) {
+    QTemporaryDir config;
+    struct Program {
+        const char* label;
+        QString path;
+        QStringList args;
+        std::vector<double> wall;
+        std::map<std::string, std::vector<double>> stages;
+    };
+    const QStringList quit{QStringLiteral("--quit-when-shown"), QStringLiteral("--lang")};
+    std::vector<Program> programs{
+        {"bare Qt Widgets window with one chart", QStringLiteral(CRASHSPEED_BARE_WINDOW), {}, {}, {}},
+        {"crashspeed --lang en", QStringLiteral(CRASHSPEED_GUI), quit + QStringList{QStringLiteral("en")}, {}, {}},
+        {"crashspeed --lang zh_CN", QStringLiteral(CRASHSPEED_GUI), quit + QStringList{QStringLiteral("zh_CN")}, {}, {}},
+    };
+    for (Program& p : programs) {
+        startup(p.path, p.args, config.path());  // once unmeasured: the settings file and the page cache
+    }
+    for (int k = 0; k < runs; ++k) {
+        for (Program& p : programs) {  // interleaved: a slow moment of the machine hits all three
+            const Startup s = startup(p.path, p.args, config.path());
+            if (s.wall < 0) {
+                return;
+            }
+            p.wall.push_back(s.wall);
+            for (const auto& [stage, ms] : s.stages) {
+                p.stages[stage].push_back(ms);
+            }
+        }
+    }
+    const double bare = stats(programs[0].wall).median;
+    std::printf("Start-up, process start to exit after the first frame (ms, median of %d, offscreen):\n", runs);
+    for (const Program& p : programs) {
+        const double median = stats(p.wall).median;
+        std::printf("  %-40s %7.1f", p.label, median);
+        if (&p != &programs[0]) {
+            std::printf("  ratio %.2f (target <= 1.3)", bare > 0 ? median / bare : 0.0);
+        }
+        std::printf("\n");
+    }
+    std::printf("Stages, ms since main() (median):\n");
+    for (const Program& p : programs) {
+        std::printf("  %-40s", p.label);
+        for (const char* stage : {"application", "main-window", "first-panel", "shown", "first-paint", "first-frame"}) {
+            if (const auto it = p.stages.find(stage); it != p.stages.end()) {
+                std::printf(" %s %.1f", stage, stats(it->second).median);
+            }
+        }
+        std::printf("\n");
+    }
 }
 
 } // namespace
@@ -117,6 +186,12 @@ int main(int argc, char** argv) {
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, config.path());
     QCoreApplication::setOrganizationName(QStringLiteral("CrashSpeedBench"));
     QCoreApplication::setApplicationName(QStringLiteral("CrashSpeedBench"));
+    const int runs = 15;
+    // bench_ui --startup: the start-up figures only.
+    if (argc > 1 && QByteArray(argv[1]) == "--startup") {
+        startupFigures(runs);
+        return 0;
+    }
     const int keys = argc > 1 ? std::max(20, QString::fromLocal8Bit(argv[1]).toInt()) : 400;
     // bench_ui KEYS FORM-ID: only that panel's keystrokes (for profiling).
     const QString only = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
@@ -173,16 +248,6 @@ int main(int argc, char** argv) {
     }
     window.hide();
 
-    const int runs = 10;
-    QTemporaryDir childConfig;
-    const Stats bare = stats(startups(QStringLiteral(CRASHSPEED_BARE_WINDOW), {}, runs, childConfig.path()));
-    const Stats en = stats(startups(QStringLiteral(CRASHSPEED_GUI), {QStringLiteral("--quit-when-shown"), QStringLiteral("--lang"), QStringLiteral("en")}, runs, childConfig.path()));
-    const Stats zh = stats(startups(QStringLiteral(CRASHSPEED_GUI), {QStringLiteral("--quit-when-shown"), QStringLiteral("--lang"), QStringLiteral("zh_CN")}, runs, childConfig.path()));
-    std::printf("\nStart-up to the shown window (ms, median of %d, offscreen):\n", runs);
-    std::printf("  bare Qt Widgets window with one chart  %8.1f\n", bare.median);
-    std::printf("  crashspeed --lang en                   %8.1f  ratio %.2f (target <= 1.3)\n", en.median,
-                bare.median > 0 ? en.median / bare.median : 0.0);
-    std::printf("  crashspeed --lang zh_CN                %8.1f  ratio %.2f (target <= 1.3)\n", zh.median,
-                bare.median > 0 ? zh.median / bare.median : 0.0);
+    startupFigures(runs);
     return 0;
 }
