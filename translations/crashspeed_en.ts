@@ -2552,10 +2552,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;Where does this value come from? The basis is saved with the case and printed in the report.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&amp;Not given</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2577,6 +2573,10 @@
     </message>
     <message>
         <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1&lt;br&gt;Where does this value come from? The basis is saved with the case and printed in the report.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2552,10 +2552,6 @@
         <translation>%1 的取值依据</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;Where does this value come from? The basis is saved with the case and printed in the report.</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt; — %2&lt;br&gt;该取值从何而来？取值依据随案件保存，并打印在车速鉴定报告中。</translation>
-    </message>
-    <message>
         <source>&amp;Not given</source>
         <translation>未注明(&amp;N)</translation>
     </message>
@@ -2578,6 +2574,10 @@
     <message>
         <source>Cancel</source>
         <translation>取消</translation>
+    </message>
+    <message>
+        <source>%1&lt;br&gt;Where does this value come from? The basis is saved with the case and printed in the report.</source>
+        <translation>%1&lt;br&gt;该取值从何而来？取值依据随案件保存，并打印在车速鉴定报告中。</translation>
     </message>
 </context>
 <context>

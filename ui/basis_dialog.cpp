@@ -121,9 +121,11 @@ void BasisDialog::changeEvent(QEvent* event) {
 
 void BasisDialog::retranslate() {
     const InputSpec& spec = model_.spec(input_);
-    setWindowTitle(tr("Basis of %1").arg(symbolText(spec.symbol)));
-    intro_->setText(tr("<b>%1</b> — %2<br>Where does this value come from? The basis is saved with the case and printed in the report.")
-                        .arg(symbolText(spec.symbol).toHtmlEscaped(), coreText(spec.name).toHtmlEscaped()));
+    setWindowTitle(tr("Basis of %1").arg(inputShortName(spec)));
+    const QString what = spec.isChoice() ? QStringLiteral("<b>%1</b>").arg(coreText(spec.name).toHtmlEscaped())
+                                         : QStringLiteral("<b>%1</b> — %2").arg(symbolText(spec.symbol).toHtmlEscaped(),
+                                                                              coreText(spec.name).toHtmlEscaped());
+    intro_->setText(tr("%1<br>Where does this value come from? The basis is saved with the case and printed in the report.").arg(what));
     none_->setText(tr("&Not given"));
     text_->setText(tr("&Text (a document, a record, a reference)"));
     measured_->setText(tr("&Measured"));

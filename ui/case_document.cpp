@@ -506,7 +506,7 @@ void CaseDocument::inputEdited(const QString& formId, int input, const InputStat
     if (sameUserState(before, after)) {
         return;
     }
-    const QString symbol = symbolText(p->model.spec(input).symbol);
+    const QString symbol = inputShortName(p->model.spec(input));
     QString text;
     switch (kind) {
     case InputEdit::text:

@@ -34,6 +34,8 @@ QString unitText(const std::string& unit) { return casefile::unitText(unit); }
 
 QString symbolText(const std::string& symbol) { return QString::fromStdString(symbol); }
 
+QString inputShortName(const InputSpec& spec) { return spec.isChoice() ? coreText(spec.name) : symbolText(spec.symbol); }
+
 QString erratumText(const Erratum& erratum) {
     //: An erratum of a reference: %1 erratum id, %2 where, %3 what is printed, %4 what is used.
     return QCoreApplication::translate("crashspeed::ui", "Erratum %1, %2: printed %3; used: %4")

@@ -34,6 +34,9 @@ QString unitText(const std::string& unit);
 
 // The symbol of a parameter, as the paper or standard writes it.
 QString symbolText(const std::string& symbol);
+// How the interface names an input in a sentence or a title: its symbol, or
+// for a choice (whose core symbol is its parameter id) its translated name.
+QString inputShortName(const InputSpec& spec);
 
 // One erratum as a sentence: where: printed → applied.
 QString erratumText(const Erratum& erratum);

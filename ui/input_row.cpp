@@ -57,7 +57,9 @@ InputRow::InputRow(FormModel& model, int index, QGridLayout* grid, int row, QWid
     : QObject(parent), model_(model), index_(index) {
     const InputSpec& spec = model_.spec(index_);
     const QString id = QString::fromStdString(spec.id);
-    symbol_ = new QLabel(symbolText(spec.symbol), parent);
+    // A choice has no symbol: its core symbol is its parameter id (an
+    // English word), which the tooltip names; the description says what it is.
+    symbol_ = new QLabel(spec.isChoice() ? QString() : symbolText(spec.symbol), parent);
     symbol_->setObjectName(QStringLiteral("symbol-") + id);
     unit_ = new QLabel(unitText(spec.unit), parent);
     name_ = new CachedLabel(parent);
@@ -388,8 +390,9 @@ QString InputRow::basisText(const InputState& state) {
 
 QString InputRow::tooltip() const {
     const InputSpec& spec = model_.spec(index_);
-    QString tip = QStringLiteral("<b>%1</b> — %2").arg(symbolText(spec.symbol).toHtmlEscaped(),
-                                                        coreText(spec.name).toHtmlEscaped());
+    QString tip = spec.isChoice() ? QStringLiteral("<b>%1</b>").arg(coreText(spec.name).toHtmlEscaped())
+                                  : QStringLiteral("<b>%1</b> — %2").arg(symbolText(spec.symbol).toHtmlEscaped(),
+                                                                       coreText(spec.name).toHtmlEscaped());
     if (!spec.unit.empty()) {
         tip += QStringLiteral(" [%1]").arg(unitText(spec.unit).toHtmlEscaped());
     }
