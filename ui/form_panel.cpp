@@ -122,10 +122,6 @@ void FormPanel::init() {
 
 FormPanel::~FormPanel() = default;
 
-QSize FormPanel::sizeHint() const { return layout()->sizeHint(); }
-
-bool FormPanel::hasHeightForWidth() const { return false; }
-
 QWidget* FormPanel::buildSheet() {
     auto* sheet = new QWidget;
     sheet->setObjectName(QStringLiteral("sheet"));

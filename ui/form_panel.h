@@ -35,14 +35,6 @@ public:
     explicit FormPanel(FormModel& model, QWidget* parent = nullptr);
     ~FormPanel() override;
 
-    // The panel takes the whole page of the main window's stack; its own
-    // layout fits its wrapped labels to the width it gets. Its hint to the
-    // stack is the layout's hint without a height for that width, and it
-    // does not ask the stack for heights for widths: laying every wrapped
-    // label out at widths the panel never gets cost a tenth of the start-up.
-    QSize sizeHint() const override;
-    bool hasHeightForWidth() const override;
-
     const FormSpec& form() const { return model_->form(); }
     FormModel& model() { return *model_; }
     const FormModel& model() const { return *model_; }
