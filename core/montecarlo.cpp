@@ -18,6 +18,15 @@
 #include <thread>
 
 namespace crashspeed {
+
+std::optional<Message> percentileProblem(double percent) {
+    if (!(percent >= 0 && percent <= 100)) {
+        return makeMessage(code::outOfRange, "", CS_TR("a percentile must be 0 to 100, not %1"),
+                           {formatNumber(percent)});
+    }
+    return std::nullopt;
+}
+
 std::optional<Message> shapeProblem(const Distribution& d, const std::string& inputId) {
     switch (d.kind) {
     case Distribution::Kind::Fixed:
@@ -197,9 +206,8 @@ std::optional<Message> validate(const FormSpec& form, const MonteCarloSetup& set
         }
     }
     for (double p : setup.percentiles) {
-        if (!(p >= 0 && p <= 100)) {
-            return makeMessage(code::outOfRange, "", CS_TR("a percentile must be 0 to 100, not %1"),
-                               {formatNumber(p)});
+        if (auto m = percentileProblem(p)) {
+            return m;
         }
     }
     return std::nullopt;

@@ -71,6 +71,10 @@ struct MonteCarloResult {
 // one rule for the Monte Carlo run, case files and the GUI's fields.
 std::optional<Message> shapeProblem(const Distribution& d, const std::string& inputId);
 
+// Whether a percentile to report is one: 0 to 100 (in percent). The rule of
+// the run and of the GUI's percentile field.
+std::optional<Message> percentileProblem(double percent);
+
 // progress(fraction) is called from worker threads now and then; returning
 // false cancels the run (the result then says cancelled).
 MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setup,

@@ -17,8 +17,10 @@
 #include "input_row.h"
 #include "main_window.h"
 #include "number_format.h"
+#include "charts/histogram_chart.h"
 #include "registry.h"
 #include "uncertainty_inputs.h"
+#include "uncertainty_runner.h"
 #include "uncertainty_view.h"
 
 #include <QButtonGroup>
@@ -33,6 +35,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QRadioButton>
+#include <QSignalSpy>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QTreeWidget>
@@ -105,6 +108,8 @@ private slots:
     void exports();
     void uncertaintyKeptUndoneAndReopened();
     void uncertaintyFromAFileSurvivesThePanel();
+    void percentilesAreTypedMarkedUndoneAndRun();
+    void percentileNamesAreOrdinals();
 
 private:
     MainWindow* makeWindow();
@@ -836,6 +841,108 @@ void TestUiCase::uncertaintyFromAFileSurvivesThePanel() {
     const casefile::ReadResult back = casefile::loadCase(path);
     QVERIFY(back.ok());
     QCOMPARE(back.value->calculations[0].uncertainty, std::optional<casefile::Uncertainty>(u));
+}
+
+void TestUiCase::percentilesAreTypedMarkedUndoneAndRun() {
+    const QString form = QStringLiteral("throw-searle");
+    CaseDocument* doc = window_->document();
+    FormPanel* panel = show(form);
+    QCOMPARE(window_->addCurrentToCase(), 0);
+    auto* view = qobject_cast<UncertaintyView*>(panel->charts()->showChart(ChartTabs::Kind::uncertainty));
+    QVERIFY(view);
+    QLineEdit* field = view->percentilesEdit();
+    QCOMPARE(field->text(), QStringLiteral("2.5; 5; 25; 50; 75; 95; 97.5"));  // the panel's default
+    const auto kept = [doc] { return doc->calculation(0).uncertainty; };
+
+    // Typed and left: taken, kept with the calculation, shown as taken.
+    typeInto(field, QStringLiteral("1 50;99"));
+    QVERIFY(kept());
+    QCOMPARE(kept()->percentiles, (std::vector<double>{1, 50, 99}));
+    QCOMPARE(field->text(), QStringLiteral("1; 50; 99"));
+    QVERIFY(view->keepBox()->isChecked());
+    // A comma is a decimal sign, as in every field: "5,5" is 5.5, and the
+    // field says so once left.
+    typeInto(field, QStringLiteral("5,5 50"));
+    QCOMPARE(kept()->percentiles, (std::vector<double>{5.5, 50}));
+    QCOMPARE(field->text(), QStringLiteral("5.5; 50"));
+
+    // Not a list of percentiles: marked, the rule in the tooltip, not taken
+    // (no undo step), and the typed text stays.
+    const int steps = doc->undoStack()->count();
+    const struct {
+        const char* text;
+        const char* says;
+    } wrong[] = {
+        {"5 150", "0 to 100, not 150"},
+        {"5,50,95", "is not a number"},
+        {"", "1 to 20 numbers"},
+        {"1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21", "at most 20"},
+    };
+    for (const auto& w : wrong) {
+        typeInto(field, QString::fromUtf8(w.text));
+        QVERIFY2(field->styleSheet().contains(QStringLiteral("background")), w.text);
+        QVERIFY2(field->toolTip().contains(QString::fromUtf8(w.says)), qPrintable(field->toolTip()));
+        QVERIFY2(field->toolTip().contains(QStringLiteral("5.5; 50")), qPrintable(field->toolTip()));  // what the set-up keeps
+        QCOMPARE(field->text(), QString::fromUtf8(w.text));
+        QCOMPARE(kept()->percentiles, (std::vector<double>{5.5, 50}));
+        QCOMPARE(doc->undoStack()->count(), steps);
+    }
+    typeInto(field, QStringLiteral("10 50 90"));
+    QVERIFY(field->styleSheet().isEmpty());  // corrected: no longer marked
+    QCOMPARE(kept()->percentiles, (std::vector<double>{10, 50, 90}));
+
+    // Undo: the previous list, in the set-up and in the field.
+    window_->action(QStringLiteral("undo"))->trigger();
+    QCOMPARE(kept()->percentiles, (std::vector<double>{5.5, 50}));
+    QCOMPARE(field->text(), QStringLiteral("5.5; 50"));
+    window_->action(QStringLiteral("redo"))->trigger();
+    QCOMPARE(field->text(), QStringLiteral("10; 50; 90"));
+
+    // A run reports those percentiles; sp uniform on 14.4..17.6 m alone,
+    // so vc0's percentiles are eq. (34)'s vc0 at sp's percentiles (vc0 rises
+    // with sp): P10 at sp = 14.72 m, P50 at 16 m, P90 at 17.28 m.
+    QComboBox* sp = view->inputs()->row("sp")->kind;
+    const int uniform = sp->findData(static_cast<int>(DistributionKind::Uniform));
+    sp->setCurrentIndex(uniform);
+    emit sp->activated(uniform);
+    view->samplesBox()->setValue(200000);
+    QSignalSpy finished(view->runner(), &UncertaintyRunner::finished);
+    QVERIFY(view->run());
+    QVERIFY(finished.wait(60000));
+    const int vc0 = panel->form().outputIndex("vc0_min");
+    view->outputCombo()->setCurrentIndex(view->outputCombo()->findData(vc0));
+    QTableWidget* table = view->statistics();
+    QCOMPARE(table->item(2, 0)->text(), QStringLiteral("10th percentile"));
+    QCOMPARE(table->item(4, 0)->text(), QStringLiteral("90th percentile"));
+    FormModel at(panel->form());
+    const auto vc0At = [&at, vc0](const char* spText) {
+        at.setText(at.form().inputIndex("sp"), QString::fromUtf8(spText));
+        at.evaluate();
+        return *at.evaluation().result.nominal.output(vc0);
+    };
+    const double expected[] = {vc0At("14.72"), vc0At("16"), vc0At("17.28")};
+    for (int k = 0; k < 3; ++k) {
+        const double got = table->item(2 + k, 1)->data(Qt::UserRole).toDouble();
+        QVERIFY2(std::abs(got - expected[k]) < 0.02, qPrintable(QStringLiteral("%1 vs %2").arg(got).arg(expected[k])));
+    }
+    // The summary names the intervals the list gives: P10..P90 is the 80 % one.
+    const QString summary = view->summary()->text();
+    QVERIFY2(summary.contains(QStringLiteral("; median ") + formatResult(table->item(3, 1)->data(Qt::UserRole).toDouble(), "km/h")),
+             qPrintable(summary));
+    QVERIFY2(summary.contains(QStringLiteral("; 80 % interval ")), qPrintable(summary));
+    QVERIFY2(!summary.contains(QStringLiteral("95 %")) && !summary.contains(missingValue()), qPrintable(summary));
+    // A new list makes the run old.
+    typeInto(field, QStringLiteral("5 95"));
+    QVERIFY(view->status()->text().contains(QStringLiteral("run again")));
+}
+
+void TestUiCase::percentileNamesAreOrdinals() {
+    const std::pair<double, const char*> names[] = {{1, "1st"},   {2, "2nd"},   {3, "3rd"},     {4, "4th"},
+                                                    {11, "11th"}, {12, "12th"}, {13, "13th"},   {21, "21st"},
+                                                    {50, "50th"}, {92, "92nd"}, {2.5, "2.5th"}, {97.5, "97.5th"}};
+    for (const auto& [percent, name] : names) {
+        QCOMPARE(percentileName(percent), QString::fromUtf8(name));
+    }
 }
 
 QTEST_MAIN(TestUiCase)

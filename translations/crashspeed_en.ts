@@ -3361,6 +3361,21 @@
         <source>P%1 %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1st</source>
+        <extracomment>An ordinal percentile ending in 1 (not 11), e.g. &quot;1st&quot; or &quot;91st&quot; percentile.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1nd</source>
+        <extracomment>An ordinal percentile ending in 2 (not 12), e.g. &quot;2nd&quot; percentile.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1rd</source>
+        <extracomment>An ordinal percentile ending in 3 (not 13), e.g. &quot;3rd&quot; percentile.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::InputRow</name>
@@ -4382,6 +4397,22 @@ Autosaved: %4</source>
         <source>Correct %1 first: %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Percentiles: enter 1 to %1 numbers from 0 to 100, separated by spaces or semicolons.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Percentiles: %1 given, at most %2 are reported.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Percentiles: “%1” is not a number; separate the percentiles with spaces or semicolons (a comma is a decimal sign).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Percentiles: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::UncertaintyView</name>
@@ -4435,10 +4466,6 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>samples used / without a value</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: mean %2, sd %3; median %4; 90 % interval %5 … %6; 95 % interval %7 … %8 %9</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -4499,6 +4526,30 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Save this set-up (distributions, N, seed, correlations) with the panel&apos;s calculation in the case file, and print it with its statistics and charts in the report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Not taken: the set-up reports %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The percentiles reported for every output, in percent, separated by spaces or semicolons (1 to %1, each 0 to 100)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Percentiles (%):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: mean %2, sd %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; median %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; %1 % interval %2 … %3</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -3361,6 +3361,21 @@
         <source>P%1 %2</source>
         <translation>P%1 %2</translation>
     </message>
+    <message>
+        <source>%1st</source>
+        <extracomment>An ordinal percentile ending in 1 (not 11), e.g. &quot;1st&quot; or &quot;91st&quot; percentile.</extracomment>
+        <translation>第 %1</translation>
+    </message>
+    <message>
+        <source>%1nd</source>
+        <extracomment>An ordinal percentile ending in 2 (not 12), e.g. &quot;2nd&quot; percentile.</extracomment>
+        <translation>第 %1</translation>
+    </message>
+    <message>
+        <source>%1rd</source>
+        <extracomment>An ordinal percentile ending in 3 (not 13), e.g. &quot;3rd&quot; percentile.</extracomment>
+        <translation>第 %1</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::InputRow</name>
@@ -4393,6 +4408,22 @@ Autosaved: %4</source>
         <source>Correct %1 first: %2</source>
         <translation>请先更正 %1：%2</translation>
     </message>
+    <message>
+        <source>Percentiles: enter 1 to %1 numbers from 0 to 100, separated by spaces or semicolons.</source>
+        <translation>百分位数：请输入 1 至 %1 个 0 至 100 之间的数，以空格或分号分隔。</translation>
+    </message>
+    <message>
+        <source>Percentiles: %1 given, at most %2 are reported.</source>
+        <translation>百分位数：输入了 %1 个，最多报告 %2 个。</translation>
+    </message>
+    <message>
+        <source>Percentiles: “%1” is not a number; separate the percentiles with spaces or semicolons (a comma is a decimal sign).</source>
+        <translation>百分位数：“%1”不是数；各百分位数之间请以空格或分号分隔（逗号视为小数点）。</translation>
+    </message>
+    <message>
+        <source>Percentiles: %1.</source>
+        <translation>百分位数：%1。</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::UncertaintyView</name>
@@ -4447,10 +4478,6 @@ Autosaved: %4</source>
     <message>
         <source>samples used / without a value</source>
         <translation>有效样本数 / 无值样本数</translation>
-    </message>
-    <message>
-        <source>%1: mean %2, sd %3; median %4; 90 % interval %5 … %6; 95 % interval %7 … %8 %9</source>
-        <translation>%1：均值 %2，标准差 %3；中位数 %4；90 % 区间 %5 … %6；95 % 区间 %7 … %8 %9</translation>
     </message>
     <message>
         <source>Samples N:</source>
@@ -4511,6 +4538,30 @@ Autosaved: %4</source>
     <message>
         <source>Save this set-up (distributions, N, seed, correlations) with the panel&apos;s calculation in the case file, and print it with its statistics and charts in the report</source>
         <translation>将此设置（分布、样本数、种子、相关系数）随本面板的计算保存到案件文件，并连同统计结果和图表打印在报告中</translation>
+    </message>
+    <message>
+        <source>%1 Not taken: the set-up reports %2.</source>
+        <translation>%1 未采用：当前设置报告的百分位数为 %2。</translation>
+    </message>
+    <message>
+        <source>The percentiles reported for every output, in percent, separated by spaces or semicolons (1 to %1, each 0 to 100)</source>
+        <translation>每个输出量报告的百分位数（单位 %），以空格或分号分隔（1 至 %1 个，每个 0 至 100）</translation>
+    </message>
+    <message>
+        <source>&amp;Percentiles (%):</source>
+        <translation>百分位数(&amp;P) (%)：</translation>
+    </message>
+    <message>
+        <source>%1: mean %2, sd %3</source>
+        <translation>%1：均值 %2，标准差 %3</translation>
+    </message>
+    <message>
+        <source>; median %1</source>
+        <translation>；中位数 %1</translation>
+    </message>
+    <message>
+        <source>; %1 % interval %2 … %3</source>
+        <translation>；%1 % 区间 %2 … %3</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,11 @@
 #include "uncertainty_model.h"
 
+#include "case_model.h"
 #include "core_text.h"
+#include "number_format.h"
+#include "number_parse.h"
+
+#include <QRegularExpression>
 
 #include <algorithm>
 #include <cmath>
@@ -255,6 +260,52 @@ Tornado computeTornado(const FormSpec& form, const MonteCarloSetup& setup, int o
     std::stable_sort(t.bars.begin(), t.bars.end(),
                      [](const TornadoBar& a, const TornadoBar& b) { return a.width() > b.width(); });
     return t;
+}
+
+} // namespace crashspeed::ui
+
+namespace crashspeed::ui {
+
+ParsedPercentiles parsePercentiles(const QString& text) {
+    // ';' and '；' (typed with a Chinese input method) separate, like spaces.
+    static const QRegularExpression separators(QStringLiteral("[;\\x{FF1B}\\s]+"));
+    const QStringList parts = text.split(separators, Qt::SkipEmptyParts);
+    ParsedPercentiles parsed;
+    if (parts.isEmpty()) {
+        parsed.problem = UncertaintyModel::tr("Percentiles: enter 1 to %1 numbers from 0 to 100, separated by spaces or semicolons.")
+                             .arg(casefile::limits::kMaxPercentiles);
+        return parsed;
+    }
+    if (parts.size() > casefile::limits::kMaxPercentiles) {
+        parsed.problem = UncertaintyModel::tr("Percentiles: %1 given, at most %2 are reported.")
+                             .arg(parts.size())
+                             .arg(casefile::limits::kMaxPercentiles);
+        return parsed;
+    }
+    for (const QString& part : parts) {
+        const ParsedNumber number = parseNumberText(part);
+        if (!number.value) {
+            parsed.problem = UncertaintyModel::tr("Percentiles: “%1” is not a number; separate the percentiles with spaces or semicolons (a comma is a decimal sign).")
+                                 .arg(part);
+            parsed.values.clear();
+            return parsed;
+        }
+        if (const auto problem = percentileProblem(*number.value)) {
+            parsed.problem = UncertaintyModel::tr("Percentiles: %1.").arg(messageText(*problem));
+            parsed.values.clear();
+            return parsed;
+        }
+        parsed.values.push_back(*number.value);
+    }
+    return parsed;
+}
+
+QString percentilesText(const std::vector<double>& values) {
+    QStringList parts;
+    for (double p : values) {
+        parts << formatInput(p);
+    }
+    return parts.join(QStringLiteral("; "));
 }
 
 } // namespace crashspeed::ui

@@ -102,6 +102,19 @@ private:
 // the input's valid range, as the Monte Carlo samples it).
 double distributionPercentile(const Distribution& d, const InputSpec& spec, double percent);
 
+// The percentiles typed into the panel's field: numbers separated by spaces
+// or semicolons (a comma is a decimal separator, as in every field), 1 to 20
+// of them (the case file's limit), each 0 to 100. Either the values, in the
+// order typed, or what is wrong as a sentence.
+struct ParsedPercentiles {
+    std::vector<double> values;
+    QString problem;  // empty: the values are taken
+};
+ParsedPercentiles parsePercentiles(const QString& text);
+// The field's text for a list: "2.5; 5; 25; 50" (the locale's decimal sign).
+QString percentilesText(const std::vector<double>& values);
+
+
 // One bar of the tornado: the output with input `input` at its low and high
 // percentile, the other inputs at their nominal values.
 struct TornadoBar {

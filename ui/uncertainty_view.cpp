@@ -1,5 +1,6 @@
 #include "uncertainty_view.h"
 
+#include "case_model.h"
 #include "charts/cdf_chart.h"
 #include "charts/chart_series.h"
 #include "charts/histogram_chart.h"
@@ -15,6 +16,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
@@ -25,6 +27,8 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <functional>
+#include <optional>
 
 namespace crashspeed::ui {
 namespace {
@@ -36,7 +40,7 @@ bool sameSetup(const MonteCarloSetup& a, const MonteCarloSetup& b) {
     auto sameCorrelation = [](const Correlation& x, const Correlation& y) {
         return x.first == y.first && x.second == y.second && x.r == y.r;
     };
-    return a.samples == b.samples && a.seed == b.seed &&
+    return a.samples == b.samples && a.seed == b.seed && a.percentiles == b.percentiles &&
            std::equal(a.inputs.begin(), a.inputs.end(), b.inputs.begin(), b.inputs.end(), sameDistribution) &&
            std::equal(a.correlations.begin(), a.correlations.end(), b.correlations.begin(), b.correlations.end(),
                       sameCorrelation);
@@ -52,7 +56,7 @@ UncertaintyView::UncertaintyView(const FormModel& panel, UncertaintyModel* share
       inputs_(new UncertaintyInputs(model_, panel, this)), samplesLabel_(new QLabel(this)), samples_(new QSpinBox(this)),
       seedLabel_(new QLabel(this)), seed_(new QSpinBox(this)), run_(new QPushButton(this)),
       cancel_(new QPushButton(this)), keep_(new QCheckBox(this)), progress_(new QProgressBar(this)), outputLabel_(new QLabel(this)),
-      output_(new QComboBox(this)), status_(new QLabel(this)), summary_(new QLabel(this)), tabs_(new QTabWidget(this)),
+      output_(new QComboBox(this)), percentilesLabel_(new QLabel(this)), percentiles_(new QLineEdit(this)), status_(new QLabel(this)), summary_(new QLabel(this)), tabs_(new QTabWidget(this)),
       histogram_(new HistogramChart(this)), cdf_(new CdfChart(this)), tornado_(new TornadoChart(this)),
       stats_(new QTableWidget(this)) {
     setObjectName(QStringLiteral("uncertainty"));
@@ -80,6 +84,9 @@ UncertaintyView::UncertaintyView(const FormModel& panel, UncertaintyModel* share
     }
     const auto defaults = defaultSweepOutputs(form);
     output_->setCurrentIndex(std::max(0, output_->findData(defaults.empty() ? 0 : defaults.front())));
+    percentiles_->setObjectName(QStringLiteral("mc-percentiles"));
+    percentiles_->setText(percentilesText(model_.percentiles));
+    percentilesLabel_->setBuddy(percentiles_);
     status_->setObjectName(QStringLiteral("mc-status"));
     status_->setWordWrap(true);
     summary_->setObjectName(QStringLiteral("mc-summary"));
@@ -113,6 +120,8 @@ UncertaintyView::UncertaintyView(const FormModel& panel, UncertaintyModel* share
     auto* outputs = new QHBoxLayout;
     outputs->addWidget(outputLabel_);
     outputs->addWidget(output_, 1);
+    outputs->addWidget(percentilesLabel_);
+    outputs->addWidget(percentiles_, 1);
     auto* results = new QWidget(this);
     auto* resultsLayout = new QVBoxLayout(results);
     resultsLayout->setContentsMargins(0, 0, 0, 0);
@@ -144,6 +153,22 @@ UncertaintyView::UncertaintyView(const FormModel& panel, UncertaintyModel* share
         model_.seed = static_cast<std::uint64_t>(s);
         userEdited(QStringLiteral("seed"));
         setupChanged();
+    });
+    // The percentiles: marked while typed, taken when the field is left.
+    connect(percentiles_, &QLineEdit::textEdited, this, [this](const QString& text) { markPercentiles(parsePercentiles(text)); });
+    connect(percentiles_, &QLineEdit::editingFinished, this, [this] {
+        const ParsedPercentiles parsed = parsePercentiles(percentiles_->text());
+        if (!parsed.problem.isEmpty()) {
+            markPercentiles(parsed);  // kept as typed, marked: the set-up keeps its list
+            return;
+        }
+        if (parsed.values != model_.percentiles) {
+            model_.percentiles = parsed.values;
+            userEdited(QString());  // a list left is one step of its own
+            setupChanged();
+        }
+        percentiles_->setText(percentilesText(model_.percentiles));  // as taken: "5,5" reads 5.5
+        markPercentiles(parsed);
     });
     connect(keep_, &QCheckBox::toggled, this, [this](bool on) {
         if (on != model_.kept) {
@@ -189,8 +214,18 @@ void UncertaintyView::reload() {
     samples_->setValue(static_cast<int>(model_.samples));
     seed_->setValue(static_cast<int>(model_.seed));
     keep_->setChecked(model_.kept);
+    percentiles_->setText(percentilesText(model_.percentiles));
+    markPercentiles({});
     inputs_->reload();
     setupChanged();
+}
+
+void UncertaintyView::markPercentiles(const ParsedPercentiles& parsed) {
+    const bool bad = !parsed.problem.isEmpty();
+    percentiles_->setStyleSheet(bad ? QStringLiteral("background: #ffd7d7") : QString());
+    percentiles_->setToolTip(bad ? tr("%1 Not taken: the set-up reports %2.").arg(parsed.problem, percentilesText(model_.percentiles))
+                                 : tr("The percentiles reported for every output, in percent, separated by spaces or semicolons (1 to %1, each 0 to 100)")
+                                       .arg(casefile::limits::kMaxPercentiles));
 }
 
 int UncertaintyView::selectedOutput() const { return output_->currentData().toInt(); }
@@ -299,14 +334,29 @@ void UncertaintyView::showResult() {
                     new QTableWidgetItem(QStringLiteral("%1 / %2").arg(QLocale().toString(static_cast<qulonglong>(st->used)),
                                                                        QLocale().toString(static_cast<qulonglong>(st->failed)))));
     stats_->resizeColumnToContents(0);
-    auto at = [&](double p) {
+    // The median and each central interval the reported percentiles give
+    // (P2.5 and P97.5: the 95 % interval), narrowest first.
+    const auto at = [&](double p) -> std::optional<double> {
         const auto it = std::find(percents.begin(), percents.end(), p);
         const auto k = static_cast<std::size_t>(it - percents.begin());
-        return it != percents.end() && k < st->percentiles.size() ? formatResult(st->percentiles[k], out->unit) : missingValue();
+        return it != percents.end() && k < st->percentiles.size() ? std::optional<double>(st->percentiles[k]) : std::nullopt;
     };
-    summary_->setText(tr("%1: mean %2, sd %3; median %4; 90 % interval %5 … %6; 95 % interval %7 … %8 %9")
-                          .arg(symbolText(out->symbol), formatResult(st->mean, out->unit), formatResult(st->sd, out->unit),
-                               at(50), at(5), at(95), at(2.5), at(97.5), unitText(out->unit)));
+    QString summary = tr("%1: mean %2, sd %3").arg(symbolText(out->symbol), formatResult(st->mean, out->unit), formatResult(st->sd, out->unit));
+    if (const auto median = at(50)) {
+        summary += tr("; median %1").arg(formatResult(*median, out->unit));
+    }
+    std::vector<double> lows;
+    for (double p : percents) {
+        if (p < 50 && at(100 - p) && std::find(lows.begin(), lows.end(), p) == lows.end()) {
+            lows.push_back(p);
+        }
+    }
+    std::sort(lows.begin(), lows.end(), std::greater<>());
+    for (double p : lows) {
+        summary += tr("; %1 % interval %2 … %3")
+                       .arg(QLocale().toString(100 - 2 * p, 'g', 4), formatResult(*at(p), out->unit), formatResult(*at(100 - p), out->unit));
+    }
+    summary_->setText(summary + QLatin1Char(' ') + unitText(out->unit));
 }
 
 void UncertaintyView::updateTornado() {
@@ -337,6 +387,8 @@ void UncertaintyView::retranslate() {
     keep_->setToolTip(tr("Save this set-up (distributions, N, seed, correlations) with the panel's calculation in the case file, "
                          "and print it with its statistics and charts in the report"));
     outputLabel_->setText(tr("Output:"));
+    percentilesLabel_->setText(tr("&Percentiles (%):"));
+    markPercentiles(parsePercentiles(percentiles_->text()));
     const FormSpec& form = panel_.form();
     for (int k = 0; k < output_->count(); ++k) {
         const OutputSpec& out = form.outputs[static_cast<std::size_t>(output_->itemData(k).toInt())];

@@ -15,6 +15,7 @@
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
@@ -67,6 +68,9 @@ public:
     QCheckBox* keepBox() const { return keep_; }
     QProgressBar* progressBar() const { return progress_; }
     QComboBox* outputCombo() const { return output_; }
+    // The percentiles to report, "2.5; 5; 25; …": a list that is not one is
+    // marked, its tooltip says why, and the set-up keeps the last good list.
+    QLineEdit* percentilesEdit() const { return percentiles_; }
     int selectedOutput() const;
     QLabel* status() const { return status_; }
     QLabel* summary() const { return summary_; }
@@ -88,6 +92,7 @@ private:
     void setupChanged();
     // The user changed the set-up: it is kept, and the edit is reported.
     void userEdited(const QString& what);
+    void markPercentiles(const ParsedPercentiles& parsed);
     void finished();
     void showResult();
     void updateTornado();
@@ -110,6 +115,8 @@ private:
     QProgressBar* progress_;
     QLabel* outputLabel_;
     QComboBox* output_;
+    QLabel* percentilesLabel_;
+    QLineEdit* percentiles_;
     QLabel* status_;
     QLabel* summary_;
     QTabWidget* tabs_;

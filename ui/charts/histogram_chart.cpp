@@ -36,8 +36,27 @@ QString valueWithUnit(double value, const std::string& unit) {
 }
 
 QString percentileName(double percent) {
+    const QString number = QLocale().toString(percent, 'g', 4);
+    // English ordinals: 1st, 2nd, 3rd, 11th–13th, 21st …; a fraction reads "2.5th".
+    const double whole = std::round(percent);
+    const int n = whole == percent && std::abs(whole) < 1e6 ? static_cast<int>(whole) : -1;
+    if (n >= 0 && (n % 100 < 11 || n % 100 > 13)) {
+        switch (n % 10) {
+        case 1:
+            //: An ordinal percentile ending in 1 (not 11), e.g. "1st" or "91st" percentile.
+            return HistogramChart::tr("%1st").arg(number);
+        case 2:
+            //: An ordinal percentile ending in 2 (not 12), e.g. "2nd" percentile.
+            return HistogramChart::tr("%1nd").arg(number);
+        case 3:
+            //: An ordinal percentile ending in 3 (not 13), e.g. "3rd" percentile.
+            return HistogramChart::tr("%1rd").arg(number);
+        default:
+            break;
+        }
+    }
     //: An ordinal percentile, e.g. "5th" or "97.5th" percentile.
-    return HistogramChart::tr("%1th").arg(QLocale().toString(percent, 'g', 4));
+    return HistogramChart::tr("%1th").arg(number);
 }
 
 HistogramChart::HistogramChart(QWidget* parent) : ChartCanvas(parent), outline_(new QLineSeries) {
