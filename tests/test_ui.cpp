@@ -93,6 +93,7 @@ private slots:
     void zoomScalesTheFont();
     void settingsStayInTheFixture();
     void screenshotsAreWritten();
+    void resultNumbersAreSelectableUnderTheMouse();
     void firstFrameRunsAfterThePaint();
     void firstFrameFallsBackWithoutPaint();
 
@@ -497,19 +498,22 @@ void TestUi::twoSolutionsAreShown() {
     FormPanel* panel = window_->formPanel(QStringLiteral("throw-flight"));
     window_->showEntry(QStringLiteral("throw-flight"));
     QVERIFY(panel->solutions());
-    const QString text = panel->solutions()->label()->text();
+    const QString text = panel->solutions()->text();
     // Fig. 7: the flatter root θ = 16.03° is used; the steep one is shown too.
     QVERIFY2(text.contains(QStringLiteral("16.03")), qPrintable(text));
     QVERIFY(text.contains(QStringLiteral("used by the results")));
     QVERIFY(text.contains(QStringLiteral("0.2873")));
     QVERIFY(text.contains(QStringLiteral("3.39")));
+    // Each result beside the other root's: Fig. 7, θ 16.03° used, 73.59° the other.
+    QVERIFY2(text.contains(QStringLiteral("θ\t16.03\t73.59\t°")), qPrintable(text));
     FormPanel* quartic = window_->formPanel(QStringLiteral("throw-flight-searle"));
     QVERIFY(quartic->solutions());
-    const QString roots = quartic->solutions()->label()->text();
+    const QString roots = quartic->solutions()->text();
     // Fig. 8: the four real roots of the quartic, 0.4278 used.
     for (const char* root : {"-2.1725", "-0.6802", "0.4278", "1.5602"}) {
         QVERIFY2(roots.contains(QLatin1String(root)), qPrintable(roots));
     }
+    QVERIFY2(roots.contains(QStringLiteral("0.4278\treal root of the quartic, used as μ_min")), qPrintable(roots));
 }
 
 void TestUi::zoomScalesTheFont() {
@@ -553,6 +557,32 @@ void TestUi::screenshotsAreWritten() {
     }
     QImage image(dir.filePath(QStringLiteral("throw-analysis.png")));
     QVERIFY(image.width() >= 1000);
+}
+
+// The result and band labels draw plain text (cheap to repaint on every
+// keystroke) and become selectable when the mouse is over them.
+void TestUi::resultNumbersAreSelectableUnderTheMouse() {
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-analysis"));
+    window_->showEntry(QStringLiteral("throw-analysis"));
+    const int v0 = panel->form().outputIndex("v0");
+    for (QLabel* label : {panel->results()->valueLabel(v0), panel->results()->bandLabel(v0)}) {
+        QCOMPARE(label->textInteractionFlags(), Qt::NoTextInteraction);
+        QEnterEvent enter(QPointF(2, 2), QPointF(2, 2), label->mapToGlobal(QPointF(2, 2)));
+        QCoreApplication::sendEvent(label, &enter);
+        QVERIFY(label->textInteractionFlags().testFlag(Qt::TextSelectableByMouse));
+        QEvent leave(QEvent::Leave);
+        QCoreApplication::sendEvent(label, &leave);
+        QCOMPARE(label->textInteractionFlags(), Qt::NoTextInteraction);
+    }
+    // A selection made stays selectable when the mouse leaves.
+    QLabel* value = panel->results()->valueLabel(v0);
+    QEnterEvent enter(QPointF(2, 2), QPointF(2, 2), value->mapToGlobal(QPointF(2, 2)));
+    QCoreApplication::sendEvent(value, &enter);
+    value->setSelection(0, 2);
+    QEvent leave(QEvent::Leave);
+    QCoreApplication::sendEvent(value, &leave);
+    QVERIFY(value->hasSelectedText());
+    QVERIFY(value->textInteractionFlags().testFlag(Qt::TextSelectableByMouse));
 }
 
 // main() sets the window icon, offers a recovery and opens the file named on

@@ -60,6 +60,25 @@ void CachedLabel::fit(bool afresh) {
     }
 }
 
+void CachedLabel::setSelectableOnHover() {
+    selectableOnHover_ = true;
+    setTextInteractionFlags(underMouse() ? Qt::TextSelectableByMouse : Qt::NoTextInteraction);
+}
+
+void CachedLabel::enterEvent(QEnterEvent* event) {
+    if (selectableOnHover_) {
+        setTextInteractionFlags(Qt::TextSelectableByMouse);
+    }
+    QLabel::enterEvent(event);
+}
+
+void CachedLabel::leaveEvent(QEvent* event) {
+    if (selectableOnHover_ && !hasSelectedText()) {
+        setTextInteractionFlags(Qt::NoTextInteraction);
+    }
+    QLabel::leaveEvent(event);
+}
+
 QString CachedLabel::key() const {
     if (tabular_ < 0) {
         tabular_ = digitsAreTabular(font()) ? 1 : 0;

@@ -25,12 +25,21 @@ public:
     // The size starts afresh with a font or language change.
     void setGrowOnly(bool on, int minimumWidth = 0);
 
+    // Text selectable with the mouse while the mouse is over the label (or
+    // a selection is kept): a selectable QLabel draws through a text
+    // document, which it lays out three times for every new text, while a
+    // plain one draws its text directly. For the numbers that change on
+    // every keystroke.
+    void setSelectableOnHover();
+
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
     int heightForWidth(int width) const override;
 
 protected:
     void changeEvent(QEvent* event) override;
+    void enterEvent(QEnterEvent* event) override;
+    void leaveEvent(QEvent* event) override;
 
 private:
     // Texts that differ in their digits only have the same size when the
@@ -44,6 +53,7 @@ private:
 
     mutable QHash<QString, QSize> sizes_;
     bool growOnly_ = false;
+    bool selectableOnHover_ = false;
     int floor_ = 0;
     mutable int tabular_ = -1;  // -1: not checked for this font yet
 };

@@ -44,14 +44,14 @@ ResultView::ResultView(const FormSpec& form, QWidget* parent) : QWidget(parent),
         row.value = new CachedLabel(this);
         row.value->setObjectName(QStringLiteral("result-") + id);
         row.value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-        row.value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        row.value->setSelectableOnHover();
         row.value->setGrowOnly(true, row.value->fontMetrics().horizontalAdvance(QStringLiteral("00000.00")));
         row.unit = new QLabel(unitText(out.unit), this);
         row.name = new CachedLabel(this);
         row.name->setWordWrap(true);
         row.band = new CachedLabel(this);
         row.band->setObjectName(QStringLiteral("band-") + id);
-        row.band->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        row.band->setSelectableOnHover();
         row.band->setGrowOnly(true);
         row.bar = new BandBar(this);
         row.bar->setObjectName(QStringLiteral("bar-") + id);

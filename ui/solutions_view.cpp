@@ -5,10 +5,10 @@
 #include "number_format.h"
 
 #include <QEvent>
+#include <QGridLayout>
 #include <QLabel>
-#include <QVBoxLayout>
-
 #include <QLocale>
+#include <QVBoxLayout>
 
 #include <cmath>
 
@@ -20,6 +20,14 @@ bool isRootStep(const Step& step) { return step.kind != Step::Kind::quantity; }
 bool isUsedRoot(const Step& step) { return step.kind == Step::Kind::usedRoot; }
 
 constexpr std::string_view kAlt = "_alt";
+
+// A number cell: right-aligned, as wide as its widest value so far.
+CachedLabel* numberCell(QWidget* parent) {
+    auto* cell = new CachedLabel(parent);
+    cell->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    cell->setGrowOnly(true, cell->fontMetrics().horizontalAdvance(QStringLiteral("-0.0000")));
+    return cell;
+}
 
 } // namespace
 
@@ -42,16 +50,67 @@ bool formHasSolutions(const FormSpec& form) {
 }
 
 SolutionsView::SolutionsView(const FormModel& model, QWidget* parent)
-    : QWidget(parent), model_(model), label_(new CachedLabel(this)) {
+    : QWidget(parent), model_(model), title_(new QLabel(this)), roots_(new QGridLayout), pairs_(new QGridLayout),
+      usedHeader_(new QLabel(this)), otherHeader_(new QLabel(this)), note_(new CachedLabel(this)) {
     setObjectName(QStringLiteral("solutions"));
+    setBold(title_, true);
+    setBold(usedHeader_, true);
+    setBold(otherHeader_, true);
+    note_->setWordWrap(true);
+    for (QGridLayout* grid : {roots_, pairs_}) {
+        grid->setContentsMargins(0, 0, 0, 0);
+        grid->setHorizontalSpacing(8);
+        grid->setVerticalSpacing(1);
+    }
+    roots_->setColumnStretch(3, 1);
+    pairs_->setColumnStretch(4, 1);
+    // The pairs "x" (used by the results) and "x_alt" (the other root).
+    const FormSpec& form = model.form();
+    for (std::size_t o = 0; o < form.outputs.size(); ++o) {
+        const OutputSpec& alt = form.outputs[o];
+        if (!alt.id.ends_with(kAlt)) {
+            continue;
+        }
+        const int main = form.outputIndex(std::string_view(alt.id).substr(0, alt.id.size() - kAlt.size()));
+        if (main >= 0) {
+            pairOutputs_.emplace_back(main, static_cast<int>(o));
+        }
+    }
+    if (!pairOutputs_.empty()) {
+        pairs_->addWidget(usedHeader_, 0, 1, Qt::AlignRight);
+        pairs_->addWidget(otherHeader_, 0, 2, Qt::AlignRight);
+    } else {
+        usedHeader_->hide();
+        otherHeader_->hide();
+    }
+    for (std::size_t k = 0; k < pairOutputs_.size(); ++k) {
+        const OutputSpec& primary = form.outputs[static_cast<std::size_t>(pairOutputs_[k].first)];
+        PairRow row{new QLabel(symbolText(primary.symbol), this), numberCell(this), numberCell(this),
+                    new QLabel(unitText(primary.unit), this)};
+        setBold(row.used, true);
+        const int line = static_cast<int>(k) + 1;
+        pairs_->addWidget(row.symbol, line, 0);
+        pairs_->addWidget(row.used, line, 1, Qt::AlignRight);
+        pairs_->addWidget(row.other, line, 2, Qt::AlignRight);
+        pairs_->addWidget(row.unit, line, 3);
+        pairRows_.push_back(row);
+    }
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    label_->setWordWrap(true);
-    label_->setTextFormat(Qt::RichText);
-    label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    holder_ = new LabelHolder(label_, this);
-    layout->addWidget(holder_);
+    layout->setSpacing(3);
+    layout->addWidget(title_);
+    layout->addLayout(roots_);
+    layout->addLayout(pairs_);
+    layout->addWidget(note_);
     refresh();
+}
+
+void SolutionsView::setBold(QLabel* label, bool bold) {
+    if (label->font().bold() != bold) {
+        QFont font = label->font();
+        font.setBold(bold);
+        label->setFont(font);
+    }
 }
 
 void SolutionsView::changeEvent(QEvent* event) {
@@ -61,63 +120,94 @@ void SolutionsView::changeEvent(QEvent* event) {
     QWidget::changeEvent(event);
 }
 
+SolutionsView::RootRow& SolutionsView::rootRow(int k) {
+    while (static_cast<int>(rootRows_.size()) <= k) {
+        const int line = static_cast<int>(rootRows_.size());
+        RootRow row{new QLabel(this), numberCell(this), new CachedLabel(this)};
+        roots_->addWidget(row.symbol, line, 0);
+        roots_->addWidget(row.value, line, 1, Qt::AlignRight);
+        roots_->addWidget(row.status, line, 2);
+        rootRows_.push_back(row);
+    }
+    return rootRows_[static_cast<std::size_t>(k)];
+}
+
 void SolutionsView::refresh() {
+    title_->setText(tr("Solutions"));
+    usedHeader_->setText(tr("used by the results"));
+    otherHeader_->setText(tr("other root"));
     const auto& evaluation = model_.evaluation();
-    const FormSpec& form = model_.form();
-    if (!evaluation.current) {
-        label_->setTextCached(QStringLiteral("<b>%1</b><br>%2").arg(tr("Solutions").toHtmlEscaped(), missingValue()));
-        holder_->checkHints();
-        return;
-    }
+    const bool current = evaluation.current;
     const EvalResult& r = evaluation.result.nominal;
-    QString html = QStringLiteral("<b>%1</b>").arg(tr("Solutions").toHtmlEscaped());
-    // All the roots the calculation found, each with its status.
-    QString roots;
+    // All the roots the calculation found, each with its status; the root
+    // the results use in bold.
+    int shown = 0;
     int used = 0;
-    for (const auto& s : r.steps) {
-        if (!isRootStep(s)) {
-            continue;
+    if (current) {
+        for (const auto& s : r.steps) {
+            if (!isRootStep(s)) {
+                continue;
+            }
+            RootRow& row = rootRow(shown++);
+            const bool isUsed = isUsedRoot(s);
+            used += isUsed ? 1 : 0;
+            row.symbol->setText(symbolText(s.symbol) + QStringLiteral(" ="));
+            row.value->setTextCached(std::isfinite(s.value) ? QLocale().toString(s.value, 'f', 4) : missingValue());
+            row.status->setTextCached(coreText(s.name));
+            setBold(row.status, isUsed);
         }
-        const bool isUsed = isUsedRoot(s);
-        used += isUsed ? 1 : 0;
-        roots += QStringLiteral("<tr><td>%1 = </td><td align='right'>%2</td><td>&nbsp;%3</td></tr>")
-                     .arg(symbolText(s.symbol).toHtmlEscaped(), std::isfinite(s.value) ? QLocale().toString(s.value, 'f', 4) : missingValue(),
-                          (isUsed ? QStringLiteral("<b>%1</b>") : QStringLiteral("%1")).arg(coreText(s.name).toHtmlEscaped()));
     }
-    if (!roots.isEmpty()) {
-        html += QStringLiteral("<table cellspacing='2'>") + roots + QStringLiteral("</table>");
-    }
-    // The pairs "x" (used by the results) and "x_alt" (the other root).
-    QString pairs;
-    for (std::size_t o = 0; o < form.outputs.size(); ++o) {
-        const OutputSpec& alt = form.outputs[o];
-        if (!alt.id.ends_with(kAlt)) {
-            continue;
+    for (std::size_t k = 0; k < rootRows_.size(); ++k) {
+        const bool visible = static_cast<int>(k) < shown;
+        for (QLabel* cell : {rootRows_[k].symbol, static_cast<QLabel*>(rootRows_[k].value), static_cast<QLabel*>(rootRows_[k].status)}) {
+            cell->setVisible(visible);
         }
-        const int main = form.outputIndex(std::string_view(alt.id).substr(0, alt.id.size() - kAlt.size()));
-        if (main < 0) {
-            continue;
+    }
+    // The pairs, with the values of both roots.
+    const bool pairs = current && !pairOutputs_.empty();
+    usedHeader_->setVisible(pairs);
+    otherHeader_->setVisible(pairs);
+    for (std::size_t k = 0; k < pairRows_.size(); ++k) {
+        PairRow& row = pairRows_[k];
+        const FormSpec& form = model_.form();
+        const auto& [main, alt] = pairOutputs_[k];
+        if (pairs) {
+            row.used->setTextCached(formatResult(r.output(main), form.outputs[static_cast<std::size_t>(main)].unit));
+            row.other->setTextCached(formatResult(r.output(alt), form.outputs[static_cast<std::size_t>(alt)].unit));
         }
-        const OutputSpec& primary = form.outputs[static_cast<std::size_t>(main)];
-        pairs += QStringLiteral("<tr><td>%1</td><td align='right'><b>%2</b></td><td align='right'>%3</td><td>%4</td></tr>")
-                     .arg(symbolText(primary.symbol).toHtmlEscaped(), formatResult(r.output(main), primary.unit),
-                          formatResult(r.output(static_cast<int>(o)), alt.unit), unitText(primary.unit).toHtmlEscaped());
+        for (QLabel* cell : {row.symbol, static_cast<QLabel*>(row.used), static_cast<QLabel*>(row.other), row.unit}) {
+            cell->setVisible(pairs);
+        }
     }
-    if (!pairs.isEmpty()) {
-        html += QStringLiteral("<table cellspacing='4'><tr><th></th><th>%1</th><th>%2</th><th></th></tr>")
-                    .arg(tr("used by the results").toHtmlEscaped(), tr("other root").toHtmlEscaped()) +
-                pairs + QStringLiteral("</table>");
+    QString note;
+    if (!current || (shown == 0 && pairOutputs_.empty())) {
+        note = missingValue();
+    } else if (!r.ok()) {
+        note = tr("No admissible solution for these inputs.");
+    } else if (shown > 0 && used == 0 && pairOutputs_.empty()) {
+        note = tr("None of the roots is admissible.");
     }
-    if (roots.isEmpty() && pairs.isEmpty()) {
-        html += QStringLiteral("<br>") + missingValue();
+    note_->setTextCached(note);
+    note_->setVisible(!note.isEmpty());
+}
+
+QString SolutionsView::text() const {
+    QStringList lines{title_->text()};
+    for (const RootRow& row : rootRows_) {
+        if (!row.symbol->isHidden()) {
+            lines << QStringList{row.symbol->text(), row.value->text(), row.status->text()}.join(QLatin1Char('\t'));
+        }
     }
-    if (!r.ok()) {
-        html += QStringLiteral("<br>") + tr("No admissible solution for these inputs.").toHtmlEscaped();
-    } else if (!roots.isEmpty() && used == 0 && pairs.isEmpty()) {
-        html += QStringLiteral("<br>") + tr("None of the roots is admissible.").toHtmlEscaped();
+    if (!usedHeader_->isHidden()) {
+        lines << QStringList{QString(), usedHeader_->text(), otherHeader_->text()}.join(QLatin1Char('\t'));
+        for (const PairRow& row : pairRows_) {
+            lines << QStringList{row.symbol->text(), row.used->text(), row.other->text(), row.unit->text()}.join(QLatin1Char('\t'));
+        }
     }
-    label_->setTextCached(html);
-    holder_->checkHints();
+    if (!note_->isHidden()) {
+        lines << note_->text();
+    }
+    return lines.join(QLatin1Char('\n'));
 }
 
 } // namespace crashspeed::ui

@@ -49,7 +49,7 @@ void CdfChart::setData(const OutputSpec* out, const OutputStatistics* stats, con
 }
 
 void CdfChart::retranslate() {
-    chart()->setTitle(outputName_.isEmpty() ? tr("Cumulative distribution (no run yet)")
+    setTitle(outputName_.isEmpty() ? tr("Cumulative distribution (no run yet)")
                                             : tr("Cumulative distribution of %1").arg(outputName_));
     axisX()->setTitleText(outputName_);
     axisY()->setTitleText(tr("samples at or below (%)"));

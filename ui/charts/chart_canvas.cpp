@@ -107,6 +107,12 @@ QLineSeries* ChartCanvas::addLine(const QColor& color, qreal width, Qt::PenStyle
     return series;
 }
 
+void ChartCanvas::setTitle(const QString& title) {
+    if (chart()->title() != title) {
+        chart()->setTitle(title);
+    }
+}
+
 QScatterSeries* ChartCanvas::addPoints(const QColor& color, qreal size) {
     auto* series = new QScatterSeries;
     series->setColor(color);

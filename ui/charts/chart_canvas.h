@@ -37,6 +37,10 @@ protected:
     // interval around it.
     static void setNiceRange(QValueAxis* axis, double lo, double hi, int ticks);
     QScatterSeries* addPoints(const QColor& color, qreal size);
+    // Sets the chart's title when it changes: QChart::setTitle() lays the
+    // whole chart out again (axes, labels) even for the same text, which was
+    // a fifth of a keystroke's repaint.
+    void setTitle(const QString& title);
     void applyFonts();
 
 private:

@@ -97,11 +97,11 @@ void FactorChart::retranslate() {
     current_->setName(mu_ ? tr("current μ = %1").arg(locale.toString(*mu_, 'f', 3)) : tr("current μ"));
     point_->setName(tr("current case"));
     if (kind_ == Kind::grade) {
-        chart()->setTitle(tr("Grade factor u_α(μ, p), eq. (26), Batista (2008) Fig. 4"));
+        setTitle(tr("Grade factor u_α(μ, p), eq. (26), Batista (2008) Fig. 4"));
         axisX()->setTitleText(tr("road grade p (%)"));
         axisY()->setTitleText(tr("u_α = v_P0(α, θ) / v_P0(0, θ)"));
     } else {
-        chart()->setTitle(tr("Launch angle factor u_θ(μ, θ), eq. (28), Batista (2008) Fig. 5"));
+        setTitle(tr("Launch angle factor u_θ(μ, θ), eq. (28), Batista (2008) Fig. 5"));
         axisX()->setTitleText(tr("launch angle θ (°)"));
         axisY()->setTitleText(tr("u_θ = v_P0(α, θ) / v_P0(α, 0)"));
         const auto theta = mu_ ? criticalAngleDeg(*mu_) : std::nullopt;

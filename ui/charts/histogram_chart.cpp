@@ -115,7 +115,7 @@ void HistogramChart::setData(const OutputSpec* out, const OutputStatistics* stat
 }
 
 void HistogramChart::retranslate() {
-    chart()->setTitle(outputName_.isEmpty() ? tr("Histogram (no run yet)") : tr("Histogram of %1").arg(outputName_));
+    setTitle(outputName_.isEmpty() ? tr("Histogram (no run yet)") : tr("Histogram of %1").arg(outputName_));
     axisX()->setTitleText(outputName_);
     axisY()->setTitleText(tr("share of the samples (%)"));
     bars_->setName(tr("samples"));

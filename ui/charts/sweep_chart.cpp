@@ -125,7 +125,7 @@ void SweepCanvas::setData(const FormModel& model, int input, const std::vector<i
 
 void SweepCanvas::retranslate() {
     if (model_ == nullptr || input_ < 0) {
-        chart()->setTitle(tr("Result against an input"));
+        setTitle(tr("Result against an input"));
         return;
     }
     const FormSpec& form = model_->form();
@@ -151,7 +151,7 @@ void SweepCanvas::retranslate() {
     point_->setName(tr("current case"));
     band_->setName(tr("band of %1").arg(names.value(0)));
     range_->setName(tr("range of %1").arg(symbolText(in.symbol)));
-    chart()->setTitle(current_ ? tr("%1 against %2").arg(names.join(QStringLiteral(", ")), symbolText(in.symbol))
+    setTitle(current_ ? tr("%1 against %2").arg(names.join(QStringLiteral(", ")), symbolText(in.symbol))
                                : tr("Results are not current"));
     // Empty series stay out of the legend.
     const auto markers = chart()->legend()->markers();

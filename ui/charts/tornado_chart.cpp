@@ -127,7 +127,7 @@ void TornadoChart::retranslate() {
         }
         inputs_->replaceLabel(old[j], label);
     }
-    chart()->setTitle(outName.isEmpty() ? tr("Tornado: no uncertain input")
+    setTitle(outName.isEmpty() ? tr("Tornado: no uncertain input")
                                         : tr("Effect of each uncertain input on %1").arg(outName));
     axisX()->setTitleText(outName);
     inputs_->setTitleText(tr("input at its %1 … %2 percentile")

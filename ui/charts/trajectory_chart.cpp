@@ -126,7 +126,7 @@ void TrajectoryChart::fitToScale() {
 }
 
 void TrajectoryChart::retranslate() {
-    chart()->setTitle(tr("Pedestrian throw on the graded road (to scale), Batista (2008) Fig. 1"));
+    setTitle(tr("Pedestrian throw on the graded road (to scale), Batista (2008) Fig. 1"));
     axisX()->setTitleText(tr("horizontal distance from first contact (m)"));
     axisY()->setTitleText(tr("height (m)"));
     road_->setName(tr("road"));

@@ -81,7 +81,7 @@ void VerificationChart::rebuild() {
 }
 
 void VerificationChart::retranslate() {
-    chart()->setTitle(tr("Computed against measured or simulated impact speed, Batista (2008) Tables 1, 2, 6, 7, 8"));
+    setTitle(tr("Computed against measured or simulated impact speed, Batista (2008) Tables 1, 2, 6, 7, 8"));
     axisX()->setTitleText(tr("measured or simulated impact speed (km/h)"));
     axisY()->setTitleText(tr("computed v_C0 (km/h)"));
     equal_->setName(tr("computed = reference"));
