@@ -89,6 +89,7 @@ private slots:
     void panelsKeepTheirValues();
     void chartsReceiveExpectedSeries();
     void chartsRedrawLive();
+    void sweepKeepsItsIntervalWhileTyping();
     void twoSolutionsAreShown();
     void zoomScalesTheFont();
     void settingsStayInTheFixture();
@@ -492,6 +493,49 @@ void TestUi::chartsRedrawLive() {
     QCOMPARE(panel->charts()->angleChart()->currentPoint()->count(), 0);
     panel->charts()->showChart(ChartTabs::Kind::sweep);
     QCOMPARE(panel->charts()->sweepChart()->canvas()->curves()[0]->count(), 0);
+}
+
+// Typing in the swept input moves the current point along the same curve
+// while the value stays in the middle 70 % of the swept interval (a quarter
+// to twice the value it was computed for); near an end, the interval is
+// computed again; another input changes the curve over the same interval.
+void TestUi::sweepKeepsItsIntervalWhileTyping() {
+    FormPanel* panel = window_->formPanel(QStringLiteral("throw-analysis"));
+    window_->showEntry(QStringLiteral("throw-analysis"));
+    panel->charts()->showChart(ChartTabs::Kind::sweep);
+    SweepCanvas* canvas = panel->charts()->sweepChart()->canvas();
+    QLineSeries* curve = canvas->curves()[0];  // sp against vc0
+    QLineEdit* vc0 = panel->row("vc0")->valueEdit();
+    typeInto(vc0, QStringLiteral("40"));
+    QCOMPARE(curve->at(0).x(), 10.0);  // [vc0/4, 2 vc0] for vc0 = 40 km/h
+    QCOMPARE(curve->points().constLast().x(), 80.0);
+    const QList<QPointF> at40 = curve->points();
+    vc0->end(false);
+    QTest::keyClicks(vc0, QStringLiteral(".5"));  // 40.5: inside 10 + 10.5 ... 80 - 10.5
+    QCOMPARE(curve->points(), at40);
+    QCOMPARE(canvas->currentPoint()->at(0).x(), 40.5);
+    QCOMPARE(canvas->currentPoint()->at(0).y(), panel->model().evaluation().result.nominal.output(panel->form().outputIndex("sp")).value());
+    typeInto(vc0, QStringLiteral("75"));  // past 69.5: a new interval for 75 km/h
+    QCOMPARE(curve->at(0).x(), 18.75);
+    QCOMPARE(curve->points().constLast().x(), 150.0);
+    // Another input: the same interval, the curve of the new values (the
+    // panel's own result at the interval's end).
+    const auto spAt = [panel](const char* mu) {
+        FormModel model(panel->form());
+        for (int i = 0; i < model.inputCount(); ++i) {
+            model.setText(i, panel->model().input(i).text);
+        }
+        model.setText(panel->form().inputIndex("vc0"), QStringLiteral("150"));
+        model.setText(panel->form().inputIndex("mu"), QString::fromUtf8(mu));
+        model.evaluate();
+        return model.evaluation().result.nominal.output(panel->form().outputIndex("sp")).value();
+    };
+    typeInto(panel->row("mu")->valueEdit(), QStringLiteral("0.7"));
+    QCOMPARE(curve->at(0).x(), 18.75);
+    QCOMPARE(curve->points().constLast().y(), spAt("0.7"));
+    typeInto(panel->row("mu")->valueEdit(), QStringLiteral("0.6"));
+    QCOMPARE(curve->points().constLast().y(), spAt("0.6"));
+    QVERIFY(spAt("0.6") > spAt("0.7"));  // less friction, a longer throw
 }
 
 void TestUi::twoSolutionsAreShown() {

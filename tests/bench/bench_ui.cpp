@@ -193,8 +193,10 @@ int main(int argc, char** argv) {
         return 0;
     }
     const int keys = argc > 1 ? std::max(20, QString::fromLocal8Bit(argv[1]).toInt()) : 400;
-    // bench_ui KEYS FORM-ID: only that panel's keystrokes (for profiling).
+    // bench_ui KEYS FORM-ID [TAB]: only that panel's keystrokes, with that
+    // chart tab shown (sweep, trajectory, grade-factor, ...), for profiling.
     const QString only = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
+    const QString onlyTab = argc > 3 ? QString::fromLocal8Bit(argv[3]) : QString();
 
     crashspeed::ui::Language language;
     language.apply(QStringLiteral("zh_CN"));
@@ -216,6 +218,12 @@ int main(int argc, char** argv) {
         }
         window.showEntry(id);
         auto* panel = window.formPanel(id);
+        using Kind = crashspeed::ui::ChartTabs::Kind;
+        for (Kind kind : {Kind::sweep, Kind::trajectory, Kind::grade, Kind::angle, Kind::uncertainty, Kind::steps}) {
+            if (!onlyTab.isEmpty() && crashspeed::ui::ChartTabs::kindName(kind) == onlyTab && panel->charts()->hasChart(kind)) {
+                panel->charts()->showChart(kind);
+            }
+        }
         QApplication::processEvents();
         const Timings t = keystrokes(panel, keys);
         const Stats u = stats(t.update);

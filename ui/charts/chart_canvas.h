@@ -26,6 +26,7 @@ public:
 
 protected:
     void changeEvent(QEvent* event) override;
+    void showEvent(QShowEvent* event) override;
     virtual void retranslate() = 0;
 
     QLineSeries* addLine(const QColor& color, qreal width, Qt::PenStyle style = Qt::SolidLine);
@@ -34,8 +35,10 @@ protected:
     // but in one step and only when the range or the tick count changes: each
     // change makes Qt Charts lay the axis labels out again (most of a
     // keystroke's time in a panel). A single value (lo = hi) gets a small
-    // interval around it.
-    static void setNiceRange(QValueAxis* axis, double lo, double hi, int ticks);
+    // interval around it. With `sticky` (curves that follow the typing), a
+    // range set before stays while [lo, hi] fits in it and fills at least
+    // 60 % of it: a value typed and erased does not make the axis jump.
+    static void setNiceRange(QValueAxis* axis, double lo, double hi, int ticks, bool sticky = false);
     QScatterSeries* addPoints(const QColor& color, qreal size);
     // Sets the chart's title when it changes: QChart::setTitle() lays the
     // whole chart out again (axes, labels) even for the same text, which was

@@ -149,7 +149,7 @@ std::pair<double, double> sweepInterval(const InputSpec& input, double current) 
 }
 
 Sweep sweepForm(const FormSpec& form, const std::vector<double>& values, int input,
-                const std::vector<int>& outputs, int samples) {
+                const std::vector<int>& outputs, int samples, std::optional<std::pair<double, double>> interval) {
     Sweep sweep;
     sweep.input = input;
     sweep.outputs = outputs;
@@ -158,7 +158,7 @@ Sweep sweepForm(const FormSpec& form, const std::vector<double>& values, int inp
         return sweep;
     }
     const InputSpec& spec = form.inputs[static_cast<std::size_t>(input)];
-    std::tie(sweep.lo, sweep.hi) = sweepInterval(spec, values[static_cast<std::size_t>(input)]);
+    std::tie(sweep.lo, sweep.hi) = interval ? *interval : sweepInterval(spec, values[static_cast<std::size_t>(input)]);
     std::vector<double> point = values;
     for (auto& curve : sweep.curves) {
         curve.reserve(samples);

@@ -59,8 +59,11 @@ struct Sweep {
 // The interval a sweep covers for a current value: from a quarter to twice
 // the value, inside the input's valid range.
 std::pair<double, double> sweepInterval(const InputSpec& input, double current);
+// Over `interval` when given, else over sweepInterval() of the input's value.
+inline constexpr int kSweepSamples = 80;
 Sweep sweepForm(const FormSpec& form, const std::vector<double>& values, int input,
-                const std::vector<int>& outputs, int samples = 80);
+                const std::vector<int>& outputs, int samples = kSweepSamples,
+                std::optional<std::pair<double, double>> interval = std::nullopt);
 
 // The default curves of the result-against-input chart: the speed outputs
 // "X_min" and "X_max" for the Searle forms (no nominal speed), else the

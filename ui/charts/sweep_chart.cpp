@@ -71,11 +71,25 @@ void SweepCanvas::setData(const FormModel& model, int input, const std::vector<i
         point_->clear();
         band_->clear();
         range_->clear();
+        sweep_.reset();  // the curves are gone: the next sweep draws them again
         retranslate();
         return;
     }
     const FormSpec& form = model.form();
-    const Sweep sweep = sweepForm(form, model.nominalValues(), input, outputs_);
+    const std::vector<double> values = model.nominalValues();
+    std::vector<double> others = values;
+    const double value = values[static_cast<std::size_t>(input)];
+    others[static_cast<std::size_t>(input)] = 0;
+    const bool sameSweep = sweep_ && sweep_->input == input && sweep_->outputs == outputs_;
+    const double margin = sameSweep ? 0.15 * (sweep_->hi - sweep_->lo) : 0;
+    const bool keepInterval = sameSweep && value >= sweep_->lo + margin && value <= sweep_->hi - margin;
+    const bool sameCurves = keepInterval && others == sweptWith_;
+    if (!sameCurves) {
+        sweep_ = sweepForm(form, values, input, outputs_, kSweepSamples,
+                           keepInterval ? std::optional(std::pair(sweep_->lo, sweep_->hi)) : std::nullopt);
+        sweptWith_ = others;
+    }
+    const Sweep& sweep = *sweep_;
     double yLo = 0, yHi = 0;
     bool any = false;
     auto extend = [&](double y) {
@@ -86,7 +100,9 @@ void SweepCanvas::setData(const FormModel& model, int input, const std::vector<i
     for (int c = 0; c < kMaxCurves; ++c) {
         const auto index = static_cast<std::size_t>(c);
         if (index < sweep.curves.size()) {
-            curves_[c]->replace(sweep.curves[index]);
+            if (!sameCurves) {
+                curves_[c]->replace(sweep.curves[index]);
+            }
             for (const QPointF& p : sweep.curves[index]) {
                 extend(p.y());
             }
@@ -115,10 +131,10 @@ void SweepCanvas::setData(const FormModel& model, int input, const std::vector<i
         xLo = std::min(xLo, *state.value.lo);
         xHi = std::max(xHi, *state.value.hi);
     }
-    setNiceRange(axisX(), xLo, xHi, 6);
+    setNiceRange(axisX(), xLo, xHi, 6, true);
     if (any) {
         const auto [lo, hi] = niceRange(yLo, yHi);
-        setNiceRange(axisY(), lo, hi, 6);
+        setNiceRange(axisY(), lo, hi, 6, true);
     }
     retranslate();
 }

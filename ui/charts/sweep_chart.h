@@ -4,6 +4,7 @@
 #pragma once
 
 #include "chart_canvas.h"
+#include "chart_series.h"
 #include "form_model.h"
 
 #include <QWidget>
@@ -36,6 +37,11 @@ private:
     QLineSeries* band_;
     QLineSeries* range_;
     bool current_ = false;
+    // The last sweep, and the values it was computed with (the swept
+    // input's own value left out): typing in the swept input keeps the
+    // interval and the curves while the value stays in the interval's middle.
+    std::optional<Sweep> sweep_;
+    std::vector<double> sweptWith_;
 };
 
 class SweepChart : public QWidget {

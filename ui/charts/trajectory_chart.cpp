@@ -114,6 +114,15 @@ void TrajectoryChart::fitToScale() {
         setTicks(axisY(), yMax - yMin, 0.1);
         return;
     }
+    // The same plot area and a throw that still fills most of the axes in
+    // its limiting direction: the axes stay (a digit typed and erased does
+    // not make the whole chart lay itself out again).
+    const bool inside = xMin >= axisX()->min() && xMax <= axisX()->max() && yMin >= axisY()->min() && yMax <= axisY()->max();
+    const bool fills = xMax - xMin >= 0.6 * (axisX()->max() - axisX()->min()) || yMax - yMin >= 0.6 * (axisY()->max() - axisY()->min());
+    if (plot == fittedPlot_ && inside && fills) {
+        return;
+    }
+    fittedPlot_ = plot;
     const double perPixel = std::max((xMax - xMin) / plot.width(), (yMax - yMin) / plot.height());
     const double xMid = (xMin + xMax) / 2;
     const double yMid = (yMin + yMax) / 2;

@@ -3,6 +3,8 @@
 #pragma once
 
 #include "chart_canvas.h"
+
+#include <QRectF>
 #include "chart_series.h"
 
 namespace crashspeed::ui {
@@ -26,6 +28,7 @@ protected:
 private:
     void fitToScale();
     bool fitting_ = false;  // fitToScale() changes the plot area, which calls it again
+    QRectF fittedPlot_;     // the plot area the axes were last fitted to
 
     QLineSeries* road_;
     QLineSeries* contact_;
