@@ -82,11 +82,15 @@ QList<QAbstractSeries*> ChartCanvas::allSeries() const { return chart()->series(
 
 void ChartCanvas::showEvent(QShowEvent* event) {
     QChartView::showEvent(event);
-    // Each item of the chart (curves, axes, grid, legend) keeps its pixels
-    // until it changes: the moving current point then repaints without
-    // stroking every curve again (a factor chart's repaint 3.1 -> 0.5 ms).
+    // The series' items keep their pixels until they change: the moving
+    // current point then repaints without stroking every curve again (a
+    // factor chart's repaint 3.1 -> 0.5 ms). Only the series' items (Qt
+    // Charts' own item type, at its series z-value 4): its axis labels and
+    // titles do not tell a cache when they change, and were left blank.
+    constexpr qreal kSeriesZ = 4;
     for (QGraphicsItem* item : scene()->items()) {
-        if (item->cacheMode() == QGraphicsItem::NoCache) {
+        if (item->type() == QGraphicsItem::UserType && item->zValue() == kSeriesZ &&
+            item->cacheMode() == QGraphicsItem::NoCache) {
             item->setCacheMode(QGraphicsItem::DeviceCoordinateCache);
         }
     }
