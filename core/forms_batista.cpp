@@ -444,7 +444,7 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
     if (admissible.size() > 1) {
         fill(admissible.back(), theta_alt, v0_alt, vc0_alt);
         if (r.wantsWarnings()) r.warn(makeMessage(code::applicability, "theta",
-                           CS_TR("Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as theta_alt"),
+                           CS_TR("Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as the other root (θ alt, output theta_alt)"),
                            {formatNumber(std::round(degrees(std::atan(admissible.front())) * 100) / 100),
                             formatNumber(std::round(degrees(std::atan(admissible.back())) * 100) / 100)}));
     } else if (r.wantsWarnings()) {

@@ -1291,10 +1291,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as theta_alt</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1 is undefined: eq. (39) has only one admissible root</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2464,6 +2460,10 @@
     </message>
     <message>
         <source>coefficient of variation of μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as the other root (θ alt, output theta_alt)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

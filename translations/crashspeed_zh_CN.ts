@@ -1291,10 +1291,6 @@
         <translation>μ = %3 时，没有抛射角能使飞行距离 %1 m 与抛距 %2 m 相符（式 (39) 无可接受的根）</translation>
     </message>
     <message>
-        <source>Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as theta_alt</source>
-        <translation>式 (39) 有两个可接受的根：结果采用较平缓的抛射 θ = %1°；较陡的根（θ = %2°）作为 theta_alt 给出</translation>
-    </message>
-    <message>
         <source>%1 is undefined: eq. (39) has only one admissible root</source>
         <translation>%1 无定义：式 (39) 只有一个可接受的根</translation>
     </message>
@@ -2465,6 +2461,10 @@
     <message>
         <source>coefficient of variation of μ</source>
         <translation>μ 的变异系数</translation>
+    </message>
+    <message>
+        <source>Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as the other root (θ alt, output theta_alt)</source>
+        <translation>式 (39) 有两个可接受的根：结果采用较平缓的抛射 θ = %1°；较陡的根（θ = %2°）作为另一个根给出（θ alt，输出量 theta_alt）</translation>
     </message>
 </context>
 <context>
