@@ -569,6 +569,13 @@ void TestUi::zoomScalesTheFont() {
     window_->showEntry(QStringLiteral("throw-analysis"));
     QCoreApplication::processEvents();
     QVERIFY(panel->row("mu")->valueEdit()->font().pointSizeF() > base);
+    // The bold cells of the solutions grow too (only their weight is their own).
+    FormPanel* flight = window_->formPanel(QStringLiteral("throw-flight"));
+    window_->showEntry(QStringLiteral("throw-flight"));
+    QCoreApplication::processEvents();
+    for (QLabel* label : flight->solutions()->findChildren<QLabel*>()) {
+        QVERIFY2(label->font().pointSizeF() > base, qPrintable(label->text()));
+    }
     window_->action(QStringLiteral("zoom-reset"))->trigger();
     QCOMPARE(QApplication::font().pointSizeF(), base);
     window_->action(QStringLiteral("zoom-out"))->trigger();
