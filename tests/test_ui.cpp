@@ -550,6 +550,13 @@ void TestUi::twoSolutionsAreShown() {
     QVERIFY(text.contains(QStringLiteral("3.39")));
     // Each result beside the other root's: Fig. 7, θ 16.03° used, 73.59° the other.
     QVERIFY2(text.contains(QStringLiteral("θ\t16.03\t73.59\t°")), qPrintable(text));
+    // Not current: no root and no value stays on screen.
+    typeInto(panel->row("sp")->valueEdit(), QStringLiteral("x"));
+    const QString stale = panel->solutions()->text();
+    QVERIFY2(!stale.contains(QStringLiteral("0.2873")) && !stale.contains(QStringLiteral("16.03")), qPrintable(stale));
+    QVERIFY2(stale.endsWith(missingValue()), qPrintable(stale));
+    typeInto(panel->row("sp")->valueEdit(), QStringLiteral("16"));
+    QCOMPARE(panel->solutions()->text(), text);
     FormPanel* quartic = window_->formPanel(QStringLiteral("throw-flight-searle"));
     QVERIFY(quartic->solutions());
     const QString roots = quartic->solutions()->text();
