@@ -50,7 +50,7 @@ void CdfChart::setData(const OutputSpec* out, const OutputStatistics* stats, con
 
 void CdfChart::retranslate() {
     setTitle(outputName_.isEmpty() ? tr("Cumulative distribution (no run yet)")
-                                            : tr("Cumulative distribution of %1").arg(outputName_));
+                                   : tr("Cumulative distribution of %1").arg(outputName_));
     axisX()->setTitleText(outputName_);
     axisY()->setTitleText(tr("samples at or below (%)"));
     curve_->setName(tr("cumulative share (from the histogram)"));

@@ -80,6 +80,8 @@ void SweepCanvas::setData(const FormModel& model, int input, const std::vector<i
     std::vector<double> others = values;
     const double value = values[static_cast<std::size_t>(input)];
     others[static_cast<std::size_t>(input)] = 0;
+    // The interval stays while the value keeps 15 % of it away from either
+    // end; the curves stay while the other inputs are unchanged too.
     const bool sameSweep = sweep_ && sweep_->input == input && sweep_->outputs == outputs_;
     const double margin = sameSweep ? 0.15 * (sweep_->hi - sweep_->lo) : 0;
     const bool keepInterval = sameSweep && value >= sweep_->lo + margin && value <= sweep_->hi - margin;
@@ -168,7 +170,7 @@ void SweepCanvas::retranslate() {
     band_->setName(tr("band of %1").arg(names.value(0)));
     range_->setName(tr("range of %1").arg(symbolText(in.symbol)));
     setTitle(current_ ? tr("%1 against %2").arg(names.join(QStringLiteral(", ")), symbolText(in.symbol))
-                               : tr("Results are not current"));
+                      : tr("Results are not current"));
     // Empty series stay out of the legend.
     const auto markers = chart()->legend()->markers();
     for (auto* marker : markers) {

@@ -128,7 +128,7 @@ void TornadoChart::retranslate() {
         inputs_->replaceLabel(old[j], label);
     }
     setTitle(outName.isEmpty() ? tr("Tornado: no uncertain input")
-                                        : tr("Effect of each uncertain input on %1").arg(outName));
+                               : tr("Effect of each uncertain input on %1").arg(outName));
     axisX()->setTitleText(outName);
     inputs_->setTitleText(tr("input at its %1 … %2 percentile")
                               .arg(percentileName(tornado_.lowPercent), percentileName(tornado_.highPercent)));
