@@ -95,6 +95,7 @@ private slots:
     void settingsStayInTheFixture();
     void screenshotsAreWritten();
     void resultNumbersAreSelectableUnderTheMouse();
+    void choicesShowNoSymbol();
     void firstFrameRunsAfterThePaint();
     void firstFrameFallsBackWithoutPaint();
 
@@ -548,7 +549,8 @@ void TestUi::twoSolutionsAreShown() {
     QVERIFY(text.contains(QStringLiteral("used by the results")));
     QVERIFY(text.contains(QStringLiteral("0.2873")));
     QVERIFY(text.contains(QStringLiteral("3.39")));
-    // Each result beside the other root's: Fig. 7, θ 16.03° used, 73.59° the other.
+    // Each result beside the other root's: θ = atan(0.2873) = 16.03° used,
+    // atan(3.396) = 73.59° the other (ERRATA.md, Fig. 7's quadratic (39)).
     QVERIFY2(text.contains(QStringLiteral("θ\t16.03\t73.59\t°")), qPrintable(text));
     // Not current: no root and no value stays on screen.
     typeInto(panel->row("sp")->valueEdit(), QStringLiteral("x"));
@@ -641,6 +643,18 @@ void TestUi::resultNumbersAreSelectableUnderTheMouse() {
     QCoreApplication::sendEvent(value, &leave);
     QVERIFY(value->hasSelectedText());
     QVERIFY(value->textInteractionFlags().testFlag(Qt::TextSelectableByMouse));
+}
+
+// A choice's core symbol is its parameter id (an English word): the panel
+// shows none, as GB/T 33195's Table A.1 row 1 lists none for the crush shape.
+void TestUi::choicesShowNoSymbol() {
+    FormPanel* panel = window_->formPanel(QStringLiteral("gbt-frontal"));
+    window_->showEntry(QStringLiteral("gbt-frontal"));
+    auto* shape = panel->findChild<QLabel*>(QStringLiteral("symbol-shape"));
+    auto* m1 = panel->findChild<QLabel*>(QStringLiteral("symbol-m1"));
+    QVERIFY(shape && m1);
+    QVERIFY2(shape->text().isEmpty(), qPrintable(shape->text()));
+    QCOMPARE(m1->text(), QStringLiteral("m1"));
 }
 
 // main() sets the window icon, offers a recovery and opens the file named on

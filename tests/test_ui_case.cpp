@@ -875,8 +875,8 @@ void TestUiCase::percentilesAreTypedMarkedUndoneAndRun() {
     } wrong[] = {
         {"5 150", "0 to 100, not 150"},
         {"5,50,95", "is not a number"},
-        {"", "1 to 20 numbers"},
-        {"1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21", "at most 20"},
+        {"", "expected 1 to 20 percentiles, found 0"},
+        {"1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21", "expected 1 to 20 percentiles, found 21"},
     };
     for (const auto& w : wrong) {
         typeInto(field, QString::fromUtf8(w.text));
@@ -898,9 +898,11 @@ void TestUiCase::percentilesAreTypedMarkedUndoneAndRun() {
     window_->action(QStringLiteral("redo"))->trigger();
     QCOMPARE(field->text(), QStringLiteral("10; 50; 90"));
 
-    // A run reports those percentiles; sp uniform on 14.4..17.6 m alone,
-    // so vc0's percentiles are eq. (34)'s vc0 at sp's percentiles (vc0 rises
-    // with sp): P10 at sp = 14.72 m, P50 at 16 m, P90 at 17.28 m.
+    // A run reports those percentiles. sp uniform on 14.4..17.6 m alone
+    // (the panel's 16 m ± 10 %): v0_min rises with sp, so its percentiles are
+    // eq. (34) at sp's, P10 at 14.72 m, P50 at 16 m, P90 at 17.28 m. Eq. (34)
+    // with the form's defaults (mu 0.6, s0 2, h 1, p 8 %, g 9.81):
+    // v0_min = sqrt(2 g (mu + p) (sp - s0 - mu h) / ((1 + mu²) sqrt(1 + p²))).
     QComboBox* sp = view->inputs()->row("sp")->kind;
     const int uniform = sp->findData(static_cast<int>(DistributionKind::Uniform));
     sp->setCurrentIndex(uniform);
@@ -909,21 +911,23 @@ void TestUiCase::percentilesAreTypedMarkedUndoneAndRun() {
     QSignalSpy finished(view->runner(), &UncertaintyRunner::finished);
     QVERIFY(view->run());
     QVERIFY(finished.wait(60000));
-    const int vc0 = panel->form().outputIndex("vc0_min");
-    view->outputCombo()->setCurrentIndex(view->outputCombo()->findData(vc0));
+    const int v0 = panel->form().outputIndex("v0_min");
+    view->outputCombo()->setCurrentIndex(view->outputCombo()->findData(v0));
     QTableWidget* table = view->statistics();
     QCOMPARE(table->item(2, 0)->text(), QStringLiteral("10th percentile"));
     QCOMPARE(table->item(4, 0)->text(), QStringLiteral("90th percentile"));
-    FormModel at(panel->form());
-    const auto vc0At = [&at, vc0](const char* spText) {
-        at.setText(at.form().inputIndex("sp"), QString::fromUtf8(spText));
-        at.evaluate();
-        return *at.evaluation().result.nominal.output(vc0);
+    const double g = 9.81, mu = 0.6, p = 0.08, s0 = 2, h = 1;
+    const auto v0min = [&](double spAt) {
+        return 3.6 * std::sqrt(2 * g * (mu + p) * (spAt - s0 - mu * h) / ((1 + mu * mu) * std::sqrt(1 + p * p)));
     };
-    const double expected[] = {vc0At("14.72"), vc0At("16"), vc0At("17.28")};
-    for (int k = 0; k < 3; ++k) {
+    for (const auto& [k, q] : {std::pair{0, 0.1}, {1, 0.5}, {2, 0.9}}) {
+        const double spAt = 14.4 + 3.2 * q;
+        const double expected = v0min(spAt);
+        // The sample quantile's standard error, sqrt(q (1 − q) / N) × the
+        // range of sp × dv0_min/dsp; allowed 4 of them.
+        const double se = std::sqrt(q * (1 - q) / 200000.0) * 3.2 * (v0min(spAt + 1e-4) - v0min(spAt - 1e-4)) / 2e-4;
         const double got = table->item(2 + k, 1)->data(Qt::UserRole).toDouble();
-        QVERIFY2(std::abs(got - expected[k]) < 0.02, qPrintable(QStringLiteral("%1 vs %2").arg(got).arg(expected[k])));
+        QVERIFY2(std::abs(got - expected) < 4 * se, qPrintable(QStringLiteral("%1 vs %2").arg(got).arg(expected)));
     }
     // The summary names the intervals the list gives: P10..P90 is the 80 % one.
     const QString summary = view->summary()->text();

@@ -488,10 +488,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>a percentile must be 0 to 100, not %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>a choice cannot be uncertain</source>
         <translation type="unfinished"></translation>
     </message>
@@ -4395,14 +4391,6 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Correct %1 first: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Percentiles: enter 1 to %1 numbers from 0 to 100, separated by spaces or semicolons.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Percentiles: %1 given, at most %2 are reported.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -488,10 +488,6 @@
         <translation>应有 1 至 %1 个百分位数，实有 %2 个</translation>
     </message>
     <message>
-        <source>a percentile must be 0 to 100, not %1</source>
-        <translation>百分位数应在 0 至 100 之间，不能为 %1</translation>
-    </message>
-    <message>
         <source>a choice cannot be uncertain</source>
         <translation>选项类参数不能设为不确定</translation>
     </message>
@@ -4407,14 +4403,6 @@ Autosaved: %4</source>
     <message>
         <source>Correct %1 first: %2</source>
         <translation>请先更正 %1：%2</translation>
-    </message>
-    <message>
-        <source>Percentiles: enter 1 to %1 numbers from 0 to 100, separated by spaces or semicolons.</source>
-        <translation>百分位数：请输入 1 至 %1 个 0 至 100 之间的数，以空格或分号分隔。</translation>
-    </message>
-    <message>
-        <source>Percentiles: %1 given, at most %2 are reported.</source>
-        <translation>百分位数：输入了 %1 个，最多报告 %2 个。</translation>
     </message>
     <message>
         <source>Percentiles: “%1” is not a number; separate the percentiles with spaces or semicolons (a comma is a decimal sign).</source>

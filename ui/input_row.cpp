@@ -3,6 +3,7 @@
 #include "cached_label.h"
 
 #include "annex_format.h"
+#include "case_text.h"
 #include "core_text.h"
 #include "form_model.h"
 #include "number_format.h"
@@ -57,9 +58,7 @@ InputRow::InputRow(FormModel& model, int index, QGridLayout* grid, int row, QWid
     : QObject(parent), model_(model), index_(index) {
     const InputSpec& spec = model_.spec(index_);
     const QString id = QString::fromStdString(spec.id);
-    // A choice has no symbol: its core symbol is its parameter id (an
-    // English word), which the tooltip names; the description says what it is.
-    symbol_ = new QLabel(spec.isChoice() ? QString() : symbolText(spec.symbol), parent);
+    symbol_ = new QLabel(casefile::inputSymbol(spec), parent);  // none for a choice
     symbol_->setObjectName(QStringLiteral("symbol-") + id);
     unit_ = new QLabel(unitText(spec.unit), parent);
     name_ = new CachedLabel(parent);

@@ -38,6 +38,13 @@ QString inputLabel(const InputSpec& in) {
 
 } // namespace
 
+void markSetupField(QWidget* field, bool marked, const QString& reason) {
+    field->setStyleSheet(marked ? QStringLiteral("background: #ffd7d7") : QString());
+    if (marked && !reason.isEmpty()) {
+        field->setToolTip(reason);
+    }
+}
+
 UncertaintyInputs::UncertaintyInputs(UncertaintyModel& model, const FormModel& panel, QWidget* parent)
     : QWidget(parent), model_(model), panel_(panel), grid_(new QGridLayout), corrTitle_(new QLabel(this)),
       pairsLayout_(new QVBoxLayout), addPair_(new QPushButton(this)) {
@@ -157,7 +164,7 @@ void UncertaintyInputs::refreshRow(const Row& row) {
         f->setVisible(k < n);
         f->setEnabled(kind != DistributionKind::Fixed);
         f->setPlaceholderText(names.value(k));
-        f->setStyleSheet(QString());
+        markSetupField(f, false);
         if (k < n) {
             f->setText(formatInput(parameter(d, k)));
             QFont font = f->font();
@@ -184,8 +191,7 @@ void UncertaintyInputs::fieldsEdited(const Row& row) {
     for (int k = 0; k < parameterCount(kind); ++k) {
         const ParsedNumber parsed = parseNumberText(row.fields[k]->text());
         if (!parsed.value) {
-            row.fields[k]->setStyleSheet(QStringLiteral("background: #ffd7d7"));
-            row.fields[k]->setToolTip(tr("Not a number: %1").arg(row.fields[k]->text()));
+            markSetupField(row.fields[k], true, tr("Not a number: %1").arg(row.fields[k]->text()));
             return;
         }
         p[k] = *parsed.value;
@@ -201,8 +207,7 @@ void UncertaintyInputs::fieldsEdited(const Row& row) {
     const Distribution typed{kind, p[0], p[1], p[2]};
     if (const auto problem = shapeProblem(typed, model_.form().inputs[static_cast<std::size_t>(row.input)].id)) {
         for (int k = 0; k < parameterCount(kind); ++k) {
-            row.fields[k]->setStyleSheet(QStringLiteral("background: #ffd7d7"));
-            row.fields[k]->setToolTip(messageText(*problem, &model_.form()));
+            markSetupField(row.fields[k], true, messageText(*problem, &model_.form()));
         }
         return;
     }
@@ -283,7 +288,7 @@ void UncertaintyInputs::pairEdited() {
     model_.correlations.clear();
     for (const PairRow& p : pairs_) {
         const ParsedNumber r = parseNumberText(p.r->text());
-        p.r->setStyleSheet(r.value ? QString() : QStringLiteral("background: #ffd7d7"));
+        markSetupField(p.r, !r.value);
         model_.correlations.push_back({p.first->currentData().toInt(), p.second->currentData().toInt(), r.value.value_or(0.0)});
     }
     emit changed();

@@ -20,6 +20,10 @@ class QVBoxLayout;
 
 namespace crashspeed::ui {
 
+// Marks a field of the uncertainty set-up whose entry is not taken (or
+// clears the mark), with the reason as its tooltip when marked.
+void markSetupField(QWidget* field, bool marked, const QString& reason = {});
+
 class UncertaintyInputs : public QWidget {
     Q_OBJECT
 

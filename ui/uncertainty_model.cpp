@@ -1,5 +1,6 @@
 #include "uncertainty_model.h"
 
+#include "case_eval.h"
 #include "case_model.h"
 #include "core_text.h"
 #include "number_format.h"
@@ -269,20 +270,8 @@ namespace crashspeed::ui {
 ParsedPercentiles parsePercentiles(const QString& text) {
     // ';' and '；' (typed with a Chinese input method) separate, like spaces.
     static const QRegularExpression separators(QStringLiteral("[;\\x{FF1B}\\s]+"));
-    const QStringList parts = text.split(separators, Qt::SkipEmptyParts);
     ParsedPercentiles parsed;
-    if (parts.isEmpty()) {
-        parsed.problem = UncertaintyModel::tr("Percentiles: enter 1 to %1 numbers from 0 to 100, separated by spaces or semicolons.")
-                             .arg(casefile::limits::kMaxPercentiles);
-        return parsed;
-    }
-    if (parts.size() > casefile::limits::kMaxPercentiles) {
-        parsed.problem = UncertaintyModel::tr("Percentiles: %1 given, at most %2 are reported.")
-                             .arg(parts.size())
-                             .arg(casefile::limits::kMaxPercentiles);
-        return parsed;
-    }
-    for (const QString& part : parts) {
+    for (const QString& part : text.split(separators, Qt::SkipEmptyParts)) {
         const ParsedNumber number = parseNumberText(part);
         if (!number.value) {
             parsed.problem = UncertaintyModel::tr("Percentiles: “%1” is not a number; separate the percentiles with spaces or semicolons (a comma is a decimal sign).")
@@ -290,12 +279,12 @@ ParsedPercentiles parsePercentiles(const QString& text) {
             parsed.values.clear();
             return parsed;
         }
-        if (const auto problem = percentileProblem(*number.value)) {
-            parsed.problem = UncertaintyModel::tr("Percentiles: %1.").arg(messageText(*problem));
-            parsed.values.clear();
-            return parsed;
-        }
         parsed.values.push_back(*number.value);
+    }
+    // The case file's rule: what the field takes can always be saved.
+    if (const QString problem = casefile::percentilesProblem(parsed.values); !problem.isEmpty()) {
+        parsed.problem = UncertaintyModel::tr("Percentiles: %1.").arg(problem);
+        parsed.values.clear();
     }
     return parsed;
 }

@@ -103,9 +103,9 @@ private:
 double distributionPercentile(const Distribution& d, const InputSpec& spec, double percent);
 
 // The percentiles typed into the panel's field: numbers separated by spaces
-// or semicolons (a comma is a decimal separator, as in every field), 1 to 20
-// of them (the case file's limit), each 0 to 100. Either the values, in the
-// order typed, or what is wrong as a sentence.
+// or semicolons (a comma is a decimal separator, as in every field), by the
+// case file's rule (casefile::percentilesProblem: 1 to 20, each 0 to 100).
+// Either the values, in the order typed, or what is wrong as a sentence.
 struct ParsedPercentiles {
     std::vector<double> values;
     QString problem;  // empty: the values are taken

@@ -222,7 +222,7 @@ void UncertaintyView::reload() {
 
 void UncertaintyView::markPercentiles(const ParsedPercentiles& parsed) {
     const bool bad = !parsed.problem.isEmpty();
-    percentiles_->setStyleSheet(bad ? QStringLiteral("background: #ffd7d7") : QString());
+    markSetupField(percentiles_, bad);
     percentiles_->setToolTip(bad ? tr("%1 Not taken: the set-up reports %2.").arg(parsed.problem, percentilesText(model_.percentiles))
                                  : tr("The percentiles reported for every output, in percent, separated by spaces or semicolons (1 to %1, each 0 to 100)")
                                        .arg(casefile::limits::kMaxPercentiles));

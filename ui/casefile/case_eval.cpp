@@ -186,4 +186,16 @@ QStringList compareWithRecorded(const Calculation& calculation, int index,
     return out;
 }
 
+QString percentilesProblem(const std::vector<double>& percents) {
+    if (percents.empty() || static_cast<int>(percents.size()) > limits::kMaxPercentiles) {
+        return Text::tr("expected 1 to %1 percentiles, found %2").arg(limits::kMaxPercentiles).arg(percents.size());
+    }
+    for (double p : percents) {
+        if (const auto problem = percentileProblem(p)) {
+            return messageText(*problem, nullptr);
+        }
+    }
+    return {};
+}
+
 } // namespace crashspeed::casefile

@@ -34,6 +34,11 @@ std::vector<CalculationOutcome> evaluateCase(const Case& c, bool wantSteps = fal
 // threads 0: every core. The result is the same for any thread count.
 MonteCarloSetup monteCarloSetup(const Uncertainty& uncertainty, const FormSpec& form,
                                 const std::vector<InputValue>& values, int threads = 0);
+// Whether a list of percentiles can be reported and kept: 1 to
+// limits::kMaxPercentiles of them, each 0 to 100 (core percentileProblem).
+// Empty when it can; else what is wrong, as a sentence. The rule of case
+// files and of the GUI's percentile field.
+QString percentilesProblem(const std::vector<double>& percents);
 // Runs the calculation's kept uncertainty set-up (nullopt: it keeps none, or
 // its form is unknown).
 std::optional<MonteCarloResult> runUncertainty(const Calculation& calculation, int threads = 0);

@@ -802,14 +802,8 @@ void validateUncertainty(const Uncertainty& u, const FormSpec& form, const Loc& 
     if (u.seed < 1 || u.seed > limits::kMaxSeed) {
         loc.field(QStringLiteral("seed")).fail(Text::tr("expected a whole number from %1 to %2, found %3").arg(1).arg(limits::kMaxSeed).arg(u.seed));
     }
-    const Loc pLoc = loc.field(QStringLiteral("percentiles"));
-    if (u.percentiles.empty() || static_cast<int>(u.percentiles.size()) > limits::kMaxPercentiles) {
-        pLoc.fail(Text::tr("expected 1 to %1 percentiles, found %2").arg(limits::kMaxPercentiles).arg(u.percentiles.size()));
-    }
-    for (double p : u.percentiles) {
-        if (!std::isfinite(p) || p < 0 || p > 100) {
-            pLoc.fail(Text::tr("a percentile must be 0 to 100, not %1").arg(numberText(p)));
-        }
+    if (const QString problem = percentilesProblem(u.percentiles); !problem.isEmpty()) {
+        loc.field(QStringLiteral("percentiles")).fail(problem);
     }
     const Loc inLoc = loc.child(QStringLiteral("inputs"), QString());
     int previous = -1;

@@ -95,6 +95,8 @@ QString erratumText(const Erratum& erratum, Language lang) {
              coreText(erratum.applied, lang));
 }
 
+QString inputSymbol(const InputSpec& spec) { return spec.isChoice() ? QString() : QString::fromStdString(spec.symbol); }
+
 QString unitText(const std::string& unit) {
     if (unit == "deg") {
         return QStringLiteral("°");

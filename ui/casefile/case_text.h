@@ -32,6 +32,9 @@ QString messageText(const Message& message, const FormSpec* form, Language lang)
 QString messageText(const Message& message, const FormSpec* form);
 QString erratumText(const Erratum& erratum, Language lang);
 QString unitText(const std::string& unit);  // "deg" -> "°", "" -> ""
+// An input's symbol as the tables show it (the panel's rows, the report's
+// inputs): empty for a choice, whose core symbol is its parameter id.
+QString inputSymbol(const InputSpec& spec);
 
 // Numbers for people: inputs exactly as stored (shortest round-trip form);
 // results rounded as the calculation panel shows them (2 decimals; kg 0;

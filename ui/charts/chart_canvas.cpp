@@ -31,6 +31,12 @@ double niceNumber(double x, bool up) {
 
 } // namespace
 
+bool ChartCanvas::inside(const QValueAxis* axis, double lo, double hi) { return lo >= axis->min() && hi <= axis->max(); }
+
+bool ChartCanvas::fills(const QValueAxis* axis, double lo, double hi) {
+    return hi - lo >= 0.6 * (axis->max() - axis->min());
+}
+
 void ChartCanvas::setNiceRange(QValueAxis* axis, double lo, double hi, int ticks, bool sticky) {
     if (!(hi > lo)) {  // a single value: a small interval around it
         const double pad = std::max(std::abs(lo) * 0.01, 1e-6);
@@ -38,8 +44,7 @@ void ChartCanvas::setNiceRange(QValueAxis* axis, double lo, double hi, int ticks
         hi += pad;
     }
     static const char* const kNice = "crashspeed-nice-range";
-    if (sticky && axis->property(kNice).toBool() && lo >= axis->min() && hi <= axis->max() &&
-        hi - lo >= 0.6 * (axis->max() - axis->min())) {
+    if (sticky && axis->property(kNice).toBool() && inside(axis, lo, hi) && fills(axis, lo, hi)) {
         return;
     }
     axis->setProperty(kNice, true);

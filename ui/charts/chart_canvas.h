@@ -39,6 +39,10 @@ protected:
     // range set before stays while [lo, hi] fits in it and fills at least
     // 60 % of it: a value typed and erased does not make the axis jump.
     static void setNiceRange(QValueAxis* axis, double lo, double hi, int ticks, bool sticky = false);
+    // The rule of a range that stays: [lo, hi] lies inside the axis's range
+    // and fills at least 60 % of it.
+    static bool inside(const QValueAxis* axis, double lo, double hi);
+    static bool fills(const QValueAxis* axis, double lo, double hi);
     QScatterSeries* addPoints(const QColor& color, qreal size);
     // Sets the chart's title when it changes: QChart::setTitle() lays the
     // whole chart out again (axes, labels) even for the same text, which was

@@ -117,9 +117,8 @@ void TrajectoryChart::fitToScale() {
     // The same plot area and a throw that still fills most of the axes in
     // its limiting direction: the axes stay (a digit typed and erased does
     // not make the whole chart lay itself out again).
-    const bool inside = xMin >= axisX()->min() && xMax <= axisX()->max() && yMin >= axisY()->min() && yMax <= axisY()->max();
-    const bool fills = xMax - xMin >= 0.6 * (axisX()->max() - axisX()->min()) || yMax - yMin >= 0.6 * (axisY()->max() - axisY()->min());
-    if (plot == fittedPlot_ && inside && fills) {
+    if (plot == fittedPlot_ && inside(axisX(), xMin, xMax) && inside(axisY(), yMin, yMax) &&
+        (fills(axisX(), xMin, xMax) || fills(axisY(), yMin, yMax))) {
         return;
     }
     fittedPlot_ = plot;

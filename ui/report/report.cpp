@@ -204,8 +204,7 @@ struct Builder {
                 name += QStringLiteral(" <i>%1</i>").arg(esc(L("notUsed")));
             }
             h += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td></tr>")
-                     .arg(spec.isChoice() ? QString() : esc(qs(spec.symbol)),  // a choice's symbol is its id
-                          name, esc(casefile::inputValueText(*e, &spec, lang, false)),
+                     .arg(esc(casefile::inputSymbol(spec)), name, esc(casefile::inputValueText(*e, &spec, lang, false)),
                           esc(casefile::unitText(spec.unit)), para(casefile::basisText(e->basis, lang)));
         }
         h += QStringLiteral("</table>");
