@@ -2,6 +2,7 @@
 // hash, every kind of damaged or hostile file, atomic saving, the examples,
 // CSV and the clipboard summary.
 #include "case_eval.h"
+#include "test_support.h"
 #include "case_export.h"
 #include "case_io.h"
 #include "case_json.h"
@@ -803,9 +804,7 @@ void TestCaseFile::uncertaintyRefused() {
 
 void TestCaseFile::uncertaintyRun() {
     // throw-searle with only sp uncertain: v0_min is increasing in sp, so its
-    // percentiles are the formula at sp's percentiles. Eq. (34) with the
-    // form's defaults (mu 0.6, s0 2, h 1, p 8 %, g 9.81):
-    // v0_min = sqrt(2 g (mu + p) (sp - s0 - mu h) / ((1 + mu²) sqrt(1 + p²))).
+    // percentiles are eq. (34) at sp's percentiles (testing::searleV0MinKmh).
     Calculation calc = newCalculation(*findForm("throw-searle"));
     calc.input(QStringLiteral("mu"))->value = 0.6;
     Uncertainty u;
@@ -822,18 +821,11 @@ void TestCaseFile::uncertaintyRun() {
     QVERIFY(out >= 0 && one->outputs[static_cast<std::size_t>(out)]);
     const OutputStatistics& st = *one->outputs[static_cast<std::size_t>(out)];
     QCOMPARE(st.mean, two->outputs[static_cast<std::size_t>(out)]->mean);  // the same digits on any thread count
-    const double g = 9.81, mu = 0.6, p = 0.08, s0 = 2, h = 1;
-    const auto v0min = [&](double sp) {
-        return 3.6 * std::sqrt(2 * g * (mu + p) * (sp - s0 - mu * h) / ((1 + mu * mu) * std::sqrt(1 + p * p)));
-    };
     for (const auto& [k, q] : {std::pair{0, 0.1}, {1, 0.5}, {2, 0.9}}) {
-        const double sp = 14 + 4 * q;
-        const double expected = v0min(sp);
-        // The sample quantile's standard error: sqrt(q (1 − q) / N) × the
-        // range of sp, times dv0_min/dsp; allowed 4 of them.
-        const double se = std::sqrt(q * (1 - q) / 200000.0) * 4 * (v0min(sp + 1e-4) - v0min(sp - 1e-4)) / 2e-4;
-        QVERIFY2(std::abs(st.percentiles[static_cast<std::size_t>(k)] - expected) < 4 * se,
-                 qPrintable(QStringLiteral("%1 vs %2").arg(st.percentiles[static_cast<std::size_t>(k)]).arg(expected)));
+        const double expected = testing::searleV0MinKmh(14 + 4 * q);
+        const double got = st.percentiles[static_cast<std::size_t>(k)];
+        QVERIFY2(std::abs(got - expected) < testing::quantileTolerance([](double sp) { return testing::searleV0MinKmh(sp); }, 14, 18, q, 200000),
+                 qPrintable(QStringLiteral("%1 vs %2").arg(got).arg(expected)));
     }
     QCOMPARE(st.failed, std::uint64_t(0));
     calc.uncertainty.reset();

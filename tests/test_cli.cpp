@@ -3,6 +3,7 @@
 // or an acceptance check would (INTERFACE.md "crashspeed-cli").
 #include "band.h"
 #include "registry.h"
+#include "test_support.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -762,10 +763,7 @@ private slots:
         QCOMPARE(rows.size(), qsizetype{20001});
         const int err = column(rows[0], QStringLiteral("error"));
         const int v = column(rows[0], QStringLiteral("v0_min"));
-        // Eq. (34) with mu 0.6, s0 2, h 1, p 8 %, g 9.81.
-        const auto v0min = [](double sp) {
-            return 3.6 * std::sqrt(2 * 9.81 * 0.68 * (sp - 2.6) / (1.36 * std::sqrt(1.0064)));
-        };
+        const auto v0min = [](double sp) { return testing::searleV0MinKmh(sp); };  // eq. (34)
         for (int i = 0; i < 20000; ++i) {
             const auto& row = rows[i + 1];
             const bool bad = i == 12001 || i == 17500 || i == 19999;

@@ -7,6 +7,8 @@
 
 #include <QtTest>
 
+#include <cmath>
+#include <functional>
 #include <initializer_list>
 #include <map>
 #include <string>
@@ -54,6 +56,21 @@ inline double outputOf(const char* formId, const EvalResult& result, const char*
 
 inline QString describe(const EvalResult& result) {
     return result.error ? QString::fromStdString(result.error->english()) : QStringLiteral("ok");
+}
+
+// Eq. (34) of Batista (2008) written out, in km/h, with the defaults of
+// throw-searle (mu 0.6, s0 2 m, h 1 m, p 8 %, g 9.81): the minimum launch
+// speed v0_min = sqrt(2 g (mu + p)(sp - s0 - mu h) / ((1 + mu²) sqrt(1 + p²))).
+inline double searleV0MinKmh(double sp, double mu = 0.6, double s0 = 2, double h = 1, double p = 0.08, double g = 9.81) {
+    return 3.6 * std::sqrt(2 * g * (mu + p) * (sp - s0 - mu * h) / ((1 + mu * mu) * std::sqrt(1 + p * p)));
+}
+
+// Four standard errors of the sample q-quantile of f(X), X uniform on
+// [lo, hi], from n samples, f increasing: sqrt(q (1 − q) / n) × (hi − lo) ×
+// f′ at the quantile.
+inline double quantileTolerance(const std::function<double(double)>& f, double lo, double hi, double q, double n) {
+    const double x = lo + (hi - lo) * q;
+    return 4 * std::sqrt(q * (1 - q) / n) * (hi - lo) * (f(x + 1e-4) - f(x - 1e-4)) / 2e-4;
 }
 
 } // namespace crashspeed::testing

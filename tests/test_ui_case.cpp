@@ -3,6 +3,7 @@
 // recovery file after a crash; a failed save; the unsaved-changes question;
 // the exports. Through the shared UiTestFixture.
 #include "ui_test_fixture.h"
+#include "test_support.h"
 
 #include "annex_picker.h"
 #include "basis_dialog.h"
@@ -900,9 +901,8 @@ void TestUiCase::percentilesAreTypedMarkedUndoneAndRun() {
 
     // A run reports those percentiles. sp uniform on 14.4..17.6 m alone
     // (the panel's 16 m ± 10 %): v0_min rises with sp, so its percentiles are
-    // eq. (34) at sp's, P10 at 14.72 m, P50 at 16 m, P90 at 17.28 m. Eq. (34)
-    // with the form's defaults (mu 0.6, s0 2, h 1, p 8 %, g 9.81):
-    // v0_min = sqrt(2 g (mu + p) (sp - s0 - mu h) / ((1 + mu²) sqrt(1 + p²))).
+    // eq. (34) at sp's, P10 at 14.72 m, P50 at 16 m, P90 at 17.28 m
+    // (testing::searleV0MinKmh).
     QComboBox* sp = view->inputs()->row("sp")->kind;
     const int uniform = sp->findData(static_cast<int>(DistributionKind::Uniform));
     sp->setCurrentIndex(uniform);
@@ -916,18 +916,11 @@ void TestUiCase::percentilesAreTypedMarkedUndoneAndRun() {
     QTableWidget* table = view->statistics();
     QCOMPARE(table->item(2, 0)->text(), QStringLiteral("10th percentile"));
     QCOMPARE(table->item(4, 0)->text(), QStringLiteral("90th percentile"));
-    const double g = 9.81, mu = 0.6, p = 0.08, s0 = 2, h = 1;
-    const auto v0min = [&](double spAt) {
-        return 3.6 * std::sqrt(2 * g * (mu + p) * (spAt - s0 - mu * h) / ((1 + mu * mu) * std::sqrt(1 + p * p)));
-    };
     for (const auto& [k, q] : {std::pair{0, 0.1}, {1, 0.5}, {2, 0.9}}) {
-        const double spAt = 14.4 + 3.2 * q;
-        const double expected = v0min(spAt);
-        // The sample quantile's standard error, sqrt(q (1 − q) / N) × the
-        // range of sp × dv0_min/dsp; allowed 4 of them.
-        const double se = std::sqrt(q * (1 - q) / 200000.0) * 3.2 * (v0min(spAt + 1e-4) - v0min(spAt - 1e-4)) / 2e-4;
+        const double expected = testing::searleV0MinKmh(14.4 + 3.2 * q);
         const double got = table->item(2 + k, 1)->data(Qt::UserRole).toDouble();
-        QVERIFY2(std::abs(got - expected) < 4 * se, qPrintable(QStringLiteral("%1 vs %2").arg(got).arg(expected)));
+        QVERIFY2(std::abs(got - expected) < testing::quantileTolerance([](double x) { return testing::searleV0MinKmh(x); }, 14.4, 17.6, q, 200000),
+                 qPrintable(QStringLiteral("%1 vs %2").arg(got).arg(expected)));
     }
     // The summary names the intervals the list gives: P10..P90 is the 80 % one.
     const QString summary = view->summary()->text();
