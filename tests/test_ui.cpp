@@ -33,6 +33,7 @@
 #include <QLineSeries>
 #include <QMenuBar>
 #include <QScatterSeries>
+#include <QToolBar>
 #include <QToolButton>
 #include <QtTest>
 
@@ -92,6 +93,7 @@ private slots:
     void sweepKeepsItsIntervalWhileTyping();
     void twoSolutionsAreShown();
     void zoomScalesTheFont();
+    void toolbarIconsAreDrawnInThePaletteAtEverySize();
     void settingsStayInTheFixture();
     void screenshotsAreWritten();
     void resultNumbersAreSelectableUnderTheMouse();
@@ -585,11 +587,74 @@ void TestUi::zoomScalesTheFont() {
     for (QLabel* label : flight->solutions()->findChildren<QLabel*>()) {
         QVERIFY2(label->font().pointSizeF() > base, qPrintable(label->text()));
     }
+    // The toolbar's icons grow with the text (24 px in Fusion).
+    auto* toolbar = window_->findChild<QToolBar*>(QStringLiteral("main-toolbar"));
+    QVERIFY(toolbar != nullptr);
+    const int zoomed = static_cast<int>(std::lround(24 * fixture_->zoom().factor()));
+    QVERIFY(zoomed > 24);
+    QCOMPARE(toolbar->iconSize(), QSize(zoomed, zoomed));
     window_->action(QStringLiteral("zoom-reset"))->trigger();
     QCOMPARE(QApplication::font().pointSizeF(), base);
+    QCOMPARE(toolbar->iconSize(), QSize(24, 24));
     window_->action(QStringLiteral("zoom-out"))->trigger();
     QVERIFY(QApplication::font().pointSizeF() < base);
     fixture_->zoom().reset();
+}
+
+namespace {
+
+// The colours of a pixmap's fully opaque pixels, and how many pixels are
+// at least half opaque.
+std::pair<QSet<QRgb>, int> inkOf(const QPixmap& pixmap) {
+    const QImage image = pixmap.toImage().convertToFormat(QImage::Format_ARGB32);
+    QSet<QRgb> colours;
+    int inked = 0;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QRgb p = image.pixel(x, y);
+            if (qAlpha(p) == 255) {
+                colours.insert(p & 0xffffff);
+            }
+            if (qAlpha(p) >= 128) {
+                ++inked;
+            }
+        }
+    }
+    return {colours, inked};
+}
+
+} // namespace
+
+void TestUi::toolbarIconsAreDrawnInThePaletteAtEverySize() {
+    auto* toolbar = window_->findChild<QToolBar*>(QStringLiteral("main-toolbar"));
+    QVERIFY(toolbar != nullptr);
+    const QPalette palette = QGuiApplication::palette();
+    const QRgb normal = palette.color(QPalette::Active, QPalette::ButtonText).rgb() & 0xffffff;
+    const QRgb disabled = palette.color(QPalette::Disabled, QPalette::ButtonText).rgb() & 0xffffff;
+    QVERIFY(normal != disabled);
+    int actions = 0;
+    for (QAction* action : toolbar->actions()) {
+        if (action->isSeparator() || action->icon().isNull()) {
+            continue;
+        }
+        ++actions;
+        for (const int side : {16, 24, 48, 96}) {
+            const QPixmap pixmap = action->icon().pixmap(QSize(side, side));
+            QCOMPARE(pixmap.size(), QSize(side, side));  // drawn at that size, not scaled from a smaller file
+            // A line drawing: some pixels inked, most left clear, and the
+            // solid ones in the palette's text colour (from 24 px on, where
+            // a line is wider than a pixel).
+            const auto [colours, inked] = inkOf(pixmap);
+            QVERIFY2(inked > side / 2 && inked < side * side / 2, qPrintable(action->objectName()));
+            const auto [grey, greyInked] = inkOf(action->icon().pixmap(QSize(side, side), QIcon::Disabled));
+            QCOMPARE(greyInked, inked);
+            if (side >= 24) {
+                QCOMPARE(colours, QSet<QRgb>{normal});
+                QCOMPARE(grey, QSet<QRgb>{disabled});
+            }
+        }
+    }
+    QCOMPARE(actions, 9);  // new, open, save, undo, redo, previous, next, reset, copy results
 }
 
 void TestUi::settingsStayInTheFixture() {

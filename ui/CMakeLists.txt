@@ -3,6 +3,7 @@
 # chart-series builders, core-text translation) lives here too, so that the
 # tests link it and check it without pixels.
 set(CRASHSPEED_UI_SOURCES
+  action_icons.cpp action_icons.h
   annex_format.cpp annex_format.h
   annex_panel.cpp annex_panel.h
   annex_picker.cpp annex_picker.h

@@ -27,6 +27,22 @@ bool digitsAreTabular(const QFont& font) {
 
 } // namespace
 
+void setBold(QWidget* widget, bool bold) {
+    if (widget->font().bold() != bold) {
+        QFont font = widget->font();
+        font.setBold(bold);
+        widget->setFont(font);
+    }
+}
+
+void setTextColor(QWidget* widget, const QColor& color) {
+    if (widget->palette().color(QPalette::WindowText) != color) {
+        QPalette palette = widget->palette();
+        palette.setColor(QPalette::WindowText, color);
+        widget->setPalette(palette);
+    }
+}
+
 CachedLabel::CachedLabel(QWidget* parent) : QLabel(parent) {}
 CachedLabel::CachedLabel(const QString& text, QWidget* parent) : QLabel(text, parent) {}
 

@@ -92,4 +92,11 @@ private:
     Hints last_;
 };
 
+// Plain-text emphasis, instead of a rich-text label's <b> and colour spans
+// (a rich-text label lays out a text document for every size question):
+// the weight alone is set, so the label keeps following the application
+// font (the presentation zoom); the colour is the label's text colour.
+void setBold(QWidget* widget, bool bold);
+void setTextColor(QWidget* widget, const QColor& color);
+
 } // namespace crashspeed::ui

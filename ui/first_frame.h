@@ -2,8 +2,10 @@
 // to it. Header-only, so that bench_bare_window (the start-up reference of
 // bench_ui) measures itself exactly as crashspeed does.
 //
-// CRASHSPEED_STARTUP_TRACE=1 prints "startup <stage> <ms since main()>" on
-// stderr for every stage marked; bench_ui prints the medians.
+// CRASHSPEED_STARTUP_TRACE=1 prints "startup <stage> <ms since main()>
+// <steady clock in µs>" on stderr for every stage marked; bench_ui prints
+// the medians, and from the steady clock (CLOCK_MONOTONIC, the same in every
+// process) the time from its own start of the process to the first frame.
 #pragma once
 
 #include <QCoreApplication>
@@ -12,6 +14,7 @@
 #include <QObject>
 #include <QTimer>
 
+#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <utility>
@@ -33,7 +36,9 @@ inline void startupMark(const char* stage) {
     static const bool enabled = qEnvironmentVariableIsSet("CRASHSPEED_STARTUP_TRACE");
     const double ms = static_cast<double>(startupClock().nsecsElapsed()) / 1e6;
     if (enabled) {
-        std::fprintf(stderr, "startup %s %.2f\n", stage, ms);
+        const auto steady = std::chrono::steady_clock::now().time_since_epoch();
+        std::fprintf(stderr, "startup %s %.2f %lld\n", stage, ms,
+                     static_cast<long long>(std::chrono::duration_cast<std::chrono::microseconds>(steady).count()));
     }
 }
 

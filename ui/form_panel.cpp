@@ -1,5 +1,6 @@
 #include "form_panel.h"
 
+#include "action_icons.h"
 #include "annex_picker.h"
 #include "basis_dialog.h"
 #include "cached_label.h"
@@ -19,7 +20,6 @@
 #include <QLineEdit>
 #include <QScrollArea>
 #include <QSplitter>
-#include <QStyle>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -96,12 +96,12 @@ void FormPanel::init() {
 
     caseLabel_ = new CachedLabel(this);
     caseLabel_->setObjectName(QStringLiteral("case-binding"));
-    caseLabel_->setTextFormat(Qt::RichText);
+    caseLabel_->setTextFormat(Qt::PlainText);
     caseLabel_->setWordWrap(true);
     addButton_ = new QToolButton(this);
     addButton_->setObjectName(QStringLiteral("add-to-case"));
     addButton_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-    addButton_->setIcon(style()->standardIcon(QStyle::SP_FileDialogNewFolder));
+    addButton_->setIcon(actionIcon(ActionIcon::addToCase));
     connect(addButton_, &QToolButton::clicked, this, &FormPanel::addToCaseRequested);
     caseLabel_->hide();  // shown once the panel belongs to a case document
     addButton_->hide();
@@ -139,6 +139,8 @@ QWidget* FormPanel::buildSheet() {
     for (const char* section : inputSections(form)) {
         auto* heading = new QLabel(inputs);
         heading->setObjectName(QStringLiteral("section"));
+        heading->setTextFormat(Qt::PlainText);
+        setBold(heading, true);
         grid->addWidget(heading, line++, 0, 1, 5);
         sectionLabels_.emplace_back(section, heading);
         for (std::size_t i = 0; i < form.inputs.size(); ++i) {
@@ -186,7 +188,7 @@ QWidget* FormPanel::buildSheet() {
     status_ = new CachedLabel(sheet);
     status_->setObjectName(QStringLiteral("status"));
     status_->setWordWrap(true);
-    status_->setTextFormat(Qt::RichText);
+    status_->setTextFormat(Qt::PlainText);
     status_->setMargin(4);
     layout->addWidget(status_);
     results_ = new ResultView(form, sheet);
@@ -224,24 +226,19 @@ void FormPanel::reevaluate() {
 
 void FormPanel::showStatus() {
     const QString problem = model_->evaluationProblem();
-    QString html;
-    if (!problem.isEmpty()) {
-        html = QStringLiteral("<span style='color:#b71c1c'><b>%1</b></span>").arg(problem.toHtmlEscaped());
-        if (status_->property("problem").toBool() != true) {
-            status_->setStyleSheet(QStringLiteral("QLabel { background: #ffebee; border: 1px solid #e57373; }"));
-            status_->setProperty("problem", true);
-        }
-    } else {
-        html = QStringLiteral("<span style='color:#1b5e20'>%1</span>")
-                   .arg((model_->anyRanged() ? tr("Results are current, with bands over the ranges.")
-                                            : tr("Results are current."))
-                            .toHtmlEscaped());
-        if (status_->property("problem").toBool()) {
-            status_->setStyleSheet(QString());
-            status_->setProperty("problem", false);
-        }
+    const bool failed = !problem.isEmpty();
+    if (status_->property("problem").toBool() != failed) {
+        status_->setStyleSheet(
+            failed ? QStringLiteral("QLabel { background: #ffebee; border: 1px solid #e57373; color: #b71c1c; font-weight: bold; }")
+                   : QString());
+        status_->setProperty("problem", failed);
     }
-    status_->setTextCached(html);
+    if (!failed) {
+        setTextColor(status_, QColor(0x1b, 0x5e, 0x20));
+    }
+    status_->setTextCached(failed ? problem
+                                  : (model_->anyRanged() ? tr("Results are current, with bands over the ranges.")
+                                                         : tr("Results are current.")));
 }
 
 bool FormPanel::pickFromAnnex(int input) {
@@ -356,16 +353,15 @@ void FormPanel::retranslate() {
                                formReference(form).toHtmlEscaped()));
     for (auto& [section, label] : sectionLabels_) {
         const QString text = *section != '\0' ? coreText(section) : tr("INPUT");
-        label->setText(QStringLiteral("<b>%1</b>").arg(text.toHtmlEscaped()));
+        label->setText(text);
     }
     for (InputRow* row : rows_) {
         row->retranslate();
         row->updateState();
     }
     if (caseLabel_ != nullptr) {
-        caseLabel_->setText(bound_ ? QStringLiteral("<span style='color:#1565c0'>%1</span>").arg(caseText_.toHtmlEscaped())
-                                   : QStringLiteral("<span style='color:#555'>%1</span>")
-                                         .arg(tr("Not in the case: these values are not saved until you add them to the case.").toHtmlEscaped()));
+        setTextColor(caseLabel_, bound_ ? QColor(0x15, 0x65, 0xc0) : QColor(0x55, 0x55, 0x55));
+        caseLabel_->setText(bound_ ? caseText_ : tr("Not in the case: these values are not saved until you add them to the case."));
         addButton_->setText(bound_ ? tr("Add as New Calculation") : tr("Add to Case"));
         addButton_->setToolTip(bound_ ? tr("Store these values as another calculation of the case, and edit that one")
                                       : tr("Store these values as a calculation of the case"));

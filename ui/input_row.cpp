@@ -2,6 +2,7 @@
 
 #include "cached_label.h"
 
+#include "action_icons.h"
 #include "annex_format.h"
 #include "case_text.h"
 #include "core_text.h"
@@ -19,7 +20,6 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QRadioButton>
-#include <QStyle>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -64,7 +64,6 @@ InputRow::InputRow(FormModel& model, int index, QGridLayout* grid, int row, QWid
     name_ = new CachedLabel(parent);
     name_->setObjectName(QStringLiteral("name-") + id);
     name_->setWordWrap(true);
-    name_->setTextFormat(Qt::RichText);
     name_->setMinimumWidth(name_->fontMetrics().horizontalAdvance(QLatin1Char('x')) * 16);
     editor_ = new QWidget(parent);
     editor_->setObjectName(QStringLiteral("editor-") + id);
@@ -332,8 +331,7 @@ void InputRow::markInvalid(QLineEdit* edit, bool invalid, const QString& message
         }
     }
     if (invalid && marker == nullptr) {
-        marker = edit->addAction(edit->style()->standardIcon(QStyle::SP_MessageBoxWarning),
-                                 QLineEdit::LeadingPosition);
+        marker = edit->addAction(actionIcon(ActionIcon::warning), QLineEdit::LeadingPosition);
         marker->setObjectName(QLatin1String(kWarningAction));
     } else if (!invalid && marker != nullptr) {
         edit->removeAction(marker);
@@ -418,11 +416,16 @@ QString InputRow::tooltip() const {
 void InputRow::retranslate() {
     const InputSpec& spec = model_.spec(index_);
     const InputState& state = model_.input(index_);
-    QString name = coreText(spec.name).toHtmlEscaped();
-    if (const QString basis = basisText(state); !basis.isEmpty()) {
-        name += QStringLiteral("<br><small style='color:#1565c0'>%1</small>")
-                    .arg(tr("Basis: %1").arg(basis).toHtmlEscaped());
+    // Plain text, unless a basis adds its small blue line: a rich-text label
+    // builds and lays out a text document for every size question, and a
+    // panel has a name in every row.
+    QString name = coreText(spec.name);
+    const QString basis = basisText(state);
+    if (!basis.isEmpty()) {
+        name = name.toHtmlEscaped() + QStringLiteral("<br><small style='color:#1565c0'>%1</small>")
+                                          .arg(tr("Basis: %1").arg(basis).toHtmlEscaped());
     }
+    name_->setTextFormat(basis.isEmpty() ? Qt::PlainText : Qt::RichText);
     basis_->setText(tr("Basis…"));
     basis_->setToolTip(tr("Record where the value of %1 comes from: a text, a measurement, or the Annex B cell")
                            .arg(symbolText(spec.symbol)));

@@ -3,6 +3,7 @@
 #include "teaching_entries.h"
 
 #include "about.h"
+#include "action_icons.h"
 #include "annex_panel.h"
 #include "app_setup.h"
 #include "case_document.h"
@@ -45,6 +46,9 @@
 #include <QStyle>
 #include <QToolBar>
 #include <QUndoStack>
+
+#include <cmath>
+#include <optional>
 
 namespace crashspeed::ui {
 namespace {
@@ -171,24 +175,24 @@ QAction* MainWindow::action(const QString& name) const {
 }
 
 void MainWindow::createActions() {
-    auto make = [this](const QString& name, QKeySequence shortcut = {}, QStyle::StandardPixmap icon = QStyle::SP_CustomBase) {
+    auto make = [this](const QString& name, QKeySequence shortcut = {}, std::optional<ActionIcon> icon = {}) {
         auto* a = new QAction(this);
         a->setObjectName(name);
         if (!shortcut.isEmpty()) {
             a->setShortcut(shortcut);
         }
-        if (icon != QStyle::SP_CustomBase) {
-            a->setIcon(style()->standardIcon(icon));
+        if (icon) {
+            a->setIcon(actionIcon(*icon));
         }
         addAction(a);
         actions_[name] = a;
         return a;
     };
-    connect(make(QStringLiteral("new"), QKeySequence::New, QStyle::SP_FileIcon), &QAction::triggered, this,
+    connect(make(QStringLiteral("new"), QKeySequence::New, ActionIcon::newCase), &QAction::triggered, this,
             [this] { newCase(); });
-    connect(make(QStringLiteral("open"), QKeySequence::Open, QStyle::SP_DialogOpenButton), &QAction::triggered, this,
+    connect(make(QStringLiteral("open"), QKeySequence::Open, ActionIcon::open), &QAction::triggered, this,
             &MainWindow::openDialog);
-    connect(make(QStringLiteral("save"), QKeySequence::Save, QStyle::SP_DialogSaveButton), &QAction::triggered, this,
+    connect(make(QStringLiteral("save"), QKeySequence::Save, ActionIcon::save), &QAction::triggered, this,
             [this] { saveCase(); });
     connect(make(QStringLiteral("save-as"), QKeySequence::SaveAs), &QAction::triggered, this, [this] { saveAsDialog(); });
     connect(make(QStringLiteral("export-pdf"), QKeySequence(Qt::CTRL | Qt::Key_E)), &QAction::triggered, this,
@@ -199,7 +203,7 @@ void MainWindow::createActions() {
         QSettings().remove(QLatin1String(settings_key::recentFiles));
         updateRecentMenu();
     });
-    connect(make(QStringLiteral("add-to-case"), QKeySequence(Qt::CTRL | Qt::Key_D), QStyle::SP_FileDialogNewFolder),
+    connect(make(QStringLiteral("add-to-case"), QKeySequence(Qt::CTRL | Qt::Key_D), ActionIcon::addToCase),
             &QAction::triggered, this, [this] { addCurrentToCase(); });
     connect(make(QStringLiteral("open-calculation")), &QAction::triggered, this,
             [this] { openCalculation(caseView_->currentCalculation()); });
@@ -207,14 +211,14 @@ void MainWindow::createActions() {
             [this] { renameCalculation(caseView_->currentCalculation()); });
     connect(make(QStringLiteral("remove-calculation")), &QAction::triggered, this,
             [this] { removeCalculation(caseView_->currentCalculation()); });
-    connect(make(QStringLiteral("case-info"), QKeySequence(Qt::CTRL | Qt::Key_I), QStyle::SP_FileDialogInfoView),
+    connect(make(QStringLiteral("case-info"), QKeySequence(Qt::CTRL | Qt::Key_I), ActionIcon::caseInfo),
             &QAction::triggered, this, [this] { editCaseInfo(); });
     connect(make(QStringLiteral("copy-case-results")), &QAction::triggered, this, &MainWindow::copyCaseResults);
     QAction* showCase = make(QStringLiteral("show-case"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K));
     showCase->setCheckable(true);
     showCase->setChecked(true);
     connect(showCase, &QAction::toggled, caseView_, &QWidget::setVisible);
-    connect(make(QStringLiteral("save-image"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), QStyle::SP_DesktopIcon),
+    connect(make(QStringLiteral("save-image"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), ActionIcon::saveImage),
             &QAction::triggered, this, &MainWindow::savePanelImage);
     QAction* quit = make(QStringLiteral("quit"), QKeySequence::Quit);
     quit->setMenuRole(QAction::QuitRole);
@@ -222,9 +226,9 @@ void MainWindow::createActions() {
 
     // Undo and redo: the case document's stack, every edit of the panels and
     // of the case.
-    connect(make(QStringLiteral("undo"), QKeySequence::Undo, QStyle::SP_ArrowBack), &QAction::triggered, this,
+    connect(make(QStringLiteral("undo"), QKeySequence::Undo, ActionIcon::undo), &QAction::triggered, this,
             [this] { undoRedo(true); });
-    connect(make(QStringLiteral("redo"), QKeySequence::Redo, QStyle::SP_ArrowForward), &QAction::triggered, this,
+    connect(make(QStringLiteral("redo"), QKeySequence::Redo, ActionIcon::redo), &QAction::triggered, this,
             [this] { undoRedo(false); });
     connect(make(QStringLiteral("cut"), QKeySequence::Cut), &QAction::triggered, this,
             [this] { editFocused([](QLineEdit* e) { e->cut(); }); });
@@ -232,9 +236,9 @@ void MainWindow::createActions() {
             [this] { editFocused([](QLineEdit* e) { e->copy(); }); });
     connect(make(QStringLiteral("paste"), QKeySequence::Paste), &QAction::triggered, this,
             [this] { editFocused([](QLineEdit* e) { e->paste(); }); });
-    connect(make(QStringLiteral("copy-results"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C), QStyle::SP_FileDialogDetailedView),
+    connect(make(QStringLiteral("copy-results"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C), ActionIcon::copyResults),
             &QAction::triggered, this, &MainWindow::copyResults);
-    connect(make(QStringLiteral("reset"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), QStyle::SP_BrowserReload),
+    connect(make(QStringLiteral("reset"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), ActionIcon::reset),
             &QAction::triggered, this, [this] {
                 if (auto* panel = qobject_cast<FormPanel*>(currentPanel())) {
                     panel->resetInputs();
@@ -250,9 +254,9 @@ void MainWindow::createActions() {
         action(QStringLiteral("show-navigator"))->setChecked(true);
         navigator_->setFocus();
     });
-    connect(make(QStringLiteral("next-entry"), QKeySequence(Qt::CTRL | Qt::Key_PageDown), QStyle::SP_ArrowDown),
+    connect(make(QStringLiteral("next-entry"), QKeySequence(Qt::CTRL | Qt::Key_PageDown), ActionIcon::next),
             &QAction::triggered, this, [this] { navigator_->step(1); });
-    connect(make(QStringLiteral("previous-entry"), QKeySequence(Qt::CTRL | Qt::Key_PageUp), QStyle::SP_ArrowUp),
+    connect(make(QStringLiteral("previous-entry"), QKeySequence(Qt::CTRL | Qt::Key_PageUp), ActionIcon::previous),
             &QAction::triggered, this, [this] { navigator_->step(-1); });
     connect(make(QStringLiteral("zoom-in"), QKeySequence(Qt::CTRL | Qt::Key_Plus)), &QAction::triggered, &zoom_, &Zoom::zoomIn);
     // Ctrl+= as well: on most keyboards Plus needs Shift.
@@ -357,6 +361,12 @@ void MainWindow::createMenus() {
     toolbar_->addAction(action(QStringLiteral("zoom-out")));
     toolbar_->addAction(action(QStringLiteral("zoom-in")));
     viewMenu_->insertAction(action(QStringLiteral("show-navigator")), toolbar_->toggleViewAction());
+    // The icons are vector drawings: the presentation zoom scales them with the text.
+    const int iconSide = style()->pixelMetric(QStyle::PM_ToolBarIconSize, nullptr, toolbar_);
+    connect(&zoom_, &Zoom::changed, toolbar_, [this, iconSide](double factor) {
+        const int side = static_cast<int>(std::lround(iconSide * factor));
+        toolbar_->setIconSize(QSize(side, side));
+    });
 }
 
 void MainWindow::retranslate() {

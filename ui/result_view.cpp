@@ -23,6 +23,8 @@ ResultView::ResultView(const FormSpec& form, QWidget* parent) : QWidget(parent),
     int line = 0;
     const char* current = nullptr;
     bandHeader_ = new QLabel(this);
+    bandHeader_->setTextFormat(Qt::PlainText);
+    setBold(bandHeader_, true);
     bandHeader_->setVisible(false);
     rows_.resize(form.outputs.size());
     for (std::size_t o = 0; o < form.outputs.size(); ++o) {
@@ -31,6 +33,8 @@ ResultView::ResultView(const FormSpec& form, QWidget* parent) : QWidget(parent),
             current = out.section;
             auto* heading = new QLabel(this);
             heading->setObjectName(QStringLiteral("section"));
+            heading->setTextFormat(Qt::PlainText);
+            setBold(heading, true);
             grid->addWidget(heading, line, 0, 1, 4);
             if (sections_.empty()) {
                 grid->addWidget(bandHeader_, line, 4, 1, 2);
@@ -80,9 +84,9 @@ void ResultView::changeEvent(QEvent* event) {
 void ResultView::retranslate() {
     for (const auto& s : sections_) {
         const QString title = *s.title != '\0' ? coreText(s.title) : tr("RESULTS");
-        s.label->setText(QStringLiteral("<b>%1</b>").arg(title.toHtmlEscaped()));
+        s.label->setText(title);
     }
-    bandHeader_->setText(QStringLiteral("<b>%1</b>").arg(tr("band (min – max)").toHtmlEscaped()));
+    bandHeader_->setText(tr("band (min – max)"));
     for (std::size_t o = 0; o < rows_.size(); ++o) {
         const OutputSpec& out = form_.outputs[o];
         rows_[o].name->setText(coreText(out.name));

@@ -105,14 +105,6 @@ SolutionsView::SolutionsView(const FormModel& model, QWidget* parent)
     refresh();
 }
 
-void SolutionsView::setBold(QLabel* label, bool bold) {
-    if (label->font().bold() != bold) {
-        QFont font = label->font();
-        font.setBold(bold);
-        label->setFont(font);
-    }
-}
-
 void SolutionsView::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) {
         refresh();

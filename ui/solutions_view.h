@@ -54,7 +54,6 @@ private:
     };
     RootRow& rootRow(int k);
     void setPairs();
-    static void setBold(QLabel* label, bool bold);
 
     const FormModel& model_;
     QLabel* title_;

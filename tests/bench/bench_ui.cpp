@@ -26,6 +26,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <string>
 #include <cstdio>
@@ -92,12 +93,21 @@ Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
     return t;
 }
 
-// One start-up: the process's wall time, from start to exit, and the stages
-// it marks with CRASHSPEED_STARTUP_TRACE (first_frame.h), in ms since main().
+// One start-up: the time from starting the process to its first complete
+// frame (the shown window), from the steady clock both processes read; the
+// process's wall time, from start to exit (the exit included); and the
+// stages it marks with CRASHSPEED_STARTUP_TRACE (first_frame.h), in ms
+// since main().
 struct Startup {
+    double toFrame = -1;
     double wall = -1;
     std::map<std::string, double> stages;
 };
+
+long long steadyMicroseconds() {
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
 
 Startup startup(const QString& program, const QStringList& args, const QString& config) {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
@@ -108,6 +118,7 @@ Startup startup(const QString& program, const QStringList& args, const QString& 
     process.setProcessEnvironment(env);
     QElapsedTimer timer;
     timer.start();
+    const long long started = steadyMicroseconds();
     process.start(program, args);
     if (!process.waitForFinished(30000) || process.exitCode() != 0) {
         std::fprintf(stderr, "bench_ui: %s failed\n", qPrintable(program));
@@ -117,9 +128,16 @@ Startup startup(const QString& program, const QStringList& args, const QString& 
     s.wall = static_cast<double>(timer.nsecsElapsed()) / 1e6;
     for (const QByteArray& line : process.readAllStandardError().split('\n')) {
         const QList<QByteArray> f = line.simplified().split(' ');
-        if (f.size() == 3 && f[0] == "startup") {
+        if (f.size() == 4 && f[0] == "startup") {
             s.stages[f[1].toStdString()] = f[2].toDouble();
+            if (f[1] == "first-frame") {
+                s.toFrame = static_cast<double>(f[3].toLongLong() - started) / 1e3;
+            }
         }
+    }
+    if (s.toFrame < 0) {
+        std::fprintf(stderr, "bench_ui: %s marked no first frame\n", qPrintable(program));
+        return {};
     }
     return s;
 }
@@ -131,14 +149,15 @@ void startupFigures(int runs) {
         const char* label;
         QString path;
         QStringList args;
+        std::vector<double> toFrame;
         std::vector<double> wall;
         std::map<std::string, std::vector<double>> stages;
     };
     const QStringList quit{QStringLiteral("--quit-when-shown"), QStringLiteral("--lang")};
     std::vector<Program> programs{
-        {"bare Qt Widgets window with one chart", QStringLiteral(CRASHSPEED_BARE_WINDOW), {}, {}, {}},
-        {"crashspeed --lang en", QStringLiteral(CRASHSPEED_GUI), quit + QStringList{QStringLiteral("en")}, {}, {}},
-        {"crashspeed --lang zh_CN", QStringLiteral(CRASHSPEED_GUI), quit + QStringList{QStringLiteral("zh_CN")}, {}, {}},
+        {"bare Qt Widgets window with one chart", QStringLiteral(CRASHSPEED_BARE_WINDOW), {}, {}, {}, {}},
+        {"crashspeed --lang en", QStringLiteral(CRASHSPEED_GUI), quit + QStringList{QStringLiteral("en")}, {}, {}, {}},
+        {"crashspeed --lang zh_CN", QStringLiteral(CRASHSPEED_GUI), quit + QStringList{QStringLiteral("zh_CN")}, {}, {}, {}},
     };
     for (Program& p : programs) {
         startup(p.path, p.args, config.path());  // once unmeasured: the settings file and the page cache
@@ -149,22 +168,29 @@ void startupFigures(int runs) {
             if (s.wall < 0) {
                 return;
             }
+            p.toFrame.push_back(s.toFrame);
             p.wall.push_back(s.wall);
             for (const auto& [stage, ms] : s.stages) {
                 p.stages[stage].push_back(ms);
             }
         }
     }
-    const double bare = stats(programs[0].wall).median;
-    std::printf("Start-up, process start to exit after the first frame (ms, median of %d, offscreen):\n", runs);
-    for (const Program& p : programs) {
-        const double median = stats(p.wall).median;
-        std::printf("  %-40s %7.1f", p.label, median);
-        if (&p != &programs[0]) {
-            std::printf("  ratio %.2f (target <= 1.3)", bare > 0 ? median / bare : 0.0);
+    // The target's measure: process start to the shown window (first frame).
+    // The wall time to exit adds the exit, which is not start-up.
+    const auto figures = [&](const char* title, std::vector<double> Program::*sample, bool target) {
+        const double bare = stats(programs[0].*sample).median;
+        std::printf("%s (ms, median of %d, offscreen):\n", title, runs);
+        for (const Program& p : programs) {
+            const double median = stats(p.*sample).median;
+            std::printf("  %-40s %7.1f", p.label, median);
+            if (&p != &programs[0]) {
+                std::printf("  ratio %.2f%s", bare > 0 ? median / bare : 0.0, target ? " (target <= 1.3)" : "");
+            }
+            std::printf("\n");
         }
-        std::printf("\n");
-    }
+    };
+    figures("Start-up, process start to the first complete frame", &Program::toFrame, true);
+    figures("Process start to exit after the first frame", &Program::wall, false);
     std::printf("Stages, ms since main() (median):\n");
     for (const Program& p : programs) {
         std::printf("  %-40s", p.label);

@@ -1,0 +1,30 @@
+// The application's own action icons, drawn as vector paths at the size
+// asked for: sharp at every presentation zoom and device pixel ratio, in the
+// palette's text colour (and its disabled colour), and with nothing to
+// decode at start-up (the style's icons are PNG files in three sizes each,
+// which took 6-8 ms of the first frame to read).
+#pragma once
+
+#include <QIcon>
+
+namespace crashspeed::ui {
+
+enum class ActionIcon {
+    newCase,      // a sheet with a folded corner
+    open,         // a folder
+    save,         // a disk
+    addToCase,    // a folder with a plus
+    caseInfo,     // an "i" in a circle
+    saveImage,    // a picture
+    undo,         // an arrow turning back to the left
+    redo,         // an arrow turning on to the right
+    copyResults,  // two sheets
+    reset,        // a circular arrow
+    next,         // an arrow down
+    previous,     // an arrow up
+    warning,      // an amber triangle with "!" (its own colours)
+};
+
+QIcon actionIcon(ActionIcon which);
+
+} // namespace crashspeed::ui
