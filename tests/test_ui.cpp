@@ -580,6 +580,15 @@ void TestUi::zoomScalesTheFont() {
     window_->showEntry(QStringLiteral("throw-analysis"));
     QCoreApplication::processEvents();
     QVERIFY(panel->row("mu")->valueEdit()->font().pointSizeF() > base);
+    // The title stays 1.2 × the text, in bold; the section headings are bold at the text's size.
+    const qreal zoomedPoints = QApplication::font().pointSizeF();
+    auto* title = panel->findChild<QLabel*>(QStringLiteral("title"));
+    QCOMPARE(title->font().pointSizeF(), zoomedPoints * 1.2);
+    QVERIFY(title->font().bold());
+    for (auto* heading : panel->findChildren<QLabel*>(QStringLiteral("section"))) {
+        QCOMPARE(heading->font().pointSizeF(), zoomedPoints);
+        QVERIFY(heading->font().bold());
+    }
     // The bold cells of the solutions grow too (only their weight is their own).
     FormPanel* flight = window_->formPanel(QStringLiteral("throw-flight"));
     window_->showEntry(QStringLiteral("throw-flight"));
@@ -596,6 +605,8 @@ void TestUi::zoomScalesTheFont() {
     window_->action(QStringLiteral("zoom-reset"))->trigger();
     QCOMPARE(QApplication::font().pointSizeF(), base);
     QCOMPARE(toolbar->iconSize(), QSize(24, 24));
+    QCoreApplication::processEvents();  // the widgets hear of a new application font from a posted event
+    QCOMPARE(title->font().pointSizeF(), base * 1.2);
     window_->action(QStringLiteral("zoom-out"))->trigger();
     QVERIFY(QApplication::font().pointSizeF() < base);
     fixture_->zoom().reset();

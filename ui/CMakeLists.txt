@@ -29,6 +29,7 @@ set(CRASHSPEED_UI_SOURCES
   navigator.cpp navigator.h
   number_format.cpp number_format.h
   number_parse.cpp number_parse.h
+  panel_title.cpp panel_title.h
   result_view.cpp result_view.h
   results_text.cpp results_text.h
   screenshot.cpp screenshot.h

@@ -2,6 +2,7 @@
 
 #include "annex_format.h"
 #include "annex_table_view.h"
+#include "panel_title.h"
 
 #include <QEvent>
 #include <QLabel>
@@ -10,10 +11,9 @@
 namespace crashspeed::ui {
 
 AnnexPanel::AnnexPanel(const AnnexTable& table, QWidget* parent)
-    : QWidget(parent), table_(table), title_(new QLabel(this)), view_(new AnnexTableView(table, false, this)),
+    : QWidget(parent), table_(table), title_(new PanelTitle(1.2, this)), view_(new AnnexTableView(table, false, this)),
       notes_(new QLabel(this)) {
     setObjectName(QStringLiteral("panel-annex-") + QString::fromStdString(table.id));
-    title_->setWordWrap(true);
     notes_->setWordWrap(true);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(8, 6, 8, 6);
@@ -31,8 +31,7 @@ void AnnexPanel::changeEvent(QEvent* event) {
 }
 
 void AnnexPanel::retranslate() {
-    title_->setText(QStringLiteral("<span style='font-size:large'><b>%1</b></span>&nbsp;&nbsp;<span style='color:#555'>%2</span>")
-                        .arg(annexTableTitle(table_).toHtmlEscaped(), tr("GB/T 33195-2016 Annex B (informative)").toHtmlEscaped()));
+    title_->setTexts(annexTableTitle(table_), tr("GB/T 33195-2016 Annex B (informative)"));
     const QStringList notes = annexNotes(table_);
     notes_->setText(notes.join(QLatin1Char('\n')));
     notes_->setVisible(!notes.isEmpty());

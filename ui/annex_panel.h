@@ -10,6 +10,8 @@ class QLabel;
 
 namespace crashspeed::ui {
 
+class PanelTitle;
+
 class AnnexTableView;
 
 class AnnexPanel : public QWidget {
@@ -26,7 +28,7 @@ private:
     void retranslate();
 
     const AnnexTable& table_;
-    QLabel* title_;
+    PanelTitle* title_;
     AnnexTableView* view_;
     QLabel* notes_;
 };

@@ -35,6 +35,14 @@ void setBold(QWidget* widget, bool bold) {
     }
 }
 
+void setItalic(QWidget* widget, bool italic) {
+    if (widget->font().italic() != italic) {
+        QFont font = widget->font();
+        font.setItalic(italic);
+        widget->setFont(font);
+    }
+}
+
 void setTextColor(QWidget* widget, const QColor& color) {
     if (widget->palette().color(QPalette::WindowText) != color) {
         QPalette palette = widget->palette();

@@ -97,6 +97,7 @@ private:
 // the weight alone is set, so the label keeps following the application
 // font (the presentation zoom); the colour is the label's text colour.
 void setBold(QWidget* widget, bool bold);
+void setItalic(QWidget* widget, bool italic);
 void setTextColor(QWidget* widget, const QColor& color);
 
 } // namespace crashspeed::ui

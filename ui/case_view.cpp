@@ -57,17 +57,23 @@ QString mainResult(const casefile::Calculation& calc) {
 } // namespace
 
 CaseView::CaseView(CaseDocument& document, QWidget* parent)
-    : QWidget(parent), document_(document), header_(new CachedLabel(this)), empty_(new CachedLabel(this)),
+    : QWidget(parent), document_(document), header_(new CachedLabel(this)), caseName_(new CachedLabel(this)),
+      empty_(new CachedLabel(this)),
       list_(new QTreeWidget(this)),
       open_(new QPushButton(this)), add_(new QPushButton(this)), rename_(new QPushButton(this)),
       remove_(new QPushButton(this)), info_(new QPushButton(this)), refreshTimer_(new QTimer(this)) {
     setObjectName(QStringLiteral("case-view"));
+    // The case number in bold, the file's name in grey below it.
     header_->setObjectName(QStringLiteral("case-header"));
-    header_->setWordWrap(true);
-    header_->setTextFormat(Qt::RichText);
+    caseName_->setObjectName(QStringLiteral("case-name"));
+    for (QLabel* label : {header_, caseName_, empty_}) {
+        label->setTextFormat(Qt::PlainText);
+        label->setWordWrap(true);
+    }
+    setBold(header_, true);
+    setTextColor(caseName_, QColor(0x55, 0x55, 0x55));
     empty_->setObjectName(QStringLiteral("case-empty"));
-    empty_->setWordWrap(true);
-    empty_->setStyleSheet(QStringLiteral("color: #555"));
+    setTextColor(empty_, QColor(0x55, 0x55, 0x55));
     list_->setObjectName(QStringLiteral("calculations"));
     // Two lines an item: the label (or form), then the main result.
     list_->setColumnCount(2);
@@ -91,6 +97,7 @@ CaseView::CaseView(CaseDocument& document, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(header_);
+    layout->addWidget(caseName_);
     layout->addWidget(empty_);
     layout->addWidget(list_, 1);
     layout->addLayout(buttons);
@@ -149,8 +156,8 @@ void CaseView::refresh() {
     refreshTimer_->stop();
     const casefile::Case& c = document_.caseData();
     const QString number = c.metadata.caseNumber.isEmpty() ? tr("no case number") : c.metadata.caseNumber;
-    header_->setText(QStringLiteral("<b>%1</b><br><span style='color:#555'>%2</span>")
-                         .arg(number.toHtmlEscaped(), document_.displayName().toHtmlEscaped()));
+    header_->setText(number);
+    caseName_->setText(document_.displayName());
     const int current = currentCalculation();
     // Which calculations a panel has open (they follow its edits).
     std::vector<bool> open(static_cast<std::size_t>(document_.calculationCount()), false);

@@ -49,6 +49,7 @@ private:
 
     CaseDocument& document_;
     QLabel* header_;
+    QLabel* caseName_;
     QLabel* empty_;
     QTreeWidget* list_;
     QPushButton* open_;

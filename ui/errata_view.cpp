@@ -4,6 +4,7 @@
 #include "errata.h"
 #include "errata_demo.h"
 #include "number_format.h"
+#include "panel_title.h"
 #include "registry.h"
 
 #include <QEvent>
@@ -43,16 +44,12 @@ QString lineValue(const DemoLine& line) {
 } // namespace
 
 ErrataView::ErrataView(QWidget* parent)
-    : QWidget(parent), title_(new QLabel(this)), intro_(new QLabel(this)), list_(new QListWidget(this)),
+    : QWidget(parent), title_(new PanelTitle(1.3, this)), intro_(new QLabel(this)), list_(new QListWidget(this)),
       browser_(new QTextBrowser(this)) {
     setObjectName(QStringLiteral("errata-view"));
     list_->setObjectName(QStringLiteral("errata-list"));
     browser_->setObjectName(QStringLiteral("errata-text"));
     browser_->setOpenLinks(false);
-    QFont bold = title_->font();
-    bold.setBold(true);
-    bold.setPointSizeF(bold.pointSizeF() * 1.3);
-    title_->setFont(bold);
     intro_->setWordWrap(true);
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(list_);
@@ -115,7 +112,7 @@ QString ErrataView::erratumHtml(const QString& id) {
 }
 
 void ErrataView::rebuild() {
-    title_->setText(tr("Errata of the references"));
+    title_->setTexts(tr("Errata of the references"));
     intro_->setText(tr("Every correction CrashSpeed applies to Batista (2008) and to GB/T 33195-2016, with the printed "
                        "and the applied formula. The numbers are computed now, by the same functions the forms use: "
                        "red is what the printed formula gives, green what CrashSpeed uses, blue an independent check, "

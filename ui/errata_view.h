@@ -12,6 +12,8 @@ class QTextBrowser;
 
 namespace crashspeed::ui {
 
+class PanelTitle;
+
 class ErrataView : public QWidget {
     Q_OBJECT
 
@@ -31,7 +33,7 @@ protected:
 private:
     void rebuild();
 
-    QLabel* title_;
+    PanelTitle* title_;
     QLabel* intro_;
     QListWidget* list_;
     QTextBrowser* browser_;

@@ -8,6 +8,7 @@
 #include "core_text.h"
 #include "input_row.h"
 #include "message_view.h"
+#include "panel_title.h"
 #include "result_view.h"
 #include "results_text.h"
 #include "solutions_view.h"
@@ -69,16 +70,33 @@ FormPanel::FormPanel(FormModel& model, QWidget* parent) : QWidget(parent), model
 void FormPanel::init() {
     const FormSpec& form = model_->form();
     setObjectName(QStringLiteral("panel-") + QString::fromStdString(form.id));
-    title_ = new CachedLabel(this);
-    title_->setObjectName(QStringLiteral("title"));
-    title_->setWordWrap(true);
-    formula_ = new CachedLabel(this);
+    title_ = new PanelTitle(1.2, this);
+    // The formula in a box: "Formula:" in bold, the formula (selectable),
+    // and its source in italics below it.
+    auto* formulaBox = new QFrame(this);
+    formulaBox->setObjectName(QStringLiteral("formula-box"));
+    formulaBox->setFrameShape(QFrame::StyledPanel);
+    formulaHeading_ = new QLabel(formulaBox);
+    formulaHeading_->setTextFormat(Qt::PlainText);
+    setBold(formulaHeading_, true);
+    formula_ = new CachedLabel(formulaBox);
     formula_->setObjectName(QStringLiteral("formula"));
-    formula_->setWordWrap(true);
-    formula_->setTextFormat(Qt::RichText);
-    formula_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    formula_->setFrameShape(QFrame::StyledPanel);
-    formula_->setMargin(6);
+    formulaSource_ = new CachedLabel(formulaBox);
+    formulaSource_->setObjectName(QStringLiteral("formula-source"));
+    setItalic(formulaSource_, true);
+    for (CachedLabel* label : {formula_, formulaSource_}) {
+        label->setTextFormat(Qt::PlainText);
+        label->setWordWrap(true);
+        label->setSelectableOnHover();
+    }
+    auto* formulaGrid = new QGridLayout(formulaBox);
+    formulaGrid->setContentsMargins(6, 6, 6, 6);
+    formulaGrid->setHorizontalSpacing(4);
+    formulaGrid->setVerticalSpacing(0);
+    formulaGrid->addWidget(formulaHeading_, 0, 0, Qt::AlignTop);
+    formulaGrid->addWidget(formula_, 0, 1);
+    formulaGrid->addWidget(formulaSource_, 1, 0, 1, 2);
+    formulaGrid->setColumnStretch(1, 1);
 
     auto* scroll = new QScrollArea(this);
     scroll->setObjectName(QStringLiteral("sheet-scroll"));
@@ -114,7 +132,7 @@ void FormPanel::init() {
     layout->setContentsMargins(8, 6, 8, 6);
     layout->addWidget(title_);
     layout->addLayout(caseLine);
-    layout->addWidget(formula_);
+    layout->addWidget(formulaBox);
     layout->addWidget(splitter_, 1);
     retranslate();
     reevaluate();
@@ -346,11 +364,10 @@ void FormPanel::changeEvent(QEvent* event) {
 
 void FormPanel::retranslate() {
     const FormSpec& form = model_->form();
-    title_->setText(QStringLiteral("<span style='font-size:large'><b>%1</b></span>&nbsp;&nbsp;<span style='color:#555'>%2</span>")
-                        .arg(formTitle(form).toHtmlEscaped(), formReference(form).toHtmlEscaped()));
-    formula_->setText(QStringLiteral("<b>%1</b> %2<br><i>%3</i>")
-                          .arg(tr("Formula:").toHtmlEscaped(), coreText(form.formula).toHtmlEscaped(),
-                               formReference(form).toHtmlEscaped()));
+    title_->setTexts(formTitle(form), formReference(form));
+    formulaHeading_->setText(tr("Formula:"));
+    formula_->setText(coreText(form.formula));
+    formulaSource_->setText(formReference(form));
     for (auto& [section, label] : sectionLabels_) {
         const QString text = *section != '\0' ? coreText(section) : tr("INPUT");
         label->setText(text);

@@ -23,6 +23,7 @@ class CachedLabel;
 class ChartTabs;
 class InputRow;
 class MessageView;
+class PanelTitle;
 class ResultView;
 class SolutionsView;
 
@@ -99,8 +100,10 @@ private:
     bool bound_ = false;
     std::vector<InputRow*> rows_;
     std::vector<std::pair<const char*, QLabel*>> sectionLabels_;
-    QLabel* title_ = nullptr;
-    QLabel* formula_ = nullptr;
+    PanelTitle* title_ = nullptr;
+    QLabel* formulaHeading_ = nullptr;
+    CachedLabel* formula_ = nullptr;
+    CachedLabel* formulaSource_ = nullptr;
     CachedLabel* status_ = nullptr;
     ResultView* results_ = nullptr;
     SolutionsView* solutions_ = nullptr;

@@ -4,6 +4,7 @@
 #include "core_text.h"
 
 #include <QEvent>
+#include <QGridLayout>
 #include <QLabel>
 #include <QVBoxLayout>
 
@@ -16,6 +17,37 @@ QString htmlList(const QStringList& items) {
         html += QStringLiteral("<li>") + item.toHtmlEscaped() + QStringLiteral("</li>");
     }
     return html + QStringLiteral("</ul>");
+}
+
+// Fills a grid with headed lists of plain labels: a heading in bold across
+// both columns, then a bullet and an item's text a line (selectable under
+// the mouse). One rich-text label with <ul> lists cost the first panel's
+// start-up a few milliseconds of text-document layout.
+void fillLists(QGridLayout* grid, const std::vector<std::pair<QString, QStringList>>& lists) {
+    while (QLayoutItem* item = grid->takeAt(0)) {
+        delete item->widget();
+        delete item;
+    }
+    QWidget* parent = grid->parentWidget();
+    int line = 0;
+    for (const auto& [heading, items] : lists) {
+        if (items.isEmpty()) {
+            continue;
+        }
+        auto* title = new QLabel(heading, parent);
+        title->setTextFormat(Qt::PlainText);
+        setBold(title, true);
+        grid->addWidget(title, line++, 0, 1, 2);
+        for (const QString& text : items) {
+            auto* bullet = new QLabel(QStringLiteral("•"), parent);
+            auto* item = new CachedLabel(text, parent);
+            item->setTextFormat(Qt::PlainText);
+            item->setWordWrap(true);
+            item->setSelectableOnHover();
+            grid->addWidget(bullet, line, 0, Qt::AlignTop | Qt::AlignRight);
+            grid->addWidget(item, line++, 1);
+        }
+    }
 }
 
 } // namespace
@@ -69,14 +101,17 @@ QStringList basisTexts(const FormModel& model) {
 }
 
 MessageView::MessageView(const FormModel& model, QWidget* parent)
-    : QWidget(parent), model_(model), warnings_(new CachedLabel(this)), notes_(new CachedLabel(this)) {
+    : QWidget(parent), model_(model), warnings_(new CachedLabel(this)), notes_(new QWidget(this)) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    for (QLabel* label : {static_cast<QLabel*>(warnings_), notes_}) {
-        label->setWordWrap(true);
-        label->setTextFormat(Qt::RichText);
-        label->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    }
+    warnings_->setWordWrap(true);
+    warnings_->setTextFormat(Qt::RichText);
+    warnings_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto* notesGrid = new QGridLayout(notes_);
+    notesGrid->setContentsMargins(0, 4, 0, 0);
+    notesGrid->setHorizontalSpacing(6);
+    notesGrid->setVerticalSpacing(2);
+    notesGrid->setColumnStretch(1, 1);
     // The warnings change with the values: held so that a new text reaches
     // the panel's layout only when it changes the size.
     warningsHolder_ = new LabelHolder(warnings_, this);
@@ -112,15 +147,11 @@ void MessageView::refresh() {
 }
 
 void MessageView::retranslateNotes() {
-    QString html;
-    if (const QStringList notes = noteTexts(model_.form()); !notes.isEmpty()) {
-        html += QStringLiteral("<b>%1</b>").arg(tr("Notes").toHtmlEscaped()) + htmlList(notes);
-    }
-    if (const QStringList errata = errataTexts(model_.form()); !errata.isEmpty()) {
-        html += QStringLiteral("<b>%1</b>").arg(tr("Errata of the reference applied here").toHtmlEscaped()) + htmlList(errata);
-    }
-    notes_->setText(html);
-    notes_->setVisible(!html.isEmpty());
+    const QStringList notes = noteTexts(model_.form());
+    const QStringList errata = errataTexts(model_.form());
+    fillLists(static_cast<QGridLayout*>(notes_->layout()),
+              {{tr("Notes"), notes}, {tr("Errata of the reference applied here"), errata}});
+    notes_->setVisible(!notes.isEmpty() || !errata.isEmpty());
 }
 
 } // namespace crashspeed::ui

@@ -7,6 +7,7 @@
 
 #include <QWidget>
 
+class QGridLayout;
 class QLabel;
 
 namespace crashspeed::ui {
@@ -20,7 +21,8 @@ public:
     // Re-reads the model's evaluation (warnings) and bases.
     void refresh();
     QLabel* warningsLabel() const { return warnings_; }
-    QLabel* notesLabel() const { return notes_; }
+    // The notes and errata: headings and items, one plain label each.
+    QWidget* notes() const { return notes_; }
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -31,7 +33,7 @@ private:
     const FormModel& model_;
     CachedLabel* warnings_;
     LabelHolder* warningsHolder_ = nullptr;
-    QLabel* notes_;
+    QWidget* notes_;
 };
 
 // The text of the messages, for the view and the copied results.

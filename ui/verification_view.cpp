@@ -3,6 +3,7 @@
 #include "charts/verification_chart.h"
 #include "core_text.h"
 #include "number_format.h"
+#include "panel_title.h"
 #include "registry.h"
 #include "verification.h"
 
@@ -53,14 +54,10 @@ QString commonText(const PaperTable& table) {
 } // namespace
 
 VerificationView::VerificationView(QWidget* parent)
-    : QWidget(parent), title_(new QLabel(this)), intro_(new QLabel(this)), tabs_(new QTabWidget(this)),
+    : QWidget(parent), title_(new PanelTitle(1.3, this)), intro_(new QLabel(this)), tabs_(new QTabWidget(this)),
       chart_(new VerificationChart(this)) {
     setObjectName(QStringLiteral("verification-view"));
     tabs_->setObjectName(QStringLiteral("verification-tables"));
-    QFont bold = title_->font();
-    bold.setBold(true);
-    bold.setPointSizeF(bold.pointSizeF() * 1.3);
-    title_->setFont(bold);
     intro_->setWordWrap(true);
     for (std::size_t t = 0; t < paperTables().size(); ++t) {
         auto* page = new QWidget(tabs_);
@@ -97,7 +94,7 @@ int VerificationView::tableCount() const { return static_cast<int>(tables_.size(
 QTableWidget* VerificationView::table(int k) const { return tables_[static_cast<std::size_t>(k)]; }
 
 void VerificationView::rebuild() {
-    title_->setText(tr("Paper verification: Batista (2008) Tables 1, 2, 6, 7, 8"));
+    title_->setTexts(tr("Paper verification: Batista (2008) Tables 1, 2, 6, 7, 8"));
     intro_->setText(tr("Each row is computed now from its inputs by the same form the panels use, with the corrected "
                        "captions of the errata. Δ = |computed − printed|; up to %1 it is the printed rounding (green), "
                        "beyond it the print differs (orange, see the note). Err is the paper's (reference − mean)/reference. "

@@ -13,6 +13,8 @@ class QTableWidget;
 
 namespace crashspeed::ui {
 
+class PanelTitle;
+
 class VerificationChart;
 
 class VerificationView : public QWidget {
@@ -39,7 +41,7 @@ protected:
 private:
     void rebuild();
 
-    QLabel* title_;
+    PanelTitle* title_;
     QLabel* intro_;
     QTabWidget* tabs_;
     VerificationChart* chart_;
