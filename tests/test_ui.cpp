@@ -33,6 +33,7 @@
 #include <QLineSeries>
 #include <QMenuBar>
 #include <QScatterSeries>
+#include <QSplitter>
 #include <QToolBar>
 #include <QToolButton>
 #include <QtTest>
@@ -88,6 +89,7 @@ private slots:
     void switchingLanguageRetranslates();
     void everyPanelEvaluatesItsDefaults();
     void panelsKeepTheirValues();
+    void sheetTakesSixtyPercentOfThePanel();
     void chartsReceiveExpectedSeries();
     void chartsRedrawLive();
     void sweepKeepsItsIntervalWhileTyping();
@@ -381,6 +383,26 @@ void TestUi::switchingLanguageRetranslates() {
     QCoreApplication::processEvents();
     QCOMPARE(menus[0]->text(), QStringLiteral("&File"));
     QVERIFY(panel->status()->text().contains(QStringLiteral("Results are current")));
+}
+
+// The sheet and the charts share the panel 60 : 40 from its first layout,
+// for the panel shown at start-up (built before the window is shown) and
+// for a panel built later, while the window is visible.
+void TestUi::sheetTakesSixtyPercentOfThePanel() {
+    MainWindow fresh(fixture_->language(), fixture_->zoom());
+    fresh.showEntry(QStringLiteral("throw-analysis"));
+    fresh.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&fresh));
+    fresh.showEntry(QStringLiteral("gbt-frontal"));
+    QCoreApplication::processEvents();
+    for (const char* id : {"throw-analysis", "gbt-frontal"}) {
+        QSplitter* splitter = fresh.formPanel(QString::fromLatin1(id))->splitter();
+        const QList<int> sizes = splitter->sizes();
+        QCOMPARE(sizes.size(), 2);
+        const int total = sizes[0] + sizes[1];
+        QVERIFY2(total > 400, id);
+        QVERIFY2(std::abs(sizes[0] - total * 60 / 100) <= 1, qPrintable(QStringLiteral("%1: %2 of %3").arg(QLatin1String(id)).arg(sizes[0]).arg(total)));
+    }
 }
 
 void TestUi::everyPanelEvaluatesItsDefaults() {

@@ -111,6 +111,7 @@ void FormPanel::init() {
     splitter_->setStretchFactor(0, 3);
     splitter_->setStretchFactor(1, 2);
     splitter_->setChildrenCollapsible(false);
+    splitter_->installEventFilter(this);
 
     caseLabel_ = new CachedLabel(this);
     caseLabel_->setObjectName(QStringLiteral("case-binding"));
@@ -345,14 +346,16 @@ void FormPanel::setCaseBinding(const QString& text, bool bound) {
 
 QString FormPanel::resultsText() const { return crashspeed::ui::resultsText(*model_); }
 
-void FormPanel::showEvent(QShowEvent* event) {
-    QWidget::showEvent(event);
-    if (!sized_ && splitter_->width() > 0) {
-        // The sheet takes a little more than half, the charts the rest.
+// The sheet takes a little more than half, the charts the rest: set at the
+// splitter's first real size, before it lays its two sides out (set when
+// the panel is shown, it laid the whole sheet out a second time).
+bool FormPanel::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == splitter_ && event->type() == QEvent::Resize && !sized_ && splitter_->width() > 0) {
         sized_ = true;
         const int total = splitter_->width();
         splitter_->setSizes({total * 60 / 100, total - total * 60 / 100});
     }
+    return QWidget::eventFilter(watched, event);
 }
 
 void FormPanel::changeEvent(QEvent* event) {

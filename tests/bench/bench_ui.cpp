@@ -25,6 +25,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <map>
@@ -109,13 +111,22 @@ long long steadyMicroseconds() {
         .count();
 }
 
-Startup startup(const QString& program, const QStringList& args, const QString& config) {
+// The programs all run on one CPU: the two virtual CPUs of the development
+// machine can differ by half in speed for minutes at a time, and a program
+// that happened to start on the slower one made the ratio swing.
+Startup startup(const QString& program, const QStringList& args, const QString& config, int cpu) {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
     env.insert(QStringLiteral("XDG_CONFIG_HOME"), config);  // never the user's settings
     env.insert(QStringLiteral("CRASHSPEED_STARTUP_TRACE"), QStringLiteral("1"));
     QProcess process;
     process.setProcessEnvironment(env);
+    process.setChildProcessModifier([cpu] {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        CPU_SET(cpu, &set);
+        sched_setaffinity(0, sizeof set, &set);
+    });
     QElapsedTimer timer;
     timer.start();
     const long long started = steadyMicroseconds();
@@ -159,12 +170,13 @@ void startupFigures(int runs) {
         {"crashspeed --lang en", QStringLiteral(CRASHSPEED_GUI), quit + QStringList{QStringLiteral("en")}, {}, {}, {}},
         {"crashspeed --lang zh_CN", QStringLiteral(CRASHSPEED_GUI), quit + QStringList{QStringLiteral("zh_CN")}, {}, {}, {}},
     };
+    const int cpu = std::max(0, sched_getcpu());
     for (Program& p : programs) {
-        startup(p.path, p.args, config.path());  // once unmeasured: the settings file and the page cache
+        startup(p.path, p.args, config.path(), cpu);  // once unmeasured: the settings file and the page cache
     }
     for (int k = 0; k < runs; ++k) {
         for (Program& p : programs) {  // interleaved: a slow moment of the machine hits all three
-            const Startup s = startup(p.path, p.args, config.path());
+            const Startup s = startup(p.path, p.args, config.path(), cpu);
             if (s.wall < 0) {
                 return;
             }
@@ -179,7 +191,7 @@ void startupFigures(int runs) {
     // The wall time to exit adds the exit, which is not start-up.
     const auto figures = [&](const char* title, std::vector<double> Program::*sample, bool target) {
         const double bare = stats(programs[0].*sample).median;
-        std::printf("%s (ms, median of %d, offscreen):\n", title, runs);
+        std::printf("%s (ms, median of %d, offscreen, all on CPU %d):\n", title, runs, cpu);
         for (const Program& p : programs) {
             const double median = stats(p.*sample).median;
             std::printf("  %-40s %7.1f", p.label, median);
