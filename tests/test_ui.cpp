@@ -34,6 +34,7 @@
 #include <QMenuBar>
 #include <QScatterSeries>
 #include <QSplitter>
+#include <QStyle>
 #include <QToolBar>
 #include <QToolButton>
 #include <QtTest>
@@ -688,6 +689,18 @@ void TestUi::toolbarIconsAreDrawnInThePaletteAtEverySize() {
         }
     }
     QCOMPARE(actions, 9);  // new, open, save, undo, redo, previous, next, reset, copy results
+    // The style's extension buttons (a menu bar or toolbar too narrow for
+    // its items) and warning icon are the application's drawings too.
+    for (const QStyle::StandardPixmap which : {QStyle::SP_ToolBarHorizontalExtensionButton, QStyle::SP_ToolBarVerticalExtensionButton,
+                                               QStyle::SP_MessageBoxWarning}) {
+        const QPixmap pixmap = QApplication::style()->standardIcon(which).pixmap(QSize(96, 96));
+        QCOMPARE(pixmap.size(), QSize(96, 96));
+        const auto [colours, inked] = inkOf(pixmap);
+        QVERIFY(inked > 48);
+        if (which != QStyle::SP_MessageBoxWarning) {
+            QCOMPARE(colours, QSet<QRgb>{normal});
+        }
+    }
 }
 
 void TestUi::settingsStayInTheFixture() {

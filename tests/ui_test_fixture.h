@@ -1,10 +1,11 @@
 // Shared fixture of the GUI tests (offscreen): throwaway settings in a
-// temporary directory, the application identity, the English language, and a
+// temporary directory, the application identity and style, the English language, and a
 // watchdog that closes any modal dialog a test did not expect and fails it;
 // a throwaway folder for the recovery (autosave) files; and helpers that
 // answer an expected message box.
 #pragma once
 
+#include "action_icons.h"
 #include "app_setup.h"
 #include "case_document.h"
 #include "language.h"
@@ -35,6 +36,7 @@ public:
         QSettings::setPath(QSettings::IniFormat, QSettings::SystemScope, settingsDir_.path());
         QCoreApplication::setOrganizationName(QStringLiteral("CrashSpeedTest"));
         QCoreApplication::setApplicationName(QStringLiteral("CrashSpeedTest"));
+        ui::installApplicationStyle();  // the application's own, as crashspeed runs
         ui::CaseDocument::setRecoveryDirectory(recoveryPath());
         watchdog_.setInterval(50);
         QObject::connect(&watchdog_, &QTimer::timeout, this, [this] { check(); });

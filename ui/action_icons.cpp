@@ -1,5 +1,6 @@
 #include "action_icons.h"
 
+#include <QApplication>
 #include <QGuiApplication>
 #include <QIconEngine>
 #include <QPainter>
@@ -7,6 +8,7 @@
 #include <QPalette>
 #include <QPixmap>
 #include <QPixmapCache>
+#include <QProxyStyle>
 
 #include <QtMath>
 
@@ -125,6 +127,14 @@ void draw(QPainter& painter, ActionIcon which, const QColor& ink) {
         painter.scale(1, -1);
         straightArrow(painter);
         break;
+    case ActionIcon::moreRight:
+        painter.drawPolyline(QPolygonF{{6, 6}, {12, 12}, {6, 18}});
+        painter.drawPolyline(QPolygonF{{12, 6}, {18, 12}, {12, 18}});
+        break;
+    case ActionIcon::moreDown:
+        painter.drawPolyline(QPolygonF{{6, 6}, {12, 12}, {18, 6}});
+        painter.drawPolyline(QPolygonF{{6, 12}, {12, 18}, {18, 12}});
+        break;
     case ActionIcon::warning: {
         const QPolygonF triangle{{12, 2}, {22.5, 21}, {1.5, 21}};
         painter.setPen(QPen(QColor(0x8d, 0x5a, 0x00), 1.2, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
@@ -203,8 +213,28 @@ private:
     ActionIcon which_;
 };
 
+class ApplicationStyle : public QProxyStyle {
+public:
+    QIcon standardIcon(StandardPixmap which, const QStyleOption* option, const QWidget* widget) const override {
+        switch (which) {
+        case SP_ToolBarHorizontalExtensionButton:
+            return actionIcon(ActionIcon::moreRight);
+        case SP_ToolBarVerticalExtensionButton:
+            return actionIcon(ActionIcon::moreDown);
+        case SP_MessageBoxWarning:
+            return actionIcon(ActionIcon::warning);
+        default:
+            return QProxyStyle::standardIcon(which, option, widget);
+        }
+    }
+};
+
 } // namespace
 
 QIcon actionIcon(ActionIcon which) { return QIcon(new VectorIconEngine(which)); }
+
+void installApplicationStyle() {
+    QApplication::setStyle(new ApplicationStyle);  // the application owns it
+}
 
 } // namespace crashspeed::ui

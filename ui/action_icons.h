@@ -23,8 +23,16 @@ enum class ActionIcon {
     next,         // an arrow down
     previous,     // an arrow up
     warning,      // an amber triangle with "!" (its own colours)
+    moreRight,    // a double chevron to the right (a toolbar's or menu bar's hidden rest)
+    moreDown,     // a double chevron down
 };
 
 QIcon actionIcon(ActionIcon which);
+
+// The application's style: the platform's (Fusion offscreen and on most
+// desktops), with the icons above for the style's standard pixmaps that the
+// main window shows (the extension buttons of the menu bar and toolbars),
+// whose PNG files the style would decode at start-up.
+void installApplicationStyle();
 
 } // namespace crashspeed::ui

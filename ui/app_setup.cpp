@@ -1,5 +1,6 @@
 #include "app_setup.h"
 
+#include "action_icons.h"
 #include "git_version.h"
 #include "language.h"
 
@@ -17,6 +18,7 @@ void setupApplication(QApplication& app) {
     QCoreApplication::setApplicationVersion(QStringLiteral(CRASHSPEED_VERSION " (" CRASHSPEED_GIT_COMMIT ")"));
     QGuiApplication::setApplicationDisplayName(QStringLiteral("CrashSpeed"));
     QGuiApplication::setDesktopFileName(QStringLiteral("crashspeed"));
+    installApplicationStyle();
     (void)app;
 }
 
