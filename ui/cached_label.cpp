@@ -10,7 +10,7 @@ namespace {
 
 constexpr qsizetype kMaxRemembered = 64;
 
-bool digitsAreTabular(const QFont& font) {
+bool measureDigitsAreTabular(const QFont& font) {
     for (const bool bold : {false, true}) {
         QFont f = font;
         f.setBold(bold);
@@ -23,6 +23,18 @@ bool digitsAreTabular(const QFont& font) {
         }
     }
     return true;
+}
+
+// Once per font (every label of a panel asks).
+bool digitsAreTabular(const QFont& font) {
+    static QHash<QString, bool> known;
+    const QString key = font.key();
+    if (const auto it = known.constFind(key); it != known.constEnd()) {
+        return *it;
+    }
+    const bool tabular = measureDigitsAreTabular(font);
+    known.insert(key, tabular);
+    return tabular;
 }
 
 } // namespace

@@ -20,10 +20,19 @@ public:
     using CachedLabel::CachedLabel;
 
     QSize sizeHint() const override {
-        const QMargins m = contentsMargins();
-        const int width = fontMetrics().size(Qt::TextSingleLine, text()).width() + m.left() + m.right();
-        return {width, heightForWidth(width)};
+        if (text() != measured_ || font() != measuredFont_) {
+            measured_ = text();
+            measuredFont_ = font();
+            const QMargins m = contentsMargins();
+            width_ = fontMetrics().size(Qt::TextSingleLine, measured_).width() + m.left() + m.right();
+        }
+        return {width_, heightForWidth(width_)};
     }
+
+private:
+    mutable QString measured_;
+    mutable QFont measuredFont_;
+    mutable int width_ = 0;
 };
 
 } // namespace
