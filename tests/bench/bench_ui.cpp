@@ -5,8 +5,10 @@
 //    results and charts (painted), for every panel; the heaviest panel's
 //    median and 99th percentile. Targets: median <= 2 ms, p99 <= 8 ms.
 // 2. Start-up: crashspeed --quit-when-shown against a bare Qt Widgets window
-//    with one chart, in the same run; the ratio of the medians (target <= 1.3),
-//    and the median of each start-up stage (CRASHSPEED_STARTUP_TRACE).
+//    with one chart, in the same run, all on one CPU: the time from starting
+//    the process to its first complete frame (the shown window), the ratio of
+//    the medians (target <= 1.3); the same to the process's exit; and the
+//    median of each start-up stage (CRASHSPEED_STARTUP_TRACE).
 //    `bench_ui --startup` prints these only.
 #include "app_setup.h"
 #include "charts/chart_tabs.h"
