@@ -101,6 +101,13 @@ void CachedLabel::setSelectableOnHover() {
     setTextInteractionFlags(underMouse() ? Qt::TextSelectableByMouse : Qt::NoTextInteraction);
 }
 
+void CachedLabel::setOneLineFirst() {
+    oneLineFirst_ = true;
+    setWordWrap(true);
+    sizes_.clear();
+    updateGeometry();
+}
+
 void CachedLabel::enterEvent(QEnterEvent* event) {
     if (selectableOnHover_) {
         setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -136,7 +143,11 @@ QSize CachedLabel::remembered(int kindOrWidth) const {
         return *it;
     }
     QSize s;
-    if (kindOrWidth == Kind::size) {
+    if (kindOrWidth == Kind::size && oneLineFirst_) {
+        const QMargins m = contentsMargins();
+        const int width = fontMetrics().size(Qt::TextSingleLine, text()).width() + m.left() + m.right();
+        s = QSize(width, QLabel::heightForWidth(width));
+    } else if (kindOrWidth == Kind::size) {
         s = QLabel::sizeHint();
     } else if (kindOrWidth == Kind::minimum) {
         s = QLabel::minimumSizeHint();

@@ -32,6 +32,12 @@ public:
     // every keystroke.
     void setSelectableOnHover();
 
+    // A word-wrapped label that asks for the width of its text on one line
+    // (a word-wrapped QLabel asks for a narrow, several-line shape): it
+    // stays on one line while there is room and wraps when there is not.
+    // For headings.
+    void setOneLineFirst();
+
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
     int heightForWidth(int width) const override;
@@ -54,6 +60,7 @@ private:
     mutable QHash<QString, QSize> sizes_;
     bool growOnly_ = false;
     bool selectableOnHover_ = false;
+    bool oneLineFirst_ = false;
     int floor_ = 0;
     mutable int tabular_ = -1;  // -1: not checked for this font yet
 };

@@ -9,41 +9,14 @@
 #include <cmath>
 
 namespace crashspeed::ui {
-namespace {
-
-// A word-wrapped label that asks for the width of its text on one line (a
-// QLabel with word wrap asks for a narrow, several-line shape): the title
-// and its reference stay on one line while the panel is wide enough, and
-// wrap when it is not.
-class OneLineFirst : public CachedLabel {
-public:
-    using CachedLabel::CachedLabel;
-
-    QSize sizeHint() const override {
-        if (text() != measured_ || font() != measuredFont_) {
-            measured_ = text();
-            measuredFont_ = font();
-            const QMargins m = contentsMargins();
-            width_ = fontMetrics().size(Qt::TextSingleLine, measured_).width() + m.left() + m.right();
-        }
-        return {width_, heightForWidth(width_)};
-    }
-
-private:
-    mutable QString measured_;
-    mutable QFont measuredFont_;
-    mutable int width_ = 0;
-};
-
-} // namespace
 
 PanelTitle::PanelTitle(qreal scale, QWidget* parent)
-    : QWidget(parent), scale_(scale), title_(new OneLineFirst(this)), reference_(new OneLineFirst(this)) {
+    : QWidget(parent), scale_(scale), title_(new CachedLabel(this)), reference_(new CachedLabel(this)) {
     title_->setObjectName(QStringLiteral("title"));
     reference_->setObjectName(QStringLiteral("title-reference"));
     for (CachedLabel* label : {title_, reference_}) {
         label->setTextFormat(Qt::PlainText);
-        label->setWordWrap(true);
+        label->setOneLineFirst();  // title and reference on one line while there is room
         label->setSelectableOnHover();
     }
     setTextColor(reference_, QColor(0x55, 0x55, 0x55));
