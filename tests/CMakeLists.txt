@@ -36,6 +36,7 @@ if(CRASHSPEED_BUILD_GUI)
 endif()
 crashspeed_add_test(test_casefile SOURCES test_casefile.cpp LIBS crashspeed_casefile)
 crashspeed_add_test(test_report SOURCES test_report.cpp LIBS crashspeed_report)
+crashspeed_add_test(test_safe_write SOURCES test_safe_write.cpp LIBS crashspeed_casefile)
 
 # Benchmarks print figures; they are built but not registered with ctest.
 add_executable(bench_core bench/bench_core.cpp)

@@ -597,13 +597,13 @@ void TestCaseFile::saveIsAtomic() {
         const SaveResult s = saveCase(c, path, fixedWriter());
         QVERIFY(QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner));
         QVERIFY(!s.ok);
-        QVERIFY2(s.error.contains(QStringLiteral("cannot save")) && s.error.contains(path), qPrintable(s.error));
+        QVERIFY2(s.error.contains(QStringLiteral("cannot write")) && s.error.contains(path), qPrintable(s.error));
         QCOMPARE(contents(), before);
     }
     // A folder that cannot exist (under a regular file) fails for every user.
     SaveResult s = saveCase(c, path + QStringLiteral("/sub/case.json"), fixedWriter());
     QVERIFY(!s.ok);
-    QVERIFY2(s.error.contains(QStringLiteral("cannot save")), qPrintable(s.error));
+    QVERIFY2(s.error.contains(QStringLiteral("cannot write")), qPrintable(s.error));
     QCOMPARE(contents(), before);
     // The target is a folder: refused, the folder untouched.
     QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("adir")));

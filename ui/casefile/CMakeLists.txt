@@ -6,6 +6,8 @@ add_library(crashspeed_casefile STATIC
   case_eval.cpp case_eval.h
   case_text.cpp case_text.h
   case_export.cpp case_export.h
+  safe_file.cpp safe_file.h
+  attachment_rule.cpp attachment_rule.h
 )
 add_dependencies(crashspeed_casefile crashspeed_git_version)
 target_link_libraries(crashspeed_casefile PUBLIC crashspeed_core Qt6::Core PRIVATE crashspeed_warnings)

@@ -1,10 +1,11 @@
 #include "case_io.h"
 
+#include "safe_file.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 
 namespace crashspeed::casefile {
 namespace {
@@ -63,20 +64,8 @@ SaveResult writeFile(const Case& c, const QString& path, const WriterInfo& write
                            .arg(limits::kMaxFileBytes / (1024 * 1024));
         return result;
     }
-    QSaveFile file(path);
-    // No direct-write fallback: a file is replaced only by a complete new one.
-    file.setDirectWriteFallback(false);
-    if (!file.open(QIODevice::WriteOnly)) {
-        result.error = Text::tr("cannot save %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
-        return result;
-    }
-    if (file.write(bytes) != bytes.size()) {
-        result.error = Text::tr("cannot save %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
-        file.cancelWriting();
-        return result;
-    }
-    if (!file.commit()) {
-        result.error = Text::tr("cannot save %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
+    result.error = writeFileSafely(path, bytes);
+    if (!result.error.isEmpty()) {
         return result;
     }
     result.ok = true;

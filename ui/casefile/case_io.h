@@ -1,5 +1,5 @@
 // Opening and saving case files and recovery (autosave) files. Saving is
-// atomic (QSaveFile): a failed save leaves the previous file intact.
+// atomic and checked (SafeFile): a failed save leaves the previous file intact.
 #pragma once
 
 #include "case_json.h"

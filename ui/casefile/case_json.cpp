@@ -2,6 +2,8 @@
 // validating reader JSON -> model (docs/case-format.md).
 #include "case_json.h"
 
+#include "attachment_rule.h"
+
 #include "case_eval.h"
 #include "case_text.h"
 
@@ -986,39 +988,18 @@ CaseError validateCase(const Case& c) {
         for (std::size_t i = 0; i < c.attachments.size(); ++i) {
             const Attachment& a = c.attachments[i];
             const Loc loc = atts.item(static_cast<int>(i), Text::tr("attachment %1 (%2)").arg(i + 1).arg(shortQuote(a.name)));
-            const Loc nameLoc = loc.field(QStringLiteral("name"));
-            checkText(a.name, nameLoc, 255);
-            if (a.name.trimmed().isEmpty() || a.name.contains(QLatin1Char('/')) || a.name.contains(QLatin1Char('\\')) ||
-                std::any_of(a.name.begin(), a.name.end(), [](QChar ch) { return ch.unicode() < 0x20; })) {
-                nameLoc.fail(Text::tr("expected a file name without / or \\ or control characters"));
+            // One rule with the dialog that adds attachments (attachment_rule.h).
+            if (const QString why = attachmentNameProblem(a.name); !why.isEmpty()) {
+                loc.field(QStringLiteral("name")).fail(why);
             }
             checkText(a.description, loc.field(QStringLiteral("description")), limits::kMaxLongText);
-            const Loc dataLoc = loc.field(QStringLiteral("data"));
-            if (a.data.isEmpty()) {
-                dataLoc.fail(Text::tr("the attachment is empty"));
-            }
-            if (a.data.size() > limits::kMaxAttachmentBytes) {
-                dataLoc.fail(Text::tr("the attachment is larger than %1 MiB").arg(limits::kMaxAttachmentBytes / (1024 * 1024)));
-            }
-            if (a.mimeType == QLatin1String("image/png")) {
-                if (!a.data.startsWith("\x89PNG\r\n\x1a\n")) {
-                    dataLoc.fail(Text::tr("the data is not a PNG image"));
-                }
-            } else if (a.mimeType == QLatin1String("image/jpeg")) {
-                if (!a.data.startsWith("\xFF\xD8\xFF")) {
-                    dataLoc.fail(Text::tr("the data is not a JPEG image"));
-                }
-            } else if (a.mimeType == QLatin1String("text/plain")) {
-                QStringDecoder decoder(QStringDecoder::Utf8);
-                const QString decodedText = decoder(a.data);
-                if (decoder.hasError()) {
-                    dataLoc.fail(Text::tr("the text is not valid UTF-8"));
-                }
-            } else {
-                loc.field(QStringLiteral("mime")).fail(Text::tr("expected \"image/png\", \"image/jpeg\" or \"text/plain\", found %1").arg(shortQuote(a.mimeType)));
-            }
-            if (a.role == Attachment::Role::SceneDiagram && !a.mimeType.startsWith(QLatin1String("image/"))) {
-                loc.field(QStringLiteral("mime")).fail(Text::tr("a scene diagram must be a PNG or JPEG image"));
+            if (const QString why = attachmentDataProblem(a.data, a.mimeType, a.role); !why.isEmpty()) {
+                // The "mime" field is at fault for an unknown type or a scene
+                // diagram that is no image; the data for the rest.
+                const bool known = QStringList{QStringLiteral("image/png"), QStringLiteral("image/jpeg"), QStringLiteral("text/plain")}.contains(a.mimeType);
+                const bool typeAtFault = !a.data.isEmpty() && a.data.size() <= limits::kMaxAttachmentBytes &&
+                                         (!known || attachmentDataProblem(a.data, a.mimeType, Attachment::Role::Other).isEmpty());
+                loc.field(typeAtFault ? QStringLiteral("mime") : QStringLiteral("data")).fail(why);
             }
         }
     } catch (const Failure& f) {

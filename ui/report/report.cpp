@@ -6,6 +6,7 @@
 
 #include "case_eval.h"
 #include "case_json.h"
+#include "safe_file.h"
 
 #include "errata.h"
 #include "registry.h"
@@ -20,7 +21,6 @@
 #include <QPageLayout>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QScreen>
 #include <QTextBlock>
 #include <QTextCursor>
@@ -625,26 +625,25 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
 
 ReportResult writeReportPdf(const casefile::Case& c, const QString& pdfPath, const ReportOptions& options) {
     ReportResult result;
-    QSaveFile file(pdfPath);
-    file.setDirectWriteFallback(false);
-    if (!file.open(QIODevice::WriteOnly)) {
-        result.error = QStringLiteral("cannot write %1: %2").arg(QDir::toNativeSeparators(pdfPath), file.errorString());
+    casefile::SafeFile file(pdfPath);
+    if (!file.open()) {
+        result.error = file.errorString();
         return result;
     }
     {
-        QPdfWriter writer(&file);
+        QPdfWriter writer(file.device());
         writer.setResolution(300);
         writer.setCreator(QStringLiteral("CrashSpeed %1 (%2)").arg(casefile::softwareVersion(), casefile::softwareCommit()));
         writer.setTitle(label("title", options.language) + QStringLiteral(" ") + c.metadata.caseNumber);
         result = paintReport(c, writer, options);
     }
     if (!result.ok) {
-        file.cancelWriting();
+        file.cancel();
         return result;
     }
     if (!file.commit()) {
         result.ok = false;
-        result.error = QStringLiteral("cannot write %1: %2").arg(QDir::toNativeSeparators(pdfPath), file.errorString());
+        result.error = file.errorString();
     }
     return result;
 }
