@@ -36,7 +36,8 @@ if(CRASHSPEED_BUILD_GUI)
 endif()
 crashspeed_add_test(test_casefile SOURCES test_casefile.cpp LIBS crashspeed_casefile)
 crashspeed_add_test(test_report SOURCES test_report.cpp LIBS crashspeed_report)
-crashspeed_add_test(test_safe_write SOURCES test_safe_write.cpp LIBS crashspeed_casefile)
+crashspeed_add_test(test_safe_write SOURCES test_safe_write.cpp small_disk.h LIBS crashspeed_casefile)
+crashspeed_add_test(test_attachment_rule SOURCES test_attachment_rule.cpp LIBS crashspeed_casefile)
 
 # Benchmarks print figures; they are built but not registered with ctest.
 add_executable(bench_core bench/bench_core.cpp)
@@ -72,6 +73,9 @@ if(CRASHSPEED_BUILD_GUI)
   # The case in the GUI: files, the case view, undo and redo, recovery, exports.
   crashspeed_add_test(test_ui_case SOURCES test_ui_case.cpp ui_test_fixture.h LIBS crashspeed_ui)
   set_target_properties(test_ui_case PROPERTIES AUTOUIC OFF)
+  # Files that must not lose data (#18): a full disk, two writers, attachments.
+  crashspeed_add_test(test_ui_files SOURCES test_ui_files.cpp ui_test_fixture.h small_disk.h LIBS crashspeed_ui)
+  set_target_properties(test_ui_files PROPERTIES AUTOUIC OFF)
 endif()
 
 if(CRASHSPEED_BUILD_GUI)

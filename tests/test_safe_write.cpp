@@ -5,6 +5,7 @@
 #include "case_io.h"
 #include "case_json.h"
 #include "safe_file.h"
+#include "small_disk.h"
 
 #include <QCryptographicHash>
 #include <QDir>
@@ -15,7 +16,6 @@
 
 #include <csignal>
 
-#include <sys/mount.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -32,41 +32,6 @@ QByteArray contents(const QString& path) {
 }
 
 QByteArray sha(const QString& path) { return QCryptographicHash::hash(contents(path), QCryptographicHash::Sha256).toHex(); }
-
-// Fills the file system of `folder` to the last byte, then frees `leave`
-// bytes of it again.
-void fill(const QString& folder, qint64 leave) {
-    QFile filler(QDir(folder).filePath(QStringLiteral("filler")));
-    QVERIFY(filler.open(QIODevice::WriteOnly | QIODevice::Unbuffered));
-    const QByteArray block(4096, 'x');
-    while (filler.write(block) == block.size()) {
-    }
-    filler.close();
-    QVERIFY(filler.resize(std::max<qint64>(0, filler.size() - leave)));
-}
-
-// A tmpfs of `kib` KiB mounted on a fresh folder for the test's life.
-class SmallDisk {
-public:
-    explicit SmallDisk(int kib) {
-        if (::geteuid() != 0) {
-            return;
-        }
-        const QByteArray options = "size=" + QByteArray::number(kib) + "k";
-        mounted_ = ::mount("tmpfs", QFile::encodeName(dir_.path()).constData(), "tmpfs", 0, options.constData()) == 0;
-    }
-    ~SmallDisk() {
-        if (mounted_) {
-            ::umount2(QFile::encodeName(dir_.path()).constData(), MNT_DETACH);
-        }
-    }
-    bool mounted() const { return mounted_; }
-    QString path() const { return dir_.path(); }
-
-private:
-    QTemporaryDir dir_;
-    bool mounted_ = false;
-};
 
 // A file-size limit for the process while it lives: a write past it fails
 // with EFBIG ("File too large") as a write past a full disk fails with
@@ -123,14 +88,14 @@ void TestSafeWrite::fullDiskKeepsTheCase_data() {
 // disk is the one that was there, byte for byte.
 void TestSafeWrite::fullDiskKeepsTheCase() {
     QFETCH(qint64, free);
-    SmallDisk disk(64);
+    crashspeed::testing::SmallDisk disk(64);
     if (!disk.mounted()) {
         QSKIP("mounting a tmpfs needs root; fileSizeLimitKeepsTheFile covers the same path");
     }
     const QString path = QDir(disk.path()).filePath(QStringLiteral("gbt-frontal.json"));
     QVERIFY(QFile::copy(kExample, path));
     const QByteArray before = sha(path);
-    fill(disk.path(), free);
+    crashspeed::testing::fill(disk.path(), free);
 
     Case c = exampleCase();
     c.metadata.summary += QStringLiteral(" (edited)");

@@ -15,6 +15,7 @@ set(CRASHSPEED_UI_SOURCES
   basis_dialog.cpp basis_dialog.h
   case_bridge.cpp case_bridge.h
   case_document.cpp case_document.h
+  case_file_guard.cpp case_file_guard.h
   case_info_dialog.cpp case_info_dialog.h
   case_view.cpp case_view.h
   core_text.cpp core_text.h

@@ -167,7 +167,10 @@ CaseDocument::~CaseDocument() {
 }
 
 QString CaseDocument::displayName() const {
-    return path_.isEmpty() ? tr("Untitled") : QFileInfo(path_).fileName();
+    if (path_.isEmpty()) {
+        return tr("Untitled");
+    }
+    return readOnly_ ? tr("%1 (read-only)").arg(QFileInfo(path_).fileName()) : QFileInfo(path_).fileName();
 }
 
 int CaseDocument::indexOfCalculation(quint64 id) const {
@@ -196,6 +199,9 @@ void CaseDocument::replaceCase(casefile::Case c, const QString& path, bool modif
         }
     }
     path_ = path;
+    readOnly_ = false;
+    guard_.release();
+    guard_.forget();
     removeOwnRecovery();
     emit fileChanged(path_);
     emit caseReplaced();
@@ -207,14 +213,23 @@ void CaseDocument::replaceCase(casefile::Case c, const QString& path, bool modif
 
 void CaseDocument::newCase() { replaceCase({}, QString(), false); }
 
-void CaseDocument::setCase(casefile::Case c, const QString& path) {
-    replaceCase(std::move(c), path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath(), false);
+void CaseDocument::setCase(casefile::Case c, const QString& path, bool readOnly) {
+    const QString absolute = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
+    replaceCase(std::move(c), absolute, false);
+    if (!absolute.isEmpty()) {
+        readOnly_ = readOnly;
+        if (!readOnly) {
+            guard_.lock(absolute);  // held by another: opened anyway, without it
+        }
+        guard_.remember(absolute);
+        emit fileChanged(path_);
+    }
 }
 
 casefile::ReadResult CaseDocument::open(const QString& path) {
     casefile::ReadResult r = casefile::loadCase(path);
     if (r.ok()) {
-        replaceCase(*r.value, QFileInfo(path).absoluteFilePath(), false);
+        setCase(*r.value, path, otherHolder(path).has_value());
     }
     return r;
 }
@@ -223,22 +238,36 @@ casefile::SaveResult CaseDocument::saveAs(const QString& path) {
     if (path.isEmpty()) {
         return {false, tr("no file name given")};
     }
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    const bool renamed = absolute != path_;
+    if (!renamed && readOnly_) {
+        return {false, tr("%1 was opened read-only, because another CrashSpeed has it open; save the case under another name")
+                           .arg(QDir::toNativeSeparators(absolute))};
+    }
+    if (const auto holder = guard_.otherHolder(absolute); renamed && holder) {
+        return {false, tr("%1 is open in another CrashSpeed (process %2 on %3); save the case under another name")
+                           .arg(QDir::toNativeSeparators(absolute)).arg(holder->pid).arg(holder->host)};
+    }
     casefile::SaveResult r = casefile::saveCase(case_, path);
     if (!r.ok) {
-        // The previous file is intact; the changes stay unsaved here and in
-        // the recovery file.
+        // The previous file is intact; the changes stay unsaved here and,
+        // when it can be written, in the recovery file.
         autosaveNow();
         return r;
     }
-    const QString absolute = QFileInfo(path).absoluteFilePath();
-    const bool renamed = absolute != path_;
+    if (renamed || !guard_.holdsLockOf(absolute)) {
+        guard_.lock(absolute);
+    }
+    guard_.remember(absolute);
+    const bool wasReadOnly = readOnly_;
+    readOnly_ = false;
     path_ = absolute;
     saved_ = case_;
     forceModified_ = false;
     stack_->setClean();
     changed();
     removeOwnRecovery();
-    if (renamed) {
+    if (renamed || wasReadOnly) {
         emit fileChanged(path_);
     }
     return r;
@@ -569,6 +598,7 @@ QStringList CaseDocument::invalidInputs() const {
 
 void CaseDocument::changed() {
     discarded_ = false;  // a new edit after "don't save" is kept again
+    recoveryCurrent_ = false;
     const bool modified = forceModified_ || !sameCase(case_, saved_);
     if (modified && !autosave_->isActive()) {
         autosave_->start();  // not restarted by every keystroke: at most one interval late
@@ -666,6 +696,7 @@ bool CaseDocument::autosaveNow() {
         return false;
     }
     const casefile::SaveResult r = casefile::saveRecovery(case_, recoveryPath_, casefile::RecoveryInfo{path_});
+    recoveryCurrent_ = r.ok;
     if (!r.ok) {
         emit autosaveFailed(r.error);
         autosave_->start();  // try again later
@@ -678,6 +709,7 @@ void CaseDocument::removeOwnRecovery() {
         QFile::remove(recoveryPath_);
         recoveryPath_.clear();
     }
+    recoveryCurrent_ = false;
     recoveryLock_.reset();  // unlocks and removes the lock file
 }
 

@@ -12,6 +12,7 @@
 // that undo and redo always find the panels and the case as they were.
 #pragma once
 
+#include "case_file_guard.h"
 #include "case_io.h"
 #include "case_model.h"
 #include "form_model.h"
@@ -52,16 +53,29 @@ public:
 
     const casefile::Case& caseData() const { return case_; }
     QString filePath() const { return path_; }
-    QString displayName() const;  // the file's name, or "Untitled"
+    QString displayName() const;  // the file's name, or "Untitled"; "(read-only)" after it when so
     bool isModified() const { return modified_; }
+    // Opened read-only (another CrashSpeed has the file open): saving to its
+    // own file is refused; Save As takes another file.
+    bool isReadOnly() const { return readOnly_; }
     QUndoStack* undoStack() const { return stack_; }
 
     // ---- Files (the window asks about unsaved changes first)
     void newCase();
     // On success the case replaces the current one (the undo history is cleared).
     casefile::ReadResult open(const QString& path);
-    // A case read already (loadCase) replaces the current one, as saved at path.
-    void setCase(casefile::Case c, const QString& path);
+    // A case read already (loadCase) replaces the current one, as saved at
+    // path. The document takes the file's lock unless `readOnly`; when
+    // another holds it (the user chose "open anyway"), it goes on without.
+    void setCase(casefile::Case c, const QString& path, bool readOnly = false);
+    // Who else has `path` open (its lock), if anyone.
+    std::optional<CaseFileGuard::Holder> otherHolder(const QString& path) const { return guard_.otherHolder(path); }
+    // The case's file on the disk is no longer the one opened or last saved
+    // here (another program or CrashSpeed wrote it).
+    bool fileChangedOnDisk() const { return guard_.changedOnDisk(); }
+    // The recovery file holds the case as it is now (the last autosave
+    // succeeded and nothing changed since).
+    bool recoveryIsCurrent() const { return recoveryCurrent_ && !recoveryPath_.isEmpty(); }
     casefile::SaveResult save() { return saveAs(path_); }
     // Atomic: on failure the file at path is intact and nothing changes here.
     casefile::SaveResult saveAs(const QString& path);
@@ -156,6 +170,9 @@ private:
     bool modified_ = false;
     bool forceModified_ = false;  // restored from recovery: unsaved until saved
     bool discarded_ = false;      // the user chose not to save: no recovery file
+    bool readOnly_ = false;
+    bool recoveryCurrent_ = false;
+    CaseFileGuard guard_;
     QUndoStack* stack_;
     std::map<QString, std::unique_ptr<Panel>> panels_;
     QTimer* autosave_;

@@ -1,5 +1,7 @@
 #include "case_info_dialog.h"
 
+#include "attachment_rule.h"
+
 #include <QCheckBox>
 #include <QDateEdit>
 #include <QDialogButtonBox>
@@ -39,18 +41,6 @@ QLineEdit* shortText(QWidget* parent, const QString& name) {
     edit->setObjectName(name);
     edit->setMaxLength(casefile::limits::kMaxShortText);
     return edit;
-}
-
-QString mimeOf(const QByteArray& data) {
-    if (data.startsWith("\x89PNG\r\n\x1a\n")) {
-        return QStringLiteral("image/png");
-    }
-    if (data.startsWith("\xff\xd8\xff")) {
-        return QStringLiteral("image/jpeg");
-    }
-    QStringDecoder utf8(QStringDecoder::Utf8);
-    (void)utf8.decode(data);
-    return utf8.hasError() ? QString() : QStringLiteral("text/plain");
 }
 
 } // namespace
@@ -286,17 +276,25 @@ bool CaseInfoDialog::addAttachment(const QString& path, casefile::Attachment::Ro
         return fail(tr("Cannot read %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
     }
     const QByteArray bytes = file.read(casefile::limits::kMaxAttachmentBytes + 1);
-    const QString mime = mimeOf(bytes);
-    if (mime.isEmpty() || (role == casefile::Attachment::Role::SceneDiagram && !mime.startsWith(QLatin1String("image/")))) {
+    if (file.error() != QFileDevice::NoError) {
+        return fail(tr("Cannot read %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+    }
+    const QString mime = casefile::attachmentMimeOf(bytes);
+    if (!bytes.isEmpty() && (mime.isEmpty() || (role == casefile::Attachment::Role::SceneDiagram && !mime.startsWith(QLatin1String("image/"))))) {
         return fail(role == casefile::Attachment::Role::SceneDiagram
                         ? tr("The scene diagram must be a PNG or JPEG image.")
                         : tr("An attachment must be a PNG or JPEG image or a UTF-8 text file."));
     }
     casefile::Attachment a;
     a.role = role;
-    a.name = QFileInfo(path).fileName().left(255);
+    a.name = casefile::attachmentNameFor(QFileInfo(path).fileName());
     a.mimeType = mime;
     a.data = bytes;
+    // The case's own rule (what a saved case may hold), so that the case in
+    // memory can always be saved.
+    if (const QString why = casefile::attachmentDataProblem(a.data, a.mimeType, a.role); !why.isEmpty()) {
+        return fail(tr("%1 cannot be attached: %2.").arg(QFileInfo(path).fileName(), why));
+    }
     if (role == casefile::Attachment::Role::SceneDiagram) {
         a.description = tr("Road traffic accident scene diagram");
         // The scene diagram comes first, as the report prints it.

@@ -17,6 +17,7 @@
 #include "language.h"
 #include "navigator.h"
 #include "registry.h"
+#include "safe_file.h"
 #include "report.h"
 #include "zoom.h"
 
@@ -36,7 +37,6 @@
 #include <QPrintDialog>
 #include <QPrinter>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
@@ -700,10 +700,18 @@ bool MainWindow::openCase(const QString& path) {
                               tr("The case file cannot be opened.\n\n%1").arg(r.error.text()));
         return false;
     }
+    bool readOnly = false;
+    if (const auto holder = document_->otherHolder(path)) {
+        const std::optional<bool> choice = askOpenLocked(path, *holder);
+        if (!choice) {
+            return false;
+        }
+        readOnly = *choice;
+    }
     if (!maybeSave()) {
         return false;
     }
-    document_->setCase(std::move(*r.value), path);
+    document_->setCase(std::move(*r.value), path, readOnly);
     addRecentFile(document_->filePath());
     QSettings().setValue(QLatin1String(settings_key::lastFolder), QFileInfo(path).absolutePath());
     if (document_->calculationCount() > 0) {
@@ -719,10 +727,62 @@ bool MainWindow::openCase(const QString& path) {
 }
 
 bool MainWindow::saveCase() {
-    if (document_->filePath().isEmpty()) {
+    if (document_->filePath().isEmpty() || document_->isReadOnly()) {
         return saveAsDialog();
     }
     return saveCaseAs(document_->filePath());
+}
+
+namespace {
+// Shows `box` with one button per choice (text, role), the first the default
+// and the last the one Escape takes; the index of the one clicked.
+int choose(QMessageBox& box, const QList<std::pair<QString, QMessageBox::ButtonRole>>& choices) {
+    QList<QPushButton*> buttons;
+    for (const auto& [text, role] : choices) {
+        buttons << box.addButton(text, role);
+    }
+    box.setDefaultButton(buttons.front());
+    box.setEscapeButton(buttons.back());
+    box.exec();
+    const auto clicked = std::find(buttons.begin(), buttons.end(), box.clickedButton());
+    return clicked == buttons.end() ? static_cast<int>(buttons.size()) - 1 : static_cast<int>(clicked - buttons.begin());
+}
+} // namespace
+
+std::optional<bool> MainWindow::askOpenLocked(const QString& path, const CaseFileGuard::Holder& holder) {
+    QMessageBox box(QMessageBox::Warning, tr("Open Case"),
+                    tr("“%1” is open in another CrashSpeed.").arg(QFileInfo(path).fileName()), QMessageBox::NoButton, this);
+    box.setObjectName(QStringLiteral("case-locked"));
+    box.setInformativeText(tr("It is held by %1 (process %2 on %3). If you both save it, one of you loses the other's changes.\n\n"
+                              "Open it read-only to look at it, or open it anyway if that CrashSpeed is no longer in use.")
+                               .arg(holder.application.isEmpty() ? tr("CrashSpeed") : holder.application)
+                               .arg(holder.pid)
+                               .arg(holder.host.isEmpty() ? tr("this computer") : holder.host));
+    switch (choose(box, {{tr("Open &Read-Only"), QMessageBox::AcceptRole},
+                         {tr("Open &Anyway"), QMessageBox::DestructiveRole},
+                         {tr("Cancel"), QMessageBox::RejectRole}})) {
+    case 0:
+        return true;
+    case 1:
+        return false;
+    default:
+        return std::nullopt;
+    }
+}
+
+MainWindow::ChangedOnDisk MainWindow::askChangedOnDisk() {
+    QMessageBox box(QMessageBox::Warning, tr("Save Case"),
+                    tr("“%1” was changed on the disk since you opened or last saved it.").arg(document_->displayName()),
+                    QMessageBox::NoButton, this);
+    box.setObjectName(QStringLiteral("changed-on-disk"));
+    box.setInformativeText(tr("Another program, or CrashSpeed on another computer or in another window, wrote it. "
+                              "Saving now replaces their changes with yours.\n\n"
+                              "Save yours under another name, reload the file (your unsaved changes are then lost), or overwrite it."));
+    // In the order of the enum.
+    return static_cast<ChangedOnDisk>(choose(box, {{tr("Save &As…"), QMessageBox::AcceptRole},
+                                                   {tr("&Reload"), QMessageBox::DestructiveRole},
+                                                   {tr("&Overwrite"), QMessageBox::DestructiveRole},
+                                                   {tr("Cancel"), QMessageBox::RejectRole}}));
 }
 
 QString MainWindow::suggestedName(const QString& suffix) const {
@@ -759,12 +819,38 @@ bool MainWindow::saveAsDialog() {
 }
 
 bool MainWindow::saveCaseAs(const QString& path) {
+    const bool ownFile = !document_->filePath().isEmpty() && QFileInfo(path).absoluteFilePath() == document_->filePath();
+    if (ownFile && document_->fileChangedOnDisk()) {
+        switch (askChangedOnDisk()) {
+        case ChangedOnDisk::SaveAs:
+            return saveAsDialog();
+        case ChangedOnDisk::Reload: {
+            casefile::ReadResult reread = casefile::loadCase(path);
+            if (!reread.ok()) {
+                QMessageBox::critical(this, tr("Open Case"), tr("The case file cannot be opened.\n\n%1").arg(reread.error.text()));
+                return false;
+            }
+            document_->discard();
+            document_->setCase(std::move(*reread.value), path, document_->isReadOnly());
+            statusBar()->showMessage(tr("Reloaded %1").arg(QDir::toNativeSeparators(path)), 4000);
+            return false;
+        }
+        case ChangedOnDisk::Overwrite:
+            break;
+        case ChangedOnDisk::Cancel:
+            return false;
+        }
+    }
     const casefile::SaveResult r = document_->saveAs(path);
     if (!r.ok) {
         QMessageBox box(QMessageBox::Critical, tr("Save Case"), tr("The case could not be saved."), QMessageBox::Ok, this);
         box.setObjectName(QStringLiteral("save-failed"));
-        box.setInformativeText(tr("%1\n\nAny file already there is unchanged. Your changes are still here, and in the recovery file until they are saved; save them somewhere else with File ▸ Save As.")
-                                   .arg(r.error));
+        // Say where the changes are only as far as it is true.
+        const QString kept = document_->recoveryIsCurrent()
+                                 ? tr("Any file already there is unchanged. Your changes are still here, and in the recovery file %1 until they are saved; save them somewhere else with File ▸ Save As.")
+                                       .arg(QDir::toNativeSeparators(document_->recoveryFile()))
+                                 : tr("Any file already there is unchanged. Your changes are still here, but NOT in a recovery file (it cannot be written either): save them somewhere else with File ▸ Save As now.");
+        box.setInformativeText(r.error + QStringLiteral("\n\n") + kept);
         box.exec();
         return false;
     }
@@ -988,10 +1074,9 @@ void MainWindow::exportCsvDialog() {
 bool MainWindow::exportCsv(const QString& path) {
     // With a byte-order mark: Excel and WPS then read the Chinese texts right.
     const QByteArray bytes = casefile::exportCsv(document_->caseData(), caseLanguage(language_), true);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
+    if (const QString error = casefile::writeFileSafely(path, bytes); !error.isEmpty()) {
         QMessageBox::critical(this, tr("Export CSV"),
-                              tr("%1 could not be written: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+                              tr("The CSV file could not be written; any file already there is unchanged.\n\n%1").arg(error));
         return false;
     }
     statusBar()->showMessage(tr("CSV written to %1").arg(QDir::toNativeSeparators(path)), 6000);

@@ -5,9 +5,12 @@
 // their questions (unsaved changes, recovery after a crash).
 #pragma once
 
+#include "case_file_guard.h"
+
 #include <QMainWindow>
 
 #include <map>
+#include <optional>
 
 class QAction;
 class QActionGroup;
@@ -79,6 +82,12 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
+    enum class ChangedOnDisk { SaveAs, Reload, Overwrite, Cancel };
+    // Another CrashSpeed holds the file's lock: true to open read-only, false
+    // to open anyway, nothing to cancel.
+    std::optional<bool> askOpenLocked(const QString& path, const CaseFileGuard::Holder& holder);
+    // The case's file was changed on the disk since it was opened or saved.
+    ChangedOnDisk askChangedOnDisk();
     void createActions();
     void createMenus();
     void retranslate();

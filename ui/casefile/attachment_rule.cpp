@@ -13,8 +13,10 @@ struct Text {
 constexpr int kMaxNameChars = 255;
 
 bool isValidUtf8(const QByteArray& data) {
-    QStringDecoder utf8(QStringDecoder::Utf8);
-    (void)utf8.decode(data);
+    // decode() is lazy: only its conversion to QString decodes (the old
+    // dialog's "(void)decode(data)" took any bytes for UTF-8 text).
+    QStringDecoder utf8(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
+    [[maybe_unused]] const QString text = utf8(data);
     return !utf8.hasError();
 }
 } // namespace

@@ -1,0 +1,282 @@
+// GUI tests (offscreen) of what issue #18 found losing data: a save onto a
+// full disk, two writers on one file, and an attachment the dialog took but
+// the case could not save. Through the shared UiTestFixture.
+#include "ui_test_fixture.h"
+
+#include "case_document.h"
+#include "case_info_dialog.h"
+#include "case_io.h"
+#include "form_panel.h"
+#include "input_row.h"
+#include "main_window.h"
+#include "safe_file.h"
+#include "small_disk.h"
+
+#include <QCryptographicHash>
+#include <QFileDialog>
+#include <QLineEdit>
+#include <QtTest>
+
+#include <memory>
+
+using namespace crashspeed;
+using namespace crashspeed::ui;
+
+namespace {
+
+const QString kExample = QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json");
+const QString kFrontal = QStringLiteral("gbt-frontal");
+
+QByteArray sha(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex() : QByteArray();
+}
+
+double savedInput(const QString& path, const char* id) {
+    const casefile::ReadResult r = casefile::loadCase(path);
+    return r.ok() ? r.value->calculations[0].input(QString::fromLatin1(id))->value : -1;
+}
+
+void typeInto(QLineEdit* edit, const QString& text) {
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClick(edit, Qt::Key_Backspace);
+    QTest::keyClicks(edit, text);
+    QTest::keyClick(edit, Qt::Key_Tab);
+}
+
+// Another program (or CrashSpeed elsewhere) saves the case with m2 changed.
+void saveElsewhere(const QString& path, double m2) {
+    casefile::Case c = *casefile::loadCase(path).value;
+    c.calculations[0].input(QStringLiteral("m2"))->value = m2;
+    QVERIFY(casefile::saveCase(c, path).ok);
+}
+
+} // namespace
+
+class TestUiFiles : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+
+    void fullDiskKeepsCaseRecoveryAndMark();
+    void recoveryThatCannotBeWrittenIsNotClaimed();
+    void secondWindowIsWarnedAndOpensReadOnly();
+    void fileChangedOnDiskIsNotOverwrittenSilently();
+    void attachmentsTheDialogTakesCanBeSaved();
+
+private:
+    void openAndEdit(const QString& path, const QString& m1);
+    std::unique_ptr<test::UiTestFixture> fixture_;
+    std::unique_ptr<MainWindow> window_;
+    QTemporaryDir dir_;
+};
+
+void TestUiFiles::initTestCase() {
+    fixture_ = std::make_unique<test::UiTestFixture>();
+    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
+}
+
+void TestUiFiles::init() {
+    fixture_->clearRecovery();
+    CaseDocument::setRecoveryDirectory(fixture_->recoveryPath());
+    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+}
+
+void TestUiFiles::cleanup() {
+    if (window_) {
+        window_->document()->discard();
+        window_.reset();
+    }
+    CaseDocument::setRecoveryDirectory(fixture_->recoveryPath());
+    const QStringList unexpected = fixture_->takeUnexpected();
+    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+}
+
+void TestUiFiles::openAndEdit(const QString& path, const QString& m1) {
+    QVERIFY(window_->openCase(path));
+    FormPanel* panel = window_->formPanel(kFrontal);
+    QVERIFY(panel != nullptr);
+    typeInto(panel->row("m1")->valueEdit(), m1);
+    QVERIFY(window_->isWindowModified());
+}
+
+// §1 as reported: the case on a 64 KiB tmpfs, the rest filled, m1 edited,
+// Ctrl+S. The save fails and says why; the file is the one that was there;
+// the unsaved mark and the recovery file (elsewhere) stay.
+void TestUiFiles::fullDiskKeepsCaseRecoveryAndMark() {
+    testing::SmallDisk disk(64);
+    if (!disk.mounted()) {
+        QSKIP("mounting a tmpfs needs root; test_safe_write covers the save itself under a file-size limit");
+    }
+    const QString path = QDir(disk.path()).filePath(QStringLiteral("gbt-frontal.json"));
+    QVERIFY(QFile::copy(kExample, path));
+    const QByteArray before = sha(path);
+    openAndEdit(path, QStringLiteral("1600"));
+    testing::fill(disk.path(), 0);
+
+    fixture_->answerMessageBox(QMessageBox::Ok);
+    QTest::keySequence(window_.get(), QKeySequence::Save);
+    QTRY_VERIFY(fixture_->dialogHandled());
+    QCOMPARE(fixture_->messageObjectName(), QStringLiteral("save-failed"));
+    QVERIFY2(fixture_->messageText().contains(QStringLiteral("No space left on device")), qPrintable(fixture_->messageText()));
+    QCOMPARE(sha(path), before);
+    QVERIFY(window_->isWindowModified());
+    QVERIFY(window_->document()->recoveryIsCurrent());
+    const QString recovery = window_->document()->recoveryFile();
+    QVERIFY2(fixture_->messageText().contains(QDir::toNativeSeparators(recovery)), qPrintable(fixture_->messageText()));
+    const casefile::ReadResult kept = casefile::loadRecovery(recovery);
+    QVERIFY(kept.ok());
+    QCOMPARE(kept.value->calculations[0].input(QStringLiteral("m1"))->value, 1600.0);
+
+    // Room again: the same Ctrl+S saves, and the recovery file goes.
+    QVERIFY(QFile::remove(QDir(disk.path()).filePath(QStringLiteral("filler"))));
+    QVERIFY(window_->saveCase());
+    QCOMPARE(savedInput(path, "m1"), 1600.0);
+    QVERIFY(!window_->isWindowModified());
+    QVERIFY(!QFile::exists(recovery));
+}
+
+// Where the recovery file cannot be written either, the message says so
+// instead of promising one.
+void TestUiFiles::recoveryThatCannotBeWrittenIsNotClaimed() {
+    const QString path = dir_.filePath(QStringLiteral("no-recovery.json"));
+    QVERIFY(QFile::copy(kExample, path));
+    QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    // A recovery folder that cannot be: its parent is a file.
+    const QString blocker = dir_.filePath(QStringLiteral("blocker"));
+    QVERIFY(casefile::writeFileSafely(blocker, "x").isEmpty());
+    CaseDocument::setRecoveryDirectory(blocker + QStringLiteral("/recovery"));
+    openAndEdit(path, QStringLiteral("1700"));
+    QVERIFY(!window_->document()->recoveryIsCurrent());
+    // The save fails too: the case's folder is now a file's name.
+    fixture_->answerMessageBox(QMessageBox::Ok);
+    QVERIFY(!window_->saveCaseAs(blocker + QStringLiteral("/case.json")));
+    QVERIFY(fixture_->dialogHandled());
+    QVERIFY2(fixture_->messageText().contains(QStringLiteral("NOT in a recovery file")), qPrintable(fixture_->messageText()));
+    QVERIFY(!fixture_->messageText().contains(QStringLiteral("and in the recovery file")));
+    QVERIFY(window_->isWindowModified());
+}
+
+// §2: a second CrashSpeed (here a second document in this process) opening
+// a case that is open is told who has it, and opens it read-only.
+void TestUiFiles::secondWindowIsWarnedAndOpensReadOnly() {
+    const QString path = dir_.filePath(QStringLiteral("shared.json"));
+    QVERIFY(QFile::copy(kExample, path));
+    QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    CaseDocument first;
+    QVERIFY(first.open(path).ok());
+    QVERIFY(QFile::exists(CaseFileGuard::lockPath(path)));
+    const QByteArray before = sha(path);
+
+    fixture_->answerMessageBox(QStringLiteral("Open Read-Only"));
+    QVERIFY(window_->openCase(path));
+    QVERIFY(fixture_->dialogHandled());
+    QCOMPARE(fixture_->messageObjectName(), QStringLiteral("case-locked"));
+    QVERIFY2(fixture_->messageText().contains(QString::number(QCoreApplication::applicationPid())), qPrintable(fixture_->messageText()));
+    QVERIFY(window_->document()->isReadOnly());
+    QVERIFY2(window_->windowTitle().contains(QStringLiteral("(read-only)")), qPrintable(window_->windowTitle()));
+    // Saving a read-only case asks for another name; cancelled, nothing is written.
+    typeInto(window_->formPanel(kFrontal)->row("m1")->valueEdit(), QStringLiteral("1600"));
+    fixture_->expectDialog([](QDialog* dialog) {
+        QVERIFY(qobject_cast<QFileDialog*>(dialog) != nullptr);
+        dialog->reject();
+    });
+    QVERIFY(!window_->saveCase());
+    QVERIFY(fixture_->dialogHandled());
+    QCOMPARE(sha(path), before);
+    QVERIFY(!window_->document()->save().ok);  // and the document refuses it too
+    QCOMPARE(sha(path), before);
+    // Save As to another file: saved there, no longer read-only.
+    const QString copy = dir_.filePath(QStringLiteral("shared-copy.json"));
+    QVERIFY(window_->saveCaseAs(copy));
+    QVERIFY(!window_->document()->isReadOnly());
+    QCOMPARE(savedInput(copy, "m1"), 1600.0);
+    QCOMPARE(sha(path), before);
+
+    // Cancel opens nothing.
+    fixture_->answerMessageBox(QStringLiteral("Cancel"));
+    QVERIFY(!window_->openCase(path));
+    QCOMPARE(window_->document()->filePath(), QFileInfo(copy).absoluteFilePath());
+    // Once the first one closes the case, no question.
+    first.newCase();
+    QVERIFY(!QFile::exists(CaseFileGuard::lockPath(path)));
+    QVERIFY(window_->openCase(path));
+    QVERIFY(!window_->document()->isReadOnly());
+}
+
+// §2: A and B have the case open (B "anyway"); A saves; B's save is not a
+// silent overwrite: B is asked, and Cancel, Overwrite and Reload do what they say.
+void TestUiFiles::fileChangedOnDiskIsNotOverwrittenSilently() {
+    const QString path = dir_.filePath(QStringLiteral("two-writers.json"));
+    QVERIFY(QFile::copy(kExample, path));
+    QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    {
+        CaseDocument first;
+        QVERIFY(first.open(path).ok());
+        fixture_->answerMessageBox(QStringLiteral("Open Anyway"));
+        openAndEdit(path, QStringLiteral("1600"));
+        QVERIFY(!window_->document()->isReadOnly());
+    }
+    saveElsewhere(path, 1400);  // A changed m2 and saved
+
+    fixture_->answerMessageBox(QStringLiteral("Cancel"));
+    QVERIFY(!window_->saveCase());
+    QVERIFY(fixture_->dialogHandled());
+    QCOMPARE(fixture_->messageObjectName(), QStringLiteral("changed-on-disk"));
+    QCOMPARE(savedInput(path, "m2"), 1400.0);
+    QCOMPARE(savedInput(path, "m1"), 1520.0);
+    QVERIFY(window_->isWindowModified());
+
+    fixture_->answerMessageBox(QStringLiteral("Overwrite"));
+    QVERIFY(window_->saveCase());
+    QCOMPARE(savedInput(path, "m1"), 1600.0);
+    QCOMPARE(savedInput(path, "m2"), 1310.0);  // B's case, as B chose
+    // Saved: the file is B's again, and the next save asks nothing.
+    typeInto(window_->formPanel(kFrontal)->row("m1")->valueEdit(), QStringLiteral("1650"));
+    QVERIFY(window_->saveCase());
+    QCOMPARE(savedInput(path, "m1"), 1650.0);
+
+    // Changed once more elsewhere; Reload takes the file as it is now.
+    saveElsewhere(path, 1450);
+    typeInto(window_->formPanel(kFrontal)->row("m1")->valueEdit(), QStringLiteral("1700"));
+    fixture_->answerMessageBox(QStringLiteral("Reload"));
+    QVERIFY(!window_->saveCase());
+    QVERIFY(!window_->isWindowModified());
+    QCOMPARE(window_->document()->caseData().calculations[0].input(QStringLiteral("m2"))->value, 1450.0);
+    QCOMPARE(savedInput(path, "m1"), 1650.0);
+}
+
+// §3: an empty text is refused by the dialog with the case's own words; a
+// name with "\" or bidirectional controls is made one the case takes; what
+// the dialog takes, the case saves, and the recovery file holds it.
+void TestUiFiles::attachmentsTheDialogTakesCanBeSaved() {
+    const QString empty = dir_.filePath(QStringLiteral("empty.txt"));
+    QVERIFY(casefile::writeFileSafely(empty, QByteArray()).isEmpty());
+    const QString backslash = dir_.filePath(QStringLiteral("a\\b\u202Etxt.txt"));
+    QVERIFY(casefile::writeFileSafely(backslash, "note\n").isEmpty());
+
+    CaseInfoDialog dialog(casefile::Metadata{}, {}, window_.get());
+    QString error;
+    QVERIFY(!dialog.addAttachment(empty, casefile::Attachment::Role::Supplementary, &error));
+    QVERIFY2(error.contains(QStringLiteral("empty")), qPrintable(error));
+    QVERIFY(dialog.addAttachment(backslash, casefile::Attachment::Role::Supplementary, &error));
+    QCOMPARE(dialog.attachments().size(), std::size_t(1));
+    QCOMPARE(dialog.attachments()[0].name, QStringLiteral("a_b_txt.txt"));
+
+    window_->document()->setCaseInfo(dialog.metadata(), dialog.attachments());
+    QVERIFY(window_->document()->autosaveNow());
+    QVERIFY(window_->document()->recoveryIsCurrent());
+    const casefile::ReadResult recovered = casefile::loadRecovery(window_->document()->recoveryFile());
+    QVERIFY2(recovered.ok(), qPrintable(recovered.error.text()));
+    QCOMPARE(recovered.value->attachments[0].name, QStringLiteral("a_b_txt.txt"));
+    QVERIFY(window_->saveCaseAs(dir_.filePath(QStringLiteral("with-attachment.json"))));
+}
+
+QTEST_MAIN(TestUiFiles)
+#include "test_ui_files.moc"
