@@ -16,6 +16,7 @@ set(CRASHSPEED_UI_SOURCES
   case_bridge.cpp case_bridge.h
   case_document.cpp case_document.h
   case_file_guard.cpp case_file_guard.h
+  case_file_controller.cpp case_file_controller.h
   case_info_dialog.cpp case_info_dialog.h
   case_view.cpp case_view.h
   core_text.cpp core_text.h

@@ -7,7 +7,7 @@
 #include "annex_panel.h"
 #include "app_setup.h"
 #include "case_document.h"
-#include "case_export.h"
+#include "case_file_controller.h"
 #include "case_info_dialog.h"
 #include "case_view.h"
 #include "charts/chart_tabs.h"
@@ -18,7 +18,6 @@
 #include "navigator.h"
 #include "registry.h"
 #include "safe_file.h"
-#include "report.h"
 #include "zoom.h"
 
 #include <QAction>
@@ -34,9 +33,6 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
-#include <QPrintDialog>
-#include <QPrinter>
-#include <QPushButton>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
@@ -51,18 +47,10 @@
 #include <optional>
 
 namespace crashspeed::ui {
-namespace {
-
-constexpr int kMaxRecentFiles = 8;
-
-casefile::Language caseLanguage(const Language& language) {
-    return language.current() == QLatin1String("zh_CN") ? casefile::Language::Chinese : casefile::Language::English;
-}
-
-} // namespace
 
 MainWindow::MainWindow(Language& language, Zoom& zoom, QWidget* parent)
     : QMainWindow(parent), language_(language), zoom_(zoom), document_(new CaseDocument(this)),
+      files_(new CaseFileController(*document_, language, this)),
       navigator_(new Navigator(this)), caseView_(new CaseView(*document_, this)),
       leftColumn_(new QSplitter(Qt::Vertical, this)), stack_(new QStackedWidget(this)),
       splitter_(new QSplitter(Qt::Horizontal, this)), zoomLabel_(new QLabel(this)), stateLabel_(new QLabel(this)) {
@@ -123,6 +111,16 @@ MainWindow::MainWindow(Language& language, Zoom& zoom, QWidget* parent)
             }
         }
     });
+    connect(files_, &CaseFileController::statusMessage, this, [this](const QString& text, int ms) {
+        statusBar()->showMessage(text, ms);
+    });
+    connect(files_, &CaseFileController::calculationToOpen, this, [this](int index, bool select) {
+        openCalculation(index);
+        if (select) {
+            caseView_->selectCalculation(index);
+        }
+    });
+    connect(files_, &CaseFileController::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(document_, &CaseDocument::autosaveFailed, this, [this](const QString& error) {
         statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 10000);
     });
@@ -188,21 +186,18 @@ void MainWindow::createActions() {
         actions_[name] = a;
         return a;
     };
-    connect(make(QStringLiteral("new"), QKeySequence::New, ActionIcon::newCase), &QAction::triggered, this,
-            [this] { newCase(); });
-    connect(make(QStringLiteral("open"), QKeySequence::Open, ActionIcon::open), &QAction::triggered, this,
-            &MainWindow::openDialog);
-    connect(make(QStringLiteral("save"), QKeySequence::Save, ActionIcon::save), &QAction::triggered, this,
-            [this] { saveCase(); });
-    connect(make(QStringLiteral("save-as"), QKeySequence::SaveAs), &QAction::triggered, this, [this] { saveAsDialog(); });
-    connect(make(QStringLiteral("export-pdf"), QKeySequence(Qt::CTRL | Qt::Key_E)), &QAction::triggered, this,
-            &MainWindow::exportPdfDialog);
-    connect(make(QStringLiteral("export-csv")), &QAction::triggered, this, &MainWindow::exportCsvDialog);
-    connect(make(QStringLiteral("print"), QKeySequence::Print), &QAction::triggered, this, &MainWindow::printCase);
-    connect(make(QStringLiteral("clear-recent")), &QAction::triggered, this, [this] {
-        QSettings().remove(QLatin1String(settings_key::recentFiles));
-        updateRecentMenu();
-    });
+    connect(make(QStringLiteral("new"), QKeySequence::New, ActionIcon::newCase), &QAction::triggered, files_,
+            [this] { files_->newCase(); });
+    connect(make(QStringLiteral("open"), QKeySequence::Open, ActionIcon::open), &QAction::triggered, files_,
+            &CaseFileController::openDialog);
+    connect(make(QStringLiteral("save"), QKeySequence::Save, ActionIcon::save), &QAction::triggered, files_,
+            [this] { files_->saveCase(); });
+    connect(make(QStringLiteral("save-as"), QKeySequence::SaveAs), &QAction::triggered, files_, [this] { files_->saveAsDialog(); });
+    connect(make(QStringLiteral("export-pdf"), QKeySequence(Qt::CTRL | Qt::Key_E)), &QAction::triggered, files_,
+            &CaseFileController::exportPdfDialog);
+    connect(make(QStringLiteral("export-csv")), &QAction::triggered, files_, &CaseFileController::exportCsvDialog);
+    connect(make(QStringLiteral("print"), QKeySequence::Print), &QAction::triggered, files_, &CaseFileController::printCase);
+    connect(make(QStringLiteral("clear-recent")), &QAction::triggered, files_, &CaseFileController::clearRecentFiles);
     connect(make(QStringLiteral("add-to-case"), QKeySequence(Qt::CTRL | Qt::Key_D), ActionIcon::addToCase),
             &QAction::triggered, this, [this] { addCurrentToCase(); });
     connect(make(QStringLiteral("open-calculation")), &QAction::triggered, this,
@@ -213,7 +208,7 @@ void MainWindow::createActions() {
             [this] { removeCalculation(caseView_->currentCalculation()); });
     connect(make(QStringLiteral("case-info"), QKeySequence(Qt::CTRL | Qt::Key_I), ActionIcon::caseInfo),
             &QAction::triggered, this, [this] { editCaseInfo(); });
-    connect(make(QStringLiteral("copy-case-results")), &QAction::triggered, this, &MainWindow::copyCaseResults);
+    connect(make(QStringLiteral("copy-case-results")), &QAction::triggered, files_, &CaseFileController::copyCaseResults);
     QAction* showCase = make(QStringLiteral("show-case"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K));
     showCase->setCheckable(true);
     showCase->setChecked(true);
@@ -597,8 +592,12 @@ void MainWindow::savePanelImage() {
     if (file.isEmpty()) {
         return;
     }
-    if (!p->grab().save(file, "PNG")) {
-        QMessageBox::warning(this, tr("Save Panel Image"), tr("The image could not be written to %1.").arg(file));
+    casefile::SafeFile out(file);
+    const bool written = out.open() && p->grab().save(out.device(), "PNG") && out.commit();
+    if (!written) {
+        QMessageBox::warning(this, tr("Save Panel Image"),
+                             tr("The image could not be written; any file already there is unchanged.\n\n%1")
+                                 .arg(out.errorString().isEmpty() ? QDir::toNativeSeparators(file) : out.errorString()));
         return;
     }
     statusBar()->showMessage(tr("Saved %1").arg(file), 4000);
@@ -635,10 +634,14 @@ void MainWindow::saveSettings() const {
     settings.setValue(QLatin1String(settings_key::splitter), splitter_->saveState());
     settings.setValue(QLatin1String(settings_key::lastEntry), currentEntry());
     settings.setValue(QLatin1String(settings_key::zoom), zoom_.factor());
+    settings.sync();
+    if (settings.status() != QSettings::NoError) {
+        qWarning("CrashSpeed: the settings could not be written to %s", qPrintable(QDir::toNativeSeparators(settings.fileName())));
+    }
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (!maybeSave()) {
+    if (!files_->maybeSave()) {
         event->ignore();
         return;
     }
@@ -646,255 +649,19 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     QMainWindow::closeEvent(event);
 }
 
-// ---- The case's file --------------------------------------------------------------------------------
-
-bool MainWindow::maybeSave() {
-    if (!document_->isModified()) {
-        return true;
-    }
-    document_->autosaveNow();  // whatever the answer, nothing is lost while it is asked
-    QMessageBox box(QMessageBox::Warning, tr("Unsaved Changes"),
-                    tr("The case “%1” has changes that are not saved.").arg(document_->displayName()),
-                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
-    box.setObjectName(QStringLiteral("unsaved-changes"));
-    box.setInformativeText(tr("Save them before you go on?"));
-    box.setDefaultButton(QMessageBox::Save);
-    box.button(QMessageBox::Save)->setText(tr("&Save"));
-    box.button(QMessageBox::Discard)->setText(tr("&Don't Save"));
-    box.button(QMessageBox::Cancel)->setText(tr("Cancel"));
-    switch (box.exec()) {
-    case QMessageBox::Save:
-        return saveCase();
-    case QMessageBox::Discard:
-        document_->discard();
-        return true;
-    default:
-        return false;
-    }
-}
-
-bool MainWindow::newCase() {
-    if (!maybeSave()) {
-        return false;
-    }
-    document_->newCase();
-    statusBar()->showMessage(tr("New case."), 4000);
-    return true;
-}
-
-void MainWindow::openDialog() {
-    QSettings settings;
-    const QString folder = settings.value(QLatin1String(settings_key::lastFolder)).toString();
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open Case"), folder,
-                                                      tr("CrashSpeed cases (*.json);;All files (*)"));
-    if (!path.isEmpty()) {
-        openCase(path);
-    }
-}
-
-bool MainWindow::openCase(const QString& path) {
-    // Read first: a file that does not open costs the current case nothing.
-    casefile::ReadResult r = casefile::loadCase(path);
-    if (!r.ok()) {
-        QMessageBox::critical(this, tr("Open Case"),
-                              tr("The case file cannot be opened.\n\n%1").arg(r.error.text()));
-        return false;
-    }
-    bool readOnly = false;
-    if (const auto holder = document_->otherHolder(path)) {
-        const std::optional<bool> choice = askOpenLocked(path, *holder);
-        if (!choice) {
-            return false;
-        }
-        readOnly = *choice;
-    }
-    if (!maybeSave()) {
-        return false;
-    }
-    document_->setCase(std::move(*r.value), path, readOnly);
-    addRecentFile(document_->filePath());
-    QSettings().setValue(QLatin1String(settings_key::lastFolder), QFileInfo(path).absolutePath());
-    if (document_->calculationCount() > 0) {
-        openCalculation(0);
-        caseView_->selectCalculation(0);
-    }
-    statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(document_->filePath())), 4000);
-    if (!r.warnings.isEmpty()) {
-        QMessageBox::warning(this, tr("Open Case"),
-                             tr("The case is open. Please note:\n\n%1").arg(r.warnings.join(QLatin1Char('\n'))));
-    }
-    return true;
-}
-
-bool MainWindow::saveCase() {
-    if (document_->filePath().isEmpty() || document_->isReadOnly()) {
-        return saveAsDialog();
-    }
-    return saveCaseAs(document_->filePath());
-}
-
-namespace {
-// Shows `box` with one button per choice (text, role), the first the default
-// and the last the one Escape takes; the index of the one clicked.
-int choose(QMessageBox& box, const QList<std::pair<QString, QMessageBox::ButtonRole>>& choices) {
-    QList<QPushButton*> buttons;
-    for (const auto& [text, role] : choices) {
-        buttons << box.addButton(text, role);
-    }
-    box.setDefaultButton(buttons.front());
-    box.setEscapeButton(buttons.back());
-    box.exec();
-    const auto clicked = std::find(buttons.begin(), buttons.end(), box.clickedButton());
-    return clicked == buttons.end() ? static_cast<int>(buttons.size()) - 1 : static_cast<int>(clicked - buttons.begin());
-}
-} // namespace
-
-std::optional<bool> MainWindow::askOpenLocked(const QString& path, const CaseFileGuard::Holder& holder) {
-    QMessageBox box(QMessageBox::Warning, tr("Open Case"),
-                    tr("“%1” is open in another CrashSpeed.").arg(QFileInfo(path).fileName()), QMessageBox::NoButton, this);
-    box.setObjectName(QStringLiteral("case-locked"));
-    box.setInformativeText(tr("It is held by %1 (process %2 on %3). If you both save it, one of you loses the other's changes.\n\n"
-                              "Open it read-only to look at it, or open it anyway if that CrashSpeed is no longer in use.")
-                               .arg(holder.application.isEmpty() ? tr("CrashSpeed") : holder.application)
-                               .arg(holder.pid)
-                               .arg(holder.host.isEmpty() ? tr("this computer") : holder.host));
-    switch (choose(box, {{tr("Open &Read-Only"), QMessageBox::AcceptRole},
-                         {tr("Open &Anyway"), QMessageBox::DestructiveRole},
-                         {tr("Cancel"), QMessageBox::RejectRole}})) {
-    case 0:
-        return true;
-    case 1:
-        return false;
-    default:
-        return std::nullopt;
-    }
-}
-
-MainWindow::ChangedOnDisk MainWindow::askChangedOnDisk() {
-    QMessageBox box(QMessageBox::Warning, tr("Save Case"),
-                    tr("“%1” was changed on the disk since you opened or last saved it.").arg(document_->displayName()),
-                    QMessageBox::NoButton, this);
-    box.setObjectName(QStringLiteral("changed-on-disk"));
-    box.setInformativeText(tr("Another program, or CrashSpeed on another computer or in another window, wrote it. "
-                              "Saving now replaces their changes with yours.\n\n"
-                              "Save yours under another name, reload the file (your unsaved changes are then lost), or overwrite it."));
-    // In the order of the enum.
-    return static_cast<ChangedOnDisk>(choose(box, {{tr("Save &As…"), QMessageBox::AcceptRole},
-                                                   {tr("&Reload"), QMessageBox::DestructiveRole},
-                                                   {tr("&Overwrite"), QMessageBox::DestructiveRole},
-                                                   {tr("Cancel"), QMessageBox::RejectRole}}));
-}
-
-QString MainWindow::suggestedName(const QString& suffix) const {
-    QString base;
-    if (!document_->filePath().isEmpty()) {
-        base = QFileInfo(document_->filePath()).completeBaseName();
-    } else if (!document_->caseData().metadata.caseNumber.isEmpty()) {
-        base = document_->caseData().metadata.caseNumber;
-        static const QString forbidden = QStringLiteral("/\\:*?\"<>|");
-        for (QChar& c : base) {
-            if (forbidden.contains(c) || c.isSpace()) {
-                c = QLatin1Char('_');
-            }
-        }
-    } else {
-        base = tr("case");
-    }
-    const QString folder = document_->filePath().isEmpty()
-                               ? QSettings().value(QLatin1String(settings_key::lastFolder)).toString()
-                               : QFileInfo(document_->filePath()).absolutePath();
-    return folder.isEmpty() ? base + suffix : QDir(folder).filePath(base + suffix);
-}
-
-bool MainWindow::saveAsDialog() {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save Case As"), suggestedName(QStringLiteral(".json")),
-                                                tr("CrashSpeed cases (*.json)"));
-    if (path.isEmpty()) {
-        return false;
-    }
-    if (QFileInfo(path).suffix().isEmpty()) {
-        path += QStringLiteral(".json");
-    }
-    return saveCaseAs(path);
-}
-
-bool MainWindow::saveCaseAs(const QString& path) {
-    const bool ownFile = !document_->filePath().isEmpty() && QFileInfo(path).absoluteFilePath() == document_->filePath();
-    if (ownFile && document_->fileChangedOnDisk()) {
-        switch (askChangedOnDisk()) {
-        case ChangedOnDisk::SaveAs:
-            return saveAsDialog();
-        case ChangedOnDisk::Reload: {
-            casefile::ReadResult reread = casefile::loadCase(path);
-            if (!reread.ok()) {
-                QMessageBox::critical(this, tr("Open Case"), tr("The case file cannot be opened.\n\n%1").arg(reread.error.text()));
-                return false;
-            }
-            document_->discard();
-            document_->setCase(std::move(*reread.value), path, document_->isReadOnly());
-            statusBar()->showMessage(tr("Reloaded %1").arg(QDir::toNativeSeparators(path)), 4000);
-            return false;
-        }
-        case ChangedOnDisk::Overwrite:
-            break;
-        case ChangedOnDisk::Cancel:
-            return false;
-        }
-    }
-    const casefile::SaveResult r = document_->saveAs(path);
-    if (!r.ok) {
-        QMessageBox box(QMessageBox::Critical, tr("Save Case"), tr("The case could not be saved."), QMessageBox::Ok, this);
-        box.setObjectName(QStringLiteral("save-failed"));
-        // Say where the changes are only as far as it is true.
-        const QString kept = document_->recoveryIsCurrent()
-                                 ? tr("Any file already there is unchanged. Your changes are still here, and in the recovery file %1 until they are saved; save them somewhere else with File ▸ Save As.")
-                                       .arg(QDir::toNativeSeparators(document_->recoveryFile()))
-                                 : tr("Any file already there is unchanged. Your changes are still here, but NOT in a recovery file (it cannot be written either): save them somewhere else with File ▸ Save As now.");
-        box.setInformativeText(r.error + QStringLiteral("\n\n") + kept);
-        box.exec();
-        return false;
-    }
-    addRecentFile(document_->filePath());
-    QSettings().setValue(QLatin1String(settings_key::lastFolder), QFileInfo(document_->filePath()).absolutePath());
-    const QStringList invalid = document_->invalidInputs();
-    if (invalid.isEmpty()) {
-        statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(document_->filePath())), 4000);
-    } else {
-        statusBar()->showMessage(tr("Saved %1. Invalid fields kept their last valid value: %2")
-                                     .arg(QDir::toNativeSeparators(document_->filePath()), invalid.join(QStringLiteral("; "))),
-                                 15000);
-    }
-    return true;
-}
-
-QStringList MainWindow::recentFiles() const {
-    return QSettings().value(QLatin1String(settings_key::recentFiles)).toStringList();
-}
-
-void MainWindow::addRecentFile(const QString& path) {
-    QStringList files = recentFiles();
-    files.removeAll(path);
-    files.prepend(path);
-    while (files.size() > kMaxRecentFiles) {
-        files.removeLast();
-    }
-    QSettings().setValue(QLatin1String(settings_key::recentFiles), files);
-    updateRecentMenu();
-}
-
 void MainWindow::updateRecentMenu() {
     if (recentMenu_ == nullptr) {
         return;
     }
     recentMenu_->clear();
-    const QStringList files = recentFiles();
+    const QStringList files = files_->recentFiles();
     for (int i = 0; i < files.size(); ++i) {
         const QString& file = files[i];
         QAction* a = recentMenu_->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(file).fileName()));
         a->setObjectName(QStringLiteral("recent-%1").arg(i));
         a->setToolTip(QDir::toNativeSeparators(file));
         a->setStatusTip(QDir::toNativeSeparators(file));
-        connect(a, &QAction::triggered, this, [this, file] { openCase(file); });
+        connect(a, &QAction::triggered, files_, [this, file] { files_->openCase(file); });
     }
     if (!files.isEmpty()) {
         recentMenu_->addSeparator();
@@ -903,54 +670,18 @@ void MainWindow::updateRecentMenu() {
     action(QStringLiteral("clear-recent"))->setEnabled(!files.isEmpty());
 }
 
-bool MainWindow::offerRecovery() {
-    const QStringList files = CaseDocument::orphanedRecoveryFiles();
-    if (files.isEmpty()) {
-        return false;
-    }
-    const QString file = files.front();  // the newest; older ones are offered next time
-    const casefile::ReadResult r = casefile::loadRecovery(file);
-    QString what;
-    if (r.ok()) {
-        const QString original = r.recovery ? r.recovery->originalPath : QString();
-        what = tr("Case: %1\nFile: %2\nCalculations: %3\nAutosaved: %4")
-                   .arg(r.value->metadata.caseNumber.isEmpty() ? tr("no case number") : r.value->metadata.caseNumber,
-                        original.isEmpty() ? tr("never saved") : QDir::toNativeSeparators(original))
-                   .arg(r.value->calculations.size())
-                   .arg(r.writtenBy && r.writtenBy->saved.isValid()
-                            ? QLocale().toString(r.writtenBy->saved.toLocalTime(), QLocale::ShortFormat)
-                            : QLocale().toString(QFileInfo(file).lastModified(), QLocale::ShortFormat));
-    } else {
-        what = tr("The recovery file cannot be read: %1").arg(r.error.text());
-    }
-    QMessageBox box(QMessageBox::Question, tr("Restore Unsaved Case"),
-                    tr("CrashSpeed did not close normally last time. A case with unsaved changes was kept."),
-                    QMessageBox::NoButton, this);
-    box.setObjectName(QStringLiteral("offer-recovery"));
-    box.setInformativeText(what);
-    QPushButton* restore = r.ok() ? box.addButton(tr("&Restore"), QMessageBox::AcceptRole) : nullptr;
-    QPushButton* discard = box.addButton(tr("&Delete It"), QMessageBox::DestructiveRole);
-    QPushButton* later = box.addButton(tr("&Not Now"), QMessageBox::RejectRole);
-    restore != nullptr ? box.setDefaultButton(restore) : box.setDefaultButton(later);
-    box.setEscapeButton(later);
-    box.exec();
-    if (restore != nullptr && box.clickedButton() == restore) {
-        QString error;
-        if (!document_->restoreRecovery(file, &error)) {
-            QMessageBox::critical(this, tr("Restore Unsaved Case"), error);
-            return false;
-        }
-        if (document_->calculationCount() > 0) {
-            openCalculation(0);
-        }
-        statusBar()->showMessage(tr("The case was restored; save it to keep it."), 8000);
-        return true;
-    }
-    if (box.clickedButton() == discard) {
-        CaseDocument::removeRecoveryFile(file);
-    }
-    return false;
-}
+// ---- The case's file (CaseFileController) -----------------------------------------------------------
+
+bool MainWindow::newCase() { return files_->newCase(); }
+bool MainWindow::openCase(const QString& path) { return files_->openCase(path); }
+bool MainWindow::saveCase() { return files_->saveCase(); }
+bool MainWindow::saveCaseAs(const QString& path) { return files_->saveCaseAs(path); }
+bool MainWindow::exportPdf(const QString& path) { return files_->exportPdf(path); }
+bool MainWindow::exportCsv(const QString& path) { return files_->exportCsv(path); }
+void MainWindow::copyCaseResults() { files_->copyCaseResults(); }
+bool MainWindow::maybeSave() { return files_->maybeSave(); }
+bool MainWindow::offerRecovery() { return files_->offerRecovery(); }
+QStringList MainWindow::recentFiles() const { return files_->recentFiles(); }
 
 // ---- The case's calculations ------------------------------------------------------------------------
 
@@ -1025,89 +756,5 @@ bool MainWindow::editCaseInfo() {
 }
 
 // ---- Exports ------------------------------------------------------------------------------------
-
-bool MainWindow::caseHasCalculations(const QString& title) {
-    if (document_->calculationCount() > 0) {
-        return true;
-    }
-    QMessageBox::information(this, title,
-                             tr("The case has no calculations yet. Add the current panel's values with Case ▸ Add to Case."));
-    return false;
-}
-
-void MainWindow::exportPdfDialog() {
-    if (!caseHasCalculations(tr("Export Report"))) {
-        return;
-    }
-    document_->autosaveNow();
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Report"), suggestedName(QStringLiteral(".pdf")),
-                                                      tr("PDF documents (*.pdf)"));
-    if (!path.isEmpty()) {
-        exportPdf(path);
-    }
-}
-
-bool MainWindow::exportPdf(const QString& path) {
-    report::ReportOptions options;
-    options.language = caseLanguage(language_);
-    const report::ReportResult r = report::writeReportPdf(document_->caseData(), path, options);
-    if (!r.ok) {
-        QMessageBox::critical(this, tr("Export Report"), tr("The report could not be written.\n\n%1").arg(r.error));
-        return false;
-    }
-    statusBar()->showMessage(tr("Report written to %1 (%n page(s)).", nullptr, r.pages).arg(QDir::toNativeSeparators(path)), 6000);
-    return true;
-}
-
-void MainWindow::exportCsvDialog() {
-    if (!caseHasCalculations(tr("Export CSV"))) {
-        return;
-    }
-    document_->autosaveNow();
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export CSV"), suggestedName(QStringLiteral(".csv")),
-                                                      tr("CSV files (*.csv)"));
-    if (!path.isEmpty()) {
-        exportCsv(path);
-    }
-}
-
-bool MainWindow::exportCsv(const QString& path) {
-    // With a byte-order mark: Excel and WPS then read the Chinese texts right.
-    const QByteArray bytes = casefile::exportCsv(document_->caseData(), caseLanguage(language_), true);
-    if (const QString error = casefile::writeFileSafely(path, bytes); !error.isEmpty()) {
-        QMessageBox::critical(this, tr("Export CSV"),
-                              tr("The CSV file could not be written; any file already there is unchanged.\n\n%1").arg(error));
-        return false;
-    }
-    statusBar()->showMessage(tr("CSV written to %1").arg(QDir::toNativeSeparators(path)), 6000);
-    return true;
-}
-
-void MainWindow::copyCaseResults() {
-    QApplication::clipboard()->setText(casefile::resultsSummary(document_->caseData(), caseLanguage(language_)));
-    statusBar()->showMessage(tr("The case's results were copied to the clipboard."), 4000);
-}
-
-void MainWindow::printCase() {
-    if (!caseHasCalculations(tr("Print Report"))) {
-        return;
-    }
-    document_->autosaveNow();
-    QPrinter printer(QPrinter::HighResolution);
-    printer.setDocName(suggestedName(QString()));
-    QPrintDialog dialog(&printer, this);
-    dialog.setWindowTitle(tr("Print Report"));
-    if (dialog.exec() != QDialog::Accepted) {
-        return;
-    }
-    report::ReportOptions options;
-    options.language = caseLanguage(language_);
-    const report::ReportResult r = report::paintReport(document_->caseData(), printer, options);
-    if (!r.ok) {
-        QMessageBox::critical(this, tr("Print Report"), tr("The report could not be printed.\n\n%1").arg(r.error));
-        return;
-    }
-    statusBar()->showMessage(tr("Report sent to the printer (%n page(s)).", nullptr, r.pages), 6000);
-}
 
 } // namespace crashspeed::ui

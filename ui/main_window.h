@@ -1,16 +1,12 @@
 // The main window: navigator and case view, one panel per entry (built on
 // first use and kept, so that each keeps its values), menus, toolbar, status
-// bar, the settings (geometry, language, zoom, last entry, recent files), and
-// the case document's file commands (new, open, save, export, print) with
-// their questions (unsaved changes, recovery after a crash).
+// bar, the settings (geometry, language, zoom, last entry, recent files). The
+// case's file commands and their questions are CaseFileController's.
 #pragma once
-
-#include "case_file_guard.h"
 
 #include <QMainWindow>
 
 #include <map>
-#include <optional>
 
 class QAction;
 class QActionGroup;
@@ -25,6 +21,7 @@ class QToolBar;
 namespace crashspeed::ui {
 
 class CaseDocument;
+class CaseFileController;
 class CaseView;
 class FormPanel;
 class Language;
@@ -53,17 +50,16 @@ public:
     CaseDocument* document() const { return document_; }
     CaseView* caseView() const { return caseView_; }
 
-    // File commands without their file dialogs (the menus ask for the name).
-    // Each asks about unsaved changes where it replaces the case; false when
-    // cancelled or failed (an error was shown).
+    // The case's file commands (the menus' entries, without their file
+    // dialogs), as CaseFileController does them.
+    CaseFileController* files() const { return files_; }
     bool newCase();
     bool openCase(const QString& path);
-    bool saveCase();  // to the case's file (asks for a name when it has none)
+    bool saveCase();
     bool saveCaseAs(const QString& path);
     bool exportPdf(const QString& path);
     bool exportCsv(const QString& path);
     void copyCaseResults();
-    // Asks to save unsaved changes: true when the case may be replaced.
     bool maybeSave();
 
     // The current panel's values as a new calculation of the case; its index or -1.
@@ -72,8 +68,6 @@ public:
     bool openCalculation(int index);
     bool editCaseInfo();  // the case information dialog; true when accepted
 
-    // At start-up: a recovery file left by a crash is offered for restoring;
-    // true when a case was restored.
     bool offerRecovery();
     QStringList recentFiles() const;
 
@@ -82,12 +76,6 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
-    enum class ChangedOnDisk { SaveAs, Reload, Overwrite, Cancel };
-    // Another CrashSpeed holds the file's lock: true to open read-only, false
-    // to open anyway, nothing to cancel.
-    std::optional<bool> askOpenLocked(const QString& path, const CaseFileGuard::Holder& holder);
-    // The case's file was changed on the disk since it was opened or saved.
-    ChangedOnDisk askChangedOnDisk();
     void createActions();
     void createMenus();
     void retranslate();
@@ -100,21 +88,14 @@ private:
     void updateBinding(const QString& formId);
     void updateCaseActions();
     void updateRecentMenu();
-    void addRecentFile(const QString& path);
-    void openDialog();
-    bool saveAsDialog();
-    void exportPdfDialog();
-    void exportCsvDialog();
-    void printCase();
     void renameCalculation(int index);
     void removeCalculation(int index);
-    bool caseHasCalculations(const QString& title);
-    QString suggestedName(const QString& suffix) const;
     void undoRedo(bool undo);
 
     Language& language_;
     Zoom& zoom_;
     CaseDocument* document_;
+    CaseFileController* files_;
     Navigator* navigator_;
     CaseView* caseView_;
     QSplitter* leftColumn_;
