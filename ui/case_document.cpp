@@ -78,22 +78,18 @@ private:
     std::function<void()> redo_, undo_;
 };
 
-// An edit of one input of a panel (and of the calculation it is bound to).
+// An edit of one input of a panel (and of the calculation it is bound to):
+// redo sets the input as edited, undo as it was, each time the same way.
 // Consecutive keystrokes in one field merge into one step.
 class InputCommand : public QUndoCommand {
 public:
     InputCommand(CaseDocument* doc, QString formId, int input, InputState before, InputState after, InputEdit kind,
-                 int session, bool applied, const QString& text)
+                 int session, const QString& text)
         : QUndoCommand(text), doc_(doc), formId_(std::move(formId)), input_(input), before_(std::move(before)),
-          after_(std::move(after)), kind_(kind), session_(session), applied_(applied) {}
+          after_(std::move(after)), kind_(kind), session_(session) {}
 
-    void redo() override {
-        // The first redo: the panel has the edit already (the user made it),
-        // only the case and the document's state follow.
-        doc_->applyInput(formId_, input_, after_, !applied_);
-        applied_ = false;
-    }
-    void undo() override { doc_->applyInput(formId_, input_, before_, true); }
+    void redo() override { doc_->applyInput(formId_, input_, after_); }
+    void undo() override { doc_->applyInput(formId_, input_, before_); }
     int id() const override { return 1; }
     bool mergeWith(const QUndoCommand* other) override {
         const auto* o = static_cast<const InputCommand*>(other);  // same id: same class
@@ -114,7 +110,6 @@ private:
     InputState before_, after_;
     InputEdit kind_;
     int session_;
-    bool applied_;
 };
 
 // An edit of a panel's uncertainty set-up (and of its calculation's).
@@ -195,7 +190,7 @@ void CaseDocument::replaceCase(casefile::Case c, const QString& path, bool modif
     for (auto& [id, panel] : panels_) {
         if (panel->calculation != 0) {
             panel->calculation = 0;
-            emit panelChanged(id, -1);
+            emit bindingChanged(id);
         }
     }
     path_ = path;
@@ -298,14 +293,14 @@ int CaseDocument::addToCase(const QString& formId) {
             ids_.insert(ids_.begin() + index, id);
             panel(formId)->calculation = id;
             emit calculationsChanged();
-            emit panelChanged(formId, -1);
+            emit bindingChanged(formId);
         },
         [this, formId, index, previous] {
             case_.calculations.erase(case_.calculations.begin() + index);
             ids_.erase(ids_.begin() + index);
             panel(formId)->calculation = previous;
             emit calculationsChanged();
-            emit panelChanged(formId, -1);
+            emit bindingChanged(formId);
         }));
     autosaveNow();  // an important edit: on disk at once
     return index;
@@ -331,7 +326,7 @@ void CaseDocument::removeCalculation(int index) {
             ids_.erase(ids_.begin() + index);
             for (const QString& formId : bound) {
                 panel(formId)->calculation = 0;
-                emit panelChanged(formId, -1);
+                emit bindingChanged(formId);
             }
             emit calculationsChanged();
         },
@@ -340,7 +335,7 @@ void CaseDocument::removeCalculation(int index) {
             ids_.insert(ids_.begin() + index, id);
             for (const QString& formId : bound) {
                 panel(formId)->calculation = id;
-                emit panelChanged(formId, -1);
+                emit bindingChanged(formId);
             }
             emit calculationsChanged();
         }));
@@ -366,7 +361,7 @@ void CaseDocument::openCalculation(int index) {
     }
     const QString formId = calc.formId;
     if (same) {
-        emit panelChanged(formId, -1);  // shown as it is
+        emit bindingChanged(formId);  // shown as it is
         return;
     }
     // Undoable: the panel's previous state (perhaps scratch values) comes back.
@@ -445,16 +440,15 @@ CaseDocument::PanelState CaseDocument::panelState(const Panel& panel) const {
 
 void CaseDocument::applyPanelState(const QString& formId, const PanelState& state) {
     Panel* p = panel(formId);
-    for (int i = 0; i < p->model.inputCount() && i < static_cast<int>(state.inputs.size()); ++i) {
-        p->model.restoreInput(i, state.inputs[static_cast<std::size_t>(i)]);
-    }
+    p->model.setInputs(state.inputs);
     p->uncertainty.setState(state.uncertainty);
     const bool rebound = p->calculation != state.calculation;
     p->calculation = state.calculation;
     syncCalculation(*p);
-    emit panelChanged(formId, -1);
     emit uncertaintyChanged(formId);
+    emit panelEdited(formId);
     if (rebound) {
+        emit bindingChanged(formId);
         emit calculationsChanged();
     }
 }
@@ -503,14 +497,12 @@ void CaseDocument::uncertaintyEdited(const QString& formId, const UncertaintyMod
     stack_->push(new UncertaintyCommand(this, formId, before, after, what, text));
 }
 
-void CaseDocument::applyInput(const QString& formId, int input, const InputState& state, bool refresh) {
+void CaseDocument::applyInput(const QString& formId, int input, const InputState& state) {
     Panel* p = panel(formId);
     if (p == nullptr || input < 0 || input >= p->model.inputCount()) {
         return;
     }
-    if (refresh) {
-        p->model.restoreInput(input, state);
-    }
+    p->model.setInput(input, state);  // the panel follows the model
     if (const int index = p->calculation == 0 ? -1 : indexOfCalculation(p->calculation); index >= 0) {
         const InputSpec& spec = p->model.spec(input);
         casefile::Calculation& calc = case_.calculations[static_cast<std::size_t>(index)];
@@ -520,18 +512,16 @@ void CaseDocument::applyInput(const QString& formId, int input, const InputState
         calc.uncertainty = keptUncertainty(p->uncertainty, p->model.values());  // its parameters may follow the input
         emit calculationEdited(index);
     }
-    if (refresh) {
-        emit panelChanged(formId, input);
-    }
+    emit panelEdited(formId);
     changed();
 }
 
-void CaseDocument::inputEdited(const QString& formId, int input, const InputState& before, InputEdit kind, int session) {
+void CaseDocument::editInput(const QString& formId, int input, const InputState& after, InputEdit kind, int session) {
     Panel* p = panel(formId);
     if (p == nullptr || input < 0 || input >= p->model.inputCount()) {
         return;
     }
-    const InputState& after = p->model.input(input);
+    const InputState& before = p->model.input(input);
     if (sameUserState(before, after)) {
         return;
     }
@@ -546,41 +536,20 @@ void CaseDocument::inputEdited(const QString& formId, int input, const InputStat
     case InputEdit::annex: text = tr("Take %1 from Annex B").arg(symbol); break;
     case InputEdit::basis: text = tr("Change the basis of %1").arg(symbol); break;
     }
-    stack_->push(new InputCommand(this, formId, input, before, after, kind, session, true, text));
+    stack_->push(new InputCommand(this, formId, input, before, after, kind, session, text));
 }
 
-void CaseDocument::editInput(const QString& formId, int input, const InputState& after, InputEdit kind) {
-    Panel* p = panel(formId);
-    if (p == nullptr || input < 0 || input >= p->model.inputCount()) {
-        return;
-    }
-    const InputState before = p->model.input(input);
-    if (sameUserState(before, after)) {
-        return;
-    }
-    p->model.restoreInput(input, after);
-    inputEdited(formId, input, before, kind, -1);
-    emit panelChanged(formId, input);
-}
-
-void CaseDocument::panelReset(const QString& formId, const std::vector<InputState>& before) {
+void CaseDocument::resetInputs(const QString& formId) {
     Panel* p = panel(formId);
     if (p == nullptr) {
         return;
     }
-    const PanelState after = panelState(*p);
-    const PanelState old{before, p->calculation, p->uncertainty.state()};
-    syncCalculation(*p);
-    bool first = true;
+    const PanelState before = panelState(*p);
+    const PanelState after{p->model.defaultInputs(), p->calculation, p->uncertainty.state()};
     stack_->push(new DocumentCommand(
         this, tr("Reset the inputs of %1").arg(formTitle(p->model.form())),
-        [this, formId, after, first]() mutable {
-            if (!first) {
-                applyPanelState(formId, after);
-            }
-            first = false;
-        },
-        [this, formId, old] { applyPanelState(formId, old); }));
+        [this, formId, after] { applyPanelState(formId, after); },
+        [this, formId, before] { applyPanelState(formId, before); }));
 }
 
 QStringList CaseDocument::invalidInputs() const {

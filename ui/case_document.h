@@ -101,12 +101,13 @@ public:
     const Panel* findPanel(const QString& formId) const;
     // The index of the calculation the form's panel edits, or -1.
     int panelCalculation(const QString& formId) const;
-    // The panel changed input `input` from `before` (the model has it already).
-    void inputEdited(const QString& formId, int input, const InputState& before, InputEdit kind, int session);
-    // Sets an input to `after` through the undo stack (the basis dialog).
-    void editInput(const QString& formId, int input, const InputState& after, InputEdit kind);
-    // The panel reset all its inputs (the model has the defaults already).
-    void panelReset(const QString& formId, const std::vector<InputState>& before);
+    // Edits go one way: a panel asks for an edit here; the undo command sets
+    // it in the panel's model (whose signals the panel follows) and in the
+    // calculation the panel is bound to. Keystrokes of one typing `session`
+    // of one field merge into one undo step (-1: a step of its own).
+    void editInput(const QString& formId, int input, const InputState& after, InputEdit kind, int session = -1);
+    // Every input of the panel back to its default, as one undo step.
+    void resetInputs(const QString& formId);
     // The panel's uncertainty set-up changed from `before` (the model has
     // the change already). Consecutive edits of the same `what` (a field, N,
     // the seed) merge into one undo step.
@@ -140,9 +141,10 @@ signals:
     void calculationsChanged();                // added, removed, relabelled, or a panel (un)bound
     void calculationEdited(int index);         // an input of it changed
     void caseInfoChanged();
-    // A panel's state was changed by the document (undo, redo, open): the
-    // panel re-reads input `input` (-1: all inputs and its binding).
-    void panelChanged(const QString& formId, int input);
+    // The calculation a panel is bound to changed (add, remove, open, new case).
+    void bindingChanged(const QString& formId);
+    // A command changed a panel's state (an edit, its undo or redo).
+    void panelEdited(const QString& formId);
     // A panel's uncertainty set-up was changed by the document (undo, redo, open).
     void uncertaintyChanged(const QString& formId);
     void autosaveFailed(const QString& error);
@@ -153,7 +155,7 @@ private:
     friend class DocumentCommand;
 
     void replaceCase(casefile::Case c, const QString& path, bool modified);
-    void applyInput(const QString& formId, int input, const InputState& state, bool refresh);
+    void applyInput(const QString& formId, int input, const InputState& state);
     PanelState panelState(const Panel& panel) const;
     void applyPanelState(const QString& formId, const PanelState& state);
     void syncCalculation(const Panel& panel);

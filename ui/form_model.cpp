@@ -32,15 +32,15 @@ Checked check(const InputSpec& spec, const QString& text) {
 
 } // namespace
 
-FormModel::FormModel(const FormSpec& form) : form_(&form), inputs_(form.inputs.size()) {
-    resetDefaults();
+FormModel::FormModel(const FormSpec& form) : form_(&form), inputs_(defaultInputs()) {
+    evaluate();
 }
 
-void FormModel::resetDefaults() {
-    for (int i = 0; i < inputCount(); ++i) {
+std::vector<InputState> FormModel::defaultInputs() const {
+    std::vector<InputState> out(form_->inputs.size());
+    for (int i = 0; i < static_cast<int>(out.size()); ++i) {
         const InputSpec& s = spec(i);
-        InputState& state = inputs_[static_cast<std::size_t>(i)];
-        state = InputState{};
+        InputState& state = out[static_cast<std::size_t>(i)];
         if (s.isChoice()) {
             state.choice = static_cast<int>(s.defaultValue);
         } else {
@@ -50,12 +50,11 @@ void FormModel::resetDefaults() {
         }
         state.value = InputValue::fixed(s.defaultValue);
     }
-    evaluate();
+    return out;
 }
 
-void FormModel::validate(int i) {
+void FormModel::validate(int i, InputState& state) const {
     const InputSpec& s = spec(i);
-    InputState& state = inputs_[static_cast<std::size_t>(i)];
     state.problem = InputProblem::none;
     state.problemText.clear();
     if (s.isChoice()) {
@@ -90,8 +89,7 @@ void FormModel::validate(int i) {
     state.value = InputValue::range(*lo.value, *hi.value);
 }
 
-void FormModel::dropStaleBasis(int i) {
-    InputState& state = inputs_[static_cast<std::size_t>(i)];
+void FormModel::dropStaleBasis(InputState& state) const {
     if (!state.basis.valid()) {
         return;
     }
@@ -106,15 +104,16 @@ void FormModel::dropStaleBasis(int i) {
     }
 }
 
-bool FormModel::setText(int i, const QString& text) {
-    inputs_[static_cast<std::size_t>(i)].text = text;
-    validate(i);
-    dropStaleBasis(i);
-    return input(i).valid();
+InputState FormModel::withText(int i, const QString& text) const {
+    InputState state = input(i);
+    state.text = text;
+    validate(i, state);
+    dropStaleBasis(state);
+    return state;
 }
 
-bool FormModel::setRanged(int i, bool ranged) {
-    InputState& state = inputs_[static_cast<std::size_t>(i)];
+InputState FormModel::withRanged(int i, bool ranged) const {
+    InputState state = input(i);
     if (ranged && !state.ranged && state.valid()) {
         // A new range starts as the current value at both ends.
         state.loText = state.text;
@@ -124,53 +123,57 @@ bool FormModel::setRanged(int i, bool ranged) {
         state.text = formatInput(state.value.value);  // the midpoint
     }
     state.ranged = ranged;
-    validate(i);
-    dropStaleBasis(i);
-    return input(i).valid();
+    validate(i, state);
+    dropStaleBasis(state);
+    return state;
 }
 
-bool FormModel::setRangeText(int i, const QString& lo, const QString& hi) {
-    InputState& state = inputs_[static_cast<std::size_t>(i)];
+InputState FormModel::withRangeText(int i, const QString& lo, const QString& hi) const {
+    InputState state = input(i);
     state.loText = lo;
     state.hiText = hi;
-    validate(i);
-    dropStaleBasis(i);
-    return input(i).valid();
+    validate(i, state);
+    dropStaleBasis(state);
+    return state;
 }
 
-void FormModel::setChoice(int i, int index) {
-    inputs_[static_cast<std::size_t>(i)].choice = index;
-    validate(i);
+InputState FormModel::withChoice(int i, int index) const {
+    InputState state = input(i);
+    state.choice = index;
+    validate(i, state);
+    return state;
 }
 
-bool FormModel::applyAnnexChoice(int i, const AnnexChoice& choice) {
+std::optional<InputState> FormModel::withAnnexChoice(int i, const AnnexChoice& choice) const {
     const auto* cell = annexCell(choice);
     if (cell == nullptr || !cell->has_value() || spec(i).isChoice()) {
-        return false;
+        return std::nullopt;
     }
-    InputState& state = inputs_[static_cast<std::size_t>(i)];
+    InputState state = input(i);
     const AnnexValue v = **cell;
     state.loText = formatInput(v.min);
     state.hiText = formatInput(v.max);
     state.text = formatInput((v.min + v.max) / 2);
     state.ranged = v.min != v.max;
-    validate(i);
-    state.basis = state.valid() ? choice : AnnexChoice{};
-    if (state.basis.valid()) {
-        state.measured = false;
-        state.basisNote.clear();
+    validate(i, state);
+    if (!state.valid()) {
+        return std::nullopt;
     }
-    return state.valid();
+    state.basis = choice;
+    state.measured = false;
+    state.basisNote.clear();
+    return state;
 }
 
-void FormModel::setBasisNote(int i, bool measured, const QString& note) {
-    InputState& state = inputs_[static_cast<std::size_t>(i)];
+InputState FormModel::withBasisNote(int i, bool measured, const QString& note) const {
+    InputState state = input(i);
     state.basis = AnnexChoice{};
     state.measured = measured;
     state.basisNote = note;
+    return state;
 }
 
-void FormModel::restoreInput(int i, const InputState& from) {
+void FormModel::store(int i, const InputState& from) {
     InputState& state = inputs_[static_cast<std::size_t>(i)];
     state.text = from.text;
     state.ranged = from.ranged;
@@ -180,11 +183,56 @@ void FormModel::restoreInput(int i, const InputState& from) {
     state.basis = from.basis;
     state.measured = from.measured;
     state.basisNote = from.basisNote;
-    // The last valid value too, so that an invalid text restores the value
-    // it had (and the case keeps).
+    // The last valid value too, so that an invalid text keeps the value it
+    // had (and the case keeps).
     state.value = from.value;
-    validate(i);
+    validate(i, state);
 }
+
+void FormModel::setInput(int i, const InputState& state) {
+    store(i, state);
+    evaluate();
+    emit inputChanged(i);
+    emit evaluated();
+}
+
+void FormModel::setInputs(const std::vector<InputState>& states) {
+    for (int i = 0; i < inputCount() && i < static_cast<int>(states.size()); ++i) {
+        store(i, states[static_cast<std::size_t>(i)]);
+    }
+    evaluate();
+    emit inputChanged(-1);
+    emit evaluated();
+}
+
+bool FormModel::setText(int i, const QString& text) {
+    setInput(i, withText(i, text));
+    return input(i).valid();
+}
+
+bool FormModel::setRanged(int i, bool ranged) {
+    setInput(i, withRanged(i, ranged));
+    return input(i).valid();
+}
+
+bool FormModel::setRangeText(int i, const QString& lo, const QString& hi) {
+    setInput(i, withRangeText(i, lo, hi));
+    return input(i).valid();
+}
+
+void FormModel::setChoice(int i, int index) { setInput(i, withChoice(i, index)); }
+
+bool FormModel::applyAnnexChoice(int i, const AnnexChoice& choice) {
+    const std::optional<InputState> state = withAnnexChoice(i, choice);
+    if (state) {
+        setInput(i, *state);
+    }
+    return state.has_value();
+}
+
+void FormModel::setBasisNote(int i, bool measured, const QString& note) { setInput(i, withBasisNote(i, measured, note)); }
+
+void FormModel::resetDefaults() { setInputs(defaultInputs()); }
 
 QString FormModel::problemMessage(int i) const {
     const InputState& state = input(i);

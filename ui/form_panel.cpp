@@ -3,6 +3,7 @@
 #include "action_icons.h"
 #include "annex_picker.h"
 #include "basis_dialog.h"
+#include "case_document.h"
 #include "cached_label.h"
 #include "charts/chart_tabs.h"
 #include "core_text.h"
@@ -61,11 +62,15 @@ QFrame* rule(QWidget* parent) {
 } // namespace
 
 FormPanel::FormPanel(const FormSpec& form, QWidget* parent)
-    : QWidget(parent), ownModel_(std::make_unique<FormModel>(form)), model_(ownModel_.get()) {
+    : QWidget(parent), ownDocument_(std::make_unique<CaseDocument>()), document_(ownDocument_.get()),
+      formId_(QString::fromStdString(form.id)), model_(&document_->panel(formId_)->model) {
     init();
 }
 
-FormPanel::FormPanel(FormModel& model, QWidget* parent) : QWidget(parent), model_(&model) { init(); }
+FormPanel::FormPanel(CaseDocument& document, const QString& formId, QWidget* parent)
+    : QWidget(parent), document_(&document), formId_(formId), model_(&document_->panel(formId_)->model) {
+    init();
+}
 
 void FormPanel::init() {
     const FormSpec& form = model_->form();
@@ -136,7 +141,11 @@ void FormPanel::init() {
     layout->addWidget(formulaBox);
     layout->addWidget(splitter_, 1);
     retranslate();
-    reevaluate();
+    showEvaluation();
+    // The panel follows its model, whoever changed it (an edit, undo, redo,
+    // opening a calculation).
+    connect(model_, &FormModel::inputChanged, this, &FormPanel::showInput);
+    connect(model_, &FormModel::evaluated, this, &FormPanel::showEvaluation);
 }
 
 FormPanel::~FormPanel() = default;
@@ -168,20 +177,14 @@ QWidget* FormPanel::buildSheet() {
             }
             auto* row = new InputRow(*model_, static_cast<int>(i), grid, line++, inputs);
             rows_[i] = row;
-            connect(row, &InputRow::changed, this, [this] { reevaluate(); });
+            connect(row, &InputRow::editRequested, this,
+                    [this](int input, const InputState& after, InputEdit kind, int session) {
+                        document_->editInput(formId_, input, after, kind, session);
+                    });
             connect(row, &InputRow::annexRequested, this, [this](int input) { pickFromAnnex(input); });
             connect(row, &InputRow::basisRequested, this, [this](int input) { editBasis(input); });
-            connect(row, &InputRow::edited, this, &FormPanel::recordInput);
-            connect(row, &InputRow::undoRequested, this, [this] {
-                if (stack_ != nullptr) {
-                    stack_->undo();
-                }
-            });
-            connect(row, &InputRow::redoRequested, this, [this] {
-                if (stack_ != nullptr) {
-                    stack_->redo();
-                }
-            });
+            connect(row, &InputRow::undoRequested, document_->undoStack(), &QUndoStack::undo);
+            connect(row, &InputRow::redoRequested, document_->undoStack(), &QUndoStack::redo);
         }
     }
     // Tab order follows the sheet, top to bottom.
@@ -231,8 +234,17 @@ InputRow* FormPanel::row(std::string_view inputId) const {
     return i < 0 ? nullptr : rows_[static_cast<std::size_t>(i)];
 }
 
-void FormPanel::reevaluate() {
-    model_->evaluate();
+void FormPanel::showInput(int input) {
+    if (input >= 0 && input < static_cast<int>(rows_.size())) {
+        rows_[static_cast<std::size_t>(input)]->refreshFromModel();
+    } else {
+        for (InputRow* row : rows_) {
+            row->refreshFromModel();
+        }
+    }
+}
+
+void FormPanel::showEvaluation() {
     results_->showEvaluation(model_->evaluation());
     if (solutions_ != nullptr) {
         solutions_->refresh();
@@ -273,14 +285,11 @@ bool FormPanel::pickFromAnnex(int input) {
     if (picker.exec() != QDialog::Accepted || !picker.choice().valid()) {
         return false;
     }
-    const InputState before = model_->input(input);
-    if (!model_->applyAnnexChoice(input, picker.choice())) {
-        model_->restoreInput(input, before);
+    const std::optional<InputState> after = model_->withAnnexChoice(input, picker.choice());
+    if (!after) {
         return false;
     }
-    rows_[static_cast<std::size_t>(input)]->refreshFromModel();
-    reevaluate();
-    recordInput(input, before, InputEdit::annex, -1);
+    document_->editInput(formId_, input, *after, InputEdit::annex);
     return true;
 }
 
@@ -289,52 +298,11 @@ bool FormPanel::editBasis(int input) {
     if (dialog.exec() != QDialog::Accepted) {
         return false;
     }
-    const InputState after = dialog.result();
-    if (edits_.basis) {
-        edits_.basis(input, after);  // through the document, which refreshes the panel
-    } else {
-        model_->restoreInput(input, after);
-        refreshFromModel(input);
-    }
+    document_->editInput(formId_, input, dialog.result(), InputEdit::basis);
     return true;
 }
 
-void FormPanel::resetInputs() {
-    const std::vector<InputState> before = model_->inputs();
-    model_->resetDefaults();
-    for (InputRow* row : rows_) {
-        row->refreshFromModel();
-    }
-    reevaluate();
-    if (edits_.reset) {
-        edits_.reset(before);
-    }
-}
-
-void FormPanel::recordInput(int input, const InputState& before, InputEdit kind, int session) {
-    if (edits_.input) {
-        edits_.input(input, before, kind, session);
-    }
-}
-
-void FormPanel::setEdits(Edits edits, QUndoStack* stack) {
-    edits_ = std::move(edits);
-    stack_ = stack;
-    for (InputRow* row : rows_) {
-        row->setUndoRedirected(stack_ != nullptr);
-    }
-}
-
-void FormPanel::refreshFromModel(int input) {
-    if (input >= 0 && input < static_cast<int>(rows_.size())) {
-        rows_[static_cast<std::size_t>(input)]->refreshFromModel();
-    } else {
-        for (InputRow* row : rows_) {
-            row->refreshFromModel();
-        }
-    }
-    reevaluate();
-}
+void FormPanel::resetInputs() { document_->resetInputs(formId_); }
 
 void FormPanel::setCaseBinding(const QString& text, bool bound) {
     caseText_ = text;

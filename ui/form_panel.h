@@ -8,7 +8,6 @@
 
 #include <QWidget>
 
-#include <functional>
 #include <memory>
 #include <vector>
 
@@ -20,6 +19,7 @@ class QUndoStack;
 namespace crashspeed::ui {
 
 class CachedLabel;
+class CaseDocument;
 class ChartTabs;
 class InputRow;
 class MessageView;
@@ -31,26 +31,17 @@ class FormPanel : public QWidget {
     Q_OBJECT
 
 public:
+    // A panel of its own (a scratch document nobody saves).
     explicit FormPanel(const FormSpec& form, QWidget* parent = nullptr);
-    // A panel of a model kept elsewhere (the case document's).
-    explicit FormPanel(FormModel& model, QWidget* parent = nullptr);
+    // The panel of the document's state of form `formId`: its edits are the
+    // document's undoable commands, and it shows whatever they set.
+    FormPanel(CaseDocument& document, const QString& formId, QWidget* parent = nullptr);
     ~FormPanel() override;
 
     const FormSpec& form() const { return model_->form(); }
     FormModel& model() { return *model_; }
     const FormModel& model() const { return *model_; }
 
-    // Where the panel's edits go: input edits with the state they replaced,
-    // and resets with all the states before. Without them the panel just
-    // edits its model (and the fields keep their own undo).
-    struct Edits {
-        std::function<void(int input, const InputState& before, InputEdit kind, int session)> input;
-        std::function<void(const std::vector<InputState>& before)> reset;
-        std::function<void(int input, const InputState& after)> basis;  // the basis dialog's result
-    };
-    void setEdits(Edits edits, QUndoStack* stack);
-    // Re-reads input i (-1: all) from the model and re-evaluates.
-    void refreshFromModel(int input = -1);
     // The line above the sheet saying which calculation of the case the
     // panel edits (empty: none), with the "Add to Case" button.
     void setCaseBinding(const QString& text, bool bound);
@@ -84,16 +75,16 @@ protected:
 
 private:
     QWidget* buildSheet();
-    void reevaluate();
+    void showInput(int input);  // -1: all
+    void showEvaluation();
     void showStatus();
     void retranslate();
     void init();
-    void recordInput(int input, const InputState& before, InputEdit kind, int session);
 
-    std::unique_ptr<FormModel> ownModel_;
+    std::unique_ptr<CaseDocument> ownDocument_;  // a panel of its own
+    CaseDocument* document_;
+    QString formId_;
     FormModel* model_;
-    Edits edits_;
-    QUndoStack* stack_ = nullptr;
     QLabel* caseLabel_ = nullptr;
     QToolButton* addButton_ = nullptr;
     QString caseText_;

@@ -54,7 +54,7 @@ void focusNext(QWidget* from) {
 
 } // namespace
 
-InputRow::InputRow(FormModel& model, int index, QGridLayout* grid, int row, QWidget* parent)
+InputRow::InputRow(const FormModel& model, int index, QGridLayout* grid, int row, QWidget* parent)
     : QObject(parent), model_(model), index_(index) {
     const InputSpec& spec = model_.spec(index_);
     const QString id = QString::fromStdString(spec.id);
@@ -142,7 +142,7 @@ void InputRow::buildNumeric(QWidget* parent) {
     range_->setObjectName(QStringLiteral("range-") + id);
     range_->setCheckable(true);
     range_->setAutoRaise(true);
-    connect(range_, &QToolButton::toggled, this, &InputRow::onRangeToggled);
+    connect(range_, &QToolButton::clicked, this, &InputRow::onRangeClicked);
     if (!spec.annexTable.empty()) {
         annex_ = new QToolButton(parent);
         annex_->setObjectName(QStringLiteral("annex-") + id);
@@ -201,7 +201,7 @@ bool InputRow::eventFilter(QObject* watched, QEvent* event) {
     if (watched == editor_ && event->type() == QEvent::FontChange && value_ != nullptr) {
         updateWidths();
     }
-    if (redirectUndo_ && watched != editor_ &&
+    if (watched != editor_ &&
         (event->type() == QEvent::ShortcutOverride || event->type() == QEvent::KeyPress)) {
         auto* key = static_cast<QKeyEvent*>(event);
         const bool undo = key->matches(QKeySequence::Undo);
@@ -239,88 +239,62 @@ void InputRow::showRangeFields(bool on) {
     high_->setVisible(on);
 }
 
+// Each edit asks for the state it gives; the row changes nothing itself and
+// shows the model when its command has set it.
 void InputRow::onTextEdited() {
-    if (refreshing_) {
-        return;  // insert() by refreshFromModel() reports itself as an edit
-    }
-    const InputState before = model_.input(index_);
-    InputEdit kind = InputEdit::text;
-    if (before.ranged) {
-        kind = sender() == high_ ? InputEdit::high : InputEdit::low;
-        model_.setRangeText(index_, low_->text(), high_->text());
+    const InputState& now = model_.input(index_);
+    if (now.ranged) {
+        emit editRequested(index_, model_.withRangeText(index_, low_->text(), high_->text()),
+                           sender() == high_ ? InputEdit::high : InputEdit::low, session_);
     } else {
-        model_.setText(index_, value_->text());
+        emit editRequested(index_, model_.withText(index_, value_->text()), InputEdit::text, session_);
     }
-    updateState();
-    if (before.basis != model_.input(index_).basis) {
-        retranslate();  // the basis went with the value
-    }
-    emit edited(index_, before, kind, session_);
-    emit changed(index_);
 }
 
-void InputRow::onRangeToggled(bool on) {
+void InputRow::onRangeClicked(bool on) {
     if (model_.input(index_).ranged == on) {
+        refreshFromModel();
         return;
     }
-    const InputState before = model_.input(index_);
-    model_.setRanged(index_, on);
-    refreshFromModel();
-    (on ? low_ : value_)->setFocus();
     ++session_;
-    emit edited(index_, before, InputEdit::range, session_);
-    emit changed(index_);
+    emit editRequested(index_, model_.withRanged(index_, on), InputEdit::range, session_);
+    refreshFromModel();  // the button shows the model, also if nothing changed
+    (model_.input(index_).ranged ? low_ : value_)->setFocus();
 }
 
 void InputRow::onChoice(int choice) {
-    const InputState before = model_.input(index_);
-    if (before.choice == choice) {
+    if (model_.input(index_).choice == choice) {
         return;
     }
-    model_.setChoice(index_, choice);
-    retranslate();
-    emit edited(index_, before, InputEdit::choice, session_);
-    emit changed(index_);
+    emit editRequested(index_, model_.withChoice(index_, choice), InputEdit::choice, session_);
 }
 
 void InputRow::refreshFromModel() {
     const InputState& state = model_.input(index_);
     if (value_ != nullptr) {
-        // Programmatic changes go through insert() so that Ctrl+Z undoes them.
-        const bool first = !filled_;
-        auto setUndoable = [first](QLineEdit* edit, const QString& text) {
-            if (first) {
-                edit->setText(text);
-            } else if (edit->text() != text) {
-                edit->selectAll();
-                edit->insert(text);
-                // Moving the cursor closes the undo step, so that the next
-                // typing is undone on its own.
-                edit->home(false);
-                edit->end(false);
+        // Only a text that differs is set: the field being typed in already
+        // shows what it asked for, and keeps its cursor. setText() is not an
+        // edit (textEdited is the user's only).
+        for (auto [edit, text] : {std::pair{value_, &state.text}, std::pair{low_, &state.loText}, std::pair{high_, &state.hiText}}) {
+            if (edit->text() != *text) {
+                edit->setText(*text);
             }
-        };
-        filled_ = true;
-        refreshing_ = true;
-        const QString text = state.text;
-        const QString lo = state.loText;
-        const QString hi = state.hiText;
-        setUndoable(value_, text);
-        setUndoable(low_, lo);
-        setUndoable(high_, hi);
-        refreshing_ = false;
-        const QSignalBlocker block(range_);
-        range_->setChecked(state.ranged);
+        }
+        range_->setChecked(state.ranged);  // clicked() is the user's only
         showRangeFields(state.ranged);
     } else if (combo_ != nullptr) {
-        combo_->setCurrentIndex(state.choice);
+        combo_->setCurrentIndex(state.choice);  // activated() is the user's only
     } else if (group_ != nullptr) {
         if (auto* button = group_->button(state.choice)) {
-            button->setChecked(true);
+            button->setChecked(true);  // idClicked() is the user's only
         }
     }
     updateState();
-    retranslate();
+    // The name's basis line and the choice's tooltip follow the state; the
+    // rest of the texts only the language.
+    if (const QString basis = basisText(state); basis != shownBasis_ || state.choice != shownChoice_) {
+        retranslate();
+    }
 }
 
 void InputRow::markInvalid(QLineEdit* edit, bool invalid, const QString& message) {
@@ -421,6 +395,8 @@ void InputRow::retranslate() {
     // panel has a name in every row.
     QString name = coreText(spec.name);
     const QString basis = basisText(state);
+    shownBasis_ = basis;
+    shownChoice_ = state.choice;
     if (!basis.isEmpty()) {
         name = name.toHtmlEscaped() + QStringLiteral("<br><small style='color:#1565c0'>%1</small>")
                                           .arg(tr("Basis: %1").arg(basis).toHtmlEscaped());

@@ -1,7 +1,7 @@
 // One input of a form panel, laid out as a spreadsheet row: symbol, value,
 // unit, description, then the range toggle, the Annex B action and the
-// basis (取值依据). Each edit is reported with the state it replaced, for the
-// case document's undo stack.
+// basis (取值依据). An edit is asked for (editRequested, with the state it
+// gives); the row shows the model, whoever set it.
 #pragma once
 
 #include "form_model.h"
@@ -25,10 +25,10 @@ class InputRow : public QObject {
 
 public:
     // Adds the row's widgets to grid at row; parent owns them.
-    InputRow(FormModel& model, int index, QGridLayout* grid, int row, QWidget* parent);
+    InputRow(const FormModel& model, int index, QGridLayout* grid, int row, QWidget* parent);
 
     int index() const { return index_; }
-    // Re-reads texts and choices from the model (after a reset or an Annex B pick).
+    // Shows the input as the model has it.
     void refreshFromModel();
     // Marks the field valid or invalid, as the model says.
     void updateState();
@@ -47,16 +47,14 @@ public:
     QWidget* focusWidget() const;
     // Ctrl+Z / Ctrl+Shift+Z in the fields ask for undoRequested() and
     // redoRequested() (the document's stack) instead of the field's own undo.
-    void setUndoRedirected(bool on) { redirectUndo_ = on; }
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 signals:
-    void changed(int index);
-    // After the model took an edit: the input was `before`. Keystrokes of one
-    // typing session (until the field is left or Enter) share `session`.
-    void edited(int index, const crashspeed::ui::InputState& before, crashspeed::ui::InputEdit kind, int session);
+    // The user edited the input, which would become `after`. Keystrokes of
+    // one typing session (until the field is left or Enter) share `session`.
+    void editRequested(int index, const crashspeed::ui::InputState& after, crashspeed::ui::InputEdit kind, int session);
     void annexRequested(int index);
     void basisRequested(int index);
     void undoRequested();
@@ -66,14 +64,14 @@ private:
     void buildNumeric(QWidget* parent);
     void buildChoice(QWidget* parent);
     void onTextEdited();
-    void onRangeToggled(bool on);
+    void onRangeClicked(bool on);
     void onChoice(int choice);
     void showRangeFields(bool on);
     void updateWidths();
     static void markInvalid(QLineEdit* edit, bool invalid, const QString& message);
     QString tooltip() const;
 
-    FormModel& model_;
+    const FormModel& model_;
     int index_;
     QLabel* symbol_ = nullptr;
     QWidget* editor_ = nullptr;
@@ -88,10 +86,9 @@ private:
     QToolButton* basis_ = nullptr;
     QComboBox* combo_ = nullptr;
     QButtonGroup* group_ = nullptr;
-    bool filled_ = false;  // the fields have their first text
-    bool refreshing_ = false;
-    bool redirectUndo_ = false;
     int session_ = 0;
+    QString shownBasis_;  // as retranslate() last showed them
+    int shownChoice_ = -1;
 };
 
 } // namespace crashspeed::ui

@@ -91,17 +91,10 @@ MainWindow::MainWindow(Language& language, Zoom& zoom, QWidget* parent)
         }
         updateCaseActions();
     });
-    connect(document_, &CaseDocument::panelChanged, this, [this](const QString& formId, int input) {
-        if (const auto it = panels_.find(formId); it != panels_.end()) {
-            if (auto* p = qobject_cast<FormPanel*>(it->second)) {
-                p->refreshFromModel(input);
-            }
-            if (input < 0) {
-                updateBinding(formId);
-            }
-        }
+    connect(document_, &CaseDocument::bindingChanged, this, &MainWindow::updateBinding);
+    connect(document_, &CaseDocument::panelEdited, this, [this](const QString& formId) {
         if (followChanges_) {
-            showEntry(formId);
+            showEntry(formId);  // undo and redo from the menu show the panel they change
         }
     });
     connect(document_, &CaseDocument::uncertaintyChanged, this, [this](const QString& formId) {
@@ -455,16 +448,7 @@ QWidget* MainWindow::panel(const QString& id) {
     } else if (CaseDocument::Panel* slot = document_->panel(id)) {
         // The panel shows the document's state of its form; its edits go
         // through the document's undo stack.
-        auto* formPanel = new FormPanel(slot->model, stack_);
-        FormPanel::Edits edits;
-        edits.input = [this, id](int input, const InputState& before, InputEdit kind, int session) {
-            document_->inputEdited(id, input, before, kind, session);
-        };
-        edits.reset = [this, id](const std::vector<InputState>& before) { document_->panelReset(id, before); };
-        edits.basis = [this, id](int input, const InputState& after) {
-            document_->editInput(id, input, after, InputEdit::basis);
-        };
-        formPanel->setEdits(std::move(edits), document_->undoStack());
+        auto* formPanel = new FormPanel(*document_, id, stack_);
         formPanel->charts()->setUncertainty(&slot->uncertainty, [this, id](const UncertaintyModel::State& before, const QString& what) {
             document_->uncertaintyEdited(id, before, what);
         });

@@ -8,6 +8,7 @@
 #include "form_model.h"
 #include "montecarlo.h"
 
+#include <QCoreApplication>
 #include <QString>
 
 #include <optional>
