@@ -17,6 +17,7 @@
 #include "uncertainty_inputs.h"
 #include "uncertainty_model.h"
 #include "uncertainty_runner.h"
+#include "case_document.h"
 #include "uncertainty_view.h"
 #include "verification.h"
 #include "verification_view.h"
@@ -177,9 +178,10 @@ void TestUiTeaching::setupOfChoicesAndInvalidPanels() {
 
 void TestUiTeaching::runCompletesOffTheGuiThread() {
     const FormSpec& form = formById("throw-reconstruction");
-    FormModel panel(form);
+    CaseDocument document;  // the view edits a document's set-up
+    FormModel& panel = document.panel(QString::fromStdString(form.id))->model;
     panel.evaluate();
-    UncertaintyView view(panel);
+    UncertaintyView view(panel, document, QString::fromStdString(form.id));
     view.model().setKind(inputOf(form, "mu"), Distribution::Kind::Uniform);
     view.model().setKind(inputOf(form, "sp"), Distribution::Kind::Normal);
     view.model().setKind(inputOf(form, "theta"), Distribution::Kind::Triangular);
@@ -263,9 +265,10 @@ void TestUiTeaching::cancelStopsALongRun() {
 
 void TestUiTeaching::cancelButtonInTheView() {
     const FormSpec& form = formById("throw-flight-searle");
-    FormModel panel(form);
+    CaseDocument document;  // the view edits a document's set-up
+    FormModel& panel = document.panel(QString::fromStdString(form.id))->model;
     panel.evaluate();
-    UncertaintyView view(panel);
+    UncertaintyView view(panel, document, QString::fromStdString(form.id));
     view.model().threads = 1;
     view.model().setKind(inputOf(form, "sp"), Distribution::Kind::Normal);
     view.model().setKind(inputOf(form, "h"), Distribution::Kind::Uniform);
@@ -285,12 +288,13 @@ void TestUiTeaching::cancelButtonInTheView() {
 
 void TestUiTeaching::tornadoSortedAndEqualToEvaluations() {
     const FormSpec& form = formById("throw-reconstruction");
-    FormModel panel(form);
+    CaseDocument document;  // the view edits a document's set-up
+    FormModel& panel = document.panel(QString::fromStdString(form.id))->model;
     const int mu = inputOf(form, "mu");
     panel.setRanged(mu, true);
     panel.setRangeText(mu, QStringLiteral("0.5"), QStringLiteral("0.7"));
     panel.evaluate();
-    UncertaintyView view(panel);
+    UncertaintyView view(panel, document, QString::fromStdString(form.id));
     view.model().setCustom(inputOf(form, "sp"), Distribution::normal(16, 0.5));
     view.model().setKind(inputOf(form, "theta"), Distribution::Kind::Triangular);
     view.model().setKind(inputOf(form, "h"), Distribution::Kind::Uniform);

@@ -119,11 +119,8 @@ public:
                        QString what, const QString& text)
         : QUndoCommand(text), doc_(doc), formId_(std::move(formId)), before_(std::move(before)), after_(std::move(after)),
           what_(std::move(what)) {}
-    void redo() override {
-        doc_->applyUncertainty(formId_, after_, !first_);  // the first time, the panel has it already
-        first_ = false;
-    }
-    void undo() override { doc_->applyUncertainty(formId_, before_, true); }
+    void redo() override { doc_->applyUncertainty(formId_, after_); }
+    void undo() override { doc_->applyUncertainty(formId_, before_); }
     int id() const override { return 2; }
     bool mergeWith(const QUndoCommand* other) override {
         const auto* o = static_cast<const UncertaintyCommand*>(other);
@@ -140,7 +137,6 @@ private:
     QString formId_;
     UncertaintyModel::State before_, after_;
     QString what_;
-    bool first_ = true;
 };
 
 CaseDocument::CaseDocument(QObject* parent)
@@ -469,27 +465,24 @@ void CaseDocument::syncCalculation(const Panel& p) {
     emit calculationEdited(index);
 }
 
-void CaseDocument::applyUncertainty(const QString& formId, const UncertaintyModel::State& state, bool refresh) {
+void CaseDocument::applyUncertainty(const QString& formId, const UncertaintyModel::State& state) {
     Panel* p = panel(formId);
     if (p == nullptr) {
         return;
     }
-    if (refresh) {
-        p->uncertainty.setState(state);
-    }
+    p->uncertainty.setState(state);
     syncCalculation(*p);
-    if (refresh) {
-        emit uncertaintyChanged(formId);
-    }
+    emit uncertaintyChanged(formId);  // its views follow
+    emit panelEdited(formId);
     changed();
 }
 
-void CaseDocument::uncertaintyEdited(const QString& formId, const UncertaintyModel::State& before, const QString& what) {
+void CaseDocument::editUncertainty(const QString& formId, const UncertaintyModel::State& after, const QString& what) {
     Panel* p = panel(formId);
-    if (p == nullptr || before == p->uncertainty.state()) {
+    if (p == nullptr || after == p->uncertainty.state()) {
         return;
     }
-    const UncertaintyModel::State after = p->uncertainty.state();
+    const UncertaintyModel::State before = p->uncertainty.state();
     const QString text = after.kept != before.kept
                              ? (after.kept ? tr("Keep the uncertainty set-up of %1") : tr("Drop the uncertainty set-up of %1"))
                                    .arg(formTitle(p->model.form()))

@@ -108,10 +108,10 @@ public:
     void editInput(const QString& formId, int input, const InputState& after, InputEdit kind, int session = -1);
     // Every input of the panel back to its default, as one undo step.
     void resetInputs(const QString& formId);
-    // The panel's uncertainty set-up changed from `before` (the model has
-    // the change already). Consecutive edits of the same `what` (a field, N,
-    // the seed) merge into one undo step.
-    void uncertaintyEdited(const QString& formId, const UncertaintyModel::State& before, const QString& what);
+    // The panel's uncertainty set-up becomes `after`, one way as editInput.
+    // Consecutive edits of the same `what` (a field, N, the seed) merge into
+    // one undo step.
+    void editUncertainty(const QString& formId, const UncertaintyModel::State& after, const QString& what);
     // Inputs of bound panels that hold invalid text (the case keeps their
     // last valid value), as "calculation 2, μ".
     QStringList invalidInputs() const;
@@ -145,7 +145,7 @@ signals:
     void bindingChanged(const QString& formId);
     // A command changed a panel's state (an edit, its undo or redo).
     void panelEdited(const QString& formId);
-    // A panel's uncertainty set-up was changed by the document (undo, redo, open).
+    // A panel's uncertainty set-up changed (an edit, undo, redo, open).
     void uncertaintyChanged(const QString& formId);
     void autosaveFailed(const QString& error);
 
@@ -159,7 +159,7 @@ private:
     PanelState panelState(const Panel& panel) const;
     void applyPanelState(const QString& formId, const PanelState& state);
     void syncCalculation(const Panel& panel);
-    void applyUncertainty(const QString& formId, const UncertaintyModel::State& state, bool refresh);
+    void applyUncertainty(const QString& formId, const UncertaintyModel::State& state);
     void changed();
     bool ensureRecoveryFile();
     void removeOwnRecovery();

@@ -109,7 +109,7 @@ void FormPanel::init() {
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setWidget(buildSheet());
 
-    charts_ = new ChartTabs(*model_, this);
+    charts_ = new ChartTabs(*document_, formId_, this);
     splitter_ = new QSplitter(Qt::Horizontal, this);
     splitter_->addWidget(scroll);
     splitter_->addWidget(charts_);

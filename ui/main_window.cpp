@@ -97,13 +97,6 @@ MainWindow::MainWindow(Language& language, Zoom& zoom, QWidget* parent)
             showEntry(formId);  // undo and redo from the menu show the panel they change
         }
     });
-    connect(document_, &CaseDocument::uncertaintyChanged, this, [this](const QString& formId) {
-        if (const auto it = panels_.find(formId); it != panels_.end()) {
-            if (auto* p = qobject_cast<FormPanel*>(it->second); p != nullptr && p->charts()->uncertaintyView() != nullptr) {
-                p->charts()->uncertaintyView()->reload();
-            }
-        }
-    });
     connect(files_, &CaseFileController::statusMessage, this, [this](const QString& text, int ms) {
         statusBar()->showMessage(text, ms);
     });
@@ -445,13 +438,10 @@ QWidget* MainWindow::panel(const QString& id) {
         }
     } else if (TeachingEntries::contains(id)) {
         created = TeachingEntries::create(id, stack_);
-    } else if (CaseDocument::Panel* slot = document_->panel(id)) {
+    } else if (document_->panel(id) != nullptr) {
         // The panel shows the document's state of its form; its edits go
         // through the document's undo stack.
         auto* formPanel = new FormPanel(*document_, id, stack_);
-        formPanel->charts()->setUncertainty(&slot->uncertainty, [this, id](const UncertaintyModel::State& before, const QString& what) {
-            document_->uncertaintyEdited(id, before, what);
-        });
         connect(formPanel, &FormPanel::evaluated, this, [this] { updateStatus(); });
         connect(formPanel, &FormPanel::addToCaseRequested, this, [this] { addCurrentToCase(); });
         created = formPanel;

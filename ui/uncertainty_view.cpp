@@ -1,5 +1,7 @@
 #include "uncertainty_view.h"
 
+#include "case_document.h"
+
 #include "case_model.h"
 #include "charts/cdf_chart.h"
 #include "charts/chart_series.h"
@@ -50,9 +52,9 @@ constexpr int kMaxSamples = 1'000'000;  // the GUI's limit (the CLI allows more)
 
 } // namespace
 
-UncertaintyView::UncertaintyView(const FormModel& panel, UncertaintyModel* shared, QWidget* parent)
-    : QWidget(parent), panel_(panel), own_(shared == nullptr ? std::make_unique<UncertaintyModel>(panel.form()) : nullptr),
-      model_(shared != nullptr ? *shared : *own_), last_(model_.state()), runner_(new UncertaintyRunner(this)),
+UncertaintyView::UncertaintyView(const FormModel& panel, CaseDocument& document, const QString& formId, QWidget* parent)
+    : QWidget(parent), panel_(panel), document_(document), formId_(formId), shared_(document.panel(formId)->uncertainty),
+      model_(shared_), runner_(new UncertaintyRunner(this)),
       inputs_(new UncertaintyInputs(model_, panel, this)), samplesLabel_(new QLabel(this)), samples_(new QSpinBox(this)),
       seedLabel_(new QLabel(this)), seed_(new QSpinBox(this)), run_(new QPushButton(this)),
       cancel_(new QPushButton(this)), keep_(new QCheckBox(this)), progress_(new QProgressBar(this)), outputLabel_(new QLabel(this)),
@@ -172,12 +174,8 @@ UncertaintyView::UncertaintyView(const FormModel& panel, UncertaintyModel* share
     });
     connect(keep_, &QCheckBox::toggled, this, [this](bool on) {
         if (on != model_.kept) {
-            const UncertaintyModel::State before = last_;
             model_.kept = on;
-            last_ = model_.state();
-            if (edited_) {
-                edited_(before, QString());
-            }
+            document_.editUncertainty(formId_, model_.state(), QString());
         }
     });
     connect(run_, &QPushButton::clicked, this, &UncertaintyView::run);
@@ -189,6 +187,11 @@ UncertaintyView::UncertaintyView(const FormModel& panel, UncertaintyModel* share
     connect(runner_, &UncertaintyRunner::progressed, this,
             [this](double f) { progress_->setValue(static_cast<int>(f * progress_->maximum())); });
     connect(runner_, &UncertaintyRunner::finished, this, &UncertaintyView::finished);
+    connect(&document_, &CaseDocument::uncertaintyChanged, this, [this](const QString& id) {
+        if (id == formId_) {
+            follow();
+        }
+    });
     retranslate();
     refresh();
 }
@@ -196,20 +199,23 @@ UncertaintyView::UncertaintyView(const FormModel& panel, UncertaintyModel* share
 UncertaintyView::~UncertaintyView() = default;
 
 void UncertaintyView::userEdited(const QString& what) {
-    if (model_.state() == last_) {
+    if (model_.state() == shared_.state()) {
         return;
     }
-    const UncertaintyModel::State before = last_;
     model_.kept = true;  // set up on purpose: kept with the calculation until unchecked
     keep_->setChecked(true);
-    last_ = model_.state();
-    if (edited_) {
-        edited_(before, what);
+    document_.editUncertainty(formId_, model_.state(), what);
+}
+
+void UncertaintyView::follow() {
+    // After the view's own edit the draft is the document's already.
+    if (!(model_.state() == shared_.state())) {
+        model_.setState(shared_.state());
+        reload();
     }
 }
 
 void UncertaintyView::reload() {
-    last_ = model_.state();
     const QSignalBlocker s(samples_), t(seed_), k(keep_);
     samples_->setValue(static_cast<int>(model_.samples));
     seed_->setValue(static_cast<int>(model_.seed));

@@ -9,7 +9,6 @@
 
 #include <QWidget>
 
-#include <functional>
 #include <memory>
 
 class QCheckBox;
@@ -24,6 +23,7 @@ class QTableWidget;
 
 namespace crashspeed::ui {
 
+class CaseDocument;
 class CdfChart;
 class HistogramChart;
 class TornadoChart;
@@ -34,17 +34,13 @@ class UncertaintyView : public QWidget {
     Q_OBJECT
 
 public:
-    // Called after every edit of the set-up with the state before it and
-    // what was edited ("samples", "seed", a field's name; merging key).
-    using EditHandler = std::function<void(const UncertaintyModel::State& before, const QString& what)>;
-
-    // The view edits `shared` (the case document's, for undo and the case)
-    // or, when null, a set-up of its own.
-    explicit UncertaintyView(const FormModel& panel, UncertaintyModel* shared = nullptr, QWidget* parent = nullptr);
+    // The view of the set-up of `formId`'s panel in `document`: an edit asks
+    // the document for the set-up it gives (the widgets edit a draft of it),
+    // and the view follows the document's set-up (undo, redo, an opened
+    // calculation).
+    UncertaintyView(const FormModel& panel, CaseDocument& document, const QString& formId, QWidget* parent = nullptr);
     ~UncertaintyView() override;
-    void setEditHandler(EditHandler handler) { edited_ = std::move(handler); }
-    // The set-up was changed from outside (undo, redo, an opened calculation):
-    // every widget shows it again.
+    // Every widget shows the draft again.
     void reload();
 
     // The panel's values changed: the set-up follows them, the tornado is
@@ -98,11 +94,13 @@ private:
     void updateTornado();
     void retranslate();
 
+    void follow();  // the document's set-up changed
+
     const FormModel& panel_;
-    std::unique_ptr<UncertaintyModel> own_;  // when no shared model is given
-    UncertaintyModel& model_;
-    EditHandler edited_;
-    UncertaintyModel::State last_;  // the state the last edit left
+    CaseDocument& document_;
+    QString formId_;
+    const UncertaintyModel& shared_;  // the document's
+    UncertaintyModel model_;          // the draft the widgets edit
     UncertaintyRunner* runner_;
     UncertaintyInputs* inputs_;
     QLabel* samplesLabel_;

@@ -1,5 +1,7 @@
 #include "chart_tabs.h"
 
+#include "case_document.h"
+
 #include "chart_series.h"
 #include "core_text.h"
 #include "factor_chart.h"
@@ -64,14 +66,15 @@ QString ChartTabs::kindName(Kind kind) {
     return {};
 }
 
-ChartTabs::ChartTabs(const FormModel& model, QWidget* parent) : QTabWidget(parent), model_(model) {
+ChartTabs::ChartTabs(CaseDocument& document, const QString& formId, QWidget* parent)
+    : QTabWidget(parent), document_(document), formId_(formId), model_(document.panel(formId)->model) {
     setObjectName(QStringLiteral("charts"));
     setDocumentMode(true);
     std::vector<Kind> kinds{Kind::sweep};
-    if (formHasTrajectory(model.form())) {
+    if (formHasTrajectory(model_.form())) {
         kinds.push_back(Kind::trajectory);
     }
-    if (isThrowForm(model.form())) {
+    if (isThrowForm(model_.form())) {
         kinds.push_back(Kind::grade);
         kinds.push_back(Kind::angle);
     }
@@ -108,14 +111,6 @@ QWidget* ChartTabs::showChart(Kind kind) {
     return nullptr;
 }
 
-void ChartTabs::setUncertainty(UncertaintyModel* model, UncertaintyView::EditHandler edited) {
-    uncertaintyModel_ = model;
-    uncertaintyEdited_ = std::move(edited);
-    if (uncertainty_ != nullptr) {
-        uncertainty_->setEditHandler(uncertaintyEdited_);
-    }
-}
-
 void ChartTabs::ensureBuilt(int tab) {
     Page& p = pages_[static_cast<std::size_t>(tab)];
     if (p.content != nullptr) {
@@ -135,8 +130,7 @@ void ChartTabs::ensureBuilt(int tab) {
         p.content = trajectory_ = new TrajectoryChart(p.page);
         break;
     case Kind::uncertainty:
-        p.content = uncertainty_ = new UncertaintyView(model_, uncertaintyModel_, p.page);
-        uncertainty_->setEditHandler(uncertaintyEdited_);
+        p.content = uncertainty_ = new UncertaintyView(model_, document_, formId_, p.page);
         break;
     case Kind::steps: {
         auto* scroll = new QScrollArea(p.page);

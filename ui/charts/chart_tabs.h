@@ -16,6 +16,7 @@ class QLabel;
 
 namespace crashspeed::ui {
 
+class CaseDocument;
 class FactorChart;
 class SweepChart;
 class TrajectoryChart;
@@ -25,11 +26,9 @@ class ChartTabs : public QTabWidget {
 
 public:
     enum class Kind { sweep, grade, angle, trajectory, uncertainty, steps };
-    explicit ChartTabs(const FormModel& model, QWidget* parent = nullptr);
-
-    // The uncertainty tab, when built, edits `model` (not a set-up of its own)
-    // and reports each edit to `edited`. Call before the tab is first shown.
-    void setUncertainty(UncertaintyModel* model, UncertaintyView::EditHandler edited);
+    // The tabs of the panel of `formId` in `document` (the uncertainty tab
+    // edits the document's set-up of that panel).
+    ChartTabs(CaseDocument& document, const QString& formId, QWidget* parent = nullptr);
     // The model changed: redraw the visible tab, the others when shown.
     void refresh();
     bool hasChart(Kind kind) const;
@@ -57,6 +56,8 @@ private:
         QWidget* content = nullptr;
         bool dirty = true;
     };
+    CaseDocument& document_;
+    QString formId_;
     const FormModel& model_;
     std::vector<Page> pages_;
     SweepChart* sweep_ = nullptr;
@@ -64,8 +65,6 @@ private:
     FactorChart* angle_ = nullptr;
     TrajectoryChart* trajectory_ = nullptr;
     UncertaintyView* uncertainty_ = nullptr;
-    UncertaintyModel* uncertaintyModel_ = nullptr;
-    UncertaintyView::EditHandler uncertaintyEdited_;
     QLabel* steps_ = nullptr;
 };
 
