@@ -246,6 +246,11 @@ QJsonObject evalJson(const FormSpec& form, const std::vector<InputValue>& values
             s["name"] = qs(step.name);
             s["value"] = number(step.value, &nonFinite);
             s["unit"] = qs(step.unit);
+            if (step.isRoot()) {
+                // A root of (39), (43) or (45): what the results do with it, and why.
+                s["root"] = qs(step.status.code);
+                s["status"] = qs(step.status.english());
+            }
             steps.append(s);
         }
         o["steps"] = steps;

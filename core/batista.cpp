@@ -9,13 +9,11 @@ double launchSpeed(double vc0, double mc, double mp, double eta) {
     return eta * vc0 / (1.0 + mp / mc);  // eqs. (3), (4)
 }
 
-Phases throwPhases(double v0, double theta, double t0, double s0, double h, double p, double mu,
-                   double g) {
-    const double alpha = std::atan(p);
-    const double ca = std::cos(alpha);
-    const double sa = std::sin(alpha);
-    const double ct = std::cos(theta);
-    const double st = std::sin(theta);
+namespace {
+
+// Eqs. (5)-(20) from the cosines and sines of the launch and road angles.
+Phases phases(double v0, double ct, double st, double ca, double sa, double t0, double s0, double h,
+              double mu, double g) {
     Phases r{};
     // Eq. (9): flying time.
     const double vy0 = v0 * st;
@@ -40,6 +38,22 @@ Phases throwPhases(double v0, double theta, double t0, double s0, double h, doub
     r.tp = t0 + r.t1 + r.t2;  // eq. (2)
     r.sp = s0 + r.s1 + r.s2;  // eq. (1)
     return r;
+}
+
+} // namespace
+
+Phases throwPhases(double v0, double theta, double t0, double s0, double h, double p, double mu,
+                   double g) {
+    const double alpha = std::atan(p);
+    return phases(v0, std::cos(theta), std::sin(theta), std::cos(alpha), std::sin(alpha), t0, s0, h, mu, g);
+}
+
+Phases throwPhasesTan(double v0, double tanTheta, double t0, double s0, double h, double p, double mu,
+                      double g) {
+    // cos(atan x) = 1/√(1 + x²), sin(atan x) = x/√(1 + x²): no trigonometry.
+    const double ct = 1.0 / std::sqrt(1.0 + tanTheta * tanTheta);
+    const double ca = 1.0 / std::sqrt(1.0 + p * p);
+    return phases(v0, ct, tanTheta * ct, ca, p * ca, t0, s0, h, mu, g);
 }
 
 double totalTimeClosed(double v0, double theta, double t0, double p, double mu, double g) {
@@ -111,8 +125,68 @@ double launchSpeedForFlight(double s1, double h, double theta, double p, double 
            std::sqrt(g * (1.0 + t * t) / (2.0 * (s1 * t + h) * (1.0 - p * t) * std::sqrt(1.0 + p * p)));
 }
 
-bool admissibleFlightRoot(double tanTheta, double s1, double h, double p, double mu) {
-    return s1 * tanTheta + h > 0 && 1.0 - p * tanTheta > 0 && 1.0 + mu * tanTheta > 0;
+namespace {
+RootCheck failed(RootCheck::Verdict verdict, RootCheck::Condition condition, double value) {
+    RootCheck c;
+    c.verdict = verdict;
+    c.condition = condition;
+    c.value = value;
+    return c;
+}
+} // namespace
+
+RootCheck checkFlightGeometry(double tanTheta, double s1, double h, double p, double mu) {
+    using C = RootCheck::Condition;
+    constexpr auto outside = RootCheck::Verdict::outsideGeometry;
+    if (const double v = s1 + p * h; !(v > 0)) {
+        return failed(outside, C::flightReach, v);
+    }
+    if (const double v = s1 * tanTheta + h; !(v > 0)) {
+        return failed(outside, C::landing, v);
+    }
+    if (const double v = 1.0 - p * tanTheta; !(v > 0)) {
+        return failed(outside, C::grade, v);
+    }
+    if (const double v = 1.0 + mu * tanTheta; !(v > 0)) {
+        return failed(outside, C::friction, v);
+    }
+    return {};
+}
+
+RootCheck checkFrictionRoot(double mu, double sp, double s0, double h, double p) {
+    using C = RootCheck::Condition;
+    if (!(mu > 0)) {
+        return failed(RootCheck::Verdict::negative, C::none, mu);
+    }
+    if (const double v = p + mu; !(v > 0)) {
+        return failed(RootCheck::Verdict::outsideGeometry, C::stops, v);
+    }
+    if (const double v = sp - s0 - mu * h; !(v > 0)) {
+        return failed(RootCheck::Verdict::outsideGeometry, C::throwLength, v);
+    }
+    return {};
+}
+
+RootCheck checkForward(double v0, double tanTheta, double s1, double sp, double s0, double h, double p,
+                       double mu, double g) {
+    RootCheck c;
+    const Phases phases = throwPhasesTan(v0, tanTheta, 0, s0, h, p, mu, g);
+    // v_x+ ≥ 0, to the rounding of v_x + μ v_y (a root where the pedestrian
+    // just stops at landing, sP = s0 + s1, is not turned away by it).
+    if (!(phases.vxp >= -1e-12 * std::abs(v0))) {
+        c.verdict = RootCheck::Verdict::extraneous;
+        c.condition = RootCheck::Condition::stopsAtLanding;
+        c.value = phases.vxp;
+        return c;
+    }
+    const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-7 * std::max(1.0, std::abs(b)); };
+    if (!near(phases.s1, s1) || !near(phases.sp, sp)) {
+        c.verdict = RootCheck::Verdict::extraneous;
+        c.condition = RootCheck::Condition::reproduces;
+        c.value = phases.s1;
+        c.sp = phases.sp;
+    }
+    return c;
 }
 
 std::vector<double> searleFlightQuartic(double s1, double sp, double s0, double h, double p) {

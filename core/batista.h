@@ -29,6 +29,9 @@ struct Phases {
 // Requires sinα + μ cosα > 0 (the pedestrian can come to rest).
 Phases throwPhases(double v0, double theta, double t0, double s0, double h, double p, double mu,
                    double g);
+// The same with the launch angle given by tanθ (the roots of (39), (43), (45)).
+Phases throwPhasesTan(double v0, double tanTheta, double t0, double s0, double h, double p, double mu,
+                      double g);
 
 // Eq. (19) and (20): closed forms of the total throw time and distance.
 double totalTimeClosed(double v0, double theta, double t0, double p, double mu, double g);
@@ -82,9 +85,52 @@ Quadratic flightAngleQuadratic(double s1, double sp, double s0, double h, double
 // Eq. (36): launch speed from the flying distance s1 and the launch angle.
 double launchSpeedForFlight(double s1, double h, double theta, double p, double g);
 
-// A root tanθ of (39) is admissible when s1 tanθ + h > 0, 1 − p tanθ > 0 and
-// 1 + μ tanθ > 0 (INTERFACE.md, throw-flight).
-bool admissibleFlightRoot(double tanTheta, double s1, double h, double p, double mu);
+// Whether a root of (39), (43) or (45) is a solution (ERRATA.md B17,
+// INTERFACE.md "throw-flight"). (38) equates the launch speed of (36) with
+// that of (21) squared, and the closed form behind (21) squares v_x+ of
+// eq. (12): a root of the squared relation is a solution only when the
+// forward analysis of Fig. 2, from the launch speed and angle reported,
+// gives back s0 + s1 and sP. One rule for every root the forms use:
+//   1. the geometry of (36) and (21): s1 + p h > 0, s1 tanθ + h > 0,
+//      1 − p tanθ > 0, 1 + μ tanθ > 0 (and, for a root μ, μ > 0, p + μ > 0,
+//      sP − s0 − μh > 0: checkFrictionRoot);
+//   2. the pedestrian still slides at landing: v_x+ ≥ 0 in eq. (12);
+//   3. the forward analysis gives back s0 + s1 and sP (to 1e-7 relative;
+//      a guard: 1 and 2 imply it).
+struct RootCheck {
+    enum class Verdict {
+        physical,         // a solution: reproduces s0 + s1 and sP
+        negative,         // a root μ ≤ 0: not a friction coefficient
+        outsideGeometry,  // a condition of step 1 fails (condition, value)
+        extraneous,       // v_x+ < 0 (value = v_x+, m/s), or not reproduced
+    };
+    enum class Condition {
+        none,
+        flightReach,   // s1 + p h > 0 (m)
+        landing,       // s1 tanθ + h > 0 (m)
+        grade,         // 1 − p tanθ > 0
+        friction,      // 1 + μ tanθ > 0
+        stops,         // p + μ > 0 (a root μ)
+        throwLength,   // sP − s0 − μh > 0 (m, a root μ)
+        stopsAtLanding,  // v_x+ ≥ 0 (m/s)
+        reproduces,      // the forward analysis gives back s0 + s1 and sP
+    };
+    Verdict verdict = Verdict::physical;
+    Condition condition = Condition::none;
+    double value = 0;  // the quantity of the failing condition (reproduces: s1 of the forward analysis)
+    double sp = 0;     // reproduces: sP of the forward analysis
+
+    bool physical() const { return verdict == Verdict::physical; }
+};
+
+// Step 1 for a root tanθ (of (39), or tanθ = μ of (45), or θ = 0 of (43)).
+RootCheck checkFlightGeometry(double tanTheta, double s1, double h, double p, double mu);
+// Step 1 for a root μ of (45) or (43): its sign and the domain of (30)/(34).
+RootCheck checkFrictionRoot(double mu, double sp, double s0, double h, double p);
+// Steps 2 and 3: the forward analysis from the launch speed v0 reported for
+// the root; s1 is the flying distance the root must give back.
+RootCheck checkForward(double v0, double tanTheta, double s1, double sp, double s0, double h, double p,
+                       double mu, double g);
 
 // Quartic (45) in μ, from (38) corrected with tanθ = μ (errata B3, B5).
 // Coefficients in descending powers: a0 μ⁴ + a1 μ³ + a2 μ² + a3 μ + a4.

@@ -8,7 +8,7 @@
 namespace crashspeed {
 
 struct Erratum {
-    const char* id;        // "B1" … "B15", "G1" … "G9"
+    const char* id;        // "B1" … "B17", "G1" … "G9"
     const char* where;     // e.g. "Batista (2008) eq. (10)", CS_TR-marked
     const char* printed;   // what the reference prints, CS_TR-marked
     const char* applied;   // what CrashSpeed uses instead, CS_TR-marked

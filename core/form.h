@@ -70,14 +70,21 @@ struct OutputSpec {
 
 // One intermediate quantity of a calculation, for the step-by-step view.
 struct Step {
-    // A root of an equation the form solves (the quartic (45), the quadratic
-    // (39)) is listed with its status, for the panel's "Solutions".
-    enum class Kind { quantity, root, usedRoot };
+    // A root of an equation the form solves (the quadratic (39), the quartic
+    // (45), eq. (43)) is listed with its status, for the panel's "Solutions":
+    // usedRoot, the root the results use; root, another physical root (a
+    // solution the results do not use, e.g. given as theta_alt); rejectedRoot,
+    // a root that is no solution (extraneous, negative, outside the geometry:
+    // ERRATA.md B17), with the reason in its status.
+    enum class Kind { quantity, root, usedRoot, rejectedRoot };
     std::string symbol;
     const char* name;  // CS_TR-marked
     double value;
     std::string unit;
     Kind kind = Kind::quantity;
+    Message status;  // a root's status in words ("used by the results", "extraneous: …")
+
+    bool isRoot() const { return kind != Kind::quantity; }
 };
 
 // The result of one evaluation. Output values are in display units.
@@ -118,7 +125,11 @@ struct EvalResult {
     void fail(Message m) { error = std::move(m); }
     void step(std::string symbol, const char* name, double value, std::string unit,
               Step::Kind kind = Step::Kind::quantity) {
-        steps.push_back(Step{std::move(symbol), name, value, std::move(unit), kind});
+        steps.push_back(Step{std::move(symbol), name, value, std::move(unit), kind, {}});
+    }
+    // A root with its status in words (Step::Kind).
+    void root(std::string symbol, const char* name, double value, Step::Kind kind, Message status) {
+        steps.push_back(Step{std::move(symbol), name, value, "", kind, std::move(status)});
     }
 };
 

@@ -9,6 +9,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <random>
 
@@ -95,6 +96,8 @@ private slots:
     void paperValues_data();
     void paperValues();
     void fig7Quadratic();
+    void fig7OtherRootIsExtraneous();
+    void flightWithoutSliding();
     void fig8Quartic();
     void theta_critNullForMuAtLeastOne();
     void stopsAtLandingWarns();
@@ -108,6 +111,8 @@ private slots:
     void searleBoundsAreExtremesOverTheta();
     void flightRecoversLaunch();
     void flightSearleRootSatisfiesCompatibility();
+    void flightRootsReproduceTheThrow();
+    void flightSearleRootsReproduceTheThrow();
 };
 
 // Every printed number of Figs. 2, 3, 6, 7, 8 at its printed precision (with
@@ -169,8 +174,8 @@ void TestBatista::paperValues_data() {
     row("fig7-v0-ms", "throw-flight", "", "v0", 11.85 * 3.6, 0.005 * 3.6);
     row("fig7-v0-kmh", "throw-flight", "", "v0", 42.65, c2);
     row("fig7-vc0", "throw-flight", "", "vc0", 49.99, c2);
-    // The other admissible root, tanθ = 3.396 (ERRATA.md).
-    row("fig7-theta-alt", "throw-flight", "", "theta_alt", std::atan(3.396) * 180 / std::numbers::pi, 0.01);
+    // theta_alt is null: the other root, tanθ = 3.396, is extraneous (ERRATA.md
+    // B17; fig7OtherRootIsExtraneous).
     // Fig. 8, labels corrected by erratum B14.
     row("fig8-s1", "throw-flight-searle", "", "s1", 9.90, c2);
     row("fig8-mu", "throw-flight-searle", "", "mu_min", 0.43, c2);
@@ -281,14 +286,93 @@ void TestBatista::fig7Quadratic() {
     QVERIFY(std::abs(q.discriminant() - 40484) <= 2);  // the sheet's D from its rounded B
     const double tanTheta = (-q.b + std::sqrt(q.discriminant())) / (2 * q.a);
     QVERIFY(std::abs(tanTheta - 0.2873) <= 0.00005);
-    // Steps name both roots and which one is admissible.
+    // Steps list both roots with their status: 0.2873 used, 3.396 extraneous (B17).
     const EvalResult r = run("throw-flight", {}, true);
     int roots = 0;
     for (const auto& step : r.steps) {
-        roots += step.symbol == "tanθ";
-        QCOMPARE(step.kind == Step::Kind::root, step.symbol == "tanθ");  // the panel's "Solutions" list them
+        QCOMPARE(step.isRoot(), step.symbol == "tanθ");  // the panel's "Solutions" list them
+        if (!step.isRoot()) {
+            continue;
+        }
+        ++roots;
+        if (std::abs(step.value - 0.2873) <= 0.00005) {
+            QCOMPARE(step.kind, Step::Kind::usedRoot);
+            QCOMPARE(step.status.code, std::string("used"));
+        } else {
+            QVERIFY2(std::abs(step.value - 3.396) <= 0.0005, qPrintable(QString::number(step.value)));
+            QCOMPARE(step.kind, Step::Kind::rejectedRoot);
+            QCOMPARE(step.status.code, std::string("extraneous"));
+        }
     }
     QCOMPARE(roots, 2);
+}
+
+void TestBatista::fig7OtherRootIsExtraneous() {
+    // ERRATA.md B17: at Fig. 7's data theta = 16.03°, and theta_alt, v0_alt,
+    // vc0_alt are null, each with a warning that says why.
+    const EvalResult r = run("throw-flight");
+    QVERIFY(r.ok());
+    QVERIFY(std::abs(outputOf("throw-flight", r, "theta") - 16.03) <= 0.005);
+    const FormSpec& form = formById("throw-flight");
+    for (const char* id : {"theta_alt", "v0_alt", "vc0_alt"}) {
+        QVERIFY2(!r.output(form.outputIndex(id)).has_value(), id);
+        bool warned = false;
+        for (const auto& w : r.warnings) {
+            warned = warned || (w.parameter == id && w.code == code::undefinedOutput &&
+                                w.english().find("extraneous") != std::string::npos);
+        }
+        QVERIFY2(warned, id);
+    }
+    for (const auto& w : r.warnings) {
+        QVERIFY2(w.english().find("two physical roots") == std::string::npos, w.english().c_str());
+    }
+    // The other root, tanθ = 3.396 (θ = 73.59°, vc0 = 65.64 km/h, ERRATA.md),
+    // fed into Fig. 2's analysis: the pedestrian stops at landing, and the
+    // throw ends at the first ground impact, 11.90 m, not at 16 m.
+    const EvalResult back = run("throw-analysis", {{"vc0", 65.64}, {"theta", 73.59}});
+    QVERIFY(back.ok());
+    QVERIFY(std::abs(outputOf("throw-analysis", back, "s_ground") - 11.90) <= 0.01);
+    QVERIFY(std::abs(outputOf("throw-analysis", back, "sp") - 11.90) <= 0.01);
+    QCOMPARE(outputOf("throw-analysis", back, "s2"), 0.0);
+    // By hand: both roots satisfy the squared relation (38) with the same sP,
+    // so the other root's v_x+ is minus the used root's, about −7.39 m/s
+    // (Fig. 2 prints vxp = 7.39 m/s at θ = 16°, vc0 = 50 km/h; by hand at
+    // Fig. 7's root, 7.384 m/s), i.e. −26.58 km/h. The independent forward
+    // model agrees, and the step's status gives that number.
+    independent::Case c{1460, 80, 65.64, 0.9, 0, 2, 1, 73.59, 8, 0.6, 9.81};
+    QVERIFY(std::abs(independent::forward(c).vxp - -7.39) <= 0.01);
+    const EvalResult steps = run("throw-flight", {}, true);
+    bool listed = false;
+    for (const auto& step : steps.steps) {
+        if (step.kind == Step::Kind::rejectedRoot) {
+            listed = true;
+            const std::string text = step.status.english();
+            QVERIFY2(text.find("the pedestrian would stop at landing") != std::string::npos, text.c_str());
+            QVERIFY2(text.find("v_x+ = -26.58 km/h") != std::string::npos, text.c_str());
+            QVERIFY2(text.find("admissible") == std::string::npos, text.c_str());
+        }
+    }
+    QVERIFY(listed);
+}
+
+void TestBatista::flightWithoutSliding() {
+    // sp = s_ground: the pedestrian stops as it lands (v_x+ = 0, the limit the
+    // rule v_x+ ≥ 0 admits). (39) then has a double root; the form reports it
+    // once, and it gives back both distances.
+    const EvalResult r = run("throw-flight", {{"sp", 11.9}}, true);
+    QVERIFY2(r.ok(), qPrintable(describe(r)));
+    const FormSpec& form = formById("throw-flight");
+    QVERIFY(!r.output(form.outputIndex("theta_alt")).has_value());
+    const double theta = outputOf("throw-flight", r, "theta"), vc0 = outputOf("throw-flight", r, "vc0");
+    independent::Case c{1460, 80, vc0, 0.9, 0, 2, 1, theta, 8, 0.6, 9.81};
+    const auto t = independent::forward(c);
+    QVERIFY2(std::abs(t.vxp) <= 1e-6, qPrintable(QString::number(t.vxp)));
+    QVERIFY(std::abs(2 + t.s1 - 11.9) <= 1e-9 * 11.9);
+    int roots = 0;
+    for (const auto& step : r.steps) {
+        roots += step.isRoot();
+    }
+    QCOMPARE(roots, 1);
 }
 
 void TestBatista::fig8Quartic() {
@@ -303,16 +387,33 @@ void TestBatista::fig8Quartic() {
     const auto roots = realPolynomialRoots(a);
     QCOMPARE(roots.size(), std::size_t(4));
     const double expected[4] = {-2.1725, -0.6802, 0.4278, 1.5602};
-    // The form's steps list the four roots; the one used is μ_min = 0.4278.
+    // The form's steps list the four roots of the quartic: μ_min = 0.4278 is
+    // used, the two negative ones are no friction coefficients, and 1.5602 is
+    // extraneous (by hand: tanθ = μ = 1.5602 with v0 of (34) gives
+    // v_x+ = −11.47 m/s). They also list the two roots of (43): 1.99 used
+    // (Fig. 8), 11.93 extraneous (v_x+ = −31.0 m/s at θ = 0).
     const EvalResult r = run("throw-flight-searle", {}, true);
+    const std::map<double, std::string> statusOf = {{-2.1725, "negative"}, {-0.6802, "negative"}, {0.4278, "used"},
+                                                    {1.5602, "extraneous"}, {1.99, "used"}, {11.93, "extraneous"}};
     int listed = 0;
     for (const auto& step : r.steps) {
-        listed += step.kind != Step::Kind::quantity;
-        if (step.kind == Step::Kind::usedRoot) {
-            QVERIFY(std::abs(step.value - 0.4278) <= 0.00005);
+        if (!step.isRoot()) {
+            continue;
         }
+        ++listed;
+        bool known = false;
+        for (const auto& [value, status] : statusOf) {
+            if (std::abs(step.value - value) <= 0.005) {
+                known = true;
+                QCOMPARE(step.status.code, status);
+                QCOMPARE(step.kind == Step::Kind::usedRoot, status == "used");
+                QCOMPARE(step.kind == Step::Kind::rejectedRoot, status != "used");
+            }
+        }
+        QVERIFY2(known, qPrintable(QString::number(step.value)));
+        QCOMPARE(step.symbol, std::string(std::abs(step.value - 1.99) <= 0.005 || step.value > 11 ? "μ (θ = 0)" : "μ"));
     }
-    QCOMPARE(listed, 4);
+    QCOMPARE(listed, 6);
     for (int i = 0; i < 4; ++i) {
         QVERIFY(std::abs(roots[static_cast<std::size_t>(i)] - expected[i]) <= 0.00005);
         QVERIFY(std::abs(evaluatePolynomial(a, roots[static_cast<std::size_t>(i)])) < 1e-9);
@@ -581,6 +682,197 @@ void TestBatista::flightSearleRootSatisfiesCompatibility() {
         ++checked;
     }
     QVERIFY(checked > 100);
+}
+
+namespace {
+
+// throw-analysis (Fig. 2) at display values, through the form's own
+// evaluation but without its input ranges (a root μ of (43) may exceed the
+// form's μ ≤ 3); t0 = 0 (no distance depends on it).
+EvalResult analysisAt(double mc, double mp, double vc0, double eta, double s0, double h, double thetaDeg, double p,
+                      double mu, double g) {
+    const double si[] = {mc, mp, vc0 / 3.6, eta, 0, s0, h, thetaDeg * std::numbers::pi / 180, p / 100, mu, g};
+    EvalResult r;
+    formById("throw-analysis").evaluate(si, r, false);
+    return r;
+}
+
+bool relativeTo(double value, double reference, double tolerance) {
+    return std::abs(value - reference) <= tolerance * std::abs(reference);
+}
+
+// The inputs common to the two flight forms, at random; s_ground and sp
+// either from the independent forward model at a random launch (a case with
+// a solution) or anywhere in a box (roots of every kind).
+struct FlightCase {
+    double mc, mp, eta, s0, h, p, mu, sGround, sp, g;
+    double trueTheta = std::numeric_limits<double>::quiet_NaN();  // the launch that made the case, when known
+};
+
+FlightCase randomFlightCase(std::mt19937_64& rng, bool fromForward, bool searle) {
+    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    FlightCase f{};
+    f.mc = uniform(800, 3000);
+    f.mp = uniform(20, 120);
+    f.eta = uniform(0.7, 1.2);
+    f.s0 = uniform(0, 3);
+    f.h = uniform(0.5, 1.6);
+    f.p = uniform(-10, 12);
+    f.mu = uniform(0.3, 1.2);
+    f.g = 9.81;
+    if (fromForward) {
+        independent::Case c{f.mc, f.mp, uniform(15, 110), f.eta, 0, f.s0, f.h, 0, f.p, f.mu, f.g};
+        // The Searle forms assume tanθ = μ (their minimum); else any launch.
+        c.theta = searle ? std::atan(f.mu) * 180 / std::numbers::pi : uniform(-5, 45);
+        const auto t = independent::forward(c);
+        f.sGround = f.s0 + t.s1;
+        f.sp = t.sp;
+        f.trueTheta = t.vxp > 0 && t.s1 > 0 ? c.theta : f.trueTheta;
+    } else {
+        f.sGround = f.s0 + uniform(0.3, 25);
+        f.sp = f.sGround + uniform(0, 25);
+    }
+    return f;
+}
+
+} // namespace
+
+void TestBatista::flightRootsReproduceTheThrow() {
+    // INTERFACE.md: every root throw-flight reports (theta with v0 and vc0,
+    // theta_alt with v0_alt and vc0_alt), fed into throw-analysis, gives back
+    // s_ground and sp to 1e-9 relative; a root listed as extraneous does not;
+    // and a case made by the forward model gets its launch angle back.
+    std::mt19937_64 rng(17);
+    int reported = 0, alternatives = 0, extraneous = 0, recovered = 0;
+    const FormSpec& form = formById("throw-flight");
+    for (int i = 0; i < 10000; ++i) {
+        const bool fromForward = i % 2 == 0;
+        const FlightCase f = randomFlightCase(rng, fromForward, false);
+        if (f.sGround <= f.s0 || f.sp < f.sGround) {
+            continue;
+        }
+        const EvalResult r = run("throw-flight", {{"mc", f.mc}, {"mp", f.mp}, {"eta", f.eta}, {"s0", f.s0}, {"h", f.h},
+                                                  {"p", f.p}, {"mu", f.mu}, {"s_ground", f.sGround}, {"sp", f.sp}},
+                                 true);
+        if (!std::isnan(f.trueTheta)) {
+            QVERIFY2(r.ok(), qPrintable(describe(r)));
+        }
+        if (!r.ok()) {
+            continue;
+        }
+        const int recoveredBefore = recovered;
+        for (const auto& [theta, vc0] : {std::pair{"theta", "vc0"}, std::pair{"theta_alt", "vc0_alt"}}) {
+            const auto angle = r.output(form.outputIndex(theta));
+            const auto speed = r.output(form.outputIndex(vc0));
+            QCOMPARE(angle.has_value(), speed.has_value());
+            if (!angle) {
+                continue;
+            }
+            const EvalResult back = analysisAt(f.mc, f.mp, *speed, f.eta, f.s0, f.h, *angle, f.p, f.mu, f.g);
+            QVERIFY(back.ok());
+            const double sGround = outputOf("throw-analysis", back, "s_ground");
+            const double sp = outputOf("throw-analysis", back, "sp");
+            QVERIFY2(relativeTo(sGround, f.sGround, 1e-9) && relativeTo(sp, f.sp, 1e-9),
+                     qPrintable(QStringLiteral("case %1, %2 = %3°: s_ground %4 / %5, sp %6 / %7")
+                                    .arg(i).arg(QLatin1String(theta)).arg(*angle, 0, 'g', 17).arg(sGround, 0, 'g', 17)
+                                    .arg(f.sGround, 0, 'g', 17).arg(sp, 0, 'g', 17).arg(f.sp, 0, 'g', 17)));
+            ++reported;
+            alternatives += theta == std::string_view("theta_alt");
+            if (!std::isnan(f.trueTheta) && std::abs(*angle - f.trueTheta) <= 1e-7 * std::max(1.0, std::abs(f.trueTheta))) {
+                ++recovered;
+            }
+        }
+        if (!std::isnan(f.trueTheta)) {
+            QVERIFY2(recovered == recoveredBefore + 1,
+                     qPrintable(QStringLiteral("case %1: θ %2 not recovered (%3)").arg(i).arg(f.trueTheta, 0, 'g', 17)
+                                    .arg(outputOf("throw-flight", r, "theta"), 0, 'g', 17)));
+        }
+        // A root listed as extraneous, with its launch speed from (36) written
+        // out here: the independent forward model has the pedestrian stop at
+        // landing (v_x+ < 0), and Fig. 2's analysis ends the throw at the
+        // first ground impact, short of sp.
+        for (const auto& step : r.steps) {
+            if (step.kind != Step::Kind::rejectedRoot || step.status.code != "extraneous") {
+                continue;
+            }
+            const double t = step.value, p = f.p / 100, s1 = f.sGround - f.s0;
+            const double v0 = (s1 + p * f.h) * std::sqrt(f.g * (1 + t * t) / (2 * (s1 * t + f.h) * (1 - p * t) * std::sqrt(1 + p * p)));
+            const double vc0 = 3.6 * v0 * (1 + f.mp / f.mc) / f.eta;
+            const double thetaDeg = std::atan(t) * 180 / std::numbers::pi;
+            const independent::Case c{f.mc, f.mp, vc0, f.eta, 0, f.s0, f.h, thetaDeg, f.p, f.mu, f.g};
+            QVERIFY2(independent::forward(c).vxp < 0, qPrintable(QStringLiteral("case %1: tanθ %2").arg(i).arg(t)));
+            const EvalResult back = analysisAt(f.mc, f.mp, vc0, f.eta, f.s0, f.h, thetaDeg, f.p, f.mu, f.g);
+            QVERIFY(back.ok());
+            QCOMPARE(outputOf("throw-analysis", back, "sp"), outputOf("throw-analysis", back, "s_ground"));
+            QVERIFY(f.sp == f.sGround || outputOf("throw-analysis", back, "sp") < f.sp);
+            ++extraneous;
+        }
+    }
+    // Every case made by the forward model got its launch back (both halves of
+    // the loop ran), and the rule had roots to reject.
+    QVERIFY2(recovered >= 4000, qPrintable(QString::number(recovered)));
+    QVERIFY2(reported >= 7000, qPrintable(QString::number(reported)));
+    QVERIFY2(extraneous >= 1000, qPrintable(QString::number(extraneous)));
+    qInfo("throw-flight: %d roots reported (%d as theta_alt), %d extraneous roots rejected, %d launches recovered",
+          reported, alternatives, extraneous, recovered);
+}
+
+void TestBatista::flightSearleRootsReproduceTheThrow() {
+    // The same for throw-flight-searle: mu_min with tanθ = μ and v0_min
+    // (vc0_min), and mu_horizontal with θ = 0 and v0_max_horizontal
+    // (vc0_max_horizontal), fed into throw-analysis, give back s_ground and sp.
+    std::mt19937_64 rng(45);
+    int reported = 0, horizontal = 0, extraneous = 0, lower = 0;
+    const FormSpec& form = formById("throw-flight-searle");
+    for (int i = 0; i < 10000; ++i) {
+        const bool fromForward = i % 2 == 0;
+        const FlightCase f = randomFlightCase(rng, fromForward, true);
+        if (f.sGround <= f.s0 || f.sp < f.sGround) {
+            continue;
+        }
+        const EvalResult r = run("throw-flight-searle", {{"mc", f.mc}, {"mp", f.mp}, {"eta", f.eta}, {"s0", f.s0},
+                                                         {"h", f.h}, {"p", f.p}, {"s_ground", f.sGround}, {"sp", f.sp}},
+                                 true);
+        if (!std::isnan(f.trueTheta)) {
+            QVERIFY2(r.ok(), qPrintable(describe(r)));  // the case's own μ is a physical root
+        }
+        if (!r.ok()) {
+            continue;
+        }
+        const auto check = [&](double mu, double thetaDeg, double vc0, const char* what) {
+            const EvalResult back = analysisAt(f.mc, f.mp, vc0, f.eta, f.s0, f.h, thetaDeg, f.p, mu, f.g);
+            QVERIFY(back.ok());
+            const double sGround = outputOf("throw-analysis", back, "s_ground");
+            const double sp = outputOf("throw-analysis", back, "sp");
+            QVERIFY2(relativeTo(sGround, f.sGround, 1e-9) && relativeTo(sp, f.sp, 1e-9),
+                     qPrintable(QStringLiteral("case %1, %2 μ = %3: s_ground %4 / %5, sp %6 / %7")
+                                    .arg(i).arg(QLatin1String(what)).arg(mu, 0, 'g', 17).arg(sGround, 0, 'g', 17)
+                                    .arg(f.sGround, 0, 'g', 17).arg(sp, 0, 'g', 17).arg(f.sp, 0, 'g', 17)));
+        };
+        const double muMin = *r.output(form.outputIndex("mu_min"));
+        // tanθ = μ: theta_min is atan(mu_min).
+        QVERIFY(relativelyClose(*r.output(form.outputIndex("theta_min")), std::atan(muMin) * 180 / std::numbers::pi, 1e-12));
+        check(muMin, *r.output(form.outputIndex("theta_min")), *r.output(form.outputIndex("vc0_min")), "mu_min");
+        ++reported;
+        if (!std::isnan(f.trueTheta)) {
+            // μ_min is the smallest physical root: at most the case's own μ.
+            QVERIFY(muMin <= f.mu * (1 + 1e-9));
+            lower += muMin < f.mu * (1 - 1e-6);
+        }
+        if (const auto muH = r.output(form.outputIndex("mu_horizontal"))) {
+            check(*muH, 0, *r.output(form.outputIndex("vc0_max_horizontal")), "mu_horizontal");
+            ++reported;
+            ++horizontal;
+        }
+        for (const auto& step : r.steps) {
+            extraneous += step.kind == Step::Kind::rejectedRoot && step.status.code == "extraneous";
+        }
+    }
+    QVERIFY2(reported >= 7000, qPrintable(QString::number(reported)));
+    QVERIFY2(horizontal >= 3000, qPrintable(QString::number(horizontal)));
+    QVERIFY2(extraneous >= 1000, qPrintable(QString::number(extraneous)));
+    qInfo("throw-flight-searle: %d roots reported (%d of (43)), %d extraneous roots rejected, %d cases with a smaller physical μ",
+          reported, horizontal, extraneous, lower);
 }
 
 QTEST_APPLESS_MAIN(TestBatista)

@@ -342,7 +342,7 @@ private slots:
     void errataComplete() {
         // Every erratum of ERRATA.md is known to the program.
         for (const char* id : {"B1", "B2", "B3", "B4", "B5", "B6", "B7", "B8", "B9", "B10", "B11", "B12", "B13", "B14",
-                               "B15", "G1", "G2", "G3", "G4", "G5", "G6", "G7", "G8", "G9"}) {
+                               "B15", "B16", "B17", "G1", "G2", "G3", "G4", "G5", "G6", "G7", "G8", "G9"}) {
             QVERIFY2(findErratum(id) != nullptr, id);
         }
     }
