@@ -94,7 +94,7 @@ private slots:
     void chartsReceiveExpectedSeries();
     void chartsRedrawLive();
     void sweepKeepsItsIntervalWhileTyping();
-    void twoSolutionsAreShown();
+    void everyRootIsShownWithItsStatus();
     void zoomScalesTheFont();
     void toolbarIconsAreDrawnInThePaletteAtEverySize();
     void settingsStayInTheFixture();
@@ -564,19 +564,23 @@ void TestUi::sweepKeepsItsIntervalWhileTyping() {
     QVERIFY(spAt("0.6") > spAt("0.7"));  // less friction, a longer throw
 }
 
-void TestUi::twoSolutionsAreShown() {
+void TestUi::everyRootIsShownWithItsStatus() {
     FormPanel* panel = window_->formPanel(QStringLiteral("throw-flight"));
     window_->showEntry(QStringLiteral("throw-flight"));
     QVERIFY(panel->solutions());
     const QString text = panel->solutions()->text();
-    // Fig. 7: the flatter root θ = 16.03° is used; the steep one is shown too.
-    QVERIFY2(text.contains(QStringLiteral("16.03")), qPrintable(text));
-    QVERIFY(text.contains(QStringLiteral("used by the results")));
-    QVERIFY(text.contains(QStringLiteral("0.2873")));
-    QVERIFY(text.contains(QStringLiteral("3.39")));
-    // Each result beside the other root's: θ = atan(0.2873) = 16.03° used,
-    // atan(3.396) = 73.59° the other (ERRATA.md, Fig. 7's quadratic (39)).
-    QVERIFY2(text.contains(QStringLiteral("θ\t16.03\t73.59\t°")), qPrintable(text));
+    // Fig. 7: the flatter root tanθ = 0.2873 (θ = 16.03°) is used; the other,
+    // tanθ = 3.396, is listed as extraneous, and why (ERRATA.md B17): thrown
+    // at 73.59° the pedestrian would stop at landing, v_x+ = −7.38 m/s =
+    // −26.58 km/h (minus the used root's 7.39 m/s of Fig. 2).
+    QVERIFY2(text.contains(QStringLiteral("0.2873\troot of (39)\tused by the results")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("3.3961\troot of (39)\textraneous: the pedestrian would stop at landing, v_x+ = -26.58 km/h < 0")),
+             qPrintable(text));
+    QVERIFY2(!text.contains(QStringLiteral("admissible")), qPrintable(text));
+    // The results beside no other root: theta_alt is null, so there is no
+    // "other root" column, and 73.59° is not offered as a solution.
+    QVERIFY2(text.contains(QStringLiteral("θ\t16.03\t°")), qPrintable(text));
+    QVERIFY2(!text.contains(QStringLiteral("other root")) && !text.contains(QStringLiteral("73.59")), qPrintable(text));
     // Not current: no root and no value stays on screen.
     typeInto(panel->row("sp")->valueEdit(), QStringLiteral("x"));
     const QString stale = panel->solutions()->text();
@@ -584,14 +588,36 @@ void TestUi::twoSolutionsAreShown() {
     QVERIFY2(stale.endsWith(missingValue()), qPrintable(stale));
     typeInto(panel->row("sp")->valueEdit(), QStringLiteral("16"));
     QCOMPARE(panel->solutions()->text(), text);
+    // No warning claims two roots at Fig. 7's data.
+    for (const auto& w : panel->model().evaluation().result.nominal.warnings) {
+        QVERIFY2(QString::fromUtf8(w.text).indexOf(QStringLiteral("two physical roots")) < 0, w.text);
+    }
     FormPanel* quartic = window_->formPanel(QStringLiteral("throw-flight-searle"));
     QVERIFY(quartic->solutions());
     const QString roots = quartic->solutions()->text();
-    // Fig. 8: the four real roots of the quartic, 0.4278 used.
-    for (const char* root : {"-2.1725", "-0.6802", "0.4278", "1.5602"}) {
-        QVERIFY2(roots.contains(QLatin1String(root)), qPrintable(roots));
+    // Fig. 8: the four real roots of the quartic (ERRATA.md), 0.4278 used;
+    // the negative ones are no friction coefficients; 1.5602 is extraneous
+    // (by hand: v_x+ = −11.47 m/s = −41.28 km/h at tanθ = μ = 1.5602). And
+    // the two roots of (43): 1.99 used (Fig. 8), 11.93 extraneous.
+    for (const char* line : {"-2.1725\treal root of the quartic (45)\tnegative: not a friction coefficient",
+                             "-0.6802\treal root of the quartic (45)\tnegative: not a friction coefficient",
+                             "0.4278\treal root of the quartic (45)\tused by the results",
+                             "1.5602\treal root of the quartic (45)\textraneous: the pedestrian would stop at landing, v_x+ = -41.2",
+                             "1.9940\troot of (43), horizontal launch\tused by the results",
+                             "11.9260\troot of (43), horizontal launch\textraneous: the pedestrian would stop at landing"}) {
+        QVERIFY2(roots.contains(QString::fromUtf8(line)), qPrintable(roots + QStringLiteral("\n---\n") + QString::fromUtf8(line)));
     }
-    QVERIFY2(roots.contains(QStringLiteral("0.4278\treal root of the quartic, used as μ_min")), qPrintable(roots));
+    QVERIFY2(!roots.contains(QStringLiteral("admissible")), qPrintable(roots));
+    // In Chinese: the extraneous root is 增根, and why, in words.
+    QVERIFY(fixture_->language().apply(QStringLiteral("zh_CN")));
+    QCoreApplication::processEvents();
+    const QString zh = panel->solutions()->text();
+    QVERIFY2(zh.contains(QStringLiteral("0.2873\t式 (39) 的根\t结果采用此根")), qPrintable(zh));
+    QVERIFY2(zh.contains(QStringLiteral("3.3961\t式 (39) 的根\t增根：行人落地时即会停止，v_x+ = -26.58 km/h < 0")), qPrintable(zh));
+    QVERIFY2(!zh.contains(QStringLiteral("可接受")), qPrintable(zh));
+    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
+    QCoreApplication::processEvents();
+    QCOMPARE(panel->solutions()->text(), text);
 }
 
 void TestUi::zoomScalesTheFont() {

@@ -6,6 +6,7 @@
 #include "charts/histogram_chart.h"
 #include "charts/tornado_chart.h"
 #include "charts/verification_chart.h"
+#include "about.h"
 #include "errata.h"
 #include "errata_demo.h"
 #include "errata_view.h"
@@ -38,6 +39,7 @@
 #include <QTextBrowser>
 #include <QThread>
 #include <QTimer>
+#include <QRegularExpression>
 #include <QtTest>
 
 #include <cmath>
@@ -439,7 +441,17 @@ void TestUiTeaching::errataViewListsEveryErratum() {
         QVERIFY2(text.contains(QString::fromUtf8(shown)), shown);
     }
     QVERIFY(view.showErratum(QStringLiteral("B6")));
+    QVERIFY(view.showErratum(QStringLiteral("B16")));
+    QVERIFY(view.showErratum(QStringLiteral("B17")));
     QVERIFY(!view.showErratum(QStringLiteral("B99")));
+    // B17's computation: the other root of (39) at Fig. 7's data ends the throw at 11.90 m.
+    QVERIFY2(text.contains(QStringLiteral("11.90 m")), qPrintable(text));
+    // The About box lists the errata of the registry, B16 and B17 among them.
+    const QString about = aboutText();
+    for (const auto& e : errata()) {
+        QVERIFY2(about.contains(QRegularExpression(QStringLiteral("\\b%1\\b").arg(QString::fromUtf8(e.id)))), e.id);
+    }
+    QVERIFY(!about.contains(QStringLiteral("B1–B15")));
 }
 
 void TestUiTeaching::errataNumbersMatchErrataMd() {
@@ -494,6 +506,18 @@ void TestUiTeaching::errataNumbersMatchErrataMd() {
     // B16: eq. (23) as transcribed 11.83 m/s, eq. (21) 11.85 m/s.
     QVERIFY(close(value("B16", Role::printed), 11.83, 0.005));
     QVERIFY(close(value("B16", Role::applied), 11.85, 0.005));
+    // B17: at Fig. 7's data the root used, tanθ = 0.2873, gives back sP = 16 m
+    // with v_x+ ≈ 7.39 m/s (Fig. 2 prints 7.39 m/s at θ = 16°, vc0 = 50 km/h;
+    // Fig. 7's root is θ = 16.03°, vc0 = 49.99 km/h); the other, tanθ = 3.396,
+    // has the pedestrian stop at landing and ends the throw at 11.90 m. Both
+    // roots satisfy the squared relation (38) with the same sP, so by hand the
+    // other root's v_x+ is exactly minus the used root's.
+    QVERIFY(close(value("B17", Role::applied, "tan"), 0.2873, 0.00005));
+    QVERIFY(close(value("B17", Role::applied, "v_x+"), 7.39 * 3.6, 0.01 * 3.6));
+    QVERIFY(close(value("B17", Role::check), 16.00, 0.005));
+    QVERIFY(close(value("B17", Role::printed, "tan"), 3.396, 0.0005));
+    QVERIFY(close(value("B17", Role::printed, "v_x+"), -value("B17", Role::applied, "v_x+"), 1e-9));
+    QVERIFY(close(value("B17", Role::printed, "sP"), 11.90, 0.005));
     // G1: the printed rider term exceeds the consistent one by 1/√μp.
     const FormSpec& centroid = formById("gbt-two-wheeler-centroid");
     const double mup = centroid.inputs[static_cast<std::size_t>(centroid.inputIndex("mup"))].defaultValue;

@@ -727,10 +727,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Batista (2008) eq. (23), as transcribed (found by CrashSpeed, not in ERRATA.md)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>v_P0 = √[2g(p + μ)(1 + tan²θ)(sP − s0 − μh)] / [(1 + μ tanθ)√(1 + p²)]</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1275,14 +1271,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>root of (39), admissible</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>root of (39), not admissible</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>No launch angle reconciles the flying distance %1 m with the throw distance %2 m for μ = %3 (eq. (39) has no admissible root)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1299,23 +1287,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>launch angle (flatter admissible root)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>launch angle of the other admissible root</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>launch speed of pedestrian for the other root</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>initial speed of vehicle for the other root</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>A root tanθ is admissible when s1·tanθ + h &gt; 0, 1 − p·tanθ &gt; 0 and 1 + μ·tanθ &gt; 0. Fig. 7 uses the smaller root (tanθ = 0.2873); the other (3.396) is a steep launch.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1339,23 +1315,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>real root of the quartic, used as μ_min</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>real root of the quartic, not used</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The quartic (45) has no positive root usable as a friction coefficient for s_ground = %1 m and sp = %2 m</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Eq. (43) gives μ = %1 ≥ 1, an unrealistic friction coefficient: the paper recommends its maximum only when μ &lt; 1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 is undefined: eq. (43) has no positive root for these inputs</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1392,10 +1352,6 @@
     </message>
     <message>
         <source>initial speed of vehicle, horizontal launch</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The quartic is solved for all its roots (companion-matrix eigenvalues); the smallest positive one is μ_min, as the paper&apos;s Newton iteration from 0.5 finds for Fig. 8.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2459,7 +2415,135 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as the other root (θ alt, output theta_alt)</source>
+        <source>Batista (2008) eq. (23), as transcribed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batista (2008) §3.2, eqs. (38)–(40)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“the above relation is reduced to a quadratic equation”: both roots of (39) implied valid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(38) equates (36) with (21), whose closed form squares v_x+ of eq. (12): a root with v_x+ &lt; 0 (the pedestrian would stop at landing) is extraneous and rejected, for (39), the quartic (45) and (43) alike. At Fig. 7&apos;s data the other root tanθ = 3.396 (73.59°, vc0 65.64 km/h) gives sP = 11.90 m through Fig. 2&apos;s analysis, not 16 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>negative: not a friction coefficient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>zero: not a friction coefficient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>outside the geometry: s1 + p·h = %1 m ≤ 0 (eq. (36))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>outside the geometry: s1·tanθ + h = %1 m ≤ 0 (eq. (36))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>outside the geometry: 1 − p·tanθ = %1 ≤ 0 (eq. (36))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>outside the geometry: 1 + μ·tanθ = %1 ≤ 0 (eq. (21))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>outside the model: p + μ = %1 ≤ 0, the pedestrian would not come to rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>outside the model: sP − s0 − μ·h = %1 m ≤ 0 (eq. (21))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>extraneous: the pedestrian would stop at landing, v_x+ = %1 km/h &lt; 0 (erratum B17)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>extraneous: its forward analysis (Fig. 2) gives s0 + s1 = %1 m and sP = %2 m (erratum B17)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>used by the results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>root of (39)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>physical: given as the other root (θ alt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Eq. (39) has two physical roots (each gives back s0 + s1 and sP): the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as the other root (θ alt, output theta_alt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is undefined: the other root of eq. (39), tanθ = %2, is extraneous: the pedestrian would stop at landing (v_x+ = %3 km/h &lt; 0, erratum B17)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is undefined: the other root of eq. (39), tanθ = %2, is extraneous: it does not give back s0 + s1 and sP (erratum B17)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is undefined: the other root of eq. (39), tanθ = %2, is outside the geometry of eqs. (36) and (21)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch angle (flatter physical root)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch angle of the other physical root (none when that root is extraneous)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A root tanθ of (39) is a solution only when s1·tanθ + h &gt; 0, 1 − p·tanθ &gt; 0, 1 + μ·tanθ &gt; 0 and the pedestrian still slides at landing (v_x+ ≥ 0 in eq. (12)): its forward analysis (Fig. 2) then gives back s0 + s1 and sP. Eq. (38) squares v_x+, so a root with v_x+ &lt; 0 is extraneous (erratum B17).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At Fig. 7&apos;s data the root tanθ = 0.2873 (θ = 16.03°) is used; the other root, tanθ = 3.396 (73.59°), is extraneous: thrown at that angle the pedestrian would stop at landing, 11.90 m from the first contact instead of 16 m.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>real root of the quartic (45)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>physical, not used: μ_min is the smallest physical root</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>root of (43), horizontal launch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>physical, not used: the results take the smaller physical root</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The quartic (45) has no physical root for s_ground = %1 m and sp = %2 m: no positive friction coefficient gives them back through the forward analysis of Fig. 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is undefined: eq. (43) has no physical root for these inputs (a positive μ that gives back s0 + s1 and sP with θ = 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The quartic is solved for all its real roots; μ_min is the smallest positive root that is a solution, as the paper&apos;s Newton iteration from 0.5 finds for Fig. 8 (roots −2.1725, −0.6802, 0.4278, 1.5602).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A root μ of the quartic (with tanθ = μ) or of (43) (with θ = 0) is a solution only when its forward analysis (Fig. 2) gives back s0 + s1 and sP: the pedestrian must still slide at landing (v_x+ ≥ 0 in eq. (12)), since (38) squares v_x+ (erratum B17). At Fig. 8&apos;s data the larger root of (43), μ = 11.93, is extraneous.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2492,7 +2576,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&lt;h3&gt;CrashSpeed&lt;/h3&gt;&lt;p&gt;Reconstruction of vehicle speeds in road traffic accidents.&lt;/p&gt;&lt;p&gt;%1&lt;br&gt;Qt %2&lt;/p&gt;&lt;p&gt;&lt;b&gt;References&lt;/b&gt;&lt;/p&gt;&lt;ul&gt;&lt;li&gt;M. Batista, &lt;i&gt;A Simple Throw Model for Frontal Vehicle-Pedestrian Collisions&lt;/i&gt;, 2008 (Safety and Security in Traffic): the throw model and its five spreadsheets (Figs. 2, 3, 6, 7, 8), with the errata B1–B15 applied.&lt;/li&gt;&lt;li&gt;GB/T 33195-2016 &lt;i&gt;道路交通事故车辆速度鉴定&lt;/i&gt; (Identification for the speed of vehicle involved in road traffic accident): Annex A Table A.1 (14 typical accident forms) and Annex B Tables B.1–B.5, with the errata G1–G9 applied.&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;Results are computed by the CrashSpeed core; every number shown can be reproduced with &lt;tt&gt;crashspeed-cli eval&lt;/tt&gt;.&lt;/p&gt;</source>
+        <source>&lt;h3&gt;CrashSpeed&lt;/h3&gt;&lt;p&gt;Reconstruction of vehicle speeds in road traffic accidents.&lt;/p&gt;&lt;p&gt;%1&lt;br&gt;Qt %2&lt;/p&gt;&lt;p&gt;&lt;b&gt;References&lt;/b&gt;&lt;/p&gt;&lt;ul&gt;&lt;li&gt;M. Batista, &lt;i&gt;A Simple Throw Model for Frontal Vehicle-Pedestrian Collisions&lt;/i&gt;, 2008 (Safety and Security in Traffic): the throw model and its five spreadsheets (Figs. 2, 3, 6, 7, 8), with the errata %3 applied.&lt;/li&gt;&lt;li&gt;GB/T 33195-2016 &lt;i&gt;道路交通事故车辆速度鉴定&lt;/i&gt; (Identification for the speed of vehicle involved in road traffic accident): Annex A Table A.1 (14 typical accident forms) and Annex B Tables B.1–B.5, with the errata %4 applied.&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;Results are computed by the CrashSpeed core; every number shown can be reproduced with &lt;tt&gt;crashspeed-cli eval&lt;/tt&gt;.&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2922,6 +3006,10 @@
         <source>Uncertainty</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::ErrataDemos</name>
@@ -3175,6 +3263,30 @@
     </message>
     <message>
         <source>the constant of row 14</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_x+ after landing at that root, eq. (12)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sP from Fig. 2&apos;s analysis at that root</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tanθ, the other root of (39) (a solution, as the paper implies)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v_x+ after landing at the other root: the pedestrian would stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sP from Fig. 2&apos;s analysis at the other root</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sP in Fig. 7</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4145,11 +4257,11 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>No admissible solution for these inputs.</source>
+        <source>No physical solution for these inputs: no root gives back the measured distances.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>None of the roots is admissible.</source>
+        <source>None of the roots is a physical solution.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

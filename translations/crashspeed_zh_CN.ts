@@ -727,10 +727,6 @@
         <translation>计算表采用 g = 9.81 m/s²，即抛射模型各形态的默认值</translation>
     </message>
     <message>
-        <source>Batista (2008) eq. (23), as transcribed (found by CrashSpeed, not in ERRATA.md)</source>
-        <translation>Batista (2008) 式 (23)（据转录本；由 CrashSpeed 发现，ERRATA.md 未列）</translation>
-    </message>
-    <message>
         <source>v_P0 = √[2g(p + μ)(1 + tan²θ)(sP − s0 − μh)] / [(1 + μ tanθ)√(1 + p²)]</source>
         <translation>v_P0 = √[2g(p + μ)(1 + tan²θ)(sP − s0 − μh)] / [(1 + μ tanθ)√(1 + p²)]</translation>
     </message>
@@ -1275,14 +1271,6 @@
         <translation>判别式 B² − 4AC</translation>
     </message>
     <message>
-        <source>root of (39), admissible</source>
-        <translation>式 (39) 的根，可接受</translation>
-    </message>
-    <message>
-        <source>root of (39), not admissible</source>
-        <translation>式 (39) 的根，不可接受</translation>
-    </message>
-    <message>
         <source>No launch angle reconciles the flying distance %1 m with the throw distance %2 m for μ = %3 (eq. (39) has no admissible root)</source>
         <translation>μ = %3 时，没有抛射角能使飞行距离 %1 m 与抛距 %2 m 相符（式 (39) 无可接受的根）</translation>
     </message>
@@ -1299,24 +1287,12 @@
         <translation>A tan²θ + B tanθ + C = 0 (39)，由 (s1 + p h)²(1 + μ tanθ)² = 4(p + μ)(s1 tanθ + h)(1 − p tanθ)(s_P − s0 − μh)（式 (38)，勘误 B3）；v_P0 = (s1 + p h)√{g(1 + tan²θ)/[2(s1 tanθ + h)(1 − p tanθ)√(1 + p²)]} (36)</translation>
     </message>
     <message>
-        <source>launch angle (flatter admissible root)</source>
-        <translation>抛射角（较平缓的可接受根）</translation>
-    </message>
-    <message>
-        <source>launch angle of the other admissible root</source>
-        <translation>另一个可接受根对应的抛射角</translation>
-    </message>
-    <message>
         <source>launch speed of pedestrian for the other root</source>
         <translation>另一个根对应的行人抛射速度</translation>
     </message>
     <message>
         <source>initial speed of vehicle for the other root</source>
         <translation>另一个根对应的碰撞瞬间车速</translation>
-    </message>
-    <message>
-        <source>A root tanθ is admissible when s1·tanθ + h &gt; 0, 1 − p·tanθ &gt; 0 and 1 + μ·tanθ &gt; 0. Fig. 7 uses the smaller root (tanθ = 0.2873); the other (3.396) is a steep launch.</source>
-        <translation>当 s1·tanθ + h &gt; 0、1 − p·tanθ &gt; 0 且 1 + μ·tanθ &gt; 0 时，根 tanθ 可接受。图 7 采用较小的根（tanθ = 0.2873）；另一个根（3.396）为陡角抛射。</translation>
     </message>
     <message>
         <source>quartic coefficient a0, eq. (45)</source>
@@ -1339,24 +1315,8 @@
         <translation>四次方程系数 a4，式 (45)</translation>
     </message>
     <message>
-        <source>real root of the quartic, used as μ_min</source>
-        <translation>四次方程的实根，作为 μ_min</translation>
-    </message>
-    <message>
-        <source>real root of the quartic, not used</source>
-        <translation>四次方程的实根，未采用</translation>
-    </message>
-    <message>
-        <source>The quartic (45) has no positive root usable as a friction coefficient for s_ground = %1 m and sp = %2 m</source>
-        <translation>s_ground = %1 m、sp = %2 m 时，四次方程 (45) 没有可作为摩擦系数的正根</translation>
-    </message>
-    <message>
         <source>Eq. (43) gives μ = %1 ≥ 1, an unrealistic friction coefficient: the paper recommends its maximum only when μ &lt; 1</source>
         <translation>式 (43) 得 μ = %1 ≥ 1，该摩擦系数不符合实际：该文献仅建议在 μ &lt; 1 时采用其最大值</translation>
-    </message>
-    <message>
-        <source>%1 is undefined: eq. (43) has no positive root for these inputs</source>
-        <translation>%1 无定义：对这些输入，式 (43) 没有正根</translation>
     </message>
     <message>
         <source>Reconstruction with known flying distance (Searle method)</source>
@@ -1393,10 +1353,6 @@
     <message>
         <source>initial speed of vehicle, horizontal launch</source>
         <translation>水平抛射时的碰撞瞬间车速</translation>
-    </message>
-    <message>
-        <source>The quartic is solved for all its roots (companion-matrix eigenvalues); the smallest positive one is μ_min, as the paper&apos;s Newton iteration from 0.5 finds for Fig. 8.</source>
-        <translation>求出四次方程的全部根（伴随矩阵特征值）；最小正根即 μ_min，与该文献对图 8 自 0.5 起的牛顿迭代结果一致。</translation>
     </message>
     <message>
         <source>“θ = μ” in §3.3 of the paper means tanθ = μ.</source>
@@ -2459,8 +2415,136 @@
         <translation>μ 的变异系数</translation>
     </message>
     <message>
-        <source>Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as the other root (θ alt, output theta_alt)</source>
-        <translation>式 (39) 有两个可接受的根：结果采用较平缓的抛射 θ = %1°；较陡的根（θ = %2°）作为另一个根给出（θ alt，输出量 theta_alt）</translation>
+        <source>Batista (2008) eq. (23), as transcribed</source>
+        <translation>Batista (2008) 式 (23)（据转录本）</translation>
+    </message>
+    <message>
+        <source>Batista (2008) §3.2, eqs. (38)–(40)</source>
+        <translation>Batista (2008) §3.2，式 (38)–(40)</translation>
+    </message>
+    <message>
+        <source>“the above relation is reduced to a quadratic equation”: both roots of (39) implied valid</source>
+        <translation>“上述关系化为一个二次方程”：暗示式 (39) 的两个根都有效</translation>
+    </message>
+    <message>
+        <source>(38) equates (36) with (21), whose closed form squares v_x+ of eq. (12): a root with v_x+ &lt; 0 (the pedestrian would stop at landing) is extraneous and rejected, for (39), the quartic (45) and (43) alike. At Fig. 7&apos;s data the other root tanθ = 3.396 (73.59°, vc0 65.64 km/h) gives sP = 11.90 m through Fig. 2&apos;s analysis, not 16 m</source>
+        <translation>式 (38) 令式 (36) 与式 (21) 相等，而式 (21) 的闭合式对式 (12) 的 v_x+ 取了平方：v_x+ &lt; 0（行人落地时即会停止）的根是增根，予以舍弃；式 (39)、四次方程 (45) 与式 (43) 一律如此。按图 7 的数据，另一个根 tanθ = 3.396（73.59°，vc0 65.64 km/h）经图 2 的分析得到 sP = 11.90 m，而不是 16 m</translation>
+    </message>
+    <message>
+        <source>negative: not a friction coefficient</source>
+        <translation>负值：不是摩擦系数</translation>
+    </message>
+    <message>
+        <source>zero: not a friction coefficient</source>
+        <translation>零：不是摩擦系数</translation>
+    </message>
+    <message>
+        <source>outside the geometry: s1 + p·h = %1 m ≤ 0 (eq. (36))</source>
+        <translation>超出几何范围：s1 + p·h = %1 m ≤ 0（式 (36)）</translation>
+    </message>
+    <message>
+        <source>outside the geometry: s1·tanθ + h = %1 m ≤ 0 (eq. (36))</source>
+        <translation>超出几何范围：s1·tanθ + h = %1 m ≤ 0（式 (36)）</translation>
+    </message>
+    <message>
+        <source>outside the geometry: 1 − p·tanθ = %1 ≤ 0 (eq. (36))</source>
+        <translation>超出几何范围：1 − p·tanθ = %1 ≤ 0（式 (36)）</translation>
+    </message>
+    <message>
+        <source>outside the geometry: 1 + μ·tanθ = %1 ≤ 0 (eq. (21))</source>
+        <translation>超出几何范围：1 + μ·tanθ = %1 ≤ 0（式 (21)）</translation>
+    </message>
+    <message>
+        <source>outside the model: p + μ = %1 ≤ 0, the pedestrian would not come to rest</source>
+        <translation>超出模型范围：p + μ = %1 ≤ 0，行人不会停下</translation>
+    </message>
+    <message>
+        <source>outside the model: sP − s0 − μ·h = %1 m ≤ 0 (eq. (21))</source>
+        <translation>超出模型范围：sP − s0 − μ·h = %1 m ≤ 0（式 (21)）</translation>
+    </message>
+    <message>
+        <source>extraneous: the pedestrian would stop at landing, v_x+ = %1 km/h &lt; 0 (erratum B17)</source>
+        <translation>增根：行人落地时即会停止，v_x+ = %1 km/h &lt; 0（勘误 B17）</translation>
+    </message>
+    <message>
+        <source>extraneous: its forward analysis (Fig. 2) gives s0 + s1 = %1 m and sP = %2 m (erratum B17)</source>
+        <translation>增根：其正向分析（图 2）得到 s0 + s1 = %1 m、sP = %2 m（勘误 B17）</translation>
+    </message>
+    <message>
+        <source>used by the results</source>
+        <translation>结果采用此根</translation>
+    </message>
+    <message>
+        <source>root of (39)</source>
+        <translation>式 (39) 的根</translation>
+    </message>
+    <message>
+        <source>physical: given as the other root (θ alt)</source>
+        <translation>物理解：作为另一个根给出（θ alt）</translation>
+    </message>
+    <message>
+        <source>Eq. (39) has two physical roots (each gives back s0 + s1 and sP): the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as the other root (θ alt, output theta_alt)</source>
+        <translation>式 (39) 有两个物理解（均能复现 s0 + s1 与 sP）：结果采用较平缓的抛射 θ = %1°；较陡的根（θ = %2°）作为另一个根给出（θ alt，输出量 theta_alt）</translation>
+    </message>
+    <message>
+        <source>%1 is undefined: the other root of eq. (39), tanθ = %2, is extraneous: the pedestrian would stop at landing (v_x+ = %3 km/h &lt; 0, erratum B17)</source>
+        <translation>%1 无定义：式 (39) 的另一个根 tanθ = %2 为增根：行人落地时即会停止（v_x+ = %3 km/h &lt; 0，勘误 B17）</translation>
+    </message>
+    <message>
+        <source>%1 is undefined: the other root of eq. (39), tanθ = %2, is extraneous: it does not give back s0 + s1 and sP (erratum B17)</source>
+        <translation>%1 无定义：式 (39) 的另一个根 tanθ = %2 为增根：不能复现 s0 + s1 与 sP（勘误 B17）</translation>
+    </message>
+    <message>
+        <source>%1 is undefined: the other root of eq. (39), tanθ = %2, is outside the geometry of eqs. (36) and (21)</source>
+        <translation>%1 无定义：式 (39) 的另一个根 tanθ = %2 超出式 (36) 与式 (21) 的几何范围</translation>
+    </message>
+    <message>
+        <source>launch angle (flatter physical root)</source>
+        <translation>抛射角（较平缓的物理解）</translation>
+    </message>
+    <message>
+        <source>launch angle of the other physical root (none when that root is extraneous)</source>
+        <translation>另一个物理解对应的抛射角（该根为增根时无）</translation>
+    </message>
+    <message>
+        <source>A root tanθ of (39) is a solution only when s1·tanθ + h &gt; 0, 1 − p·tanθ &gt; 0, 1 + μ·tanθ &gt; 0 and the pedestrian still slides at landing (v_x+ ≥ 0 in eq. (12)): its forward analysis (Fig. 2) then gives back s0 + s1 and sP. Eq. (38) squares v_x+, so a root with v_x+ &lt; 0 is extraneous (erratum B17).</source>
+        <translation>式 (39) 的根 tanθ 只有在 s1·tanθ + h &gt; 0、1 − p·tanθ &gt; 0、1 + μ·tanθ &gt; 0 且行人落地后仍在滑移（式 (12) 中 v_x+ ≥ 0）时才是解：此时其正向分析（图 2）能复现 s0 + s1 与 sP。式 (38) 对 v_x+ 取了平方，因此 v_x+ &lt; 0 的根是增根（勘误 B17）。</translation>
+    </message>
+    <message>
+        <source>At Fig. 7&apos;s data the root tanθ = 0.2873 (θ = 16.03°) is used; the other root, tanθ = 3.396 (73.59°), is extraneous: thrown at that angle the pedestrian would stop at landing, 11.90 m from the first contact instead of 16 m.</source>
+        <translation>按图 7 的数据采用根 tanθ = 0.2873（θ = 16.03°）；另一个根 tanθ = 3.396（73.59°）是增根：以该角度抛出时行人落地即停止，停在距碰撞点 11.90 m 处，而不是 16 m。</translation>
+    </message>
+    <message>
+        <source>real root of the quartic (45)</source>
+        <translation>四次方程 (45) 的实根</translation>
+    </message>
+    <message>
+        <source>physical, not used: μ_min is the smallest physical root</source>
+        <translation>物理解，未采用：μ_min 取最小的物理解</translation>
+    </message>
+    <message>
+        <source>root of (43), horizontal launch</source>
+        <translation>式 (43) 的根（水平抛射）</translation>
+    </message>
+    <message>
+        <source>physical, not used: the results take the smaller physical root</source>
+        <translation>物理解，未采用：结果取较小的物理解</translation>
+    </message>
+    <message>
+        <source>The quartic (45) has no physical root for s_ground = %1 m and sp = %2 m: no positive friction coefficient gives them back through the forward analysis of Fig. 2</source>
+        <translation>s_ground = %1 m、sp = %2 m 时四次方程 (45) 无物理解：没有正的摩擦系数能通过图 2 的正向分析复现这两个距离</translation>
+    </message>
+    <message>
+        <source>%1 is undefined: eq. (43) has no physical root for these inputs (a positive μ that gives back s0 + s1 and sP with θ = 0)</source>
+        <translation>%1 无定义：对这些输入，式 (43) 无物理解（即 θ = 0 时能复现 s0 + s1 与 sP 的正 μ）</translation>
+    </message>
+    <message>
+        <source>The quartic is solved for all its real roots; μ_min is the smallest positive root that is a solution, as the paper&apos;s Newton iteration from 0.5 finds for Fig. 8 (roots −2.1725, −0.6802, 0.4278, 1.5602).</source>
+        <translation>求出四次方程的全部实根；μ_min 为其中是解的最小正根，与论文从 0.5 起的牛顿迭代对图 8 所得结果相同（根为 −2.1725、−0.6802、0.4278、1.5602）。</translation>
+    </message>
+    <message>
+        <source>A root μ of the quartic (with tanθ = μ) or of (43) (with θ = 0) is a solution only when its forward analysis (Fig. 2) gives back s0 + s1 and sP: the pedestrian must still slide at landing (v_x+ ≥ 0 in eq. (12)), since (38) squares v_x+ (erratum B17). At Fig. 8&apos;s data the larger root of (43), μ = 11.93, is extraneous.</source>
+        <translation>四次方程的根 μ（取 tanθ = μ）或式 (43) 的根（取 θ = 0）只有在其正向分析（图 2）能复现 s0 + s1 与 sP 时才是解：行人落地后必须仍在滑移（式 (12) 中 v_x+ ≥ 0），因为式 (38) 对 v_x+ 取了平方（勘误 B17）。按图 8 的数据，式 (43) 的较大根 μ = 11.93 是增根。</translation>
     </message>
 </context>
 <context>
@@ -2492,8 +2576,8 @@
         <translation>版本 %1（git 提交 %2）</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;CrashSpeed&lt;/h3&gt;&lt;p&gt;Reconstruction of vehicle speeds in road traffic accidents.&lt;/p&gt;&lt;p&gt;%1&lt;br&gt;Qt %2&lt;/p&gt;&lt;p&gt;&lt;b&gt;References&lt;/b&gt;&lt;/p&gt;&lt;ul&gt;&lt;li&gt;M. Batista, &lt;i&gt;A Simple Throw Model for Frontal Vehicle-Pedestrian Collisions&lt;/i&gt;, 2008 (Safety and Security in Traffic): the throw model and its five spreadsheets (Figs. 2, 3, 6, 7, 8), with the errata B1–B15 applied.&lt;/li&gt;&lt;li&gt;GB/T 33195-2016 &lt;i&gt;道路交通事故车辆速度鉴定&lt;/i&gt; (Identification for the speed of vehicle involved in road traffic accident): Annex A Table A.1 (14 typical accident forms) and Annex B Tables B.1–B.5, with the errata G1–G9 applied.&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;Results are computed by the CrashSpeed core; every number shown can be reproduced with &lt;tt&gt;crashspeed-cli eval&lt;/tt&gt;.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;CrashSpeed&lt;/h3&gt;&lt;p&gt;道路交通事故车辆速度鉴定计算软件。&lt;/p&gt;&lt;p&gt;%1&lt;br&gt;Qt %2&lt;/p&gt;&lt;p&gt;&lt;b&gt;参考文献&lt;/b&gt;&lt;/p&gt;&lt;ul&gt;&lt;li&gt;M. Batista，&lt;i&gt;A Simple Throw Model for Frontal Vehicle-Pedestrian Collisions&lt;/i&gt;，2008（Safety and Security in Traffic）：行人抛射模型及其五个计算表（图 2、3、6、7、8），已采用勘误 B1–B15。&lt;/li&gt;&lt;li&gt;GB/T 33195-2016《道路交通事故车辆速度鉴定》：附录 A 表 A.1（14 种典型事故形态）及附录 B 表 B.1–B.5，已采用勘误 G1–G9。&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;结果由 CrashSpeed 计算核心给出；界面上的每个数值均可用 &lt;tt&gt;crashspeed-cli eval&lt;/tt&gt; 复现。&lt;/p&gt;</translation>
+        <source>&lt;h3&gt;CrashSpeed&lt;/h3&gt;&lt;p&gt;Reconstruction of vehicle speeds in road traffic accidents.&lt;/p&gt;&lt;p&gt;%1&lt;br&gt;Qt %2&lt;/p&gt;&lt;p&gt;&lt;b&gt;References&lt;/b&gt;&lt;/p&gt;&lt;ul&gt;&lt;li&gt;M. Batista, &lt;i&gt;A Simple Throw Model for Frontal Vehicle-Pedestrian Collisions&lt;/i&gt;, 2008 (Safety and Security in Traffic): the throw model and its five spreadsheets (Figs. 2, 3, 6, 7, 8), with the errata %3 applied.&lt;/li&gt;&lt;li&gt;GB/T 33195-2016 &lt;i&gt;道路交通事故车辆速度鉴定&lt;/i&gt; (Identification for the speed of vehicle involved in road traffic accident): Annex A Table A.1 (14 typical accident forms) and Annex B Tables B.1–B.5, with the errata %4 applied.&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;Results are computed by the CrashSpeed core; every number shown can be reproduced with &lt;tt&gt;crashspeed-cli eval&lt;/tt&gt;.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;CrashSpeed&lt;/h3&gt;&lt;p&gt;道路交通事故车辆速度鉴定计算软件。&lt;/p&gt;&lt;p&gt;%1&lt;br&gt;Qt %2&lt;/p&gt;&lt;p&gt;&lt;b&gt;参考文献&lt;/b&gt;&lt;/p&gt;&lt;ul&gt;&lt;li&gt;M. Batista，&lt;i&gt;A Simple Throw Model for Frontal Vehicle-Pedestrian Collisions&lt;/i&gt;，2008（Safety and Security in Traffic）：行人抛射模型及其五个计算表（图 2、3、6、7、8），已采用勘误 %3。&lt;/li&gt;&lt;li&gt;GB/T 33195-2016《道路交通事故车辆速度鉴定》：附录 A 表 A.1（14 种典型事故形态）及附录 B 表 B.1–B.5，已采用勘误 %4。&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;结果由 CrashSpeed 计算核心给出；界面上的每个数值均可用 &lt;tt&gt;crashspeed-cli eval&lt;/tt&gt; 复现。&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -2922,6 +3006,10 @@
         <source>Uncertainty</source>
         <translation>不确定度</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::ErrataDemos</name>
@@ -3176,6 +3264,30 @@
     <message>
         <source>the constant of row 14</source>
         <translation>序号 14 的常数</translation>
+    </message>
+    <message>
+        <source>v_x+ after landing at that root, eq. (12)</source>
+        <translation>该根落地后的 v_x+，式 (12)</translation>
+    </message>
+    <message>
+        <source>sP from Fig. 2&apos;s analysis at that root</source>
+        <translation>该根经图 2 分析得到的 sP</translation>
+    </message>
+    <message>
+        <source>tanθ, the other root of (39) (a solution, as the paper implies)</source>
+        <translation>tanθ，式 (39) 的另一个根（论文暗示其也是解）</translation>
+    </message>
+    <message>
+        <source>v_x+ after landing at the other root: the pedestrian would stop</source>
+        <translation>另一个根落地后的 v_x+：行人会停止</translation>
+    </message>
+    <message>
+        <source>sP from Fig. 2&apos;s analysis at the other root</source>
+        <translation>另一个根经图 2 分析得到的 sP</translation>
+    </message>
+    <message>
+        <source>sP in Fig. 7</source>
+        <translation>图 7 中的 sP</translation>
     </message>
 </context>
 <context>
@@ -4156,12 +4268,12 @@ Autosaved: %4</source>
         <translation>另一个根</translation>
     </message>
     <message>
-        <source>No admissible solution for these inputs.</source>
-        <translation>这些输入没有可接受的解。</translation>
+        <source>No physical solution for these inputs: no root gives back the measured distances.</source>
+        <translation>这些输入无物理解：没有根能复现所测距离。</translation>
     </message>
     <message>
-        <source>None of the roots is admissible.</source>
-        <translation>没有可接受的根。</translation>
+        <source>None of the roots is a physical solution.</source>
+        <translation>没有一个根是物理解。</translation>
     </message>
 </context>
 <context>

@@ -8,6 +8,7 @@
 #include "units.h"
 #include "verification.h"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -158,6 +159,31 @@ std::optional<ErratumDemo> ErrataDemos::compute(std::string_view id) {
         add(Role::applied, tr("tanθ, the root of (39) used"), t, "", 4);
         add(Role::applied, tr("corrected (38): right side / left side at that θ"), rhs / lhs, "", 4);
         add(Role::printed, tr("printed (38): right side / left side at that θ"), rhsPrinted / lhsPrinted, "", 1);
+        return d;
+    }
+    if (id == "B17") {
+        // Both roots of (39) through Fig. 2's forward analysis: the one used
+        // gives back sP; the other satisfies the squared relation (38) only.
+        const Case c("throw-flight");
+        const double s0 = c.si("s0"), s1 = c.si("s_ground") - s0, sp = c.si("sp"), h = c.si("h");
+        const double p = c.si("p"), mu = c.si("mu"), g = c.si("g");
+        const auto q = bt::flightAngleQuadratic(s1, sp, s0, h, p, mu);
+        const double root = std::sqrt(q.discriminant());
+        const double t1 = (-q.b + root) / (2 * q.a), t2 = (-q.b - root) / (2 * q.a);
+        const double used = std::min(t1, t2), other = std::max(t1, t2);
+        auto forward = [&](double t) {
+            const double v0 = bt::launchSpeedForFlight(s1, h, std::atan(t), p, g);
+            return bt::throwPhasesTan(v0, t, 0, s0, h, p, mu, g);
+        };
+        const auto good = forward(used), bad = forward(other);
+        d.data = figureData(c, tr("Fig. 7's data"), {"s_ground", "sp", "s0", "h", "p", "mu"});
+        add(Role::applied, tr("tanθ, the root of (39) used"), used, "", 4);
+        add(Role::applied, tr("v_x+ after landing at that root, eq. (12)"), units::kmh(good.vxp), "km/h");
+        add(Role::check, tr("sP from Fig. 2's analysis at that root"), good.sp, "m");
+        add(Role::printed, tr("tanθ, the other root of (39) (a solution, as the paper implies)"), other, "", 4);
+        add(Role::printed, tr("v_x+ after landing at the other root: the pedestrian would stop"), units::kmh(bad.vxp), "km/h");
+        add(Role::printed, tr("sP from Fig. 2's analysis at the other root"), bad.sp, "m");
+        add(Role::paper, tr("sP in Fig. 7"), 16.00, "m");
         return d;
     }
     if (id == "B5" || id == "B14") {

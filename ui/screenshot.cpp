@@ -4,6 +4,7 @@
 #include "form_panel.h"
 #include "main_window.h"
 #include "navigator.h"
+#include "solutions_view.h"
 #include "uncertainty_view.h"
 
 #include <QApplication>
@@ -72,6 +73,19 @@ QStringList renderScreenshots(MainWindow& window, const QString& dir, QString* e
         name.replace(QLatin1Char(':'), QLatin1Char('-'));
         const QString path = out.filePath(name + QStringLiteral(".png"));
         if (!save(&window, path, written)) {
+            return fail(path);
+        }
+    }
+    // The Solutions list of each form that has one (every root with its
+    // status), alone: DIR/solutions-<form-id>.png.
+    for (const QString& id : window.navigator()->entries()) {
+        FormPanel* panel = window.formPanel(id);
+        if (panel == nullptr || panel->solutions() == nullptr) {
+            continue;
+        }
+        window.showEntry(id);
+        const QString path = out.filePath(QStringLiteral("solutions-%1.png").arg(id));
+        if (!save(panel->solutions(), path, written)) {
             return fail(path);
         }
     }

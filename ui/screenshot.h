@@ -1,5 +1,6 @@
 // --screenshot-dir: renders every panel with its default case and each chart
-// to PNG files (DIR/<form-id>.png, DIR/chart-<name>.png, DIR/annex-<table>.png).
+// to PNG files (DIR/<form-id>.png, DIR/solutions-<form-id>.png, DIR/chart-<name>.png,
+// DIR/annex-<table>.png).
 #pragma once
 
 #include <QString>

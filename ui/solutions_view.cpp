@@ -15,9 +15,11 @@
 namespace crashspeed::ui {
 namespace {
 
-bool isRootStep(const Step& step) { return step.kind != Step::Kind::quantity; }
+bool isRootStep(const Step& step) { return step.isRoot(); }
 
 bool isUsedRoot(const Step& step) { return step.kind == Step::Kind::usedRoot; }
+
+bool isPhysicalRoot(const Step& step) { return step.kind == Step::Kind::usedRoot || step.kind == Step::Kind::root; }
 
 constexpr std::string_view kAlt = "_alt";
 
@@ -62,7 +64,7 @@ SolutionsView::SolutionsView(const FormModel& model, QWidget* parent)
         grid->setHorizontalSpacing(8);
         grid->setVerticalSpacing(1);
     }
-    roots_->setColumnStretch(3, 1);
+    roots_->setColumnStretch(3, 1);  // the status: it wraps when the sheet is narrow
     pairs_->setColumnStretch(4, 1);
     // The pairs "x" (used by the results) and "x_alt" (the other root).
     const FormSpec& form = model.form();
@@ -115,10 +117,13 @@ void SolutionsView::changeEvent(QEvent* event) {
 SolutionsView::RootRow& SolutionsView::rootRow(int k) {
     while (static_cast<int>(rootRows_.size()) <= k) {
         const int line = static_cast<int>(rootRows_.size());
-        RootRow row{new QLabel(this), numberCell(this), new CachedLabel(this)};
+        RootRow row{new QLabel(this), numberCell(this), new CachedLabel(this), new CachedLabel(this)};
+        row.status->setObjectName(QStringLiteral("root-status"));
+        row.status->setOneLineFirst();  // a long reason wraps rather than widen the sheet
         roots_->addWidget(row.symbol, line, 0);
         roots_->addWidget(row.value, line, 1, Qt::AlignRight);
-        roots_->addWidget(row.status, line, 2);
+        roots_->addWidget(row.equation, line, 2);
+        roots_->addWidget(row.status, line, 3);
         rootRows_.push_back(row);
     }
     return rootRows_[static_cast<std::size_t>(k)];
@@ -145,20 +150,31 @@ void SolutionsView::refresh() {
             used += isUsed ? 1 : 0;
             row.symbol->setText(symbolText(s.symbol) + QStringLiteral(" ="));
             row.value->setTextCached(std::isfinite(s.value) ? QLocale().toString(s.value, 'f', 4) : missingValue());
-            row.status->setTextCached(coreText(s.name));
+            row.equation->setTextCached(coreText(s.name));
+            // The status in words: used, another physical root, or why it is no solution.
+            row.status->setTextCached(messageText(s.status, &model_.form()));
             setBold(row.status, isUsed);
+            setBold(row.value, isUsed);
         }
     }
     for (std::size_t k = 0; k < rootRows_.size(); ++k) {
         const bool visible = static_cast<int>(k) < shown;
-        for (QLabel* cell : {rootRows_[k].symbol, static_cast<QLabel*>(rootRows_[k].value), static_cast<QLabel*>(rootRows_[k].status)}) {
+        const RootRow& row = rootRows_[k];
+        for (QLabel* cell : {row.symbol, static_cast<QLabel*>(row.value), static_cast<QLabel*>(row.equation),
+                             static_cast<QLabel*>(row.status)}) {
             cell->setVisible(visible);
         }
     }
-    // The pairs, with the values of both roots.
-    const bool pairs = current && !pairOutputs_.empty();
+    // The pairs, with the values of both roots; the other root's column only
+    // when there is another physical root (ERRATA.md B17: at Fig. 7's data
+    // the other root of (39) is extraneous, and theta_alt is null).
+    const bool pairs = current && r.ok() && !pairOutputs_.empty();
+    bool other = false;
+    for (const auto& [main, alt] : pairOutputs_) {
+        other = other || (pairs && r.output(alt).has_value());
+    }
     usedHeader_->setVisible(pairs);
-    otherHeader_->setVisible(pairs);
+    otherHeader_->setVisible(other);
     for (std::size_t k = 0; k < pairRows_.size(); ++k) {
         PairRow& row = pairRows_[k];
         const FormSpec& form = model_.form();
@@ -167,17 +183,22 @@ void SolutionsView::refresh() {
             row.used->setTextCached(formatResult(r.output(main), form.outputs[static_cast<std::size_t>(main)].unit));
             row.other->setTextCached(formatResult(r.output(alt), form.outputs[static_cast<std::size_t>(alt)].unit));
         }
-        for (QLabel* cell : {row.symbol, static_cast<QLabel*>(row.used), static_cast<QLabel*>(row.other), row.unit}) {
+        for (QLabel* cell : {row.symbol, static_cast<QLabel*>(row.used), row.unit}) {
             cell->setVisible(pairs);
         }
+        row.other->setVisible(other);
+    }
+    int physical = 0;
+    for (const auto& s : r.steps) {
+        physical += current && isPhysicalRoot(s) ? 1 : 0;
     }
     QString note;
     if (!current || (shown == 0 && pairOutputs_.empty())) {
         note = missingValue();
     } else if (!r.ok()) {
-        note = tr("No admissible solution for these inputs.");
-    } else if (shown > 0 && used == 0 && pairOutputs_.empty()) {
-        note = tr("None of the roots is admissible.");
+        note = tr("No physical solution for these inputs: no root gives back the measured distances.");
+    } else if (shown > 0 && physical == 0 && pairOutputs_.empty()) {
+        note = tr("None of the roots is a physical solution.");
     }
     note_->setTextCached(note);
     note_->setVisible(!note.isEmpty());
@@ -187,13 +208,22 @@ QString SolutionsView::text() const {
     QStringList lines{title_->text()};
     for (const RootRow& row : rootRows_) {
         if (!row.symbol->isHidden()) {
-            lines << QStringList{row.symbol->text(), row.value->text(), row.status->text()}.join(QLatin1Char('\t'));
+            lines << QStringList{row.symbol->text(), row.value->text(), row.equation->text(), row.status->text()}.join(QLatin1Char('\t'));
         }
     }
     if (!usedHeader_->isHidden()) {
-        lines << QStringList{QString(), usedHeader_->text(), otherHeader_->text()}.join(QLatin1Char('\t'));
+        const bool other = !otherHeader_->isHidden();
+        QStringList header{QString(), usedHeader_->text()};
+        if (other) {
+            header << otherHeader_->text();
+        }
+        lines << header.join(QLatin1Char('\t'));
         for (const PairRow& row : pairRows_) {
-            lines << QStringList{row.symbol->text(), row.used->text(), row.other->text(), row.unit->text()}.join(QLatin1Char('\t'));
+            QStringList cells{row.symbol->text(), row.used->text()};
+            if (other) {
+                cells << row.other->text();
+            }
+            lines << (cells << row.unit->text()).join(QLatin1Char('\t'));
         }
     }
     if (!note_->isHidden()) {

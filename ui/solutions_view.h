@@ -1,6 +1,8 @@
-// Where a form has more than one solution (the two admissible roots of the
-// known-flying-distance form, the real roots of the quartic), lists all of
-// them and says which one the results use.
+// Where a form solves an equation with several roots (the quadratic (39) of
+// the known-flying-distance form, the quartic (45) and eq. (43) of its Searle
+// form), lists every root with its status in words: used by the results,
+// another physical root, or no solution and why (extraneous, negative,
+// outside the geometry: ERRATA.md B17).
 //
 // A grid of plain labels, not one rich-text label: a rich-text QLabel lays
 // its document out three times when it paints a new text, which was two
@@ -39,10 +41,12 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
-    // A root of the calculation: "tanθ =", its value, its status.
+    // A root of the calculation: "tanθ =", its value, the equation it
+    // solves, its status.
     struct RootRow {
         QLabel* symbol;
         CachedLabel* value;
+        CachedLabel* equation;
         CachedLabel* status;
     };
     // A result and the other root's: "θ", used value, other value, unit.
@@ -61,7 +65,7 @@ private:
     QGridLayout* pairs_;
     QLabel* usedHeader_;
     QLabel* otherHeader_;
-    CachedLabel* note_;  // no value, no admissible solution
+    CachedLabel* note_;  // no value, no physical solution
     std::vector<RootRow> rootRows_;
     std::vector<std::pair<int, int>> pairOutputs_;  // (result, its "_alt") output indices
     std::vector<PairRow> pairRows_;

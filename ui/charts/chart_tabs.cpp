@@ -199,9 +199,12 @@ void ChartTabs::update(int tab) {
         }
         QString html = QStringLiteral("<table cellspacing='3'>");
         for (const auto& s : model_.evaluation().result.nominal.steps) {
+            // A root also says what the results do with it (ERRATA.md B17).
+            const QString name = s.isRoot() ? tr("%1: %2").arg(coreText(s.name), messageText(s.status, &model_.form()))
+                                            : coreText(s.name);
             html += QStringLiteral("<tr><td>%1</td><td align='right'>%2</td><td>%3</td><td>%4</td></tr>")
                         .arg(symbolText(s.symbol).toHtmlEscaped(), formatResult(s.value, s.unit == "m²" || s.unit == "m⁴" ? "" : s.unit),
-                             unitText(s.unit).toHtmlEscaped(), coreText(s.name).toHtmlEscaped());
+                             unitText(s.unit).toHtmlEscaped(), name.toHtmlEscaped());
         }
         steps_->setText(html + QStringLiteral("</table>"));
         break;
