@@ -90,12 +90,14 @@ MonteCarloSetup monteCarloSetup(const Uncertainty& uncertainty, const FormSpec& 
     return setup;
 }
 
-std::optional<MonteCarloResult> runUncertainty(const Calculation& calculation, int threads) {
+std::optional<MonteCarloResult> runUncertainty(const Calculation& calculation, int threads,
+                                               const std::function<bool(double)>& progress) {
     const FormSpec* form = findForm(calculation.formId.toStdString());
     if (form == nullptr || !calculation.uncertainty) {
         return std::nullopt;
     }
-    return runMonteCarlo(*form, monteCarloSetup(*calculation.uncertainty, *form, inputValues(calculation, *form), threads));
+    return runMonteCarlo(*form, monteCarloSetup(*calculation.uncertainty, *form, inputValues(calculation, *form), threads),
+                         progress);
 }
 
 RecordedResults recordResults(const CalculationOutcome& outcome, const QString& version,

@@ -9,6 +9,8 @@
 
 #include <QStringList>
 
+#include <functional>
+
 #include <vector>
 
 namespace crashspeed::casefile {
@@ -40,8 +42,10 @@ MonteCarloSetup monteCarloSetup(const Uncertainty& uncertainty, const FormSpec& 
 // files and of the GUI's percentile field.
 QString percentilesProblem(const std::vector<double>& percents);
 // Runs the calculation's kept uncertainty set-up (nullopt: it keeps none, or
-// its form is unknown).
-std::optional<MonteCarloResult> runUncertainty(const Calculation& calculation, int threads = 0);
+// its form is unknown). progress as runMonteCarlo takes it: called from the
+// run's threads with the fraction done; returning false cancels the run.
+std::optional<MonteCarloResult> runUncertainty(const Calculation& calculation, int threads = 0,
+                                               const std::function<bool(double)>& progress = {});
 
 // The results to record in a file.
 RecordedResults recordResults(const CalculationOutcome& outcome, const QString& version,

@@ -6,6 +6,7 @@
 
 #include <QCoreApplication>
 #include <QLocale>
+#include <QTranslator>
 
 #include <cmath>
 
@@ -16,7 +17,28 @@ bool zh(Language lang) { return lang == Language::Chinese; }
 QString pick(Language lang, const char* en, const char* zhText) {
     return QString::fromUtf8(zh(lang) ? zhText : en);
 }
+
+thread_local const QTranslator* threadCatalogue = nullptr;
+
+// A core text through this thread's catalogue, else the application's.
+QString translateCore(const char* text) {
+    if (threadCatalogue != nullptr) {
+        QString translated = threadCatalogue->translate("core", text);
+        if (!translated.isEmpty()) {
+            return translated;
+        }
+    }
+    return QCoreApplication::translate("core", text);
+}
 } // namespace
+
+const QTranslator* setThreadCoreCatalogue(const QTranslator* catalogue) {
+    const QTranslator* previous = threadCatalogue;
+    threadCatalogue = catalogue;
+    return previous;
+}
+
+const QTranslator* threadCoreCatalogue() { return threadCatalogue; }
 
 std::optional<Language> languageFromCode(const QString& code) {
     if (code == QLatin1String("en")) {
@@ -32,14 +54,14 @@ QString coreText(const char* text, Language lang) {
     if (text == nullptr || *text == '\0') {
         return {};
     }
-    return zh(lang) ? QCoreApplication::translate("core", text) : QString::fromUtf8(text);
+    return zh(lang) ? translateCore(text) : QString::fromUtf8(text);
 }
 
 QString formTitle(const FormSpec& form, Language lang) {
     if (!zh(lang)) {
         return QString::fromUtf8(form.title);
     }
-    const QString translated = QCoreApplication::translate("core", form.title);
+    const QString translated = translateCore(form.title);
     if (translated != QString::fromUtf8(form.title) || form.titleZh.empty()) {
         return translated;
     }

@@ -14,6 +14,8 @@
 #include <optional>
 #include <string>
 
+class QTranslator;
+
 namespace crashspeed::casefile {
 
 enum class Language { English, Chinese };
@@ -25,6 +27,15 @@ std::optional<Language> languageFromCode(const QString& code);
 // QCoreApplication::translate("core", text) for Chinese (falls back to
 // English while the catalogue lacks it).
 QString coreText(const char* text, Language lang);
+
+// The catalogue the texts of this header read the core's texts from on the
+// calling thread, before the application's translators, while set (null: the
+// application's alone). A Chinese report sets it for its lifetime instead of
+// installing a translator: installing one retranslates the whole interface
+// and, from a worker thread, sends it events from the wrong thread. Returns
+// the previous one; the catalogue must outlive its use.
+const QTranslator* setThreadCoreCatalogue(const QTranslator* catalogue);
+const QTranslator* threadCoreCatalogue();
 QString formTitle(const FormSpec& form, Language lang);
 QString formReference(const FormSpec& form, Language lang);
 QString messageText(const Message& message, const FormSpec* form, Language lang);

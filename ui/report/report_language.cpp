@@ -7,30 +7,32 @@
 namespace crashspeed::report {
 
 namespace {
-// True when a translator for Chinese core texts is already installed: the
-// first form's title (a core text every catalogue has) comes back translated.
+// True when the core's texts are Chinese already on this thread (its
+// catalogue, or a translator the application installed): the first form's
+// title (a core text every catalogue has) comes back translated.
 bool coreTextsTranslated() {
     const auto& all = forms();
     if (all.empty() || all.front().title == nullptr) {
         return false;
     }
     const char* title = all.front().title;
-    return QCoreApplication::translate("core", title) != QString::fromUtf8(title);
+    return casefile::coreText(title, casefile::Language::Chinese) != QString::fromUtf8(title);
 }
 } // namespace
 
 CoreTextLanguage::CoreTextLanguage(casefile::Language lang) {
-    if (lang != casefile::Language::Chinese || QCoreApplication::instance() == nullptr || coreTextsTranslated()) {
+    if (lang != casefile::Language::Chinese || coreTextsTranslated()) {
         return;
     }
     if (translator_.load(QStringLiteral(":/report/i18n/crashspeed_zh_CN.qm"))) {
-        installed_ = QCoreApplication::installTranslator(&translator_);
+        previous_ = casefile::setThreadCoreCatalogue(&translator_);
+        set_ = true;
     }
 }
 
 CoreTextLanguage::~CoreTextLanguage() {
-    if (installed_) {
-        QCoreApplication::removeTranslator(&translator_);
+    if (set_) {
+        casefile::setThreadCoreCatalogue(previous_);
     }
 }
 

@@ -1,4 +1,5 @@
-// Makes the core's texts Chinese while a Chinese report is built, in any process.
+// Makes the core's texts Chinese while a Chinese report is built, in any
+// process and on any thread.
 #pragma once
 
 #include "case_text.h"
@@ -8,12 +9,14 @@
 namespace crashspeed::report {
 
 // The report prints the core's texts (form titles, parameter names, notes,
-// errata) through QCoreApplication::translate("core", …). The GUI installs
-// the catalogue of its interface language, the CLI none at all; so for a
-// Chinese report this installs the Chinese catalogue embedded in
-// crashspeed_report (:/report/i18n) for its lifetime, unless the core's texts
-// are already Chinese. An English report needs nothing: the core's texts are
-// English.
+// errata) through casefile::coreText(). The GUI installs the catalogue of its
+// interface language, the CLI none at all; so for a Chinese report this
+// loads the Chinese catalogue embedded in crashspeed_report (:/report/i18n)
+// and makes it the calling thread's core catalogue for its lifetime
+// (casefile::setThreadCoreCatalogue), unless the core's texts are already
+// Chinese there. Nothing is installed in the application: the interface
+// keeps its language, and a report may run on a worker thread. An English
+// report needs nothing: the core's texts are English.
 class CoreTextLanguage {
 public:
     explicit CoreTextLanguage(casefile::Language lang);
@@ -23,7 +26,8 @@ public:
 
 private:
     QTranslator translator_;
-    bool installed_ = false;
+    bool set_ = false;
+    const QTranslator* previous_ = nullptr;
 };
 
 } // namespace crashspeed::report
