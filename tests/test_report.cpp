@@ -9,17 +9,26 @@
 #include "case_eval.h"
 #include "case_io.h"
 #include "case_json.h"
+#include "safe_file.h"
 
 #include "registry.h"
 
+#include <QBuffer>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QGuiApplication>
+#include <QImageWriter>
+#include <QPainter>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QtTest>
+
+#include <atomic>
+#include <mutex>
 
 using namespace crashspeed;
 using namespace crashspeed::casefile;
@@ -53,6 +62,106 @@ QString squeeze(QString s) {
     return s;
 }
 
+Attachment textAttachment(const QString& name, const QByteArray& text) {
+    Attachment a;
+    a.role = Attachment::Role::Other;
+    a.name = name;
+    a.mimeType = QStringLiteral("text/plain");
+    a.data = text;
+    return a;
+}
+
+// "line 0\nline 1\n…" with n lines.
+QByteArray numberedLines(int n) {
+    QByteArray text;
+    text.reserve(static_cast<qsizetype>(n) * 12);
+    for (int i = 0; i < n; ++i) {
+        text += "line ";
+        text += QByteArray::number(i);
+        text += '\n';
+    }
+    return text;
+}
+
+// A PNG of size² pixels (a gradient with lines, so that it is an image worth decoding).
+QByteArray pngOf(int size) {
+    QImage image(size, size, QImage::Format_RGB32);
+    image.fill(QColor(40, 90, 200));
+    QPainter p(&image);
+    p.setPen(QPen(Qt::white, 9));
+    for (int x = 0; x < size; x += 250) {
+        p.drawLine(x, 0, size - x, size);
+    }
+    p.end();
+    QByteArray png;
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    QImageWriter writer(&buffer, "png");
+    writer.write(image);
+    return png;
+}
+
+// The words pdftotext -bbox finds on a page: text, xMin, yMin, xMax, yMax (points).
+struct Word {
+    QString text;
+    double x0, y0, x1, y1;
+};
+std::vector<Word> pdfWords(const QString& pdf, int page) {
+    QProcess p;
+    p.start(QStringLiteral("pdftotext"), {QStringLiteral("-bbox"), QStringLiteral("-f"), QString::number(page), QStringLiteral("-l"),
+                                         QString::number(page), pdf, QStringLiteral("-")});
+    std::vector<Word> words;
+    if (!p.waitForFinished(60000) || p.exitCode() != 0) {
+        return words;
+    }
+    const QString html = QString::fromUtf8(p.readAllStandardOutput());
+    static const QRegularExpression word(QStringLiteral(
+        "<word xMin=\"([0-9.]+)\" yMin=\"([0-9.]+)\" xMax=\"([0-9.]+)\" yMax=\"([0-9.]+)\">([^<]*)</word>"));
+    for (auto it = word.globalMatch(html); it.hasNext();) {
+        const auto m = it.next();
+        words.push_back({m.captured(5), m.captured(1).toDouble(), m.captured(2).toDouble(), m.captured(3).toDouble(),
+                         m.captured(4).toDouble()});
+    }
+    return words;
+}
+
+// pdfimages -list: the pixel sizes of the images a PDF holds, in page order.
+std::vector<QSize> pdfImageSizes(const QString& pdf) {
+    QProcess p;
+    p.start(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf});
+    std::vector<QSize> sizes;
+    if (!p.waitForFinished(60000) || p.exitCode() != 0) {
+        return sizes;
+    }
+    const QStringList lines = QString::fromUtf8(p.readAllStandardOutput()).split(QLatin1Char('\n'));
+    for (qsizetype i = 2; i < lines.size(); ++i) {
+        const QStringList f = lines[i].split(QLatin1Char(' '), Qt::SkipEmptyParts);
+        if (f.size() > 4 && f[2] == QLatin1String("image")) {
+            sizes.emplace_back(f[3].toInt(), f[4].toInt());
+        }
+    }
+    return sizes;
+}
+
+// Runs this test executable as a child that only writes the report of a
+// case file (main() below) and returns its peak resident memory in KiB
+// (Linux: /proc/self/status); -1 on failure.
+long childReportPeakKiB(const QString& casePath, const QString& pdf) {
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("CRASHSPEED_REPORT_CHILD_CASE"), casePath);
+    env.insert(QStringLiteral("CRASHSPEED_REPORT_CHILD_PDF"), pdf);
+    p.setProcessEnvironment(env);
+    p.start(QCoreApplication::applicationFilePath(), {});
+    if (!p.waitForFinished(300000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0) {
+        qWarning("child: %s", p.readAllStandardError().constData());
+        return -1;
+    }
+    bool ok = false;
+    const long kib = QString::fromLatin1(p.readAllStandardOutput()).trimmed().toLong(&ok);
+    return ok ? kib : -1;
+}
+
 } // namespace
 
 class TestReport : public QObject {
@@ -67,6 +176,16 @@ private slots:
     void everyPageHasHeaderAndFooter();
     void failuresLeaveOldFile();
     void pagesAsPng();
+    void millionLineAttachment();
+    void partialTextInChinese();
+    void longLinesWrappedOrMarked();
+    void imagesDecodedOnceAtPrintedSize();
+    void imagesWithinMemoryBound();
+    void longCaseNumberElidedInHeader();
+    void bidiOverrideShownInOrder();
+    void workerThreadCompletes();
+    void workerThreadCancelledAfterFirstProgress();
+    void workerThreadCancelledDuringMonteCarlo();
 
 private:
     QTemporaryDir dir_;
@@ -263,8 +382,335 @@ void TestReport::pagesAsPng() {
     }
 }
 
+void TestReport::millionLineAttachment() {
+    // A million short lines (within the 16 MiB limit) once gave one blank
+    // page with success; 700,000 gave 9,596 pages. Now: the first lines and a
+    // note saying how much is left out, in a few pages.
+    Case c = example(QStringLiteral("gbt-frontal.json"));
+    c.attachments = {textAttachment(QStringLiteral("million.txt"), numberedLines(1000000))};
+    QVERIFY(!validateCase(c).isError());
+    const QString pdf = dir_.filePath(QStringLiteral("million.pdf"));
+    QElapsedTimer timer;
+    timer.start();
+    const report::ReportResult r = report::writeReportPdf(c, pdf);
+    QVERIFY2(r.ok, qPrintable(r.error));
+    QVERIFY2(timer.elapsed() < 20000, "the million-line report took more than 20 s");
+    QVERIFY2(r.pages >= 5 && r.pages <= 12, qPrintable(QString::number(r.pages)));
+    const QString text = pdfText(pdf);
+    QCOMPARE(text.split(QLatin1Char('\f'), Qt::SkipEmptyParts).size(), r.pages);  // no blank page
+    const QString flat = squeeze(text);
+    QVERIFY2(flat.contains(squeeze(report::label("text.partial", Language::English)
+                                       .arg(QStringLiteral("1,000,000"), QStringLiteral("11,888,890"), QStringLiteral("200")))),
+             "the note on what is left out");
+    QVERIFY(flat.contains(squeeze(report::label("text.fullInCase", Language::English))));
+    QVERIFY(text.contains(QStringLiteral("line 0\n")));
+    QVERIFY(text.contains(QStringLiteral("line 199\n")));
+    QVERIFY(!text.contains(QStringLiteral("line 200\n")));
+    // The size and hash of the whole attachment, and the end of the report.
+    QVERIFY(flat.contains(QString::fromLatin1(QCryptographicHash::hash(c.attachments[0].data, QCryptographicHash::Sha256).toHex())));
+    QVERIFY(flat.contains(squeeze(report::label("endOfReport", Language::English))));
+}
+
+void TestReport::partialTextInChinese() {
+    Case c = example(QStringLiteral("gbt-frontal.json"));
+    QByteArray text = numberedLines(1000);
+    text += QByteArray(2500, 'x') + "\n";
+    c.attachments = {textAttachment(QStringLiteral("log.txt"), text)};
+    const QString pdf = dir_.filePath(QStringLiteral("partial-zh.pdf"));
+    report::ReportOptions options;
+    options.language = Language::Chinese;
+    const report::ReportResult r = report::writeReportPdf(c, pdf, options);
+    QVERIFY2(r.ok, qPrintable(r.error));
+    const QString flat = squeeze(pdfText(pdf));
+    QCOMPARE(text.size(), 11391);
+    QVERIFY(flat.contains(squeeze(QStringLiteral("本文本共 1,001 行（11,391 个字符），仅打印前 200 行。"))));
+    QVERIFY(flat.contains(squeeze(report::label("text.fullInCase", Language::Chinese))));
+    // Every new label is in both languages.
+    for (const char* key : {"text.partial", "text.whole", "text.cutLines", "text.fullInCase", "text.lineCut"}) {
+        QVERIFY2(report::hasLabel(key), key);
+        QVERIFY(report::label(key, Language::English) != report::label(key, Language::Chinese));
+    }
+}
+
+void TestReport::longLinesWrappedOrMarked() {
+    // A long line was cut at the page's edge while its hash was printed as
+    // if it were shown. Now a line is wrapped; past 2,000 characters it is
+    // cut, and the cut is marked with what is left out.
+    Case c = example(QStringLiteral("gbt-frontal.json"));
+    QByteArray wrapped;
+    for (int i = 0; i < 150; ++i) {
+        wrapped += QByteArray::number(100000 + i);  // 1,050 characters, no space
+    }
+    const QByteArray cut = QByteArray("ABCDEFGHIJ").repeated(500);  // 5,000 characters
+    c.attachments = {textAttachment(QStringLiteral("long.txt"), "first\n" + wrapped + "\n" + cut + "\nlast\n")};
+    const QString pdf = dir_.filePath(QStringLiteral("long-lines.pdf"));
+    const report::ReportResult r = report::writeReportPdf(c, pdf);
+    QVERIFY2(r.ok, qPrintable(r.error));
+    const QString flat = squeeze(pdfText(pdf));
+    QVERIFY2(flat.contains(QString::fromLatin1(wrapped)), "the 1,050-character line, whole");
+    QVERIFY2(flat.contains(QString::fromLatin1(cut.left(2000))), "the first 2,000 characters of the long line");
+    QVERIFY(!flat.contains(QString::fromLatin1(cut.left(2010))));
+    QVERIFY(flat.contains(squeeze(report::label("text.lineCut", Language::English).arg(QStringLiteral("3,000")))));
+    QVERIFY(flat.contains(squeeze(report::label("text.cutLines", Language::English).arg(QStringLiteral("1"), QStringLiteral("2,000")))));
+    QVERIFY(flat.contains(QStringLiteral("last")));
+}
+
+void TestReport::imagesDecodedOnceAtPrintedSize() {
+    if (QStandardPaths::findExecutable(QStringLiteral("pdfimages")).isEmpty()) {
+        QSKIP("pdfimages is not installed");
+    }
+    Case c = example(QStringLiteral("batista-fig2.json"));
+    c.attachments.clear();
+    const report::ReportResult none = report::writeReportPdf(c, dir_.filePath(QStringLiteral("no-images.pdf")));
+    QVERIFY(none.ok);
+    const QByteArray png = pngOf(3000);
+    for (int i = 0; i < 4; ++i) {
+        Attachment a;
+        a.role = Attachment::Role::SceneDiagram;
+        a.name = QStringLiteral("photo-%1.png").arg(i);
+        a.mimeType = QStringLiteral("image/png");
+        a.data = png;
+        c.attachments.push_back(a);
+    }
+    QVERIFY(!validateCase(c).isError());
+    const QString pdf = dir_.filePath(QStringLiteral("images.pdf"));
+    const report::ReportResult r = report::writeReportPdf(c, pdf);
+    QVERIFY2(r.ok, qPrintable(r.error));
+    QCOMPARE(r.images - none.images, 4);  // each attachment made once
+    QCOMPARE(r.unreadableImages, 0);
+    // Printed at 300 dpi on 85 % of the body's width: 1,703 pixels, not 3,000.
+    int attachments = 0;
+    for (const QSize& size : pdfImageSizes(pdf)) {
+        if (size.width() == size.height()) {
+            ++attachments;
+            QVERIFY2(std::abs(size.width() - 1703) <= 2, qPrintable(QStringLiteral("%1x%2").arg(size.width()).arg(size.height())));
+        }
+    }
+    QVERIFY(attachments >= 4);
+}
+
+void TestReport::imagesWithinMemoryBound() {
+    // 32 photographs of 5600² pixels took 4.26 GB: each was decoded twice and
+    // all were kept. Eight of 3000² (36 MB each decoded) in a child process:
+    // the old way held them all (> 290 MB); now one at a time.
+    Case c = example(QStringLiteral("batista-fig2.json"));
+    c.attachments.clear();
+    const QByteArray png = pngOf(3000);
+    for (int i = 0; i < 8; ++i) {
+        Attachment a;
+        a.role = Attachment::Role::Other;
+        a.name = QStringLiteral("photo-%1.png").arg(i);
+        a.mimeType = QStringLiteral("image/png");
+        a.data = png;
+        c.attachments.push_back(a);
+    }
+    const QString casePath = dir_.filePath(QStringLiteral("eight-images.json"));
+    const SaveResult saved = saveCase(c, casePath);
+    QVERIFY2(saved.ok, qPrintable(saved.error));
+    const long baseline = childReportPeakKiB(kExamples + QStringLiteral("/batista-fig2.json"), dir_.filePath(QStringLiteral("base.pdf")));
+    const long peak = childReportPeakKiB(casePath, dir_.filePath(QStringLiteral("eight-images.pdf")));
+    QVERIFY(baseline > 0 && peak > 0);
+    qInfo("peak resident memory: %ld KiB for the example, %ld KiB with 8 images of 3000² pixels", baseline, peak);
+    QVERIFY2(peak - baseline < 120 * 1024, qPrintable(QStringLiteral("%1 KiB more than the example").arg(peak - baseline)));
+}
+
+void TestReport::longCaseNumberElidedInHeader() {
+    // A 500-character case number overprinted the page header.
+    Case c = example(QStringLiteral("gbt-frontal.json"));
+    c.metadata.caseNumber = QStringLiteral("CASE-") + QString(495, QLatin1Char('7'));
+    QVERIFY(!validateCase(c).isError());
+    const QString pdf = dir_.filePath(QStringLiteral("long-number.pdf"));
+    const report::ReportResult r = report::writeReportPdf(c, pdf);
+    QVERIFY2(r.ok, qPrintable(r.error));
+    const double pageWidth = 595.3, margin = 20 / 25.4 * 72, headerBottom = 19 / 25.4 * 72;
+    for (int page = 1; page <= r.pages; ++page) {
+        std::vector<Word> header;
+        for (const Word& w : pdfWords(pdf, page)) {
+            if (w.y1 < headerBottom) {
+                header.push_back(w);
+            }
+        }
+        QVERIFY(header.size() >= 3);
+        std::sort(header.begin(), header.end(), [](const Word& a, const Word& b) { return a.x0 < b.x0; });
+        for (std::size_t i = 0; i < header.size(); ++i) {
+            QVERIFY2(header[i].x0 >= margin - 1 && header[i].x1 <= pageWidth - margin + 1, qPrintable(header[i].text));
+            if (i > 0) {
+                QVERIFY2(header[i].x0 >= header[i - 1].x1 - 0.5,
+                         qPrintable(QStringLiteral("page %1: \"%2\" overprints \"%3\"").arg(page).arg(header[i].text, header[i - 1].text)));
+            }
+        }
+        QVERIFY2(header.back().text.endsWith(QChar(0x2026)), qPrintable(header.back().text));  // elided
+    }
+    // The first page's table holds the whole number.
+    QVERIFY(squeeze(pdfText(pdf)).contains(c.metadata.caseNumber));
+}
+
+void TestReport::bidiOverrideShownInOrder() {
+    // U+202E (right-to-left override) in a case number printed its digits
+    // in the reverse order. Now the control is shown and the digits are in
+    // the order the case holds them; user text is isolated (FSI … PDI).
+    Case c = example(QStringLiteral("gbt-frontal.json"));
+    c.metadata.caseNumber = QStringLiteral("CASE-") + QChar(0x202E) + QStringLiteral("12345");
+    c.metadata.institution = QStringLiteral("Institute ") + QChar(0x202E) + QStringLiteral("2024-07");
+    const QString pdf = dir_.filePath(QStringLiteral("bidi.pdf"));
+    const report::ReportResult r = report::writeReportPdf(c, pdf);
+    QVERIFY2(r.ok, qPrintable(r.error));
+    const QStringList pages = pdfText(pdf).split(QLatin1Char('\f'), Qt::SkipEmptyParts);
+    QCOMPARE(pages.size(), r.pages);
+    for (const QString& page : pages) {
+        QVERIFY2(squeeze(page).contains(QStringLiteral("CASE-[U+202E]12345")), "every page's header");
+        QVERIFY(!page.contains(QStringLiteral("54321")));
+    }
+    QVERIFY(squeeze(pages[0]).contains(QStringLiteral("Institute[U+202E]2024-07")));
+    const QString html = report::reportHtml(c);
+    QVERIFY(html.contains(QChar(0x2068) + QStringLiteral("CASE-[U+202E]12345") + QChar(0x2069)));
+    QVERIFY(!html.contains(QChar(0x202E)));
+}
+
+namespace {
+// Counts LanguageChange events the application receives (from any thread).
+class LanguageChanges : public QObject {
+public:
+    std::atomic<int> count{0};
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (watched == QCoreApplication::instance() && event->type() == QEvent::LanguageChange) {
+            ++count;
+        }
+        return false;
+    }
+};
+
+// Runs f on a new thread and waits for it.
+bool onWorkerThread(const std::function<void()>& f) {
+    std::unique_ptr<QThread> thread(QThread::create(f));
+    thread->start();
+    return thread->wait(300000);
+}
+} // namespace
+
+void TestReport::workerThreadCompletes() {
+    // The GUI runs the report off its thread: a Chinese report there installs
+    // no translator in the application (that would retranslate every
+    // window, from the wrong thread), reports progress from 0 to 1 never
+    // going back, and gives the same pages as on the main thread.
+    const Case c = example(QStringLiteral("pedestrian.json"));
+    report::ReportOptions options;
+    options.language = Language::Chinese;
+    const report::ReportResult here = report::writeReportPdf(c, dir_.filePath(QStringLiteral("main-thread.pdf")), options);
+    QVERIFY(here.ok);
+
+    LanguageChanges changes;
+    qApp->installEventFilter(&changes);
+    std::mutex mutex;
+    std::vector<double> seen;
+    options.progress = [&](double f) {
+        const std::lock_guard lock(mutex);
+        seen.push_back(f);
+    };
+    const QString pdf = dir_.filePath(QStringLiteral("worker-thread.pdf"));
+    report::ReportResult r;
+    QVERIFY(onWorkerThread([&] { r = report::writeReportPdf(c, pdf, options); }));
+    qApp->removeEventFilter(&changes);
+    QVERIFY2(r.ok, qPrintable(r.error));
+    QCOMPARE(r.pages, here.pages);
+    QCOMPARE(changes.count.load(), 0);
+    QVERIFY(seen.size() >= 5);
+    QCOMPARE(seen.front(), 0.0);
+    QCOMPARE(seen.back(), 1.0);
+    QVERIFY(std::is_sorted(seen.begin(), seen.end()));
+    // Progress came during the Monte Carlo run too (not only between steps).
+    QVERIFY(std::count_if(seen.begin(), seen.end(), [](double f) { return f > 0.3 && f < 0.7; }) >= 3);
+    const QString flat = squeeze(pdfText(pdf));
+    QVERIFY(flat.contains(squeeze(QStringLiteral("不确定度分析（蒙特卡洛法）"))));
+    QVERIFY(flat.contains(squeeze(QStringLiteral("汽车与行人碰撞且行人碰撞后被抛出"))));  // the core's texts in Chinese
+}
+
+void TestReport::workerThreadCancelledAfterFirstProgress() {
+    const Case c = example(QStringLiteral("pedestrian.json"));
+    const QString pdf = dir_.filePath(QStringLiteral("cancelled.pdf"));
+    {
+        QFile old(pdf);
+        QVERIFY(old.open(QIODevice::WriteOnly));
+        old.write("old");
+    }
+    std::atomic<bool> cancel{false};
+    std::atomic<int> calls{0};
+    report::ReportOptions options;
+    options.cancel = &cancel;
+    options.progress = [&](double) {
+        ++calls;
+        cancel = true;
+    };
+    report::ReportResult r;
+    QVERIFY(onWorkerThread([&] { r = report::writeReportPdf(c, pdf, options); }));
+    QVERIFY(r.cancelled);
+    QVERIFY(!r.ok);
+    QVERIFY(r.error.contains(QStringLiteral("cancelled")));
+    QCOMPARE(calls.load(), 1);
+    QFile old(pdf);
+    QVERIFY(old.open(QIODevice::ReadOnly));
+    QCOMPARE(old.readAll(), QByteArray("old"));  // nothing written
+    QVERIFY(SafeFile::leftovers(pdf).isEmpty());
+    // A new file is not created either.
+    const QString fresh = dir_.filePath(QStringLiteral("cancelled-new.pdf"));
+    cancel = false;
+    QVERIFY(onWorkerThread([&] { r = report::writeReportPdf(c, fresh, options); }));
+    QVERIFY(r.cancelled);
+    QVERIFY(!QFile::exists(fresh));
+    QVERIFY(SafeFile::leftovers(fresh).isEmpty());
+}
+
+void TestReport::workerThreadCancelledDuringMonteCarlo() {
+    // pedestrian.json keeps a 100,000-sample set-up: cancelled within it,
+    // the report stops there.
+    const Case c = example(QStringLiteral("pedestrian.json"));
+    const QString pdf = dir_.filePath(QStringLiteral("cancelled-mc.pdf"));
+    std::atomic<bool> cancel{false};
+    std::atomic<double> last{0};
+    report::ReportOptions options;
+    options.cancel = &cancel;
+    options.progress = [&](double f) {
+        last = f;
+        if (f > 0.35) {
+            cancel = true;
+        }
+    };
+    report::ReportResult r;
+    QVERIFY(onWorkerThread([&] { r = report::writeReportPdf(c, pdf, options); }));
+    QVERIFY(r.cancelled);
+    QVERIFY2(last.load() < 0.8, qPrintable(QString::number(last.load())));  // it did not go on to the pages
+    QVERIFY(!QFile::exists(pdf));
+    QVERIFY(SafeFile::leftovers(pdf).isEmpty());
+}
+
 int main(int argc, char** argv) {
     QGuiApplication app(argc, argv);
+    // The child of imagesWithinMemoryBound: one report, then its peak memory.
+    if (const QString casePath = qEnvironmentVariable("CRASHSPEED_REPORT_CHILD_CASE"); !casePath.isEmpty()) {
+        const ReadResult opened = loadCase(casePath);
+        if (!opened.ok()) {
+            std::fprintf(stderr, "%s\n", qPrintable(opened.error.text()));
+            return 1;
+        }
+        const report::ReportResult r = report::writeReportPdf(*opened.value, qEnvironmentVariable("CRASHSPEED_REPORT_CHILD_PDF"));
+        if (!r.ok) {
+            std::fprintf(stderr, "%s\n", qPrintable(r.error));
+            return 1;
+        }
+        // VmHWM: this process image's own peak (getrusage's ru_maxrss keeps
+        // the parent's across fork and exec).
+        QFile status(QStringLiteral("/proc/self/status"));
+        if (!status.open(QIODevice::ReadOnly)) {
+            return 1;
+        }
+        for (const QByteArray& line : status.readAll().split('\n')) {
+            if (line.startsWith("VmHWM:")) {
+                std::printf("%s\n", line.mid(6).trimmed().split(' ').value(0).constData());
+                return 0;
+            }
+        }
+        return 1;
+    }
     TestReport test;
     return QTest::qExec(&test, argc, argv);
 }

@@ -3,6 +3,7 @@ add_library(crashspeed_report STATIC
   report.cpp report.h
   report_chart.cpp report_chart.h
   report_labels.cpp report_labels.h
+  report_images.cpp report_images.h
   report_language.cpp report_language.h
 )
 target_link_libraries(crashspeed_report PUBLIC crashspeed_casefile Qt6::Gui PRIVATE crashspeed_warnings)
