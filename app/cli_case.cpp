@@ -134,6 +134,8 @@ int runReportCommand(const QStringList& args) {
         if (isHelp(a)) {
             printText("Usage: crashspeed-cli report CASE.json -o OUT.pdf [--lang en|zh_CN]\n"
                       "Writes the speed identification report (GB/T 33195-2016 4.2.6) of a case file as PDF.\n"
+                      "OUT.pdf appears only when the whole report is written (a failure, e.g. a full disk, leaves\n"
+                      "what was there before); it must not be the case file, nor a pipe, a device or a folder.\n"
                       "Exit status: 0 success; 2 bad command line, invalid case file or unwritable output.\n");
             return kExitOk;
         }
@@ -168,6 +170,12 @@ int runReportCommand(const QStringList& args) {
     }
     if (qobject_cast<QGuiApplication*>(QCoreApplication::instance()) == nullptr) {
         printError("internal error: the report needs a QGuiApplication (see makeCliApplication)");
+        return kExitUsage;
+    }
+    // The report would replace the case (directly, or through a link to it).
+    if (sameFile(output, input)) {
+        printError("the output " + output.toStdString() + " is the case file " + input.toStdString() +
+                   " itself: writing the report would replace the case; choose another output file");
         return kExitUsage;
     }
     const auto opened = openCase(input, false);

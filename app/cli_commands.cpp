@@ -7,7 +7,11 @@
 #include "registry.h"
 #include "value_parse.h"
 
+#include "safe_file.h"
+
+#include <QFile>
 #include <QFileInfo>
+#include <QIODevice>
 
 #include <algorithm>
 #include <cerrno>
@@ -17,6 +21,10 @@
 #include <optional>
 #include <string_view>
 #include <thread>
+
+#ifdef Q_OS_UNIX
+#include <sys/stat.h>
+#endif
 
 namespace crashspeed::cli {
 
@@ -81,6 +89,18 @@ struct FileCloser {
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
 } // namespace
+
+bool sameFile(const QString& a, const QString& b) {
+#ifdef Q_OS_UNIX
+    struct stat sa {};
+    struct stat sb {};
+    if (::stat(QFile::encodeName(a).constData(), &sa) == 0 && ::stat(QFile::encodeName(b).constData(), &sb) == 0) {
+        return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    }
+#endif
+    const QString ca = QFileInfo(a).canonicalFilePath();
+    return !ca.isEmpty() && ca == QFileInfo(b).canonicalFilePath();
+}
 
 void printError(const std::string& message) {
     const std::string line = oneLine(message) + "\n";
@@ -472,13 +492,10 @@ int runBatch(const BatchRequest& request) {
             return kExitUsage;
         }
         in = inFile.get();
-        if (!toStdout) {
-            const QFileInfo outInfo(request.outPath);
-            if (outInfo.exists() && outInfo.canonicalFilePath() == info.canonicalFilePath()) {
-                printError("--in and --out name the same file (" + inName +
-                           "): writing would destroy the input; choose another output file");
-                return kExitUsage;
-            }
+        if (!toStdout && sameFile(request.outPath, request.inPath)) {
+            printError("--in and --out name the same file (" + inName +
+                       "): writing would destroy the input; choose another output file");
+            return kExitUsage;
         }
     } else {
         spool.reset(std::tmpfile());
@@ -554,18 +571,35 @@ int runBatch(const BatchRequest& request) {
         return kExitUsage;
     }
 
-    // The output.
+    // The output. A file goes through a SafeFile: it appears, complete,
+    // only when every row is written, and a failure (a full disk) leaves
+    // what was there before. An existing pipe or device (a FIFO, /dev/null,
+    // /dev/stdout) is written as it comes, like standard output.
     File outFile;
+    std::optional<casefile::SafeFile> safeOut;
     std::FILE* out = stdout;
     if (!toStdout) {
-        outFile.reset(std::fopen(QFile::encodeName(request.outPath).constData(), "wb"));
-        if (!outFile) {
-            printError("cannot write " + pathText(request.outPath) + ": " + systemError());
-            return kExitUsage;
+        const QFileInfo outInfo(request.outPath);
+        if (outInfo.exists() && !outInfo.isFile() && !outInfo.isDir()) {
+            outFile.reset(std::fopen(QFile::encodeName(request.outPath).constData(), "wb"));
+            if (!outFile) {
+                printError("cannot write " + pathText(request.outPath) + ": " + systemError());
+                return kExitUsage;
+            }
+            out = outFile.get();
+        } else {
+            safeOut.emplace(request.outPath);
+            if (!safeOut->open()) {
+                printError(utf8(safeOut->errorString()));
+                return kExitUsage;
+            }
         }
-        out = outFile.get();
     }
-    CsvWriter writer(out);
+    QIODevice* device = safeOut ? safeOut->device() : nullptr;
+    CsvWriter writer = device != nullptr ? CsvWriter([device](std::string_view bytes) {
+        return device->write(bytes.data(), static_cast<qint64>(bytes.size())) == static_cast<qint64>(bytes.size());
+    })
+                                         : CsvWriter(out);
 
     // Pass 2: evaluate every row.
     CsvReader reader(source);
@@ -592,10 +626,20 @@ int runBatch(const BatchRequest& request) {
     }
     writer.endRow();
 
-    if (!writer.flush()) {
-        printError("cannot write " + (toStdout ? std::string("standard output") : pathText(request.outPath)) +
-                   ": " + systemError());
+    // A failed write: the SafeFile names the error ("No space left on
+    // device"); its commit fails and removes what was written.
+    const auto writeFailed = [&] {
+        if (safeOut) {
+            safeOut->commit();
+            printError(utf8(safeOut->errorString()));
+        } else {
+            printError("cannot write " + (toStdout ? std::string("standard output") : pathText(request.outPath)) +
+                       ": " + systemError());
+        }
         return kExitUsage;
+    };
+    if (!writer.flush()) {
+        return writeFailed();
     }
 
     // Pass 2 proper: one chunk of rows per core is read, the chunks are
@@ -637,11 +681,13 @@ int runBatch(const BatchRequest& request) {
     const bool written = writer.flush();
     if (reader.readError()) {
         printError("cannot read " + inName + ": " + systemError());
-        return kExitUsage;
+        return kExitUsage;  // the SafeFile goes, unwritten
     }
     if (!written) {
-        printError("cannot write " + (toStdout ? std::string("standard output") : pathText(request.outPath)) +
-                   ": " + systemError());
+        return writeFailed();
+    }
+    if (safeOut && !safeOut->commit()) {
+        printError(utf8(safeOut->errorString()));
         return kExitUsage;
     }
     if (outFile) {

@@ -43,6 +43,10 @@ struct BatchRequest {
 };
 int runBatch(const BatchRequest& request);
 
+// Whether two paths name one file: the same inode (through a symbolic or a
+// hard link), else the same canonical path. False when either does not exist.
+bool sameFile(const QString& a, const QString& b);
+
 // Writes one line to stderr (control characters removed).
 void printError(const std::string& message);
 

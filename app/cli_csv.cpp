@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <string_view>
+#include <utility>
 
 namespace crashspeed::cli {
 
@@ -168,19 +169,28 @@ std::string_view trimmed(std::string_view text) {
 
 CsvWriter::CsvWriter(std::FILE* out) : out_(out) { buffer_.reserve(kFlushAt + 4096); }
 
+CsvWriter::CsvWriter(Sink sink) : out_(nullptr), sink_(std::move(sink)) { buffer_.reserve(kFlushAt + 4096); }
+
+bool CsvWriter::put(std::string_view bytes) {
+    if (sink_) {
+        return bytes.empty() || sink_(bytes);
+    }
+    return std::fwrite(bytes.data(), 1, bytes.size(), out_) == bytes.size();
+}
+
 CsvWriter::CsvWriter() : out_(nullptr) {}
 
 CsvWriter::~CsvWriter() { flush(); }
 
 void CsvWriter::raw(std::string_view rows) {
-    if (out_ == nullptr) {
+    if (out_ == nullptr && !sink_) {
         buffer_.append(rows);
         return;
     }
     if (!flush()) {
         return;
     }
-    if (std::fwrite(rows.data(), 1, rows.size(), out_) != rows.size()) {
+    if (!put(rows)) {
         failed_ = true;
     }
 }
@@ -233,16 +243,20 @@ void CsvWriter::endRow() {
 }
 
 bool CsvWriter::flush() {
-    if (out_ == nullptr) {
+    if (out_ == nullptr && !sink_) {
         return true;
     }
+    if (failed_) {
+        buffer_.clear();  // nothing more goes out after a failed write
+        return false;
+    }
     if (!buffer_.empty()) {
-        if (std::fwrite(buffer_.data(), 1, buffer_.size(), out_) != buffer_.size()) {
+        if (!put(buffer_)) {
             failed_ = true;
         }
         buffer_.clear();
     }
-    if (std::fflush(out_) != 0) {
+    if (out_ != nullptr && std::fflush(out_) != 0) {
         failed_ = true;
     }
     return !failed_;

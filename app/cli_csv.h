@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -103,6 +104,10 @@ private:
 class CsvWriter {
 public:
     explicit CsvWriter(std::FILE* out);
+    // Every 64 KiB (and each raw() and flush()) goes to `sink`, which returns
+    // false when it could not take them (the writer has failed() then).
+    using Sink = std::function<bool(std::string_view bytes)>;
+    explicit CsvWriter(Sink sink);
     CsvWriter();  // in memory: text() holds what is written
     std::string& text() { return buffer_; }
     ~CsvWriter();
@@ -120,12 +125,14 @@ public:
 private:
     void separator();
     void maybeFlush() {
-        if (out_ != nullptr && buffer_.size() >= kFlushAt) {
+        if ((out_ != nullptr || sink_) && buffer_.size() >= kFlushAt) {
             flush();
         }
     }
+    bool put(std::string_view bytes);
     static constexpr std::size_t kFlushAt = std::size_t{1} << 16;
     std::FILE* out_;
+    Sink sink_;
     std::string buffer_;
     bool rowStart_ = true;
     bool failed_ = false;

@@ -17,6 +17,11 @@
 #include <map>
 #include <set>
 
+#include <csignal>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 using namespace crashspeed;
 
 namespace {
@@ -27,8 +32,12 @@ struct Run {
     QByteArray err;
 };
 
-Run run(const QStringList& args, const QByteArray& input = {}) {
+// `modifier` runs in the child before exec (setrlimit, signals).
+Run run(const QStringList& args, const QByteArray& input = {}, const std::function<void()>& modifier = {}) {
     QProcess process;
+    if (modifier) {
+        process.setChildProcessModifier(modifier);
+    }
     process.start(QStringLiteral(CRASHSPEED_CLI), args);
     Run r;
     if (!process.waitForStarted(30000)) {
@@ -50,6 +59,31 @@ Run run(const QStringList& args, const QByteArray& input = {}) {
     // A crash is never an acceptable answer.
     r.code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
     return r;
+}
+
+// A child that may write files of at most `bytes` (a full disk, as the
+// process sees it): a longer write fails with EFBIG instead of killing it.
+std::function<void()> fileSizeLimit(rlim_t bytes) {
+    return [bytes] {
+        std::signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit{bytes, bytes};
+        setrlimit(RLIMIT_FSIZE, &limit);
+    };
+}
+
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+bool writeAll(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
+}
+
+// The names in a folder, hidden ones too (a temporary left behind would show).
+QStringList namesIn(const QString& dir) {
+    return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot, QDir::Name);
 }
 
 QJsonObject jsonObject(const QByteArray& text) {
@@ -1072,6 +1106,140 @@ private slots:
         QCOMPARE(run({QStringLiteral("report"), QStringLiteral("nope.json"), QStringLiteral("-o"), pdf}).code, 2);
         QCOMPARE(run({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
                       QStringLiteral("-o"), pdf, QStringLiteral("--lang"), QStringLiteral("fr")}).code, 2);
+    }
+
+    void reportRefusesItsInput() {
+        // report X.json -o X.json replaced the case with a PDF.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString casePath = dir.filePath(QStringLiteral("case.json"));
+        QVERIFY(QFile::copy(QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"), casePath));
+        const QByteArray original = readAll(casePath);
+        QVERIFY(QFile::link(casePath, dir.filePath(QStringLiteral("link.pdf"))));
+        QCOMPARE(::link(QFile::encodeName(casePath).constData(), QFile::encodeName(dir.filePath(QStringLiteral("hard.pdf"))).constData()), 0);
+        for (const QString& out : {casePath, dir.filePath(QStringLiteral("./case.json")), dir.filePath(QStringLiteral("sub/../case.json")),
+                                   dir.filePath(QStringLiteral("link.pdf")), dir.filePath(QStringLiteral("hard.pdf"))}) {
+            QDir(dir.path()).mkpath(QStringLiteral("sub"));
+            const Run r = run({QStringLiteral("report"), casePath, QStringLiteral("-o"), out});
+            QCOMPARE(r.code, 2);
+            QVERIFY2(r.err.contains("is the case file"), r.err.constData());
+            QCOMPARE(readAll(casePath), original);
+        }
+        QVERIFY(QFileInfo(dir.filePath(QStringLiteral("link.pdf"))).isSymLink());
+        QCOMPARE(namesIn(dir.path()), (QStringList{QStringLiteral("case.json"), QStringLiteral("hard.pdf"), QStringLiteral("link.pdf"),
+                                                   QStringLiteral("sub")}));
+        // The same through a link for batch: --out a link to --in.
+        const QString in = dir.filePath(QStringLiteral("in.csv"));
+        QVERIFY(writeAll(in, "mu,sp\n0.6,16\n"));
+        QVERIFY(QFile::link(in, dir.filePath(QStringLiteral("in-link.csv"))));
+        const Run b = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"),
+                           dir.filePath(QStringLiteral("in-link.csv"))});
+        QCOMPARE(b.code, 2);
+        QCOMPARE(readAll(in), QByteArray("mu,sp\n0.6,16\n"));
+    }
+
+    void reportRefusesPipesAndDevices() {
+        // -o naming a FIFO or a device replaced it with a regular file.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString fifo = dir.filePath(QStringLiteral("out.pdf"));
+        QCOMPARE(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+        for (const QString& out : {fifo, QStringLiteral("/dev/null"), dir.path()}) {
+            const Run r = run({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
+                               QStringLiteral("-o"), out});
+            QCOMPARE(r.code, 2);
+            QVERIFY2(r.err.startsWith("cannot write the report: cannot write ") &&
+                         (r.err.contains("not a regular file") || r.err.contains("folder")),
+                     r.err.constData());
+            QVERIFY(r.out.isEmpty());
+        }
+        struct stat st {};
+        QCOMPARE(::stat(QFile::encodeName(fifo).constData(), &st), 0);
+        QVERIFY(S_ISFIFO(st.st_mode));
+        QCOMPARE(::stat("/dev/null", &st), 0);
+        QVERIFY(S_ISCHR(st.st_mode));
+        QCOMPARE(namesIn(dir.path()), QStringList{QStringLiteral("out.pdf")});
+    }
+
+    void reportOnAFullDiskLeavesNoFile() {
+        // The report under a file-size limit of 16 KiB (a full disk to the
+        // process): exit 2 with the reason, no output file, no temporary
+        // left, and an older report at the same path unchanged.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString example = QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json");
+        const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+        Run r = run({QStringLiteral("report"), example, QStringLiteral("-o"), pdf}, {}, fileSizeLimit(16 * 1024));
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("File too large") || r.err.contains("space"), r.err.constData());
+        QVERIFY(namesIn(dir.path()).isEmpty());
+        QVERIFY(writeAll(pdf, "an older report"));
+        r = run({QStringLiteral("report"), example, QStringLiteral("-o"), pdf}, {}, fileSizeLimit(16 * 1024));
+        QCOMPARE(r.code, 2);
+        QCOMPARE(readAll(pdf), QByteArray("an older report"));
+        QCOMPARE(namesIn(dir.path()), QStringList{QStringLiteral("report.pdf")});
+        // Without the limit it is written.
+        r = run({QStringLiteral("report"), example, QStringLiteral("-o"), pdf});
+        QCOMPARE(r.code, 0);
+        QVERIFY(readAll(pdf).startsWith("%PDF-"));
+        QCOMPARE(namesIn(dir.path()), QStringList{QStringLiteral("report.pdf")});
+    }
+
+    void batchOnAFullDiskKeepsTheOldFile() {
+        // batch --out streamed into the file it had truncated: a full disk
+        // left half a CSV, and the previous one lost.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString in = dir.filePath(QStringLiteral("in.csv"));
+        QByteArray rows = "mu,sp\n";
+        for (int i = 0; i < 5000; ++i) {
+            rows += "0.6," + QByteArray::number(10 + i % 20) + "\n";
+        }
+        QVERIFY(writeAll(in, rows));
+        const QString out = dir.filePath(QStringLiteral("out.csv"));
+        QVERIFY(writeAll(out, "the previous results\n"));
+        const QStringList args{QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"), out};
+        Run r = run(args, {}, fileSizeLimit(64 * 1024));
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("cannot write") && r.err.contains("File too large"), r.err.constData());
+        QCOMPARE(readAll(out), QByteArray("the previous results\n"));
+        QCOMPARE(namesIn(dir.path()), (QStringList{QStringLiteral("in.csv"), QStringLiteral("out.csv")}));
+        // A new file is not left half written either.
+        const QString fresh = dir.filePath(QStringLiteral("fresh.csv"));
+        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"), fresh}, {},
+                fileSizeLimit(64 * 1024));
+        QCOMPARE(r.code, 2);
+        QVERIFY(!QFile::exists(fresh));
+        QCOMPARE(namesIn(dir.path()), (QStringList{QStringLiteral("in.csv"), QStringLiteral("out.csv")}));
+        // Without the limit: the whole output, as on standard output.
+        r = run(args);
+        QCOMPARE(r.code, 0);
+        QCOMPARE(readAll(out), run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, rows).out);
+        QCOMPARE(namesIn(dir.path()), (QStringList{QStringLiteral("in.csv"), QStringLiteral("out.csv")}));
+    }
+
+    void batchToAPipeStreams() {
+        // An existing FIFO or device is written as it comes (like standard
+        // output), never replaced by a file.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString in = dir.filePath(QStringLiteral("in.csv"));
+        QVERIFY(writeAll(in, "mu,sp\n0.6,16\n0.65,18\n"));
+        Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"),
+                     QStringLiteral("/dev/null")});
+        QCOMPARE(r.code, 0);
+        const QString fifo = dir.filePath(QStringLiteral("pipe.csv"));
+        QCOMPARE(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+        QProcess reader;
+        reader.start(QStringLiteral("cat"), {fifo});
+        QVERIFY(reader.waitForStarted());
+        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"), fifo});
+        QCOMPARE(r.code, 0);
+        QVERIFY(reader.waitForFinished(30000));
+        QCOMPARE(reader.readAllStandardOutput(), run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in}).out);
+        struct stat st {};
+        QCOMPARE(::stat(QFile::encodeName(fifo).constData(), &st), 0);
+        QVERIFY(S_ISFIFO(st.st_mode));
     }
 
     // ---- eval --mc -------------------------------------------------------------

@@ -28,5 +28,5 @@ crashspeed_add_fuzzer(fuzz_montecarlo)
 set(cli ${CMAKE_SOURCE_DIR}/app)
 crashspeed_add_fuzzer(fuzz_csv
   SOURCES ${cli}/cli_csv.cpp ${cli}/cli_commands.cpp ${cli}/cli_json.cpp ${cli}/cli_montecarlo.cpp
-  LIBS Qt6::Core)
+  LIBS crashspeed_casefile Qt6::Core)
 target_include_directories(fuzz_csv PRIVATE ${cli})
