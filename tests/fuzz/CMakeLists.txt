@@ -30,3 +30,5 @@ crashspeed_add_fuzzer(fuzz_csv
   SOURCES ${cli}/cli_csv.cpp ${cli}/cli_commands.cpp ${cli}/cli_json.cpp ${cli}/cli_montecarlo.cpp
   LIBS crashspeed_casefile Qt6::Core)
 target_include_directories(fuzz_csv PRIVATE ${cli})
+# The case-file loader: read, save, reopen, compare the canonical hash.
+crashspeed_add_fuzzer(fuzz_case_file LIBS crashspeed_casefile Qt6::Core)
