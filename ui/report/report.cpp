@@ -14,6 +14,7 @@
 
 #include <QAbstractTextDocumentLayout>
 #include <QBuffer>
+#include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QDir>
 #include <QFileDevice>
@@ -39,6 +40,11 @@ namespace crashspeed::report {
 using casefile::Language;
 
 namespace {
+
+// The report's own messages (its errors), for the interface's catalogue.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(report)
+};
 
 QString esc(const QString& s) { return s.toHtmlEscaped(); }
 
@@ -206,9 +212,12 @@ private:
     double last_ = -1;
 };
 
-// More pages than any valid case needs (100 calculations with Monte Carlo
-// set-ups, 32 attachments, every text at its limit): a layout beyond it has
-// gone wrong.
+// The most pages a report may have. Ordinary cases need a few per
+// calculation and attachment; only a case whose own texts (bases, notes,
+// summary: 100,000 characters each, within a 32 MiB file) run to thousands of
+// pages reaches it, and QTextDocument's fixed-point layout ends not far
+// beyond (about 11,000 pages at 300 dpi). Past it the report fails, naming
+// the count, rather than print a broken document.
 constexpr int kMaxPages = 5000;
 
 constexpr double kCalculationUnits = 1.0;
@@ -809,15 +818,15 @@ void keepHeadingsWithNext(QTextDocument& doc, double pageHeight) {
 // one blank page.)
 QString layoutProblem(QTextDocument& doc, double pageHeight, int pages) {
     if (pages < 1) {
-        return QStringLiteral("the report's layout has no page");
+        return Text::tr("the report's layout has no page");
     }
     if (pages > kMaxPages) {
-        return QStringLiteral("the report would have %1 pages, more than the %2 a report may have").arg(pages).arg(kMaxPages);
+        return Text::tr("the report would have %1 pages, more than the %2 a report may have").arg(pages).arg(kMaxPages);
     }
     const double height = doc.documentLayout()->documentSize().height();
     // QFixed (26.6 fixed point in an int) holds about 3.3e7: stay well inside.
     if (!std::isfinite(height) || height > 1.6e7 || height > pages * pageHeight + 1) {
-        return QStringLiteral("the report's layout is %1 pixels long, which %2 pages cannot hold").arg(height).arg(pages);
+        return Text::tr("the report's layout is %1 pixels long, which %2 pages cannot hold").arg(height).arg(pages);
     }
     const QTextFrame* root = doc.rootFrame();
     double lastTop = -1;
@@ -825,14 +834,14 @@ QString layoutProblem(QTextDocument& doc, double pageHeight, int pages) {
     for (QTextBlock block = doc.begin(); block.isValid(); block = block.next()) {
         const QRectF r = doc.documentLayout()->blockBoundingRect(block);
         if (!std::isfinite(r.top()) || !std::isfinite(r.bottom()) || r.top() < -1 || r.bottom() > pages * pageHeight + 1) {
-            return QStringLiteral("block %1 of the report is laid out outside its %2 pages").arg(block.blockNumber()).arg(pages);
+            return Text::tr("block %1 of the report is laid out outside its %2 pages").arg(block.blockNumber()).arg(pages);
         }
         if (!block.text().isEmpty() && (block.layout() == nullptr || block.layout()->lineCount() == 0)) {
-            return QStringLiteral("block %1 of the report is not laid out").arg(block.blockNumber());
+            return Text::tr("block %1 of the report is not laid out").arg(block.blockNumber());
         }
         if (QTextCursor(block).currentFrame() == root) {
             if (r.top() < lastTop - 1) {
-                return QStringLiteral("block %1 of the report is laid out above the one before it").arg(block.blockNumber());
+                return Text::tr("block %1 of the report is laid out above the one before it").arg(block.blockNumber());
             }
             lastTop = r.top();
             if (!block.text().trimmed().isEmpty()) {
@@ -841,11 +850,11 @@ QString layoutProblem(QTextDocument& doc, double pageHeight, int pages) {
         }
     }
     if (!last.isValid()) {
-        return QStringLiteral("the report's layout is empty");
+        return Text::tr("the report's layout is empty");
     }
     const QRectF end = doc.documentLayout()->blockBoundingRect(last);
     if (static_cast<int>(std::floor(end.top() / pageHeight)) != pages - 1) {
-        return QStringLiteral("the end of the report is laid out on page %1, not on the last (%2)")
+        return Text::tr("the end of the report is laid out on page %1, not on the last (%2)")
             .arg(static_cast<int>(std::floor(end.top() / pageHeight)) + 1)
             .arg(pages);
     }
@@ -862,7 +871,7 @@ QString headerText(const QString& text, const QFontMetricsF& metrics, double wid
 ReportResult cancelledResult() {
     ReportResult r;
     r.cancelled = true;
-    r.error = QStringLiteral("the report was cancelled");
+    r.error = Text::tr("the report was cancelled");
     return r;
 }
 
@@ -880,7 +889,7 @@ QString reportHtml(const casefile::Case& c, const ReportOptions& options) {
 ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, const ReportOptions& options) {
     ReportResult result;
     if (qobject_cast<QGuiApplication*>(QCoreApplication::instance()) == nullptr) {
-        result.error = QStringLiteral("the report needs a QGuiApplication (fonts)");
+        result.error = Text::tr("the report needs a QGuiApplication (fonts)");
         return result;
     }
     Progress progress(options);
@@ -949,7 +958,7 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
 
     QPainter painter;
     if (!painter.begin(&device)) {
-        result.error = QStringLiteral("cannot paint on the output device");
+        result.error = Text::tr("cannot paint on the output device");
         return result;
     }
     QFont small = reportFont(lang);
@@ -970,7 +979,7 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
         }
         if (i > 0 && !device.newPage()) {
             painter.end();
-            result.error = QStringLiteral("cannot start page %1 of %2 on the output device").arg(i + 1).arg(pages);
+            result.error = Text::tr("cannot start page %1 of %2 on the output device").arg(i + 1).arg(pages);
             return result;
         }
         // Header and footer.
@@ -998,7 +1007,7 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
         progress.part(paintUnits, static_cast<double>(i + 1) / pages);
     }
     if (!painter.end()) {
-        result.error = QStringLiteral("cannot finish painting the report on the output device");
+        result.error = Text::tr("cannot finish painting the report on the output device");
         return result;
     }
     result.ok = true;
@@ -1032,7 +1041,7 @@ ReportResult writeReportPdf(const casefile::Case& c, const QString& pdfPath, con
         // made the painter say ("cannot start page 3").
         const auto* written = qobject_cast<const QFileDevice*>(file.device());
         if (!result.cancelled && written != nullptr && written->error() != QFileDevice::NoError) {
-            result.error = QStringLiteral("cannot write %1: %2").arg(QDir::toNativeSeparators(pdfPath), written->errorString());
+            result.error = Text::tr("cannot write %1: %2").arg(QDir::toNativeSeparators(pdfPath), written->errorString());
         }
         file.cancel();
         return result;
