@@ -14,7 +14,10 @@
 
 #include <QCryptographicHash>
 #include <QFileDialog>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QLineEdit>
+#include <QElapsedTimer>
 #include <QtTest>
 
 #include <memory>
@@ -67,6 +70,7 @@ private slots:
     void secondWindowIsWarnedAndOpensReadOnly();
     void fileChangedOnDiskIsNotOverwrittenSilently();
     void attachmentsTheDialogTakesCanBeSaved();
+    void reportRunsOffTheGuiThreadAndCancels();
 
 private:
     void openAndEdit(const QString& path, const QString& m1);
@@ -276,6 +280,39 @@ void TestUiFiles::attachmentsTheDialogTakesCanBeSaved() {
     QVERIFY2(recovered.ok(), qPrintable(recovered.error.text()));
     QCOMPARE(recovered.value->attachments[0].name, QStringLiteral("a_b_txt.txt"));
     QVERIFY(window_->saveCaseAs(dir_.filePath(QStringLiteral("with-attachment.json"))));
+}
+
+// §5: a report with heavy Monte Carlo runs is made off the GUI thread: the
+// window's event loop goes on (the watchdog's timer finds the progress
+// dialog), Cancel stops it, and nothing is written.
+void TestUiFiles::reportRunsOffTheGuiThreadAndCancels() {
+    casefile::Case c = *casefile::loadCase(QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/pedestrian.json")).value;
+    QVERIFY(c.calculations[1].uncertainty.has_value());  // throw-reconstruction's
+    c.calculations[1].uncertainty->samples = casefile::limits::kMaxSamples;
+    const casefile::Calculation heavy = c.calculations[1];
+    for (int i = 0; i < 8; ++i) {
+        c.calculations.push_back(heavy);  // about 8 s of Monte Carlo in all
+    }
+    window_->document()->setCase(c, QString());
+    const QString pdf = dir_.filePath(QStringLiteral("cancelled.pdf"));
+    bool seen = false;
+    fixture_->expectDialog([&seen](QDialog* dialog) {
+        auto* progress = qobject_cast<QProgressDialog*>(dialog);
+        QVERIFY(progress != nullptr);
+        QCOMPARE(progress->objectName(), QStringLiteral("report-progress"));
+        seen = progress->isVisible();
+        // As the user does: the Cancel button.
+        const QList<QPushButton*> buttons = progress->findChildren<QPushButton*>();
+        QCOMPARE(buttons.size(), 1);
+        buttons.front()->click();
+    });
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(!window_->exportPdf(pdf));
+    QVERIFY(seen);
+    QVERIFY2(clock.elapsed() < 6000, qPrintable(QString::number(clock.elapsed())));  // stopped, not run to the end
+    QVERIFY(!QFile::exists(pdf));
+    QVERIFY(QDir(dir_.path()).entryList({QStringLiteral(".cancelled.pdf*")}, QDir::Files | QDir::Hidden).isEmpty());
 }
 
 QTEST_MAIN(TestUiFiles)

@@ -13,17 +13,24 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLocale>
+#include <QEventLoop>
 #include <QMessageBox>
 #include <QPrintDialog>
 #include <QPrinter>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
+#include <QThread>
 
 #include <algorithm>
+#include <atomic>
+#include <memory>
 
 namespace crashspeed::ui {
 namespace {
 constexpr int kMaxRecentFiles = 8;
+constexpr int kProgressSteps = 1000;
+constexpr int kProgressDelayMs = 400;  // a report quicker than this shows no progress
 } // namespace
 
 CaseFileController::CaseFileController(CaseDocument& document, Language& language, QWidget* window)
@@ -341,10 +348,55 @@ void CaseFileController::exportPdfDialog() {
     }
 }
 
-bool CaseFileController::exportPdf(const QString& path) {
+report::ReportResult CaseFileController::runReport(const QString& title, const ReportJob& job) {
+    // Off the GUI thread, with progress and Cancel: the window keeps its
+    // event loop (repaints, autosave) while a long report (Monte Carlo runs,
+    // many pages) is made. The dialog shows only when it takes a while.
+    QProgressDialog dialog(tr("Making the report…"), tr("Cancel"), 0, kProgressSteps, window_);
+    dialog.setObjectName(QStringLiteral("report-progress"));
+    dialog.setWindowTitle(title);
+    dialog.setWindowModality(Qt::WindowModal);
+    dialog.setMinimumDuration(kProgressDelayMs);
+    dialog.setAutoClose(false);
+    dialog.setAutoReset(false);
+    std::atomic<bool> cancel{false};
     report::ReportOptions options;
     options.language = caseLanguage();
-    const report::ReportResult r = report::writeReportPdf(document_->caseData(), path, options);
+    options.cancel = &cancel;
+    options.progress = [&dialog](double fraction) {
+        // From the report's threads: posted, dropped once the dialog is gone.
+        QMetaObject::invokeMethod(
+            &dialog,
+            [&dialog, fraction] {
+                if (!dialog.wasCanceled()) {  // a value would show the cancelled dialog again
+                    dialog.setValue(static_cast<int>(fraction * kProgressSteps));
+                }
+            },
+            Qt::QueuedConnection);
+    };
+    connect(&dialog, &QProgressDialog::canceled, &dialog, [&cancel, &dialog] {
+        cancel = true;
+        dialog.setLabelText(tr("Cancelling…"));
+    });
+    report::ReportResult result;
+    std::unique_ptr<QThread> worker(QThread::create([&result, &job, &options] { result = job(options); }));
+    QEventLoop loop;
+    connect(worker.get(), &QThread::finished, &loop, &QEventLoop::quit);
+    worker->start();
+    loop.exec();
+    worker->wait();
+    return result;
+}
+
+bool CaseFileController::exportPdf(const QString& path) {
+    const casefile::Case c = document_->caseData();  // the report's own copy
+    const report::ReportResult r = runReport(tr("Export Report"), [&c, &path](const report::ReportOptions& options) {
+        return report::writeReportPdf(c, path, options);
+    });
+    if (r.cancelled) {
+        emit statusMessage(tr("The report was cancelled; nothing was written."), 6000);
+        return false;
+    }
     if (!r.ok) {
         QMessageBox::critical(window_, tr("Export Report"), tr("The report could not be written.\n\n%1").arg(r.error));
         return false;
@@ -394,9 +446,15 @@ void CaseFileController::printCase() {
     if (dialog.exec() != QDialog::Accepted) {
         return;
     }
-    report::ReportOptions options;
-    options.language = caseLanguage();
-    const report::ReportResult r = report::paintReport(document_->caseData(), printer, options);
+    const casefile::Case c = document_->caseData();
+    const report::ReportResult r = runReport(tr("Print Report"), [&c, &printer](const report::ReportOptions& options) {
+        return report::paintReport(c, printer, options);
+    });
+    if (r.cancelled) {
+        printer.abort();  // pages may have gone to the printer already
+        emit statusMessage(tr("Printing was cancelled."), 6000);
+        return;
+    }
     if (!r.ok) {
         QMessageBox::critical(window_, tr("Print Report"), tr("The report could not be printed.\n\n%1").arg(r.error));
         return;

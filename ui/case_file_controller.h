@@ -6,18 +6,16 @@
 #pragma once
 
 #include "case_file_guard.h"
+#include "report.h"
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
 
+#include <functional>
 #include <optional>
 
 class QWidget;
-
-namespace crashspeed::casefile {
-enum class Language;
-}
 
 namespace crashspeed::ui {
 
@@ -72,6 +70,9 @@ private:
     bool caseHasCalculations(const QString& title);
     QString suggestedName(const QString& suffix) const;
     casefile::Language caseLanguage() const;
+    // Runs a report off the GUI thread, with a progress dialog and Cancel.
+    using ReportJob = std::function<report::ReportResult(const report::ReportOptions&)>;
+    report::ReportResult runReport(const QString& title, const ReportJob& job);
 
     CaseDocument* document_;
     Language& language_;
