@@ -4,11 +4,11 @@
 #include "cli_json.h"
 #include "cli_montecarlo.h"
 
-#include "case_eval.h"
-#include "case_io.h"
-#include "case_json.h"
-#include "case_text.h"
-#include "report.h"
+#include "casefile/case_eval.h"
+#include "casefile/case_io.h"
+#include "casefile/case_json.h"
+#include "casefile/case_text.h"
+#include "report/report.h"
 
 #include <QDir>
 #include <QGuiApplication>

@@ -7,7 +7,7 @@
 #include "registry.h"
 #include "value_parse.h"
 
-#include "safe_file.h"
+#include "casefile/safe_file.h"
 
 #include <QFile>
 #include <QFileInfo>

@@ -1,11 +1,11 @@
 // main() of crashspeed, the desktop application.
-#include "app_setup.h"
-#include "first_frame.h"
+#include "shell/app_setup.h"
+#include "shell/first_frame.h"
 #include "git_version.h"
-#include "language.h"
-#include "main_window.h"
-#include "screenshot.h"
-#include "zoom.h"
+#include "shell/language.h"
+#include "shell/main_window.h"
+#include "shell/screenshot.h"
+#include "shell/zoom.h"
 
 #include <QApplication>
 #include <QCoreApplication>

@@ -1,7 +1,7 @@
 // One rule for what an attachment may be (issue #18 §3): the names the format
 // promises to refuse, the data, and the names the dialog makes from a file's.
-#include "attachment_rule.h"
-#include "case_json.h"
+#include "casefile/attachment_rule.h"
+#include "casefile/case_json.h"
 
 #include <QtTest>
 

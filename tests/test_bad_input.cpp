@@ -3,11 +3,11 @@
 // no stale result stays on screen.
 #include "ui_test_fixture.h"
 
-#include "form_panel.h"
-#include "input_row.h"
-#include "main_window.h"
-#include "number_format.h"
-#include "result_view.h"
+#include "panel/form_panel.h"
+#include "panel/input_row.h"
+#include "shell/main_window.h"
+#include "models/number_format.h"
+#include "panel/result_view.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>

@@ -1,11 +1,11 @@
 // Case files: round trip of every field and digit, canonical content and its
 // hash, every kind of damaged or hostile file, atomic saving, the examples,
 // CSV and the clipboard summary.
-#include "case_eval.h"
+#include "casefile/case_eval.h"
 #include "test_support.h"
-#include "case_export.h"
-#include "case_io.h"
-#include "case_json.h"
+#include "casefile/case_export.h"
+#include "casefile/case_io.h"
+#include "casefile/case_json.h"
 
 #include "registry.h"
 

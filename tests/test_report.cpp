@@ -2,14 +2,14 @@
 // metadata, formulas, inputs with their bases, the km/h results, the software
 // version and the canonical hash, in English and in Chinese; every page has
 // its header and "page x of y". Runs on the offscreen platform.
-#include "report.h"
-#include "report_chart.h"
-#include "report_labels.h"
+#include "report/report.h"
+#include "report/report_chart.h"
+#include "report/report_labels.h"
 
-#include "case_eval.h"
-#include "case_io.h"
-#include "case_json.h"
-#include "safe_file.h"
+#include "casefile/case_eval.h"
+#include "casefile/case_io.h"
+#include "casefile/case_json.h"
+#include "casefile/safe_file.h"
 
 #include "registry.h"
 

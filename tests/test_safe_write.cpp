@@ -2,9 +2,9 @@
 // disk (a real tmpfs of 64 KiB where this process may mount one, and always a
 // file-size limit, which fails the write the same way), a file that is not a
 // regular file, a link, kept permissions and interrupted saves' leftovers.
-#include "case_io.h"
-#include "case_json.h"
-#include "safe_file.h"
+#include "casefile/case_io.h"
+#include "casefile/case_json.h"
+#include "casefile/safe_file.h"
 #include "small_disk.h"
 
 #include <QCryptographicHash>

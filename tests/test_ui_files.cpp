@@ -3,13 +3,13 @@
 // the case could not save. Through the shared UiTestFixture.
 #include "ui_test_fixture.h"
 
-#include "case_document.h"
-#include "case_info_dialog.h"
-#include "case_io.h"
-#include "form_panel.h"
-#include "input_row.h"
-#include "main_window.h"
-#include "safe_file.h"
+#include "models/case_document.h"
+#include "case/case_info_dialog.h"
+#include "casefile/case_io.h"
+#include "panel/form_panel.h"
+#include "panel/input_row.h"
+#include "shell/main_window.h"
+#include "casefile/safe_file.h"
 #include "small_disk.h"
 
 #include <QCryptographicHash>

@@ -5,11 +5,11 @@
 // answer an expected message box.
 #pragma once
 
-#include "action_icons.h"
-#include "app_setup.h"
-#include "case_document.h"
-#include "language.h"
-#include "zoom.h"
+#include "widgets/action_icons.h"
+#include "shell/app_setup.h"
+#include "models/case_document.h"
+#include "shell/language.h"
+#include "shell/zoom.h"
 
 #include <QApplication>
 #include <QAbstractButton>

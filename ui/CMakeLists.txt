@@ -1,65 +1,81 @@
-# crashspeed_ui: widgets, panels, charts and view-models (static library).
-# The non-widget logic (number parsing and formatting, the form view-model,
-# chart-series builders, core-text translation) lives here too, so that the
-# tests link it and check it without pixels.
+# The interface above the core, one library per layer (docs/architecture.md):
+#   casefile/  crashspeed_casefile  QtCore   the case and its file format (also for the CLI)
+#   report/    crashspeed_report    QtGui    the speed identification report (also for the CLI)
+#   models/    crashspeed_models    QtGui    view-models without widgets: the form and
+#              uncertainty models, the case document and its undo commands, number
+#              parsing and formatting, core texts
+#   the rest   crashspeed_ui        Widgets  the window shell, the form panel, the uncertainty,
+#              case, Annex B and teaching views, charts, common widgets
+# Every include is written from ui/ ("models/form_model.h"); core headers by name.
+
+# crashspeed_models must not use Qt Widgets: it links Qt Gui only, so a widget
+# header included there does not compile.
+add_library(crashspeed_models STATIC
+  models/annex_format.cpp models/annex_format.h
+  models/case_bridge.cpp models/case_bridge.h
+  models/case_document.cpp models/case_document.h
+  models/case_file_guard.cpp models/case_file_guard.h
+  models/core_text.cpp models/core_text.h
+  models/form_model.cpp models/form_model.h
+  models/message_texts.cpp models/message_texts.h
+  models/number_format.cpp models/number_format.h
+  models/number_parse.cpp models/number_parse.h
+  models/results_text.cpp models/results_text.h
+  models/uncertainty_case.cpp models/uncertainty_case.h
+  models/uncertainty_model.cpp models/uncertainty_model.h
+  models/uncertainty_runner.cpp models/uncertainty_runner.h
+)
+target_include_directories(crashspeed_models PUBLIC ${CMAKE_SOURCE_DIR}/ui)
+target_link_libraries(crashspeed_models PUBLIC crashspeed_core crashspeed_casefile Qt6::Gui PRIVATE crashspeed_warnings)
+target_compile_definitions(crashspeed_models PRIVATE QT_NO_CAST_TO_ASCII QT_NO_URL_CAST_FROM_STRING)
+
 set(CRASHSPEED_UI_SOURCES
-  action_icons.cpp action_icons.h
-  annex_format.cpp annex_format.h
-  annex_panel.cpp annex_panel.h
-  annex_picker.cpp annex_picker.h
-  annex_table_view.cpp annex_table_view.h
-  about.cpp about.h
-  app_setup.cpp app_setup.h
-  band_bar.cpp band_bar.h
-  cached_label.cpp cached_label.h first_frame.h
-  basis_dialog.cpp basis_dialog.h
-  case_bridge.cpp case_bridge.h
-  case_document.cpp case_document.h
-  case_file_guard.cpp case_file_guard.h
-  case_file_controller.cpp case_file_controller.h
-  case_info_dialog.cpp case_info_dialog.h
-  case_view.cpp case_view.h
-  core_text.cpp core_text.h
-  errata_demo.cpp errata_demo.h
-  errata_view.cpp errata_view.h
-  form_model.cpp form_model.h
-  form_panel.cpp form_panel.h
-  input_row.cpp input_row.h
-  language.cpp language.h
-  main_window.cpp main_window.h
-  message_view.cpp message_view.h
-  navigator.cpp navigator.h
-  number_format.cpp number_format.h
-  number_parse.cpp number_parse.h
-  panel_title.cpp panel_title.h
-  result_view.cpp result_view.h
-  results_text.cpp results_text.h
-  screenshot.cpp screenshot.h
-  solutions_view.cpp solutions_view.h
-  teaching_entries.cpp teaching_entries.h
-  uncertainty_case.cpp uncertainty_case.h
-  uncertainty_inputs.cpp uncertainty_inputs.h
-  uncertainty_model.cpp uncertainty_model.h
-  uncertainty_runner.cpp uncertainty_runner.h
-  uncertainty_view.cpp uncertainty_view.h
-  verification_view.cpp verification_view.h
-  zoom.cpp zoom.h
+  shell/about.cpp shell/about.h
+  shell/app_setup.cpp shell/app_setup.h
+  shell/case_file_controller.cpp shell/case_file_controller.h
+  shell/first_frame.h
+  shell/language.cpp shell/language.h
+  shell/main_window.cpp shell/main_window.h
+  shell/navigator.cpp shell/navigator.h
+  shell/screenshot.cpp shell/screenshot.h
+  shell/zoom.cpp shell/zoom.h
+  panel/basis_dialog.cpp panel/basis_dialog.h
+  panel/chart_tabs.cpp panel/chart_tabs.h
+  panel/form_panel.cpp panel/form_panel.h
+  panel/input_row.cpp panel/input_row.h
+  panel/message_view.cpp panel/message_view.h
+  panel/result_view.cpp panel/result_view.h
+  panel/solutions_view.cpp panel/solutions_view.h
+  uncertainty/uncertainty_inputs.cpp uncertainty/uncertainty_inputs.h
+  uncertainty/uncertainty_view.cpp uncertainty/uncertainty_view.h
+  case/case_info_dialog.cpp case/case_info_dialog.h
+  case/case_view.cpp case/case_view.h
+  annex/annex_panel.cpp annex/annex_panel.h
+  annex/annex_picker.cpp annex/annex_picker.h
+  annex/annex_table_view.cpp annex/annex_table_view.h
+  teaching/errata_demo.cpp teaching/errata_demo.h
+  teaching/errata_view.cpp teaching/errata_view.h
+  teaching/teaching_entries.cpp teaching/teaching_entries.h
+  teaching/verification_view.cpp teaching/verification_view.h
+  charts/cdf_chart.cpp charts/cdf_chart.h
   charts/chart_canvas.cpp charts/chart_canvas.h
   charts/chart_series.cpp charts/chart_series.h
-  charts/chart_tabs.cpp charts/chart_tabs.h
   charts/factor_chart.cpp charts/factor_chart.h
-  charts/sweep_chart.cpp charts/sweep_chart.h
-  charts/trajectory_chart.cpp charts/trajectory_chart.h
-  charts/cdf_chart.cpp charts/cdf_chart.h
   charts/histogram_chart.cpp charts/histogram_chart.h
+  charts/sweep_chart.cpp charts/sweep_chart.h
   charts/tornado_chart.cpp charts/tornado_chart.h
+  charts/trajectory_chart.cpp charts/trajectory_chart.h
   charts/verification_chart.cpp charts/verification_chart.h
+  widgets/action_icons.cpp widgets/action_icons.h
+  widgets/band_bar.cpp widgets/band_bar.h
+  widgets/cached_label.cpp widgets/cached_label.h
+  widgets/panel_title.cpp widgets/panel_title.h
 )
 add_library(crashspeed_ui STATIC ${CRASHSPEED_UI_SOURCES})
 add_dependencies(crashspeed_ui crashspeed_git_version)
-target_include_directories(crashspeed_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(crashspeed_ui PUBLIC ${CMAKE_SOURCE_DIR}/ui
                                          PRIVATE ${CRASHSPEED_GENERATED_DIR})
-target_link_libraries(crashspeed_ui PUBLIC crashspeed_core crashspeed_casefile crashspeed_report
+target_link_libraries(crashspeed_ui PUBLIC crashspeed_models crashspeed_core crashspeed_casefile crashspeed_report
                                            Qt6::Widgets Qt6::Charts Qt6::PrintSupport
                                     PRIVATE crashspeed_warnings)
 target_compile_definitions(crashspeed_ui PRIVATE QT_NO_CAST_TO_ASCII QT_NO_URL_CAST_FROM_STRING)
@@ -70,28 +86,3 @@ qt_add_resources(crashspeed_ui crashspeed_resources
   FILES ${CMAKE_SOURCE_DIR}/resources/icons/hicolor/32x32/crashspeed.png
         ${CMAKE_SOURCE_DIR}/resources/icons/hicolor/64x64/crashspeed.png
         ${CMAKE_SOURCE_DIR}/resources/icons/hicolor/256x256/crashspeed.png)
-
-# The translation catalogues. lupdate scans the ui sources and the core's
-# strings, marked CS_TR(...) = QT_TRANSLATE_NOOP("core", ...) in core/tr.h;
-# lupdate does not expand that macro, so a script lists the literals in a
-# file that only lupdate reads (regenerated whenever update_translations runs).
-file(GLOB CRASHSPEED_CORE_TR_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
-set(CRASHSPEED_CORE_STRINGS ${CMAKE_CURRENT_BINARY_DIR}/core_strings_for_lupdate.cpp)
-string(REPLACE ";" "|" core_tr_sources "${CRASHSPEED_CORE_TR_SOURCES}")
-add_custom_target(crashspeed_core_strings
-  COMMAND ${CMAKE_COMMAND} -DSOURCES=${core_tr_sources} -DOUTPUT=${CRASHSPEED_CORE_STRINGS}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/extract_core_strings.cmake
-  BYPRODUCTS ${CRASHSPEED_CORE_STRINGS}
-  COMMENT "Listing the core's translatable strings for lupdate"
-  VERBATIM)
-list(TRANSFORM CRASHSPEED_UI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-# The case-file and report libraries' tr() texts (context "casefile").
-file(GLOB CRASHSPEED_CASEFILE_TR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/casefile/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
-qt_add_translations(crashspeed_ui
-  TS_FILES ${CMAKE_SOURCE_DIR}/translations/crashspeed_en.ts
-           ${CMAKE_SOURCE_DIR}/translations/crashspeed_zh_CN.ts
-  SOURCES ${CRASHSPEED_UI_SOURCES} ${CRASHSPEED_CASEFILE_TR_SOURCES} ${CRASHSPEED_CORE_STRINGS}
-  RESOURCE_PREFIX /i18n
-  LUPDATE_OPTIONS -no-obsolete -locations none)
-add_dependencies(crashspeed_ui_lupdate crashspeed_core_strings)

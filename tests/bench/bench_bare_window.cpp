@@ -1,7 +1,7 @@
 // Start-up reference for bench_ui: a bare Qt Widgets window with one chart,
 // which quits as soon as its first frame is complete (like crashspeed
 // --quit-when-shown, through the same FirstFrame).
-#include "first_frame.h"
+#include "shell/first_frame.h"
 
 #include <QApplication>
 #include <QChart>

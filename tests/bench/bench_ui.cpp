@@ -10,14 +10,14 @@
 //    the medians (target <= 1.3); the same to the process's exit; and the
 //    median of each start-up stage (CRASHSPEED_STARTUP_TRACE).
 //    `bench_ui --startup` prints these only.
-#include "app_setup.h"
-#include "charts/chart_tabs.h"
-#include "form_panel.h"
-#include "input_row.h"
-#include "language.h"
-#include "main_window.h"
+#include "shell/app_setup.h"
+#include "panel/chart_tabs.h"
+#include "panel/form_panel.h"
+#include "panel/input_row.h"
+#include "shell/language.h"
+#include "shell/main_window.h"
 #include "registry.h"
-#include "zoom.h"
+#include "shell/zoom.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

@@ -13,7 +13,7 @@
 // readCase): a "recovery" object read back is the one written.
 #include "fuzz_support.h"
 
-#include "case_json.h"
+#include "casefile/case_json.h"
 
 #include <QByteArray>
 #include <QDateTime>

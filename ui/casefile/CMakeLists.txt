@@ -11,6 +11,6 @@ add_library(crashspeed_casefile STATIC
 )
 add_dependencies(crashspeed_casefile crashspeed_git_version)
 target_link_libraries(crashspeed_casefile PUBLIC crashspeed_core Qt6::Core PRIVATE crashspeed_warnings)
-target_include_directories(crashspeed_casefile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(crashspeed_casefile PUBLIC ${CMAKE_SOURCE_DIR}/ui
                                                PRIVATE ${CRASHSPEED_GENERATED_DIR})
 target_compile_definitions(crashspeed_casefile PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)

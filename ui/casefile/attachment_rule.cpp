@@ -1,4 +1,4 @@
-#include "attachment_rule.h"
+#include "casefile/attachment_rule.h"
 
 #include <QCoreApplication>
 #include <QStringDecoder>

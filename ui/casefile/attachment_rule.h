@@ -3,7 +3,7 @@
 // "attachments"), so that a case in memory is always one that can be saved.
 #pragma once
 
-#include "case_model.h"
+#include "casefile/case_model.h"
 
 #include <QByteArray>
 #include <QString>

@@ -1,6 +1,6 @@
-#include "case_eval.h"
+#include "casefile/case_eval.h"
 
-#include "case_text.h"
+#include "casefile/case_text.h"
 #include "registry.h"
 
 #include <QCoreApplication>

@@ -1,7 +1,7 @@
 // Recomputing a case's results from its inputs, through the core.
 #pragma once
 
-#include "case_model.h"
+#include "casefile/case_model.h"
 
 #include "band.h"
 #include "form.h"

@@ -1,7 +1,7 @@
-#include "case_export.h"
+#include "casefile/case_export.h"
 
-#include "case_eval.h"
-#include "case_json.h"
+#include "casefile/case_eval.h"
+#include "casefile/case_json.h"
 
 #include "registry.h"
 

@@ -2,8 +2,8 @@
 // results, and a plain-text summary of the results for the clipboard.
 #pragma once
 
-#include "case_model.h"
-#include "case_text.h"
+#include "casefile/case_model.h"
+#include "casefile/case_text.h"
 
 #include <QByteArray>
 #include <QString>

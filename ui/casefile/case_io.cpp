@@ -1,6 +1,6 @@
-#include "case_io.h"
+#include "casefile/case_io.h"
 
-#include "safe_file.h"
+#include "casefile/safe_file.h"
 
 #include <QCoreApplication>
 #include <QDir>

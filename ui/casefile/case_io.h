@@ -2,7 +2,7 @@
 // atomic and checked (SafeFile): a failed save leaves the previous file intact.
 #pragma once
 
-#include "case_json.h"
+#include "casefile/case_json.h"
 
 #include <QString>
 

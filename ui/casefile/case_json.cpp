@@ -1,11 +1,11 @@
 // The case file: model -> JSON (file and canonical content), and the
 // validating reader JSON -> model (docs/case-format.md).
-#include "case_json.h"
+#include "casefile/case_json.h"
 
-#include "attachment_rule.h"
+#include "casefile/attachment_rule.h"
 
-#include "case_eval.h"
-#include "case_text.h"
+#include "casefile/case_eval.h"
+#include "casefile/case_text.h"
 
 #include "annex_b.h"
 #include "registry.h"

@@ -2,7 +2,7 @@
 // content and SHA-256, and the validating reader.
 #pragma once
 
-#include "case_model.h"
+#include "casefile/case_model.h"
 
 #include <QJsonValue>
 #include <QString>

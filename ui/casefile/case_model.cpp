@@ -1,4 +1,4 @@
-#include "case_model.h"
+#include "casefile/case_model.h"
 
 #include "form.h"
 #include "git_version.h"

@@ -1,6 +1,6 @@
-#include "case_text.h"
+#include "casefile/case_text.h"
 
-#include "case_json.h"
+#include "casefile/case_json.h"
 
 #include "annex_b.h"
 

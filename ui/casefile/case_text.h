@@ -3,7 +3,7 @@
 // summary, the CSV export and the report.
 #pragma once
 
-#include "case_model.h"
+#include "casefile/case_model.h"
 
 #include "errata.h"
 #include "form.h"

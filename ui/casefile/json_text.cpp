@@ -1,6 +1,6 @@
 // RFC 8785 (JSON Canonicalization Scheme) serialisation, and the indented
 // writer of case files, which uses the same numbers and strings.
-#include "case_json.h"
+#include "casefile/case_json.h"
 
 #include <QJsonArray>
 #include <QJsonObject>

@@ -1,4 +1,4 @@
-#include "safe_file.h"
+#include "casefile/safe_file.h"
 
 #include <QCoreApplication>
 #include <QDir>

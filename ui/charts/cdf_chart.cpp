@@ -1,6 +1,6 @@
-#include "cdf_chart.h"
+#include "charts/cdf_chart.h"
 
-#include "histogram_chart.h"
+#include "charts/histogram_chart.h"
 
 #include <QChart>
 #include <QLegend>

@@ -3,7 +3,7 @@
 // that the core computed from the samples marked on it.
 #pragma once
 
-#include "chart_canvas.h"
+#include "charts/chart_canvas.h"
 #include "montecarlo.h"
 
 namespace crashspeed::ui {

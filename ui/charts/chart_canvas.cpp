@@ -1,4 +1,4 @@
-#include "chart_canvas.h"
+#include "charts/chart_canvas.h"
 
 #include <QChart>
 #include <QEvent>

@@ -1,4 +1,4 @@
-#include "chart_series.h"
+#include "charts/chart_series.h"
 
 #include "batista.h"
 

@@ -1,6 +1,6 @@
-#include "factor_chart.h"
+#include "charts/factor_chart.h"
 
-#include "chart_series.h"
+#include "charts/chart_series.h"
 
 #include <QChart>
 #include <QLegend>

@@ -3,7 +3,7 @@
 // current case marked and, in Fig. 5, the critical angle θ*.
 #pragma once
 
-#include "chart_canvas.h"
+#include "charts/chart_canvas.h"
 
 #include <optional>
 

@@ -1,7 +1,7 @@
-#include "histogram_chart.h"
+#include "charts/histogram_chart.h"
 
-#include "core_text.h"
-#include "number_format.h"
+#include "models/core_text.h"
+#include "models/number_format.h"
 
 #include <QAreaSeries>
 #include <QChart>

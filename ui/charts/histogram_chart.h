@@ -2,7 +2,7 @@
 // with the 5th, 50th and 95th percentiles and the mean marked.
 #pragma once
 
-#include "chart_canvas.h"
+#include "charts/chart_canvas.h"
 #include "montecarlo.h"
 
 class QAreaSeries;

@@ -1,8 +1,8 @@
-#include "sweep_chart.h"
+#include "charts/sweep_chart.h"
 
-#include "chart_series.h"
-#include "core_text.h"
-#include "number_format.h"
+#include "charts/chart_series.h"
+#include "models/core_text.h"
+#include "models/number_format.h"
 
 #include <QChart>
 #include <QComboBox>

@@ -3,9 +3,9 @@
 // current point and its band. For the Searle forms: the min and max curves.
 #pragma once
 
-#include "chart_canvas.h"
-#include "chart_series.h"
-#include "form_model.h"
+#include "charts/chart_canvas.h"
+#include "charts/chart_series.h"
+#include "models/form_model.h"
 
 #include <QWidget>
 

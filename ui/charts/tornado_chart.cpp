@@ -1,8 +1,8 @@
-#include "tornado_chart.h"
+#include "charts/tornado_chart.h"
 
-#include "core_text.h"
-#include "histogram_chart.h"
-#include "number_format.h"
+#include "models/core_text.h"
+#include "charts/histogram_chart.h"
+#include "models/number_format.h"
 
 #include <QAreaSeries>
 #include <QCategoryAxis>

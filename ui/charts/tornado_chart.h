@@ -3,8 +3,8 @@
 // percentile (the others at their nominal values), widest at the top.
 #pragma once
 
-#include "chart_canvas.h"
-#include "uncertainty_model.h"
+#include "charts/chart_canvas.h"
+#include "models/uncertainty_model.h"
 
 class QAreaSeries;
 class QCategoryAxis;

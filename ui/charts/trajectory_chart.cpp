@@ -1,8 +1,8 @@
-#include "trajectory_chart.h"
+#include "charts/trajectory_chart.h"
 
 #include <QScopedValueRollback>
 
-#include "number_format.h"
+#include "models/number_format.h"
 
 #include <QChart>
 #include <QLineSeries>

@@ -2,10 +2,10 @@
 // flight and slide phases, each with its distance in the legend.
 #pragma once
 
-#include "chart_canvas.h"
+#include "charts/chart_canvas.h"
 
 #include <QRectF>
-#include "chart_series.h"
+#include "charts/chart_series.h"
 
 namespace crashspeed::ui {
 

@@ -1,6 +1,6 @@
-#include "verification_chart.h"
+#include "charts/verification_chart.h"
 
-#include "core_text.h"
+#include "models/core_text.h"
 #include "verification.h"
 
 #include <QChart>

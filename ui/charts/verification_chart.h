@@ -3,7 +3,7 @@
 // Batista (2008) uses to judge the method.
 #pragma once
 
-#include "chart_canvas.h"
+#include "charts/chart_canvas.h"
 
 namespace crashspeed::ui {
 

@@ -7,7 +7,7 @@ add_library(crashspeed_report STATIC
   report_language.cpp report_language.h
 )
 target_link_libraries(crashspeed_report PUBLIC crashspeed_casefile Qt6::Gui PRIVATE crashspeed_warnings)
-target_include_directories(crashspeed_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(crashspeed_report PUBLIC ${CMAKE_SOURCE_DIR}/ui)
 target_compile_definitions(crashspeed_report PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
 
 # A Chinese report prints the core's texts in Chinese in any process (the CLI

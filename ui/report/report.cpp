@@ -1,13 +1,13 @@
-#include "report.h"
+#include "report/report.h"
 
-#include "report_chart.h"
-#include "report_images.h"
-#include "report_labels.h"
-#include "report_language.h"
+#include "report/report_chart.h"
+#include "report/report_images.h"
+#include "report/report_labels.h"
+#include "report/report_language.h"
 
-#include "case_eval.h"
-#include "case_json.h"
-#include "safe_file.h"
+#include "casefile/case_eval.h"
+#include "casefile/case_json.h"
+#include "casefile/safe_file.h"
 
 #include "errata.h"
 #include "registry.h"

@@ -19,8 +19,8 @@
 // application), one report per thread at a time on its own device.
 #pragma once
 
-#include "case_model.h"
-#include "case_text.h"
+#include "casefile/case_model.h"
+#include "casefile/case_text.h"
 
 #include <QDateTime>
 #include <QString>

@@ -1,6 +1,6 @@
-#include "report_chart.h"
+#include "report/report_chart.h"
 
-#include "report_language.h"
+#include "report/report_language.h"
 
 #include <QFont>
 #include <QLocale>

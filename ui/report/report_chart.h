@@ -2,8 +2,8 @@
 // form's main input, the other inputs held at their values, drawn with QPainter.
 #pragma once
 
-#include "case_eval.h"
-#include "case_text.h"
+#include "casefile/case_eval.h"
+#include "casefile/case_text.h"
 
 #include <QImage>
 #include <QString>

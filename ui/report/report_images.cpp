@@ -1,4 +1,4 @@
-#include "report_images.h"
+#include "report/report_images.h"
 
 #include <QPaintDevice>
 #include <QPainter>

@@ -1,4 +1,4 @@
-#include "report_labels.h"
+#include "report/report_labels.h"
 
 #include <cstring>
 

@@ -2,7 +2,7 @@
 // Chinese (GLOSSARY.md terms), until the translation catalogue covers them.
 #pragma once
 
-#include "case_text.h"
+#include "casefile/case_text.h"
 
 #include <QString>
 

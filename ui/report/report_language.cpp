@@ -1,4 +1,4 @@
-#include "report_language.h"
+#include "report/report_language.h"
 
 #include "registry.h"
 

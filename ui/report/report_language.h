@@ -2,7 +2,7 @@
 // process and on any thread.
 #pragma once
 
-#include "case_text.h"
+#include "casefile/case_text.h"
 
 #include <QTranslator>
 

@@ -1,0 +1,61 @@
+#include "annex/annex_picker.h"
+
+#include "annex/annex_table_view.h"
+
+#include <QDialogButtonBox>
+#include <QEvent>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace crashspeed::ui {
+
+AnnexPicker::AnnexPicker(const AnnexTable& table, const QString& symbol, QWidget* parent)
+    : QDialog(parent), table_(table), symbol_(symbol), intro_(new QLabel(this)),
+      view_(new AnnexTableView(table, true, this)), notes_(new QLabel(this)),
+      buttons_(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this)) {
+    setObjectName(QStringLiteral("annex-picker"));
+    intro_->setWordWrap(true);
+    notes_->setWordWrap(true);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(intro_);
+    layout->addWidget(view_, 1);
+    layout->addWidget(notes_);
+    layout->addWidget(buttons_);
+    connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    connect(view_, &QTableWidget::cellDoubleClicked, this, [this](int, int) {
+        if (choice().valid()) {
+            accept();
+        }
+    });
+    connect(view_, &QTableWidget::itemSelectionChanged, this,
+            [this] { buttons_->button(QDialogButtonBox::Ok)->setEnabled(choice().valid()); });
+    retranslate();
+    buttons_->button(QDialogButtonBox::Ok)->setEnabled(false);
+    resize(fontMetrics().height() * 46, fontMetrics().height() * 30);
+}
+
+AnnexChoice AnnexPicker::choice() const { return view_->choice(); }
+
+bool AnnexPicker::selectCell(int row, int column) { return view_->selectCell(row, column); }
+
+void AnnexPicker::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QDialog::changeEvent(event);
+}
+
+void AnnexPicker::retranslate() {
+    setWindowTitle(tr("GB/T 33195-2016 Annex B — %1").arg(annexTableTitle(table_)));
+    intro_->setText(tr("<b>%1</b><br>Choose the cell that fits the scene for %2; the input takes its range, and the cell is recorded as the value's basis.")
+                        .arg(annexTableTitle(table_).toHtmlEscaped(), symbol_.toHtmlEscaped()));
+    const QStringList notes = annexNotes(table_);
+    notes_->setText(notes.join(QLatin1Char('\n')));
+    notes_->setVisible(!notes.isEmpty());
+    buttons_->button(QDialogButtonBox::Ok)->setText(tr("&Use this value"));
+    buttons_->button(QDialogButtonBox::Cancel)->setText(tr("Cancel"));
+}
+
+} // namespace crashspeed::ui

@@ -1,0 +1,317 @@
+#include "models/form_model.h"
+
+#include "models/core_text.h"
+#include "models/number_format.h"
+#include "models/number_parse.h"
+
+namespace crashspeed::ui {
+namespace {
+
+struct Checked {
+    std::optional<double> value;
+    InputProblem problem = InputProblem::none;
+};
+
+Checked check(const InputSpec& spec, const QString& text) {
+    const ParsedNumber parsed = parseNumberText(text);
+    switch (parsed.problem) {
+    case ParseProblem::empty:
+        return {std::nullopt, InputProblem::empty};
+    case ParseProblem::notANumber:
+        return {std::nullopt, InputProblem::notANumber};
+    case ParseProblem::twoSeparators:
+        return {std::nullopt, InputProblem::twoSeparators};
+    case ParseProblem::none:
+        break;
+    }
+    if (!spec.contains(*parsed.value)) {
+        return {parsed.value, InputProblem::outOfRange};
+    }
+    return {parsed.value, InputProblem::none};
+}
+
+} // namespace
+
+FormModel::FormModel(const FormSpec& form) : form_(&form), inputs_(defaultInputs()) {
+    evaluate();
+}
+
+std::vector<InputState> FormModel::defaultInputs() const {
+    std::vector<InputState> out(form_->inputs.size());
+    for (int i = 0; i < static_cast<int>(out.size()); ++i) {
+        const InputSpec& s = spec(i);
+        InputState& state = out[static_cast<std::size_t>(i)];
+        if (s.isChoice()) {
+            state.choice = static_cast<int>(s.defaultValue);
+        } else {
+            state.text = formatInput(s.defaultValue);
+            state.loText = state.text;
+            state.hiText = state.text;
+        }
+        state.value = InputValue::fixed(s.defaultValue);
+    }
+    return out;
+}
+
+void FormModel::validate(int i, InputState& state) const {
+    const InputSpec& s = spec(i);
+    state.problem = InputProblem::none;
+    state.problemText.clear();
+    if (s.isChoice()) {
+        state.value = InputValue::fixed(state.choice);
+        return;
+    }
+    if (!state.ranged) {
+        const Checked c = check(s, state.text);
+        state.problem = c.problem;
+        state.problemText = state.text;
+        if (c.problem == InputProblem::none) {
+            state.value = InputValue::fixed(*c.value);
+        }
+        return;
+    }
+    const Checked lo = check(s, state.loText);
+    const Checked hi = check(s, state.hiText);
+    if (lo.problem != InputProblem::none) {
+        state.problem = lo.problem;
+        state.problemText = state.loText;
+        return;
+    }
+    if (hi.problem != InputProblem::none) {
+        state.problem = hi.problem;
+        state.problemText = state.hiText;
+        return;
+    }
+    if (*lo.value > *hi.value) {
+        state.problem = InputProblem::inverted;
+        return;
+    }
+    state.value = InputValue::range(*lo.value, *hi.value);
+}
+
+void FormModel::dropStaleBasis(InputState& state) const {
+    if (!state.basis.valid()) {
+        return;
+    }
+    const auto* cell = annexCell(state.basis);
+    const bool matches = cell != nullptr && cell->has_value() && state.valid() &&
+                         ((state.value.ranged() && *state.value.lo == (*cell)->min &&
+                           *state.value.hi == (*cell)->max) ||
+                          (!state.value.ranged() && (*cell)->min == (*cell)->max &&
+                           state.value.value == (*cell)->min));
+    if (!matches) {
+        state.basis = AnnexChoice{};
+    }
+}
+
+InputState FormModel::withText(int i, const QString& text) const {
+    InputState state = input(i);
+    state.text = text;
+    validate(i, state);
+    dropStaleBasis(state);
+    return state;
+}
+
+InputState FormModel::withRanged(int i, bool ranged) const {
+    InputState state = input(i);
+    if (ranged && !state.ranged && state.valid()) {
+        // A new range starts as the current value at both ends.
+        state.loText = state.text;
+        state.hiText = state.text;
+    }
+    if (!ranged && state.ranged && state.valid() && state.value.ranged()) {
+        state.text = formatInput(state.value.value);  // the midpoint
+    }
+    state.ranged = ranged;
+    validate(i, state);
+    dropStaleBasis(state);
+    return state;
+}
+
+InputState FormModel::withRangeText(int i, const QString& lo, const QString& hi) const {
+    InputState state = input(i);
+    state.loText = lo;
+    state.hiText = hi;
+    validate(i, state);
+    dropStaleBasis(state);
+    return state;
+}
+
+InputState FormModel::withChoice(int i, int index) const {
+    InputState state = input(i);
+    state.choice = index;
+    validate(i, state);
+    return state;
+}
+
+std::optional<InputState> FormModel::withAnnexChoice(int i, const AnnexChoice& choice) const {
+    const auto* cell = annexCell(choice);
+    if (cell == nullptr || !cell->has_value() || spec(i).isChoice()) {
+        return std::nullopt;
+    }
+    InputState state = input(i);
+    const AnnexValue v = **cell;
+    state.loText = formatInput(v.min);
+    state.hiText = formatInput(v.max);
+    state.text = formatInput((v.min + v.max) / 2);
+    state.ranged = v.min != v.max;
+    validate(i, state);
+    if (!state.valid()) {
+        return std::nullopt;
+    }
+    state.basis = choice;
+    state.measured = false;
+    state.basisNote.clear();
+    return state;
+}
+
+InputState FormModel::withBasisNote(int i, bool measured, const QString& note) const {
+    InputState state = input(i);
+    state.basis = AnnexChoice{};
+    state.measured = measured;
+    state.basisNote = note;
+    return state;
+}
+
+void FormModel::store(int i, const InputState& from) {
+    InputState& state = inputs_[static_cast<std::size_t>(i)];
+    state.text = from.text;
+    state.ranged = from.ranged;
+    state.loText = from.loText;
+    state.hiText = from.hiText;
+    state.choice = from.choice;
+    state.basis = from.basis;
+    state.measured = from.measured;
+    state.basisNote = from.basisNote;
+    // The last valid value too, so that an invalid text keeps the value it
+    // had (and the case keeps).
+    state.value = from.value;
+    validate(i, state);
+}
+
+void FormModel::setInput(int i, const InputState& state) {
+    store(i, state);
+    evaluate();
+    emit inputChanged(i);
+    emit evaluated();
+}
+
+void FormModel::setInputs(const std::vector<InputState>& states) {
+    for (int i = 0; i < inputCount() && i < static_cast<int>(states.size()); ++i) {
+        store(i, states[static_cast<std::size_t>(i)]);
+    }
+    evaluate();
+    emit inputChanged(-1);
+    emit evaluated();
+}
+
+bool FormModel::setText(int i, const QString& text) {
+    setInput(i, withText(i, text));
+    return input(i).valid();
+}
+
+bool FormModel::setRanged(int i, bool ranged) {
+    setInput(i, withRanged(i, ranged));
+    return input(i).valid();
+}
+
+bool FormModel::setRangeText(int i, const QString& lo, const QString& hi) {
+    setInput(i, withRangeText(i, lo, hi));
+    return input(i).valid();
+}
+
+void FormModel::setChoice(int i, int index) { setInput(i, withChoice(i, index)); }
+
+bool FormModel::applyAnnexChoice(int i, const AnnexChoice& choice) {
+    const std::optional<InputState> state = withAnnexChoice(i, choice);
+    if (state) {
+        setInput(i, *state);
+    }
+    return state.has_value();
+}
+
+void FormModel::setBasisNote(int i, bool measured, const QString& note) { setInput(i, withBasisNote(i, measured, note)); }
+
+void FormModel::resetDefaults() { setInputs(defaultInputs()); }
+
+QString FormModel::problemMessage(int i) const {
+    const InputState& state = input(i);
+    const InputSpec& s = spec(i);
+    const QString allowed = allowedRangeText(s);
+    switch (state.problem) {
+    case InputProblem::none:
+        return {};
+    case InputProblem::empty:
+        return tr("%1 is empty: enter a number, allowed %2.").arg(symbolText(s.symbol), allowed);
+    case InputProblem::notANumber:
+        return tr("%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”.")
+            .arg(symbolText(s.symbol), state.problemText, allowed);
+    case InputProblem::twoSeparators:
+        return tr("%1: “%2” has more than one separator. Write one decimal separator (“.” or “,”) and no thousands separators.")
+            .arg(symbolText(s.symbol), state.problemText);
+    case InputProblem::outOfRange:
+        return tr("%1 = %2 is outside the allowed range %3.")
+            .arg(symbolText(s.symbol), state.problemText, allowed);
+    case InputProblem::inverted:
+        return tr("%1: the range is inverted; the minimum %2 must not exceed the maximum %3.")
+            .arg(symbolText(s.symbol), state.loText, state.hiText);
+    }
+    return {};
+}
+
+int FormModel::firstInvalid() const {
+    for (int i = 0; i < inputCount(); ++i) {
+        if (!input(i).valid()) {
+            return i;
+        }
+    }
+    return -1;
+}
+
+bool FormModel::anyRanged() const {
+    for (int i = 0; i < inputCount(); ++i) {
+        if (!spec(i).isChoice() && input(i).ranged) {
+            return true;
+        }
+    }
+    return false;
+}
+
+std::vector<InputValue> FormModel::values() const {
+    std::vector<InputValue> out;
+    out.reserve(inputs_.size());
+    for (const auto& state : inputs_) {
+        out.push_back(state.value);
+    }
+    return out;
+}
+
+std::vector<double> FormModel::nominalValues() const {
+    std::vector<double> out;
+    out.reserve(inputs_.size());
+    for (const auto& state : inputs_) {
+        out.push_back(state.value.value);
+    }
+    return out;
+}
+
+void FormModel::evaluate() {
+    if (firstInvalid() >= 0) {
+        evaluation_ = Evaluation{};
+        return;
+    }
+    evaluation_.result = evaluateWithBands(*form_, values(), true);
+    evaluation_.current = true;
+}
+
+QString FormModel::evaluationProblem() const {
+    if (const int bad = firstInvalid(); bad >= 0) {
+        return tr("Results are not current: %1").arg(problemMessage(bad));
+    }
+    if (evaluation_.current && evaluation_.result.nominal.error) {
+        return tr("No result: %1").arg(messageText(*evaluation_.result.nominal.error, form_));
+    }
+    return {};
+}
+
+} // namespace crashspeed::ui

@@ -1,0 +1,60 @@
+#include "models/message_texts.h"
+
+#include "models/annex_format.h"
+#include "models/core_text.h"
+
+#include "errata.h"
+
+#include <QCoreApplication>
+
+namespace crashspeed::ui {
+
+QStringList warningTexts(const FormModel& model) {
+    QStringList out;
+    const auto& evaluation = model.evaluation();
+    if (!evaluation.ok()) {
+        return out;
+    }
+    for (const auto& w : evaluation.result.nominal.warnings) {
+        out << messageText(w, &model.form());
+    }
+    if (evaluation.result.failedSamples > 0) {
+        out << QCoreApplication::translate("crashspeed::ui::MessageView", "Part of the ranges has no physical solution (%1 of %2 sampled points); the band covers the rest.")
+                   .arg(evaluation.result.failedSamples)
+                   .arg(evaluation.result.samples);
+    }
+    if (evaluation.result.hasBands()) {
+        out << QCoreApplication::translate("crashspeed::ui::MessageView", "Values are at the midpoint of each range; the band is the smallest and largest value over all the ranges.");
+    }
+    return out;
+}
+
+QStringList noteTexts(const FormSpec& form) {
+    QStringList out;
+    for (const char* note : form.notes) {
+        out << coreText(note);
+    }
+    return out;
+}
+
+QStringList errataTexts(const FormSpec& form) {
+    QStringList out;
+    for (const auto& id : form.errata) {
+        if (const Erratum* e = findErratum(id)) {
+            out << erratumText(*e);
+        }
+    }
+    return out;
+}
+
+QStringList basisTexts(const FormModel& model) {
+    QStringList out;
+    for (int i = 0; i < model.inputCount(); ++i) {
+        if (model.input(i).basis.valid()) {
+            out << QStringLiteral("%1: %2").arg(symbolText(model.spec(i).symbol), annexBasisText(model.input(i).basis));
+        }
+    }
+    return out;
+}
+
+} // namespace crashspeed::ui

@@ -1,0 +1,17 @@
+// The texts of a panel's messages, for its message view and the copied
+// results: the warnings of the current evaluation, the form's notes and
+// errata, and the Annex B bases of its inputs.
+#pragma once
+
+#include "models/form_model.h"
+
+#include <QStringList>
+
+namespace crashspeed::ui {
+
+QStringList warningTexts(const FormModel& model);
+QStringList noteTexts(const FormSpec& form);
+QStringList errataTexts(const FormSpec& form);
+QStringList basisTexts(const FormModel& model);
+
+} // namespace crashspeed::ui

@@ -1,0 +1,362 @@
+#include "panel/form_panel.h"
+
+#include "widgets/action_icons.h"
+#include "annex/annex_picker.h"
+#include "panel/basis_dialog.h"
+#include "models/case_document.h"
+#include "widgets/cached_label.h"
+#include "panel/chart_tabs.h"
+#include "models/core_text.h"
+#include "panel/input_row.h"
+#include "panel/message_view.h"
+#include "widgets/panel_title.h"
+#include "panel/result_view.h"
+#include "models/results_text.h"
+#include "panel/solutions_view.h"
+
+#include <QEvent>
+#include <QFrame>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cstring>
+
+namespace crashspeed::ui {
+namespace {
+
+// The spreadsheets put their CONSTANTS first; otherwise sections keep the
+// order in which the descriptor lists their inputs.
+std::vector<const char*> inputSections(const FormSpec& form) {
+    std::vector<const char*> sections;
+    auto known = [&](const char* s) {
+        return std::any_of(sections.begin(), sections.end(), [s](const char* t) { return std::strcmp(s, t) == 0; });
+    };
+    for (const auto& in : form.inputs) {
+        if (std::strcmp(in.section, "CONSTANTS") == 0 && !known(in.section)) {
+            sections.push_back(in.section);
+        }
+    }
+    for (const auto& in : form.inputs) {
+        if (!known(in.section)) {
+            sections.push_back(in.section);
+        }
+    }
+    return sections;
+}
+
+QFrame* rule(QWidget* parent) {
+    auto* line = new QFrame(parent);
+    line->setFrameShape(QFrame::HLine);
+    line->setFrameShadow(QFrame::Sunken);
+    return line;
+}
+
+} // namespace
+
+FormPanel::FormPanel(const FormSpec& form, QWidget* parent)
+    : QWidget(parent), ownDocument_(std::make_unique<CaseDocument>()), document_(ownDocument_.get()),
+      formId_(QString::fromStdString(form.id)), model_(&document_->panel(formId_)->model) {
+    init();
+}
+
+FormPanel::FormPanel(CaseDocument& document, const QString& formId, QWidget* parent)
+    : QWidget(parent), document_(&document), formId_(formId), model_(&document_->panel(formId_)->model) {
+    init();
+}
+
+void FormPanel::init() {
+    const FormSpec& form = model_->form();
+    setObjectName(QStringLiteral("panel-") + QString::fromStdString(form.id));
+    title_ = new PanelTitle(1.2, this);
+    // The formula in a box: "Formula:" in bold, the formula (selectable),
+    // and its source in italics below it.
+    auto* formulaBox = new QFrame(this);
+    formulaBox->setObjectName(QStringLiteral("formula-box"));
+    formulaBox->setFrameShape(QFrame::StyledPanel);
+    formulaHeading_ = new QLabel(formulaBox);
+    formulaHeading_->setTextFormat(Qt::PlainText);
+    setBold(formulaHeading_, true);
+    formula_ = new CachedLabel(formulaBox);
+    formula_->setObjectName(QStringLiteral("formula"));
+    formulaSource_ = new CachedLabel(formulaBox);
+    formulaSource_->setObjectName(QStringLiteral("formula-source"));
+    setItalic(formulaSource_, true);
+    for (CachedLabel* label : {formula_, formulaSource_}) {
+        label->setTextFormat(Qt::PlainText);
+        label->setWordWrap(true);
+        label->setSelectableOnHover();
+    }
+    auto* formulaGrid = new QGridLayout(formulaBox);
+    formulaGrid->setContentsMargins(6, 6, 6, 6);
+    formulaGrid->setHorizontalSpacing(4);
+    formulaGrid->setVerticalSpacing(0);
+    formulaGrid->addWidget(formulaHeading_, 0, 0, Qt::AlignTop);
+    formulaGrid->addWidget(formula_, 0, 1);
+    formulaGrid->addWidget(formulaSource_, 1, 0, 1, 2);
+    formulaGrid->setColumnStretch(1, 1);
+
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("sheet-scroll"));
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(buildSheet());
+
+    charts_ = new ChartTabs(*document_, formId_, this);
+    splitter_ = new QSplitter(Qt::Horizontal, this);
+    splitter_->addWidget(scroll);
+    splitter_->addWidget(charts_);
+    splitter_->setStretchFactor(0, 3);
+    splitter_->setStretchFactor(1, 2);
+    splitter_->setChildrenCollapsible(false);
+    splitter_->installEventFilter(this);
+
+    caseLabel_ = new CachedLabel(this);
+    caseLabel_->setObjectName(QStringLiteral("case-binding"));
+    caseLabel_->setTextFormat(Qt::PlainText);
+    caseLabel_->setWordWrap(true);
+    addButton_ = new QToolButton(this);
+    addButton_->setObjectName(QStringLiteral("add-to-case"));
+    addButton_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    addButton_->setIcon(actionIcon(ActionIcon::addToCase));
+    connect(addButton_, &QToolButton::clicked, this, &FormPanel::addToCaseRequested);
+    caseLabel_->hide();  // shown once the panel belongs to a case document
+    addButton_->hide();
+    auto* caseLine = new QHBoxLayout;
+    caseLine->setContentsMargins(0, 0, 0, 0);
+    caseLine->addWidget(caseLabel_, 1);
+    caseLine->addWidget(addButton_);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(8, 6, 8, 6);
+    layout->addWidget(title_);
+    layout->addLayout(caseLine);
+    layout->addWidget(formulaBox);
+    layout->addWidget(splitter_, 1);
+    retranslate();
+    showEvaluation();
+    // The panel follows its model, whoever changed it (an edit, undo, redo,
+    // opening a calculation).
+    connect(model_, &FormModel::inputChanged, this, &FormPanel::showInput);
+    connect(model_, &FormModel::evaluated, this, &FormPanel::showEvaluation);
+}
+
+FormPanel::~FormPanel() = default;
+
+QWidget* FormPanel::buildSheet() {
+    auto* sheet = new QWidget;
+    sheet->setObjectName(QStringLiteral("sheet"));
+    auto* layout = new QVBoxLayout(sheet);
+    layout->setContentsMargins(0, 0, 6, 0);
+    auto* inputs = new QWidget(sheet);
+    auto* grid = new QGridLayout(inputs);
+    grid->setContentsMargins(0, 0, 0, 0);
+    grid->setHorizontalSpacing(8);
+    grid->setVerticalSpacing(3);
+    grid->setColumnStretch(3, 1);
+    const FormSpec& form = model_->form();
+    rows_.assign(form.inputs.size(), nullptr);
+    int line = 0;
+    for (const char* section : inputSections(form)) {
+        auto* heading = new QLabel(inputs);
+        heading->setObjectName(QStringLiteral("section"));
+        heading->setTextFormat(Qt::PlainText);
+        setBold(heading, true);
+        grid->addWidget(heading, line++, 0, 1, 5);
+        sectionLabels_.emplace_back(section, heading);
+        for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+            if (std::strcmp(form.inputs[i].section, section) != 0) {
+                continue;
+            }
+            auto* row = new InputRow(*model_, static_cast<int>(i), grid, line++, inputs);
+            rows_[i] = row;
+            connect(row, &InputRow::editRequested, this,
+                    [this](int input, const InputState& after, InputEdit kind, int session) {
+                        document_->editInput(formId_, input, after, kind, session);
+                    });
+            connect(row, &InputRow::annexRequested, this, [this](int input) { pickFromAnnex(input); });
+            connect(row, &InputRow::basisRequested, this, [this](int input) { editBasis(input); });
+            connect(row, &InputRow::undoRequested, document_->undoStack(), &QUndoStack::undo);
+            connect(row, &InputRow::redoRequested, document_->undoStack(), &QUndoStack::redo);
+        }
+    }
+    // Tab order follows the sheet, top to bottom.
+    QWidget* previous = nullptr;
+    for (const char* section : inputSections(form)) {
+        for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+            if (std::strcmp(form.inputs[i].section, section) != 0) {
+                continue;
+            }
+            for (QWidget* w : {static_cast<QWidget*>(rows_[i]->valueEdit()), static_cast<QWidget*>(rows_[i]->lowEdit()),
+                               static_cast<QWidget*>(rows_[i]->highEdit())}) {
+                if (w != nullptr) {
+                    if (previous != nullptr) {
+                        QWidget::setTabOrder(previous, w);
+                    }
+                    previous = w;
+                }
+            }
+        }
+    }
+    layout->addWidget(inputs);
+    layout->addWidget(rule(sheet));
+    status_ = new CachedLabel(sheet);
+    status_->setObjectName(QStringLiteral("status"));
+    status_->setWordWrap(true);
+    status_->setTextFormat(Qt::PlainText);
+    status_->setMargin(4);
+    layout->addWidget(status_);
+    results_ = new ResultView(form, sheet);
+    layout->addWidget(results_);
+    if (formHasSolutions(form)) {
+        layout->addWidget(rule(sheet));
+        solutions_ = new SolutionsView(*model_, sheet);
+        layout->addWidget(solutions_);
+    }
+    layout->addWidget(rule(sheet));
+    messages_ = new MessageView(*model_, sheet);
+    layout->addWidget(messages_);
+    layout->addStretch(1);
+    return sheet;
+}
+
+QLabel* FormPanel::status() const { return status_; }
+
+InputRow* FormPanel::row(std::string_view inputId) const {
+    const int i = model_->form().inputIndex(inputId);
+    return i < 0 ? nullptr : rows_[static_cast<std::size_t>(i)];
+}
+
+void FormPanel::showInput(int input) {
+    if (input >= 0 && input < static_cast<int>(rows_.size())) {
+        rows_[static_cast<std::size_t>(input)]->refreshFromModel();
+    } else {
+        for (InputRow* row : rows_) {
+            row->refreshFromModel();
+        }
+    }
+}
+
+void FormPanel::showEvaluation() {
+    results_->showEvaluation(model_->evaluation());
+    if (solutions_ != nullptr) {
+        solutions_->refresh();
+    }
+    messages_->refresh();
+    showStatus();
+    charts_->refresh();
+    emit evaluated(model_->evaluation().ok());
+}
+
+void FormPanel::showStatus() {
+    const QString problem = model_->evaluationProblem();
+    const bool failed = !problem.isEmpty();
+    if (status_->property("problem").toBool() != failed) {
+        status_->setStyleSheet(
+            failed ? QStringLiteral("QLabel { background: #ffebee; border: 1px solid #e57373; color: #b71c1c; font-weight: bold; }")
+                   : QString());
+        status_->setProperty("problem", failed);
+    }
+    if (!failed) {
+        setTextColor(status_, QColor(0x1b, 0x5e, 0x20));
+    }
+    status_->setTextCached(failed ? problem
+                                  : (model_->anyRanged() ? tr("Results are current, with bands over the ranges.")
+                                                         : tr("Results are current.")));
+}
+
+bool FormPanel::pickFromAnnex(int input) {
+    const InputSpec& spec = model_->spec(input);
+    const AnnexTable* table = findAnnexTable(spec.annexTable);
+    if (table == nullptr) {
+        return false;
+    }
+    AnnexPicker picker(*table, symbolText(spec.symbol), this);
+    if (model_->input(input).basis.valid() && model_->input(input).basis.table == table->id) {
+        picker.selectCell(model_->input(input).basis.row, model_->input(input).basis.column);
+    }
+    if (picker.exec() != QDialog::Accepted || !picker.choice().valid()) {
+        return false;
+    }
+    const std::optional<InputState> after = model_->withAnnexChoice(input, picker.choice());
+    if (!after) {
+        return false;
+    }
+    document_->editInput(formId_, input, *after, InputEdit::annex);
+    return true;
+}
+
+bool FormPanel::editBasis(int input) {
+    BasisDialog dialog(*model_, input, this);
+    if (dialog.exec() != QDialog::Accepted) {
+        return false;
+    }
+    document_->editInput(formId_, input, dialog.result(), InputEdit::basis);
+    return true;
+}
+
+void FormPanel::resetInputs() { document_->resetInputs(formId_); }
+
+void FormPanel::setCaseBinding(const QString& text, bool bound) {
+    caseText_ = text;
+    bound_ = bound;
+    caseLabel_->show();
+    addButton_->show();
+    retranslate();
+}
+
+QString FormPanel::resultsText() const { return crashspeed::ui::resultsText(*model_); }
+
+// The sheet takes a little more than half, the charts the rest: set at the
+// splitter's first real size, before it lays its two sides out (set when
+// the panel is shown, it laid the whole sheet out a second time).
+bool FormPanel::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == splitter_ && event->type() == QEvent::Resize && !sized_ && splitter_->width() > 0) {
+        sized_ = true;
+        const int total = splitter_->width();
+        splitter_->setSizes({total * 60 / 100, total - total * 60 / 100});
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void FormPanel::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void FormPanel::retranslate() {
+    const FormSpec& form = model_->form();
+    title_->setTexts(formTitle(form), formReference(form));
+    formulaHeading_->setText(tr("Formula:"));
+    formula_->setText(coreText(form.formula));
+    formulaSource_->setText(formReference(form));
+    for (auto& [section, label] : sectionLabels_) {
+        const QString text = *section != '\0' ? coreText(section) : tr("INPUT");
+        label->setText(text);
+    }
+    for (InputRow* row : rows_) {
+        row->retranslate();
+        row->updateState();
+    }
+    if (caseLabel_ != nullptr) {
+        setTextColor(caseLabel_, bound_ ? QColor(0x15, 0x65, 0xc0) : QColor(0x55, 0x55, 0x55));
+        caseLabel_->setText(bound_ ? caseText_ : tr("Not in the case: these values are not saved until you add them to the case."));
+        addButton_->setText(bound_ ? tr("Add as New Calculation") : tr("Add to Case"));
+        addButton_->setToolTip(bound_ ? tr("Store these values as another calculation of the case, and edit that one")
+                                      : tr("Store these values as a calculation of the case"));
+    }
+    if (status_ != nullptr) {
+        showStatus();
+    }
+}
+
+} // namespace crashspeed::ui

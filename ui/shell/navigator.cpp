@@ -1,0 +1,167 @@
+#include "shell/navigator.h"
+
+#include "annex_b.h"
+#include "models/annex_format.h"
+#include "teaching/teaching_entries.h"
+#include "models/core_text.h"
+#include "registry.h"
+
+#include <QEvent>
+#include <QHeaderView>
+
+namespace crashspeed::ui {
+namespace {
+
+constexpr int kIdRole = Qt::UserRole;
+const QString kAnnexPrefix = QStringLiteral("annex:");
+
+} // namespace
+
+int tableRowOf(const std::string& reference) {
+    const auto at = reference.find("row ");
+    if (at == std::string::npos) {
+        return 0;
+    }
+    int row = 0;
+    for (std::size_t i = at + 4; i < reference.size() && reference[i] >= '0' && reference[i] <= '9'; ++i) {
+        row = row * 10 + (reference[i] - '0');
+    }
+    return row;
+}
+
+QString Navigator::annexEntry(const std::string& tableId) { return kAnnexPrefix + QString::fromStdString(tableId); }
+bool Navigator::isAnnexEntry(const QString& id) { return id.startsWith(kAnnexPrefix); }
+
+Navigator::Navigator(QWidget* parent) : QTreeWidget(parent) {
+    setObjectName(QStringLiteral("navigator"));
+    setHeaderHidden(true);
+    setRootIsDecorated(true);
+    setUniformRowHeights(true);
+    setSelectionMode(QAbstractItemView::SingleSelection);
+    setTextElideMode(Qt::ElideRight);
+    build();
+    retranslate();
+    expandAll();
+    connect(this, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+        if (item != nullptr && item->data(0, kIdRole).isValid()) {
+            emit entrySelected(item->data(0, kIdRole).toString());
+        }
+    });
+}
+
+void Navigator::build() {
+    batista_ = new QTreeWidgetItem(this);
+    gbt_ = new QTreeWidgetItem(this);
+    annex_ = new QTreeWidgetItem(this);
+    teaching_ = new QTreeWidgetItem(this);
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
+        group->setFlags(Qt::ItemIsEnabled);
+        QFont bold = group->font(0);
+        bold.setBold(true);
+        group->setFont(0, bold);
+    }
+    for (const auto& form : forms()) {
+        auto* item = new QTreeWidgetItem(form.group == "gbt" ? gbt_ : batista_);
+        item->setData(0, kIdRole, QString::fromStdString(form.id));
+    }
+    for (const auto& table : annexTables()) {
+        auto* item = new QTreeWidgetItem(annex_);
+        item->setData(0, kIdRole, annexEntry(table.id));
+    }
+    for (const QString& id : TeachingEntries::all()) {
+        auto* item = new QTreeWidgetItem(teaching_);
+        item->setData(0, kIdRole, id);
+    }
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
+        group->setHidden(group->childCount() == 0);
+    }
+}
+
+void Navigator::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QTreeWidget::changeEvent(event);
+}
+
+void Navigator::retranslate() {
+    batista_->setText(0, tr("Pedestrian throw (Batista 2008)"));
+    gbt_->setText(0, tr("GB/T 33195-2016 Table A.1"));
+    annex_->setText(0, tr("GB/T 33195-2016 Annex B"));
+    teaching_->setText(0, TeachingEntries::groupTitle());
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
+        for (int k = 0; k < group->childCount(); ++k) {
+            QTreeWidgetItem* item = group->child(k);
+            const QString id = item->data(0, kIdRole).toString();
+            if (TeachingEntries::contains(id)) {
+                item->setText(0, TeachingEntries::title(id));
+                item->setToolTip(0, TeachingEntries::title(id));
+                continue;
+            }
+            if (isAnnexEntry(id)) {
+                if (const AnnexTable* table = findAnnexTable(id.mid(kAnnexPrefix.size()).toStdString())) {
+                    item->setText(0, annexTableTitle(*table));
+                    item->setToolTip(0, annexTableTitle(*table));
+                }
+                continue;
+            }
+            const FormSpec* form = findForm(id.toStdString());
+            if (form == nullptr) {
+                continue;
+            }
+            QString text = formTitle(*form);
+            if (const int row = tableRowOf(form->reference); form->group == "gbt" && row > 0) {
+                text = QStringLiteral("%1. %2").arg(row).arg(text);
+            }
+            item->setText(0, text);
+            item->setToolTip(0, QStringLiteral("%1\n%2").arg(formTitle(*form), formReference(*form)));
+        }
+    }
+}
+
+QStringList Navigator::entries() const {
+    QStringList out;
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
+        for (int k = 0; k < group->childCount(); ++k) {
+            out << group->child(k)->data(0, kIdRole).toString();
+        }
+    }
+    return out;
+}
+
+QTreeWidgetItem* Navigator::itemFor(const QString& id) const {
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
+        for (int k = 0; k < group->childCount(); ++k) {
+            if (group->child(k)->data(0, kIdRole).toString() == id) {
+                return group->child(k);
+            }
+        }
+    }
+    return nullptr;
+}
+
+QString Navigator::currentEntry() const {
+    return currentItem() != nullptr ? currentItem()->data(0, kIdRole).toString() : QString();
+}
+
+bool Navigator::selectEntry(const QString& id) {
+    QTreeWidgetItem* item = itemFor(id);
+    if (item == nullptr) {
+        return false;
+    }
+    setCurrentItem(item);
+    return true;
+}
+
+void Navigator::step(int delta) {
+    const QStringList all = entries();
+    if (all.isEmpty()) {
+        return;
+    }
+    const auto at = all.indexOf(currentEntry());
+    const auto n = all.size();
+    const auto next = ((at < 0 ? 0 : at) + delta % n + n) % n;
+    selectEntry(all[next]);
+}
+
+} // namespace crashspeed::ui
