@@ -1,6 +1,8 @@
 // Monte Carlo: reproducibility (seed, threads), statistical correctness against
 // exact percentiles of monotonic transforms, truncation, correlation, failures.
 #include "batista.h"
+#include "mc_pin_cases.h"
+#include "mc_pin_values.h"
 #include "montecarlo.h"
 #include "test_support.h"
 
@@ -39,12 +41,53 @@ double searleMin(double sp) {
     return v0 * (1 + 80.0 / 1460) / 0.9 * 3.6;
 }
 
+// Compares a run with its regression pin (tests/mc_pin_values.h), digit for digit.
+void comparePinned(const mcpin::Case& c, const MonteCarloResult& r, const mcpin::PinnedRun& pin, const char* variant) {
+    const QByteArray where = QByteArray(c.name) + " (" + variant + ")";
+    QVERIFY2(!r.error && !r.cancelled, where.constData());
+    QVERIFY2(r.samples == pin.samples && r.failedSamples == pin.failedSamples, where.constData());
+    const FormSpec& form = formById(c.form);
+    QCOMPARE(form.outputs.size(), pin.outputs.size());
+    for (std::size_t o = 0; o < pin.outputs.size(); ++o) {
+        const mcpin::PinnedOutput& p = pin.outputs[o];
+        const QByteArray at = where + " " + p.id;
+        QVERIFY2(form.outputs[o].id == p.id, at.constData());
+        QVERIFY2(r.outputs[o].has_value() == (p.used > 0), at.constData());
+        if (!r.outputs[o]) {
+            continue;
+        }
+        const OutputStatistics& st = *r.outputs[o];
+        QVERIFY2(st.used == p.used && st.failed == p.failed, at.constData());
+        QVERIFY2(st.mean == p.mean, (at + " mean " + QByteArray::number(st.mean, 'g', 17)).constData());
+        QVERIFY2(st.sd == p.sd, (at + " sd " + QByteArray::number(st.sd, 'g', 17)).constData());
+        QVERIFY2(st.min == p.min && st.max == p.max, (at + " min/max").constData());
+        QVERIFY2(st.percentiles == p.percentiles, (at + " percentiles").constData());
+        QVERIFY2(st.histogram.low == p.min && st.histogram.high == p.max, (at + " histogram range").constData());
+        QVERIFY2(mcpin::histogramDigest(st.histogram) == p.histogramDigest, (at + " histogram").constData());
+    }
+}
+
 } // namespace
 
 class TestMonteCarlo : public QObject {
     Q_OBJECT
 
 private slots:
+    // The digits of today's runs do not change (a regression pin, see
+    // mc_pin_values.h), whatever the number of threads.
+    void pinnedRunsKeepTheirDigits() {
+        const auto cases = mcpin::cases();
+        QCOMPARE(cases.size(), mcpin::kPinnedRuns.size());
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            QCOMPARE(QByteArray(cases[i].name), QByteArray(mcpin::kPinnedRuns[i].name));
+            const FormSpec& form = formById(cases[i].form);
+            comparePinned(cases[i], runMonteCarlo(form, cases[i].setup), mcpin::kPinnedRuns[i], "default threads");
+            MonteCarloSetup one = cases[i].setup;
+            one.threads = 1;
+            comparePinned(cases[i], runMonteCarlo(form, one), mcpin::kPinnedRuns[i], "one thread");
+        }
+    }
+
     void reproducibleAcrossRunsAndThreads() {
         const FormSpec& form = formById("throw-reconstruction");
         auto s = setupFor(form, 50000, 7);
