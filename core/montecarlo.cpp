@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -63,6 +64,8 @@ std::optional<Message> shapeProblem(const Distribution& d, const std::string& in
 namespace {
 
 constexpr std::uint64_t kBlock = 4096; // samples per generator block
+// Memory for the sample values of a run (MonteCarloSetup::memoryBudget = 0).
+constexpr std::size_t kDefaultMemoryBudget = std::size_t{256} << 20;
 constexpr int kMaxRejections = 10000;  // truncated-normal draws per sample
 // Truncated-normal draws per sample on average over a block. Each normal input
 // alone has at least 1e-3 of its mass inside its range (validate()), but
@@ -291,9 +294,29 @@ double interpolate(double low, double high, double fraction) {
     return low + fraction * (high - low);
 }
 
-} // namespace
+// The 0-based ranks whose order statistics give the percentiles of n values:
+// floor(rank) and the next one, two per percentile (Hyndman–Fan type 7).
+std::vector<std::size_t> percentileRanks(std::size_t n, const std::vector<double>& percents) {
+    std::vector<std::size_t> ranks;
+    ranks.reserve(2 * percents.size());
+    for (const double percent : percents) {
+        const double rank = percent / 100.0 * static_cast<double>(n - 1);
+        const auto k = static_cast<std::size_t>(std::floor(rank));
+        ranks.push_back(k);
+        ranks.push_back(std::min(k + 1, n - 1));
+    }
+    return ranks;
+}
 
-namespace {
+// The percentiles from the order statistics `at` at percentileRanks(n, percents).
+std::vector<double> percentilesFrom(std::size_t n, const std::vector<double>& percents, const std::vector<double>& at) {
+    std::vector<double> out(percents.size(), 0.0);
+    for (std::size_t i = 0; i < percents.size(); ++i) {
+        const double rank = percents[i] / 100.0 * static_cast<double>(n - 1);
+        out[i] = interpolate(at[2 * i], at[2 * i + 1], rank - std::floor(rank));
+    }
+    return out;
+}
 
 // The values at 0-based positions `ranks` of the sorted order, without
 // sorting. A large range is cut into 4096 bins between its minimum and
@@ -360,24 +383,612 @@ std::vector<double> orderStatistics(std::span<double> values, const std::vector<
 // and the next one.
 std::vector<double> percentilesOfRange(std::span<double> values,
                                        const std::vector<double>& percents) {
-    std::vector<double> out(percents.size(), 0.0);
     if (values.empty()) {
+        return std::vector<double>(percents.size(), 0.0);
+    }
+    const std::vector<double> at = orderStatistics(values, percentileRanks(values.size(), percents));
+    return percentilesFrom(values.size(), percents, at);
+}
+
+// Mean and standard deviation by Welford's method, in sample order, over the
+// values divided by `scale` (1, or the largest magnitude when the squared
+// deviations of finite outputs beyond about 1e154 overflow).
+struct Welford {
+    double scale = 1.0;
+    double running = 0, m2 = 0;
+    std::uint64_t k = 0;
+
+    void add(double value) {
+        const double v = value / scale;
+        ++k;
+        const double delta = v - running;
+        running += delta / static_cast<double>(k);
+        m2 += delta * (v - running);
+    }
+    double mean() const { return running * scale; }
+    double sd() const { return k > 1 ? std::sqrt(m2 / static_cast<double>(k - 1)) * scale : 0.0; }
+};
+
+// The bins of an output's histogram: `bins` equal bins from min to max.
+struct HistogramBins {
+    double min;
+    int bins;
+    double width;
+    double halfWidth;  // halves where max − min overflows (max/2 − min/2 cannot)
+
+    HistogramBins(double lo, double hi, int count)
+        : min(lo), bins(std::max(1, count)), width((hi - lo) / bins),
+          halfWidth(std::isfinite(width) ? 0.0 : (hi / 2 - lo / 2) / bins) {}
+    std::size_t of(double v) const {
+        const double position = halfWidth > 0 ? (v / 2 - min / 2) / halfWidth
+                                : width > 0   ? (v - min) / width
+                                              : 0.0;
+        return static_cast<std::size_t>(std::min(position, static_cast<double>(bins - 1)));
+    }
+};
+
+// Draws the samples of one generator block and evaluates the form on them.
+struct Sampler {
+    const FormSpec& form;
+    const MonteCarloSetup& setup;
+    const std::vector<std::size_t>& normals;  // the normal inputs
+    const Eigen::MatrixXd& lower;             // Cholesky factor of their correlations
+
+    // Writes the outputs of block b's samples to columns[o][offset + s]
+    // (kNoValue where there is none) and counts what failed in `block`.
+    // False when the block ran out of truncated-normal draws.
+    bool draw(std::uint64_t b, const std::vector<double*>& columns, std::size_t offset, BlockResult& block,
+              const std::atomic<bool>& exhausted) const {
+        const std::size_t nIn = form.inputs.size();
+        const std::size_t nOut = form.outputs.size();
+        const auto m = static_cast<Eigen::Index>(normals.size());
+        std::vector<double> values(nIn);
+        Eigen::VectorXd z(m), x(m);
+        Generator rng(setup.seed, b);
+        block.undefined.assign(nOut, 0);
+        block.failed = 0;
+        const std::uint64_t first = b * kBlock;
+        const std::uint64_t count = std::min(kBlock, setup.samples - first);
+        std::uint64_t budget = kMaxRejections + kMeanRejections * count;
+        for (std::uint64_t s = 0; s < count && !exhausted.load(std::memory_order_relaxed); ++s) {
+            bool drawn = true;
+            for (std::size_t i = 0; i < nIn; ++i) {
+                const Distribution& d = setup.inputs[i];
+                switch (d.kind) {
+                case Distribution::Kind::Fixed:
+                    values[i] = d.a;
+                    break;
+                case Distribution::Kind::Uniform:
+                    values[i] = d.a + (d.b - d.a) * rng.uniform();
+                    break;
+                case Distribution::Kind::Triangular:
+                    values[i] = triangular(rng.uniform(), d.a, d.b, d.c);
+                    break;
+                case Distribution::Kind::Normal:
+                    break; // below, jointly
+                }
+            }
+            if (m > 0) {
+                // Truncation by rejection of the whole correlated vector.
+                drawn = false;
+                for (int attempt = 0; attempt < kMaxRejections && !drawn; ++attempt) {
+                    if (budget == 0) {
+                        return false;
+                    }
+                    --budget;
+                    for (Eigen::Index k = 0; k < m; ++k) {
+                        z(k) = rng.normal();
+                    }
+                    x.noalias() = lower * z;
+                    drawn = true;
+                    for (Eigen::Index k = 0; k < m; ++k) {
+                        const std::size_t i = normals[static_cast<std::size_t>(k)];
+                        values[i] = setup.inputs[i].a + setup.inputs[i].b * x(k);
+                        drawn = drawn && form.inputs[i].contains(values[i]);
+                    }
+                }
+            }
+            const std::size_t at = offset + static_cast<std::size_t>(s);
+            const EvalResult r = drawn ? evaluate(form, values, false, true) : EvalResult();
+            if (!drawn || !r.ok()) {
+                ++block.failed;
+                for (std::size_t o = 0; o < nOut; ++o) {
+                    ++block.undefined[o];
+                    columns[o][at] = kNoValue;
+                }
+                continue;
+            }
+            for (std::size_t o = 0; o < nOut; ++o) {
+                if (r.defined(static_cast<int>(o))) {
+                    columns[o][at] = r.values[o];
+                } else {
+                    ++block.undefined[o];
+                    columns[o][at] = kNoValue;
+                }
+            }
+        }
+        return true;
+    }
+};
+
+// What a run shares between its threads: cancellation, the end of the
+// truncated-normal budget, and progress over all the passes of a run.
+struct RunControl {
+    const std::function<bool(double)>& progress;
+    std::uint64_t blocks;  // per pass
+    int passes;            // expected passes over the samples (1 or 2)
+    std::atomic<bool> cancelled{false};
+    std::atomic<bool> exhausted{false};
+    std::atomic<std::uint64_t> done{0};  // blocks drawn, over all passes
+
+    void blockDone() {
+        const std::uint64_t d = done.fetch_add(1) + 1;
+        if (!progress) {
+            return;
+        }
+        const double total = static_cast<double>(blocks) * passes;
+        if (!progress(std::min(1.0, static_cast<double>(d) / total))) {
+            cancelled = true;
+        }
+    }
+    bool stopped() const {
+        return cancelled.load(std::memory_order_relaxed) || exhausted.load(std::memory_order_relaxed);
+    }
+};
+
+unsigned workerThreads(const MonteCarloSetup& setup, std::uint64_t blocks) {
+    const unsigned threads = setup.threads > 0 ? static_cast<unsigned>(setup.threads)
+                                               : std::thread::hardware_concurrency();
+    return std::clamp(threads, 1U, static_cast<unsigned>(std::min<std::uint64_t>(blocks, 64)));
+}
+
+// Runs work() on `threads` threads (the calling one among them).
+template <typename Work>
+void onThreads(unsigned threads, Work&& work) {
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) {
+        pool.emplace_back(work);
+    }
+    work();
+    for (auto& t : pool) {
+        t.join();
+    }
+}
+
+// Draws blocks [first, last) in parallel; block b's samples go to
+// columns[o][(b − first)·kBlock + s]. results (when given) gets each block's counts.
+void drawBlocks(const Sampler& sampler, std::uint64_t first, std::uint64_t last, const std::vector<double*>& columns,
+                std::vector<BlockResult>* results, unsigned threads, RunControl& control) {
+    std::atomic<std::uint64_t> next{first};
+    onThreads(std::clamp(threads, 1U, static_cast<unsigned>(std::max<std::uint64_t>(last - first, 1))), [&] {
+        BlockResult scratch;
+        while (!control.stopped()) {
+            const std::uint64_t b = next.fetch_add(1);
+            if (b >= last) {
+                return;
+            }
+            BlockResult& block = results != nullptr ? (*results)[b] : scratch;
+            if (!sampler.draw(b, columns, static_cast<std::size_t>((b - first) * kBlock), block, control.exhausted)) {
+                control.exhausted = true;
+                return;
+            }
+            control.blockDone();
+        }
+    });
+}
+
+// Runs statistic(o) for every output o, one output per thread at a time.
+template <typename Statistic>
+void forEachOutput(std::size_t nOut, unsigned threads, Statistic&& statistic) {
+    std::atomic<std::size_t> next{0};
+    onThreads(std::clamp(threads, 1U, static_cast<unsigned>(std::max<std::size_t>(nOut, 1))), [&] {
+        for (std::size_t o = next.fetch_add(1); o < nOut; o = next.fetch_add(1)) {
+            statistic(o);
+        }
+    });
+}
+
+// ---- every sample in memory ----------------------------------------------------
+
+// The statistics of each output are independent: one output per worker,
+// each gathered in block order, so the digits do not depend on threads.
+void statisticsInMemory(const MonteCarloSetup& setup, const std::vector<double*>& samples,
+                        const std::vector<BlockResult>& results, unsigned threads, MonteCarloResult& out) {
+    forEachOutput(samples.size(), threads, [&](std::size_t o) {
+        std::uint64_t undefined = 0;
+        for (const auto& block : results) {
+            undefined += block.undefined[o];
+        }
+        // The defined values in sample order (independent of threads),
+        // moved to the front of the output's array.
+        double* const column = samples[o];
+        const std::span<double> all(
+            column, std::remove_if(column, column + setup.samples, [](double v) { return std::isnan(v); }));
+        if (all.empty()) {
+            return;
+        }
+        OutputStatistics st;
+        st.used = all.size();
+        st.failed = undefined;
+        st.min = *std::min_element(all.begin(), all.end());
+        st.max = *std::max_element(all.begin(), all.end());
+        auto welford = [all](double scale) {
+            Welford w;
+            w.scale = scale;
+            for (const double value : all) {
+                w.add(value);
+            }
+            return w;
+        };
+        Welford w = welford(1.0);
+        st.mean = w.mean();
+        st.sd = w.sd();
+        if (!std::isfinite(st.mean) || !std::isfinite(st.sd)) {
+            // Finite outputs beyond about 1e154 overflow the squared deviations:
+            // the same sums over the values scaled into [−1, 1].
+            w = welford(std::max(std::abs(st.min), std::abs(st.max)));
+            st.mean = w.mean();
+            st.sd = w.sd();
+            if (!std::isfinite(st.sd)) {
+                return; // a spread beyond the largest double: no statistics
+            }
+        }
+        const HistogramBins bins(st.min, st.max, setup.histogramBins);
+        st.histogram.low = st.min;
+        st.histogram.high = st.max;
+        st.histogram.counts.assign(static_cast<std::size_t>(bins.bins), 0);
+        for (const double v : all) {
+            ++st.histogram.counts[bins.of(v)];
+        }
+        // All percentiles in one pass over ascending ranks: the same order
+        // statistics, so the same values, as one percentileOf() each.
+        st.percentiles = percentilesOfRange(all, setup.percentiles);
+        out.outputs[o] = std::move(st);
+    });
+}
+
+// ---- bounded memory: the samples drawn again ---------------------------------------
+//
+// When every sample does not fit the memory budget, the run draws the samples
+// block by block into a buffer of a few blocks, several times: the generator
+// is counter-based (each block from its own seed), so every pass sees the
+// same values in the same order. The first pass gives what a running sum
+// gives (count, minimum, maximum, Welford's mean and standard deviation in
+// sample order, so the same digits) and a histogram of the values' order
+// keys; the second the output histogram (which needs the minimum and the
+// maximum) and the values of the key bins that hold the wanted order
+// statistics, or a finer histogram of a bin too full to gather. The order
+// statistics are exact, so the percentiles have the digits of the run with
+// every sample in memory.
+
+// An order-preserving key of a double (NaN excluded): the keys of a < b
+// compare a < b as integers. −0 has the key of +0, as they compare equal.
+std::uint64_t orderKey(double v) {
+    const auto bits = std::bit_cast<std::uint64_t>(v == 0 ? 0.0 : v);
+    constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+    return (bits & kSign) != 0 ? ~bits : bits | kSign;
+}
+double fromOrderKey(std::uint64_t key) {
+    constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+    return std::bit_cast<double>((key & kSign) != 0 ? key & ~kSign : ~key);
+}
+
+constexpr std::size_t kKeyBins = std::size_t{1} << 16;
+
+// Counts of values in kKeyBins equal ranges of keys [lo, hi].
+struct KeyHistogram {
+    std::uint64_t lo = 0, hi = 0, width = 1;
+    std::vector<std::uint32_t> counts;  // at most 1e8 samples: 32 bits suffice
+
+    void reset(std::uint64_t low, std::uint64_t high) {
+        lo = low;
+        hi = high;
+        width = (high - low) / kKeyBins + 1;
+        counts.assign(kKeyBins, 0);
+    }
+    bool contains(std::uint64_t key) const { return key >= lo && key <= hi; }
+    void add(std::uint64_t key) { ++counts[static_cast<std::size_t>((key - lo) / width)]; }
+    std::uint64_t binLow(std::size_t j) const { return lo + j * width; }
+    std::uint64_t binHigh(std::size_t j) const {
+        const std::uint64_t low = binLow(j);
+        return hi - low < width ? hi : low + width - 1;
+    }
+};
+
+// An interval of keys that holds one or more wanted order statistics.
+struct KeyInterval {
+    std::uint64_t lo, hi;
+    std::uint64_t before;  // values with a smaller key
+    std::uint64_t count;   // values in [lo, hi]
+    bool gather = false;   // this pass: gather the values, or count them finer
+    std::vector<double> values;
+    KeyHistogram finer;
+};
+
+struct WantedRank {
+    std::uint64_t rank;
+    std::size_t interval;  // index into StreamedOutput::intervals while unresolved
+    std::optional<double> value;
+};
+
+class StreamedOutput {
+  public:
+    // Pass 1.
+    void first(std::span<const double> chunk) {
+        if (!firstKeys_) {
+            // The key histogram spans the first chunk's values; later values
+            // outside it are counted below or above it.
+            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+            for (const double v : chunk) {
+                if (!std::isnan(v)) {
+                    lo = std::min(lo, v);
+                    hi = std::max(hi, v);
+                }
+            }
+            if (!(lo <= hi)) {
+                return;  // no value in this chunk
+            }
+            firstKeys_.emplace();
+            firstKeys_->reset(orderKey(lo), orderKey(hi));
+        }
+        for (const double v : chunk) {
+            if (std::isnan(v)) {
+                continue;
+            }
+            if (used_ == 0) {
+                min_ = max_ = v;
+            } else {
+                min_ = v < min_ ? v : min_;  // the first of equal values, as min_element
+                max_ = max_ < v ? v : max_;
+            }
+            ++used_;
+            welford_.add(v);
+            const std::uint64_t key = orderKey(v);
+            if (key < firstKeys_->lo) {
+                ++below_;
+            } else if (key > firstKeys_->hi) {
+                ++above_;
+            } else {
+                firstKeys_->add(key);
+            }
+        }
+    }
+
+    // After pass 1: whether there are statistics to compute; the intervals
+    // that hold the wanted order statistics.
+    bool plan(const MonteCarloSetup& setup) {
+        if (used_ == 0) {
+            return false;
+        }
+        mean_ = welford_.mean();
+        sd_ = welford_.sd();
+        if (!std::isfinite(mean_) || !std::isfinite(sd_)) {
+            scaled_.emplace();
+            scaled_->scale = std::max(std::abs(min_), std::abs(max_));
+        }
+        bins_.emplace(min_, max_, setup.histogramBins);
+        counts_.assign(static_cast<std::size_t>(bins_->bins), 0);
+        const std::vector<std::size_t> ranks = percentileRanks(static_cast<std::size_t>(used_), setup.percentiles);
+        for (const std::size_t rank : ranks) {
+            WantedRank wanted{rank, 0, std::nullopt};
+            if (rank == 0) {
+                wanted.value = min_;
+            } else if (rank + 1 == used_) {
+                wanted.value = max_;
+            } else {
+                wanted.interval = locate(rank);
+            }
+            wanted_.push_back(wanted);
+        }
+        firstKeys_.reset();
+        settleSingleKeys();
+        planned_ = true;
+        return true;
+    }
+
+    bool pending() const { return planned_ && (scaled_.has_value() || !counted_ || unresolved()); }
+
+    // The intervals of this pass that want their values gathered, by count.
+    std::vector<KeyInterval*> intervals() {
+        std::vector<KeyInterval*> out;
+        for (auto& interval : intervals_) {
+            if (interval.count > 0) {
+                out.push_back(&interval);
+            }
+        }
         return out;
     }
-    std::vector<std::size_t> ranks;
-    ranks.reserve(2 * percents.size());
-    for (const double percent : percents) {
-        const double rank = percent / 100.0 * static_cast<double>(values.size() - 1);
-        const auto k = static_cast<std::size_t>(std::floor(rank));
-        ranks.push_back(k);
-        ranks.push_back(std::min(k + 1, values.size() - 1));
+
+    // Passes 2, 3, ...
+    void again(std::span<const double> chunk) {
+        for (const double v : chunk) {
+            if (std::isnan(v)) {
+                continue;
+            }
+            if (!counted_) {
+                ++counts_[bins_->of(v)];
+            }
+            if (scaled_) {
+                scaled_->add(v);
+            }
+            if (intervals_.empty()) {
+                continue;
+            }
+            const std::uint64_t key = orderKey(v);
+            for (auto& interval : intervals_) {
+                if (key >= interval.lo && key <= interval.hi) {
+                    if (interval.gather) {
+                        interval.values.push_back(v);
+                    } else {
+                        interval.finer.add(key);
+                    }
+                    break;  // the intervals are disjoint
+                }
+            }
+        }
     }
-    const std::vector<double> at = orderStatistics(values, ranks);
-    for (std::size_t i = 0; i < percents.size(); ++i) {
-        const double rank = percents[i] / 100.0 * static_cast<double>(values.size() - 1);
-        out[i] = interpolate(at[2 * i], at[2 * i + 1], rank - std::floor(rank));
+
+    // After passes 2, 3, ...: the gathered order statistics, finer intervals
+    // for the others.
+    void settle() {
+        counted_ = true;
+        if (scaled_) {
+            mean_ = scaled_->mean();
+            sd_ = scaled_->sd();
+            scaled_.reset();
+            scaledDone_ = true;
+        }
+        std::vector<KeyInterval> next;
+        for (auto& wanted : wanted_) {
+            if (wanted.value) {
+                continue;
+            }
+            KeyInterval& interval = intervals_[wanted.interval];
+            const std::uint64_t within = wanted.rank - interval.before;
+            if (interval.gather) {
+                const auto kth = interval.values.begin() + static_cast<std::ptrdiff_t>(within);
+                std::nth_element(interval.values.begin(), kth, interval.values.end());
+                wanted.value = *kth;
+                continue;
+            }
+            std::uint64_t before = interval.before;
+            std::size_t j = 0;
+            for (; j + 1 < kKeyBins && before + interval.finer.counts[j] <= wanted.rank; ++j) {
+                before += interval.finer.counts[j];
+            }
+            const std::uint64_t lo = interval.finer.binLow(j), hi = interval.finer.binHigh(j);
+            auto same = std::find_if(next.begin(), next.end(), [&](const KeyInterval& k) { return k.lo == lo && k.hi == hi; });
+            if (same == next.end()) {
+                next.push_back(KeyInterval{lo, hi, before, interval.finer.counts[j]});
+                same = next.end() - 1;
+            }
+            wanted.interval = static_cast<std::size_t>(same - next.begin());
+        }
+        intervals_ = std::move(next);
+        settleSingleKeys();
     }
-    return out;
+
+    // The statistics, as statisticsInMemory() computes them.
+    std::optional<OutputStatistics> statistics(const MonteCarloSetup& setup, std::uint64_t undefined) const {
+        if (scaledDone_ && !std::isfinite(sd_)) {
+            return std::nullopt;  // a spread beyond the largest double: no statistics
+        }
+        OutputStatistics st;
+        st.used = used_;
+        st.failed = undefined;
+        st.min = min_;
+        st.max = max_;
+        st.mean = mean_;
+        st.sd = sd_;
+        st.histogram.low = min_;
+        st.histogram.high = max_;
+        st.histogram.counts = counts_;
+        std::vector<double> at;
+        at.reserve(wanted_.size());
+        for (const auto& wanted : wanted_) {
+            at.push_back(*wanted.value);
+        }
+        st.percentiles = percentilesFrom(static_cast<std::size_t>(used_), setup.percentiles, at);
+        return st;
+    }
+
+  private:
+    bool unresolved() const {
+        return std::any_of(wanted_.begin(), wanted_.end(), [](const WantedRank& w) { return !w.value; });
+    }
+
+    // The interval of pass 1's key histogram (or below or above it) that
+    // holds the value of this rank.
+    std::size_t locate(std::uint64_t rank) {
+        std::uint64_t lo = 0, hi = 0, before = 0, count = 0;
+        const KeyHistogram& keys = *firstKeys_;
+        if (rank < below_) {
+            lo = orderKey(min_);
+            hi = keys.lo - 1;
+            count = below_;
+        } else {
+            before = below_;
+            std::size_t j = 0;
+            for (; j < kKeyBins && before + keys.counts[j] <= rank; ++j) {
+                before += keys.counts[j];
+            }
+            if (j < kKeyBins) {
+                lo = keys.binLow(j);
+                hi = keys.binHigh(j);
+                count = keys.counts[j];
+            } else {
+                lo = keys.hi + 1;
+                hi = orderKey(max_);
+                count = above_;
+            }
+        }
+        for (std::size_t i = 0; i < intervals_.size(); ++i) {
+            if (intervals_[i].lo == lo && intervals_[i].hi == hi) {
+                return i;
+            }
+        }
+        intervals_.push_back(KeyInterval{lo, hi, before, count});
+        return intervals_.size() - 1;
+    }
+
+    // A rank whose interval holds one key has that key's value; the others
+    // are prepared for the next pass.
+    void settleSingleKeys() {
+        for (auto& wanted : wanted_) {
+            if (!wanted.value && intervals_[wanted.interval].lo == intervals_[wanted.interval].hi) {
+                wanted.value = fromOrderKey(intervals_[wanted.interval].lo);
+            }
+        }
+        std::vector<bool> needed(intervals_.size(), false);
+        for (const auto& wanted : wanted_) {
+            if (!wanted.value) {
+                needed[wanted.interval] = true;
+            }
+        }
+        for (std::size_t i = 0; i < intervals_.size(); ++i) {
+            if (!needed[i]) {
+                intervals_[i].count = 0;  // nothing to gather or count
+                intervals_[i].lo = 1;
+                intervals_[i].hi = 0;     // empty: no key falls in it
+            }
+        }
+    }
+
+    std::uint64_t used_ = 0;
+    double min_ = 0, max_ = 0, mean_ = 0, sd_ = 0;
+    Welford welford_;
+    std::optional<KeyHistogram> firstKeys_;
+    std::uint64_t below_ = 0, above_ = 0;
+    std::optional<Welford> scaled_;
+    bool scaledDone_ = false;
+    std::optional<HistogramBins> bins_;
+    std::vector<std::uint64_t> counts_;
+    bool counted_ = false;
+    bool planned_ = false;
+    std::vector<KeyInterval> intervals_;
+    std::vector<WantedRank> wanted_;
+};
+
+// Decides for this pass which intervals gather their values (the smallest
+// first, within the budget of values) and which count finer.
+void chooseGathers(std::vector<StreamedOutput>& outputs, std::size_t budgetValues) {
+    std::vector<KeyInterval*> all;
+    for (auto& output : outputs) {
+        for (KeyInterval* interval : output.intervals()) {
+            all.push_back(interval);
+        }
+    }
+    std::stable_sort(all.begin(), all.end(), [](const KeyInterval* a, const KeyInterval* b) { return a->count < b->count; });
+    std::size_t used = 0;
+    for (KeyInterval* interval : all) {
+        interval->gather = interval->count <= budgetValues - used;
+        if (interval->gather) {
+            used += static_cast<std::size_t>(interval->count);
+            interval->values.reserve(static_cast<std::size_t>(interval->count));
+        } else {
+            interval->finer.reset(interval->lo, interval->hi);
+        }
+    }
 }
 
 } // namespace
@@ -425,114 +1036,49 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
         return out;
     }
     const Eigen::MatrixXd lower = llt.matrixL();
+    const Sampler sampler{form, setup, normals, lower};
 
     const std::uint64_t blocks = (setup.samples + kBlock - 1) / kBlock;
+    const unsigned threads = workerThreads(setup, blocks);
+    const std::size_t budget = setup.memoryBudget > 0 ? setup.memoryBudget : kDefaultMemoryBudget;
+    const std::size_t perSample = std::max<std::size_t>(nOut, 1) * sizeof(double);
+    const bool inMemory = setup.samples <= budget / perSample;
+    // Bounded memory: half the budget for the buffer of drawn blocks, a
+    // quarter for the gathered values around the order statistics.
+    const std::uint64_t chunkBlocks =
+        inMemory ? blocks : std::max<std::uint64_t>(1, budget / 2 / (perSample * kBlock));
+    const std::uint64_t chunkSamples = std::min<std::uint64_t>(setup.samples, chunkBlocks * kBlock);
+    RunControl control{progress, blocks, inMemory ? 1 : 2};
     std::vector<BlockResult> results(blocks);
     // One array per output, indexed by sample (kNoValue where there is none):
     // the workers write their blocks in place, and the statistics read the
     // values in sample order without gathering copies. Not zeroed here: each
     // worker touches (and page-faults) its own blocks.
-    SampleStorage storage(nOut * setup.samples);
-    std::vector<double*> samples(nOut);
+    SampleStorage storage(nOut * static_cast<std::size_t>(chunkSamples));
+    std::vector<double*> columns(nOut);
     for (std::size_t o = 0; o < nOut; ++o) {
-        samples[o] = storage.data() + o * setup.samples;
+        columns[o] = storage.data() + o * chunkSamples;
     }
-    std::atomic<std::uint64_t> nextBlock{0};
-    std::atomic<std::uint64_t> doneBlocks{0};
-    std::atomic<bool> cancelled{false};
-    std::atomic<bool> exhausted{false}; // a block ran out of truncated-normal draws
-
-    auto worker = [&] {
-        std::vector<double> values(nIn);
-        Eigen::VectorXd z(m), x(m);
-        while (!cancelled.load(std::memory_order_relaxed) &&
-               !exhausted.load(std::memory_order_relaxed)) {
-            const std::uint64_t b = nextBlock.fetch_add(1);
-            if (b >= blocks) {
+    std::vector<StreamedOutput> streamed(inMemory ? 0 : nOut);
+    // One pass over every sample: chunk by chunk, each chunk's values in
+    // sample order handed to consume(o, values of output o).
+    auto pass = [&](bool first, const auto& consume) {
+        for (std::uint64_t b = 0; b < blocks && !control.stopped(); b += chunkBlocks) {
+            const std::uint64_t last = std::min(blocks, b + chunkBlocks);
+            drawBlocks(sampler, b, last, columns, first ? &results : nullptr, threads, control);
+            if (control.stopped()) {
                 return;
             }
-            Generator rng(setup.seed, b);
-            BlockResult& block = results[b];
-            block.undefined.assign(nOut, 0);
-            const std::uint64_t first = b * kBlock;
-            const std::uint64_t count = std::min(kBlock, setup.samples - first);
-            std::uint64_t budget = kMaxRejections + kMeanRejections * count;
-            for (std::uint64_t s = 0; s < count && !exhausted.load(std::memory_order_relaxed);
-                 ++s) {
-                bool drawn = true;
-                for (std::size_t i = 0; i < nIn; ++i) {
-                    const Distribution& d = setup.inputs[i];
-                    switch (d.kind) {
-                    case Distribution::Kind::Fixed:
-                        values[i] = d.a;
-                        break;
-                    case Distribution::Kind::Uniform:
-                        values[i] = d.a + (d.b - d.a) * rng.uniform();
-                        break;
-                    case Distribution::Kind::Triangular:
-                        values[i] = triangular(rng.uniform(), d.a, d.b, d.c);
-                        break;
-                    case Distribution::Kind::Normal:
-                        break; // below, jointly
-                    }
-                }
-                if (m > 0) {
-                    // Truncation by rejection of the whole correlated vector.
-                    drawn = false;
-                    for (int attempt = 0; attempt < kMaxRejections && !drawn; ++attempt) {
-                        if (budget == 0) {
-                            exhausted = true;
-                            break;
-                        }
-                        --budget;
-                        for (Eigen::Index k = 0; k < m; ++k) {
-                            z(k) = rng.normal();
-                        }
-                        x.noalias() = lower * z;
-                        drawn = true;
-                        for (Eigen::Index k = 0; k < m; ++k) {
-                            const std::size_t i = normals[static_cast<std::size_t>(k)];
-                            values[i] = setup.inputs[i].a + setup.inputs[i].b * x(k);
-                            drawn = drawn && form.inputs[i].contains(values[i]);
-                        }
-                    }
-                }
-                const EvalResult r = drawn ? evaluate(form, values, false, true) : EvalResult();
-                if (!drawn || !r.ok()) {
-                    ++block.failed;
-                    for (std::size_t o = 0; o < nOut; ++o) {
-                        ++block.undefined[o];
-                        samples[o][first + s] = kNoValue;
-                    }
-                    continue;
-                }
-                for (std::size_t o = 0; o < nOut; ++o) {
-                    if (r.defined(static_cast<int>(o))) {
-                        samples[o][first + s] = r.values[o];
-                    } else {
-                        ++block.undefined[o];
-                        samples[o][first + s] = kNoValue;
-                    }
-                }
-            }
-            const std::uint64_t done = doneBlocks.fetch_add(1) + 1;
-            if (progress && !progress(static_cast<double>(done) / static_cast<double>(blocks))) {
-                cancelled = true;
-            }
+            const auto count = static_cast<std::size_t>(std::min(setup.samples, last * kBlock) - b * kBlock);
+            forEachOutput(nOut, threads, [&](std::size_t o) { consume(o, std::span<const double>(columns[o], count)); });
         }
     };
-    unsigned threads = setup.threads > 0 ? static_cast<unsigned>(setup.threads)
-                                         : std::thread::hardware_concurrency();
-    threads = std::clamp(threads, 1U, static_cast<unsigned>(std::min<std::uint64_t>(blocks, 64)));
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) {
-        pool.emplace_back(worker);
+    if (inMemory) {
+        drawBlocks(sampler, 0, blocks, columns, &results, threads, control);
+    } else {
+        pass(true, [&](std::size_t o, std::span<const double> values) { streamed[o].first(values); });
     }
-    worker();
-    for (auto& t : pool) {
-        t.join();
-    }
-    if (exhausted) {
+    if (control.exhausted) {
         out.error =
             makeMessage(code::outOfRange, "",
                         CS_TR("the normal distributions together lie almost entirely outside the "
@@ -540,7 +1086,7 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
         return out;
     }
     out.samples = setup.samples;
-    if (cancelled) {
+    if (control.cancelled) {
         out.cancelled = true;
         return out;
     }
@@ -548,82 +1094,44 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
     for (const auto& block : results) {
         out.failedSamples += block.failed;
     }
-    // The statistics of each output are independent: one output per worker,
-    // each gathered in block order, so the digits do not depend on threads.
-    std::atomic<std::size_t> nextOutput{0};
-    auto statistics = [&] {
-        for (std::size_t o = nextOutput.fetch_add(1); o < nOut; o = nextOutput.fetch_add(1)) {
-            std::uint64_t undefined = 0;
-            for (const auto& block : results) {
-                undefined += block.undefined[o];
-            }
-            // The defined values in sample order (independent of threads),
-            // moved to the front of the output's array.
-            double* const column = samples[o];
-            const std::span<double> all(
-                column, std::remove_if(column, column + setup.samples,
-                                       [](double v) { return std::isnan(v); }));
-            if (all.empty()) {
-                continue;
-            }
-            OutputStatistics st;
-            st.used = all.size();
-            st.failed = undefined;
-            st.min = *std::min_element(all.begin(), all.end());
-            st.max = *std::max_element(all.begin(), all.end());
-            // Mean and standard deviation by Welford's method, in sample order.
-            auto welford = [all](double scale, double& mean, double& sd) {
-                double running = 0, m2 = 0;
-                std::uint64_t k = 0;
-                for (double value : all) {
-                    const double v = value / scale;
-                    ++k;
-                    const double delta = v - running;
-                    running += delta / static_cast<double>(k);
-                    m2 += delta * (v - running);
-                }
-                mean = running * scale;
-                sd = k > 1 ? std::sqrt(m2 / static_cast<double>(k - 1)) * scale : 0.0;
-            };
-            welford(1.0, st.mean, st.sd);
-            if (!std::isfinite(st.mean) || !std::isfinite(st.sd)) {
-                // Finite outputs beyond about 1e154 overflow the squared deviations:
-                // the same sums over the values scaled into [−1, 1].
-                welford(std::max(std::abs(st.min), std::abs(st.max)), st.mean, st.sd);
-                if (!std::isfinite(st.sd)) {
-                    continue; // a spread beyond the largest double: no statistics
-                }
-            }
-            const int bins = std::max(1, setup.histogramBins);
-            st.histogram.low = st.min;
-            st.histogram.high = st.max;
-            st.histogram.counts.assign(static_cast<std::size_t>(bins), 0);
-            const double width = (st.max - st.min) / bins;
-            // Halves where max − min overflows (max/2 − min/2 cannot).
-            const double halfWidth = std::isfinite(width) ? 0.0 : (st.max / 2 - st.min / 2) / bins;
-            for (double v : all) {
-                const double position = halfWidth > 0 ? (v / 2 - st.min / 2) / halfWidth
-                                        : width > 0   ? (v - st.min) / width
-                                                      : 0.0;
-                const auto bin =
-                    static_cast<std::size_t>(std::min(position, static_cast<double>(bins - 1)));
-                ++st.histogram.counts[bin];
-            }
-            // All percentiles in one pass over ascending ranks: the same order
-            // statistics, so the same values, as one percentileOf() each.
-            st.percentiles = percentilesOfRange(all, setup.percentiles);
-            out.outputs[o] = std::move(st);
-        }
-    };
-    pool.clear();
-    const unsigned statThreads =
-        std::clamp(threads, 1U, static_cast<unsigned>(std::max<std::size_t>(nOut, 1)));
-    for (unsigned t = 1; t < statThreads; ++t) {
-        pool.emplace_back(statistics);
+    if (inMemory) {
+        statisticsInMemory(setup, columns, results, threads, out);
+        return out;
     }
-    statistics();
-    for (auto& t : pool) {
-        t.join();
+    std::vector<bool> has(nOut, false);
+    for (std::size_t o = 0; o < nOut; ++o) {
+        has[o] = streamed[o].plan(setup);
+    }
+    // (At least a few thousand values whatever the budget: a tiny budget,
+    // as the tests give, then counts finer more often.)
+    const std::size_t gatherValues = std::max<std::size_t>(budget / 4 / sizeof(double), 1024);
+    while (std::any_of(streamed.begin(), streamed.end(), [](const StreamedOutput& s) { return s.pending(); })) {
+        chooseGathers(streamed, gatherValues);
+        pass(false, [&](std::size_t o, std::span<const double> values) {
+            if (has[o]) {
+                streamed[o].again(values);
+            }
+        });
+        if (control.cancelled) {
+            out.outputs.clear();
+            out.cancelled = true;
+            return out;
+        }
+        for (std::size_t o = 0; o < nOut; ++o) {
+            if (has[o]) {
+                streamed[o].settle();
+            }
+        }
+    }
+    for (std::size_t o = 0; o < nOut; ++o) {
+        if (!has[o]) {
+            continue;
+        }
+        std::uint64_t undefined = 0;
+        for (const auto& block : results) {
+            undefined += block.undefined[o];
+        }
+        out.outputs[o] = streamed[o].statistics(setup, undefined);
     }
     return out;
 }

@@ -1,12 +1,19 @@
 // Monte Carlo uncertainty for any form: each numeric input fixed, uniform,
 // normal (truncated to its valid range, optionally correlated) or triangular.
 // Reproducible: the same setup and seed give the same digits whatever the
-// number of threads (samples are drawn in fixed blocks, each block from its
-// own generator, and gathered in block order).
+// number of threads and the memory budget (samples are drawn in fixed blocks,
+// each block from its own generator, and gathered in block order).
+//
+// Bounded memory: a run whose sample values (N × outputs × 8 bytes) fit the
+// memory budget keeps them all; a larger one draws them again, block by
+// block, in two passes or more (the first for the moments and a histogram of
+// the values, the next for the exact order statistics and the histogram), so
+// that it needs about the budget whatever N, with the same digits.
 #pragma once
 
 #include "form.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -42,6 +49,9 @@ struct MonteCarloSetup {
     std::vector<double> percentiles = {5, 50, 95};  // in percent
     int histogramBins = 40;
     int threads = 0;  // 0: std::thread::hardware_concurrency()
+    // Bytes for the sample values; 0: 256 MiB. Larger runs draw the samples
+    // again rather than keep them (the same results, in more time).
+    std::size_t memoryBudget = 0;
 };
 
 struct Histogram {

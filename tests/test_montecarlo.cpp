@@ -8,6 +8,9 @@
 
 #include <QtTest>
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <cmath>
 
 using namespace crashspeed;
@@ -73,6 +76,45 @@ class TestMonteCarlo : public QObject {
     Q_OBJECT
 
 private slots:
+    // A run larger than its budget stays within it: a million samples of
+    // throw-analysis's twelve outputs are 96 MB; with a budget of 16 MiB the
+    // process grows by far less (the first test of the suite, so that the
+    // peak is this run's).
+    void boundedMemoryStaysWithinTheBudget() {
+        rusage before{};
+        getrusage(RUSAGE_SELF, &before);
+        const FormSpec& form = formById("throw-analysis");
+        auto s = setupFor(form, 1000000, 5);
+        input(s, form, "vc0") = Distribution::uniform(30, 60);
+        input(s, form, "mu") = Distribution::normal(0.6, 0.1);
+        s.memoryBudget = std::size_t{16} << 20;
+        std::vector<double> fractions;
+        const auto r = runMonteCarlo(form, s, [&](double f) {
+            fractions.push_back(f);  // one thread at a time: s.threads = 1 below
+            return true;
+        });
+        QVERIFY(!r.error && !r.cancelled);
+        rusage after{};
+        getrusage(RUSAGE_SELF, &after);
+        const long grownKb = after.ru_maxrss - before.ru_maxrss;
+        QVERIFY2(grownKb < 40 * 1024, qPrintable(QStringLiteral("grew by %1 kB").arg(grownKb)));
+        QVERIFY(r.outputs[static_cast<std::size_t>(form.outputIndex("sp"))].has_value());
+        QCOMPARE(stats(r, form, "sp").used, std::uint64_t(1000000));
+        s.threads = 1;
+        fractions.clear();
+        QVERIFY(!runMonteCarlo(form, s, [&](double f) {
+                     fractions.push_back(f);
+                     return true;
+                 }).error);
+        QVERIFY(!fractions.empty());
+        QVERIFY(std::is_sorted(fractions.begin(), fractions.end()));
+        QCOMPARE(fractions.back(), 1.0);
+        // Cancelled in the second pass: a cancelled result, no statistics.
+        const auto cancelled = runMonteCarlo(form, s, [](double f) { return f < 0.7; });
+        QVERIFY(cancelled.cancelled);
+        QVERIFY(cancelled.outputs.empty());
+    }
+
     // The digits of today's runs do not change (a regression pin, see
     // mc_pin_values.h), whatever the number of threads.
     void pinnedRunsKeepTheirDigits() {
@@ -86,6 +128,59 @@ private slots:
             one.threads = 1;
             comparePinned(cases[i], runMonteCarlo(form, one), mcpin::kPinnedRuns[i], "one thread");
         }
+    }
+
+    // The same digits when the samples do not fit the memory budget and are
+    // drawn again: one block at a time with gathers of about 1000 values (so
+    // that full bins are counted finer, down to one key for a point mass),
+    // and a few blocks at a time on three threads.
+    void pinnedRunsKeepTheirDigitsInBoundedMemory() {
+        const auto cases = mcpin::cases();
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            const FormSpec& form = formById(cases[i].form);
+            MonteCarloSetup tiny = cases[i].setup;
+            tiny.memoryBudget = 1;
+            comparePinned(cases[i], runMonteCarlo(form, tiny), mcpin::kPinnedRuns[i], "budget of one block");
+            MonteCarloSetup small = cases[i].setup;
+            small.memoryBudget = 5 * 4096 * 8 * form.outputs.size();
+            small.threads = 3;
+            comparePinned(cases[i], runMonteCarlo(form, small), mcpin::kPinnedRuns[i], "budget of a few blocks");
+        }
+    }
+
+    // Statistics of a run in bounded memory against exact values: row 12,
+    // v = 67·l km/h with l ~ U(0.4, 0.6) m, is uniform on [26.8, 40.2]:
+    // mean 33.5, sd 13.4/√12 = 3.8682, q-quantile 26.8 + 13.4·q, and each of
+    // the 40 histogram bins holds n/40 samples on average.
+    void boundedMemoryStatisticsOfAUniformOutput() {
+        const FormSpec& form = formById("gbt-fixed-object");
+        auto s = setupFor(form, 400000, 21);
+        input(s, form, "l") = Distribution::uniform(0.4, 0.6);
+        s.percentiles = {5, 50, 95};
+        s.memoryBudget = 64 * 1024;  // 8 blocks of the one output: drawn again
+        const auto r = runMonteCarlo(form, s);
+        QVERIFY(!r.error);
+        const auto& st = stats(r, form, "v");
+        const double n = 400000, width = 13.4;
+        QCOMPARE(st.used, std::uint64_t(400000));
+        QVERIFY(std::abs(st.mean - 33.5) < 4 * width / std::sqrt(12 * n));
+        // The sample sd's standard error: σ·√((κ − 1)/n)/2 with the uniform's kurtosis κ = 1.8.
+        QVERIFY(std::abs(st.sd - width / std::sqrt(12.0)) < 4 * width / std::sqrt(12.0) * std::sqrt(0.8 / n) / 2 + 1e-12);
+        QVERIFY(st.min >= 26.8 && st.min < 26.8 + 10 * width / n);
+        QVERIFY(st.max <= 40.2 && st.max > 40.2 - 10 * width / n);
+        const double q[3] = {0.05, 0.50, 0.95};
+        for (int i = 0; i < 3; ++i) {
+            const double expected = 26.8 + width * q[i];
+            QVERIFY2(std::abs(st.percentiles[static_cast<std::size_t>(i)] - expected) < 4 * std::sqrt(q[i] * (1 - q[i]) / n) * width,
+                     qPrintable(QStringLiteral("p%1: %2 vs %3").arg(q[i]).arg(st.percentiles[static_cast<std::size_t>(i)]).arg(expected)));
+        }
+        QCOMPARE(st.histogram.counts.size(), std::size_t(40));
+        std::uint64_t total = 0;
+        for (const std::uint64_t c : st.histogram.counts) {
+            total += c;
+            QVERIFY(std::abs(static_cast<double>(c) - n / 40) < 5 * std::sqrt(n / 40));
+        }
+        QCOMPARE(total, std::uint64_t(400000));
     }
 
     void reproducibleAcrossRunsAndThreads() {
