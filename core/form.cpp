@@ -1,15 +1,15 @@
 #include "form.h"
 
 #include "tr.h"
+#include "units.h"
 
 #include <cmath>
-#include <numbers>
 
 namespace crashspeed {
 
 double InputSpec::unitFactor(std::string_view unit) {
     if (unit == "deg") {
-        return std::numbers::pi / 180.0;
+        return units::kRadiansPerDegree;
     }
     if (unit == "%") {
         return 0.01;
@@ -19,6 +19,8 @@ double InputSpec::unitFactor(std::string_view unit) {
     }
     return 1.0;
 }
+
+double InputSpec::evaluationFactor(std::string_view unit) { return unit == "deg" ? 1.0 : unitFactor(unit); }
 
 int InputSpec::choiceIndex(std::string_view choiceId) const {
     for (std::size_t i = 0; i < choices.size(); ++i) {
@@ -99,7 +101,7 @@ EvalResult evaluate(const FormSpec& form, const std::vector<double>& values, boo
             result.fail(*validateInput(input, values[i]));
             return result;
         }
-        si[i] = values[i] * input.toSI();
+        si[i] = values[i] * input.toEvaluation();
     }
     form.evaluate(si.data(), result, wantSteps);
     // An intermediate quantity that overflows is left out of the steps.

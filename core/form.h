@@ -43,6 +43,12 @@ struct InputSpec {
     double toSI() const { return siFactor > 0 ? siFactor : unitFactor(unit); }
     static double unitFactor(std::string_view unit);
     double siFactor = 0;  // cached unitFactor(unit), filled in by the registry
+    // Factor from the display unit to what a form's evaluate receives: SI,
+    // except that angles stay in degrees, so that the forms' trigonometry
+    // (units::sinDeg, cosDeg, tanDeg) is exact at multiples of 90°.
+    double toEvaluation() const { return evalFactor > 0 ? evalFactor : evaluationFactor(unit); }
+    static double evaluationFactor(std::string_view unit);
+    double evalFactor = 0;  // cached evaluationFactor(unit), filled in by the registry
     // Inline: evaluate() checks every input of every evaluation with it.
     bool contains(double value) const {
         if (!std::isfinite(value)) {
@@ -122,7 +128,8 @@ struct EvalResult {
     }
 };
 
-// Adapter from SI inputs (in the descriptor's input order) to display outputs.
+// Adapter from SI inputs (in the descriptor's input order; angles in degrees,
+// InputSpec::toEvaluation) to display outputs.
 // wantSteps asks for the intermediate quantities (Step) as well.
 using EvaluateFn = void (*)(const double* si, EvalResult& result, bool wantSteps);
 

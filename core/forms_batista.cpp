@@ -13,6 +13,7 @@ namespace {
 
 using units::degrees;
 using units::kmh;
+using units::radians;
 namespace bt = batista;
 
 const char* const kConstants = CS_TR("CONSTANTS");
@@ -158,7 +159,8 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
     }
     const double uc0 = in[vc0] / (1.0 + in[mp] / in[mc]);  // eq. (3)
     const double launch = bt::launchSpeed(in[vc0], in[mc], in[mp], in[eta]);
-    const auto ph = bt::throwPhases(launch, in[theta], in[t0], in[s0], in[h], in[p], in[mu], in[g]);
+    // θ reaches the form in degrees (InputSpec::toEvaluation); the model's functions take radians.
+    const auto ph = bt::throwPhases(launch, radians(in[theta]), in[t0], in[s0], in[h], in[p], in[mu], in[g]);
     r.set(v0, kmh(launch));
     r.set(t1, ph.t1);
     r.set(s1, ph.s1);
@@ -231,15 +233,17 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
     if (!checkCanStop(in[p], in[mu], r) || !checkThrowLongEnough(in[sp], in[s0], in[h], in[mu], r)) {
         return;
     }
-    if (1.0 + in[mu] * std::tan(in[theta]) <= 0) {
+    if (1.0 + in[mu] * units::tanDeg(in[theta]) <= 0) {
         r.fail(makeMessage(code::noSolution, "theta",
                            CS_TR("θ = %1° is too steep downwards: eq. (23) needs 1 + μ·tanθ > 0"),
-                           {formatNumber(degrees(in[theta]))}));
+                           {formatNumber(in[theta])}));
         return;
     }
-    const double launch = bt::launchSpeedForThrow(in[sp], in[s0], in[h], in[theta], in[p], in[mu], in[g]);
+    // θ reaches the form in degrees (InputSpec::toEvaluation); the model's functions take radians.
+    const double angle = radians(in[theta]);
+    const double launch = bt::launchSpeedForThrow(in[sp], in[s0], in[h], angle, in[p], in[mu], in[g]);
     const double impact = bt::impactSpeed(launch, in[mc], in[mp], in[eta]);
-    const auto f = bt::sensitivities(in[sp], in[s0], in[h], in[theta], in[p], in[mu]);
+    const auto f = bt::sensitivities(in[sp], in[s0], in[h], angle, in[p], in[mu]);
     const bt::Sensitivities c{in[cov_h], in[cov_sp], in[cov_s0], in[cov_p], in[cov_theta], in[cov_mu]};
     const double variation = bt::coefficientOfVariation(f, c);
     r.set(v0, kmh(launch));
@@ -254,7 +258,7 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
     r.set(sens_theta, f.theta);
     r.set(sens_mu, f.mu);
     if (r.wantsWarnings()) {
-        warnIfStopsAtLanding(bt::throwPhases(launch, in[theta], 0, in[s0], in[h], in[p], in[mu], in[g]), r);
+        warnIfStopsAtLanding(bt::throwPhases(launch, angle, 0, in[s0], in[h], in[p], in[mu], in[g]), r);
     }
     if (variation >= 1.0) {
         r.warn(makeMessage(code::applicability, "cv",

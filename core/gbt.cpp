@@ -1,6 +1,8 @@
 // GB/T 33195-2016 Table A.1 rows 1-14 (see gbt.h for the formulas).
 #include "gbt.h"
 
+#include "units.h"
+
 #include <cmath>
 
 namespace crashspeed::gbt {
@@ -75,8 +77,8 @@ TwoSpeeds rightAngle(double m1, double m2, double phi1, double phi2, double k1, 
                      double s1, double s2, double alpha, double beta, double g) {
     const double u1 = slideSpeed(phi1, k1, s1, g);
     const double u2 = slideSpeed(phi2, k2, s2, g);
-    return {u1 * std::cos(alpha) + m2 / m1 * u2 * std::sin(beta),
-            m1 / m2 * u1 * std::sin(alpha) + u2 * std::cos(beta)};
+    return {u1 * units::cosDeg(alpha) + m2 / m1 * u2 * units::sinDeg(beta),
+            m1 / m2 * u1 * units::sinDeg(alpha) + u2 * units::cosDeg(beta)};
 }
 
 // Row 4: motorcycle strikes car side, car's lateral motion changed.
@@ -84,7 +86,7 @@ TwoSpeeds motorcycleSide(double m1, double m2, double mp, double phi, double k, 
                          double theta, bool riderOverRoof, double g) {
     const double u = slideSpeed(phi, k, s, g);
     const double carried = riderOverRoof ? m2 : m2 + mp;
-    return {u * std::cos(theta), (1.0 + m1 / carried) * u * std::sin(theta)};
+    return {u * units::cosDeg(theta), (1.0 + m1 / carried) * u * units::sinDeg(theta)};
 }
 
 // Row 5: motorcycle strikes car side, wheelbase reduced (empirical).
@@ -101,15 +103,15 @@ TwoWheelerCentroid twoWheelerCentroid(double m1, double m2, double mp, double mu
     r.u1 = slideSpeed(mu1, 1.0, s1, g);
     r.up = printed ? throwSpeedPrintedRow6(mup, sp, h, g) : throwSpeed(mup, sp, h, g);
     r.u2 = slideSpeed(phi2, k2, s2, g);
-    r.v1 = (m1 * std::cos(theta1) * r.u1 + mp * std::cos(thetap) * r.up) / (m1 + mp);
-    r.v2 = (m1 * std::sin(theta1) * r.u1 + mp * std::sin(thetap) * r.up + m2 * r.u2) / m2;
+    r.v1 = (m1 * units::cosDeg(theta1) * r.u1 + mp * units::cosDeg(thetap) * r.up) / (m1 + mp);
+    r.v2 = (m1 * units::sinDeg(theta1) * r.u1 + mp * units::sinDeg(thetap) * r.up + m2 * r.u2) / m2;
     return r;
 }
 
 // Row 7: car strikes a two-wheeler's side forward of its centre of mass.
 TwoSpeeds twoWheelerFrontSide(double phi, double k, double s, double theta, double g) {
     const double u = slideSpeed(phi, k, s, g);
-    return {u * std::sin(theta), u * std::cos(theta)};
+    return {u * units::sinDeg(theta), u * units::cosDeg(theta)};
 }
 
 // Row 8: car rear-ends a bicycle.

@@ -1,5 +1,7 @@
 // GB/T 33195-2016 Annex A, Table A.1: the 14 typical accident forms as pure
-// functions. Inputs are SI (kg, m, rad, grade as a fraction, g in m/s²); every
+// functions. Inputs are SI (kg, m, grade as a fraction, g in m/s²) except
+// angles, in degrees as the forms enter them (erratum G3), whose sines and
+// cosines are exact at 0° and 90° (units::sinDeg, units::cosDeg); every
 // speed returned is in km/h, as the standard writes it (the "× 3.6" of the
 // rows). Preconditions (positive masses, s + h > 0, ...) are checked by the
 // form descriptors in forms_gbt.cpp; here they are only documented.
@@ -67,7 +69,7 @@ struct TwoSpeeds {
     double v2;  // km/h
 };
 // Row 3: v1 = (u1 cosα + m2/m1 u2 sinβ) × 3.6, v2 = (m1/m2 u1 sinα + u2 cosβ) × 3.6,
-// u_i = sqrt(2 g φ_i k_i s_i); α, β in rad.
+// u_i = sqrt(2 g φ_i k_i s_i); α, β in degrees.
 TwoSpeeds rightAngle(double m1, double m2, double phi1, double phi2, double k1, double k2,
                      double s1, double s2, double alpha, double beta, double g);
 
@@ -76,7 +78,7 @@ TwoSpeeds rightAngle(double m1, double m2, double phi1, double phi2, double k1, 
 // v1 (car) = sqrt(2gφks) cosθ × 3.6;
 // v2 (motorcycle) = (1 + m1/(m2 + mp)) sqrt(2gφks) sinθ × 3.6 when the rider
 // lands in front of the car, (1 + m1/m2) sqrt(2gφks) sinθ × 3.6 when the rider
-// passes over its roof. m1 car, m2 motorcycle, mp rider; θ in rad.
+// passes over its roof. m1 car, m2 motorcycle, mp rider; θ in degrees.
 TwoSpeeds motorcycleSide(double m1, double m2, double mp, double phi, double k, double s,
                          double theta, bool riderOverRoof, double g);
 
@@ -98,7 +100,7 @@ struct TwoWheelerCentroid {
 // v2 = [m1 sinθ1 u1 + mp sinθp up + m2 u2]/m2 × 3.6, with
 // up = sqrt(2g)·μp·(sqrt(h + sp/μp) − sqrt(h)) (consistent reading, erratum G1) or
 // up = sqrt(2gμp)·(sqrt(h + sp/μp) − sqrt(h)) (printed). m1 two-wheeler, m2 car,
-// mp rider; angles in rad; μp > 0.
+// mp rider; angles in degrees; μp > 0.
 TwoWheelerCentroid twoWheelerCentroid(double m1, double m2, double mp, double mu1, double s1,
                                       double theta1, double mup, double sp, double thetap,
                                       double h, double phi2, double k2, double s2, bool printed,
@@ -107,7 +109,7 @@ TwoWheelerCentroid twoWheelerCentroid(double m1, double m2, double mp, double mu
 // ---- Row 7: car strikes a two-wheeler's side forward of its centre of mass
 // (汽车与二轮摩托车或自行车质心的前侧侧面碰撞)
 // v1 (two-wheeler) = sqrt(2gφks) sinθ × 3.6 (a lower bound, erratum G4),
-// v2 (car) = sqrt(2gφks) cosθ × 3.6; θ in rad.
+// v2 (car) = sqrt(2gφks) cosθ × 3.6; θ in degrees (θ = 90° gives v2 = 0 exactly).
 TwoSpeeds twoWheelerFrontSide(double phi, double k, double s, double theta, double g);
 
 // ---- Row 8: car rear-ends a bicycle (汽车与自行车追尾碰撞) ------------------

@@ -11,6 +11,7 @@ const std::vector<FormSpec>& forms() {
         for (auto& form : list) {
             for (auto& input : form.inputs) {
                 input.siFactor = InputSpec::unitFactor(input.unit);
+                input.evalFactor = InputSpec::evaluationFactor(input.unit);
             }
         }
         return list;

@@ -5,6 +5,7 @@
 #include "montecarlo.h"
 #include "polynomial.h"
 #include "test_support.h"
+#include "units.h"
 #include "value_parse.h"
 
 #include <QtTest>
@@ -337,6 +338,49 @@ private slots:
                          qPrintable(QStringLiteral("trial %1: root %2 vs %3").arg(trial).arg(found[k], 0, 'g', 17).arg(x, 0, 'g', 17)));
             }
         }
+    }
+
+    // Trigonometry of angles in degrees (units.h): exact at every multiple of
+    // 90° (the values 0, 1, −1 by definition of sin and cos), the library's
+    // value for |d| ≤ 45° (the reduction leaves such an angle as it is), and
+    // within one unit in the last place of the true value elsewhere (checked
+    // against sinl/cosl in long double, an independent computation).
+    void trigonometryInDegrees() {
+        for (int k = -8; k <= 8; ++k) {
+            const double d = 90.0 * k;
+            const double s[4] = {0, 1, 0, -1}, c[4] = {1, 0, -1, 0};
+            const int q = ((k % 4) + 4) % 4;
+            QVERIFY2(units::sinDeg(d) == s[q], qPrintable(QString::number(d)));
+            QVERIFY2(units::cosDeg(d) == c[q], qPrintable(QString::number(d)));
+            QVERIFY(!std::signbit(units::sinDeg(d)) || s[q] < 0);  // 0, not −0
+            QVERIFY(!std::signbit(units::cosDeg(d)) || c[q] < 0);
+            if (k % 2 == 0) {
+                QVERIFY2(units::tanDeg(d) == 0, qPrintable(QString::number(d)));
+            } else {
+                QVERIFY(std::isinf(units::tanDeg(d)));
+            }
+        }
+        for (int i = -4500; i <= 4500; ++i) {
+            const double d = i / 100.0;
+            const double x = d * (std::numbers::pi / 180.0);
+            QCOMPARE(units::sinDeg(d), std::sin(x));
+            QCOMPARE(units::cosDeg(d), std::cos(x));
+            QCOMPARE(units::tanDeg(d), std::tan(x));
+        }
+        const long double kPi = 3.141592653589793238462643383279502884L;
+        for (int i = -72000; i <= 72000; i += 7) {
+            const double d = i / 100.0;
+            const long double x = static_cast<long double>(d) * kPi / 180.0L;
+            const double ulp = std::numeric_limits<double>::epsilon();
+            QVERIFY2(std::abs(static_cast<long double>(units::sinDeg(d)) - sinl(x)) <= ulp, qPrintable(QString::number(d)));
+            QVERIFY2(std::abs(static_cast<long double>(units::cosDeg(d)) - cosl(x)) <= ulp, qPrintable(QString::number(d)));
+        }
+        QVERIFY(std::isnan(units::sinDeg(std::numeric_limits<double>::infinity())));
+        // The one factor of the core: the SI factor of "deg", and the evaluation
+        // factor that keeps degrees for the forms.
+        QCOMPARE(InputSpec::unitFactor("deg"), std::numbers::pi / 180.0);
+        QCOMPARE(InputSpec::evaluationFactor("deg"), 1.0);
+        QCOMPARE(InputSpec::evaluationFactor("%"), 0.01);
     }
 
     void errataComplete() {

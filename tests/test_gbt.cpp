@@ -428,11 +428,12 @@ void TestGbt::cases_data() {
 
     // -- Row 3. g = 10, m1 = 1000, m2 = 2000, φ = 0.5, k = 1, u1 = 6 (s1 = 3.6), u2 = 4 (s2 = 1.6).
     const QString r3 = QStringLiteral("g=10 m1=1000 m2=2000 phi1=0.5 phi2=0.5 k1=1 k2=1 s1=3.6 s2=1.6 ");
-    // α = 0, β = 90: v1 = (6 + 2·4)·3.6 = 50.4; v2 = (0.5·6·0 + 4·0)·3.6 = 0
+    // α = 0, β = 90: v1 = (6 + 2·4)·3.6 = 50.4; v2 = (0.5·6·0 + 4·0)·3.6 = 0, exactly
+    // (cos 90° is 0, not 6.1e-17: the angles' trigonometry is exact at multiples of 90°)
     QTest::newRow("row3-hand-0-90-v1") << "gbt-right-angle" << r3 + "alpha=0 beta=90" << "v1" << 50.4 << 1e-9;
-    QTest::newRow("row3-hand-0-90-v2") << "gbt-right-angle" << r3 + "alpha=0 beta=90" << "v2" << 0.0 << 1e-9;
-    // α = 90, β = 0: v1 = 0; v2 = (0.5·6 + 4)·3.6 = 25.2
-    QTest::newRow("row3-hand-90-0-v1") << "gbt-right-angle" << r3 + "alpha=90 beta=0" << "v1" << 0.0 << 1e-9;
+    QTest::newRow("row3-hand-0-90-v2") << "gbt-right-angle" << r3 + "alpha=0 beta=90" << "v2" << 0.0 << 0.0;
+    // α = 90, β = 0: v1 = 0 exactly; v2 = (0.5·6 + 4)·3.6 = 25.2
+    QTest::newRow("row3-hand-90-0-v1") << "gbt-right-angle" << r3 + "alpha=90 beta=0" << "v1" << 0.0 << 0.0;
     QTest::newRow("row3-hand-90-0-v2") << "gbt-right-angle" << r3 + "alpha=90 beta=0" << "v2" << 25.2 << 1e-9;
     // α = 60, β = 30: v1 = (6·0.5 + 2·4·0.5)·3.6 = 25.2; v2 = (3·√3/2 + 4·√3/2)·3.6 = 25.2·0.8660254 = 21.823840
     QTest::newRow("row3-hand-60-30-v1") << "gbt-right-angle" << r3 + "alpha=60 beta=30" << "v1" << 25.2 << 1e-9;
@@ -447,6 +448,12 @@ void TestGbt::cases_data() {
     QTest::newRow("row4-hand-front-v2") << "gbt-motorcycle-side" << r4 + "rider=front-of-car" << "v2" << 64.8 << 1e-9;
     QTest::newRow("row4-hand-roof-v1") << "gbt-motorcycle-side" << r4 + "rider=over-roof" << "v1" << 18.706148722 << 1e-8;
     QTest::newRow("row4-hand-roof-v2") << "gbt-motorcycle-side" << r4 + "rider=over-roof" << "v2" << 82.8 << 1e-9;
+    // θ = 90°: the car's v1 = u·cos 90° = 0 exactly; v2 = (1 + 1000/200)·6·3.6 = 129.6.
+    // θ = 0: the motorcycle's v2 = 0 exactly, v1 = 21.6.
+    QTest::newRow("row4-hand-90-v1") << "gbt-motorcycle-side" << r4 + "theta=90" << "v1" << 0.0 << 0.0;
+    QTest::newRow("row4-hand-90-v2") << "gbt-motorcycle-side" << r4 + "theta=90" << "v2" << 129.6 << 1e-9;
+    QTest::newRow("row4-hand-0-v2") << "gbt-motorcycle-side" << r4 + "theta=0" << "v2" << 0.0 << 0.0;
+    QTest::newRow("row4-hand-0-v1") << "gbt-motorcycle-side" << r4 + "theta=0" << "v1" << 21.6 << 1e-9;
     // Over the roof the rider's mass does not enter.
     QTest::newRow("row4-roof-ignores-mp") << "gbt-motorcycle-side" << r4 + "rider=over-roof mp=120" << "v2" << 82.8 << 1e-9;
 
@@ -464,8 +471,8 @@ void TestGbt::cases_data() {
     // θ1 = θp = 0: v1 = (100·6 + 100·6)/200·3.6 = 21.6; v2 = 1000·4/1000·3.6 = 14.4
     QTest::newRow("row6-hand-0-v1") << "gbt-two-wheeler-centroid" << r6 + "theta1=0 thetap=0" << "v1" << 21.6 << 1e-9;
     QTest::newRow("row6-hand-0-v2") << "gbt-two-wheeler-centroid" << r6 + "theta1=0 thetap=0" << "v2" << 14.4 << 1e-9;
-    // θ1 = θp = 90: v1 = 0; v2 = (600 + 600 + 4000)/1000·3.6 = 18.72
-    QTest::newRow("row6-hand-90-v1") << "gbt-two-wheeler-centroid" << r6 + "theta1=90 thetap=90" << "v1" << 0.0 << 1e-9;
+    // θ1 = θp = 90: v1 = 0 exactly; v2 = (600 + 600 + 4000)/1000·3.6 = 18.72
+    QTest::newRow("row6-hand-90-v1") << "gbt-two-wheeler-centroid" << r6 + "theta1=90 thetap=90" << "v1" << 0.0 << 0.0;
     QTest::newRow("row6-hand-90-v2") << "gbt-two-wheeler-centroid" << r6 + "theta1=90 thetap=90" << "v2" << 18.72 << 1e-9;
     // Printed reading at h = 0: √(2gμp)·√(sp/μp) = √(2g·sp) = √72 = 8.485281 m/s, independent of μp:
     // v1 = (600 + 100·8.485281)/200·3.6 = (3 + 4.2426407)·3.6 = 26.0735065
@@ -483,6 +490,12 @@ void TestGbt::cases_data() {
     const QString r7 = QStringLiteral("g=10 phi=0.5 k=1 s=3.6 theta=30");
     QTest::newRow("row7-hand-v1") << "gbt-two-wheeler-front-side" << r7 << "v1" << 10.8 << 1e-9;
     QTest::newRow("row7-hand-v2") << "gbt-two-wheeler-front-side" << r7 << "v2" << 18.706148722 << 1e-8;
+    // θ = 90° (issue #12: v2 was 3.6e-15): v1 = 21.6·sin 90° = 21.6, v2 = 21.6·cos 90° = 0 exactly;
+    // θ = 0: v1 = 0 exactly, v2 = 21.6.
+    QTest::newRow("row7-hand-90-v1") << "gbt-two-wheeler-front-side" << "g=10 phi=0.5 k=1 s=3.6 theta=90" << "v1" << 21.6 << 1e-12;
+    QTest::newRow("row7-hand-90-v2") << "gbt-two-wheeler-front-side" << "g=10 phi=0.5 k=1 s=3.6 theta=90" << "v2" << 0.0 << 0.0;
+    QTest::newRow("row7-hand-0-v1") << "gbt-two-wheeler-front-side" << "g=10 phi=0.5 k=1 s=3.6 theta=0" << "v1" << 0.0 << 0.0;
+    QTest::newRow("row7-hand-0-v2") << "gbt-two-wheeler-front-side" << "g=10 phi=0.5 k=1 s=3.6 theta=0" << "v2" << 21.6 << 1e-12;
     // k = 0.5 halves φk: s = 7.2 gives the same 21.6 km/h slide speed.
     QTest::newRow("row7-hand-k-half") << "gbt-two-wheeler-front-side" << "g=10 phi=0.5 k=0.5 s=7.2 theta=30" << "v1" << 10.8 << 1e-9;
 
