@@ -75,10 +75,21 @@ std::optional<Message> validateInput(const InputSpec& input, double value) {
     const std::string lower = (input.minOpen ? "> " : "≥ ") + formatNumber(input.min);
     const std::string upper = (input.maxOpen ? "< " : "≤ ") + formatNumber(input.max);
     const std::string unit = input.unit.empty() ? std::string() : " " + input.unit;
-    return makeMessage(code::outOfRange, input.id,
-                       CS_TR("%1 = %2%3 is outside its valid range: it must be %4 and %5%3"),
-                       {input.id, formatNumber(value), unit, lower, upper});
+    const bool below = input.minOpen ? !(value > input.min) : !(value >= input.min);
+    const char* text = below && *input.belowMinimum != '\0'
+                           ? input.belowMinimum
+                           : CS_TR("%1 = %2%3 is outside its valid range: it must be %4 and %5%3");
+    return makeMessage(code::outOfRange, input.id, text, {input.id, formatNumber(value), unit, lower, upper});
 }
+
+// One literal each: ui/extract_core_strings.cmake reads CS_TR("...") on one line.
+namespace belowMinimum {
+const char* const slidingAdhesion = CS_TR("%1 = %2%3 is outside its valid range: it must be %4 and %5%3; with a sliding adhesion coefficient of 0 a sliding car would never stop, so a slide distance gives no speed (for a car that did not slide after the impact, enter its slide distance as 0)");
+const char* const correctionFactor = CS_TR("%1 = %2%3 is outside its valid range: it must be %4 and %5%3; a correction factor of 0 would mean that no wheel brakes, so a slide distance gives no speed (for a car that did not slide after the impact, enter its slide distance as 0)");
+const char* const friction = CS_TR("%1 = %2%3 is outside its valid range: it must be %4 and %5%3; with a friction coefficient of 0 a sliding body would not come to rest (on an uphill grade it would stop only for an instant and slide back), so the distance to its rest position gives no speed");
+const char* const rollingResistance = CS_TR("%1 = %2%3 is outside its valid range: it must be %4 and %5%3; with a rolling resistance coefficient of 0 the car would roll on after landing without stopping, so the distance to its rest position gives no speed");
+const char* const launchFactor = CS_TR("%1 = %2%3 is outside its valid range: it must be %4 and %5%3; η is the ratio of the pedestrian's launch speed to the common post-impact speed (eq. (4), about 1): at 0 the pedestrian would not be thrown and eq. (24) divides by η, and the model is not meant for η below 0.2");
+} // namespace belowMinimum
 
 EvalResult evaluate(const FormSpec& form, const std::vector<double>& values, bool wantSteps, bool quiet) {
     EvalResult result;

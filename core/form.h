@@ -37,6 +37,11 @@ struct InputSpec {
     bool used = true;             // false: kept for a uniform interface, no effect
     std::string source;           // where the parameter comes from (equation, row)
     std::string annexTable;       // GB/T 33195 Annex B table offering values ("B.1"…"B.5")
+    // The out-of-range message for a value below the minimum (or at an open
+    // one) when it should say why that bound is not lower, e.g. why a
+    // coefficient cannot be 0 (belowMinimum:: below); empty: the plain one.
+    // CS_TR-marked, with validateInput's arguments.
+    const char* belowMinimum = "";
 
     bool isChoice() const { return !choices.empty(); }
     // Factor from the display unit to SI (deg -> rad, % -> fraction, km/h -> m/s).
@@ -162,5 +167,18 @@ EvalResult evaluate(const FormSpec& form, const std::vector<double>& values,
 
 // Checks one input value against its parameter; nullopt when valid.
 std::optional<Message> validateInput(const InputSpec& input, double value);
+
+// Out-of-range messages that say why a coefficient's 0 is refused (issue
+// #12: zero is accepted only where it is a physical limit for which the
+// formula still holds, e.g. no rolling resistance of the struck car in
+// Table A.1 row 2). Arguments as validateInput's: %1 id, %2 value, %3 unit,
+// %4 the lower and %5 the upper bound.
+namespace belowMinimum {
+extern const char* const slidingAdhesion;    // φ of a car that slid after the impact
+extern const char* const correctionFactor;   // k, 7.5.2
+extern const char* const friction;           // μ of a body that slid to rest
+extern const char* const rollingResistance;  // f of a car that rolled to rest (row 11)
+extern const char* const launchFactor;       // Batista's η
+} // namespace belowMinimum
 
 } // namespace crashspeed

@@ -52,7 +52,7 @@ InputSpec inEta() {
     return {.id = "eta", .symbol = "η", .unit = "", .name = CS_TR("car-pedestrian launch factor"),
             .description = CS_TR("pedestrian impact factor: launch speed over the common post-impact speed"),
             .defaultValue = 0.9, .min = 0.2, .max = 2, .section = kInput,
-            .source = "Batista (2008) eq. (4)"};
+            .source = "Batista (2008) eq. (4)", .belowMinimum = belowMinimum::launchFactor};
 }
 InputSpec inT0() {
     return {.id = "t0", .symbol = "t0", .unit = "s", .name = CS_TR("contact time"),
@@ -88,7 +88,7 @@ InputSpec inMu() {
     return {.id = "mu", .symbol = "μ", .unit = "", .name = CS_TR("coefficient of friction over sliding distance"),
             .description = CS_TR("pedestrian-ground friction coefficient (GB/T 33195 Table B.4)"),
             .defaultValue = 0.6, .min = 0, .max = 3, .minOpen = true, .section = kInput,
-            .source = "Batista (2008) eq. (12)", .annexTable = "B.4"};
+            .source = "Batista (2008) eq. (12)", .annexTable = "B.4", .belowMinimum = belowMinimum::friction};
 }
 InputSpec inSp() {
     return {.id = "sp", .symbol = "sp", .unit = "m", .name = CS_TR("total distance"),

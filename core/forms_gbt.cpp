@@ -62,7 +62,7 @@ InputSpec inPhi(const char* id, const char* symbol, const char* name, double val
     return {.id = id, .symbol = symbol, .unit = "", .name = name,
             .description = CS_TR("sliding adhesion coefficient of the car on the road (measured at the scene, 7.5.1, or from Table B.1)"),
             .defaultValue = value, .min = 0, .max = 1.5, .minOpen = true, .section = kInput,
-            .source = rowRef(row), .annexTable = "B.1"};
+            .source = rowRef(row), .annexTable = "B.1", .belowMinimum = belowMinimum::slidingAdhesion};
 }
 
 // Adhesion coefficient correction factor k (7.5.2).
@@ -70,7 +70,7 @@ InputSpec inK(const char* id, const char* symbol, const char* name, int row) {
     return {.id = id, .symbol = symbol, .unit = "", .name = name,
             .description = CS_TR("adhesion coefficient correction factor: 1 when all wheels brake; 0.5 for a four-wheeled vehicle braking one front and one rear wheel (7.5.2)"),
             .defaultValue = 1, .min = 0, .max = 1, .minOpen = true, .section = kInput,
-            .source = rowRef(row)};
+            .source = rowRef(row), .belowMinimum = belowMinimum::correctionFactor};
 }
 
 InputSpec inDistance(const char* id, const char* symbol, const char* name, const char* description,
@@ -268,8 +268,8 @@ FormSpec spec() {
                    inSlide("s1", "s1", CS_TR("slide distance of the striking car after the impact"), 5, row),
                    inSlide("s2", "s2", CS_TR("slide distance of the struck car after the impact"), 8, row),
                    {.id = "f2", .symbol = "f2", .unit = "", .name = CS_TR("rolling resistance coefficient of the struck car"),
-                    .description = CS_TR("rolling resistance coefficient of the struck car (measured, or from Table B.5, 7.5.4)"),
-                    .defaultValue = 0.015, .min = 0, .max = 1, .minOpen = true, .section = kInput, .source = rowRef(row),
+                    .description = CS_TR("rolling resistance coefficient of the struck car (measured, or from Table B.5, 7.5.4); 0: no rolling resistance, its roll after the impact takes no energy"),
+                    .defaultValue = 0.015, .min = 0, .max = 1, .section = kInput, .source = rowRef(row),
                     .annexTable = "B.5"},
                    inDistance("x2", "x2", CS_TR("plastic deformation of the struck car"),
                               CS_TR("plastic deformation (residual crush) of the struck car"), 0.3, 3, row),
@@ -478,14 +478,14 @@ FormSpec spec() {
                    {.id = "mu1", .symbol = "μ1", .unit = "", .name = CS_TR("friction coefficient of the two-wheeler's body on the road"),
                     .description = CS_TR("friction coefficient between the fallen two-wheeler's body and the road (Table B.2: overturned motorcycle 0.55–0.7)"),
                     .defaultValue = 0.6, .min = 0, .max = 1.5, .minOpen = true, .section = kInput,
-                    .source = rowRef(row), .annexTable = "B.2"},
+                    .source = rowRef(row), .annexTable = "B.2", .belowMinimum = belowMinimum::friction},
                    inSlide("s1", "s1", CS_TR("slide distance of the two-wheeler after the impact"), 10, row),
                    inAngle("theta1", "θ1", CS_TR("throw angle of the two-wheeler"),
                            CS_TR("angle at which the two-wheeler is thrown, from its direction of travel, in degrees"), 30, row),
                    {.id = "mup", .symbol = "μp", .unit = "", .name = CS_TR("friction coefficient between the rider and the ground"),
                     .description = CS_TR("friction coefficient between the clothed rider and the ground (Table B.4)"),
                     .defaultValue = 0.5, .min = 0, .max = 1.5, .minOpen = true, .section = kInput,
-                    .source = rowRef(row), .annexTable = "B.4"},
+                    .source = rowRef(row), .annexTable = "B.4", .belowMinimum = belowMinimum::friction},
                    inDistance("sp", "s_p", CS_TR("throw distance of the rider"),
                               CS_TR("distance the rider travels after the impact, from the impact to his rest position"), 12, 200, row),
                    inAngle("thetap", "θp", CS_TR("throw angle of the rider"),
@@ -621,7 +621,7 @@ FormSpec spec() {
         .inputs = {{.id = "mup", .symbol = "μp", .unit = "", .name = CS_TR("friction coefficient between the body and the ground"),
                     .description = CS_TR("friction coefficient between the clothed body and the ground (Table B.4)"),
                     .defaultValue = 0.5, .min = 0, .max = 1.5, .minOpen = true, .section = kInput,
-                    .source = rowRef(row), .annexTable = "B.4"},
+                    .source = rowRef(row), .annexTable = "B.4", .belowMinimum = belowMinimum::friction},
                    inDistance("x", "x", CS_TR("throw distance"),
                               CS_TR("straight-line distance from the point of contact to the final rest position of the pedestrian's centre of mass"), 15, 200, row),
                    inDistance("h", "h", CS_TR("centre-of-mass height of the pedestrian"),
@@ -742,7 +742,7 @@ FormSpec spec() {
         .inputs = {{.id = "f", .symbol = "f", .unit = "", .name = CS_TR("rolling resistance coefficient"),
                     .description = CS_TR("rolling resistance coefficient between the fallen car and the ground (Table B.5, 7.5.4)"),
                     .defaultValue = 0.2, .min = 0, .max = 1, .minOpen = true, .section = kInput,
-                    .source = rowRef(row), .annexTable = "B.5"},
+                    .source = rowRef(row), .annexTable = "B.5", .belowMinimum = belowMinimum::rollingResistance},
                    inDistance("x", "x", CS_TR("horizontal distance from the fall to the rest position"),
                               CS_TR("horizontal distance from the point where the car left the road to the point where it stopped"), 20, 500, row),
                    inDistance("h", "h", CS_TR("fall height"), CS_TR("height of the fall"), 5, 200, row),
@@ -829,7 +829,7 @@ FormSpec spec() {
         .inputs = {{.id = "mu", .symbol = "μ", .unit = "", .name = CS_TR("friction coefficient between the body and the road"),
                     .description = CS_TR("sliding friction coefficient between the overturned body and the road (Table B.2, 7.5.5)"),
                     .defaultValue = 0.4, .min = 0, .max = 1.5, .minOpen = true, .section = kInput,
-                    .source = rowRef(row), .annexTable = "B.2"},
+                    .source = rowRef(row), .annexTable = "B.2", .belowMinimum = belowMinimum::friction},
                    {.id = "i", .symbol = "i", .unit = "%", .name = CS_TR("road grade"),
                     .description = CS_TR("road grade in percent: positive uphill, negative downhill (7.5.6)"),
                     .defaultValue = 0, .min = -30, .max = 30, .section = kInput, .source = rowRef(row)},

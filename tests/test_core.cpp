@@ -96,6 +96,82 @@ private slots:
         }
     }
 
+    // Each coefficient's lower bound (issue #12): zero is accepted where it is
+    // a physical limit for which the formula still holds (row 2's f2: the
+    // struck car's roll takes no energy; the coefficients of variation: an
+    // input known exactly); elsewhere the message says why it is refused.
+    void zeroCoefficients_data() {
+        QTest::addColumn<QString>("form");
+        QTest::addColumn<QString>("input");
+        QTest::addColumn<double>("value");
+        QTest::addColumn<QString>("reason");  // empty: accepted
+        const QString adhesion = QStringLiteral("with a sliding adhesion coefficient of 0 a sliding car would never stop");
+        const QString correction = QStringLiteral("a correction factor of 0 would mean that no wheel brakes");
+        const QString friction = QStringLiteral("with a friction coefficient of 0 a sliding body would not come to rest");
+        const QString rolling = QStringLiteral("with a rolling resistance coefficient of 0 the car would roll on after landing");
+        const QString launch = QStringLiteral("η is the ratio of the pedestrian's launch speed to the common post-impact speed");
+        QTest::newRow("row2-f2") << "gbt-rear-end" << "f2" << 0.0 << "";
+        QTest::newRow("cov_mu") << "throw-reconstruction" << "cov_mu" << 0.0 << "";
+        QTest::newRow("row1-phi1") << "gbt-frontal" << "phi1" << 0.0 << adhesion;
+        QTest::newRow("row1-phi2-negative") << "gbt-frontal" << "phi2" << -0.1 << adhesion;
+        QTest::newRow("row1-k2") << "gbt-frontal" << "k2" << 0.0 << correction;
+        QTest::newRow("row2-phi1") << "gbt-rear-end" << "phi1" << 0.0 << adhesion;
+        QTest::newRow("row3-k1") << "gbt-right-angle" << "k1" << 0.0 << correction;
+        QTest::newRow("row4-phi") << "gbt-motorcycle-side" << "phi" << 0.0 << adhesion;
+        QTest::newRow("row6-mu1") << "gbt-two-wheeler-centroid" << "mu1" << 0.0 << friction;
+        QTest::newRow("row6-mup") << "gbt-two-wheeler-centroid" << "mup" << 0.0 << friction;
+        QTest::newRow("row7-k") << "gbt-two-wheeler-front-side" << "k" << 0.0 << correction;
+        QTest::newRow("row8-phi") << "gbt-bicycle-rear-end" << "phi" << 0.0 << adhesion;
+        QTest::newRow("row9-mup") << "gbt-pedestrian" << "mup" << 0.0 << friction;
+        QTest::newRow("row11-f") << "gbt-fall" << "f" << 0.0 << rolling;
+        QTest::newRow("row13-mu") << "gbt-rollover-slide" << "mu" << 0.0 << friction;
+        QTest::newRow("batista-mu") << "throw-searle" << "mu" << 0.0 << friction;
+        QTest::newRow("batista-eta") << "throw-analysis" << "eta" << 0.0 << launch;
+        QTest::newRow("batista-eta-below-0.2") << "throw-analysis" << "eta" << 0.1 << launch;
+    }
+    void zeroCoefficients() {
+        QFETCH(QString, form);
+        QFETCH(QString, input);
+        QFETCH(double, value);
+        QFETCH(QString, reason);
+        const std::string formId = form.toStdString();
+        const EvalResult r = run(formId.c_str(), {{input.toStdString(), value}}, true);
+        if (reason.isEmpty()) {
+            QVERIFY2(r.ok(), qPrintable(describe(r)));
+            const FormSpec& f = formById(formId.c_str());
+            for (std::size_t k = 0; k < f.outputs.size(); ++k) {
+                QVERIFY(!r.defined(static_cast<int>(k)) || std::isfinite(r.values[k]));
+            }
+            return;
+        }
+        QVERIFY(!r.ok());
+        QCOMPARE(r.error->code, std::string(code::outOfRange));
+        QCOMPARE(QString::fromStdString(r.error->parameter), input);
+        const QString sentence = QString::fromStdString(r.error->english());
+        // The plain part (parameter, value, allowed range) and the reason.
+        QVERIFY2(sentence.startsWith(input + QStringLiteral(" = ")) && sentence.contains(QStringLiteral("outside its valid range: it must be ")),
+                 qPrintable(sentence));
+        QVERIFY2(sentence.contains(reason), qPrintable(sentence));
+        // Above the maximum the plain sentence stays.
+        if (input != u"eta") {
+            const EvalResult high = run(formId.c_str(), {{input.toStdString(), 1e6}});
+            QVERIFY(!high.ok());
+            QVERIFY(!QString::fromStdString(high.error->english()).contains(reason));
+        }
+    }
+
+    // Every dimensionless coefficient whose 0 is refused says why.
+    void everyRefusedZeroSaysWhy() {
+        for (const auto& form : forms()) {
+            for (const auto& input : form.inputs) {
+                if (input.isChoice() || !input.unit.empty() || input.min != 0 || !input.minOpen) {
+                    continue;
+                }
+                QVERIFY2(*input.belowMinimum != '\0', qPrintable(QString::fromStdString(form.id + " " + input.id)));
+            }
+        }
+    }
+
     void outOfRangeMessageNamesRange() {
         const auto r = run("throw-searle", {{"mu", 4}});
         QVERIFY(!r.ok());

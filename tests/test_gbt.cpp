@@ -312,7 +312,13 @@ void TestGbt::unitsAndAnnexTables() {
                 QCOMPARE(input.max, 30.0);
             } else if (p.rfind("phi", 0) == 0 || p.rfind("mu", 0) == 0 || p[0] == 'k' || p[0] == 'f') {
                 unit = QString();
-                QVERIFY2(input.min == 0 && input.minOpen, qPrintable(where));  // strictly positive
+                // Strictly positive, except row 2's f2: no rolling resistance of the struck car is a
+                // physical limit the formula keeps (issue #12); a refused 0 says why.
+                if (p == "f2") {
+                    QVERIFY2(input.min == 0 && !input.minOpen, qPrintable(where));
+                } else {
+                    QVERIFY2(input.min == 0 && input.minOpen && *input.belowMinimum != '\0', qPrintable(where));
+                }
             } else {
                 unit = QStringLiteral("m");
             }
@@ -425,6 +431,16 @@ void TestGbt::cases_data() {
     const QString r2b = QStringLiteral("g=10 m1=1000 m2=2000 phi1=0.5 k1=1 s1=10.8 f2=0.1 s2=0 x2=0.3");
     QTest::newRow("row2-hand-masses-v1") << "gbt-rear-end" << r2b << "v1" << 37.96 << 1e-9;
     QTest::newRow("row2-hand-masses-v2") << "gbt-rear-end" << r2b << "v2" << 13.42 << 1e-9;
+
+    // f2 = 0, no rolling resistance of the struck car (a physical limit, accepted since issue #12):
+    // 2·10·(0.5·1000·6 + 0)/2000 = 30 → √30 m/s = 19.718012070 km/h; Δv as in r2 (13.55 each):
+    // v1 = 33.268012070, v2 = 6.168012070.
+    const QString r2f0 = QStringLiteral("g=10 m1=1000 m2=1000 phi1=0.5 k1=1 s1=6 f2=0 s2=6 x2=0.5");
+    QTest::newRow("row2-hand-f2-zero-v1") << "gbt-rear-end" << r2f0 << "v1" << 33.268012070 << 1e-8;
+    QTest::newRow("row2-hand-f2-zero-v2") << "gbt-rear-end" << r2f0 << "v2" << 6.168012070 << 1e-8;
+    // ... and with s1 = 0 too, the common speed is 0: v1 = 13.55, v2 = −13.55 (finite, with a warning).
+    QTest::newRow("row2-hand-f2-zero-s1-zero-v1") << "gbt-rear-end" << r2f0 + " s1=0" << "v1" << 13.55 << 1e-9;
+    QTest::newRow("row2-hand-f2-zero-s1-zero-v2") << "gbt-rear-end" << r2f0 + " s1=0" << "v2" << -13.55 << 1e-9;
 
     // -- Row 3. g = 10, m1 = 1000, m2 = 2000, φ = 0.5, k = 1, u1 = 6 (s1 = 3.6), u2 = 4 (s2 = 1.6).
     const QString r3 = QStringLiteral("g=10 m1=1000 m2=2000 phi1=0.5 phi2=0.5 k1=1 k2=1 s1=3.6 s2=1.6 ");
@@ -772,7 +788,6 @@ void TestGbt::errors_data() {
     QTest::newRow("row1-phi-zero") << "gbt-frontal" << "phi1=0" << "out-of-range" << "phi1";
     QTest::newRow("row1-k-above-1") << "gbt-frontal" << "k2=1.2" << "out-of-range" << "k2";
     QTest::newRow("row1-negative-slide") << "gbt-frontal" << "s1=-1" << "out-of-range" << "s1";
-    QTest::newRow("row2-f2-zero") << "gbt-rear-end" << "f2=0" << "out-of-range" << "f2";
     QTest::newRow("row3-angle-above-90") << "gbt-right-angle" << "alpha=91" << "out-of-range" << "alpha";
     QTest::newRow("row3-angle-negative") << "gbt-right-angle" << "beta=-1" << "out-of-range" << "beta";
     QTest::newRow("row4-theta-above-90") << "gbt-motorcycle-side" << "theta=95" << "out-of-range" << "theta";

@@ -202,6 +202,15 @@ QString FormModel::problemMessage(int i) const {
         return tr("%1: “%2” has more than one separator. Write one decimal separator (“.” or “,”) and no thousands separators.")
             .arg(symbolText(s.symbol), state.problemText);
     case InputProblem::outOfRange:
+        // Below a minimum whose reason the core gives (why a coefficient
+        // cannot be 0): the core's message, which says why.
+        if (*s.belowMinimum != '\0') {
+            if (const auto value = parseNumberText(state.problemText).value) {
+                if (const auto m = validateInput(s, *value); m && m->text == s.belowMinimum) {
+                    return messageText(*m, form_);
+                }
+            }
+        }
         return tr("%1 = %2 is outside the allowed range %3.")
             .arg(symbolText(s.symbol), state.problemText, allowed);
     case InputProblem::inverted:
