@@ -105,17 +105,15 @@ BandedResult evaluateWithBands(const FormSpec& form, const std::vector<InputValu
                                          CS_TR("%1 is a choice and cannot be a range"), {input.id}));
             return out;
         }
+        if (*v.lo > *v.hi) {  // malformed, before the ends are checked against the valid range
+            out.nominal.fail(invertedRange(input.id, *v.lo, *v.hi));
+            return out;
+        }
         for (double endpoint : {*v.lo, *v.hi}) {
             if (auto problem = validateInput(input, endpoint)) {
                 out.nominal.fail(std::move(*problem));
                 return out;
             }
-        }
-        if (*v.lo > *v.hi) {
-            out.nominal.fail(makeMessage(code::outOfRange, input.id,
-                                         CS_TR("%1: the range %2..%3 is inverted; the lower end must not exceed the upper end"),
-                                         {input.id, formatNumber(*v.lo), formatNumber(*v.hi)}));
-            return out;
         }
         if (*v.lo < *v.hi) {
             box.dims.push_back(static_cast<int>(i));

@@ -82,6 +82,12 @@ std::optional<Message> validateInput(const InputSpec& input, double value) {
     return makeMessage(code::outOfRange, input.id, text, {input.id, formatNumber(value), unit, lower, upper});
 }
 
+Message invertedRange(const std::string& inputId, double lo, double hi) {
+    return makeMessage(code::invalidNumber, inputId,
+                       CS_TR("%1 = %2..%3 is not a valid range: its lower end %2 exceeds its upper end %3; write the lower end first, %3..%2"),
+                       {inputId, formatNumber(lo), formatNumber(hi)});
+}
+
 // One literal each: ui/extract_core_strings.cmake reads CS_TR("...") on one line.
 namespace belowMinimum {
 const char* const slidingAdhesion = CS_TR("%1 = %2%3 is outside its valid range: it must be %4 and %5%3; with a sliding adhesion coefficient of 0 a sliding car would never stop, so a slide distance gives no speed (for a car that did not slide after the impact, enter its slide distance as 0)");

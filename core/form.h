@@ -168,6 +168,13 @@ EvalResult evaluate(const FormSpec& form, const std::vector<double>& values,
 // Checks one input value against its parameter; nullopt when valid.
 std::optional<Message> validateInput(const InputSpec& input, double value);
 
+// An inverted range LO..HI (LO > HI) is a malformed range, whatever its ends
+// (code invalid-number: exit 2 of the CLI, INTERFACE.md); the message names
+// both ends. The one rule of the CLI's values, CSV cells, bands and the Monte
+// Carlo's uniform inputs (and so of case files and the GUI's fields that
+// check a distribution's shape).
+Message invertedRange(const std::string& inputId, double lo, double hi);
+
 // Out-of-range messages that say why a coefficient's 0 is refused (issue
 // #12: zero is accepted only where it is a physical limit for which the
 // formula still holds, e.g. no rolling resistance of the struck car in

@@ -34,10 +34,7 @@ std::optional<Message> shapeProblem(const Distribution& d, const std::string& in
         break;
     case Distribution::Kind::Uniform:
         if (!(d.a <= d.b)) {
-            return makeMessage(code::outOfRange, inputId,
-                               CS_TR("%1: the range %2..%3 is inverted; the lower end must not "
-                                     "exceed the upper end"),
-                               {inputId, formatNumber(d.a), formatNumber(d.b)});
+            return invertedRange(inputId, d.a, d.b);
         }
         break;
     case Distribution::Kind::Triangular:
@@ -159,6 +156,8 @@ std::optional<Message> validate(const FormSpec& form, const MonteCarloSetup& set
                 return m;
             break;
         case K::Uniform:
+            if (d.a > d.b)  // an inverted range is malformed, whatever its ends
+                return invertedRange(input.id, d.a, d.b);
             if (auto m = check(d.a))
                 return m;
             if (auto m = check(d.b))

@@ -72,10 +72,8 @@ ParsedValue parseInputValue(const InputSpec& input, std::string_view text) {
             out.error = notANumber(input, text);
             return out;
         }
-        if (*lo > *hi) {
-            out.error = makeMessage(code::outOfRange, input.id,
-                                    CS_TR("%1: the range %2..%3 is inverted; the lower end must not exceed the upper end"),
-                                    {input.id, formatNumber(*lo), formatNumber(*hi)});
+        if (*lo > *hi) {  // malformed, before the ends are checked against the valid range
+            out.error = invertedRange(input.id, *lo, *hi);
             return out;
         }
         for (double endpoint : {*lo, *hi}) {

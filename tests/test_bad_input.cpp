@@ -113,7 +113,7 @@ private slots:
         row("angle-too-large", QStringLiteral("throw-analysis"), QStringLiteral("theta=95"), 3, "out-of-range", "theta");
         row("speed-zero", QStringLiteral("throw-analysis"), QStringLiteral("vc0=0"), 3, "out-of-range", "vc0");
         row("gravity", searle, QStringLiteral("g=98"), 3, "out-of-range", "g");
-        row("inverted-range", searle, QStringLiteral("mu=0.7..0.5"), 3, "out-of-range", "mu");
+        row("inverted-range", searle, QStringLiteral("mu=0.7..0.5"), 2, "invalid-number", "mu");  // malformed (INTERFACE.md)
         row("half-range", searle, QStringLiteral("mu=0.5.."), 2, "invalid-number", "mu");
         row("range-end-out", searle, QStringLiteral("mu=0.5..9"), 3, "out-of-range", "mu");
         row("unknown-choice", frontal, QStringLiteral("shape=a3"), 2, "invalid-choice", "shape");

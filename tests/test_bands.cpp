@@ -192,14 +192,20 @@ private slots:
         QVERIFY(band.min < 3.0);
     }
 
+    // An inverted range is a malformed range (invalid-number, INTERFACE.md's
+    // exit 2), also when its ends lie outside the valid range.
     void invertedRangeIsAnError() {
         const FormSpec& form = formById("throw-searle");
         auto values = fixedInputs(form);
         values[static_cast<std::size_t>(form.inputIndex("mu"))] = InputValue{0.6, 0.7, 0.5};
         const auto r = evaluateWithBands(form, values);
         QVERIFY(!r.nominal.ok());
-        QCOMPARE(r.nominal.error->code, std::string(code::outOfRange));
+        QCOMPARE(r.nominal.error->code, std::string(code::invalidNumber));
         QCOMPARE(r.nominal.error->parameter, std::string("mu"));
+        values[static_cast<std::size_t>(form.inputIndex("mu"))] = InputValue{7, 9, 5};
+        const auto out = evaluateWithBands(form, values);
+        QVERIFY(!out.nominal.ok());
+        QCOMPARE(out.nominal.error->code, std::string(code::invalidNumber));
     }
 
     void rangeEndpointOutsideValidRange() {

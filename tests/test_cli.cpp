@@ -584,7 +584,12 @@ private slots:
         row("out of range", {searle, QStringLiteral("mu=5")}, 3, "out-of-range", "mu", "mu = 5");
         row("out of range (open end)", {searle, QStringLiteral("sp=0")}, 3, "out-of-range", "sp", "sp = 0");
         row("range end out of range", {searle, QStringLiteral("mu=0.5..4")}, 3, "out-of-range", "mu", "4");
-        row("inverted range", {searle, QStringLiteral("mu=5..3")}, 3, "out-of-range", "mu", "5..3");
+        // An inverted range is a malformed range (INTERFACE.md: exit 2), whatever its ends, and
+        // the sentence names both ends (issue #12).
+        row("inverted range", {searle, QStringLiteral("mu=0.7..0.5")}, 2, "invalid-number", "mu", "0.7..0.5");
+        row("inverted range, ends named", {searle, QStringLiteral("mu=0.7..0.5")}, 2, "invalid-number", "mu", "lower end 0.7 exceeds its upper end 0.5");
+        row("inverted range, ends out of range", {searle, QStringLiteral("mu=5..3")}, 2, "invalid-number", "mu", "5..3");
+        row("inverted range, Monte Carlo", {searle, QStringLiteral("mu=0.7..0.5"), QStringLiteral("--mc"), QStringLiteral("10")}, 2, "invalid-number", "mu", "0.7..0.5");
         row("no solution", {searle, QStringLiteral("sp=2")}, 3, "no-solution", "", "sp = 2");
         row("duplicate", {searle, QStringLiteral("mu=0.5"), QStringLiteral("mu=0.6")}, 2, "", "mu", "twice");
         row("no =", {searle, QStringLiteral("mu")}, 2, "", "", "NAME=VALUE");

@@ -63,7 +63,9 @@ private slots:
         QTest::newRow("number") << "0.6" << "" << 0.6;
         QTest::newRow("range") << "0.5..0.7" << "" << 0.6;
         QTest::newRow("range-exponent") << "5e-1..7e-1" << "" << 0.6;
-        QTest::newRow("inverted") << "0.7..0.5" << code::outOfRange << 0.0;
+        // An inverted range is malformed (invalid-number, exit 2), also when its ends are out of range.
+        QTest::newRow("inverted") << "0.7..0.5" << code::invalidNumber << 0.0;
+        QTest::newRow("inverted-ends-out-of-range") << "9..5" << code::invalidNumber << 0.0;
         QTest::newRow("half-range") << "0.5.." << code::invalidNumber << 0.0;
         QTest::newRow("range-endpoint-out") << "0.5..4" << code::outOfRange << 0.0;
         QTest::newRow("out-of-range") << "4" << code::outOfRange << 0.0;
@@ -94,6 +96,21 @@ private slots:
             const std::string sentence = parsed.error->english();
             QCOMPARE(QString::fromUtf8(sentence.data(), static_cast<qsizetype>(sentence.size())).toStdString(), sentence);
         }
+    }
+
+    // The inverted range's sentence names the parameter and both ends, and
+    // says what is allowed (issue #12).
+    void invertedRangeMessageNamesBothEnds() {
+        const FormSpec& form = formById("throw-searle");
+        const auto parsed = crashspeed::parseInputValue(form.inputs[static_cast<std::size_t>(form.inputIndex("mu"))], "0.7..0.5");
+        QVERIFY(parsed.error.has_value());
+        QCOMPARE(QString::fromStdString(parsed.error->english()),
+                 QStringLiteral("mu = 0.7..0.5 is not a valid range: its lower end 0.7 exceeds its upper end 0.5; write the lower end first, 0.5..0.7"));
+        // The same rule for a Monte Carlo uniform (case files and the GUI's distribution fields use it).
+        const auto shape = shapeProblem(Distribution::uniform(0.7, 0.5), "mu");
+        QVERIFY(shape.has_value());
+        QCOMPARE(shape->code, std::string(code::invalidNumber));
+        QCOMPARE(shape->english(), parsed.error->english());
     }
 
     // Each coefficient's lower bound (issue #12): zero is accepted where it is

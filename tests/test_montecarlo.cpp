@@ -288,6 +288,9 @@ private slots:
         auto s = setupFor(form, 100);
         input(s, form, "mu") = Distribution::uniform(0.7, 0.5);
         QVERIFY(runMonteCarlo(form, s).error);
+        QCOMPARE(runMonteCarlo(form, s).error->code, std::string(code::invalidNumber));  // malformed, not out of range
+        input(s, form, "mu") = Distribution::uniform(7, 5);  // ends outside (0, 3] as well
+        QCOMPARE(runMonteCarlo(form, s).error->code, std::string(code::invalidNumber));
         s = setupFor(form, 100);
         input(s, form, "mu") = Distribution::normal(-5, 0.1);  // outside (0, 3]
         QVERIFY(runMonteCarlo(form, s).error);
