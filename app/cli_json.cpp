@@ -1,6 +1,7 @@
 #include "cli_json.h"
 
 #include "annex_b.h"
+#include "errata.h"
 #include "registry.h"
 
 #include <cmath>
@@ -129,7 +130,23 @@ QJsonObject formJson(const FormSpec& form) {
         notes.append(qs(note));
     }
     o["notes"] = notes;
-    o["errata"] = stringArray(form.errata);
+    // Each erratum that touches the form, with its text (issue #12), so that a
+    // script can show what was corrected.
+    QJsonArray errata;
+    for (const auto& id : form.errata) {
+        QJsonObject e;
+        e["id"] = qs(id);
+        if (const Erratum* erratum = findErratum(id)) {
+            e["text"] = qs(std::string(erratum->where) + ": printed " + erratum->printed + "; used: " + erratum->applied);
+            e["where"] = qs(erratum->where);
+            e["printed"] = qs(erratum->printed);
+            e["applied"] = qs(erratum->applied);
+        } else {
+            e["text"] = QJsonValue(QJsonValue::Null);
+        }
+        errata.append(e);
+    }
+    o["errata"] = errata;
     QJsonArray inputs;
     for (const auto& input : form.inputs) {
         inputs.append(inputSpecJson(input));

@@ -2,6 +2,7 @@
 // (CRASHSPEED_CLI) with QProcess and reads its JSON/CSV output, as a script
 // or an acceptance check would (INTERFACE.md "crashspeed-cli").
 #include "band.h"
+#include "errata.h"
 #include "registry.h"
 #include "test_support.h"
 
@@ -14,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -376,6 +378,83 @@ private slots:
         for (const auto& e : gbtExpected()) {
             checkListedForm(e);
         }
+    }
+
+    // Each form's errata carry their text in English (issue #12): for every
+    // id of the registry's form, an object {id, text, where, printed,
+    // applied} whose text is "where: printed …; used: …" of that erratum.
+    void listErrataCarryTheirText() {
+        int seen = 0;
+        for (const auto& f : forms()) {
+            const QJsonArray errata = listed(QString::fromStdString(f.id)).value(QStringLiteral("errata")).toArray();
+            QCOMPARE(errata.size(), static_cast<qsizetype>(f.errata.size()));
+            for (qsizetype k = 0; k < errata.size(); ++k) {
+                const QJsonObject e = errata[k].toObject();
+                const Erratum* erratum = findErratum(f.errata[static_cast<std::size_t>(k)]);
+                QVERIFY(erratum != nullptr);
+                QCOMPARE(e.value(QStringLiteral("id")).toString(), QString::fromUtf8(erratum->id));
+                QCOMPARE(e.value(QStringLiteral("where")).toString(), QString::fromUtf8(erratum->where));
+                QCOMPARE(e.value(QStringLiteral("printed")).toString(), QString::fromUtf8(erratum->printed));
+                QCOMPARE(e.value(QStringLiteral("applied")).toString(), QString::fromUtf8(erratum->applied));
+                QCOMPARE(e.value(QStringLiteral("text")).toString(),
+                         QString::fromUtf8(erratum->where) + QStringLiteral(": printed ") + QString::fromUtf8(erratum->printed) +
+                             QStringLiteral("; used: ") + QString::fromUtf8(erratum->applied));
+                ++seen;
+            }
+        }
+        QVERIFY(seen > 10);
+        // ERRATA.md's B6, on throw-reconstruction: the corrected f_μ with (μ+2p), in English.
+        const QJsonArray errata = listed(QStringLiteral("throw-reconstruction")).value(QStringLiteral("errata")).toArray();
+        bool b6 = false;
+        for (const auto& v : errata) {
+            const QJsonObject e = v.toObject();
+            if (e.value(QStringLiteral("id")).toString() == u"B6") {
+                b6 = true;
+                QVERIFY(e.value(QStringLiteral("text")).toString().startsWith(QStringLiteral("Batista (2008) eq. (55): printed ")));
+                QVERIFY(e.value(QStringLiteral("text")).toString().contains(QStringLiteral("(μ+2p)")));
+            }
+        }
+        QVERIFY(b6);
+    }
+
+    // Row 1 says in which direction a positive v2 is measured (issue #12: a
+    // textbook in car 1's frame prints −4.7 m/s where CrashSpeed prints
+    // +17.0 km/h): in the notes and in the output's description.
+    void listFrontalSaysTheDirectionOfV2() {
+        const QJsonObject f = listed(QStringLiteral("gbt-frontal"));
+        QString notes;
+        for (const auto& v : f.value(QStringLiteral("notes")).toArray()) {
+            notes += v.toString() + u'\n';
+        }
+        QVERIFY2(notes.contains(QStringLiteral("v2 in car 2's own direction, towards car 1")), qPrintable(notes));
+        QVERIFY2(notes.contains(QStringLiteral("car 2's velocity is −v2")), qPrintable(notes));
+        for (const auto& v : f.value(QStringLiteral("outputs")).toArray()) {
+            const QJsonObject o = v.toObject();
+            if (o.value(QStringLiteral("id")).toString() == u"v2") {
+                QVERIFY(o.value(QStringLiteral("description")).toString().contains(QStringLiteral("positive in car 2's own direction of travel, towards car 1")));
+            }
+            if (o.value(QStringLiteral("id")).toString() == u"v1") {
+                QVERIFY(o.value(QStringLiteral("description")).toString().contains(QStringLiteral("positive in car 1's direction of travel")));
+            }
+        }
+    }
+
+    // Row 7 at θ = 90°: v2 = √(2gφks)·cos 90° = 0 exactly, printed as 0 (issue #12: it was 3.6e-15).
+    void evalRow7At90DegreesIsExact() {
+        const QJsonObject doc = evalOk({QStringLiteral("gbt-two-wheeler-front-side"), QStringLiteral("theta=90"),
+                                        QStringLiteral("g=10"), QStringLiteral("phi=0.5"), QStringLiteral("k=1"), QStringLiteral("s=3.6")});
+        QCOMPARE(out(doc, "v2"), 0.0);
+        QVERIFY(std::abs(out(doc, "v1") - 21.6) < 1e-12);  // √(2·10·0.5·3.6) = 6 m/s
+    }
+
+    // Row 2 takes f2 = 0 (no rolling resistance of the struck car, a physical
+    // limit): g = 10, m1 = m2 = 1000, φ1 = 0.5, k1 = 1, s1 = 6, x2 = 0.5:
+    // common = √(2·10·0.5·1000·6/2000)·3.6 = √30·3.6; v2 = that − 13.55.
+    void evalRow2TakesF2Zero() {
+        const QJsonObject doc = evalOk({QStringLiteral("gbt-rear-end"), QStringLiteral("f2=0"), QStringLiteral("g=10"),
+                                        QStringLiteral("m1=1000"), QStringLiteral("m2=1000"), QStringLiteral("phi1=0.5"),
+                                        QStringLiteral("k1=1"), QStringLiteral("s1=6"), QStringLiteral("s2=6"), QStringLiteral("x2=0.5")});
+        QVERIFY(std::abs(out(doc, "v2") - (std::sqrt(30.0) * 3.6 - 13.55)) < 1e-9);
     }
 
     // ---- tables --------------------------------------------------------------
