@@ -88,7 +88,7 @@ Message invertedRange(const std::string& inputId, double lo, double hi) {
                        {inputId, formatNumber(lo), formatNumber(hi)});
 }
 
-// One literal each: ui/extract_core_strings.cmake reads CS_TR("...") on one line.
+// One string literal each, on one line: ui/extract_core_strings.cmake finds them so.
 namespace belowMinimum {
 const char* const slidingAdhesion = CS_TR("%1 = %2%3 is outside its valid range: it must be %4 and %5%3; with a sliding adhesion coefficient of 0 a sliding car would never stop, so a slide distance gives no speed (for a car that did not slide after the impact, enter its slide distance as 0)");
 const char* const correctionFactor = CS_TR("%1 = %2%3 is outside its valid range: it must be %4 and %5%3; a correction factor of 0 would mean that no wheel brakes, so a slide distance gives no speed (for a car that did not slide after the impact, enter its slide distance as 0)");

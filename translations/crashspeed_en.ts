@@ -539,10 +539,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1: the range %2..%3 is inverted; the lower end must not exceed the upper end</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Part of the input ranges has no physical solution (%1 of %2 points searched): the bands cover only the part that has one</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1671,10 +1667,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>rolling resistance coefficient of the struck car (measured, or from Table B.5, 7.5.4)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>plastic deformation of the struck car</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2460,6 +2452,46 @@
     </message>
     <message>
         <source>Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as the other root (θ alt, output theta_alt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2..%3 is not a valid range: its lower end %2 exceeds its upper end %3; write the lower end first, %3..%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3; with a sliding adhesion coefficient of 0 a sliding car would never stop, so a slide distance gives no speed (for a car that did not slide after the impact, enter its slide distance as 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3; a correction factor of 0 would mean that no wheel brakes, so a slide distance gives no speed (for a car that did not slide after the impact, enter its slide distance as 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3; with a friction coefficient of 0 a sliding body would not come to rest (on an uphill grade it would stop only for an instant and slide back), so the distance to its rest position gives no speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3; with a rolling resistance coefficient of 0 the car would roll on after landing without stopping, so the distance to its rest position gives no speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3; η is the ratio of the pedestrian&apos;s launch speed to the common post-impact speed (eq. (4), about 1): at 0 the pedestrian would not be thrown and eq. (24) divides by η, and the model is not meant for η below 0.2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of car 1 at the instant of the accident, positive in car 1&apos;s direction of travel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of car 2 at the instant of the accident, positive in car 2&apos;s own direction of travel, towards car 1 (opposite to car 1&apos;s direction)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Directions: v1 is measured in car 1&apos;s direction of travel and v2 in car 2&apos;s own direction, towards car 1 (the cars meet head-on): a positive v2 means that car 2 was moving towards car 1. In a frame along car 1&apos;s direction of travel, car 2&apos;s velocity is −v2 (e.g. v2 = +17.0 km/h is −4.7 m/s there).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rolling resistance coefficient of the struck car (measured, or from Table B.5, 7.5.4); 0: no rolling resistance, its roll after the impact takes no energy</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

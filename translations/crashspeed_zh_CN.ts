@@ -539,10 +539,6 @@
         <translation>%1 为选项，不能取范围</translation>
     </message>
     <message>
-        <source>%1: the range %2..%3 is inverted; the lower end must not exceed the upper end</source>
-        <translation>%1：范围 %2..%3 上下限颠倒；下限不得大于上限</translation>
-    </message>
-    <message>
         <source>Part of the input ranges has no physical solution (%1 of %2 points searched): the bands cover only the part that has one</source>
         <translation>部分输入范围无物理解（已搜索 %2 个点，其中 %1 个无解）：取值区间只涵盖有解的部分</translation>
     </message>
@@ -1671,10 +1667,6 @@
         <translation>被碰撞车的滚动阻力系数</translation>
     </message>
     <message>
-        <source>rolling resistance coefficient of the struck car (measured, or from Table B.5, 7.5.4)</source>
-        <translation>被碰撞车的滚动阻力系数（实测，或查表 B.5，见 7.5.4）</translation>
-    </message>
-    <message>
         <source>plastic deformation of the struck car</source>
         <translation>被碰撞车塑性变形量</translation>
     </message>
@@ -2461,6 +2453,46 @@
     <message>
         <source>Eq. (39) has two admissible roots: the results use the flatter launch θ = %1°; the steeper one (θ = %2°) is given as the other root (θ alt, output theta_alt)</source>
         <translation>式 (39) 有两个可接受的根：结果采用较平缓的抛射 θ = %1°；较陡的根（θ = %2°）作为另一个根给出（θ alt，输出量 theta_alt）</translation>
+    </message>
+    <message>
+        <source>%1 = %2..%3 is not a valid range: its lower end %2 exceeds its upper end %3; write the lower end first, %3..%2</source>
+        <translation>%1 = %2..%3 不是有效的范围：下限 %2 大于上限 %3；应先写下限，即 %3..%2</translation>
+    </message>
+    <message>
+        <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3; with a sliding adhesion coefficient of 0 a sliding car would never stop, so a slide distance gives no speed (for a car that did not slide after the impact, enter its slide distance as 0)</source>
+        <translation>%1 = %2%3 超出有效范围：应 %4 且 %5%3；滑动附着系数为 0 时滑移的汽车永远不会停止，滑移距离无法得出车速（碰撞后未滑移的汽车，请将其滑移距离输入为 0）</translation>
+    </message>
+    <message>
+        <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3; a correction factor of 0 would mean that no wheel brakes, so a slide distance gives no speed (for a car that did not slide after the impact, enter its slide distance as 0)</source>
+        <translation>%1 = %2%3 超出有效范围：应 %4 且 %5%3；修正值为 0 意味着没有车轮制动，滑移距离无法得出车速（碰撞后未滑移的汽车，请将其滑移距离输入为 0）</translation>
+    </message>
+    <message>
+        <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3; with a friction coefficient of 0 a sliding body would not come to rest (on an uphill grade it would stop only for an instant and slide back), so the distance to its rest position gives no speed</source>
+        <translation>%1 = %2%3 超出有效范围：应 %4 且 %5%3；摩擦系数为 0 时滑动的物体不会静止（在上坡路面上只会瞬间停住随即滑回），到静止位置的距离无法得出速度</translation>
+    </message>
+    <message>
+        <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3; with a rolling resistance coefficient of 0 the car would roll on after landing without stopping, so the distance to its rest position gives no speed</source>
+        <translation>%1 = %2%3 超出有效范围：应 %4 且 %5%3；滚动阻力系数为 0 时汽车落地后会一直滚动而不停止，到静止位置的距离无法得出车速</translation>
+    </message>
+    <message>
+        <source>%1 = %2%3 is outside its valid range: it must be %4 and %5%3; η is the ratio of the pedestrian&apos;s launch speed to the common post-impact speed (eq. (4), about 1): at 0 the pedestrian would not be thrown and eq. (24) divides by η, and the model is not meant for η below 0.2</source>
+        <translation>%1 = %2%3 超出有效范围：应 %4 且 %5%3；η 为行人抛射速度与碰撞后共同速度之比（式 (4)，约为 1）：η 为 0 时行人不会被抛出，且式 (24) 以 η 为除数；本模型不适用于 η 小于 0.2 的情形</translation>
+    </message>
+    <message>
+        <source>speed of car 1 at the instant of the accident, positive in car 1&apos;s direction of travel</source>
+        <translation>1 车事故瞬间车速，以 1 车行驶方向为正</translation>
+    </message>
+    <message>
+        <source>speed of car 2 at the instant of the accident, positive in car 2&apos;s own direction of travel, towards car 1 (opposite to car 1&apos;s direction)</source>
+        <translation>2 车事故瞬间车速，以 2 车自身行驶方向（朝向 1 车，与 1 车行驶方向相反）为正</translation>
+    </message>
+    <message>
+        <source>Directions: v1 is measured in car 1&apos;s direction of travel and v2 in car 2&apos;s own direction, towards car 1 (the cars meet head-on): a positive v2 means that car 2 was moving towards car 1. In a frame along car 1&apos;s direction of travel, car 2&apos;s velocity is −v2 (e.g. v2 = +17.0 km/h is −4.7 m/s there).</source>
+        <translation>方向：v1 以 1 车行驶方向为正，v2 以 2 车自身行驶方向（朝向 1 车，两车迎面相撞）为正：v2 为正表示 2 车朝 1 车行驶。在以 1 车行驶方向为正的坐标中，2 车的速度为 −v2（例如 v2 = +17.0 km/h 即该坐标中的 −4.7 m/s）。</translation>
+    </message>
+    <message>
+        <source>rolling resistance coefficient of the struck car (measured, or from Table B.5, 7.5.4); 0: no rolling resistance, its roll after the impact takes no energy</source>
+        <translation>被碰撞车的滚动阻力系数（实测，或查表 B.5，见 7.5.4）；0 表示无滚动阻力，碰撞后的滚动不消耗能量</translation>
     </message>
 </context>
 <context>
