@@ -774,7 +774,7 @@ void TestCaseFile::uncertaintyRefused_data() {
     QTest::newRow("sd-zero") << editInput("mu", [](QJsonObject& in) { in[QStringLiteral("sd")] = 0; })
                              << at + "/inputs/mu" << "positive standard deviation";
     QTest::newRow("uniform-reversed") << editInput("h", [](QJsonObject& in) { in[QStringLiteral("min")] = 2; })
-                                      << at + "/inputs/h" << "the lower end must not exceed the upper end";
+                                      << at + "/inputs/h" << "its lower end 2 exceeds its upper end 1.1";  // the one rule, core invertedRange
     QTest::newRow("triangular-mode-outside") << editInput("theta", [](QJsonObject& in) { in[QStringLiteral("mode")] = 30; })
                                              << at + "/inputs/theta" << "min ≤ mode ≤ max and min < max";
     QTest::newRow("normal-with-mode") << editInput("mu", [](QJsonObject& in) { in[QStringLiteral("mode")] = 1; })

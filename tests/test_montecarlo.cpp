@@ -88,11 +88,7 @@ private slots:
         input(s, form, "vc0") = Distribution::uniform(30, 60);
         input(s, form, "mu") = Distribution::normal(0.6, 0.1);
         s.memoryBudget = std::size_t{16} << 20;
-        std::vector<double> fractions;
-        const auto r = runMonteCarlo(form, s, [&](double f) {
-            fractions.push_back(f);  // one thread at a time: s.threads = 1 below
-            return true;
-        });
+        const auto r = runMonteCarlo(form, s, [](double) { return true; });
         QVERIFY(!r.error && !r.cancelled);
         rusage after{};
         getrusage(RUSAGE_SELF, &after);
@@ -100,8 +96,8 @@ private slots:
         QVERIFY2(grownKb < 40 * 1024, qPrintable(QStringLiteral("grew by %1 kB").arg(grownKb)));
         QVERIFY(r.outputs[static_cast<std::size_t>(form.outputIndex("sp"))].has_value());
         QCOMPARE(stats(r, form, "sp").used, std::uint64_t(1000000));
-        s.threads = 1;
-        fractions.clear();
+        s.threads = 1;  // progress is called from the worker threads: one here
+        std::vector<double> fractions;
         QVERIFY(!runMonteCarlo(form, s, [&](double f) {
                      fractions.push_back(f);
                      return true;

@@ -85,6 +85,7 @@ private slots:
     void decimalCommaAndPoint();
     void rangeGivesBand();
     void invalidInputMarksFieldAndLeavesNoStaleResult();
+    void refusedZeroCoefficientSaysWhy();
     void undoWithinField();
     void annexPickerFillsRange();
     void switchingLanguageRetranslates();
@@ -356,6 +357,28 @@ void TestUi::annexPickerFillsRange() {
         QVERIFY(mu.basis.valid());
         QVERIFY(throwPanel->findChild<QLabel*>(QStringLiteral("name-mu"))->text().contains(QStringLiteral("B.4")));
     }
+}
+
+// A coefficient's refused 0 says why in the panel, in both languages, and
+// row 2's f2 takes 0 (no rolling resistance, issue #12).
+void TestUi::refusedZeroCoefficientSaysWhy() {
+    const FormSpec* form = findForm("gbt-rear-end");
+    QVERIFY(form != nullptr);
+    FormModel model(*form);
+    const int phi1 = form->inputIndex("phi1");
+    QVERIFY(!model.setText(phi1, QStringLiteral("0")));
+    QVERIFY2(model.problemMessage(phi1).contains(QStringLiteral("a sliding car would never stop")), qPrintable(model.problemMessage(phi1)));
+    QVERIFY(model.problemMessage(phi1).contains(QStringLiteral("φ1 = 0")));  // the symbol, as the panel writes it
+    QVERIFY(fixture_->language().apply(QStringLiteral("zh_CN")));
+    QVERIFY2(model.problemMessage(phi1).contains(QStringLiteral("滑动附着系数为 0")), qPrintable(model.problemMessage(phi1)));
+    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
+    // Above the maximum: the panel's own sentence.
+    QVERIFY(!model.setText(phi1, QStringLiteral("2")));
+    QVERIFY(model.problemMessage(phi1).contains(QStringLiteral("outside the allowed range")));
+    QVERIFY(model.setText(phi1, QStringLiteral("0.7")));
+    QVERIFY(model.setText(form->inputIndex("f2"), QStringLiteral("0")));
+    model.evaluate();
+    QVERIFY(model.evaluation().ok());
 }
 
 void TestUi::switchingLanguageRetranslates() {
