@@ -41,16 +41,14 @@ std::optional<Message> shapeProblem(const Distribution& d, const std::string& in
         if (!(d.a <= d.b && d.b <= d.c) || d.a == d.c) {
             return makeMessage(
                 code::outOfRange, inputId,
-                CS_TR("%1: a triangular distribution needs min ≤ mode ≤ max and min < max, not "
-                      "%2, %3, %4"),
+                CS_TR("%1: a triangular distribution needs min ≤ mode ≤ max and min < max, not %2, %3, %4"),
                 {inputId, formatNumber(d.a), formatNumber(d.b), formatNumber(d.c)});
         }
         break;
     case Distribution::Kind::Normal:
         if (!std::isfinite(d.a) || !std::isfinite(d.b) || d.b <= 0) {
             return makeMessage(code::outOfRange, inputId,
-                               CS_TR("%1: a normal distribution needs a finite mean and a "
-                                     "positive standard deviation, not %2~%3"),
+                               CS_TR("%1: a normal distribution needs a finite mean and a positive standard deviation, not %2~%3"),
                                {inputId, formatNumber(d.a), formatNumber(d.b)});
         }
         break;
@@ -178,8 +176,7 @@ std::optional<Message> validate(const FormSpec& form, const MonteCarloSetup& set
                 return m;
             if (massInside(input, d.a, d.b) < 1e-3) {
                 return makeMessage(code::outOfRange, input.id,
-                                   CS_TR("%1: the normal distribution %2~%3 lies almost entirely "
-                                         "outside the valid range"),
+                                   CS_TR("%1: the normal distribution %2~%3 lies almost entirely outside the valid range"),
                                    {input.id, formatNumber(d.a), formatNumber(d.b)});
             }
             break;
@@ -1080,8 +1077,7 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
     if (control.exhausted) {
         out.error =
             makeMessage(code::outOfRange, "",
-                        CS_TR("the normal distributions together lie almost entirely outside the "
-                              "valid ranges: almost no sample falls inside all of them"));
+                        CS_TR("the normal distributions together lie almost entirely outside the valid ranges: almost no sample falls inside all of them"));
         return out;
     }
     out.samples = setup.samples;

@@ -2494,6 +2494,22 @@
         <source>rolling resistance coefficient of the struck car (measured, or from Table B.5, 7.5.4); 0: no rolling resistance, its roll after the impact takes no energy</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1: a triangular distribution needs min ≤ mode ≤ max and min &lt; max, not %2, %3, %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a normal distribution needs a finite mean and a positive standard deviation, not %2~%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the normal distribution %2~%3 lies almost entirely outside the valid range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the normal distributions together lie almost entirely outside the valid ranges: almost no sample falls inside all of them</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>

@@ -2494,6 +2494,22 @@
         <source>rolling resistance coefficient of the struck car (measured, or from Table B.5, 7.5.4); 0: no rolling resistance, its roll after the impact takes no energy</source>
         <translation>被碰撞车的滚动阻力系数（实测，或查表 B.5，见 7.5.4）；0 表示无滚动阻力，碰撞后的滚动不消耗能量</translation>
     </message>
+    <message>
+        <source>%1: a triangular distribution needs min ≤ mode ≤ max and min &lt; max, not %2, %3, %4</source>
+        <translation>%1：三角分布要求 最小值 ≤ 众数 ≤ 最大值 且 最小值 &lt; 最大值，而不是 %2、%3、%4</translation>
+    </message>
+    <message>
+        <source>%1: a normal distribution needs a finite mean and a positive standard deviation, not %2~%3</source>
+        <translation>%1：正态分布要求均值有限、标准差为正，而不是 %2~%3</translation>
+    </message>
+    <message>
+        <source>%1: the normal distribution %2~%3 lies almost entirely outside the valid range</source>
+        <translation>%1：正态分布 %2~%3 几乎完全落在有效范围之外</translation>
+    </message>
+    <message>
+        <source>the normal distributions together lie almost entirely outside the valid ranges: almost no sample falls inside all of them</source>
+        <translation>这些正态分布合在一起几乎完全落在有效范围之外：几乎没有样本能同时落入所有范围</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>
