@@ -37,12 +37,23 @@ struct InputSpec {
     bool used = true;             // false: kept for a uniform interface, no effect
     std::string source;           // where the parameter comes from (equation, row)
     std::string annexTable;       // GB/T 33195 Annex B table offering values ("B.1"…"B.5")
+    // The out-of-range message for a value below the minimum (or at an open
+    // one) when it should say why that bound is not lower, e.g. why a
+    // coefficient cannot be 0 (belowMinimum:: below); empty: the plain one.
+    // CS_TR-marked, with validateInput's arguments.
+    const char* belowMinimum = "";
 
     bool isChoice() const { return !choices.empty(); }
     // Factor from the display unit to SI (deg -> rad, % -> fraction, km/h -> m/s).
     double toSI() const { return siFactor > 0 ? siFactor : unitFactor(unit); }
     static double unitFactor(std::string_view unit);
     double siFactor = 0;  // cached unitFactor(unit), filled in by the registry
+    // Factor from the display unit to what a form's evaluate receives: SI,
+    // except that angles stay in degrees, so that the forms' trigonometry
+    // (units::sinDeg, cosDeg, tanDeg) is exact at multiples of 90°.
+    double toEvaluation() const { return evalFactor > 0 ? evalFactor : evaluationFactor(unit); }
+    static double evaluationFactor(std::string_view unit);
+    double evalFactor = 0;  // cached evaluationFactor(unit), filled in by the registry
     // Inline: evaluate() checks every input of every evaluation with it.
     bool contains(double value) const {
         if (!std::isfinite(value)) {
@@ -133,7 +144,8 @@ struct EvalResult {
     }
 };
 
-// Adapter from SI inputs (in the descriptor's input order) to display outputs.
+// Adapter from SI inputs (in the descriptor's input order; angles in degrees,
+// InputSpec::toEvaluation) to display outputs.
 // wantSteps asks for the intermediate quantities (Step) as well.
 using EvaluateFn = void (*)(const double* si, EvalResult& result, bool wantSteps);
 
@@ -166,5 +178,25 @@ EvalResult evaluate(const FormSpec& form, const std::vector<double>& values,
 
 // Checks one input value against its parameter; nullopt when valid.
 std::optional<Message> validateInput(const InputSpec& input, double value);
+
+// An inverted range LO..HI (LO > HI) is a malformed range, whatever its ends
+// (code invalid-number: exit 2 of the CLI, INTERFACE.md); the message names
+// both ends. The one rule of the CLI's values, CSV cells, bands and the Monte
+// Carlo's uniform inputs (and so of case files and the GUI's fields that
+// check a distribution's shape).
+Message invertedRange(const std::string& inputId, double lo, double hi);
+
+// Out-of-range messages that say why a coefficient's 0 is refused (issue
+// #12: zero is accepted only where it is a physical limit for which the
+// formula still holds, e.g. no rolling resistance of the struck car in
+// Table A.1 row 2). Arguments as validateInput's: %1 id, %2 value, %3 unit,
+// %4 the lower and %5 the upper bound.
+namespace belowMinimum {
+extern const char* const slidingAdhesion;    // φ of a car that slid after the impact
+extern const char* const correctionFactor;   // k, 7.5.2
+extern const char* const friction;           // μ of a body that slid to rest
+extern const char* const rollingResistance;  // f of a car that rolled to rest (row 11)
+extern const char* const launchFactor;       // Batista's η
+} // namespace belowMinimum
 
 } // namespace crashspeed

@@ -15,6 +15,7 @@ namespace {
 
 using units::degrees;
 using units::kmh;
+using units::radians;
 namespace bt = batista;
 
 const char* const kConstants = CS_TR("CONSTANTS");
@@ -53,7 +54,7 @@ InputSpec inEta() {
     return {.id = "eta", .symbol = "η", .unit = "", .name = CS_TR("car-pedestrian launch factor"),
             .description = CS_TR("pedestrian impact factor: launch speed over the common post-impact speed"),
             .defaultValue = 0.9, .min = 0.2, .max = 2, .section = kInput,
-            .source = "Batista (2008) eq. (4)"};
+            .source = "Batista (2008) eq. (4)", .belowMinimum = belowMinimum::launchFactor};
 }
 InputSpec inT0() {
     return {.id = "t0", .symbol = "t0", .unit = "s", .name = CS_TR("contact time"),
@@ -89,7 +90,7 @@ InputSpec inMu() {
     return {.id = "mu", .symbol = "μ", .unit = "", .name = CS_TR("coefficient of friction over sliding distance"),
             .description = CS_TR("pedestrian-ground friction coefficient (GB/T 33195 Table B.4)"),
             .defaultValue = 0.6, .min = 0, .max = 3, .minOpen = true, .section = kInput,
-            .source = "Batista (2008) eq. (12)", .annexTable = "B.4"};
+            .source = "Batista (2008) eq. (12)", .annexTable = "B.4", .belowMinimum = belowMinimum::friction};
 }
 InputSpec inSp() {
     return {.id = "sp", .symbol = "sp", .unit = "m", .name = CS_TR("total distance"),
@@ -160,7 +161,8 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
     }
     const double uc0 = in[vc0] / (1.0 + in[mp] / in[mc]);  // eq. (3)
     const double launch = bt::launchSpeed(in[vc0], in[mc], in[mp], in[eta]);
-    const auto ph = bt::throwPhases(launch, in[theta], in[t0], in[s0], in[h], in[p], in[mu], in[g]);
+    // θ reaches the form in degrees (InputSpec::toEvaluation); the model's functions take radians.
+    const auto ph = bt::throwPhases(launch, radians(in[theta]), in[t0], in[s0], in[h], in[p], in[mu], in[g]);
     r.set(v0, kmh(launch));
     r.set(t1, ph.t1);
     r.set(s1, ph.s1);
@@ -233,15 +235,17 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
     if (!checkCanStop(in[p], in[mu], r) || !checkThrowLongEnough(in[sp], in[s0], in[h], in[mu], r)) {
         return;
     }
-    if (1.0 + in[mu] * std::tan(in[theta]) <= 0) {
+    if (1.0 + in[mu] * units::tanDeg(in[theta]) <= 0) {
         r.fail(makeMessage(code::noSolution, "theta",
                            CS_TR("θ = %1° is too steep downwards: eq. (23) needs 1 + μ·tanθ > 0"),
-                           {formatNumber(degrees(in[theta]))}));
+                           {formatNumber(in[theta])}));
         return;
     }
-    const double launch = bt::launchSpeedForThrow(in[sp], in[s0], in[h], in[theta], in[p], in[mu], in[g]);
+    // θ reaches the form in degrees (InputSpec::toEvaluation); the model's functions take radians.
+    const double angle = radians(in[theta]);
+    const double launch = bt::launchSpeedForThrow(in[sp], in[s0], in[h], angle, in[p], in[mu], in[g]);
     const double impact = bt::impactSpeed(launch, in[mc], in[mp], in[eta]);
-    const auto f = bt::sensitivities(in[sp], in[s0], in[h], in[theta], in[p], in[mu]);
+    const auto f = bt::sensitivities(in[sp], in[s0], in[h], angle, in[p], in[mu]);
     const bt::Sensitivities c{in[cov_h], in[cov_sp], in[cov_s0], in[cov_p], in[cov_theta], in[cov_mu]};
     const double variation = bt::coefficientOfVariation(f, c);
     r.set(v0, kmh(launch));
@@ -256,7 +260,7 @@ void evaluate(const double* in, EvalResult& r, bool steps) {
     r.set(sens_theta, f.theta);
     r.set(sens_mu, f.mu);
     if (r.wantsWarnings()) {
-        warnIfStopsAtLanding(bt::throwPhases(launch, in[theta], 0, in[s0], in[h], in[p], in[mu], in[g]), r);
+        warnIfStopsAtLanding(bt::throwPhases(launch, angle, 0, in[s0], in[h], in[p], in[mu], in[g]), r);
     }
     if (variation >= 1.0) {
         r.warn(makeMessage(code::applicability, "cv",

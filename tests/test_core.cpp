@@ -5,6 +5,7 @@
 #include "montecarlo.h"
 #include "polynomial.h"
 #include "test_support.h"
+#include "units.h"
 #include "value_parse.h"
 
 #include <QtTest>
@@ -62,7 +63,9 @@ private slots:
         QTest::newRow("number") << "0.6" << "" << 0.6;
         QTest::newRow("range") << "0.5..0.7" << "" << 0.6;
         QTest::newRow("range-exponent") << "5e-1..7e-1" << "" << 0.6;
-        QTest::newRow("inverted") << "0.7..0.5" << code::outOfRange << 0.0;
+        // An inverted range is malformed (invalid-number, exit 2), also when its ends are out of range.
+        QTest::newRow("inverted") << "0.7..0.5" << code::invalidNumber << 0.0;
+        QTest::newRow("inverted-ends-out-of-range") << "9..5" << code::invalidNumber << 0.0;
         QTest::newRow("half-range") << "0.5.." << code::invalidNumber << 0.0;
         QTest::newRow("range-endpoint-out") << "0.5..4" << code::outOfRange << 0.0;
         QTest::newRow("out-of-range") << "4" << code::outOfRange << 0.0;
@@ -92,6 +95,97 @@ private slots:
             // ... and is valid UTF-8 (it survives a round trip through QString).
             const std::string sentence = parsed.error->english();
             QCOMPARE(QString::fromUtf8(sentence.data(), static_cast<qsizetype>(sentence.size())).toStdString(), sentence);
+        }
+    }
+
+    // The inverted range's sentence names the parameter and both ends, and
+    // says what is allowed (issue #12).
+    void invertedRangeMessageNamesBothEnds() {
+        const FormSpec& form = formById("throw-searle");
+        const auto parsed = crashspeed::parseInputValue(form.inputs[static_cast<std::size_t>(form.inputIndex("mu"))], "0.7..0.5");
+        QVERIFY(parsed.error.has_value());
+        QCOMPARE(QString::fromStdString(parsed.error->english()),
+                 QStringLiteral("mu = 0.7..0.5 is not a valid range: its lower end 0.7 exceeds its upper end 0.5; write the lower end first, 0.5..0.7"));
+        // The same rule for a Monte Carlo uniform (case files and the GUI's distribution fields use it).
+        const auto shape = shapeProblem(Distribution::uniform(0.7, 0.5), "mu");
+        QVERIFY(shape.has_value());
+        QCOMPARE(shape->code, std::string(code::invalidNumber));
+        QCOMPARE(shape->english(), parsed.error->english());
+    }
+
+    // Each coefficient's lower bound (issue #12): zero is accepted where it is
+    // a physical limit for which the formula still holds (row 2's f2: the
+    // struck car's roll takes no energy; the coefficients of variation: an
+    // input known exactly); elsewhere the message says why it is refused.
+    void zeroCoefficients_data() {
+        QTest::addColumn<QString>("form");
+        QTest::addColumn<QString>("input");
+        QTest::addColumn<double>("value");
+        QTest::addColumn<QString>("reason");  // empty: accepted
+        const QString adhesion = QStringLiteral("with a sliding adhesion coefficient of 0 a sliding car would never stop");
+        const QString correction = QStringLiteral("a correction factor of 0 would mean that no wheel brakes");
+        const QString friction = QStringLiteral("with a friction coefficient of 0 a sliding body would not come to rest");
+        const QString rolling = QStringLiteral("with a rolling resistance coefficient of 0 the car would roll on after landing");
+        const QString launch = QStringLiteral("η is the ratio of the pedestrian's launch speed to the common post-impact speed");
+        QTest::newRow("row2-f2") << "gbt-rear-end" << "f2" << 0.0 << "";
+        QTest::newRow("cov_mu") << "throw-reconstruction" << "cov_mu" << 0.0 << "";
+        QTest::newRow("row1-phi1") << "gbt-frontal" << "phi1" << 0.0 << adhesion;
+        QTest::newRow("row1-phi2-negative") << "gbt-frontal" << "phi2" << -0.1 << adhesion;
+        QTest::newRow("row1-k2") << "gbt-frontal" << "k2" << 0.0 << correction;
+        QTest::newRow("row2-phi1") << "gbt-rear-end" << "phi1" << 0.0 << adhesion;
+        QTest::newRow("row3-k1") << "gbt-right-angle" << "k1" << 0.0 << correction;
+        QTest::newRow("row4-phi") << "gbt-motorcycle-side" << "phi" << 0.0 << adhesion;
+        QTest::newRow("row6-mu1") << "gbt-two-wheeler-centroid" << "mu1" << 0.0 << friction;
+        QTest::newRow("row6-mup") << "gbt-two-wheeler-centroid" << "mup" << 0.0 << friction;
+        QTest::newRow("row7-k") << "gbt-two-wheeler-front-side" << "k" << 0.0 << correction;
+        QTest::newRow("row8-phi") << "gbt-bicycle-rear-end" << "phi" << 0.0 << adhesion;
+        QTest::newRow("row9-mup") << "gbt-pedestrian" << "mup" << 0.0 << friction;
+        QTest::newRow("row11-f") << "gbt-fall" << "f" << 0.0 << rolling;
+        QTest::newRow("row13-mu") << "gbt-rollover-slide" << "mu" << 0.0 << friction;
+        QTest::newRow("batista-mu") << "throw-searle" << "mu" << 0.0 << friction;
+        QTest::newRow("batista-eta") << "throw-analysis" << "eta" << 0.0 << launch;
+        QTest::newRow("batista-eta-below-0.2") << "throw-analysis" << "eta" << 0.1 << launch;
+    }
+    void zeroCoefficients() {
+        QFETCH(QString, form);
+        QFETCH(QString, input);
+        QFETCH(double, value);
+        QFETCH(QString, reason);
+        const std::string formId = form.toStdString();
+        const EvalResult r = run(formId.c_str(), {{input.toStdString(), value}}, true);
+        if (reason.isEmpty()) {
+            QVERIFY2(r.ok(), qPrintable(describe(r)));
+            const FormSpec& f = formById(formId.c_str());
+            for (std::size_t k = 0; k < f.outputs.size(); ++k) {
+                QVERIFY(!r.defined(static_cast<int>(k)) || std::isfinite(r.values[k]));
+            }
+            return;
+        }
+        QVERIFY(!r.ok());
+        QCOMPARE(r.error->code, std::string(code::outOfRange));
+        QCOMPARE(QString::fromStdString(r.error->parameter), input);
+        const QString sentence = QString::fromStdString(r.error->english());
+        // The plain part (parameter, value, allowed range) and the reason.
+        QVERIFY2(sentence.startsWith(input + QStringLiteral(" = ")) && sentence.contains(QStringLiteral("outside its valid range: it must be ")),
+                 qPrintable(sentence));
+        QVERIFY2(sentence.contains(reason), qPrintable(sentence));
+        // Above the maximum the plain sentence stays.
+        if (input != u"eta") {
+            const EvalResult high = run(formId.c_str(), {{input.toStdString(), 1e6}});
+            QVERIFY(!high.ok());
+            QVERIFY(!QString::fromStdString(high.error->english()).contains(reason));
+        }
+    }
+
+    // Every dimensionless coefficient whose 0 is refused says why.
+    void everyRefusedZeroSaysWhy() {
+        for (const auto& form : forms()) {
+            for (const auto& input : form.inputs) {
+                if (input.isChoice() || !input.unit.empty() || input.min != 0 || !input.minOpen) {
+                    continue;
+                }
+                QVERIFY2(*input.belowMinimum != '\0', qPrintable(QString::fromStdString(form.id + " " + input.id)));
+            }
         }
     }
 
@@ -337,6 +431,49 @@ private slots:
                          qPrintable(QStringLiteral("trial %1: root %2 vs %3").arg(trial).arg(found[k], 0, 'g', 17).arg(x, 0, 'g', 17)));
             }
         }
+    }
+
+    // Trigonometry of angles in degrees (units.h): exact at every multiple of
+    // 90° (the values 0, 1, −1 by definition of sin and cos), the library's
+    // value for |d| ≤ 45° (the reduction leaves such an angle as it is), and
+    // within one unit in the last place of the true value elsewhere (checked
+    // against sinl/cosl in long double, an independent computation).
+    void trigonometryInDegrees() {
+        for (int k = -8; k <= 8; ++k) {
+            const double d = 90.0 * k;
+            const double s[4] = {0, 1, 0, -1}, c[4] = {1, 0, -1, 0};
+            const int q = ((k % 4) + 4) % 4;
+            QVERIFY2(units::sinDeg(d) == s[q], qPrintable(QString::number(d)));
+            QVERIFY2(units::cosDeg(d) == c[q], qPrintable(QString::number(d)));
+            QVERIFY(!std::signbit(units::sinDeg(d)) || s[q] < 0);  // 0, not −0
+            QVERIFY(!std::signbit(units::cosDeg(d)) || c[q] < 0);
+            if (k % 2 == 0) {
+                QVERIFY2(units::tanDeg(d) == 0, qPrintable(QString::number(d)));
+            } else {
+                QVERIFY(std::isinf(units::tanDeg(d)));
+            }
+        }
+        for (int i = -4500; i <= 4500; ++i) {
+            const double d = i / 100.0;
+            const double x = d * (std::numbers::pi / 180.0);
+            QCOMPARE(units::sinDeg(d), std::sin(x));
+            QCOMPARE(units::cosDeg(d), std::cos(x));
+            QCOMPARE(units::tanDeg(d), std::tan(x));
+        }
+        const long double kPi = 3.141592653589793238462643383279502884L;
+        for (int i = -72000; i <= 72000; i += 7) {
+            const double d = i / 100.0;
+            const long double x = static_cast<long double>(d) * kPi / 180.0L;
+            const double ulp = std::numeric_limits<double>::epsilon();
+            QVERIFY2(std::abs(static_cast<long double>(units::sinDeg(d)) - sinl(x)) <= ulp, qPrintable(QString::number(d)));
+            QVERIFY2(std::abs(static_cast<long double>(units::cosDeg(d)) - cosl(x)) <= ulp, qPrintable(QString::number(d)));
+        }
+        QVERIFY(std::isnan(units::sinDeg(std::numeric_limits<double>::infinity())));
+        // The one factor of the core: the SI factor of "deg", and the evaluation
+        // factor that keeps degrees for the forms.
+        QCOMPARE(InputSpec::unitFactor("deg"), std::numbers::pi / 180.0);
+        QCOMPARE(InputSpec::evaluationFactor("deg"), 1.0);
+        QCOMPARE(InputSpec::evaluationFactor("%"), 0.01);
     }
 
     void errataComplete() {

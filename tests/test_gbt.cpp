@@ -312,7 +312,13 @@ void TestGbt::unitsAndAnnexTables() {
                 QCOMPARE(input.max, 30.0);
             } else if (p.rfind("phi", 0) == 0 || p.rfind("mu", 0) == 0 || p[0] == 'k' || p[0] == 'f') {
                 unit = QString();
-                QVERIFY2(input.min == 0 && input.minOpen, qPrintable(where));  // strictly positive
+                // Strictly positive, except row 2's f2: no rolling resistance of the struck car is a
+                // physical limit the formula keeps (issue #12); a refused 0 says why.
+                if (p == "f2") {
+                    QVERIFY2(input.min == 0 && !input.minOpen, qPrintable(where));
+                } else {
+                    QVERIFY2(input.min == 0 && input.minOpen && *input.belowMinimum != '\0', qPrintable(where));
+                }
             } else {
                 unit = QStringLiteral("m");
             }
@@ -426,13 +432,24 @@ void TestGbt::cases_data() {
     QTest::newRow("row2-hand-masses-v1") << "gbt-rear-end" << r2b << "v1" << 37.96 << 1e-9;
     QTest::newRow("row2-hand-masses-v2") << "gbt-rear-end" << r2b << "v2" << 13.42 << 1e-9;
 
+    // f2 = 0, no rolling resistance of the struck car (a physical limit, accepted since issue #12):
+    // 2·10·(0.5·1000·6 + 0)/2000 = 30 → √30 m/s = 19.718012070 km/h; Δv as in r2 (13.55 each):
+    // v1 = 33.268012070, v2 = 6.168012070.
+    const QString r2f0 = QStringLiteral("g=10 m1=1000 m2=1000 phi1=0.5 k1=1 s1=6 f2=0 s2=6 x2=0.5");
+    QTest::newRow("row2-hand-f2-zero-v1") << "gbt-rear-end" << r2f0 << "v1" << 33.268012070 << 1e-8;
+    QTest::newRow("row2-hand-f2-zero-v2") << "gbt-rear-end" << r2f0 << "v2" << 6.168012070 << 1e-8;
+    // ... and with s1 = 0 too, the common speed is 0: v1 = 13.55, v2 = −13.55 (finite, with a warning).
+    QTest::newRow("row2-hand-f2-zero-s1-zero-v1") << "gbt-rear-end" << r2f0 + " s1=0" << "v1" << 13.55 << 1e-9;
+    QTest::newRow("row2-hand-f2-zero-s1-zero-v2") << "gbt-rear-end" << r2f0 + " s1=0" << "v2" << -13.55 << 1e-9;
+
     // -- Row 3. g = 10, m1 = 1000, m2 = 2000, φ = 0.5, k = 1, u1 = 6 (s1 = 3.6), u2 = 4 (s2 = 1.6).
     const QString r3 = QStringLiteral("g=10 m1=1000 m2=2000 phi1=0.5 phi2=0.5 k1=1 k2=1 s1=3.6 s2=1.6 ");
-    // α = 0, β = 90: v1 = (6 + 2·4)·3.6 = 50.4; v2 = (0.5·6·0 + 4·0)·3.6 = 0
+    // α = 0, β = 90: v1 = (6 + 2·4)·3.6 = 50.4; v2 = (0.5·6·0 + 4·0)·3.6 = 0, exactly
+    // (cos 90° is 0, not 6.1e-17: the angles' trigonometry is exact at multiples of 90°)
     QTest::newRow("row3-hand-0-90-v1") << "gbt-right-angle" << r3 + "alpha=0 beta=90" << "v1" << 50.4 << 1e-9;
-    QTest::newRow("row3-hand-0-90-v2") << "gbt-right-angle" << r3 + "alpha=0 beta=90" << "v2" << 0.0 << 1e-9;
-    // α = 90, β = 0: v1 = 0; v2 = (0.5·6 + 4)·3.6 = 25.2
-    QTest::newRow("row3-hand-90-0-v1") << "gbt-right-angle" << r3 + "alpha=90 beta=0" << "v1" << 0.0 << 1e-9;
+    QTest::newRow("row3-hand-0-90-v2") << "gbt-right-angle" << r3 + "alpha=0 beta=90" << "v2" << 0.0 << 0.0;
+    // α = 90, β = 0: v1 = 0 exactly; v2 = (0.5·6 + 4)·3.6 = 25.2
+    QTest::newRow("row3-hand-90-0-v1") << "gbt-right-angle" << r3 + "alpha=90 beta=0" << "v1" << 0.0 << 0.0;
     QTest::newRow("row3-hand-90-0-v2") << "gbt-right-angle" << r3 + "alpha=90 beta=0" << "v2" << 25.2 << 1e-9;
     // α = 60, β = 30: v1 = (6·0.5 + 2·4·0.5)·3.6 = 25.2; v2 = (3·√3/2 + 4·√3/2)·3.6 = 25.2·0.8660254 = 21.823840
     QTest::newRow("row3-hand-60-30-v1") << "gbt-right-angle" << r3 + "alpha=60 beta=30" << "v1" << 25.2 << 1e-9;
@@ -447,6 +464,12 @@ void TestGbt::cases_data() {
     QTest::newRow("row4-hand-front-v2") << "gbt-motorcycle-side" << r4 + "rider=front-of-car" << "v2" << 64.8 << 1e-9;
     QTest::newRow("row4-hand-roof-v1") << "gbt-motorcycle-side" << r4 + "rider=over-roof" << "v1" << 18.706148722 << 1e-8;
     QTest::newRow("row4-hand-roof-v2") << "gbt-motorcycle-side" << r4 + "rider=over-roof" << "v2" << 82.8 << 1e-9;
+    // θ = 90°: the car's v1 = u·cos 90° = 0 exactly; v2 = (1 + 1000/200)·6·3.6 = 129.6.
+    // θ = 0: the motorcycle's v2 = 0 exactly, v1 = 21.6.
+    QTest::newRow("row4-hand-90-v1") << "gbt-motorcycle-side" << r4 + "theta=90" << "v1" << 0.0 << 0.0;
+    QTest::newRow("row4-hand-90-v2") << "gbt-motorcycle-side" << r4 + "theta=90" << "v2" << 129.6 << 1e-9;
+    QTest::newRow("row4-hand-0-v2") << "gbt-motorcycle-side" << r4 + "theta=0" << "v2" << 0.0 << 0.0;
+    QTest::newRow("row4-hand-0-v1") << "gbt-motorcycle-side" << r4 + "theta=0" << "v1" << 21.6 << 1e-9;
     // Over the roof the rider's mass does not enter.
     QTest::newRow("row4-roof-ignores-mp") << "gbt-motorcycle-side" << r4 + "rider=over-roof mp=120" << "v2" << 82.8 << 1e-9;
 
@@ -464,8 +487,8 @@ void TestGbt::cases_data() {
     // θ1 = θp = 0: v1 = (100·6 + 100·6)/200·3.6 = 21.6; v2 = 1000·4/1000·3.6 = 14.4
     QTest::newRow("row6-hand-0-v1") << "gbt-two-wheeler-centroid" << r6 + "theta1=0 thetap=0" << "v1" << 21.6 << 1e-9;
     QTest::newRow("row6-hand-0-v2") << "gbt-two-wheeler-centroid" << r6 + "theta1=0 thetap=0" << "v2" << 14.4 << 1e-9;
-    // θ1 = θp = 90: v1 = 0; v2 = (600 + 600 + 4000)/1000·3.6 = 18.72
-    QTest::newRow("row6-hand-90-v1") << "gbt-two-wheeler-centroid" << r6 + "theta1=90 thetap=90" << "v1" << 0.0 << 1e-9;
+    // θ1 = θp = 90: v1 = 0 exactly; v2 = (600 + 600 + 4000)/1000·3.6 = 18.72
+    QTest::newRow("row6-hand-90-v1") << "gbt-two-wheeler-centroid" << r6 + "theta1=90 thetap=90" << "v1" << 0.0 << 0.0;
     QTest::newRow("row6-hand-90-v2") << "gbt-two-wheeler-centroid" << r6 + "theta1=90 thetap=90" << "v2" << 18.72 << 1e-9;
     // Printed reading at h = 0: √(2gμp)·√(sp/μp) = √(2g·sp) = √72 = 8.485281 m/s, independent of μp:
     // v1 = (600 + 100·8.485281)/200·3.6 = (3 + 4.2426407)·3.6 = 26.0735065
@@ -483,6 +506,12 @@ void TestGbt::cases_data() {
     const QString r7 = QStringLiteral("g=10 phi=0.5 k=1 s=3.6 theta=30");
     QTest::newRow("row7-hand-v1") << "gbt-two-wheeler-front-side" << r7 << "v1" << 10.8 << 1e-9;
     QTest::newRow("row7-hand-v2") << "gbt-two-wheeler-front-side" << r7 << "v2" << 18.706148722 << 1e-8;
+    // θ = 90° (issue #12: v2 was 3.6e-15): v1 = 21.6·sin 90° = 21.6, v2 = 21.6·cos 90° = 0 exactly;
+    // θ = 0: v1 = 0 exactly, v2 = 21.6.
+    QTest::newRow("row7-hand-90-v1") << "gbt-two-wheeler-front-side" << "g=10 phi=0.5 k=1 s=3.6 theta=90" << "v1" << 21.6 << 1e-12;
+    QTest::newRow("row7-hand-90-v2") << "gbt-two-wheeler-front-side" << "g=10 phi=0.5 k=1 s=3.6 theta=90" << "v2" << 0.0 << 0.0;
+    QTest::newRow("row7-hand-0-v1") << "gbt-two-wheeler-front-side" << "g=10 phi=0.5 k=1 s=3.6 theta=0" << "v1" << 0.0 << 0.0;
+    QTest::newRow("row7-hand-0-v2") << "gbt-two-wheeler-front-side" << "g=10 phi=0.5 k=1 s=3.6 theta=0" << "v2" << 21.6 << 1e-12;
     // k = 0.5 halves φk: s = 7.2 gives the same 21.6 km/h slide speed.
     QTest::newRow("row7-hand-k-half") << "gbt-two-wheeler-front-side" << "g=10 phi=0.5 k=0.5 s=7.2 theta=30" << "v1" << 10.8 << 1e-9;
 
@@ -759,7 +788,6 @@ void TestGbt::errors_data() {
     QTest::newRow("row1-phi-zero") << "gbt-frontal" << "phi1=0" << "out-of-range" << "phi1";
     QTest::newRow("row1-k-above-1") << "gbt-frontal" << "k2=1.2" << "out-of-range" << "k2";
     QTest::newRow("row1-negative-slide") << "gbt-frontal" << "s1=-1" << "out-of-range" << "s1";
-    QTest::newRow("row2-f2-zero") << "gbt-rear-end" << "f2=0" << "out-of-range" << "f2";
     QTest::newRow("row3-angle-above-90") << "gbt-right-angle" << "alpha=91" << "out-of-range" << "alpha";
     QTest::newRow("row3-angle-negative") << "gbt-right-angle" << "beta=-1" << "out-of-range" << "beta";
     QTest::newRow("row4-theta-above-90") << "gbt-motorcycle-side" << "theta=95" << "out-of-range" << "theta";
