@@ -17,6 +17,7 @@ function(crashspeed_add_test name)
     TIMEOUT 600)
 endfunction()
 
+# The core, the case file, the report and the CLI (no Qt Widgets).
 crashspeed_add_test(test_batista SOURCES test_batista.cpp)
 crashspeed_add_test(test_core SOURCES test_core.cpp)
 crashspeed_add_test(test_bands SOURCES test_bands.cpp)
@@ -27,13 +28,9 @@ crashspeed_add_test(test_annex_b SOURCES test_annex_b.cpp)
 crashspeed_add_test(test_cli SOURCES test_cli.cpp)
 add_dependencies(test_cli crashspeed-cli)
 target_compile_definitions(test_cli PRIVATE CRASHSPEED_CLI="$<TARGET_FILE:crashspeed-cli>")
-if(CRASHSPEED_BUILD_GUI)
-  crashspeed_add_test(test_ui SOURCES test_ui.cpp ui_test_fixture.h LIBS crashspeed_ui)
-  # The same suite on a real X server (label xcb): .ci/run runs it under xvfb-run.
-  add_test(NAME test_ui_xcb COMMAND test_ui)
-  set_tests_properties(test_ui_xcb PROPERTIES LABELS xcb TIMEOUT 600
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CRASHSPEED_TEST_RUNTIME};LC_ALL=C.UTF-8")
-endif()
+crashspeed_add_test(test_independent SOURCES test_independent.cpp)
+add_dependencies(test_independent crashspeed-cli)
+target_compile_definitions(test_independent PRIVATE CRASHSPEED_CLI="$<TARGET_FILE:crashspeed-cli>")
 crashspeed_add_test(test_casefile SOURCES test_casefile.cpp LIBS crashspeed_casefile)
 crashspeed_add_test(test_report SOURCES test_report.cpp LIBS crashspeed_report)
 crashspeed_add_test(test_safe_write SOURCES test_safe_write.cpp small_disk.h LIBS crashspeed_casefile)
@@ -42,27 +39,6 @@ crashspeed_add_test(test_attachment_rule SOURCES test_attachment_rule.cpp LIBS c
 # Benchmarks print figures; they are built but not registered with ctest.
 add_executable(bench_core bench/bench_core.cpp)
 target_link_libraries(bench_core PRIVATE crashspeed_core crashspeed_warnings)
-crashspeed_add_test(test_independent SOURCES test_independent.cpp)
-add_dependencies(test_independent crashspeed-cli)
-target_compile_definitions(test_independent PRIVATE CRASHSPEED_CLI="$<TARGET_FILE:crashspeed-cli>")
-
-if(CRASHSPEED_BUILD_GUI)
-  # "ui_test_fixture.h" is not a uic header: keep AUTOUIC off the GUI tests.
-  set_target_properties(test_ui PROPERTIES AUTOUIC OFF)
-  # Benchmarks: built, not registered with CTest (they print figures and
-  # assert nothing). bench_bare_window is the start-up reference: a bare Qt
-  # Widgets window with one chart.
-  add_executable(bench_bare_window bench/bench_bare_window.cpp)
-  target_include_directories(bench_bare_window PRIVATE ${CMAKE_SOURCE_DIR}/ui)  # first_frame.h
-  target_link_libraries(bench_bare_window PRIVATE crashspeed_warnings Qt6::Widgets Qt6::Charts)
-  add_executable(bench_ui bench/bench_ui.cpp)
-  set_target_properties(bench_ui PROPERTIES AUTOUIC OFF)
-  target_link_libraries(bench_ui PRIVATE crashspeed_ui crashspeed_core crashspeed_warnings Qt6::Test)
-  add_dependencies(bench_ui bench_bare_window crashspeed)
-  target_compile_definitions(bench_ui PRIVATE
-    CRASHSPEED_GUI="$<TARGET_FILE:crashspeed>"
-    CRASHSPEED_BARE_WINDOW="$<TARGET_FILE:bench_bare_window>")
-endif()
 
 # libFuzzer targets (clang only): the fuzz preset sets CRASHSPEED_FUZZ=ON.
 if(CRASHSPEED_FUZZ)
@@ -70,24 +46,36 @@ if(CRASHSPEED_FUZZ)
 endif()
 
 if(CRASHSPEED_BUILD_GUI)
+  # The view-models without widgets: linked with crashspeed_models alone, so
+  # that they build and run without Qt Widgets.
+  crashspeed_add_test(test_models SOURCES test_models.cpp LIBS crashspeed_models)
+  # The window and its panels, through the shared fixture (gui_fixture.h).
+  crashspeed_add_test(test_ui SOURCES test_ui.cpp gui_fixture.h LIBS crashspeed_ui)
+  # The same suite on a real X server (label xcb): .ci/run runs it under xvfb-run.
+  add_test(NAME test_ui_xcb COMMAND test_ui)
+  set_tests_properties(test_ui_xcb PROPERTIES LABELS xcb TIMEOUT 600
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CRASHSPEED_TEST_RUNTIME};LC_ALL=C.UTF-8")
   # The case in the GUI: files, the case view, undo and redo, recovery, exports.
-  crashspeed_add_test(test_ui_case SOURCES test_ui_case.cpp ui_test_fixture.h LIBS crashspeed_ui)
-  set_target_properties(test_ui_case PROPERTIES AUTOUIC OFF)
-  # Files that must not lose data (#18): a full disk, two writers, attachments.
-  crashspeed_add_test(test_ui_files SOURCES test_ui_files.cpp ui_test_fixture.h small_disk.h LIBS crashspeed_ui)
-  set_target_properties(test_ui_files PROPERTIES AUTOUIC OFF)
-endif()
-
-if(CRASHSPEED_BUILD_GUI)
+  crashspeed_add_test(test_ui_case SOURCES test_ui_case.cpp gui_fixture.h LIBS crashspeed_ui)
+  # Files that must not lose data (#18): a full disk, two writers, attachments, reports off the GUI thread.
+  crashspeed_add_test(test_ui_files SOURCES test_ui_files.cpp gui_fixture.h small_disk.h LIBS crashspeed_ui)
   # Teaching and verification: the uncertainty section, the paper verification and the errata views.
   crashspeed_add_test(test_ui_teaching SOURCES test_ui_teaching.cpp LIBS crashspeed_ui)
-  set_target_properties(test_ui_teaching PROPERTIES AUTOUIC OFF)
-endif()
-
-if(CRASHSPEED_BUILD_GUI)
   # One table of hostile inputs through the CLI and the GUI panel.
-  crashspeed_add_test(test_bad_input SOURCES test_bad_input.cpp ui_test_fixture.h LIBS crashspeed_ui)
-  set_target_properties(test_bad_input PROPERTIES AUTOUIC OFF)
+  crashspeed_add_test(test_bad_input SOURCES test_bad_input.cpp gui_fixture.h LIBS crashspeed_ui)
   add_dependencies(test_bad_input crashspeed-cli)
   target_compile_definitions(test_bad_input PRIVATE CRASHSPEED_CLI="$<TARGET_FILE:crashspeed-cli>")
+
+  # Benchmarks: built, not registered with CTest (they print figures and
+  # assert nothing). bench_bare_window is the start-up reference: a bare Qt
+  # Widgets window with one chart.
+  add_executable(bench_bare_window bench/bench_bare_window.cpp)
+  target_include_directories(bench_bare_window PRIVATE ${CMAKE_SOURCE_DIR}/ui)  # shell/first_frame.h
+  target_link_libraries(bench_bare_window PRIVATE crashspeed_warnings Qt6::Widgets Qt6::Charts)
+  add_executable(bench_ui bench/bench_ui.cpp)
+  target_link_libraries(bench_ui PRIVATE crashspeed_ui crashspeed_core crashspeed_warnings Qt6::Test)
+  add_dependencies(bench_ui bench_bare_window crashspeed)
+  target_compile_definitions(bench_ui PRIVATE
+    CRASHSPEED_GUI="$<TARGET_FILE:crashspeed>"
+    CRASHSPEED_BARE_WINDOW="$<TARGET_FILE:bench_bare_window>")
 endif()

@@ -1,7 +1,7 @@
 // One table of hostile and malformed inputs, fed to crashspeed-cli and to the
 // GUI panel: each gets its documented error, nothing crashes, and in the GUI
 // no stale result stays on screen.
-#include "ui_test_fixture.h"
+#include "gui_fixture.h"
 
 #include "panel/form_panel.h"
 #include "panel/input_row.h"

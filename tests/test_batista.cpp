@@ -691,7 +691,8 @@ namespace {
 // form's μ ≤ 3); t0 = 0 (no distance depends on it).
 EvalResult analysisAt(double mc, double mp, double vc0, double eta, double s0, double h, double thetaDeg, double p,
                       double mu, double g) {
-    const double si[] = {mc, mp, vc0 / 3.6, eta, 0, s0, h, thetaDeg * std::numbers::pi / 180, p / 100, mu, g};
+    // Evaluation units (InputSpec::toEvaluation): SI, except that angles stay in degrees.
+    const double si[] = {mc, mp, vc0 / 3.6, eta, 0, s0, h, thetaDeg, p / 100, mu, g};
     EvalResult r;
     formById("throw-analysis").evaluate(si, r, false);
     return r;

@@ -1,7 +1,7 @@
 // GUI tests (offscreen) of the desktop application: the generic panel, live
 // results, bands, validation, the Annex B picker, language switching, the
 // charts, zoom and the screenshots. Through the shared UiTestFixture.
-#include "ui_test_fixture.h"
+#include "gui_fixture.h"
 
 #include "annex_b.h"
 #include "annex/annex_picker.h"

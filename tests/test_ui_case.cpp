@@ -2,7 +2,7 @@
 // panels, saved and opened again; undo and redo of every kind of edit; the
 // recovery file after a crash; a failed save; the unsaved-changes question;
 // the exports. Through the shared UiTestFixture.
-#include "ui_test_fixture.h"
+#include "gui_fixture.h"
 #include "test_support.h"
 
 #include "annex/annex_picker.h"

@@ -1,7 +1,7 @@
 // GUI tests (offscreen) of what issue #18 found losing data: a save onto a
 // full disk, two writers on one file, and an attachment the dialog took but
 // the case could not save. Through the shared UiTestFixture.
-#include "ui_test_fixture.h"
+#include "gui_fixture.h"
 
 #include "models/case_document.h"
 #include "case/case_info_dialog.h"

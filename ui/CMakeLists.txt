@@ -13,6 +13,7 @@
 add_library(crashspeed_models STATIC
   models/annex_format.cpp models/annex_format.h
   models/case_bridge.cpp models/case_bridge.h
+  models/case_commands.cpp models/case_commands.h
   models/case_document.cpp models/case_document.h
   models/case_file_guard.cpp models/case_file_guard.h
   models/core_text.cpp models/core_text.h
@@ -35,7 +36,7 @@ set(CRASHSPEED_UI_SOURCES
   shell/case_file_controller.cpp shell/case_file_controller.h
   shell/first_frame.h
   shell/language.cpp shell/language.h
-  shell/main_window.cpp shell/main_window.h
+  shell/main_window.cpp shell/main_window.h shell/main_window_menus.cpp
   shell/navigator.cpp shell/navigator.h
   shell/screenshot.cpp shell/screenshot.h
   shell/zoom.cpp shell/zoom.h

@@ -1,5 +1,7 @@
 #include "models/case_document.h"
 
+#include "models/case_commands.h"
+
 #include "models/case_bridge.h"
 #include "casefile/case_eval.h"
 #include "models/core_text.h"
@@ -29,10 +31,6 @@ QString& recoveryDirOverride() {
     return dir;
 }
 
-bool sameUserState(const InputState& a, const InputState& b) {
-    return a.text == b.text && a.ranged == b.ranged && a.loText == b.loText && a.hiText == b.hiText &&
-           a.choice == b.choice && a.basis == b.basis && a.measured == b.measured && a.basisNote == b.basisNote;
-}
 
 // Attachments are compared by their shared data first: a case's images are
 // not compared byte by byte on every keystroke.
@@ -58,86 +56,6 @@ bool sameCase(const casefile::Case& a, const casefile::Case& b) {
 }
 
 } // namespace
-
-// A command of the document: what redo and undo do, as functions.
-class DocumentCommand : public QUndoCommand {
-public:
-    DocumentCommand(CaseDocument* doc, const QString& text, std::function<void()> redo, std::function<void()> undo)
-        : QUndoCommand(text), doc_(doc), redo_(std::move(redo)), undo_(std::move(undo)) {}
-    void redo() override {
-        redo_();
-        doc_->changed();
-    }
-    void undo() override {
-        undo_();
-        doc_->changed();
-    }
-
-private:
-    CaseDocument* doc_;
-    std::function<void()> redo_, undo_;
-};
-
-// An edit of one input of a panel (and of the calculation it is bound to):
-// redo sets the input as edited, undo as it was, each time the same way.
-// Consecutive keystrokes in one field merge into one step.
-class InputCommand : public QUndoCommand {
-public:
-    InputCommand(CaseDocument* doc, QString formId, int input, InputState before, InputState after, InputEdit kind,
-                 int session, const QString& text)
-        : QUndoCommand(text), doc_(doc), formId_(std::move(formId)), input_(input), before_(std::move(before)),
-          after_(std::move(after)), kind_(kind), session_(session) {}
-
-    void redo() override { doc_->applyInput(formId_, input_, after_); }
-    void undo() override { doc_->applyInput(formId_, input_, before_); }
-    int id() const override { return 1; }
-    bool mergeWith(const QUndoCommand* other) override {
-        const auto* o = static_cast<const InputCommand*>(other);  // same id: same class
-        const bool typing = kind_ == InputEdit::text || kind_ == InputEdit::low || kind_ == InputEdit::high;
-        if (!typing || session_ < 0 || o->formId_ != formId_ || o->input_ != input_ || o->kind_ != kind_ ||
-            o->session_ != session_) {
-            return false;
-        }
-        after_ = o->after_;
-        setObsolete(sameUserState(before_, after_));
-        return true;
-    }
-
-private:
-    CaseDocument* doc_;
-    QString formId_;
-    int input_;
-    InputState before_, after_;
-    InputEdit kind_;
-    int session_;
-};
-
-// An edit of a panel's uncertainty set-up (and of its calculation's).
-class UncertaintyCommand : public QUndoCommand {
-public:
-    UncertaintyCommand(CaseDocument* doc, QString formId, UncertaintyModel::State before, UncertaintyModel::State after,
-                       QString what, const QString& text)
-        : QUndoCommand(text), doc_(doc), formId_(std::move(formId)), before_(std::move(before)), after_(std::move(after)),
-          what_(std::move(what)) {}
-    void redo() override { doc_->applyUncertainty(formId_, after_); }
-    void undo() override { doc_->applyUncertainty(formId_, before_); }
-    int id() const override { return 2; }
-    bool mergeWith(const QUndoCommand* other) override {
-        const auto* o = static_cast<const UncertaintyCommand*>(other);
-        if (what_.isEmpty() || o->formId_ != formId_ || o->what_ != what_) {
-            return false;
-        }
-        after_ = o->after_;
-        setObsolete(before_ == after_);
-        return true;
-    }
-
-private:
-    CaseDocument* doc_;
-    QString formId_;
-    UncertaintyModel::State before_, after_;
-    QString what_;
-};
 
 CaseDocument::CaseDocument(QObject* parent)
     : QObject(parent), stack_(new QUndoStack(this)), autosave_(new QTimer(this)) {
