@@ -6,7 +6,11 @@ add_library(crashspeed_core STATIC
   errata.cpp errata.h
   form.cpp form.h
   forms_batista.cpp
-  forms_gbt.cpp
+  forms_gbt.cpp forms_gbt_common.h
+  forms_gbt_pedestrian.cpp
+  forms_gbt_single_vehicle.cpp
+  forms_gbt_two_wheelers.cpp
+  forms_gbt_vehicles.cpp
   gbt.cpp gbt.h
   message.cpp message.h
   montecarlo.cpp montecarlo.h

@@ -4,7 +4,7 @@
 // cosines are exact at 0° and 90° (units::sinDeg, units::cosDeg); every
 // speed returned is in km/h, as the standard writes it (the "× 3.6" of the
 // rows). Preconditions (positive masses, s + h > 0, ...) are checked by the
-// form descriptors in forms_gbt.cpp; here they are only documented.
+// form descriptors in forms_gbt_*.cpp; here they are only documented.
 #pragma once
 
 namespace crashspeed::gbt {
