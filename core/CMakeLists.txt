@@ -5,7 +5,9 @@ add_library(crashspeed_core STATIC
   batista.cpp batista.h
   errata.cpp errata.h
   form.cpp form.h
-  forms_batista.cpp
+  forms_batista.cpp forms_batista_common.h
+  forms_batista_flight.cpp
+  forms_batista_throw.cpp
   forms_gbt.cpp forms_gbt_common.h
   forms_gbt_pedestrian.cpp
   forms_gbt_single_vehicle.cpp
