@@ -15,7 +15,10 @@ add_library(crashspeed_core STATIC
   forms_gbt_vehicles.cpp
   gbt.cpp gbt.h
   message.cpp message.h
-  montecarlo.cpp montecarlo.h
+  montecarlo.cpp montecarlo.h montecarlo_internal.h
+  montecarlo_bounded.cpp
+  montecarlo_sampling.cpp
+  montecarlo_statistics.cpp
   polynomial.cpp polynomial.h
   registry.cpp registry.h
   tr.h units.h
