@@ -24,6 +24,7 @@ crashspeed_add_test(test_montecarlo SOURCES test_montecarlo.cpp mc_pin_cases.h m
 crashspeed_add_test(test_verification SOURCES test_verification.cpp)
 crashspeed_add_test(test_gbt SOURCES test_gbt.cpp)
 crashspeed_add_test(test_annex_b SOURCES test_annex_b.cpp)
+crashspeed_add_test(test_wiring SOURCES test_wiring.cpp)
 crashspeed_add_test(test_cli SOURCES test_cli.cpp)
 add_dependencies(test_cli crashspeed-cli)
 target_compile_definitions(test_cli PRIVATE CRASHSPEED_CLI="$<TARGET_FILE:crashspeed-cli>")
