@@ -5,11 +5,20 @@ add_library(crashspeed_core STATIC
   batista.cpp batista.h
   errata.cpp errata.h
   form.cpp form.h
-  forms_batista.cpp
-  forms_gbt.cpp
+  forms_batista.cpp forms_batista_common.h
+  forms_batista_flight.cpp
+  forms_batista_throw.cpp
+  forms_gbt.cpp forms_gbt_common.h
+  forms_gbt_pedestrian.cpp
+  forms_gbt_single_vehicle.cpp
+  forms_gbt_two_wheelers.cpp
+  forms_gbt_vehicles.cpp
   gbt.cpp gbt.h
   message.cpp message.h
-  montecarlo.cpp montecarlo.h
+  montecarlo.cpp montecarlo.h montecarlo_internal.h
+  montecarlo_bounded.cpp
+  montecarlo_sampling.cpp
+  montecarlo_statistics.cpp
   polynomial.cpp polynomial.h
   registry.cpp registry.h
   tr.h units.h
