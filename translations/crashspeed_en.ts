@@ -68,10 +68,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>cannot save %1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>field &quot;%1&quot;</source>
         <translation type="unfinished"></translation>
     </message>
@@ -380,10 +376,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a file name without / or \ or control characters</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>the attachment is empty</source>
         <translation type="unfinished"></translation>
     </message>
@@ -525,6 +517,38 @@
     </message>
     <message>
         <source>the pair %1, %2 is given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a file name of 1 to %1 characters without / or \, control or bidirectional characters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is a folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is not a regular file (a device or a pipe), and CrashSpeed replaces only regular files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the folder %1 does not exist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no temporary file could be created beside it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the file was not open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the file on the disk has %1 bytes, not the %2 written</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2786,6 +2810,284 @@
         <source>Edit the uncertainty set-up of %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 (read-only)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 was opened read-only, because another CrashSpeed has it open; save the case under another name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is open in another CrashSpeed (process %2 on %3); save the case under another name</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::CaseFileController</name>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case “%1” has changes that are not saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save them before you go on?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Don&apos;t Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New case.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed cases (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case file cannot be opened.
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case is open. Please note:
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is open in another CrashSpeed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>It is held by %1 (process %2 on %3). If you both save it, one of you loses the other&apos;s changes.
+
+Open it read-only to look at it, or open it anyway if that CrashSpeed is no longer in use.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this computer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;Read-Only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;Anyway</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” was changed on the disk since you opened or last saved it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Another program, or CrashSpeed on another computer or in another window, wrote it. Saving now replaces their changes with yours.
+
+Save yours under another name, reload the file (your unsaved changes are then lost), or overwrite it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Reload</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Overwrite</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Case As</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed cases (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reloaded %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case could not be saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Any file already there is unchanged. Your changes are still here, and in the recovery file %1 until they are saved; save them somewhere else with File ▸ Save As.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Any file already there is unchanged. Your changes are still here, but NOT in a recovery file (it cannot be written either): save them somewhere else with File ▸ Save As now.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1. Invalid fields kept their last valid value: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Case: %1
+File: %2
+Calculations: %3
+Autosaved: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no case number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>never saved</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recovery file cannot be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Restore Unsaved Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrashSpeed did not close normally last time. A case with unsaved changes was kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Restore</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Delete It</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Not Now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case was restored; save it to keep it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case has no calculations yet. Add the current panel&apos;s values with Case ▸ Add to Case.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Making the report…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report was cancelled; nothing was written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report could not be written.
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Report written to %1 (%n page(s)).</source>
+        <translation type="unfinished">
+            <numerusform>Report written to %1 (%n page).</numerusform>
+            <numerusform>Report written to %1 (%n pages).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The CSV file could not be written; any file already there is unchanged.
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV written to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The case&apos;s results were copied to the clipboard.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print Report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Printing was cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report could not be printed.
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Report sent to the printer (%n page(s)).</source>
+        <translation type="unfinished">
+            <numerusform>Report sent to the printer (%n page).</numerusform>
+            <numerusform>Report sent to the printer (%n pages).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::CaseInfoDialog</name>
@@ -2943,6 +3245,10 @@
     </message>
     <message>
         <source>&amp;Remove</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 cannot be attached: %2.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3791,10 +4097,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The image could not be written to %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3983,127 +4285,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Unsaved Changes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The case “%1” has changes that are not saved.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save them before you go on?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Don&apos;t Save</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>New case.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open Case</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>CrashSpeed cases (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The case file cannot be opened.
-
-%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Opened %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The case is open. Please note:
-
-%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>case</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save Case As</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>CrashSpeed cases (*.json)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save Case</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The case could not be saved.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1
-
-Any file already there is unchanged. Your changes are still here, and in the recovery file until they are saved; save them somewhere else with File ▸ Save As.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Saved %1. Invalid fields kept their last valid value: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Case: %1
-File: %2
-Calculations: %3
-Autosaved: %4</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>no case number</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>never saved</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The recovery file cannot be read: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Restore Unsaved Case</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>CrashSpeed did not close normally last time. A case with unsaved changes was kept.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Restore</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Delete It</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Not Now</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The case was restored; save it to keep it.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The case is full: a case holds at most %1 calculations.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -4132,73 +4313,17 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The case has no calculations yet. Add the current panel&apos;s values with Case ▸ Add to Case.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export Report</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>PDF documents (*.pdf)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The report could not be written.
-
-%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <source>Report written to %1 (%n page(s)).</source>
-        <translation>
-            <numerusform>Report written to %1 (%n page).</numerusform>
-            <numerusform>Report written to %1 (%n pages).</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Export CSV</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 could not be written: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>CSV written to %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The case&apos;s results were copied to the clipboard.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Print Report</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The report could not be printed.
-
-%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <source>Report sent to the printer (%n page(s)).</source>
-        <translation>
-            <numerusform>Report sent to the printer (%n page).</numerusform>
-            <numerusform>Report sent to the printer (%n pages).</numerusform>
-        </translation>
-    </message>
-    <message>
         <source>Undo</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The image could not be written; any file already there is unchanged.
+
+%1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4768,6 +4893,65 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Note</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>report</name>
+    <message>
+        <source>the report&apos;s layout has no page</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the report would have %1 pages, more than the %2 a report may have</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the report&apos;s layout is %1 pixels long, which %2 pages cannot hold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>block %1 of the report is laid out outside its %2 pages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>block %1 of the report is not laid out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>block %1 of the report is laid out above the one before it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the report&apos;s layout is empty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the end of the report is laid out on page %1, not on the last (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the report was cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the report needs a QGuiApplication (fonts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot paint on the output device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot start page %1 of %2 on the output device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot finish painting the report on the output device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

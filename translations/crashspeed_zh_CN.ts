@@ -68,10 +68,6 @@
         <translation>无法保存案件：文件将达 %1 MiB，超过案件文件允许的 %2 MiB（请减小附件）</translation>
     </message>
     <message>
-        <source>cannot save %1: %2</source>
-        <translation>无法保存 %1：%2</translation>
-    </message>
-    <message>
         <source>field &quot;%1&quot;</source>
         <translation>字段 &quot;%1&quot;</translation>
     </message>
@@ -380,10 +376,6 @@
         <translation>附件 %1（%2）</translation>
     </message>
     <message>
-        <source>expected a file name without / or \ or control characters</source>
-        <translation>文件名不得含有 /、\ 或控制字符</translation>
-    </message>
-    <message>
         <source>the attachment is empty</source>
         <translation>附件为空</translation>
     </message>
@@ -526,6 +518,38 @@
     <message>
         <source>the pair %1, %2 is given twice</source>
         <translation>参数对 %1、%2 重复给出</translation>
+    </message>
+    <message>
+        <source>expected a file name of 1 to %1 characters without / or \, control or bidirectional characters</source>
+        <translation>应为 1 至 %1 个字符的文件名，不含 / 或 \、控制字符或双向控制字符</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>it is a folder</source>
+        <translation>这是一个文件夹</translation>
+    </message>
+    <message>
+        <source>it is not a regular file (a device or a pipe), and CrashSpeed replaces only regular files</source>
+        <translation>这不是普通文件（设备或管道），CrashSpeed 只替换普通文件</translation>
+    </message>
+    <message>
+        <source>the folder %1 does not exist</source>
+        <translation>文件夹 %1 不存在</translation>
+    </message>
+    <message>
+        <source>no temporary file could be created beside it</source>
+        <translation>无法在其旁边创建临时文件</translation>
+    </message>
+    <message>
+        <source>the file was not open</source>
+        <translation>文件未打开</translation>
+    </message>
+    <message>
+        <source>the file on the disk has %1 bytes, not the %2 written</source>
+        <translation>磁盘上的文件为 %1 字节，而不是写入的 %2 字节</translation>
     </message>
 </context>
 <context>
@@ -2786,6 +2810,299 @@
         <source>Edit the uncertainty set-up of %1</source>
         <translation>编辑 %1 的不确定度设置</translation>
     </message>
+    <message>
+        <source>%1 (read-only)</source>
+        <translation>%1（只读）</translation>
+    </message>
+    <message>
+        <source>%1 was opened read-only, because another CrashSpeed has it open; save the case under another name</source>
+        <translation>%1 以只读方式打开，因为另一个 CrashSpeed 已打开它；请以其他文件名保存案件</translation>
+    </message>
+    <message>
+        <source>%1 is open in another CrashSpeed (process %2 on %3); save the case under another name</source>
+        <translation>%1 已在另一个 CrashSpeed 中打开（%3 上的进程 %2）；请以其他文件名保存案件</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::CaseFileController</name>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation>未保存的修改</translation>
+    </message>
+    <message>
+        <source>The case “%1” has changes that are not saved.</source>
+        <translation>案件“%1”有尚未保存的修改。</translation>
+    </message>
+    <message>
+        <source>Save them before you go on?</source>
+        <translation>是否先保存？</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>保存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Don&apos;t Save</source>
+        <translation>不保存(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>New case.</source>
+        <translation>已新建案件。</translation>
+    </message>
+    <message>
+        <source>Open Case</source>
+        <translation>打开案件</translation>
+    </message>
+    <message>
+        <source>CrashSpeed cases (*.json);;All files (*)</source>
+        <translation>CrashSpeed 案件 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>The case file cannot be opened.
+
+%1</source>
+        <translation>无法打开案件文件。
+
+%1</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>已打开 %1</translation>
+    </message>
+    <message>
+        <source>The case is open. Please note:
+
+%1</source>
+        <translation>案件已打开。请注意：
+
+%1</translation>
+    </message>
+    <message>
+        <source>“%1” is open in another CrashSpeed.</source>
+        <translation>“%1”已在另一个 CrashSpeed 中打开。</translation>
+    </message>
+    <message>
+        <source>It is held by %1 (process %2 on %3). If you both save it, one of you loses the other&apos;s changes.
+
+Open it read-only to look at it, or open it anyway if that CrashSpeed is no longer in use.</source>
+        <translation>它由 %1（%3 上的进程 %2）占用。如果双方都保存，其中一方的修改将丢失。
+
+以只读方式打开以便查看；如果那个 CrashSpeed 已不再使用，也可以仍然打开。</translation>
+    </message>
+    <message>
+        <source>CrashSpeed</source>
+        <translation>CrashSpeed</translation>
+    </message>
+    <message>
+        <source>this computer</source>
+        <translation>本机</translation>
+    </message>
+    <message>
+        <source>Open &amp;Read-Only</source>
+        <translation>以只读方式打开(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Anyway</source>
+        <translation>仍然打开(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Save Case</source>
+        <translation>保存案件</translation>
+    </message>
+    <message>
+        <source>“%1” was changed on the disk since you opened or last saved it.</source>
+        <translation>自您打开或上次保存以来，“%1”已在磁盘上被修改。</translation>
+    </message>
+    <message>
+        <source>Another program, or CrashSpeed on another computer or in another window, wrote it. Saving now replaces their changes with yours.
+
+Save yours under another name, reload the file (your unsaved changes are then lost), or overwrite it.</source>
+        <translation>另一个程序，或另一台计算机、另一个窗口中的 CrashSpeed 写入了它。现在保存将用您的修改替换其修改。
+
+请以其他文件名保存您的修改、重新载入该文件（您未保存的修改将丢失），或覆盖它。</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>&amp;Reload</source>
+        <translation>重新载入(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Overwrite</source>
+        <translation>覆盖(&amp;O)</translation>
+    </message>
+    <message>
+        <source>case</source>
+        <translation>案件</translation>
+    </message>
+    <message>
+        <source>Save Case As</source>
+        <translation>案件另存为</translation>
+    </message>
+    <message>
+        <source>CrashSpeed cases (*.json)</source>
+        <translation>CrashSpeed 案件 (*.json)</translation>
+    </message>
+    <message>
+        <source>Reloaded %1</source>
+        <translation>已重新载入 %1</translation>
+    </message>
+    <message>
+        <source>The case could not be saved.</source>
+        <translation>无法保存案件。</translation>
+    </message>
+    <message>
+        <source>Any file already there is unchanged. Your changes are still here, and in the recovery file %1 until they are saved; save them somewhere else with File ▸ Save As.</source>
+        <translation>原有文件未被改动。您的修改仍在此处，并在保存之前保留在恢复文件 %1 中；请通过“文件 ▸ 另存为”保存到其他位置。</translation>
+    </message>
+    <message>
+        <source>Any file already there is unchanged. Your changes are still here, but NOT in a recovery file (it cannot be written either): save them somewhere else with File ▸ Save As now.</source>
+        <translation>原有文件未被改动。您的修改仍在此处，但不在恢复文件中（恢复文件也无法写入）：请立即通过“文件 ▸ 另存为”保存到其他位置。</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>已保存 %1</translation>
+    </message>
+    <message>
+        <source>Saved %1. Invalid fields kept their last valid value: %2</source>
+        <translation>已保存 %1。无效的输入框保留了其最近一次的有效值：%2</translation>
+    </message>
+    <message>
+        <source>Case: %1
+File: %2
+Calculations: %3
+Autosaved: %4</source>
+        <translation>案件：%1
+文件：%2
+计算：%3
+自动保存：%4</translation>
+    </message>
+    <message>
+        <source>no case number</source>
+        <translation>无案件编号</translation>
+    </message>
+    <message>
+        <source>never saved</source>
+        <translation>从未保存</translation>
+    </message>
+    <message>
+        <source>The recovery file cannot be read: %1</source>
+        <translation>无法读取恢复文件：%1</translation>
+    </message>
+    <message>
+        <source>Restore Unsaved Case</source>
+        <translation>恢复未保存的案件</translation>
+    </message>
+    <message>
+        <source>CrashSpeed did not close normally last time. A case with unsaved changes was kept.</source>
+        <translation>CrashSpeed 上次未正常关闭，保留了一个有未保存修改的案件。</translation>
+    </message>
+    <message>
+        <source>&amp;Restore</source>
+        <translation>恢复(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Delete It</source>
+        <translation>删除(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Not Now</source>
+        <translation>暂不处理(&amp;N)</translation>
+    </message>
+    <message>
+        <source>The case was restored; save it to keep it.</source>
+        <translation>案件已恢复；请保存以保留该案件。</translation>
+    </message>
+    <message>
+        <source>The case has no calculations yet. Add the current panel&apos;s values with Case ▸ Add to Case.</source>
+        <translation>案件中尚无计算。请用“案件 ▸ 加入案件”加入当前面板的取值。</translation>
+    </message>
+    <message>
+        <source>Export Report</source>
+        <translation>导出车速鉴定报告</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF 文档 (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Making the report…</source>
+        <translation>正在生成报告…</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>正在取消…</translation>
+    </message>
+    <message>
+        <source>The report was cancelled; nothing was written.</source>
+        <translation>报告已取消，未写入任何内容。</translation>
+    </message>
+    <message>
+        <source>The report could not be written.
+
+%1</source>
+        <translation>无法写入车速鉴定报告。
+
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Report written to %1 (%n page(s)).</source>
+        <translation>
+            <numerusform>车速鉴定报告已写入 %1（共 %n 页）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>导出 CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 文件 (*.csv)</translation>
+    </message>
+    <message>
+        <source>The CSV file could not be written; any file already there is unchanged.
+
+%1</source>
+        <translation>无法写入 CSV 文件；原有文件未被改动。
+
+%1</translation>
+    </message>
+    <message>
+        <source>CSV written to %1</source>
+        <translation>CSV 已写入 %1</translation>
+    </message>
+    <message>
+        <source>The case&apos;s results were copied to the clipboard.</source>
+        <translation>案件结果已复制到剪贴板。</translation>
+    </message>
+    <message>
+        <source>Print Report</source>
+        <translation>打印车速鉴定报告</translation>
+    </message>
+    <message>
+        <source>Printing was cancelled.</source>
+        <translation>打印已取消。</translation>
+    </message>
+    <message>
+        <source>The report could not be printed.
+
+%1</source>
+        <translation>无法打印车速鉴定报告。
+
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Report sent to the printer (%n page(s)).</source>
+        <translation>
+            <numerusform>车速鉴定报告已发送到打印机（共 %n 页）。</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::CaseInfoDialog</name>
@@ -2944,6 +3261,10 @@
     <message>
         <source>&amp;Remove</source>
         <translation>删除(&amp;R)</translation>
+    </message>
+    <message>
+        <source>%1 cannot be attached: %2.</source>
+        <translation>无法附加 %1：%2。</translation>
     </message>
 </context>
 <context>
@@ -3791,10 +4112,6 @@
         <translation>PNG 图像 (*.png)</translation>
     </message>
     <message>
-        <source>The image could not be written to %1.</source>
-        <translation>无法将图像写入 %1。</translation>
-    </message>
-    <message>
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
@@ -3983,136 +4300,6 @@
         <translation>案件的计算 %1“%2”：在此处的编辑将修改该项计算。</translation>
     </message>
     <message>
-        <source>Unsaved Changes</source>
-        <translation>未保存的修改</translation>
-    </message>
-    <message>
-        <source>The case “%1” has changes that are not saved.</source>
-        <translation>案件“%1”有尚未保存的修改。</translation>
-    </message>
-    <message>
-        <source>Save them before you go on?</source>
-        <translation>是否先保存？</translation>
-    </message>
-    <message>
-        <source>&amp;Don&apos;t Save</source>
-        <translation>不保存(&amp;D)</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>取消</translation>
-    </message>
-    <message>
-        <source>New case.</source>
-        <translation>已新建案件。</translation>
-    </message>
-    <message>
-        <source>Open Case</source>
-        <translation>打开案件</translation>
-    </message>
-    <message>
-        <source>CrashSpeed cases (*.json);;All files (*)</source>
-        <translation>CrashSpeed 案件 (*.json);;所有文件 (*)</translation>
-    </message>
-    <message>
-        <source>The case file cannot be opened.
-
-%1</source>
-        <translation>无法打开案件文件。
-
-%1</translation>
-    </message>
-    <message>
-        <source>Opened %1</source>
-        <translation>已打开 %1</translation>
-    </message>
-    <message>
-        <source>The case is open. Please note:
-
-%1</source>
-        <translation>案件已打开。请注意：
-
-%1</translation>
-    </message>
-    <message>
-        <source>case</source>
-        <translation>案件</translation>
-    </message>
-    <message>
-        <source>Save Case As</source>
-        <translation>案件另存为</translation>
-    </message>
-    <message>
-        <source>CrashSpeed cases (*.json)</source>
-        <translation>CrashSpeed 案件 (*.json)</translation>
-    </message>
-    <message>
-        <source>Save Case</source>
-        <translation>保存案件</translation>
-    </message>
-    <message>
-        <source>The case could not be saved.</source>
-        <translation>无法保存案件。</translation>
-    </message>
-    <message>
-        <source>%1
-
-Any file already there is unchanged. Your changes are still here, and in the recovery file until they are saved; save them somewhere else with File ▸ Save As.</source>
-        <translation>%1
-
-原有文件未被改动。您的修改仍保留在此处，并在保存之前保留在恢复文件中；请用“文件 ▸ 另存为”保存到其他位置。</translation>
-    </message>
-    <message>
-        <source>Saved %1. Invalid fields kept their last valid value: %2</source>
-        <translation>已保存 %1。无效的输入框保留了其最近一次的有效值：%2</translation>
-    </message>
-    <message>
-        <source>Case: %1
-File: %2
-Calculations: %3
-Autosaved: %4</source>
-        <translation>案件：%1
-文件：%2
-计算：%3
-自动保存：%4</translation>
-    </message>
-    <message>
-        <source>no case number</source>
-        <translation>无案件编号</translation>
-    </message>
-    <message>
-        <source>never saved</source>
-        <translation>从未保存</translation>
-    </message>
-    <message>
-        <source>The recovery file cannot be read: %1</source>
-        <translation>无法读取恢复文件：%1</translation>
-    </message>
-    <message>
-        <source>Restore Unsaved Case</source>
-        <translation>恢复未保存的案件</translation>
-    </message>
-    <message>
-        <source>CrashSpeed did not close normally last time. A case with unsaved changes was kept.</source>
-        <translation>CrashSpeed 上次未正常关闭，保留了一个有未保存修改的案件。</translation>
-    </message>
-    <message>
-        <source>&amp;Restore</source>
-        <translation>恢复(&amp;R)</translation>
-    </message>
-    <message>
-        <source>&amp;Delete It</source>
-        <translation>删除(&amp;D)</translation>
-    </message>
-    <message>
-        <source>&amp;Not Now</source>
-        <translation>暂不处理(&amp;N)</translation>
-    </message>
-    <message>
-        <source>The case was restored; save it to keep it.</source>
-        <translation>案件已恢复；请保存以保留该案件。</translation>
-    </message>
-    <message>
         <source>The case is full: a case holds at most %1 calculations.</source>
         <translation>案件已满：一个案件最多可有 %1 项计算。</translation>
     </message>
@@ -4141,76 +4328,20 @@ Autosaved: %4</source>
         <translation>已删除计算 %1（“编辑 ▸ 撤销”可恢复）。</translation>
     </message>
     <message>
-        <source>The case has no calculations yet. Add the current panel&apos;s values with Case ▸ Add to Case.</source>
-        <translation>案件中尚无计算。请用“案件 ▸ 加入案件”加入当前面板的取值。</translation>
-    </message>
-    <message>
-        <source>Export Report</source>
-        <translation>导出车速鉴定报告</translation>
-    </message>
-    <message>
-        <source>PDF documents (*.pdf)</source>
-        <translation>PDF 文档 (*.pdf)</translation>
-    </message>
-    <message>
-        <source>The report could not be written.
-
-%1</source>
-        <translation>无法写入车速鉴定报告。
-
-%1</translation>
-    </message>
-    <message numerus="yes">
-        <source>Report written to %1 (%n page(s)).</source>
-        <translation>
-            <numerusform>车速鉴定报告已写入 %1（共 %n 页）。</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Export CSV</source>
-        <translation>导出 CSV</translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation>CSV 文件 (*.csv)</translation>
-    </message>
-    <message>
-        <source>%1 could not be written: %2</source>
-        <translation>无法写入 %1：%2</translation>
-    </message>
-    <message>
-        <source>CSV written to %1</source>
-        <translation>CSV 已写入 %1</translation>
-    </message>
-    <message>
-        <source>The case&apos;s results were copied to the clipboard.</source>
-        <translation>案件结果已复制到剪贴板。</translation>
-    </message>
-    <message>
-        <source>Print Report</source>
-        <translation>打印车速鉴定报告</translation>
-    </message>
-    <message>
-        <source>The report could not be printed.
-
-%1</source>
-        <translation>无法打印车速鉴定报告。
-
-%1</translation>
-    </message>
-    <message numerus="yes">
-        <source>Report sent to the printer (%n page(s)).</source>
-        <translation>
-            <numerusform>车速鉴定报告已发送到打印机（共 %n 页）。</numerusform>
-        </translation>
-    </message>
-    <message>
         <source>Undo</source>
         <translation>撤销</translation>
     </message>
     <message>
         <source>Redo</source>
         <translation>重做</translation>
+    </message>
+    <message>
+        <source>The image could not be written; any file already there is unchanged.
+
+%1</source>
+        <translation>无法写入图像；原有文件未被改动。
+
+%1</translation>
     </message>
 </context>
 <context>
@@ -4780,6 +4911,65 @@ Autosaved: %4</source>
     <message>
         <source>Note</source>
         <translation>备注</translation>
+    </message>
+</context>
+<context>
+    <name>report</name>
+    <message>
+        <source>the report&apos;s layout has no page</source>
+        <translation>报告的版面没有页面</translation>
+    </message>
+    <message>
+        <source>the report would have %1 pages, more than the %2 a report may have</source>
+        <translation>报告将有 %1 页，超过报告允许的 %2 页</translation>
+    </message>
+    <message>
+        <source>the report&apos;s layout is %1 pixels long, which %2 pages cannot hold</source>
+        <translation>报告的版面长 %1 像素，%2 页容纳不下</translation>
+    </message>
+    <message>
+        <source>block %1 of the report is laid out outside its %2 pages</source>
+        <translation>报告的第 %1 块排版在其 %2 页之外</translation>
+    </message>
+    <message>
+        <source>block %1 of the report is not laid out</source>
+        <translation>报告的第 %1 块未排版</translation>
+    </message>
+    <message>
+        <source>block %1 of the report is laid out above the one before it</source>
+        <translation>报告的第 %1 块排在其前一块之上</translation>
+    </message>
+    <message>
+        <source>the report&apos;s layout is empty</source>
+        <translation>报告的版面为空</translation>
+    </message>
+    <message>
+        <source>the end of the report is laid out on page %1, not on the last (%2)</source>
+        <translation>报告的结尾排在第 %1 页，而不是最后一页（%2）</translation>
+    </message>
+    <message>
+        <source>the report was cancelled</source>
+        <translation>报告已取消</translation>
+    </message>
+    <message>
+        <source>the report needs a QGuiApplication (fonts)</source>
+        <translation>报告需要 QGuiApplication（字体）</translation>
+    </message>
+    <message>
+        <source>cannot paint on the output device</source>
+        <translation>无法在输出设备上绘制</translation>
+    </message>
+    <message>
+        <source>cannot start page %1 of %2 on the output device</source>
+        <translation>无法在输出设备上开始第 %1 页（共 %2 页）</translation>
+    </message>
+    <message>
+        <source>cannot finish painting the report on the output device</source>
+        <translation>无法在输出设备上完成报告的绘制</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
     </message>
 </context>
 </TS>
