@@ -1,7 +1,9 @@
 # crashspeed_casefile: the case model and its JSON file format (QtCore only).
 add_library(crashspeed_casefile STATIC
   case_model.cpp case_model.h
-  case_json.cpp case_json.h json_text.cpp
+  case_json.h case_keys.h json_text.cpp
+  case_json_write.cpp case_json_read.cpp case_json_scan.cpp
+  case_validate.cpp case_check.cpp case_check.h
   case_io.cpp case_io.h
   case_eval.cpp case_eval.h
   case_text.cpp case_text.h

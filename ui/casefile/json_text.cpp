@@ -1,6 +1,7 @@
 // RFC 8785 (JSON Canonicalization Scheme) serialisation, and the indented
 // writer of case files, which uses the same numbers and strings.
 #include "casefile/case_json.h"
+#include "casefile/case_keys.h"
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -145,40 +146,11 @@ void appendCanonical(QByteArray& out, const QJsonValue& v) {
     }
 }
 
-// The readable order of the fields of a case file; other keys (parameter and
-// output ids) follow in alphabetical order.
-int keyRank(const QString& key) {
-    static const QStringList order = {
-        QStringLiteral("format"), QStringLiteral("software"), QStringLiteral("version"), QStringLiteral("written_by"),
-        QStringLiteral("recovery"), QStringLiteral("metadata"), QStringLiteral("calculations"),
-        QStringLiteral("attachments"),
-        // written_by, recovery
-        QStringLiteral("commit"), QStringLiteral("saved"),
-        QStringLiteral("original_path"),
-        // metadata
-        QStringLiteral("case_number"), QStringLiteral("commissioning_party"), QStringLiteral("accepted"),
-        QStringLiteral("institution"), QStringLiteral("examiners"), QStringLiteral("summary"),
-        QStringLiteral("materials"), QStringLiteral("vehicle_data"), QStringLiteral("damage"),
-        QStringLiteral("opinion"),
-        // examiner, calculation, attachment
-        QStringLiteral("name"), QStringLiteral("certificate"), QStringLiteral("form"),
-        QStringLiteral("label"), QStringLiteral("role"), QStringLiteral("mime"),
-        QStringLiteral("description"), QStringLiteral("notes"),
-        // uncertainty (samples … correlations) inside a calculation
-        QStringLiteral("samples"), QStringLiteral("seed"), QStringLiteral("percentiles"),
-        QStringLiteral("inputs"), QStringLiteral("uncertainty"), QStringLiteral("correlations"),
-        QStringLiteral("recorded"),
-        // uncertain input, correlation
-        QStringLiteral("distribution"), QStringLiteral("mean"), QStringLiteral("sd"),
-        QStringLiteral("first"), QStringLiteral("second"), QStringLiteral("r"),
-        // input, basis, recorded output
-        QStringLiteral("value"), QStringLiteral("min"), QStringLiteral("mode"), QStringLiteral("max"), QStringLiteral("choice"),
-        QStringLiteral("basis"), QStringLiteral("kind"), QStringLiteral("text"), QStringLiteral("table"),
-        QStringLiteral("row"), QStringLiteral("column"), QStringLiteral("note"),
-        QStringLiteral("outputs"), QStringLiteral("error"), QStringLiteral("code"),
-        QStringLiteral("message"), QStringLiteral("data")};
-    const auto i = order.indexOf(key);
-    return i < 0 ? static_cast<int>(order.size()) : static_cast<int>(i);
+// The readable order of the fields of a case file (case_keys.h); other keys
+// (parameter and output ids) follow in alphabetical order.
+int keyRank(const QString& name) {
+    const auto& order = key::writeOrder;
+    return static_cast<int>(std::find(order.begin(), order.end(), name) - order.begin());
 }
 
 void appendPretty(QByteArray& out, const QJsonValue& v, int indent);
@@ -253,7 +225,7 @@ QByteArray canonicalJson(const QJsonValue& value) {
     return out;
 }
 
-// Used by case_json.cpp.
+// Used by case_json_write.cpp.
 QByteArray prettyJson(const QJsonValue& value) {
     QByteArray out;
     appendPretty(out, value, 0);
