@@ -1,6 +1,10 @@
 # crashspeed_report: the speed identification report as PDF (QtGui, no Widgets).
 add_library(crashspeed_report STATIC
   report.cpp report.h
+  report_builder.cpp report_builder.h
+  report_sections.cpp
+  report_progress.h
+  report_text.cpp report_text.h
   report_chart.cpp report_chart.h
   report_labels.cpp report_labels.h
   report_images.cpp report_images.h

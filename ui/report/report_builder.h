@@ -1,0 +1,84 @@
+// What a report shows, computed once (every calculation, its chart's data,
+// every kept Monte Carlo run, the images' sizes), and the report's body as
+// HTML. Internal to crashspeed_report: report.cpp lays the body out and
+// paints the pages; report_builder.cpp computes, report_sections.cpp writes
+// the sections (GB/T 33195-2016 4.2.6).
+#pragma once
+
+#include "report/report_chart.h"
+#include "report/report_progress.h"
+
+#include "casefile/case_eval.h"
+#include "casefile/case_model.h"
+#include "casefile/case_text.h"
+
+#include <QImage>
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace crashspeed::report::detail {
+
+// The pixels the report's charts are drawn at (their width and height on
+// the page follow from the body's width).
+inline constexpr QSize kChartPixels(1800, 950);
+inline constexpr QSize kDistributionPixels(1800, 900);
+
+struct Builder {
+    const casefile::Case& c;
+    casefile::Language lang;
+    QString sha;
+    double bodyWidth = 0;  // layout units, for image widths
+    Progress* progress = nullptr;
+    std::vector<casefile::CalculationOutcome> outcomes;
+    std::vector<ChartData> charts;                    // report://chart/i (invalid: none)
+    std::vector<std::optional<MonteCarloResult>> mc;  // per calculation: its kept uncertainty set-up, run
+    std::vector<int> mcCharts;                        // report://mc/i: the output drawn (-1: none)
+    std::vector<QSize> imageSizes;                    // per attachment: an image's size (invalid: not an image, or unreadable)
+
+    // ---- The data (report_builder.cpp) ----
+    bool cancelled() const;
+    // Evaluates every calculation and, with `withCharts`, the data of its
+    // chart. False when cancelled.
+    bool evaluate(bool withCharts);
+    // Runs every kept uncertainty set-up (same digits as the GUI and the CLI
+    // for the same N and seed) and picks the output whose distribution is
+    // drawn. False when cancelled.
+    bool runUncertainty();
+    // The sizes of the image attachments, from their headers (nothing is
+    // decoded here).
+    void readImageSizes();
+    // The image named `name` at `pixels`, made now (ReportImageHandler).
+    QImage image(const QString& name, QSize pixels) const;
+    // The 5th, 50th and 95th percentiles when kept, else all of them.
+    static std::vector<std::pair<double, double>> percentileMarks(const std::vector<double>& percents, const OutputStatistics& st);
+
+    // ---- The body as HTML (report_sections.cpp) ----
+    QString html();
+    QString L(const char* key) const;
+    QString orNone(const QString& s) const;
+    void row(QString& h, const char* key, const QString& valueHtml) const;
+    QString examinersHtml() const;
+    void caseSection(QString& h) const;
+    QString tableStart() const;
+    QString headerRow(const QStringList& cells, const std::vector<int>& widths = {}) const;
+    void processSection(QString& h);
+    void calculation(QString& h, std::size_t i, int& figure);
+    QString number(double v) const;
+    // An image of `pixels`' proportions, `width` layout units wide: width
+    // and height both given, so that the layout needs no image.
+    static QString img(const QString& name, double width, QSize pixels);
+    // The kept Monte Carlo set-up (distributions, correlations, N, seed) and
+    // its statistics for every output, with the main output's distribution.
+    void uncertaintySection(QString& h, std::size_t i, int& figure) const;
+    void basisSection(QString& h) const;
+    void signatureSection(QString& h) const;
+    void attachmentSection(QString& h) const;
+    void integritySection(QString& h) const;
+};
+
+} // namespace crashspeed::report::detail
