@@ -1,7 +1,8 @@
 # crashspeed-cli: the headless tool (QtCore only).
 add_executable(crashspeed-cli
   cli_main.cpp
-  cli_commands.cpp cli_commands.h
+  cli_commands.cpp cli_commands.h cli_batch.cpp
+  cli_inputs.cpp cli_inputs.h
   cli_json.cpp cli_json.h
   cli_csv.cpp cli_csv.h
   cli_montecarlo.cpp cli_montecarlo.h

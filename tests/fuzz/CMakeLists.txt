@@ -27,7 +27,8 @@ crashspeed_add_fuzzer(fuzz_montecarlo)
 # The batch path of crashspeed-cli, in process: its sources are compiled in.
 set(cli ${CMAKE_SOURCE_DIR}/app)
 crashspeed_add_fuzzer(fuzz_csv
-  SOURCES ${cli}/cli_csv.cpp ${cli}/cli_commands.cpp ${cli}/cli_json.cpp ${cli}/cli_montecarlo.cpp
+  SOURCES ${cli}/cli_csv.cpp ${cli}/cli_commands.cpp ${cli}/cli_batch.cpp ${cli}/cli_inputs.cpp
+          ${cli}/cli_json.cpp ${cli}/cli_montecarlo.cpp
   LIBS crashspeed_casefile Qt6::Core)
 target_include_directories(fuzz_csv PRIVATE ${cli})
 # The case-file loader: read, save, reopen, compare the canonical hash.
