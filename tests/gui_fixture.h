@@ -16,6 +16,7 @@
 #include <QDialog>
 #include <QDir>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -113,6 +114,11 @@ private:
             return;
         }
         auto* dialog = qobject_cast<QDialog*>(modal);
+        // A progress dialog (a long report) asks nothing: it is left to finish,
+        // unless a test expects it.
+        if (!handler_ && qobject_cast<QProgressDialog*>(modal) != nullptr) {
+            return;
+        }
         if (handler_ && dialog != nullptr) {
             auto handler = std::move(handler_);
             handler_ = nullptr;

@@ -493,6 +493,9 @@ void TestReport::imagesWithinMemoryBound() {
     // 32 photographs of 5600² pixels took 4.26 GB: each was decoded twice and
     // all were kept. Eight of 3000² (36 MB each decoded) in a child process:
     // the old way held them all (> 290 MB); now one at a time.
+#if defined(__SANITIZE_ADDRESS__)
+    QSKIP("AddressSanitizer keeps freed memory in quarantine: the peak says nothing about what is held");
+#endif
     Case c = example(QStringLiteral("batista-fig2.json"));
     c.attachments.clear();
     const QByteArray png = pngOf(3000);
