@@ -4,6 +4,7 @@
 #include "gui_fixture.h"
 
 #include "annex_b.h"
+#include "casefile/case_text.h"
 #include "annex/annex_picker.h"
 #include "band.h"
 #include "widgets/band_bar.h"
@@ -81,6 +82,7 @@ private slots:
     void numberParsing_data();
     void numberParsing();
     void formattingNeverShowsNaN();
+    void oneRoundingRuleForPanelAndReport();
     void typingUpdatesResults();
     void decimalCommaAndPoint();
     void rangeGivesBand();
@@ -172,6 +174,42 @@ void TestUi::formattingNeverShowsNaN() {
     QCOMPARE(formatResult(0.04278, "", c), QStringLiteral("0.0428"));
     QCOMPARE(formatInput(9.81, c), QStringLiteral("9.81"));
     QCOMPARE(formatInput(1460, c), QStringLiteral("1460"));
+}
+
+// One rounding rule (#13): the panel rounds as the report and the summary do
+// (casefile::roundedResult), m² and m⁴ included. Those units are the steps of
+// throw-flight (the quadratic's A, B, C and its discriminant D) and of
+// throw-flight-searle (the quartic's a0 … a4): the steps tab shows each with
+// the digits the lower layer gives.
+void TestUi::oneRoundingRuleForPanelAndReport() {
+    const QLocale c = QLocale::c();
+    for (const char* unit : {"m²", "m⁴", "", "km/h", "kg", "m", "%", "deg"}) {
+        for (const double v : {0.0, -0.0004, 0.04278, 0.1, -64.72296, 238.39888, 40484.38494883841}) {
+            QCOMPARE(formatResult(v, unit, c), casefile::roundedResult(v, unit));
+        }
+    }
+    QCOMPARE(casefile::roundedResult(-64.72296, "m²"), QStringLiteral("-64.723"));
+    QCOMPARE(casefile::roundedResult(0.04278, "m²"), QStringLiteral("0.0428"));
+    int seen = 0;
+    for (const char* id : {"throw-flight", "throw-flight-searle"}) {
+        const QString entry = QString::fromLatin1(id);
+        FormPanel* panel = window_->formPanel(entry);
+        QVERIFY2(panel, id);
+        window_->showEntry(entry);
+        QVERIFY(panel->charts()->hasChart(ChartTabs::Kind::steps));
+        panel->charts()->showChart(ChartTabs::Kind::steps);
+        const auto* steps = panel->findChild<QLabel*>(QStringLiteral("steps"));
+        QVERIFY2(steps, id);
+        for (const auto& step : panel->model().evaluation().result.nominal.steps) {
+            if (step.unit != "m²" && step.unit != "m⁴") {
+                continue;
+            }
+            ++seen;
+            const QString cell = QStringLiteral("<td align='right'>%1</td>").arg(casefile::roundedResult(step.value, step.unit));
+            QVERIFY2(steps->text().contains(cell), qPrintable(QString::fromStdString(step.symbol) + QStringLiteral(": ") + cell));
+        }
+    }
+    QCOMPARE(seen, 9);
 }
 
 void TestUi::typingUpdatesResults() {

@@ -133,21 +133,26 @@ QString exactNumber(double value) {
     return QString::fromLatin1(jsonNumber(value));
 }
 
-QString roundedResult(double value, const std::string& unit) {
+int resultDecimals(double value, const std::string& unit) {
+    if (unit == "kg") {
+        return 0;
+    }
+    if (unit.empty() || unit == "m²" || unit == "m⁴") {
+        return (value != 0 && std::abs(value) < 0.1) ? 4 : 3;
+    }
+    return 2;  // km/h, m, s, deg, %, m/s²
+}
+
+QString roundedResult(double value, const std::string& unit, const QLocale& locale) {
     if (!std::isfinite(value)) {
         return QStringLiteral("—");
     }
-    int decimals = 2;  // km/h, m, s, deg, %, m/s² (as the calculation panel)
-    if (unit == "kg") {
-        decimals = 0;
-    } else if (unit.empty()) {
-        decimals = (value != 0 && std::abs(value) < 0.1) ? 4 : 3;
-    }
+    const int decimals = resultDecimals(value, unit);
     double shown = value;
     if (std::round(std::abs(shown) * std::pow(10.0, decimals)) == 0) {
         shown = 0;  // never "-0.00"
     }
-    return QLocale::c().toString(shown, 'f', decimals);
+    return locale.toString(shown, 'f', decimals);
 }
 
 QString inputValueText(const InputEntry& entry, const InputSpec* spec, Language lang, bool withUnit) {

@@ -9,6 +9,7 @@
 #include "form.h"
 #include "message.h"
 
+#include <QLocale>
 #include <QString>
 
 #include <optional>
@@ -48,10 +49,15 @@ QString unitText(const std::string& unit);  // "deg" -> "°", "" -> ""
 QString inputSymbol(const InputSpec& spec);
 
 // Numbers for people: inputs exactly as stored (shortest round-trip form);
-// results rounded as the calculation panel shows them (2 decimals; kg 0;
-// dimensionless 3 or 4).
+// results by one rounding rule, the same in the calculation panel
+// (models/number_format.h), the report and the clipboard summary:
+// 2 decimals (km/h, m, s, °, %, m/s²); kg 0; a coefficient (dimensionless,
+// or a step's m² or m⁴: the coefficients of Batista's quadratic and quartic)
+// 3, or 4 below 0.1 so that a small one keeps its significant digits.
+// Never "-0.00"; "—" for a value that is not finite.
 QString exactNumber(double value);
-QString roundedResult(double value, const std::string& unit);
+int resultDecimals(double value, const std::string& unit);
+QString roundedResult(double value, const std::string& unit, const QLocale& locale = QLocale::c());
 
 // "0.7", "0.65..0.75" (with unit when given), or the choice's label.
 QString inputValueText(const InputEntry& entry, const InputSpec* spec, Language lang,

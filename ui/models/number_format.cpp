@@ -1,21 +1,13 @@
 #include "models/number_format.h"
 
 #include "models/core_text.h"
+
+#include "casefile/case_text.h"
 #include "message.h"
 
 #include <cmath>
 
 namespace crashspeed::ui {
-
-int decimalsForUnit(const std::string& unit) {
-    if (unit == "kg") {
-        return 0;
-    }
-    if (unit.empty() || unit == "m²" || unit == "m⁴") {
-        return 3;
-    }
-    return 2;  // km/h, m, s, deg, %, m/s²
-}
 
 QString missingValue() { return QStringLiteral("—"); }
 
@@ -23,16 +15,7 @@ QString formatResult(std::optional<double> value, const std::string& unit, const
     if (!value || !std::isfinite(*value)) {
         return missingValue();
     }
-    int decimals = decimalsForUnit(unit);
-    if (unit.empty() && *value != 0 && std::abs(*value) < 0.1) {
-        decimals = 4;  // small coefficients keep their significant digits
-    }
-    double shown = *value;
-    const double scale = std::pow(10.0, decimals);
-    if (std::round(std::abs(shown) * scale) == 0) {
-        shown = 0;  // never "-0.00"
-    }
-    return locale.toString(shown, 'f', decimals);
+    return casefile::roundedResult(*value, unit, locale);
 }
 
 QString formatInput(double value, const QLocale& locale) {

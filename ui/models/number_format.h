@@ -1,5 +1,6 @@
-// Display formatting of values: fixed decimals per unit (as the spreadsheets
-// print them), the locale's decimal separator, never "NaN" or "inf".
+// Display formatting of values: results by the one rounding rule
+// (casefile::roundedResult: fixed decimals per unit, as the report prints
+// them), the locale's decimal separator, never "NaN" or "inf".
 #pragma once
 
 #include "form.h"
@@ -11,9 +12,6 @@
 #include <string>
 
 namespace crashspeed::ui {
-
-// Decimals shown for a value of this display unit.
-int decimalsForUnit(const std::string& unit);
 
 // A result value: "42.66"; "—" when the value is absent or not finite.
 QString formatResult(std::optional<double> value, const std::string& unit,
