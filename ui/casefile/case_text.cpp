@@ -40,6 +40,10 @@ const QTranslator* setThreadCoreCatalogue(const QTranslator* catalogue) {
 
 const QTranslator* threadCoreCatalogue() { return threadCatalogue; }
 
+Language interfaceLanguage() {
+    return QLocale().language() == QLocale::Chinese ? Language::Chinese : Language::English;
+}
+
 std::optional<Language> languageFromCode(const QString& code) {
     if (code == QLatin1String("en")) {
         return Language::English;
@@ -102,13 +106,6 @@ QString filledIn(const Message& message, const FormSpec* form, const QString& pa
 
 QString messageText(const Message& message, const FormSpec* form, Language lang) {
     return filledIn(message, form, coreText(message.text, lang));
-}
-
-QString messageText(const Message& message, const FormSpec* form) {
-    const QString pattern = message.text == nullptr || *message.text == '\0'
-                                ? QString()
-                                : QCoreApplication::translate("core", message.text);
-    return filledIn(message, form, pattern);
 }
 
 QString erratumText(const Erratum& erratum, Language lang) {

@@ -1,6 +1,9 @@
-// Texts of a case in a chosen language (English or Simplified Chinese): core
-// texts, form titles, input values, bases, messages. Shared by the clipboard
-// summary, the CSV export and the report.
+// The one place that puts the core's texts into a language (English or
+// Simplified Chinese): core texts, form titles and references, messages,
+// errata; and the texts of a case: input values, bases, rounded results.
+// Shared by the report, the CSV export, the clipboard summary, the reader's
+// messages and the interface (models/core_text.h takes these functions as
+// they are, in the interface's language).
 #pragma once
 
 #include "casefile/case_model.h"
@@ -24,10 +27,16 @@ enum class Language { English, Chinese };
 // "en" or "zh_CN" (also "zh", "zh-CN"); nullopt for anything else.
 std::optional<Language> languageFromCode(const QString& code);
 
+// The interface's language: Chinese while the default QLocale is Chinese
+// (the GUI sets it with its catalogue), else English. The default of the
+// functions below, for the interface; a report or an export passes its own.
+Language interfaceLanguage();
+
 // A core text (CS_TR-marked, context "core"): the English text as is, or
-// QCoreApplication::translate("core", text) for Chinese (falls back to
-// English while the catalogue lacks it).
-QString coreText(const char* text, Language lang);
+// for Chinese the text through this thread's core catalogue, else
+// QCoreApplication::translate("core", text) (falls back to English while
+// the catalogue lacks it). Empty for a null or empty text.
+QString coreText(const char* text, Language lang = interfaceLanguage());
 
 // The catalogue the texts of this header read the core's texts from on the
 // calling thread, before the application's translators, while set (null: the
@@ -37,11 +46,19 @@ QString coreText(const char* text, Language lang);
 // the previous one; the catalogue must outlive its use.
 const QTranslator* setThreadCoreCatalogue(const QTranslator* catalogue);
 const QTranslator* threadCoreCatalogue();
-QString formTitle(const FormSpec& form, Language lang);
-QString formReference(const FormSpec& form, Language lang);
-QString messageText(const Message& message, const FormSpec* form, Language lang);
-// The same in the language of the catalogue installed now (the interface's).
-QString messageText(const Message& message, const FormSpec* form);
+
+// The one title rule: the form's title as a core text; in Chinese, while
+// the catalogue has no translation of it, FormSpec::titleZh.
+QString formTitle(const FormSpec& form, Language lang = interfaceLanguage());
+// The reference ("Batista (2008) Fig. 2 …") with the standard's and paper's
+// words translated ("Table" → "表", "row" → "序号").
+QString formReference(const FormSpec& form, Language lang = interfaceLanguage());
+// A message with its arguments substituted. When form is given, an argument
+// that is the id of one of its inputs or outputs is shown as that
+// parameter's symbol (μ rather than mu).
+QString messageText(const Message& message, const FormSpec* form = nullptr,
+                    Language lang = interfaceLanguage());
+// One erratum as the report prints it: "B1 where: printed …; applied: …".
 QString erratumText(const Erratum& erratum, Language lang);
 QString unitText(const std::string& unit);  // "deg" -> "°", "" -> ""
 // An input's symbol as the tables show it (the panel's rows, the report's

@@ -1,36 +1,10 @@
 #include "models/core_text.h"
 
-#include "casefile/case_text.h"
-
 #include <QCoreApplication>
-#include <QLocale>
 
 namespace crashspeed::ui {
 
-bool chineseActive() { return QLocale().language() == QLocale::Chinese; }
-
-QString coreText(const char* text) {
-    if (text == nullptr || *text == '\0') {
-        return {};
-    }
-    return QCoreApplication::translate("core", text);
-}
-
-QString formTitle(const FormSpec& form) {
-    const QString translated = coreText(form.title);
-    if (chineseActive() && !form.titleZh.empty() && translated == QString::fromUtf8(form.title)) {
-        return QString::fromStdString(form.titleZh);
-    }
-    return translated;
-}
-
-QString formReference(const FormSpec& form) {
-    return casefile::formReference(form, chineseActive() ? casefile::Language::Chinese : casefile::Language::English);
-}
-
-QString messageText(const Message& message, const FormSpec* form) { return casefile::messageText(message, form); }
-
-QString unitText(const std::string& unit) { return casefile::unitText(unit); }
+bool chineseActive() { return casefile::interfaceLanguage() == casefile::Language::Chinese; }
 
 QString symbolText(const std::string& symbol) { return QString::fromStdString(symbol); }
 

@@ -1,36 +1,31 @@
-// Translation of the core's user-visible text (context "core") and of the
-// core's structured messages, for the current language.
+// The core's texts in the interface's language. They are translated in one
+// place, casefile/case_text.h, for the interface as for the report, the CSV
+// and the CLI: the names below are its functions, whose language defaults to
+// the interface's (casefile::interfaceLanguage()). What is here besides is
+// the interface's own: symbols, short names, its sentence for an erratum.
 #pragma once
+
+#include "casefile/case_text.h"
 
 #include "errata.h"
 #include "form.h"
-#include "message.h"
 
 #include <QString>
 
+#include <string>
+
 namespace crashspeed::ui {
+
+// coreText(text), formTitle(form), formReference(form),
+// messageText(message, form = nullptr), unitText(unit): see case_text.h.
+using casefile::coreText;
+using casefile::formReference;
+using casefile::formTitle;
+using casefile::messageText;
+using casefile::unitText;
 
 // True when the interface language is Simplified Chinese (QLocale default).
 bool chineseActive();
-
-// QCoreApplication::translate("core", text); empty for a null or empty text.
-QString coreText(const char* text);
-
-// The form title in the current language; falls back to FormSpec::titleZh
-// when the language is Chinese and the catalogue has no translation yet.
-QString formTitle(const FormSpec& form);
-
-// The reference ("Batista (2008) Fig. 2 …") with the standard's and paper's
-// words translated ("Table" → "表", "row" → "序号").
-QString formReference(const FormSpec& form);
-
-// A translated message with its arguments substituted. When form is given,
-// an argument that is the id of one of its inputs or outputs is shown as that
-// parameter's symbol (μ rather than mu).
-QString messageText(const Message& message, const FormSpec* form = nullptr);
-
-// "μ" + " (unit)" etc.
-QString unitText(const std::string& unit);
 
 // The symbol of a parameter, as the paper or standard writes it.
 QString symbolText(const std::string& symbol);
