@@ -50,7 +50,11 @@ QString numberText(double x);
 // The raw bytes, before QJsonDocument sees them (case_json_scan.cpp): the
 // nesting depth and keys given twice in one object; "line 3, column 7" of
 // an offset; what a parse error means.
-std::optional<CaseError> scanStructure(const QByteArray& bytes);
+struct StructureProblem {
+    CaseError error;
+    bool duplicateKey = false;  // else the document is nested too deeply
+};
+std::optional<StructureProblem> scanStructure(const QByteArray& bytes);
 QString atOffset(const QByteArray& bytes, qsizetype offset);
 QString parseErrorText(QJsonParseError::ParseError e);
 

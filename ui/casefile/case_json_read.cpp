@@ -468,13 +468,13 @@ ReadResult readCase(const QByteArray& input) {
     if (const auto structural = scanStructure(bytes); structural) {
         // Depth first: it is checked before anything recurses. A duplicate key
         // is reported only for an otherwise well-formed document.
-        if (!structural->what.contains(QLatin1String("twice"))) {
-            return failWith(*structural);
+        if (!structural->duplicateKey) {
+            return failWith(structural->error);
         }
         QJsonParseError pe;
         QJsonDocument::fromJson(bytes, &pe);
         if (pe.error == QJsonParseError::NoError) {
-            return failWith(*structural);
+            return failWith(structural->error);
         }
     }
     QJsonParseError pe;

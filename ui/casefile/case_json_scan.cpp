@@ -41,7 +41,7 @@ QString atOffset(const QByteArray& bytes, qsizetype offset) {
 // One pass over the text, before QJsonDocument sees it: the nesting depth
 // (a deep document is refused here, not recursed into) and keys given twice
 // in one object (QJsonDocument would silently keep the last one).
-std::optional<CaseError> scanStructure(const QByteArray& bytes) {
+std::optional<StructureProblem> scanStructure(const QByteArray& bytes) {
     struct Level {
         bool isObject;
         bool expectKey;
@@ -68,9 +68,10 @@ std::optional<CaseError> scanStructure(const QByteArray& bytes) {
                         key = d.array().at(0).toString().toUtf8();
                     }
                     if (stack.back().keys.contains(key)) {
-                        return CaseError{QString(), atOffset(bytes, stringStart - 1),
-                                         Text::tr("the field %1 is given twice in the same object")
-                                             .arg(shortQuote(QString::fromUtf8(key)))};
+                        return StructureProblem{CaseError{QString(), atOffset(bytes, stringStart - 1),
+                                                          Text::tr("the field %1 is given twice in the same object")
+                                                              .arg(shortQuote(QString::fromUtf8(key)))},
+                                                true};
                     }
                     stack.back().keys.insert(key);
                     stack.back().expectKey = false;
@@ -87,8 +88,9 @@ std::optional<CaseError> scanStructure(const QByteArray& bytes) {
         case '{':
         case '[':
             if (static_cast<int>(stack.size()) >= limits::kMaxDepth) {
-                return CaseError{QString(), atOffset(bytes, i),
-                                 Text::tr("the document is nested more than %1 levels deep").arg(limits::kMaxDepth)};
+                return StructureProblem{CaseError{QString(), atOffset(bytes, i),
+                                                  Text::tr("the document is nested more than %1 levels deep").arg(limits::kMaxDepth)},
+                                        false};
             }
             stack.push_back(Level{c == '{', c == '{', {}});
             break;
