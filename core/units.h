@@ -32,6 +32,16 @@ inline ReducedAngle reduceDegrees(double d) {
     return {m - q * 90.0, quadrant};
 }
 
+// sin(x + 90°·quadrant) for |x| ≤ 45° in radians. (+ 0.0 turns a negated 0 into 0.)
+inline double sinOfQuadrant(double x, int quadrant) {
+    switch (quadrant) {
+    case 0: return std::sin(x);
+    case 1: return std::cos(x);
+    case 2: return -std::sin(x) + 0.0;
+    default: return -std::cos(x) + 0.0;
+    }
+}
+
 } // namespace detail
 
 // sin, cos and tan of an angle in degrees, by a reduced argument: exact at
@@ -46,26 +56,15 @@ inline double sinDeg(double d) {
         return std::numeric_limits<double>::quiet_NaN();
     }
     const auto [r, quadrant] = detail::reduceDegrees(d);
-    const double x = radians(r);
-    switch (quadrant) {
-    case 0: return std::sin(x);
-    case 1: return std::cos(x);
-    case 2: return -std::sin(x) + 0.0;
-    default: return -std::cos(x);
-    }
+    return detail::sinOfQuadrant(radians(r), quadrant);
 }
+// cos d = sin(d + 90°): the next quadrant of the same reduced angle.
 inline double cosDeg(double d) {
     if (!std::isfinite(d)) {
         return std::numeric_limits<double>::quiet_NaN();
     }
     const auto [r, quadrant] = detail::reduceDegrees(d);
-    const double x = radians(r);
-    switch (quadrant) {
-    case 0: return std::cos(x);
-    case 1: return -std::sin(x) + 0.0;
-    case 2: return -std::cos(x);
-    default: return std::sin(x);
-    }
+    return detail::sinOfQuadrant(radians(r), (quadrant + 1) % 4);
 }
 inline double tanDeg(double d) {
     if (!std::isfinite(d)) {

@@ -15,6 +15,7 @@
 #include <QAbstractButton>
 #include <QDialog>
 #include <QDir>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QSettings>
@@ -23,6 +24,7 @@
 #include <QTimer>
 #include <QtTest>
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 
@@ -144,5 +146,25 @@ private:
     QString messageName_;
     QStringList unexpected_;
 };
+
+// Types text into a field as a user does: select all, delete, type. Text
+// that is not ASCII is inserted as an input method delivers it (full-width
+// forms). Leave::tab then leaves the field, which makes the typing one undo
+// step.
+enum class Leave { stay, tab };
+inline void typeInto(QLineEdit* edit, const QString& text, Leave leave = Leave::stay) {
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClick(edit, Qt::Key_Backspace);
+    const bool ascii = std::all_of(text.begin(), text.end(), [](QChar c) { return c.unicode() < 128; });
+    if (ascii) {
+        QTest::keyClicks(edit, text);
+    } else {
+        edit->insert(text);
+    }
+    if (leave == Leave::tab) {
+        QTest::keyClick(edit, Qt::Key_Tab);
+    }
+}
 
 } // namespace crashspeed::test

@@ -28,7 +28,7 @@ struct Case {
     MonteCarloSetup setup;
 };
 
-inline MonteCarloSetup fixedSetup(const FormSpec& form, std::uint64_t n, std::uint64_t seed) {
+inline MonteCarloSetup fixedSetup(const FormSpec& form, std::uint64_t n, std::uint64_t seed = 1) {
     MonteCarloSetup s;
     for (double v : form.defaults()) {
         s.inputs.push_back(Distribution::fixed(v));

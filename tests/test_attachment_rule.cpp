@@ -10,12 +10,7 @@ using namespace crashspeed::casefile;
 namespace {
 
 Attachment textAttachment(const QString& name, const QByteArray& data) {
-    Attachment a;
-    a.role = Attachment::Role::Supplementary;
-    a.name = name;
-    a.mimeType = QStringLiteral("text/plain");
-    a.data = data;
-    return a;
+    return {.role = Attachment::Role::Supplementary, .name = name, .mimeType = QStringLiteral("text/plain"), .data = data};
 }
 
 Case caseWith(const Attachment& a) {

@@ -21,6 +21,7 @@
 
 using namespace crashspeed;
 using namespace crashspeed::ui;
+using crashspeed::test::typeInto;
 
 namespace {
 
@@ -41,21 +42,6 @@ CliRun runCli(const QStringList& args) {
     r.json = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
     r.err = p.readAllStandardError();
     return r;
-}
-
-void typeInto(QLineEdit* edit, const QString& text) {
-    edit->setFocus();
-    edit->selectAll();
-    QTest::keyClick(edit, Qt::Key_Backspace);
-    bool ascii = true;
-    for (QChar c : text) {
-        ascii = ascii && c.unicode() < 128;
-    }
-    if (ascii) {
-        QTest::keyClicks(edit, text);
-    } else {
-        edit->insert(text);  // what an input method delivers (full-width forms)
-    }
 }
 
 } // namespace

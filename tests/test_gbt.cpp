@@ -9,6 +9,7 @@
 #include "errata.h"
 #include "form.h"
 #include "registry.h"
+#include "test_support.h"
 
 #include <QtTest>
 
@@ -16,62 +17,9 @@
 #include <limits>
 
 using namespace crashspeed;
+using namespace crashspeed::testing;
 
 namespace {
-
-// Values for a form: its defaults, overridden by "id=value id=value ...";
-// a choice is given by its choice id ("shape=a1").
-std::vector<double> valuesFor(const FormSpec& form, const QString& overrides) {
-    std::vector<double> values = form.defaults();
-    const QStringList items = overrides.split(QLatin1Char(' '), Qt::SkipEmptyParts);
-    for (const QString& item : items) {
-        const QStringList kv = item.split(QLatin1Char('='));
-        if (kv.size() != 2) {
-            qFatal("bad override %s", qPrintable(item));
-        }
-        const int index = form.inputIndex(kv[0].toStdString());
-        if (index < 0) {
-            qFatal("unknown input %s of %s", qPrintable(kv[0]), form.id.c_str());
-        }
-        const InputSpec& input = form.inputs[static_cast<std::size_t>(index)];
-        if (input.isChoice()) {
-            const int choice = input.choiceIndex(kv[1].toStdString());
-            if (choice < 0) {
-                qFatal("unknown choice %s", qPrintable(item));
-            }
-            values[static_cast<std::size_t>(index)] = choice;
-        } else {
-            bool ok = false;
-            values[static_cast<std::size_t>(index)] = kv[1].toDouble(&ok);
-            if (!ok) {
-                qFatal("bad number %s", qPrintable(item));
-            }
-        }
-    }
-    return values;
-}
-
-const FormSpec& formOf(const QString& id) {
-    const FormSpec* form = findForm(id.toStdString());
-    if (form == nullptr) {
-        qFatal("form %s not registered", qPrintable(id));
-    }
-    return *form;
-}
-
-EvalResult run(const QString& id, const QString& overrides, bool steps = false) {
-    const FormSpec& form = formOf(id);
-    return evaluate(form, valuesFor(form, overrides), steps);
-}
-
-double outputOf(const QString& id, const EvalResult& result, const QString& output) {
-    const int index = formOf(id).outputIndex(output.toStdString());
-    if (index < 0) {
-        qFatal("unknown output %s", qPrintable(output));
-    }
-    const auto value = result.output(index);
-    return value ? *value : std::numeric_limits<double>::quiet_NaN();
-}
 
 bool hasWarning(const EvalResult& result, const char* code, const std::string& parameter = "*") {
     for (const auto& w : result.warnings) {
@@ -80,21 +28,6 @@ bool hasWarning(const EvalResult& result, const char* code, const std::string& p
         }
     }
     return false;
-}
-
-QString describe(const EvalResult& result) {
-    QString text;
-    if (result.error) {
-        text += QStringLiteral("error %1 [%2]: %3; ")
-                    .arg(QString::fromStdString(result.error->code),
-                         QString::fromStdString(result.error->parameter),
-                         QString::fromStdString(result.error->english()));
-    }
-    for (const auto& w : result.warnings) {
-        text += QStringLiteral("warning %1 [%2]; ")
-                    .arg(QString::fromStdString(w.code), QString::fromStdString(w.parameter));
-    }
-    return text;
 }
 
 const QStringList kGbtIds = {
@@ -213,7 +146,7 @@ void TestGbt::interfaceIds() {
     QFETCH(QString, id);
     QFETCH(QStringList, inputs);
     QFETCH(QStringList, outputs);
-    const FormSpec& form = formOf(id);
+    const FormSpec& form = formById(id);
     QCOMPARE(inputIds(form), inputs);
     QCOMPARE(outputIds(form), outputs);
 }
@@ -243,7 +176,7 @@ void TestGbt::titles() {
     QFETCH(QString, id);
     QFETCH(QString, english);
     QFETCH(QString, chinese);
-    const FormSpec& form = formOf(id);
+    const FormSpec& form = formById(id);
     QCOMPARE(QString::fromStdString(form.titleZh), chinese);
     QCOMPARE(QString::fromUtf8(form.title).toLower(), english.toLower());
     QVERIFY(QString::fromUtf8(form.title).at(0).isUpper());
@@ -264,7 +197,7 @@ void TestGbt::choices() {
         {"gbt-fall", "reading", words("consistent printed"), 0},
     };
     for (const auto& e : expected) {
-        const FormSpec& form = formOf(QString::fromUtf8(e.form));
+        const FormSpec& form = formById(QString::fromUtf8(e.form));
         const int index = form.inputIndex(e.input);
         QVERIFY(index >= 0);
         const InputSpec& input = form.inputs[static_cast<std::size_t>(index)];
@@ -279,7 +212,7 @@ void TestGbt::choices() {
     }
     // No other GB/T input is a choice.
     for (const QString& id : kGbtIds) {
-        for (const auto& input : formOf(id).inputs) {
+        for (const auto& input : formById(id).inputs) {
             const bool choice = input.id == "shape" || input.id == "car2_after" || input.id == "rider" ||
                                 input.id == "reading";
             QCOMPARE(input.isChoice(), choice);
@@ -289,7 +222,7 @@ void TestGbt::choices() {
 
 void TestGbt::unitsAndAnnexTables() {
     for (const QString& id : kGbtIds) {
-        const FormSpec& form = formOf(id);
+        const FormSpec& form = formById(id);
         for (const auto& input : form.inputs) {
             const std::string& p = input.id;
             QString where = id + QLatin1Char(':') + QString::fromStdString(p);
@@ -347,7 +280,7 @@ void TestGbt::unitsAndAnnexTables() {
 
 void TestGbt::gInput() {
     for (const QString& id : kGbtIds) {
-        const FormSpec& form = formOf(id);
+        const FormSpec& form = formById(id);
         const InputSpec& g = form.inputs.back();
         QCOMPARE(QString::fromStdString(g.id), QStringLiteral("g"));
         QCOMPARE(g.defaultValue, 9.8);  // INTERFACE.md: 9.8 for the GB/T forms
@@ -367,7 +300,7 @@ void TestGbt::errataIds() {
     const std::vector<std::vector<std::string>> expected = {
         {}, {}, {"G3"}, {"G3"}, {"G6"}, {"G1"}, {"G3", "G4"}, {}, {}, {}, {"G2"}, {}, {}, {"G5"}};
     for (int row = 0; row < 14; ++row) {
-        const FormSpec& form = formOf(kGbtIds[row]);
+        const FormSpec& form = formById(kGbtIds[row]);
         QVERIFY2(form.errata == expected[static_cast<std::size_t>(row)], qPrintable(kGbtIds[row]));
         for (const auto& id : form.errata) {
             QVERIFY(findErratum(id) != nullptr);
@@ -600,7 +533,7 @@ void TestGbt::defaults() {
     QFETCH(QString, id);
     QFETCH(QStringList, outputs);
     QFETCH(QList<double>, expected);
-    const FormSpec& form = formOf(id);
+    const FormSpec& form = formById(id);
     const EvalResult result = evaluate(form, form.defaults(), true);
     QVERIFY2(result.ok(), qPrintable(describe(result)));
     QCOMPARE(outputIds(form), outputs);
@@ -832,7 +765,7 @@ void TestGbt::boundariesNeverNonFinite() {
     // defaults, every choice combination of a form: either finite outputs or an
     // error that names a parameter. Never NaN, never a nameless failure.
     for (const QString& id : kGbtIds) {
-        const FormSpec& form = formOf(id);
+        const FormSpec& form = formById(id);
         for (std::size_t i = 0; i < form.inputs.size(); ++i) {
             const InputSpec& input = form.inputs[i];
             if (input.isChoice()) {
@@ -875,7 +808,7 @@ void TestGbt::boundariesNeverNonFinite() {
 
 void TestGbt::steps() {
     for (const QString& id : kGbtIds) {
-        const FormSpec& form = formOf(id);
+        const FormSpec& form = formById(id);
         const EvalResult result = evaluate(form, form.defaults(), true);
         QVERIFY(result.ok());
         QVERIFY2(!result.steps.empty(), qPrintable(id));

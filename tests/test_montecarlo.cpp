@@ -18,16 +18,6 @@ using namespace crashspeed::testing;
 
 namespace {
 
-MonteCarloSetup setupFor(const FormSpec& form, std::uint64_t n, std::uint64_t seed = 1) {
-    MonteCarloSetup s;
-    for (double v : form.defaults()) {
-        s.inputs.push_back(Distribution::fixed(v));
-    }
-    s.samples = n;
-    s.seed = seed;
-    return s;
-}
-
 Distribution& input(MonteCarloSetup& s, const FormSpec& form, const char* id) {
     return s.inputs[static_cast<std::size_t>(form.inputIndex(id))];
 }
@@ -84,7 +74,7 @@ private slots:
         rusage before{};
         getrusage(RUSAGE_SELF, &before);
         const FormSpec& form = formById("throw-analysis");
-        auto s = setupFor(form, 1000000, 5);
+        auto s = mcpin::fixedSetup(form, 1000000, 5);
         input(s, form, "vc0") = Distribution::uniform(30, 60);
         input(s, form, "mu") = Distribution::normal(0.6, 0.1);
         s.memoryBudget = std::size_t{16} << 20;
@@ -150,7 +140,7 @@ private slots:
     // the 40 histogram bins holds n/40 samples on average.
     void boundedMemoryStatisticsOfAUniformOutput() {
         const FormSpec& form = formById("gbt-fixed-object");
-        auto s = setupFor(form, 400000, 21);
+        auto s = mcpin::fixedSetup(form, 400000, 21);
         input(s, form, "l") = Distribution::uniform(0.4, 0.6);
         s.percentiles = {5, 50, 95};
         s.memoryBudget = 64 * 1024;  // 8 blocks of the one output: drawn again
@@ -181,7 +171,7 @@ private slots:
 
     void reproducibleAcrossRunsAndThreads() {
         const FormSpec& form = formById("throw-reconstruction");
-        auto s = setupFor(form, 50000, 7);
+        auto s = mcpin::fixedSetup(form, 50000, 7);
         input(s, form, "mu") = Distribution::normal(0.6, 0.05);
         input(s, form, "sp") = Distribution::uniform(15, 17);
         input(s, form, "theta") = Distribution::triangular(5, 16, 30);
@@ -206,7 +196,7 @@ private slots:
         // sp ~ U(15, 17): the q-th percentile of vc0_min is searleMin(15 + 2q) exactly;
         // the sample percentile's standard error is √(q(1−q)/n)/density = 0.0014 m here.
         const FormSpec& form = formById("throw-searle");
-        auto s = setupFor(form, 100000, 1);
+        auto s = mcpin::fixedSetup(form, 100000, 1);
         input(s, form, "sp") = Distribution::uniform(15, 17);
         const auto r = runMonteCarlo(form, s);
         QVERIFY(!r.error);
@@ -234,7 +224,7 @@ private slots:
     void truncatedNormalStaysInRange() {
         // mu ~ N(0.05, 0.1) truncated to (0, 3]: every sample valid; theta_min = atan(mu) > 0.
         const FormSpec& form = formById("throw-searle");
-        auto s = setupFor(form, 20000);
+        auto s = mcpin::fixedSetup(form, 20000);
         input(s, form, "mu") = Distribution::normal(0.1, 0.1);
         const auto r = runMonteCarlo(form, s);
         QVERIFY(!r.error);
@@ -251,7 +241,7 @@ private slots:
         double sd[3];
         const double r[3] = {-0.9, 0.0, 0.9};
         for (int i = 0; i < 3; ++i) {
-            auto s = setupFor(form, 40000);
+            auto s = mcpin::fixedSetup(form, 40000);
             input(s, form, "sp") = Distribution::normal(16, 0.5);
             input(s, form, "s0") = Distribution::normal(2, 0.5);
             if (r[i] != 0) {
@@ -269,7 +259,7 @@ private slots:
     void failuresAreCounted() {
         // sp ~ U(1, 5): below s0 + μh = 2.6 m there is no solution (40 %).
         const FormSpec& form = formById("throw-searle");
-        auto s = setupFor(form, 100000);
+        auto s = mcpin::fixedSetup(form, 100000);
         input(s, form, "sp") = Distribution::uniform(1, 5);
         const auto r = runMonteCarlo(form, s);
         QVERIFY(!r.error);
@@ -281,25 +271,25 @@ private slots:
 
     void invalidSetups() {
         const FormSpec& form = formById("throw-searle");
-        auto s = setupFor(form, 100);
+        auto s = mcpin::fixedSetup(form, 100);
         input(s, form, "mu") = Distribution::uniform(0.7, 0.5);
         QVERIFY(runMonteCarlo(form, s).error);
         QCOMPARE(runMonteCarlo(form, s).error->code, std::string(code::invalidNumber));  // malformed, not out of range
         input(s, form, "mu") = Distribution::uniform(7, 5);  // ends outside (0, 3] as well
         QCOMPARE(runMonteCarlo(form, s).error->code, std::string(code::invalidNumber));
-        s = setupFor(form, 100);
+        s = mcpin::fixedSetup(form, 100);
         input(s, form, "mu") = Distribution::normal(-5, 0.1);  // outside (0, 3]
         QVERIFY(runMonteCarlo(form, s).error);
-        s = setupFor(form, 100);
+        s = mcpin::fixedSetup(form, 100);
         s.correlations.push_back({form.inputIndex("sp"), form.inputIndex("s0"), 0.5});  // not normal
         QVERIFY(runMonteCarlo(form, s).error);
-        s = setupFor(form, 0);
+        s = mcpin::fixedSetup(form, 0);
         QVERIFY(runMonteCarlo(form, s).error);
     }
 
     void cancel() {
         const FormSpec& form = formById("throw-searle");
-        auto s = setupFor(form, 1000000);
+        auto s = mcpin::fixedSetup(form, 1000000);
         input(s, form, "sp") = Distribution::uniform(15, 17);
         const auto r = runMonteCarlo(form, s, [](double fraction) { return fraction < 0.01; });
         QVERIFY(r.cancelled);

@@ -63,12 +63,7 @@ QString squeeze(QString s) {
 }
 
 Attachment textAttachment(const QString& name, const QByteArray& text) {
-    Attachment a;
-    a.role = Attachment::Role::Other;
-    a.name = name;
-    a.mimeType = QStringLiteral("text/plain");
-    a.data = text;
-    return a;
+    return {.role = Attachment::Role::Other, .name = name, .mimeType = QStringLiteral("text/plain"), .data = text};
 }
 
 // "line 0\nline 1\n…" with n lines.
@@ -465,12 +460,8 @@ void TestReport::imagesDecodedOnceAtPrintedSize() {
     QVERIFY(none.ok);
     const QByteArray png = pngOf(3000);
     for (int i = 0; i < 4; ++i) {
-        Attachment a;
-        a.role = Attachment::Role::SceneDiagram;
-        a.name = QStringLiteral("photo-%1.png").arg(i);
-        a.mimeType = QStringLiteral("image/png");
-        a.data = png;
-        c.attachments.push_back(a);
+        c.attachments.push_back({.role = Attachment::Role::SceneDiagram, .name = QStringLiteral("photo-%1.png").arg(i),
+                                 .mimeType = QStringLiteral("image/png"), .data = png});
     }
     QVERIFY(!validateCase(c).isError());
     const QString pdf = dir_.filePath(QStringLiteral("images.pdf"));
@@ -500,12 +491,8 @@ void TestReport::imagesWithinMemoryBound() {
     c.attachments.clear();
     const QByteArray png = pngOf(3000);
     for (int i = 0; i < 8; ++i) {
-        Attachment a;
-        a.role = Attachment::Role::Other;
-        a.name = QStringLiteral("photo-%1.png").arg(i);
-        a.mimeType = QStringLiteral("image/png");
-        a.data = png;
-        c.attachments.push_back(a);
+        c.attachments.push_back({.role = Attachment::Role::Other, .name = QStringLiteral("photo-%1.png").arg(i),
+                                 .mimeType = QStringLiteral("image/png"), .data = png});
     }
     const QString casePath = dir_.filePath(QStringLiteral("eight-images.json"));
     const SaveResult saved = saveCase(c, casePath);

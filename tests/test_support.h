@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <initializer_list>
 #include <map>
 #include <string>
@@ -54,8 +55,63 @@ inline double outputOf(const char* formId, const EvalResult& result, const char*
     return value ? *value : std::numeric_limits<double>::quiet_NaN();
 }
 
+inline const FormSpec& formById(const QString& id) {
+    return formById(id.toStdString().c_str());
+}
+
+// Values for a form: its defaults, overridden by "id=value id=value ...";
+// a choice is given by its choice id ("shape=a1").
+inline std::vector<double> inputsFromText(const FormSpec& form, const QString& overrides) {
+    std::vector<double> values = form.defaults();
+    const QStringList items = overrides.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    for (const QString& item : items) {
+        const QStringList kv = item.split(QLatin1Char('='));
+        if (kv.size() != 2) {
+            qFatal("bad override %s", qPrintable(item));
+        }
+        const int index = form.inputIndex(kv[0].toStdString());
+        if (index < 0) {
+            qFatal("unknown input %s of %s", qPrintable(kv[0]), form.id.c_str());
+        }
+        const InputSpec& input = form.inputs[static_cast<std::size_t>(index)];
+        double& value = values[static_cast<std::size_t>(index)];
+        if (input.isChoice()) {
+            value = input.choiceIndex(kv[1].toStdString());
+            if (value < 0) {
+                qFatal("unknown choice %s", qPrintable(item));
+            }
+        } else {
+            bool ok = false;
+            value = kv[1].toDouble(&ok);
+            if (!ok) {
+                qFatal("bad number %s", qPrintable(item));
+            }
+        }
+    }
+    return values;
+}
+
+inline EvalResult run(const QString& formId, const QString& overrides, bool steps = false) {
+    const FormSpec& form = formById(formId);
+    return evaluate(form, inputsFromText(form, overrides), steps);
+}
+
+inline double outputOf(const QString& formId, const EvalResult& result, const QString& outputId) {
+    return outputOf(formId.toStdString().c_str(), result, outputId.toStdString().c_str());
+}
+
+// The error and the warnings' codes and parameters, for failure messages.
 inline QString describe(const EvalResult& result) {
-    return result.error ? QString::fromStdString(result.error->english()) : QStringLiteral("ok");
+    QString text;
+    if (result.error) {
+        text += QStringLiteral("error %1 [%2]: %3; ")
+                    .arg(QString::fromStdString(result.error->code), QString::fromStdString(result.error->parameter),
+                         QString::fromStdString(result.error->english()));
+    }
+    for (const auto& w : result.warnings) {
+        text += QStringLiteral("warning %1 [%2]; ").arg(QString::fromStdString(w.code), QString::fromStdString(w.parameter));
+    }
+    return text.isEmpty() ? QStringLiteral("ok") : text;
 }
 
 // Eq. (34) of Batista (2008) written out, in km/h, with the defaults of

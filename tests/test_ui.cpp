@@ -45,17 +45,11 @@
 
 using namespace crashspeed;
 using namespace crashspeed::ui;
+using crashspeed::test::typeInto;
 
 namespace {
 
 // Replaces the text of a field as a user does: select all, type.
-void typeInto(QLineEdit* edit, const QString& text) {
-    edit->setFocus();
-    edit->selectAll();
-    QTest::keyClick(edit, Qt::Key_Backspace);
-    QTest::keyClicks(edit, text);
-}
-
 QString resultText(FormPanel* panel, const char* output) {
     return panel->results()->valueLabel(panel->form().outputIndex(output))->text();
 }

@@ -48,19 +48,12 @@
 
 using namespace crashspeed;
 using namespace crashspeed::ui;
+using crashspeed::test::typeInto;
 
 namespace {
 
 const QString kFrontal = QStringLiteral("gbt-frontal");
 const QString kThrow = QStringLiteral("throw-analysis");
-
-void typeInto(QLineEdit* edit, const QString& text) {
-    edit->setFocus();
-    edit->selectAll();
-    QTest::keyClick(edit, Qt::Key_Backspace);
-    QTest::keyClicks(edit, text);
-    QTest::keyClick(edit, Qt::Key_Tab);  // leaves the field: the typing is one undo step
-}
 
 void chooseChoice(InputRow* row, int index) {
     if (QButtonGroup* group = row->choiceGroup()) {
@@ -218,7 +211,7 @@ void TestUiCase::titleShowsFileAndModifiedMark() {
     QVERIFY(!window_->isWindowModified());
     // A scratch panel is not the case: no unsaved changes.
     FormPanel* panel = show(kThrow);
-    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("60"));
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("60"), test::Leave::tab);
     QVERIFY(!window_->isWindowModified());
     QCOMPARE(window_->addCurrentToCase(), 0);
     QVERIFY(window_->isWindowModified());
@@ -228,11 +221,11 @@ void TestUiCase::titleShowsFileAndModifiedMark() {
     QVERIFY(!window_->isWindowModified());
     QVERIFY2(window_->windowTitle().startsWith(QStringLiteral("CrashSpeed — title.json[*]")), qPrintable(window_->windowTitle()));
     // The panel now edits the case's calculation: an edit marks the case.
-    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("61"));
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("61"), test::Leave::tab);
     QVERIFY(window_->isWindowModified());
     QCOMPARE(window_->document()->calculation(0).input(QStringLiteral("vc0"))->value, 61.0);
     // Typed back to the saved value: nothing unsaved.
-    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("60"));
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("60"), test::Leave::tab);
     QVERIFY(!window_->isWindowModified());
     QVERIFY(panel->caseLabel()->text().contains(QStringLiteral("Calculation 1")));
 }
@@ -242,15 +235,15 @@ void TestUiCase::roundTripThroughTheGui() {
     // Calculation 1: the frontal collision, with a value, a range from
     // Annex B, a choice and bases of every kind.
     FormPanel* frontal = show(kFrontal);
-    typeInto(frontal->row("m1")->valueEdit(), QStringLiteral("1520"));
+    typeInto(frontal->row("m1")->valueEdit(), QStringLiteral("1520"), test::Leave::tab);
     setBasis(frontal, "m1", BasisDialog::Kind::text, QStringLiteral("车辆检验记录"));
-    typeInto(frontal->row("s1")->valueEdit(), QStringLiteral("3,2"));  // decimal comma
+    typeInto(frontal->row("s1")->valueEdit(), QStringLiteral("3,2"), test::Leave::tab);  // decimal comma
     setBasis(frontal, "s1", BasisDialog::Kind::measured, QStringLiteral("现场图"));
     pickAnnex(frontal, "phi1", 4, 1);
     InputRow* m2 = frontal->row("m2");
     QTest::mouseClick(m2->rangeButton(), Qt::LeftButton);
-    typeInto(m2->lowEdit(), QStringLiteral("1290"));
-    typeInto(m2->highEdit(), QStringLiteral("1330"));
+    typeInto(m2->lowEdit(), QStringLiteral("1290"), test::Leave::tab);
+    typeInto(m2->highEdit(), QStringLiteral("1330"), test::Leave::tab);
     chooseChoice(frontal->row("shape"), 0);
     QVERIFY(frontal->model().evaluation().ok());
     QTest::mouseClick(frontal->addToCaseButton(), Qt::LeftButton);
@@ -267,7 +260,7 @@ void TestUiCase::roundTripThroughTheGui() {
     QTRY_VERIFY(fixture_->dialogHandled());
     // Calculation 2: the pedestrian throw, μ from Table B.4.
     FormPanel* throwPanel = show(kThrow);
-    typeInto(throwPanel->row("vc0")->valueEdit(), QStringLiteral("52"));
+    typeInto(throwPanel->row("vc0")->valueEdit(), QStringLiteral("52"), test::Leave::tab);
     pickAnnex(throwPanel, "mu", 0, 0);
     QCOMPARE(window_->addCurrentToCase(), 1);
     fillCaseInfo(diagram);
@@ -336,7 +329,7 @@ void TestUiCase::undoRedoValueRangeChoiceBasis() {
     // A value: the keystrokes of one field are one step.
     QLineEdit* m1 = panel->row("m1")->valueEdit();
     const int before = doc->undoStack()->index();
-    typeInto(m1, QStringLiteral("1525"));
+    typeInto(m1, QStringLiteral("1525"), test::Leave::tab);
     QCOMPARE(doc->undoStack()->index(), before + 1);
     QCOMPARE(entry("m1").value, 1525.0);
     undo->trigger();
@@ -355,8 +348,8 @@ void TestUiCase::undoRedoValueRangeChoiceBasis() {
     // A range: the toggle, then each end.
     InputRow* s1 = panel->row("s1");
     QTest::mouseClick(s1->rangeButton(), Qt::LeftButton);
-    typeInto(s1->lowEdit(), QStringLiteral("2.8"));
-    typeInto(s1->highEdit(), QStringLiteral("3.4"));
+    typeInto(s1->lowEdit(), QStringLiteral("2.8"), test::Leave::tab);
+    typeInto(s1->highEdit(), QStringLiteral("3.4"), test::Leave::tab);
     QCOMPARE(entry("s1").kind, casefile::InputEntry::Kind::Range);
     QCOMPARE(entry("s1").max, 3.4);
     undo->trigger();
@@ -458,11 +451,11 @@ void TestUiCase::undoRedoCaseEdits() {
 void TestUiCase::openingACalculationPutsItBack() {
     CaseDocument* doc = window_->document();
     FormPanel* panel = show(kThrow);
-    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("45"));
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("45"), test::Leave::tab);
     QCOMPARE(window_->addCurrentToCase(), 0);
     // Another calculation of the same form: the panel edits that one now.
     QCOMPARE(window_->addCurrentToCase(), 1);
-    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("55"));
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("55"), test::Leave::tab);
     QCOMPARE(doc->calculation(0).input(QStringLiteral("vc0"))->value, 45.0);
     QCOMPARE(doc->calculation(1).input(QStringLiteral("vc0"))->value, 55.0);
     window_->showEntry(kFrontal);
@@ -473,7 +466,7 @@ void TestUiCase::openingACalculationPutsItBack() {
     QCOMPARE(window_->currentEntry(), kThrow);
     QCOMPARE(panel->row("vc0")->valueEdit()->text(), QStringLiteral("45"));
     QCOMPARE(doc->panelCalculation(kThrow), 0);
-    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("46"));
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("46"), test::Leave::tab);
     QCOMPARE(doc->calculation(0).input(QStringLiteral("vc0"))->value, 46.0);
     QCOMPARE(doc->calculation(1).input(QStringLiteral("vc0"))->value, 55.0);
     // Undo goes back through the opening: the panel edits calculation 2 again.
@@ -486,7 +479,7 @@ void TestUiCase::openingACalculationPutsItBack() {
 void TestUiCase::recoveryAfterCrash() {
     CaseDocument* doc = window_->document();
     FormPanel* panel = show(kThrow);
-    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("47"));
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("47"), test::Leave::tab);
     QCOMPARE(window_->addCurrentToCase(), 0);
     setBasis(panel, "vc0", BasisDialog::Kind::text, QStringLiteral("监控视频"));
     QVERIFY(doc->autosaveNow());
@@ -543,7 +536,7 @@ void TestUiCase::autosaveTimerWritesRecovery() {
     QVERIFY(window_->saveCaseAs(QDir(dir_.path()).filePath(QStringLiteral("autosave.json"))));
     QVERIFY(!QFile::exists(recovery));
     FormPanel* panel = window_->formPanel(kThrow);
-    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("58"));
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("58"), test::Leave::tab);
     QTRY_VERIFY(!doc->recoveryFile().isEmpty() && QFile::exists(doc->recoveryFile()));
     const casefile::ReadResult r = casefile::loadRecovery(doc->recoveryFile());
     QVERIFY(r.ok());
@@ -559,7 +552,7 @@ void TestUiCase::failedSaveKeepsTheOldFile() {
     QVERIFY(window_->saveCaseAs(path));
     const QByteArray saved = fileBytes(path);
     QVERIFY(!saved.isEmpty());
-    typeInto(window_->formPanel(kThrow)->row("vc0")->valueEdit(), QStringLiteral("70"));
+    typeInto(window_->formPanel(kThrow)->row("vc0")->valueEdit(), QStringLiteral("70"), test::Leave::tab);
     QVERIFY(window_->isWindowModified());
 
     // Save As into a folder that cannot be: the path's parent is a file.
@@ -613,7 +606,7 @@ void TestUiCase::unsavedChangesPromptOnClose() {
     // Save (the case has a file): saved, then closed.
     const QString path = QDir(dir_.path()).filePath(QStringLiteral("on-close.json"));
     QVERIFY(window_->saveCaseAs(path));
-    typeInto(window_->formPanel(kThrow)->row("vc0")->valueEdit(), QStringLiteral("65"));
+    typeInto(window_->formPanel(kThrow)->row("vc0")->valueEdit(), QStringLiteral("65"), test::Leave::tab);
     fixture_->answerMessageBox(QMessageBox::Save);
     QVERIFY(window_->close());
     QCOMPARE(casefile::loadCase(path).value->calculations[0].input(QStringLiteral("vc0"))->value, 65.0);
@@ -687,7 +680,7 @@ void TestUiCase::recentFiles() {
 
 void TestUiCase::exports() {
     FormPanel* panel = show(kThrow);
-    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("50"));
+    typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("50"), test::Leave::tab);
     QCOMPARE(window_->addCurrentToCase(), 0);
     fillCaseInfo(writeDiagram(dir_.path()));
     const QString pdf = QDir(dir_.path()).filePath(QStringLiteral("report.pdf"));
@@ -740,22 +733,22 @@ void TestUiCase::uncertaintyKeptUndoneAndReopened() {
     chooseKind("mu", DistributionKind::Normal);
     QCOMPARE(kept()->input(QStringLiteral("mu"))->b, 0.03);
     QLineEdit* sd = view->inputs()->row("mu")->fields[1];
-    typeInto(sd, QStringLiteral("0.04"));
+    typeInto(sd, QStringLiteral("0.04"), test::Leave::tab);
     QCOMPARE(kept()->input(QStringLiteral("mu"))->b, 0.04);
     // A wrong shape is marked and not taken (the case stays savable).
     const int steps = doc->undoStack()->count();
-    typeInto(sd, QStringLiteral("-1"));
+    typeInto(sd, QStringLiteral("-1"), test::Leave::tab);
     QVERIFY(sd->styleSheet().contains(QStringLiteral("background")));
     QVERIFY(sd->toolTip().contains(QStringLiteral("positive standard deviation")));
     QCOMPARE(kept()->input(QStringLiteral("mu"))->b, 0.04);
     QCOMPARE(doc->undoStack()->count(), steps);
-    typeInto(sd, QStringLiteral("0.04"));
+    typeInto(sd, QStringLiteral("0.04"), test::Leave::tab);
     QVERIFY(sd->styleSheet().isEmpty());  // corrected: no longer marked
     view->samplesBox()->setValue(50000);
     view->samplesBox()->setValue(60000);  // one step with the previous (the same field)
     QCOMPARE(kept()->samples, 60000);
     // The panel's sp moves: the uniform that follows it moves too.
-    typeInto(panel->row("sp")->valueEdit(), QStringLiteral("20"));
+    typeInto(panel->row("sp")->valueEdit(), QStringLiteral("20"), test::Leave::tab);
     QCOMPARE(kept()->input(QStringLiteral("sp"))->a, 18.0);
     QCOMPARE(kept()->input(QStringLiteral("sp"))->b, 22.0);
 
@@ -799,7 +792,7 @@ void TestUiCase::uncertaintyKeptUndoneAndReopened() {
     QCOMPARE(view->inputs()->row("sp")->kind->currentData().toInt(), static_cast<int>(DistributionKind::Uniform));
     QCOMPARE(view->inputs()->row("sp")->fields[0]->text(), QStringLiteral("18"));
     // The uniform still follows the panel (it was the suggested one).
-    typeInto(panel->row("sp")->valueEdit(), QStringLiteral("10"));
+    typeInto(panel->row("sp")->valueEdit(), QStringLiteral("10"), test::Leave::tab);
     QCOMPARE(window_->document()->calculation(0).uncertainty->input(QStringLiteral("sp"))->a, 9.0);
     // Unchecked: the calculation keeps no set-up; undo brings it back.
     view->keepBox()->click();
@@ -835,7 +828,7 @@ void TestUiCase::uncertaintyFromAFileSurvivesThePanel() {
     QCOMPARE(doc->calculation(0).uncertainty, std::optional<casefile::Uncertainty>(u));
     // An edit of an input the set-up does not follow changes nothing in it.
     FormPanel* panel = window_->formPanel(QStringLiteral("throw-reconstruction"));
-    typeInto(panel->row("mc")->valueEdit(), QStringLiteral("1500"));
+    typeInto(panel->row("mc")->valueEdit(), QStringLiteral("1500"), test::Leave::tab);
     QCOMPARE(doc->calculation(0).uncertainty, std::optional<casefile::Uncertainty>(u));
     const QString path = QDir(dir_.path()).filePath(QStringLiteral("foreign.json"));
     QVERIFY(window_->saveCaseAs(path));
@@ -856,14 +849,14 @@ void TestUiCase::percentilesAreTypedMarkedUndoneAndRun() {
     const auto kept = [doc] { return doc->calculation(0).uncertainty; };
 
     // Typed and left: taken, kept with the calculation, shown as taken.
-    typeInto(field, QStringLiteral("1 50;99"));
+    typeInto(field, QStringLiteral("1 50;99"), test::Leave::tab);
     QVERIFY(kept());
     QCOMPARE(kept()->percentiles, (std::vector<double>{1, 50, 99}));
     QCOMPARE(field->text(), QStringLiteral("1; 50; 99"));
     QVERIFY(view->keepBox()->isChecked());
     // A comma is a decimal sign, as in every field: "5,5" is 5.5, and the
     // field says so once left.
-    typeInto(field, QStringLiteral("5,5 50"));
+    typeInto(field, QStringLiteral("5,5 50"), test::Leave::tab);
     QCOMPARE(kept()->percentiles, (std::vector<double>{5.5, 50}));
     QCOMPARE(field->text(), QStringLiteral("5.5; 50"));
 
@@ -880,7 +873,7 @@ void TestUiCase::percentilesAreTypedMarkedUndoneAndRun() {
         {"1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21", "expected 1 to 20 percentiles, found 21"},
     };
     for (const auto& w : wrong) {
-        typeInto(field, QString::fromUtf8(w.text));
+        typeInto(field, QString::fromUtf8(w.text), test::Leave::tab);
         QVERIFY2(field->styleSheet().contains(QStringLiteral("background")), w.text);
         QVERIFY2(field->toolTip().contains(QString::fromUtf8(w.says)), qPrintable(field->toolTip()));
         QVERIFY2(field->toolTip().contains(QStringLiteral("5.5; 50")), qPrintable(field->toolTip()));  // what the set-up keeps
@@ -888,7 +881,7 @@ void TestUiCase::percentilesAreTypedMarkedUndoneAndRun() {
         QCOMPARE(kept()->percentiles, (std::vector<double>{5.5, 50}));
         QCOMPARE(doc->undoStack()->count(), steps);
     }
-    typeInto(field, QStringLiteral("10 50 90"));
+    typeInto(field, QStringLiteral("10 50 90"), test::Leave::tab);
     QVERIFY(field->styleSheet().isEmpty());  // corrected: no longer marked
     QCOMPARE(kept()->percentiles, (std::vector<double>{10, 50, 90}));
 
@@ -929,7 +922,7 @@ void TestUiCase::percentilesAreTypedMarkedUndoneAndRun() {
     QVERIFY2(summary.contains(QStringLiteral("; 80 % interval ")), qPrintable(summary));
     QVERIFY2(!summary.contains(QStringLiteral("95 %")) && !summary.contains(missingValue()), qPrintable(summary));
     // A new list makes the run old.
-    typeInto(field, QStringLiteral("5 95"));
+    typeInto(field, QStringLiteral("5 95"), test::Leave::tab);
     QVERIFY(view->status()->text().contains(QStringLiteral("run again")));
 }
 

@@ -24,6 +24,7 @@
 
 using namespace crashspeed;
 using namespace crashspeed::ui;
+using crashspeed::test::typeInto;
 
 namespace {
 
@@ -38,14 +39,6 @@ QByteArray sha(const QString& path) {
 double savedInput(const QString& path, const char* id) {
     const casefile::ReadResult r = casefile::loadCase(path);
     return r.ok() ? r.value->calculations[0].input(QString::fromLatin1(id))->value : -1;
-}
-
-void typeInto(QLineEdit* edit, const QString& text) {
-    edit->setFocus();
-    edit->selectAll();
-    QTest::keyClick(edit, Qt::Key_Backspace);
-    QTest::keyClicks(edit, text);
-    QTest::keyClick(edit, Qt::Key_Tab);
 }
 
 // Another program (or CrashSpeed elsewhere) saves the case with m2 changed.
@@ -106,7 +99,7 @@ void TestUiFiles::openAndEdit(const QString& path, const QString& m1) {
     QVERIFY(window_->openCase(path));
     FormPanel* panel = window_->formPanel(kFrontal);
     QVERIFY(panel != nullptr);
-    typeInto(panel->row("m1")->valueEdit(), m1);
+    typeInto(panel->row("m1")->valueEdit(), m1, test::Leave::tab);
     QVERIFY(window_->isWindowModified());
 }
 
@@ -186,7 +179,7 @@ void TestUiFiles::secondWindowIsWarnedAndOpensReadOnly() {
     QVERIFY(window_->document()->isReadOnly());
     QVERIFY2(window_->windowTitle().contains(QStringLiteral("(read-only)")), qPrintable(window_->windowTitle()));
     // Saving a read-only case asks for another name; cancelled, nothing is written.
-    typeInto(window_->formPanel(kFrontal)->row("m1")->valueEdit(), QStringLiteral("1600"));
+    typeInto(window_->formPanel(kFrontal)->row("m1")->valueEdit(), QStringLiteral("1600"), test::Leave::tab);
     fixture_->expectDialog([](QDialog* dialog) {
         QVERIFY(qobject_cast<QFileDialog*>(dialog) != nullptr);
         dialog->reject();
@@ -242,13 +235,13 @@ void TestUiFiles::fileChangedOnDiskIsNotOverwrittenSilently() {
     QCOMPARE(savedInput(path, "m1"), 1600.0);
     QCOMPARE(savedInput(path, "m2"), 1310.0);  // B's case, as B chose
     // Saved: the file is B's again, and the next save asks nothing.
-    typeInto(window_->formPanel(kFrontal)->row("m1")->valueEdit(), QStringLiteral("1650"));
+    typeInto(window_->formPanel(kFrontal)->row("m1")->valueEdit(), QStringLiteral("1650"), test::Leave::tab);
     QVERIFY(window_->saveCase());
     QCOMPARE(savedInput(path, "m1"), 1650.0);
 
     // Changed once more elsewhere; Reload takes the file as it is now.
     saveElsewhere(path, 1450);
-    typeInto(window_->formPanel(kFrontal)->row("m1")->valueEdit(), QStringLiteral("1700"));
+    typeInto(window_->formPanel(kFrontal)->row("m1")->valueEdit(), QStringLiteral("1700"), test::Leave::tab);
     fixture_->answerMessageBox(QStringLiteral("Reload"));
     QVERIFY(!window_->saveCase());
     QVERIFY(!window_->isWindowModified());

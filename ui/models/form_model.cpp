@@ -104,12 +104,16 @@ void FormModel::dropStaleBasis(InputState& state) const {
     }
 }
 
-InputState FormModel::withText(int i, const QString& text) const {
-    InputState state = input(i);
-    state.text = text;
+InputState FormModel::revalidated(int i, InputState state) const {
     validate(i, state);
     dropStaleBasis(state);
     return state;
+}
+
+InputState FormModel::withText(int i, const QString& text) const {
+    InputState state = input(i);
+    state.text = text;
+    return revalidated(i, std::move(state));
 }
 
 InputState FormModel::withRanged(int i, bool ranged) const {
@@ -123,18 +127,14 @@ InputState FormModel::withRanged(int i, bool ranged) const {
         state.text = formatInput(state.value.value);  // the midpoint
     }
     state.ranged = ranged;
-    validate(i, state);
-    dropStaleBasis(state);
-    return state;
+    return revalidated(i, std::move(state));
 }
 
 InputState FormModel::withRangeText(int i, const QString& lo, const QString& hi) const {
     InputState state = input(i);
     state.loText = lo;
     state.hiText = hi;
-    validate(i, state);
-    dropStaleBasis(state);
-    return state;
+    return revalidated(i, std::move(state));
 }
 
 InputState FormModel::withChoice(int i, int index) const {

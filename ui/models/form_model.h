@@ -120,6 +120,8 @@ signals:
 private:
     void validate(int i, InputState& state) const;
     void dropStaleBasis(InputState& state) const;
+    // state validated for input i, its basis dropped when the value left it.
+    InputState revalidated(int i, InputState state) const;
     void store(int i, const InputState& state);
 
     const FormSpec* form_;

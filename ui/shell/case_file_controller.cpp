@@ -336,13 +336,16 @@ bool CaseFileController::caseHasCalculations(const QString& title) {
     return false;
 }
 
-void CaseFileController::exportPdfDialog() {
-    if (!caseHasCalculations(tr("Export Report"))) {
-        return;
+QString CaseFileController::askExportPath(const QString& title, const QString& suffix, const QString& filter) {
+    if (!caseHasCalculations(title)) {
+        return {};
     }
     document_->autosaveNow();
-    const QString path = QFileDialog::getSaveFileName(window_, tr("Export Report"), suggestedName(QStringLiteral(".pdf")),
-                                                      tr("PDF documents (*.pdf)"));
+    return QFileDialog::getSaveFileName(window_, title, suggestedName(suffix), filter);
+}
+
+void CaseFileController::exportPdfDialog() {
+    const QString path = askExportPath(tr("Export Report"), QStringLiteral(".pdf"), tr("PDF documents (*.pdf)"));
     if (!path.isEmpty()) {
         exportPdf(path);
     }
@@ -406,12 +409,7 @@ bool CaseFileController::exportPdf(const QString& path) {
 }
 
 void CaseFileController::exportCsvDialog() {
-    if (!caseHasCalculations(tr("Export CSV"))) {
-        return;
-    }
-    document_->autosaveNow();
-    const QString path = QFileDialog::getSaveFileName(window_, tr("Export CSV"), suggestedName(QStringLiteral(".csv")),
-                                                      tr("CSV files (*.csv)"));
+    const QString path = askExportPath(tr("Export CSV"), QStringLiteral(".csv"), tr("CSV files (*.csv)"));
     if (!path.isEmpty()) {
         exportCsv(path);
     }

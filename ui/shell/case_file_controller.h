@@ -68,6 +68,9 @@ private:
     ChangedOnDisk askChangedOnDisk();
     void addRecentFile(const QString& path);
     bool caseHasCalculations(const QString& title);
+    // The path to export to, or empty when the case has no calculations
+    // (the user is told) or the dialog was cancelled; autosaves first.
+    QString askExportPath(const QString& title, const QString& suffix, const QString& filter);
     QString suggestedName(const QString& suffix) const;
     casefile::Language caseLanguage() const;
     // Runs a report off the GUI thread, with a progress dialog and Cancel.

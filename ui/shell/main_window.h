@@ -6,6 +6,7 @@
 
 #include <QMainWindow>
 
+#include <initializer_list>
 #include <map>
 
 class QAction;
@@ -78,6 +79,7 @@ protected:
 private:
     void createActions();
     void createMenus();
+    void addActions(QWidget* to, std::initializer_list<const char*> names);
     void retranslate();
     void updateStatus();
     void copyResults();

@@ -159,80 +159,45 @@ void MainWindow::createActions() {
     connect(aboutQt, &QAction::triggered, qApp, &QApplication::aboutQt);
 }
 
+// Adds the named actions in order; "|" is a separator.
+void MainWindow::addActions(QWidget* to, std::initializer_list<const char*> names) {
+    for (const char* name : names) {
+        if (qstrcmp(name, "|") == 0) {
+            auto* separator = new QAction(to);
+            separator->setSeparator(true);
+            to->addAction(separator);
+        } else {
+            to->addAction(action(QLatin1String(name)));
+        }
+    }
+}
+
 void MainWindow::createMenus() {
     fileMenu_ = menuBar()->addMenu(QString());
-    for (const char* name : {"new", "open"}) {
-        fileMenu_->addAction(action(QLatin1String(name)));
-    }
+    addActions(fileMenu_, {"new", "open"});
     recentMenu_ = fileMenu_->addMenu(QString());
     recentMenu_->setObjectName(QStringLiteral("recent-menu"));
-    for (const char* name : {"save", "save-as"}) {
-        fileMenu_->addAction(action(QLatin1String(name)));
-    }
-    fileMenu_->addSeparator();
-    for (const char* name : {"export-pdf", "export-csv", "print"}) {
-        fileMenu_->addAction(action(QLatin1String(name)));
-    }
-    fileMenu_->addSeparator();
-    fileMenu_->addAction(action(QStringLiteral("save-image")));
-    fileMenu_->addSeparator();
-    fileMenu_->addAction(action(QStringLiteral("quit")));
+    addActions(fileMenu_, {"save", "save-as", "|", "export-pdf", "export-csv", "print", "|", "save-image", "|", "quit"});
     editMenu_ = menuBar()->addMenu(QString());
-    for (const char* name : {"undo", "redo"}) {
-        editMenu_->addAction(action(QLatin1String(name)));
-    }
-    editMenu_->addSeparator();
-    for (const char* name : {"cut", "copy", "paste"}) {
-        editMenu_->addAction(action(QLatin1String(name)));
-    }
-    editMenu_->addSeparator();
-    editMenu_->addAction(action(QStringLiteral("copy-results")));
-    editMenu_->addAction(action(QStringLiteral("reset")));
+    addActions(editMenu_, {"undo", "redo", "|", "cut", "copy", "paste", "|", "copy-results", "reset"});
     caseMenu_ = menuBar()->addMenu(QString());
-    for (const char* name : {"add-to-case", "open-calculation", "rename-calculation", "remove-calculation"}) {
-        caseMenu_->addAction(action(QLatin1String(name)));
-    }
-    caseMenu_->addSeparator();
-    caseMenu_->addAction(action(QStringLiteral("case-info")));
-    caseMenu_->addAction(action(QStringLiteral("copy-case-results")));
+    addActions(caseMenu_, {"add-to-case", "open-calculation", "rename-calculation", "remove-calculation", "|",
+                           "case-info", "copy-case-results"});
     viewMenu_ = menuBar()->addMenu(QString());
-    viewMenu_->addAction(action(QStringLiteral("show-navigator")));
-    viewMenu_->addAction(action(QStringLiteral("show-case")));
-    viewMenu_->addAction(action(QStringLiteral("focus-navigator")));
-    viewMenu_->addAction(action(QStringLiteral("next-entry")));
-    viewMenu_->addAction(action(QStringLiteral("previous-entry")));
-    viewMenu_->addSeparator();
-    for (const char* name : {"zoom-in", "zoom-out", "zoom-reset", "full-screen"}) {
-        viewMenu_->addAction(action(QLatin1String(name)));
-    }
-    viewMenu_->addSeparator();
+    addActions(viewMenu_, {"show-navigator", "show-case", "focus-navigator", "next-entry", "previous-entry", "|",
+                           "zoom-in", "zoom-out", "zoom-reset", "full-screen", "|"});
     languageMenu_ = viewMenu_->addMenu(QString());
     for (const QString& code : Language::codes()) {
         languageMenu_->addAction(action(QStringLiteral("language-") + code));
     }
     helpMenu_ = menuBar()->addMenu(QString());
-    helpMenu_->addAction(action(QStringLiteral("about")));
-    helpMenu_->addAction(action(QStringLiteral("about-qt")));
+    addActions(helpMenu_, {"about", "about-qt"});
 
     toolbar_ = addToolBar(QString());
     toolbar_->setObjectName(QStringLiteral("main-toolbar"));
     toolbar_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-    for (const char* name : {"new", "open", "save"}) {
-        toolbar_->addAction(action(QLatin1String(name)));
-    }
-    toolbar_->addSeparator();
-    for (const char* name : {"undo", "redo"}) {
-        toolbar_->addAction(action(QLatin1String(name)));
-    }
-    toolbar_->addSeparator();
-    toolbar_->addAction(action(QStringLiteral("previous-entry")));
-    toolbar_->addAction(action(QStringLiteral("next-entry")));
-    toolbar_->addSeparator();
-    toolbar_->addAction(action(QStringLiteral("reset")));
-    toolbar_->addAction(action(QStringLiteral("copy-results")));
-    toolbar_->addSeparator();
-    toolbar_->addAction(action(QStringLiteral("zoom-out")));
-    toolbar_->addAction(action(QStringLiteral("zoom-in")));
+    addActions(toolbar_, {"new", "open", "save", "|", "undo", "redo", "|", "previous-entry", "next-entry", "|", "reset",
+                          "copy-results", "|", "zoom-out", "zoom-in"});
     viewMenu_->insertAction(action(QStringLiteral("show-navigator")), toolbar_->toggleViewAction());
     // The icons are vector drawings: the presentation zoom scales them with the text.
     const int iconSide = style()->pixelMetric(QStyle::PM_ToolBarIconSize, nullptr, toolbar_);
