@@ -270,7 +270,7 @@ bool CaseInfoDialog::addAttachment(const QString& path, casefile::Attachment::Ro
     if (QFileInfo(path).size() > casefile::limits::kMaxAttachmentBytes) {
         return fail(tr("%1 is larger than %2 MiB, the most an attachment may have.")
                         .arg(QFileInfo(path).fileName())
-                        .arg(casefile::limits::kMaxAttachmentBytes / (1024 * 1024)));
+                        .arg(casefile::limits::kMaxAttachmentBytes / casefile::limits::kMebibyte));
     }
     if (!file.open(QIODevice::ReadOnly)) {
         return fail(tr("Cannot read %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()));

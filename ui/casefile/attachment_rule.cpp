@@ -69,7 +69,7 @@ QString attachmentDataProblem(const QByteArray& data, const QString& mimeType, A
         return Text::tr("the attachment is empty");
     }
     if (data.size() > limits::kMaxAttachmentBytes) {
-        return Text::tr("the attachment is larger than %1 MiB").arg(limits::kMaxAttachmentBytes / (1024 * 1024));
+        return Text::tr("the attachment is larger than %1 MiB").arg(limits::kMaxAttachmentBytes / limits::kMebibyte);
     }
     if (mimeType == QLatin1String("image/png")) {
         if (!data.startsWith("\x89PNG\r\n\x1a\n")) {

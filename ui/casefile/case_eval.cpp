@@ -177,8 +177,8 @@ QStringList compareWithRecorded(const Calculation& calculation, int index,
                        .arg(where, QString::fromStdString(spec.symbol), band(o.min, o.max), who, band(lo, hi));
         }
     }
-    for (std::size_t k = 0; k < form.outputs.size(); ++k) {
-        const QString id = QString::fromStdString(form.outputs[k].id);
+    for (const OutputSpec& output : form.outputs) {
+        const QString id = QString::fromStdString(output.id);
         const bool recorded = std::any_of(rec.outputs.begin(), rec.outputs.end(),
                                           [&](const RecordedOutput& o) { return o.id == id; });
         if (!recorded) {

@@ -29,8 +29,8 @@ ReadResult readFile(const QString& path) {
     }
     if (info.size() > limits::kMaxFileBytes) {
         return failure(path, Text::tr("the file is %1 MiB, larger than the %2 MiB a case file may have")
-                                 .arg(info.size() / (1024 * 1024))
-                                 .arg(limits::kMaxFileBytes / (1024 * 1024)));
+                                 .arg(info.size() / limits::kMebibyte)
+                                 .arg(limits::kMaxFileBytes / limits::kMebibyte));
     }
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
@@ -60,8 +60,8 @@ SaveResult writeFile(const Case& c, const QString& path, const WriterInfo& write
     const QByteArray bytes = serializeCase(c, writer, recovery);
     if (bytes.size() > limits::kMaxFileBytes) {
         result.error = Text::tr("the case cannot be saved: it would be %1 MiB, larger than the %2 MiB a case file may have (make the attachments smaller)")
-                           .arg(bytes.size() / (1024 * 1024))
-                           .arg(limits::kMaxFileBytes / (1024 * 1024));
+                           .arg(bytes.size() / limits::kMebibyte)
+                           .arg(limits::kMaxFileBytes / limits::kMebibyte);
         return result;
     }
     result.error = writeFileSafely(path, bytes);

@@ -61,7 +61,7 @@ QJsonArray array(const QJsonValue& v, const Loc& loc, int maxItems) {
     if (!v.isArray()) {
         loc.fail(Text::tr("expected an array […], %1").arg(found(v)));
     }
-    const QJsonArray a = v.toArray();
+    QJsonArray a = v.toArray();
     if (a.size() > maxItems) {
         loc.fail(Text::tr("expected at most %1 items, found %2").arg(maxItems).arg(a.size()));
     }
@@ -72,7 +72,7 @@ QString text(const QJsonValue& v, const Loc& loc, int maxChars) {
     if (!v.isString()) {
         loc.fail(Text::tr("expected a text \"…\", %1").arg(found(v)));
     }
-    const QString s = v.toString();
+    QString s = v.toString();
     checkText(s, loc, maxChars);
     return s;
 }
@@ -199,7 +199,7 @@ RecordedResults readRecorded(const QJsonValue& v, const Loc& loc) {
     r.commit = text(o.value(key::commit), loc.field(key::commit), limits::kMaxShortText);
     const Loc outLoc = loc.child(key::outputs, QString());
     const QJsonObject outputs = object(o.value(key::outputs), outLoc);
-    if (outputs.size() > kMaxOutputs * 4) {
+    if (outputs.size() > qsizetype{kMaxOutputs} * 4) {
         outLoc.fail(Text::tr("expected at most %1 outputs, found %2").arg(kMaxOutputs * 4).arg(outputs.size()));
     }
     for (auto it = outputs.begin(); it != outputs.end(); ++it) {
@@ -434,7 +434,7 @@ Attachment readAttachment(const QJsonValue& v, const Loc& at) {
     const Loc dataLoc = loc.field(key::data);
     const QString data = text(o.value(key::data), dataLoc, static_cast<int>(limits::kMaxFileBytes));
     if (data.size() > (limits::kMaxAttachmentBytes + 2) / 3 * 4) {
-        dataLoc.fail(Text::tr("the attachment is larger than %1 MiB").arg(limits::kMaxAttachmentBytes / (1024 * 1024)));
+        dataLoc.fail(Text::tr("the attachment is larger than %1 MiB").arg(limits::kMaxAttachmentBytes / limits::kMebibyte));
     }
     auto decoded = QByteArray::fromBase64Encoding(data.toLatin1(), QByteArray::AbortOnBase64DecodingErrors);
     if (!decoded || decoded.decoded.toBase64() != data.toLatin1()) {
@@ -456,7 +456,7 @@ ReadResult readCase(const QByteArray& input) {
         return result;
     };
     if (input.size() > limits::kMaxFileBytes) {
-        return failWith({QString(), QString(), Text::tr("the file is larger than %1 MiB").arg(limits::kMaxFileBytes / (1024 * 1024))});
+        return failWith({QString(), QString(), Text::tr("the file is larger than %1 MiB").arg(limits::kMaxFileBytes / limits::kMebibyte)});
     }
     QByteArray bytes = input;
     if (bytes.startsWith("\xEF\xBB\xBF")) {

@@ -29,14 +29,15 @@ inline constexpr int kFormatVersion = 2;
 // The limits a case file must respect (docs/case-format.md "Limits"). Opening
 // refuses a file beyond any of them; saving refuses a case beyond them.
 namespace limits {
-inline constexpr qint64 kMaxFileBytes = 32LL * 1024 * 1024;        // the whole file
+inline constexpr qint64 kMebibyte = 1024LL * 1024;                  // MiB, for messages
+inline constexpr qint64 kMaxFileBytes = 32 * kMebibyte;              // the whole file
 inline constexpr int kMaxDepth = 16;                                  // nesting of [ and {
 inline constexpr int kMaxShortText = 500;                             // names, numbers, labels (characters)
 inline constexpr int kMaxLongText = 100000;                           // summary, notes, opinion (characters)
 inline constexpr int kMaxCalculations = 100;
 inline constexpr int kMaxExaminers = 20;
 inline constexpr int kMaxAttachments = 32;
-inline constexpr qint64 kMaxAttachmentBytes = 16LL * 1024 * 1024;  // one attachment, decoded
+inline constexpr qint64 kMaxAttachmentBytes = 16 * kMebibyte;       // one attachment, decoded
 inline constexpr int kMinSamples = 100;                               // Monte Carlo N (the GUI's range)
 inline constexpr int kMaxSamples = 1000000;
 inline constexpr int kMaxSeed = 999999999;                            // Monte Carlo seed, 1 … this

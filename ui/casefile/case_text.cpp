@@ -65,7 +65,7 @@ QString formTitle(const FormSpec& form, Language lang) {
     if (!zh(lang)) {
         return QString::fromUtf8(form.title);
     }
-    const QString translated = translateCore(form.title);
+    QString translated = translateCore(form.title);
     if (translated != QString::fromUtf8(form.title) || form.titleZh.empty()) {
         return translated;
     }
