@@ -3,7 +3,12 @@ add_library(crashspeed_core STATIC
   annex_b.cpp annex_b.h
   band.cpp band.h
   batista.cpp batista.h
+  derivation.cpp derivation.h
   errata.cpp errata.h
+  expr.cpp expr.h
+  expr_parse.cpp
+  expr_render.cpp
+  expr_symbols.cpp
   form.cpp form.h
   forms_batista.cpp forms_batista_common.h
   forms_batista_flight.cpp

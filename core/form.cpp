@@ -1,5 +1,6 @@
 #include "form.h"
 
+#include "expr.h"
 #include "tr.h"
 #include "units.h"
 
@@ -30,6 +31,10 @@ int InputSpec::choiceIndex(std::string_view choiceId) const {
     }
     return -1;
 }
+
+std::string InputSpec::texSymbol() const { return tex.empty() ? expr::texSymbol(symbol) : tex; }
+
+std::string OutputSpec::texSymbol() const { return tex.empty() ? expr::texSymbol(symbol) : tex; }
 
 int FormSpec::inputIndex(std::string_view inputId) const {
     for (std::size_t i = 0; i < inputs.size(); ++i) {

@@ -24,6 +24,7 @@ struct Choice {
 struct InputSpec {
     std::string id;          // stable parameter id (INTERFACE.md)
     std::string symbol;      // e.g. "μ", "v_C0"
+    std::string tex;         // LaTeX symbol; empty: expr::texSymbol(symbol) (texSymbol() below)
     std::string unit;        // display unit: "km/h", "kg", "m", "s", "deg", "%", "m/s²", ""
     const char* name = "";         // English, CS_TR-marked
     const char* description = "";  // English, CS_TR-marked
@@ -68,15 +69,20 @@ struct InputSpec {
         return aboveMin && belowMax;
     }
     int choiceIndex(std::string_view choiceId) const;  // -1 when unknown
+    // The one display symbol in LaTeX: tex, or the default from symbol.
+    std::string texSymbol() const;
 };
 
 struct OutputSpec {
     std::string id;
     std::string symbol;
+    std::string tex;  // LaTeX symbol; empty: expr::texSymbol(symbol) (texSymbol() below)
     std::string unit;
     const char* name = "";
     const char* description = "";
     const char* section = "";
+
+    std::string texSymbol() const;
 };
 
 // One intermediate quantity of a calculation, for the step-by-step view.
@@ -149,6 +155,10 @@ struct EvalResult {
 // wantSteps asks for the intermediate quantities (Step) as well.
 using EvaluateFn = void (*)(const double* si, EvalResult& result, bool wantSteps);
 
+// Writes a form's derivation (derivation.h): the cells after the inputs.
+class DerivationBuilder;
+using DeriveFn = void (*)(DerivationBuilder& builder);
+
 struct FormSpec {
     std::string id;
     const char* title = "";  // English, CS_TR-marked
@@ -161,6 +171,7 @@ struct FormSpec {
     std::vector<const char*> notes;   // CS_TR-marked
     std::vector<std::string> errata;  // erratum ids (errata.h) that touch this form
     EvaluateFn evaluate = nullptr;
+    DeriveFn derive = nullptr;  // nullptr: no derivation yet
     std::string mainInput;  // the main measured quantity (charts' default x)
 
     int inputIndex(std::string_view inputId) const;    // -1 when unknown
