@@ -51,6 +51,20 @@ std::string plainValue(double value, int digits) {
     return s[0] == '-' ? "\u2212" + s.substr(1) : s;
 }
 
+// A reference written as its cell's symbol; a symbol that is a sum ("s + h")
+// is bracketed where a sum would be.
+expr::TexAtom symbolAtom(const DerivationCell* cell, std::string_view id) {
+    const std::string symbol = cell != nullptr ? cell->symbol : std::string(id);
+    int depth = 0;
+    bool sum = false;
+    for (std::size_t i = 0; i < symbol.size(); ++i) {
+        depth += symbol[i] == '{' ? 1 : symbol[i] == '}' ? -1 : 0;
+        sum = sum || (depth == 0 && i > 0 && (symbol[i] == '+' || symbol[i] == '-' ||
+                                              symbol.compare(i, 3, "\\pm") == 0));
+    }
+    return {symbol, false, sum, sum};
+}
+
 } // namespace
 
 expr::TexAtom texValue(double value, std::string_view unit, int digits) {
@@ -64,7 +78,7 @@ expr::TexAtom texValue(double value, std::string_view unit, int digits) {
     if (value < 0) {
         tex = "\\left(" + tex + "\\right)";
     }
-    return {tex, true, compound || value < 0};
+    return {tex, true, compound || value < 0, false};
 }
 
 // ---- Derivation ----------------------------------------------------------------
@@ -86,17 +100,14 @@ std::optional<double> Derivation::value(std::string_view id) const {
 std::string Derivation::exprText(const DerivationCell& cell) const { return expr::toText(cell.expr); }
 
 std::string Derivation::tex(const DerivationCell& cell) const {
-    return expr::toTex(cell.expr, [this](std::string_view id) {
-        const DerivationCell* c = find(id);
-        return expr::TexAtom{c != nullptr ? c->symbol : std::string(id), false, false};
-    });
+    return expr::toTex(cell.expr, [this](std::string_view id) { return symbolAtom(find(id), id); });
 }
 
 std::string Derivation::substitutedTex(const DerivationCell& cell, bool withUnits, int digits) const {
     return expr::toTex(cell.expr, [this, withUnits, digits](std::string_view id) {
         const DerivationCell* c = find(id);
         if (c == nullptr || !c->value) {
-            return expr::TexAtom{c != nullptr ? c->symbol : std::string(id), false, false};
+            return symbolAtom(c, id);
         }
         return texValue(*c->value, withUnits ? c->unit : std::string(), digits);
     });

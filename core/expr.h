@@ -155,6 +155,8 @@ struct TexAtom {
     bool numeric = false;  // starts with a digit: a product writes \times before it
     bool compound = false; // not a single symbol or number (a value with a unit, a
                            // negative value): it takes brackets under ^ and a function
+    bool sum = false;      // a sum (a cell whose symbol is "s + h"): bracketed where a
+                           // sum would be (in a product, after a minus, under ^)
 };
 using TexLookup = std::function<TexAtom(std::string_view id)>;
 

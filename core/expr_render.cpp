@@ -155,6 +155,7 @@ struct Tex {
     Kind kind = atom;
     bool startsNumeric = false;  // a factor after it is joined with \times
     bool endsNumeric = false;    // a \frac after it is joined with \cdot
+    bool endsCompound = false;   // ends with a value's unit: a symbol after it is joined with \cdot
 };
 
 Tex bracket(const Tex& t) { return {"\\left(" + t.tex + "\\right)", Tex::group, false, false}; }
@@ -168,8 +169,9 @@ public:
         switch (e.op()) {
         case Op::number: return number(e.number());
         case Op::ref: {
-            TexAtom atom = lookup_ ? lookup_(e.id()) : TexAtom{e.id(), false, false};
-            return {atom.tex, atom.compound ? Tex::product : Tex::atom, atom.numeric, atom.numeric};
+            const TexAtom atom = lookup_ ? lookup_(e.id()) : TexAtom{e.id(), false, false, false};
+            const Tex::Kind kind = atom.sum ? Tex::sum : atom.compound ? Tex::product : Tex::atom;
+            return {atom.tex, kind, atom.numeric, atom.numeric, atom.compound};
         }
         case Op::pi: return {"\\pi", Tex::atom};
         case Op::add: return sumOf(write(a[0]), " + ", write(a[1]), false);
@@ -233,10 +235,9 @@ private:
             right = bracket(right);
         }
         const bool fracAfterNumber = left.endsNumeric && right.tex.rfind("\\frac", 0) == 0;
-        const char* joint = right.startsNumeric                     ? " \\times "
-                            : left.kind == Tex::func || fracAfterNumber ? " \\cdot "
-                                                                        : " ";
-        return {left.tex + joint + right.tex, Tex::product, left.startsNumeric, right.endsNumeric};
+        const bool cdot = left.kind == Tex::func || fracAfterNumber || left.endsCompound;
+        const char* joint = right.startsNumeric ? " \\times " : cdot ? " \\cdot " : " ";
+        return {left.tex + joint + right.tex, Tex::product, left.startsNumeric, right.endsNumeric, right.endsCompound};
     }
 
     Tex function(const char* name, const Expr& arg) const {

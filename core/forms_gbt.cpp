@@ -120,6 +120,26 @@ void addThrowSteps(double speedKmh, double x, double h, double g, EvalResult& re
     res.step("x − v·t", CS_TR("slide distance on the ground"), x - flight, "m");
 }
 
+expr::Expr throwSpeedCell(DerivationBuilder& d, const char* id, const char* symbol, const char* name,
+                          const std::string& source, const char* mu, const char* x, const char* h) {
+    using namespace expr;
+    if (d.input(x) == 0) {  // no throw: gbt::throwSpeed returns 0 (the formula would give 0/0 at h = 0)
+        return d.cell(id, symbol, "m/s", name, source, num(0));
+    }
+    return d.cell(id, symbol, "m/s", name, source,
+                  sqrt(2 * ref("g")) * ref(x) / (sqrt(ref(h) + ref(x) / ref(mu)) + sqrt(ref(h))));
+}
+
+void addThrowCells(DerivationBuilder& d, const expr::Expr& speed, const char* x, const char* h,
+                   const std::string& source) {
+    using namespace expr;
+    const Expr t = d.cell("t_fall", "t", "s", CS_TR("fall time from the height h"), source,
+                          sqrt(2 * ref(h) / ref("g")));
+    const Expr flight = d.cell("x_flight", "x_{f}", "m", CS_TR("flight distance before the first ground contact"), source,
+                               speed * t);
+    d.cell("x_slide", "x_{s}", "m", CS_TR("slide distance on the ground"), source, ref(x) - flight);
+}
+
 } // namespace tableA1
 
 std::vector<FormSpec> gbtForms() {

@@ -1,6 +1,8 @@
 // Internal to forms_gbt*.cpp: the shared parameters of the Table A.1 rows (in forms_gbt.cpp).
 #pragma once
 
+#include "derivation.h"
+#include "expr.h"
 #include "form.h"
 
 #include <string>
@@ -60,6 +62,19 @@ enum Reading { kConsistent, kPrinted };
 // Rows 9 and 11: the decomposition behind the formula (a horizontal launch at
 // v from the height h, then a slide to rest): fall time, flight and slide distance.
 void addThrowSteps(double speedKmh, double x, double h, double g, EvalResult& res);
+
+// ---- derivations (derivation.h) -----------------------------------------------------
+
+// Rows 6, 9, 11: the throw speed √(2g)·μ·(√(h + x/μ) − √h) in m/s as a cell,
+// written as gbt::throwSpeed computes it, without cancellation:
+// √(2g)·x/(√(h + x/μ) + √h) (the same number; 0 when x = 0). The arguments
+// name the input cells.
+expr::Expr throwSpeedCell(DerivationBuilder& d, const char* id, const char* symbol, const char* name,
+                          const std::string& source, const char* mu, const char* x, const char* h);
+// Rows 9 and 11: the decomposition of addThrowSteps as cells, from the
+// launch speed in m/s: fall time, flight and slide distance.
+void addThrowCells(DerivationBuilder& d, const expr::Expr& speed, const char* x, const char* h,
+                   const std::string& source);
 
 // ---- the rows, by kind of accident, in row order --------------------------------
 

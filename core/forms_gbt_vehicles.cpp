@@ -75,6 +75,34 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
     }
 }
 
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(1);
+    const bool figA1 = d.choose("shape", {CS_TR("Fig. A.1 selected: x1 = y10/y11 × (x10 + x11)/2"),
+                                          CS_TR("Fig. A.2 selected: x1 = (x10 + x11)/2")}) == kA1;
+    const Expr mean = (ref("x10") + ref("x11")) / 2;
+    const Expr x1 = d.output("x1", source, figA1 ? ref("y10") / ref("y11") * mean : mean);
+    const bool withCar1 = d.choose("car2_after", {CS_TR("car 2 keeps its own direction after the impact: the “−” sign of note 2"),
+                                                  CS_TR("car 2 moves with car 1 in car 1's direction after the impact: the “+” sign of note 2")}) == kWithCar1;
+    const Expr u1 = d.cell("u1", "u_{1}", "m/s", CS_TR("post-impact speed of car 1, from its slide"), source,
+                           sqrt(2 * ref("phi1") * ref("g") * ref("s1") * ref("k1")));
+    const Expr u2 = d.cell("u2", "u_{2}", "m/s", CS_TR("post-impact speed of car 2, from its slide"), source,
+                           sqrt(2 * ref("phi2") * ref("g") * ref("s2") * ref("k2")));
+    const Expr m1 = ref("m1");
+    const Expr m2 = ref("m2");
+    const Expr momentum = withCar1 ? m1 * u1 + m2 * u2 : m1 * u1 - m2 * u2;
+    const Expr common = d.cell("u_c", "u_{c}", "km/h", CS_TR("momentum-weighted post-impact speed (sign from note 2)"), source,
+                               momentum / (m1 + m2) * 3.6);
+    const std::string note1 = source + ", note 1";
+    const Expr dv1 = d.cell("dv1", "\\Delta v_{1}", "km/h", CS_TR("effective collision speed of car 1 (empirical, note 1)"), note1,
+                            105.3 * x1);
+    const Expr dv2 = d.cell("dv2", "\\Delta v_{2}", "km/h", CS_TR("effective collision speed of car 2"), note1,
+                            105.3 * x1 * m1 / m2);
+    d.output("v1", source, dv1 + common);
+    d.output("v2", source, dv2 - common);
+}
+
 FormSpec spec() {
     const int row = 1;
     return {
@@ -124,6 +152,7 @@ FormSpec spec() {
                   CS_TR("A negative speed means that the inputs are inconsistent; it is shown with a warning.")},
         .errata = {},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "x11",
     };
 }
@@ -145,6 +174,23 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
         res.step("m2[2×17.9x2/(m1 + m2) + 4.6/m1]", CS_TR("effective collision speed of the striking car (empirical)"), re.dv1, "km/h");
         res.step("2×17.9m1x2/(m1 + m2) + 4.6", CS_TR("effective collision speed of the struck car (empirical)"), re.dv2, "km/h");
     }
+}
+
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(2);
+    const Expr m1 = ref("m1");
+    const Expr m2 = ref("m2");
+    const Expr common = d.cell("u_c", "u_{c}", "km/h", CS_TR("common post-impact speed of the two cars"), source,
+                               sqrt(2 * ref("g") * (ref("phi1") * m1 * ref("s1") * ref("k1") + ref("f2") * m2 * ref("s2")) / (m1 + m2)) * 3.6);
+    const std::string note = source + ", note";
+    const Expr dv1 = d.cell("dv1", "\\Delta v_{1}", "km/h", CS_TR("effective collision speed of the striking car (empirical)"), note,
+                            m2 * (2 * num(17.9) * ref("x2") / (m1 + m2) + 4.6 / m1));
+    const Expr dv2 = d.cell("dv2", "\\Delta v_{2}", "km/h", CS_TR("effective collision speed of the struck car (empirical)"), note,
+                            2 * num(17.9) * m1 * ref("x2") / (m1 + m2) + 4.6);
+    d.output("v1", source, common + dv1);
+    d.output("v2", source, common - dv2);
 }
 
 FormSpec spec() {
@@ -175,6 +221,7 @@ FormSpec spec() {
                   CS_TR("A negative v2 means that the inputs are inconsistent; it is shown with a warning.")},
         .errata = {},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "x2",
     };
 }
@@ -197,6 +244,22 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
         res.step("√(2gφ2k2s2)", CS_TR("post-impact speed of the struck vehicle, from its slide"),
                  gbt::slideSpeed(in[phi2], in[k2], in[s2], in[g]), "km/h");
     }
+}
+
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(3);
+    const Expr alpha = d.radians("alpha", source);
+    const Expr beta = d.radians("beta", source);
+    const Expr u1 = d.cell("u1", "u_{1}", "m/s", CS_TR("post-impact speed of the striking vehicle, from its slide"), source,
+                           sqrt(2 * ref("g") * ref("phi1") * ref("k1") * ref("s1")));
+    const Expr u2 = d.cell("u2", "u_{2}", "m/s", CS_TR("post-impact speed of the struck vehicle, from its slide"), source,
+                           sqrt(2 * ref("g") * ref("phi2") * ref("k2") * ref("s2")));
+    const Expr m1 = ref("m1");
+    const Expr m2 = ref("m2");
+    d.output("v1", source, (u1 * cos(alpha) + m2 / m1 * u2 * sin(beta)) * 3.6);
+    d.output("v2", source, (m1 / m2 * u1 * sin(alpha) + u2 * cos(beta)) * 3.6);
 }
 
 FormSpec spec() {
@@ -224,6 +287,7 @@ FormSpec spec() {
         .notes = {kAnglesInDegrees},
         .errata = {"G3"},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "s1",
     };
 }
