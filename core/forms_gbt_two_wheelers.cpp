@@ -32,6 +32,22 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
     }
 }
 
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(4);
+    const bool overRoof = d.choose("rider", {CS_TR("the rider landed in front of the struck car: his mass moves with the motorcycle, 1 + m1/(m2 + mp)"),
+                                             CS_TR("the rider passed over the struck car's roof: 1 + m1/m2")}) == kOverRoof;
+    const Expr theta = d.radians("theta", source);
+    const Expr u = d.cell("u", "u", "m/s", CS_TR("post-impact speed of the car, from its slide"), source,
+                          sqrt(2 * ref("g") * ref("phi") * ref("k") * ref("s")));
+    const Expr factor = overRoof ? d.cell("c_m", "c_{m}", "", CS_TR("momentum factor, rider over the roof"), source, 1 + ref("m1") / ref("m2"))
+                                 : d.cell("c_m", "c_{m}", "", CS_TR("momentum factor, rider in front of the car"), source,
+                                          1 + ref("m1") / (ref("m2") + ref("mp")));
+    d.output("v1", source, u * cos(theta) * 3.6);
+    d.output("v2", source, factor * u * sin(theta) * 3.6);
+}
+
 FormSpec spec() {
     const int row = 4;
     return {
@@ -61,6 +77,7 @@ FormSpec spec() {
         .notes = {kAnglesInDegrees},
         .errata = {"G3"},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "s",
     };
 }
@@ -86,6 +103,17 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
     }
 }
 
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(5);
+    const Expr factor = d.cell("c_m", "c_{m}", "", CS_TR("mass factor"), source,
+                               (1 + ref("m1") / ref("m2")) / (1 + ref("m1") / 1950));
+    const Expr speed = d.cell("v_D", "v_{D}", "km/h", CS_TR("speed from the wheelbase reduction (empirical)"), source,
+                              150 * ref("D") + 12);
+    d.output("v", source, factor * speed);
+}
+
 FormSpec spec() {
     const int row = 5;
     return {
@@ -105,6 +133,7 @@ FormSpec spec() {
                   CS_TR("Empirical formula in km/h: g has no effect.")},
         .errata = {"G6"},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "D",
     };
 }
@@ -135,6 +164,35 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
                  tw.up, "km/h");
         res.step("√(2gφ2k2s2)", CS_TR("post-impact speed of the car, from its slide"), tw.u2, "km/h");
     }
+}
+
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(6);
+    const bool printed = d.choose("reading", {CS_TR("consistent reading: the rider's throw speed is row 9's formula √(2g)·μp·(√(h + sp/μp) − √h) (erratum G1)"),
+                                              CS_TR("printed reading: the rider term √(2gμp)·(√(h + sp/μp) − √h) exactly as printed, for comparison (erratum G1)")}) == kPrinted;
+    const Expr theta1 = d.radians("theta1", source);
+    const Expr thetap = d.radians("thetap", source);
+    const Expr u1 = d.cell("u1", "u_{1}", "m/s", CS_TR("post-impact speed of the two-wheeler, from its slide"), source,
+                           sqrt(2 * ref("g") * ref("mu1") * ref("s1")));
+    Expr up;
+    if (!printed) {
+        up = throwSpeedCell(d, "u_p", "u_{p}", CS_TR("throw speed of the rider √(2g)·μp·(√(h + sp/μp) − √h) (row 9's formula, erratum G1), computed as √(2g)·sp/(√(h + sp/μp) + √h)"),
+                            source + ", erratum G1", "mup", "sp", "h");
+    } else if (d.input("sp") == 0) {  // gbt::throwSpeedPrintedRow6 returns 0
+        up = d.cell("u_p", "u_{p}", "m/s", CS_TR("throw speed of the rider, printed reading (erratum G1)"), source, num(0));
+    } else {
+        const Expr muh = ref("mup") * ref("h");
+        up = d.cell("u_p", "u_{p}", "m/s", CS_TR("rider term as printed √(2gμp)·(√(h + sp/μp) − √h) (erratum G1), computed as √(2g)·sp/(√(μp·h + sp) + √(μp·h))"),
+                    source, sqrt(2 * ref("g")) * ref("sp") / (sqrt(muh + ref("sp")) + sqrt(muh)));
+    }
+    const Expr u2 = d.cell("u2", "u_{2}", "m/s", CS_TR("post-impact speed of the car, from its slide"), source,
+                           sqrt(2 * ref("g") * ref("phi2") * ref("k2") * ref("s2")));
+    const Expr m1 = ref("m1");
+    const Expr mp = ref("mp");
+    d.output("v1", source, (m1 * cos(theta1) * u1 + mp * cos(thetap) * up) / (m1 + mp) * 3.6);
+    d.output("v2", source, (m1 * sin(theta1) * u1 + mp * sin(thetap) * up + ref("m2") * u2) / ref("m2") * 3.6);
 }
 
 FormSpec spec() {
@@ -181,6 +239,7 @@ FormSpec spec() {
                   CS_TR("The rider term is the rider's throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). reading=printed reproduces the printed formula for comparison.")},
         .errata = {"G1"},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "s1",
     };
 }
@@ -204,6 +263,17 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
     }
 }
 
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(7);
+    const Expr theta = d.radians("theta", source);
+    const Expr u = d.cell("u", "u", "m/s", CS_TR("post-impact speed of the car, from its slide"), source,
+                          sqrt(2 * ref("g") * ref("phi") * ref("k") * ref("s")));
+    d.output("v1", source + ", erratum G4", u * sin(theta) * 3.6);
+    d.output("v2", source, u * cos(theta) * 3.6);
+}
+
 FormSpec spec() {
     const int row = 7;
     return {
@@ -224,6 +294,7 @@ FormSpec spec() {
                   CS_TR("v1 does not depend on the masses: it is a lower bound for the two-wheeler's speed (erratum G4).")},
         .errata = {"G3", "G4"},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "s",
     };
 }
@@ -242,6 +313,17 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
                  gbt::slideSpeed(in[phi], in[k], in[s1], in[g]), "km/h");
         res.step("(m2 + m1 + mp)/m1", CS_TR("mass factor"), (in[m2] + in[m1] + in[mp]) / in[m1], "");
     }
+}
+
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(8);
+    const Expr u = d.cell("u", "u", "m/s", CS_TR("post-impact speed of the car, from its slide"), source,
+                          sqrt(2 * ref("g") * ref("phi") * ref("k") * ref("s1")));
+    const Expr factor = d.cell("c_m", "c_{m}", "", CS_TR("mass factor"), source,
+                               (ref("m2") + ref("m1") + ref("mp")) / ref("m1"));
+    d.output("v1", source, factor * u * 3.6);
 }
 
 FormSpec spec() {
@@ -264,6 +346,7 @@ FormSpec spec() {
         .notes = {CS_TR("The momentum balance of the formula treats the bicycle and its rider as at rest before the impact; a bicycle moving ahead in the same direction would give a lower car speed.")},
         .errata = {},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "s1",
     };
 }

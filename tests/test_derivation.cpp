@@ -108,6 +108,32 @@ std::vector<std::vector<double>> choiceCombinations(const FormSpec& form) {
     return points;
 }
 
+// Each numeric input at its closed ends (the others at their defaults), and
+// every input at its closed minimum at each combination of choices: the
+// branches for zero distances (x = 0 and h = 0 of rows 9 and 11).
+std::vector<std::vector<double>> edges(const FormSpec& form) {
+    std::vector<std::vector<double>> points;
+    for (auto lowest : choiceCombinations(form)) {
+        for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+            const InputSpec& input = form.inputs[i];
+            if (input.isChoice()) {
+                continue;
+            }
+            for (const auto& [end, open] : {std::pair{input.min, input.minOpen}, std::pair{input.max, input.maxOpen}}) {
+                if (!open && std::isfinite(end)) {
+                    points.push_back(form.defaults());
+                    points.back()[i] = end;
+                }
+            }
+            if (!input.minOpen) {
+                lowest[i] = input.min;
+            }
+        }
+        points.push_back(lowest);
+    }
+    return points;
+}
+
 std::vector<double> randomPoint(const FormSpec& form, std::mt19937_64& rng) {
     std::vector<double> values;
     for (const auto& input : form.inputs) {
@@ -263,9 +289,13 @@ void TestDerivation::everyForm() {
             continue;
         }
         ++covered;
-        // The choices at the defaults, then random points until 200 of them
+        // The choices at the defaults, the ends of the ranges, then random points until 200 of them
         // evaluate (those that give an error are checked too: the same error).
-        const std::vector<std::vector<double>> fixed = choiceCombinations(form);
+        std::vector<std::vector<double>> fixed = choiceCombinations(form);
+        const std::size_t combinations = fixed.size();
+        for (auto& point : edges(form)) {
+            fixed.push_back(std::move(point));
+        }
         int evaluated = 0;
         int draws = 0;
         for (std::size_t i = 0; i < fixed.size() || (evaluated < 200 && draws < 4000); ++i) {
@@ -273,12 +303,12 @@ void TestDerivation::everyForm() {
             const std::vector<double> point = random ? randomPoint(form, rng) : fixed[i];
             draws += random ? 1 : 0;
             const std::string problem = problemAt(form, point);
-            const std::string where = form.id + (random ? " random #" + std::to_string(draws) : " choices #" + std::to_string(i));
+            const std::string where = form.id + (random ? " random #" + std::to_string(draws) : " fixed point #" + std::to_string(i));
             QVERIFY2(problem.empty(), (where + ": " + problem).c_str());
             evaluated += random && evaluate(form, point, false, true).ok() ? 1 : 0;
         }
-        qInfo("%s: the %zu combinations of choices, %d random points evaluated (of %d drawn; the others give evaluate()'s error, checked too)",
-              form.id.c_str(), fixed.size(), evaluated, draws);
+        qInfo("%s: %zu combinations of choices, %zu points at the ends of the ranges, %d random points evaluated (of %d drawn; the others give evaluate()'s error, checked too)",
+              form.id.c_str(), combinations, fixed.size() - combinations, evaluated, draws);
         QVERIFY2(evaluated == 200, form.id.c_str());
     }
     qInfo("%d forms with a derivation; skipped (no derive function yet): %s", covered,
