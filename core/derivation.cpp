@@ -118,7 +118,8 @@ std::string Derivation::plainText(const DerivationCell& cell, int digits) const 
     if (!cell.isInput()) {
         text += expr::toPlain(cell.expr, [this](std::string_view id) {
             const DerivationCell* c = find(id);
-            return expr::plainSymbol(c != nullptr ? c->symbol : id);
+            const std::string symbol = expr::plainSymbol(c != nullptr ? c->symbol : id);
+            return symbolAtom(c, id).sum ? "(" + symbol + ")" : symbol;
         });
         text += " = ";
     }

@@ -152,6 +152,17 @@ std::string plainSymbol(std::string_view tex) {
                 out += plainSymbol(group(tex, i));
                 continue;
             }
+            if (name == "\\frac") {
+                const std::string top = plainSymbol(group(tex, i));
+                const std::string bottom = plainSymbol(group(tex, i));
+                const auto simple = [](const std::string& t) { return t.find_first_of(" +-/") == std::string::npos; };
+                out += (simple(top) ? top : "(" + top + ")") + "/" + (simple(bottom) ? bottom : "(" + bottom + ")");
+                continue;
+            }
+            if (name == "\\sqrt") {
+                out += "\u221a(" + plainSymbol(group(tex, i)) + ")";
+                continue;
+            }
             bool found = false;
             for (const Greek& g : kGreek) {
                 if (g.tex == name) {
@@ -163,9 +174,13 @@ std::string plainSymbol(std::string_view tex) {
             if (!found && name.size() > 1) {
                 out += name.substr(1);
             }
-            while (i < tex.size() && tex[i] == ' ') {
-                ++i;
+            // The space that ends a command goes, unless an operator follows ("\\mu + i").
+            std::size_t next = i;
+            while (next < tex.size() && tex[next] == ' ') {
+                ++next;
             }
+            const bool word = next < tex.size() && (std::isalnum(static_cast<unsigned char>(tex[next])) != 0 || tex[next] == '\\');
+            i = word || next == i ? next : next - 1;
         } else if (c == '_') {
             ++i;
             out += subscript(plainSymbol(group(tex, i)));

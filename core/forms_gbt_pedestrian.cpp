@@ -24,6 +24,16 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
     }
 }
 
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(9);
+    const Expr v0 = throwSpeedCell(d, "v_ms", "v_{0}", CS_TR("speed of the vehicle (the pedestrian's launch speed) √(2g)·μp·(√(h + x/μp) − √h) in m/s, computed as √(2g)·x/(√(h + x/μp) + √h)"),
+                                   source, "mup", "x", "h");
+    d.output("v", source, v0 * 3.6);
+    addThrowCells(d, v0, "x", "h", source + ", note: a launch from the height h, then a slide");
+}
+
 FormSpec spec() {
     const int row = 9;
     return {
@@ -46,6 +56,7 @@ FormSpec spec() {
         .notes = {CS_TR("The formula is that of a body launched horizontally from the height h at the vehicle's speed that then slides to rest: x = v·√(2h/g) + v²/(2gμp).")},
         .errata = {},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "x",
     };
 }

@@ -48,6 +48,16 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
     }
 }
 
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(10);
+    const Expr r = d.output("r", source, pow(ref("C"), 2) / (8 * ref("L")) + ref("L") / 2);
+    d.cell("threshold", "\\frac{d}{2 h}", "", CS_TR("rollover threshold: lateral acceleration in units of g, and the least φ for rollover before sliding"),
+           source + ", note", ref("d") / (2 * ref("h")));
+    d.output("v", source, sqrt(ref("g") * r * ref("d") / (2 * ref("h"))) * 3.6);
+}
+
 FormSpec spec() {
     const int row = 10;
     return {
@@ -76,6 +86,7 @@ FormSpec spec() {
                   CS_TR("The formula gives the speed at which a rigid vehicle tips over (lateral acceleration g·d/(2h)); it holds only if the tyres do not slide first, which needs φ ≥ d/(2h).")},
         .errata = {},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "C",
     };
 }
@@ -104,6 +115,28 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
     }
 }
 
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(11);
+    const bool printed = d.choose("reading", {CS_TR("consistent reading: row 9's formula with f, √(2g)·f·(√(h + x/f) − √h) (erratum G2)"),
+                                              CS_TR("printed reading: √(2gf(√(h + x/f) − √h)) exactly as printed, for comparison (erratum G2)")}) == kPrinted;
+    if (!printed) {
+        const Expr v0 = throwSpeedCell(d, "v_ms", "v_{0}", CS_TR("speed of the car √(2g)·f·(√(h + x/f) − √h) in m/s (erratum G2), computed as √(2g)·x/(√(h + x/f) + √h)"),
+                                       source + ", erratum G2", "f", "x", "h");
+        d.output("v", source, v0 * 3.6);
+        addThrowCells(d, v0, "x", "h", source + ", erratum G2: a launch from the height h, then a roll");
+        return;
+    }
+    // gbt::throwSpeedPrintedRow11: √(2g·x/(√(h + x/f) + √h)) = √(2gf(√(h + x/f) − √h)); 0 when x = 0.
+    const Expr term = d.input("x") == 0 ? num(0)
+                                        : sqrt(2 * ref("g") * ref("x") / (sqrt(ref("h") + ref("x") / ref("f")) + sqrt(ref("h"))));
+    const Expr v0 = d.cell("v_ms", "v_{0}", "", CS_TR("the printed formula √(2gf(√(h + x/f) − √h)) before × 3.6, computed as √(2gx/(√(h + x/f) + √h)); its units are m^0.75/s, not a speed (erratum G2)"),
+                           source + ", as printed", term);
+    d.output("v", source + ", as printed", v0 * 3.6);
+    d.cell("t_fall", "t", "s", CS_TR("fall time from the height h"), source, sqrt(2 * ref("h") / ref("g")));
+}
+
 FormSpec spec() {
     const int row = 11;
     return {
@@ -130,6 +163,7 @@ FormSpec spec() {
         .notes = {CS_TR("The standard prints v = √(2gf(√(h + x/f) − √h)) × 3.6, whose units are not a speed; CrashSpeed uses √(2g)·f·(√(h + x/f) − √h) × 3.6, row 9's formula with f (erratum G2). reading=printed reproduces the printed formula for comparison.")},
         .errata = {"G2"},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "x",
     };
 }
@@ -150,6 +184,11 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
     }
 }
 
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    d.output("v", rowRef(12) + ", note (empirical)", 67 * expr::ref("l"));
+}
+
 FormSpec spec() {
     const int row = 12;
     return {
@@ -167,6 +206,7 @@ FormSpec spec() {
                   CS_TR("Empirical formula in km/h: g has no effect.")},
         .errata = {},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "l",
     };
 }
@@ -189,6 +229,15 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
     if (steps) {
         res.step("μ ± i", CS_TR("friction coefficient plus grade"), in[mu] + in[i], "");
     }
+}
+
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(13);
+    const Expr i = d.fraction("i", source);
+    const Expr mui = d.cell("mu_i", "\\mu + i", "", CS_TR("friction coefficient plus grade"), source, ref("mu") + i);
+    d.output("v", source, sqrt(2 * ref("g") * mui * ref("s")) * 3.6);
 }
 
 FormSpec spec() {
@@ -214,6 +263,7 @@ FormSpec spec() {
         .notes = {CS_TR("i is the road grade: “+” uphill, “−” downhill; it is entered in percent and used as a fraction.")},
         .errata = {},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "s",
     };
 }
@@ -241,6 +291,15 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
     }
 }
 
+// The same calculation as evaluate, as cells (derivation.h).
+void derive(DerivationBuilder& d) {
+    using namespace expr;
+    const std::string source = rowRef(14);
+    const Expr k = d.cell("K", "K", "", CS_TR("coefficient (11.27 for g = 9.8)"), source + ", erratum G5", 3.6 * sqrt(ref("g")));
+    const Expr sh = d.cell("s_h", "s + h", "m", CS_TR("horizontal distance plus fall height"), source, ref("s") + ref("h"));
+    d.output("v", source, k * ref("s") / sqrt(sh));
+}
+
 FormSpec spec() {
     const int row = 14;
     return {
@@ -263,6 +322,7 @@ FormSpec spec() {
                   CS_TR("11.27 = 3.6·√9.8: the formula is exactly the take-off speed of a 45° projectile that lands s ahead and h below (erratum G5); CrashSpeed computes 3.6·√g.")},
         .errata = {"G5"},
         .evaluate = evaluate,
+        .derive = derive,
         .mainInput = "s",
     };
 }
