@@ -6,6 +6,7 @@
 #include "cli_json.h"
 
 #include "band.h"
+#include "derivation.h"
 #include "registry.h"
 
 #include <QFile>
@@ -135,6 +136,14 @@ int runEval(const EvalRequest& request) {
         return evalFailure(formId, *result.nominal.error);
     }
     QJsonObject document = evalJson(*form, values, result, request.steps);
+    if (request.derivation) {  // at the nominal values (a range's midpoint)
+        std::vector<double> nominal;
+        nominal.reserve(values.size());
+        for (const auto& value : values) {
+            nominal.push_back(value.value);
+        }
+        addDerivation(*form, derive(*form, nominal), document);
+    }
     if (monteCarlo) {
         if (auto problem = addMonteCarlo(*form, distributions, request.mc, document)) {
             return evalFailure(formId, *problem);

@@ -29,6 +29,7 @@ struct EvalRequest {
     QString form;             // empty: not given
     QStringList assignments;  // NAME=VALUE
     bool steps = false;
+    bool derivation = false;  // --derivation: add the cells (INTERFACE.md "Derivation")
     McOptions mc;  // mc.samples > 0: Monte Carlo (--mc N)
 };
 int runEval(const EvalRequest& request);

@@ -292,6 +292,39 @@ QJsonObject evalJson(const FormSpec& form, const std::vector<InputValue>& values
     return o;
 }
 
+void addDerivation(const FormSpec& form, const Derivation& derivation, QJsonObject& document) {
+    if (form.derive == nullptr) {
+        document["derivation"] = QJsonValue(QJsonValue::Null);
+        QJsonArray warnings = document["warnings"].toArray();
+        warnings.append(messageJson(makeMessage("no-derivation", "", "%1 has no derivation yet", {form.id})));
+        document["warnings"] = warnings;
+        return;
+    }
+    QJsonArray cells;
+    for (const DerivationCell& cell : derivation.cells) {
+        QJsonObject c;
+        c["id"] = qs(cell.id);
+        c["symbol"] = qs(cell.symbol);
+        c["unit"] = qs(cell.unit);
+        c["value"] = cell.value ? number(*cell.value) : QJsonValue(QJsonValue::Null);
+        c["expr"] = cell.isInput() ? QJsonValue(QJsonValue::Null) : QJsonValue(qs(derivation.exprText(cell)));
+        c["tex"] = cell.isInput() ? QJsonValue(QJsonValue::Null) : QJsonValue(qs(derivation.tex(cell)));
+        c["name"] = qs(cell.name);
+        c["source"] = qs(cell.source);
+        cells.append(c);
+    }
+    document["derivation"] = cells;
+    QJsonArray choices;
+    for (const DerivationChoice& choice : derivation.choices) {
+        QJsonObject c;
+        c["input"] = qs(choice.input);
+        c["choice"] = qs(choice.choice);
+        c["reason"] = qs(choice.reason);
+        choices.append(c);
+    }
+    document["derivation_choices"] = choices;
+}
+
 QJsonObject errorJson(std::string_view formId, const Message& error) {
     QJsonObject o;
     o["form"] = stringOrNull(formId);

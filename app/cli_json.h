@@ -4,6 +4,7 @@
 #pragma once
 
 #include "band.h"
+#include "derivation.h"
 #include "form.h"
 #include "message.h"
 
@@ -35,6 +36,12 @@ QJsonArray tablesJson();
 // `eval`: the result of one evaluation.
 QJsonObject evalJson(const FormSpec& form, const std::vector<InputValue>& values,
                      const BandedResult& result, bool withSteps);
+
+// `eval --derivation`: the cells ("derivation") and the choices taken
+// ("derivation_choices") added to an eval document (INTERFACE.md
+// "Derivation"); "derivation": null, with a warning, for a form that has
+// none yet.
+void addDerivation(const FormSpec& form, const Derivation& derivation, QJsonObject& document);
 
 // `eval` failure: {"form": ..., "error": {"code", "parameter", "message"}}.
 // formId empty gives "form": null.

@@ -110,6 +110,9 @@ int runCommand(const QString& program, const QString& command, const QStringList
                                      QStringLiteral("[NAME=VALUE ...]"));
         parser.addOption(QCommandLineOption(QStringLiteral("steps"),
                                             QStringLiteral("Also print the intermediate quantities (\"steps\").")));
+        parser.addOption(QCommandLineOption(QStringLiteral("derivation"),
+                                            QStringLiteral("Also print the calculation as cells (\"derivation\"): id, symbol, unit, value,\n"
+                                                           "expr over earlier cells, tex, name, source; and the choices taken.")));
         parser.addOption(QCommandLineOption(QStringLiteral("mc"),
                                             QStringLiteral("Monte Carlo with N samples: LO..HI is sampled uniformly, MEAN~SD from a normal\n"
                                                            "distribution truncated to the valid range, tri:MIN,MODE,MAX triangularly;\n"
@@ -204,6 +207,7 @@ int runCommand(const QString& program, const QString& command, const QStringList
         request.form = positional.value(0);
         request.assignments = positional.mid(1);
         request.steps = parser.isSet(QStringLiteral("steps"));
+        request.derivation = parser.isSet(QStringLiteral("derivation"));
         return runEval(request);
     }
     // batch

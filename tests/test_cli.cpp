@@ -2,6 +2,7 @@
 // (CRASHSPEED_CLI) with QProcess and reads its JSON/CSV output, as a script
 // or an acceptance check would (INTERFACE.md "crashspeed-cli").
 #include "band.h"
+#include "derivation_checks.h"
 #include "errata.h"
 #include "registry.h"
 #include "test_support.h"
@@ -833,6 +834,79 @@ private slots:
             warned = warned || w.toObject().value(QStringLiteral("parameter")).toString() == u"theta_crit";
         }
         QVERIFY(warned);
+    }
+
+    // ---- eval --derivation (INTERFACE.md "Derivation") -----------------------------
+
+    // Every cell of gbt-frontal's derivation evaluates from its expr, over the
+    // earlier cells only, to its value; the inputs come first (expr null) and
+    // every output is a cell with the output's value.
+    void evalDerivation_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("gbt-frontal") << QStringList{QStringLiteral("gbt-frontal")};
+        QTest::newRow("gbt-frontal-a1-with-car1") << QStringList{QStringLiteral("gbt-frontal"), QStringLiteral("shape=a1"), QStringLiteral("car2_after=with-car1")};
+        QTest::newRow("gbt-pedestrian-range") << QStringList{QStringLiteral("gbt-pedestrian"), QStringLiteral("x=10..20")};
+        QTest::newRow("gbt-fall-printed") << QStringList{QStringLiteral("gbt-fall"), QStringLiteral("reading=printed")};
+    }
+    void evalDerivation() {
+        QFETCH(QStringList, args);
+        const QJsonObject doc = evalOk(QStringList(args) << QStringLiteral("--derivation"));
+        QVERIFY(!doc.isEmpty());
+        const QJsonArray cells = doc.value(QStringLiteral("derivation")).toArray();
+        QVERIFY(!cells.isEmpty());
+        const QJsonObject inputs = doc.value(QStringLiteral("inputs")).toObject();
+        std::map<std::string, std::optional<double>> earlier;
+        bool pastInputs = false;
+        for (const auto& item : cells) {
+            const QJsonObject cell = item.toObject();
+            const std::string id = cell.value(QStringLiteral("id")).toString().toStdString();
+            QVERIFY2(earlier.count(id) == 0, id.c_str());
+            for (const char* key : {"symbol", "unit", "name", "source"}) {
+                QVERIFY2(cell.value(QLatin1String(key)).isString(), key);
+            }
+            const QJsonValue value = cell.value(QStringLiteral("value"));
+            const std::optional<double> v = value.isDouble() ? std::optional<double>(value.toDouble()) : std::nullopt;
+            QVERIFY(value.isDouble() || value.isNull());
+            if (cell.value(QStringLiteral("expr")).isNull()) {
+                QVERIFY2(!pastInputs, id.c_str());
+                QCOMPARE(value.toDouble(), inputs.value(QString::fromStdString(id)).toObject().value(QStringLiteral("value")).toDouble());
+            } else {
+                pastInputs = true;
+                QVERIFY(cell.value(QStringLiteral("tex")).isString());
+                const std::string problem = testing::exprProblem(cell.value(QStringLiteral("expr")).toString().toStdString(), v, earlier);
+                QVERIFY2(problem.empty(), (id + ": " + problem).c_str());
+            }
+            earlier[id] = v;
+        }
+        const QJsonObject outputs = doc.value(QStringLiteral("outputs")).toObject();
+        for (auto it = outputs.begin(); it != outputs.end(); ++it) {
+            const auto cell = earlier.find(it.key().toStdString());
+            QVERIFY2(cell != earlier.end(), qPrintable(it.key()));
+            const QJsonValue out = it.value().toObject().value(QStringLiteral("value"));
+            QCOMPARE(cell->second.has_value(), out.isDouble());
+            QVERIFY(!cell->second || testing::closeTo(*cell->second, out.toDouble(), 1e-9));
+        }
+        QVERIFY(doc.value(QStringLiteral("derivation_choices")).isArray());
+    }
+
+    // The choices taken, each with its reason; errors as without --derivation.
+    void evalDerivationChoicesAndErrors() {
+        const QJsonObject doc = evalOk({QStringLiteral("gbt-frontal"), QStringLiteral("shape=a1"), QStringLiteral("--derivation")});
+        const QJsonArray choices = doc.value(QStringLiteral("derivation_choices")).toArray();
+        QCOMPARE(choices.size(), 2);
+        QCOMPARE(choices.at(0).toObject().value(QStringLiteral("input")).toString(), QStringLiteral("shape"));
+        QCOMPARE(choices.at(0).toObject().value(QStringLiteral("choice")).toString(), QStringLiteral("a1"));
+        QVERIFY(!choices.at(0).toObject().value(QStringLiteral("reason")).toString().isEmpty());
+        const Run bad = run({QStringLiteral("eval"), QStringLiteral("gbt-frontal"), QStringLiteral("m1=50"), QStringLiteral("--derivation")});
+        QCOMPARE(bad.code, 3);
+        QVERIFY(!jsonObject(bad.out).contains(QStringLiteral("derivation")));
+        const Run plain = run({QStringLiteral("eval"), QStringLiteral("gbt-frontal")});
+        QVERIFY(!jsonObject(plain.out).contains(QStringLiteral("derivation")));
+        // A form with no derive function yet gives "derivation": null.
+        for (const FormSpec& form : forms()) {
+            const QJsonObject d = evalOk({QString::fromStdString(form.id), QStringLiteral("--derivation")});
+            QCOMPARE(d.value(QStringLiteral("derivation")).isNull(), form.derive == nullptr);
+        }
     }
 
     // ---- batch ---------------------------------------------------------------------
