@@ -300,27 +300,22 @@ void addDerivation(const FormSpec& form, const Derivation& derivation, QJsonObje
         document["warnings"] = warnings;
         return;
     }
+    const QJsonValue null(QJsonValue::Null);
     QJsonArray cells;
     for (const DerivationCell& cell : derivation.cells) {
-        QJsonObject c;
-        c["id"] = qs(cell.id);
-        c["symbol"] = qs(cell.symbol);
-        c["unit"] = qs(cell.unit);
-        c["value"] = cell.value ? number(*cell.value) : QJsonValue(QJsonValue::Null);
-        c["expr"] = cell.isInput() ? QJsonValue(QJsonValue::Null) : QJsonValue(qs(derivation.exprText(cell)));
-        c["tex"] = cell.isInput() ? QJsonValue(QJsonValue::Null) : QJsonValue(qs(derivation.tex(cell)));
-        c["name"] = qs(cell.name);
-        c["source"] = qs(cell.source);
-        cells.append(c);
+        cells.append(QJsonObject{{"id", qs(cell.id)},
+                                 {"symbol", qs(cell.symbol)},
+                                 {"unit", qs(cell.unit)},
+                                 {"value", cell.value ? number(*cell.value) : null},
+                                 {"expr", cell.isInput() ? null : QJsonValue(qs(derivation.exprText(cell)))},
+                                 {"tex", cell.isInput() ? null : QJsonValue(qs(derivation.tex(cell)))},
+                                 {"name", qs(cell.name)},
+                                 {"source", qs(cell.source)}});
     }
     document["derivation"] = cells;
     QJsonArray choices;
     for (const DerivationChoice& choice : derivation.choices) {
-        QJsonObject c;
-        c["input"] = qs(choice.input);
-        c["choice"] = qs(choice.choice);
-        c["reason"] = qs(choice.reason);
-        choices.append(c);
+        choices.append(QJsonObject{{"input", qs(choice.input)}, {"choice", qs(choice.choice)}, {"reason", qs(choice.reason)}});
     }
     document["derivation_choices"] = choices;
 }

@@ -162,12 +162,14 @@ expr::Expr DerivationBuilder::cell(std::string id, std::string symbol, std::stri
     }
     for (const std::string& used : e.references()) {
         if (index_.count(used) == 0) {
-            result_.defects.push_back("cell \"" + id + "\": references \"" + used + "\", no earlier cell");
+            std::string defect = "cell \"" + id + "\": references \"";
+            defect += used + "\", no earlier cell";
+            result_.defects.push_back(std::move(defect));
         }
     }
     const auto value = expr::evaluate(e, [this](std::string_view used) { return this->value(used); });
     index_[id] = result_.cells.size();
-    result_.cells.push_back({id, std::move(symbol), std::move(unit), name, std::move(source), e, value});
+    result_.cells.push_back({id, std::move(symbol), std::move(unit), name, std::move(source), std::move(e), value});
     return expr::ref(std::move(id));
 }
 

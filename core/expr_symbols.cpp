@@ -102,7 +102,7 @@ std::string group(std::string_view tex, std::size_t& i) {
             break;
         }
     }
-    const std::string inner(tex.substr(start, i - start));
+    std::string inner(tex.substr(start, i - start));
     if (i < tex.size()) {
         ++i;
     }

@@ -120,6 +120,13 @@ void addThrowSteps(double speedKmh, double x, double h, double g, EvalResult& re
     res.step("x − v·t", CS_TR("slide distance on the ground"), x - flight, "m");
 }
 
+expr::Expr slideSpeedCell(DerivationBuilder& d, const char* id, const char* symbol, const char* name,
+                          const std::string& source, const char* phi, const char* k, const char* s) {
+    using namespace expr;
+    const Expr adhesion = k == nullptr ? ref(phi) : ref(phi) * ref(k);
+    return d.cell(id, symbol, "m/s", name, source, sqrt(2 * ref("g") * adhesion * ref(s)));
+}
+
 expr::Expr throwSpeedCell(DerivationBuilder& d, const char* id, const char* symbol, const char* name,
                           const std::string& source, const char* mu, const char* x, const char* h) {
     using namespace expr;

@@ -65,6 +65,11 @@ void addThrowSteps(double speedKmh, double x, double h, double g, EvalResult& re
 
 // ---- derivations (derivation.h) -----------------------------------------------------
 
+// Rows 3-8: the post-impact speed from a slide to rest, √(2gφks) in m/s, as
+// a cell (gbt::slideSpeed before its × 3.6); k nullptr: √(2gφs). The
+// arguments name the input cells.
+expr::Expr slideSpeedCell(DerivationBuilder& d, const char* id, const char* symbol, const char* name,
+                          const std::string& source, const char* phi, const char* k, const char* s);
 // Rows 6, 9, 11: the throw speed √(2g)·μ·(√(h + x/μ) − √h) in m/s as a cell,
 // written as gbt::throwSpeed computes it, without cancellation:
 // √(2g)·x/(√(h + x/μ) + √h) (the same number; 0 when x = 0). The arguments

@@ -39,8 +39,7 @@ void derive(DerivationBuilder& d) {
     const bool overRoof = d.choose("rider", {CS_TR("the rider landed in front of the struck car: his mass moves with the motorcycle, 1 + m1/(m2 + mp)"),
                                              CS_TR("the rider passed over the struck car's roof: 1 + m1/m2")}) == kOverRoof;
     const Expr theta = d.radians("theta", source);
-    const Expr u = d.cell("u", "u", "m/s", CS_TR("post-impact speed of the car, from its slide"), source,
-                          sqrt(2 * ref("g") * ref("phi") * ref("k") * ref("s")));
+    const Expr u = slideSpeedCell(d, "u", "u", CS_TR("post-impact speed of the car, from its slide"), source, "phi", "k", "s");
     const Expr factor = overRoof ? d.cell("c_m", "c_{m}", "", CS_TR("momentum factor, rider over the roof"), source, 1 + ref("m1") / ref("m2"))
                                  : d.cell("c_m", "c_{m}", "", CS_TR("momentum factor, rider in front of the car"), source,
                                           1 + ref("m1") / (ref("m2") + ref("mp")));
@@ -174,8 +173,7 @@ void derive(DerivationBuilder& d) {
                                               CS_TR("printed reading: the rider term √(2gμp)·(√(h + sp/μp) − √h) exactly as printed, for comparison (erratum G1)")}) == kPrinted;
     const Expr theta1 = d.radians("theta1", source);
     const Expr thetap = d.radians("thetap", source);
-    const Expr u1 = d.cell("u1", "u_{1}", "m/s", CS_TR("post-impact speed of the two-wheeler, from its slide"), source,
-                           sqrt(2 * ref("g") * ref("mu1") * ref("s1")));
+    const Expr u1 = slideSpeedCell(d, "u1", "u_{1}", CS_TR("post-impact speed of the two-wheeler, from its slide"), source, "mu1", nullptr, "s1");
     Expr up;
     if (!printed) {
         up = throwSpeedCell(d, "u_p", "u_{p}", CS_TR("throw speed of the rider √(2g)·μp·(√(h + sp/μp) − √h) (row 9's formula, erratum G1), computed as √(2g)·sp/(√(h + sp/μp) + √h)"),
@@ -187,8 +185,7 @@ void derive(DerivationBuilder& d) {
         up = d.cell("u_p", "u_{p}", "m/s", CS_TR("rider term as printed √(2gμp)·(√(h + sp/μp) − √h) (erratum G1), computed as √(2g)·sp/(√(μp·h + sp) + √(μp·h))"),
                     source, sqrt(2 * ref("g")) * ref("sp") / (sqrt(muh + ref("sp")) + sqrt(muh)));
     }
-    const Expr u2 = d.cell("u2", "u_{2}", "m/s", CS_TR("post-impact speed of the car, from its slide"), source,
-                           sqrt(2 * ref("g") * ref("phi2") * ref("k2") * ref("s2")));
+    const Expr u2 = slideSpeedCell(d, "u2", "u_{2}", CS_TR("post-impact speed of the car, from its slide"), source, "phi2", "k2", "s2");
     const Expr m1 = ref("m1");
     const Expr mp = ref("mp");
     d.output("v1", source, (m1 * cos(theta1) * u1 + mp * cos(thetap) * up) / (m1 + mp) * 3.6);
@@ -268,8 +265,7 @@ void derive(DerivationBuilder& d) {
     using namespace expr;
     const std::string source = rowRef(7);
     const Expr theta = d.radians("theta", source);
-    const Expr u = d.cell("u", "u", "m/s", CS_TR("post-impact speed of the car, from its slide"), source,
-                          sqrt(2 * ref("g") * ref("phi") * ref("k") * ref("s")));
+    const Expr u = slideSpeedCell(d, "u", "u", CS_TR("post-impact speed of the car, from its slide"), source, "phi", "k", "s");
     d.output("v1", source + ", erratum G4", u * sin(theta) * 3.6);
     d.output("v2", source, u * cos(theta) * 3.6);
 }
@@ -319,8 +315,7 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
 void derive(DerivationBuilder& d) {
     using namespace expr;
     const std::string source = rowRef(8);
-    const Expr u = d.cell("u", "u", "m/s", CS_TR("post-impact speed of the car, from its slide"), source,
-                          sqrt(2 * ref("g") * ref("phi") * ref("k") * ref("s1")));
+    const Expr u = slideSpeedCell(d, "u", "u", CS_TR("post-impact speed of the car, from its slide"), source, "phi", "k", "s1");
     const Expr factor = d.cell("c_m", "c_{m}", "", CS_TR("mass factor"), source,
                                (ref("m2") + ref("m1") + ref("mp")) / ref("m1"));
     d.output("v1", source, factor * u * 3.6);

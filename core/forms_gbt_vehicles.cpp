@@ -252,10 +252,8 @@ void derive(DerivationBuilder& d) {
     const std::string source = rowRef(3);
     const Expr alpha = d.radians("alpha", source);
     const Expr beta = d.radians("beta", source);
-    const Expr u1 = d.cell("u1", "u_{1}", "m/s", CS_TR("post-impact speed of the striking vehicle, from its slide"), source,
-                           sqrt(2 * ref("g") * ref("phi1") * ref("k1") * ref("s1")));
-    const Expr u2 = d.cell("u2", "u_{2}", "m/s", CS_TR("post-impact speed of the struck vehicle, from its slide"), source,
-                           sqrt(2 * ref("g") * ref("phi2") * ref("k2") * ref("s2")));
+    const Expr u1 = slideSpeedCell(d, "u1", "u_{1}", CS_TR("post-impact speed of the striking vehicle, from its slide"), source, "phi1", "k1", "s1");
+    const Expr u2 = slideSpeedCell(d, "u2", "u_{2}", CS_TR("post-impact speed of the struck vehicle, from its slide"), source, "phi2", "k2", "s2");
     const Expr m1 = ref("m1");
     const Expr m2 = ref("m2");
     d.output("v1", source, (u1 * cos(alpha) + m2 / m1 * u2 * sin(beta)) * 3.6);
