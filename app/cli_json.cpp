@@ -292,6 +292,34 @@ QJsonObject evalJson(const FormSpec& form, const std::vector<InputValue>& values
     return o;
 }
 
+void addDerivation(const FormSpec& form, const Derivation& derivation, QJsonObject& document) {
+    if (form.derive == nullptr) {
+        document["derivation"] = QJsonValue(QJsonValue::Null);
+        QJsonArray warnings = document["warnings"].toArray();
+        warnings.append(messageJson(makeMessage("no-derivation", "", "%1 has no derivation yet", {form.id})));
+        document["warnings"] = warnings;
+        return;
+    }
+    const QJsonValue null(QJsonValue::Null);
+    QJsonArray cells;
+    for (const DerivationCell& cell : derivation.cells) {
+        cells.append(QJsonObject{{"id", qs(cell.id)},
+                                 {"symbol", qs(cell.symbol)},
+                                 {"unit", qs(cell.unit)},
+                                 {"value", cell.value ? number(*cell.value) : null},
+                                 {"expr", cell.isInput() ? null : QJsonValue(qs(derivation.exprText(cell)))},
+                                 {"tex", cell.isInput() ? null : QJsonValue(qs(derivation.tex(cell)))},
+                                 {"name", qs(cell.name)},
+                                 {"source", qs(cell.source)}});
+    }
+    document["derivation"] = cells;
+    QJsonArray choices;
+    for (const DerivationChoice& choice : derivation.choices) {
+        choices.append(QJsonObject{{"input", qs(choice.input)}, {"choice", qs(choice.choice)}, {"reason", qs(choice.reason)}});
+    }
+    document["derivation_choices"] = choices;
+}
+
 QJsonObject errorJson(std::string_view formId, const Message& error) {
     QJsonObject o;
     o["form"] = stringOrNull(formId);
