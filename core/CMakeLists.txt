@@ -4,6 +4,7 @@ add_library(crashspeed_core STATIC
   band.cpp band.h
   batista.cpp batista.h
   derivation.cpp derivation.h
+  derivation_formula.cpp
   errata.cpp errata.h
   expr.cpp expr.h
   expr_parse.cpp

@@ -22,25 +22,6 @@ bool validId(std::string_view id) {
     return !expr::isReserved(id);
 }
 
-// A display unit in LaTeX ("" when it is shown with no unit).
-std::string texUnit(std::string_view unit) {
-    if (unit == "m/s²") {
-        return "\\mathrm{m/s}^{2}";
-    }
-    if (unit == "deg") {
-        return "\\text{°}";
-    }
-    if (unit.empty() || unit == "%") {
-        return {};
-    }
-    for (const char c : unit) {
-        if (std::isalpha(static_cast<unsigned char>(c)) == 0 && c != '/') {
-            return {};
-        }
-    }
-    return "\\mathrm{" + std::string(unit) + "}";
-}
-
 // A value for plain text: "0.4", "−3.2", "1.5×10^-5".
 std::string plainValue(double value, int digits) {
     std::string s = expr::texNumber(value, digits);
@@ -66,6 +47,24 @@ expr::TexAtom symbolAtom(const DerivationCell* cell, std::string_view id) {
 }
 
 } // namespace
+
+std::string texUnit(std::string_view unit) {
+    if (unit == "m/s²") {
+        return "\\mathrm{m/s}^{2}";
+    }
+    if (unit == "deg") {
+        return "\\text{°}";
+    }
+    if (unit.empty() || unit == "%") {
+        return {};
+    }
+    for (const char c : unit) {
+        if (std::isalpha(static_cast<unsigned char>(c)) == 0 && c != '/') {
+            return {};
+        }
+    }
+    return "\\mathrm{" + std::string(unit) + "}";
+}
 
 expr::TexAtom texValue(double value, std::string_view unit, int digits) {
     std::string tex = expr::texNumber(value, digits);
@@ -186,15 +185,19 @@ expr::Expr DerivationBuilder::output(std::string_view outputId, std::string sour
 expr::Expr DerivationBuilder::radians(std::string_view inputId, std::string source) {
     const int index = form_.inputIndex(inputId);
     const std::string symbol = index < 0 ? std::string(inputId) : form_.inputs[static_cast<std::size_t>(index)].texSymbol();
-    return cell(std::string(inputId) + "_rad", symbol, "rad", CS_TR("angle in radians"), std::move(source),
-                expr::ref(std::string(inputId)) * expr::pi() / 180);
+    expr::Expr e = cell(std::string(inputId) + "_rad", symbol, "rad", CS_TR("angle in radians"), std::move(source),
+                        expr::ref(std::string(inputId)) * expr::pi() / 180);
+    result_.cells.back().conversion = true;
+    return e;
 }
 
 expr::Expr DerivationBuilder::fraction(std::string_view inputId, std::string source) {
     const int index = form_.inputIndex(inputId);
     const std::string symbol = index < 0 ? std::string(inputId) : form_.inputs[static_cast<std::size_t>(index)].texSymbol();
-    return cell(std::string(inputId) + "_frac", symbol, "", CS_TR("the percentage as a fraction"),
-                std::move(source), expr::ref(std::string(inputId)) / 100);
+    expr::Expr e = cell(std::string(inputId) + "_frac", symbol, "", CS_TR("the percentage as a fraction"),
+                        std::move(source), expr::ref(std::string(inputId)) / 100);
+    result_.cells.back().conversion = true;
+    return e;
 }
 
 int DerivationBuilder::choose(std::string_view inputId, std::initializer_list<const char*> reasons) {

@@ -53,6 +53,7 @@ struct DerivationCell {
     std::string source;      // equation, "GB/T 33195-2016 Table A.1 row 1", note
     expr::Expr expr;         // null for an input
     std::optional<double> value;  // null: undefined for these inputs
+    bool conversion = false;      // a unit conversion of an input (<id>_rad, <id>_frac)
 
     bool isInput() const { return expr.isNull(); }
 };
@@ -90,7 +91,20 @@ struct Derivation {
     std::string tex(const DerivationCell& cell) const;
     std::string substitutedTex(const DerivationCell& cell, bool withUnits = false, int digits = 4) const;
     std::string plainText(const DerivationCell& cell, int digits = 4) const;
+
+    // The cell's formula over the inputs (derivation_formula.cpp): every
+    // reference to a computed cell replaced by that cell's expression, down
+    // to the input cells and the conversions of inputs (which keep the
+    // input's symbol). It evaluates, from those cells' values, to the cell's
+    // value. formulaTex is its LaTeX, or the cell's own expression's when the
+    // formula over the inputs is longer than maxChars.
+    expr::Expr formula(const DerivationCell& cell) const;
+    std::string formulaTex(const DerivationCell& cell, std::size_t maxChars = 240) const;
 };
+
+// A display unit in LaTeX ("\mathrm{km/h}", "\mathrm{m/s}^{2}", "\text{°}";
+// "" for "%" and dimensionless values).
+std::string texUnit(std::string_view unit);
 
 // A value for a derivation's LaTeX: `digits` significant digits, trailing
 // zeros dropped, a negative value in \left( \right), and its unit as

@@ -64,6 +64,14 @@ std::string problemAt(const FormSpec& form, const std::vector<double>& values) {
             if (const std::string p = exprProblem(d.exprText(cell), cell.value, earlier); !p.empty()) {
                 return "cell " + cell.id + " = " + d.exprText(cell) + ": " + p;
             }
+            // The formula over the inputs (the formula box) gives the value too.
+            const std::string formula = expr::toText(d.formula(cell));
+            if (const std::string p = exprProblem(formula, cell.value, earlier); !p.empty()) {
+                return "cell " + cell.id + ", formula " + formula + ": " + p;
+            }
+            if (const std::string p = texProblem(d.formulaTex(cell)); !p.empty()) {
+                return "cell " + cell.id + ": formula LaTeX: " + p;
+            }
             if (*cell.name == '\0' || cell.source.empty()) {
                 return "cell " + cell.id + " has no name or no source";
             }

@@ -72,20 +72,26 @@ QString formTitle(const FormSpec& form, Language lang) {
     return QString::fromStdString(form.titleZh);
 }
 
-QString formReference(const FormSpec& form, Language lang) {
-    QString reference = QString::fromStdString(form.reference);
+QString referenceText(const std::string& reference, Language lang) {
+    QString text = QString::fromStdString(reference);
     if (!zh(lang)) {
-        return reference;
+        return text;
     }
     // The references are fixed data; their few words are translated here.
-    reference.replace(QStringLiteral("Table A.1 row "), QStringLiteral("表 A.1 序号 "));
-    reference.replace(QStringLiteral("Table "), QStringLiteral("表 "));
-    reference.replace(QStringLiteral("Appendix A"), QStringLiteral("附录 A"));
-    reference.replace(QStringLiteral("Fig. "), QStringLiteral("图 "));
-    reference.replace(QStringLiteral("eqs. "), QStringLiteral("式 "));
-    reference.replace(QStringLiteral("eq. "), QStringLiteral("式 "));
-    return reference;
+    text.replace(QStringLiteral("Table A.1 row "), QStringLiteral("表 A.1 序号 "));
+    text.replace(QStringLiteral("Table "), QStringLiteral("表 "));
+    text.replace(QStringLiteral("Appendix A"), QStringLiteral("附录 A"));
+    text.replace(QStringLiteral("App. A"), QStringLiteral("附录 A"));
+    text.replace(QStringLiteral("Fig. "), QStringLiteral("图 "));
+    text.replace(QStringLiteral("eqs. "), QStringLiteral("式 "));
+    text.replace(QStringLiteral("eq. "), QStringLiteral("式 "));
+    text.replace(QStringLiteral("note "), QStringLiteral("注 "));
+    text.replace(QStringLiteral("erratum "), QStringLiteral("勘误 "));
+    text.replace(QStringLiteral("ERRATA "), QStringLiteral("勘误 "));
+    return text;
 }
+
+QString formReference(const FormSpec& form, Language lang) { return referenceText(form.reference, lang); }
 
 namespace {
 // The message's pattern filled in, parameter and output ids shown as their symbols.

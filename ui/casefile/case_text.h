@@ -53,6 +53,9 @@ QString formTitle(const FormSpec& form, Language lang = interfaceLanguage());
 // The reference ("Batista (2008) Fig. 2 …") with the standard's and paper's
 // words translated ("Table" → "表", "row" → "序号").
 QString formReference(const FormSpec& form, Language lang = interfaceLanguage());
+// A reference to the sources ("GB/T 33195-2016 Table A.1 row 1, note 1",
+// "eq. (24)") in the language: its few words translated.
+QString referenceText(const std::string& reference, Language lang = interfaceLanguage());
 // A message with its arguments substituted. When form is given, an argument
 // that is the id of one of its inputs or outputs is shown as that
 // parameter's symbol (μ rather than mu).

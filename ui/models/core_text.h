@@ -22,6 +22,7 @@ using casefile::coreText;
 using casefile::formReference;
 using casefile::formTitle;
 using casefile::messageText;
+using casefile::referenceText;
 using casefile::unitText;
 
 // True when the interface language is Simplified Chinese (QLocale default).
