@@ -11,8 +11,10 @@ add_library(crashspeed_core STATIC
   expr_symbols.cpp
   form.cpp form.h
   forms_batista.cpp forms_batista_common.h
+  forms_batista_derivation.cpp forms_batista_derivation.h
   forms_batista_flight.cpp
   forms_batista_throw.cpp
+  forms_batista_throw_derivation.cpp
   forms_gbt.cpp forms_gbt_common.h
   forms_gbt_pedestrian.cpp
   forms_gbt_single_vehicle.cpp

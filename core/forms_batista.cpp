@@ -23,19 +23,19 @@ InputSpec inG() {
             .source = "Batista (2008) §2.1"};
 }
 InputSpec inMc() {
-    return {.id = "mc", .symbol = "mc", .unit = "kg", .name = CS_TR("mass of vehicle"),
+    return {.id = "mc", .symbol = "mc", .tex = "m_{C}", .unit = "kg", .name = CS_TR("mass of vehicle"),
             .description = CS_TR("mass of the striking vehicle"),
             .defaultValue = 1460, .min = 100, .max = 60000, .section = kInput,
             .source = "Batista (2008) eq. (3)"};
 }
 InputSpec inMp() {
-    return {.id = "mp", .symbol = "mp", .unit = "kg", .name = CS_TR("mass of pedestrian"),
+    return {.id = "mp", .symbol = "mp", .tex = "m_{P}", .unit = "kg", .name = CS_TR("mass of pedestrian"),
             .description = CS_TR("mass of the pedestrian"),
             .defaultValue = 80, .min = 1, .max = 300, .section = kInput,
             .source = "Batista (2008) eq. (3)"};
 }
 InputSpec inVc0() {
-    return {.id = "vc0", .symbol = "vc0", .unit = "km/h", .name = CS_TR("initial speed of vehicle"),
+    return {.id = "vc0", .symbol = "vc0", .tex = "v_{C0}", .unit = "km/h", .name = CS_TR("initial speed of vehicle"),
             .description = CS_TR("vehicle impact speed"),
             .defaultValue = 50, .min = 0, .max = 250, .minOpen = true, .section = kInput,
             .source = "Batista (2008) eq. (4)"};
@@ -47,13 +47,13 @@ InputSpec inEta() {
             .source = "Batista (2008) eq. (4)", .belowMinimum = belowMinimum::launchFactor};
 }
 InputSpec inT0() {
-    return {.id = "t0", .symbol = "t0", .unit = "s", .name = CS_TR("contact time"),
+    return {.id = "t0", .symbol = "t0", .tex = "t_{0}", .unit = "s", .name = CS_TR("contact time"),
             .description = CS_TR("time the pedestrian stays in contact with the vehicle"),
             .defaultValue = 0.2, .min = 0, .max = 5, .section = kInput,
             .source = "Batista (2008) eq. (2)"};
 }
 InputSpec inS0() {
-    return {.id = "s0", .symbol = "s0", .unit = "m", .name = CS_TR("contact distance"),
+    return {.id = "s0", .symbol = "s0", .tex = "s_{0}", .unit = "m", .name = CS_TR("contact distance"),
             .description = CS_TR("distance travelled while in contact with the vehicle"),
             .defaultValue = 2, .min = 0, .max = 20, .section = kInput,
             .source = "Batista (2008) eq. (1)"};
@@ -83,19 +83,19 @@ InputSpec inMu() {
             .source = "Batista (2008) eq. (12)", .annexTable = "B.4", .belowMinimum = belowMinimum::friction};
 }
 InputSpec inSp() {
-    return {.id = "sp", .symbol = "sp", .unit = "m", .name = CS_TR("total distance"),
+    return {.id = "sp", .symbol = "sp", .tex = "s_{P}", .unit = "m", .name = CS_TR("total distance"),
             .description = CS_TR("total throw distance, from first contact to the pedestrian's rest position"),
             .defaultValue = 16, .min = 0, .max = 500, .minOpen = true, .section = kInput,
             .source = "Batista (2008) eq. (1)"};
 }
 InputSpec inSGround() {
-    return {.id = "s_ground", .symbol = "s0+s1", .unit = "m", .name = CS_TR("distance to impact with ground"),
+    return {.id = "s_ground", .symbol = "s0+s1", .tex = "s_{\\text{*}}", .unit = "m", .name = CS_TR("distance to impact with ground"),
             .description = CS_TR("distance from first contact to the pedestrian's first ground impact"),
             .defaultValue = 11.9, .min = 0, .max = 500, .minOpen = true, .section = kInput,
             .source = "Batista (2008) eq. (35)"};
 }
-InputSpec inCov(const char* id, const char* symbol, const char* name) {
-    return {.id = id, .symbol = symbol, .unit = "", .name = name,
+InputSpec inCov(const char* id, const char* symbol, const char* tex, const char* name) {
+    return {.id = id, .symbol = symbol, .tex = tex, .unit = "", .name = name,
             .description = CS_TR("estimated coefficient of variation of this input, used in eq. (49)"),
             .defaultValue = 0.1, .min = 0, .max = 1, .section = kUncertainty,
             .source = "Batista (2008) eq. (49)"};
@@ -105,6 +105,11 @@ OutputSpec out(const char* id, const char* symbol, const char* unit, const char*
                const char* section) {
     return {.id = id, .symbol = symbol, .unit = unit, .name = name, .description = name,
             .section = section};
+}
+
+OutputSpec withTex(OutputSpec output, const char* tex) {
+    output.tex = tex;
+    return output;
 }
 
 // ---- shared domain checks ------------------------------------------------

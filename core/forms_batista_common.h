@@ -30,9 +30,11 @@ InputSpec inP();
 InputSpec inMu();
 InputSpec inSp();
 InputSpec inSGround();
-InputSpec inCov(const char* id, const char* symbol, const char* name);
+InputSpec inCov(const char* id, const char* symbol, const char* tex, const char* name);
 OutputSpec out(const char* id, const char* symbol, const char* unit, const char* name,
                const char* section = kOutput);
+// The output with its LaTeX symbol for the derivations (the paper's: v_{P0}, v_{x}^{+}, ...).
+OutputSpec withTex(OutputSpec output, const char* tex);
 
 // ---- shared domain checks ------------------------------------------------
 

@@ -1,6 +1,7 @@
 // Batista (2008) Figs. 7, 8: a known flying distance; one rule for the roots (ERRATA.md B17).
 #include "batista.h"
 #include "forms_batista_common.h"
+#include "forms_batista_derivation.h"
 #include "message.h"
 #include "polynomial.h"
 #include "tr.h"
@@ -227,13 +228,13 @@ FormSpec spec() {
         .group = "batista",
         .formula = CS_TR("A tan²θ + B tanθ + C = 0 (39) from (s1 + p h)²(1 + μ tanθ)² = 4(p + μ)(s1 tanθ + h)(1 − p tanθ)(s_P − s0 − μh) (38, erratum B3); v_P0 = (s1 + p h)√{g(1 + tan²θ)/[2(s1 tanθ + h)(1 − p tanθ)√(1 + p²)]} (36)"),
         .inputs = {inMc(), inMp(), inEta(), inS0(), inH(true), inP(), inMu(), inSGround(), inSp(), inG()},
-        .outputs = {out("s1", "s1", "m", CS_TR("flying distance")),
-                    out("theta", "θ", "deg", CS_TR("launch angle (flatter physical root)")),
-                    out("v0", "v0", "km/h", CS_TR("launch speed of pedestrian")),
-                    out("vc0", "vc0", "km/h", CS_TR("initial speed of vehicle")),
-                    out("theta_alt", "θ alt", "deg", CS_TR("launch angle of the other physical root (none when that root is extraneous)")),
-                    out("v0_alt", "v0 alt", "km/h", CS_TR("launch speed of pedestrian for the other root")),
-                    out("vc0_alt", "vc0 alt", "km/h", CS_TR("initial speed of vehicle for the other root"))},
+        .outputs = {withTex(out("s1", "s1", "m", CS_TR("flying distance")), "s_{1}"),
+                    withTex(out("theta", "θ", "deg", CS_TR("launch angle (flatter physical root)")), "\\theta"),
+                    withTex(out("v0", "v0", "km/h", CS_TR("launch speed of pedestrian")), "v_{P0}"),
+                    withTex(out("vc0", "vc0", "km/h", CS_TR("initial speed of vehicle")), "v_{C0}"),
+                    withTex(out("theta_alt", "θ alt", "deg", CS_TR("launch angle of the other physical root (none when that root is extraneous)")), "\\theta_{\\mathrm{alt}}"),
+                    withTex(out("v0_alt", "v0 alt", "km/h", CS_TR("launch speed of pedestrian for the other root")), "v_{P0\\mathrm{alt}}"),
+                    withTex(out("vc0_alt", "vc0 alt", "km/h", CS_TR("initial speed of vehicle for the other root")), "v_{C0\\mathrm{alt}}")},
         .notes = {CS_TR("A root tanθ of (39) is a solution only when s1·tanθ + h > 0, 1 − p·tanθ > 0, 1 + μ·tanθ > 0 and the pedestrian still slides at landing (v_x+ ≥ 0 in eq. (12)): its forward analysis (Fig. 2) then gives back s0 + s1 and sP. Eq. (38) squares v_x+, so a root with v_x+ < 0 is extraneous (erratum B17)."),
                   CS_TR("At Fig. 7's data the root tanθ = 0.2873 (θ = 16.03°) is used; the other root, tanθ = 3.396 (73.59°), is extraneous: thrown at that angle the pedestrian would stop at landing, 11.90 m from the first contact instead of 16 m.")},
         .errata = {"B3", "B15", "B17"},
@@ -381,15 +382,15 @@ FormSpec spec() {
         .group = "batista",
         .formula = CS_TR("μ_min: smallest positive root of a0μ⁴ + a1μ³ + a2μ² + a3μ + a4 = 0, eq. (38) with tanθ = μ (errata B3, B5); v_C0 min from (34) and v_C0 max from (30) with μ_min; μ at θ = 0 from (43)"),
         .inputs = {inMc(), inMp(), inEta(), inS0(), inH(true), inP(), inSGround(), inSp(), inG()},
-        .outputs = {out("s1", "s1", "m", CS_TR("flying distance")),
-                    out("mu_min", "μ", "", CS_TR("coefficient of friction over sliding distance (quartic root)")),
-                    out("theta_min", "θ", "deg", CS_TR("launch angle, tanθ = μ")),
-                    out("v0_min", "v0 min", "km/h", CS_TR("launch speed of pedestrian, minimum (34)")),
-                    out("vc0_min", "vc0 min", "km/h", CS_TR("initial speed of vehicle, minimum")),
-                    out("vc0_max", "vc0 max", "km/h", CS_TR("initial speed of vehicle, maximum (30) with the quartic's μ")),
-                    out("mu_horizontal", "μ (θ = 0)", "", CS_TR("coefficient of friction for a horizontal launch, eq. (43)")),
-                    out("v0_max_horizontal", "v0 max (θ = 0)", "km/h", CS_TR("launch speed of pedestrian, horizontal launch")),
-                    out("vc0_max_horizontal", "vc0 max (θ = 0)", "km/h", CS_TR("initial speed of vehicle, horizontal launch"))},
+        .outputs = {withTex(out("s1", "s1", "m", CS_TR("flying distance")), "s_{1}"),
+                    withTex(out("mu_min", "μ", "", CS_TR("coefficient of friction over sliding distance (quartic root)")), "\\mu_{\\mathrm{min}}"),
+                    withTex(out("theta_min", "θ", "deg", CS_TR("launch angle, tanθ = μ")), "\\theta_{\\mathrm{min}}"),
+                    withTex(out("v0_min", "v0 min", "km/h", CS_TR("launch speed of pedestrian, minimum (34)")), "v_{P0\\mathrm{min}}"),
+                    withTex(out("vc0_min", "vc0 min", "km/h", CS_TR("initial speed of vehicle, minimum")), "v_{C0\\mathrm{min}}"),
+                    withTex(out("vc0_max", "vc0 max", "km/h", CS_TR("initial speed of vehicle, maximum (30) with the quartic's μ")), "v_{C0\\mathrm{max}}"),
+                    withTex(out("mu_horizontal", "μ (θ = 0)", "", CS_TR("coefficient of friction for a horizontal launch, eq. (43)")), "\\mu^{\\theta = 0}"),
+                    withTex(out("v0_max_horizontal", "v0 max (θ = 0)", "km/h", CS_TR("launch speed of pedestrian, horizontal launch")), "v_{P0\\mathrm{max}}^{\\theta = 0}"),
+                    withTex(out("vc0_max_horizontal", "vc0 max (θ = 0)", "km/h", CS_TR("initial speed of vehicle, horizontal launch")), "v_{C0\\mathrm{max}}^{\\theta = 0}")},
         .notes = {CS_TR("The quartic is solved for all its real roots; μ_min is the smallest positive root that is a solution, as the paper's Newton iteration from 0.5 finds for Fig. 8 (roots −2.1725, −0.6802, 0.4278, 1.5602)."),
                   CS_TR("A root μ of the quartic (with tanθ = μ) or of (43) (with θ = 0) is a solution only when its forward analysis (Fig. 2) gives back s0 + s1 and sP: the pedestrian must still slide at landing (v_x+ ≥ 0 in eq. (12)), since (38) squares v_x+ (erratum B17). At Fig. 8's data the larger root of (43), μ = 11.93, is extraneous."),
                   CS_TR("“θ = μ” in §3.3 of the paper means tanθ = μ.")},

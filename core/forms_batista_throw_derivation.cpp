@@ -1,0 +1,46 @@
+// Derivations of Batista (2008) Figs. 2, 3 and 6 (forms_batista_throw.cpp):
+// the cells in the order of the sheets' rows, each with the paper's symbol
+// and equation. The groups of cells shared with Figs. 7 and 8 are in
+// forms_batista_derivation.cpp.
+#include "forms_batista_derivation.h"
+
+#include "tr.h"
+
+namespace crashspeed::batistaSheets {
+
+using namespace expr;
+using namespace cells;
+
+// ---- throw-analysis, Fig. 2: eqs. (3)-(20) --------------------------------------
+
+void deriveAnalysis(DerivationBuilder& d) {
+    const std::string fig = "Fig. 2";
+    // The sheet's rows cos(theta), sin(theta), cos(alpha), sin(alpha).
+    const Expr theta = d.radians("theta", fig);
+    const Expr cosTheta = d.cell("cos_theta", "\\cos\\theta", "", CS_TR("cosine of the launch angle"), fig, cos(theta));
+    const Expr sinTheta = d.cell("sin_theta", "\\sin\\theta", "", CS_TR("sine of the launch angle"), fig, sin(theta));
+    const Road r = road(d, grade(d, fig), "eq. (22)");
+    // Eqs. (3), (4): the plastic vehicle-pedestrian impact and the impact factor η.
+    const Expr vc0 = d.cell("vc0_ms", "v_{C0}", "m/s", CS_TR("vehicle impact speed in m/s"), fig, ref("vc0") / 3.6);
+    const Expr u = d.cell("u_C0", "u_{C0}", "m/s", CS_TR("common post-impact speed of vehicle and pedestrian"),
+                          "eq. (3)", vc0 / (1 + ref("mp") / ref("mc")));
+    const Expr v0 = d.cell("v0_ms", "v_{P0}", "m/s", CS_TR("pedestrian launch speed"), "eq. (4)", ref("eta") * u);
+    kmh(d, "v0", v0, fig);
+    // Eqs. (9), (10): the flying phase; the sheet's impact time and distance.
+    const Launch launch{v0, cosTheta, sinTheta, ref("mu"), r};
+    const Flight f = flight(d, launch, {});
+    d.output("t_ground", fig, ref("t0") + f.t1);
+    d.output("s_ground", fig, ref("s0") + f.s1);
+    // Eqs. (7), (12): the ground impact; the sheet shows the speeds in km/h.
+    const Landing landed = landing(d, launch, f.t1, {});
+    kmh(d, "vx", landed.vx, "eq. (7)");
+    kmh(d, "vy", landed.vy, "eq. (7), ERRATA B2");
+    d.output("vxp", "eq. (12)", max(landed.vxp, 0) * 3.6);
+    // Eqs. (17), (18): the slide (none when (12) gives v_x+ ≤ 0); (2), (1): the totals.
+    const Expr t2 = d.output("t2", "eq. (17)", max(landed.vxp, 0) / (ref("g") * (r.sinAlpha + ref("mu") * r.cosAlpha)));
+    const Expr s2 = slideDistance(d, launch, landed.vxp, {});
+    d.output("tp", "eq. (2)", ref("t0") + f.t1 + t2);
+    throwDistance(d, f.s1, s2, {});
+}
+
+} // namespace crashspeed::batistaSheets

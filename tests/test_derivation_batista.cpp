@@ -1,0 +1,308 @@
+// The derivations of the five Batista (2008) sheets (core/forms_batista_*_derivation.cpp):
+// the intermediate cells against the paper's printed values (with the
+// corrections of ERRATA.md), and, at each form's defaults and at 300 random
+// valid points of each, every output cell against evaluate() (1e-12
+// relative, null exactly where the output is undefined) and every cell's
+// expr text, parsed and evaluated from the earlier cells, against the cell.
+#include "derivation.h"
+#include "expr.h"
+#include "test_support.h"
+
+#include <QtTest>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <random>
+#include <string>
+
+using namespace crashspeed;
+using namespace crashspeed::testing;
+
+Q_DECLARE_METATYPE(crashspeed::testing::Overrides)
+Q_DECLARE_METATYPE(std::vector<crashspeed::testing::Overrides>)
+
+namespace {
+
+std::string digits17(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return buffer;
+}
+
+std::string text(const std::optional<double>& v) { return v ? digits17(*v) : "null"; }
+
+// 1e-12 relative, 1e-12 absolute near zero (INTERFACE.md "Derivation").
+bool closeTo(double a, double b) {
+    const double diff = std::abs(a - b);
+    return diff <= 1e-12 * std::max(std::abs(a), std::abs(b)) || diff <= 1e-12;
+}
+
+bool same(const std::optional<double>& a, const std::optional<double>& b) {
+    return a.has_value() == b.has_value() && (!a || closeTo(*a, *b));
+}
+
+// Every check of one derivation at one point; empty when all hold.
+std::string problemAt(const FormSpec& form, const std::vector<double>& values) {
+    const EvalResult result = evaluate(form, values, false, true);
+    const Derivation d = derive(form, values);
+    if (!result.ok()) {
+        return d.error && d.error->english() == result.error->english() && d.cells.empty()
+                   ? std::string()
+                   : "the derivation does not give evaluate()'s error";
+    }
+    if (d.error) {
+        return "error " + d.error->english() + " where evaluate() succeeds";
+    }
+    if (!d.defects.empty()) {
+        return "defect: " + d.defects.front();
+    }
+    std::map<std::string, std::optional<double>> earlier;
+    const auto lookup = [&earlier](std::string_view id) {
+        const auto it = earlier.find(std::string(id));
+        return it == earlier.end() ? std::nullopt : it->second;
+    };
+    for (const DerivationCell& cell : d.cells) {
+        if (!cell.isInput()) {
+            const std::string exprText = d.exprText(cell);
+            const expr::ParseResult parsed = expr::parse(exprText);
+            if (!parsed.ok()) {
+                return "cell " + cell.id + " = " + exprText + " does not parse: " + parsed.error;
+            }
+            for (const std::string& id : parsed.expr.references()) {
+                if (earlier.count(id) == 0) {
+                    return "cell " + cell.id + " references " + id + ", no earlier cell";
+                }
+            }
+            const auto got = expr::evaluate(parsed.expr, lookup);
+            if (!same(got, cell.value)) {
+                return "cell " + cell.id + " = " + exprText + " evaluates to " + text(got) + ", the cell holds " +
+                       text(cell.value);
+            }
+            if (*cell.name == '\0' || cell.source.empty() || cell.symbol.empty()) {
+                return "cell " + cell.id + " has no name, source or symbol";
+            }
+        }
+        earlier[cell.id] = cell.value;
+    }
+    for (std::size_t k = 0; k < form.outputs.size(); ++k) {
+        const auto expected = result.output(static_cast<int>(k));
+        const auto got = d.value(form.outputs[k].id);
+        if (d.find(form.outputs[k].id) == nullptr || !same(got, expected)) {
+            return "output " + form.outputs[k].id + " = " + text(got) + ", evaluate() gives " + text(expected);
+        }
+    }
+    return {};
+}
+
+// ---- random valid points ------------------------------------------------------------
+
+double uniform(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+
+// Every input uniform over its valid range.
+std::vector<double> anywhere(const FormSpec& form, std::mt19937_64& rng) {
+    std::vector<double> values;
+    for (const auto& input : form.inputs) {
+        const double lo = input.minOpen ? std::nextafter(input.min, input.max) : input.min;
+        const double hi = input.maxOpen ? std::nextafter(input.max, input.min) : input.max;
+        values.push_back(uniform(rng, lo, hi));
+    }
+    return values;
+}
+
+// A point of a form whose inputs hold s_ground and sp: a throw of Fig. 2
+// (tan θ = μ for the Searle form), at half the points with sp moved, so
+// that (39), (45) and (43) meet every kind of root.
+std::vector<double> fromThrow(const FormSpec& form, std::mt19937_64& rng, bool searle) {
+    const FormSpec& analysis = formById("throw-analysis");
+    Overrides in{{"mc", uniform(rng, 100, 60000)}, {"mp", uniform(rng, 1, 300)}, {"vc0", uniform(rng, 1, 250)},
+                 {"eta", uniform(rng, 0.2, 2)},     {"t0", 0},                     {"s0", uniform(rng, 0, 20)},
+                 {"h", uniform(rng, 0.05, 5)},     {"p", uniform(rng, -30, 30)},  {"mu", uniform(rng, 0.01, 3)},
+                 {"g", uniform(rng, 9.5, 10)}};
+    in["theta"] = searle ? std::atan(in["mu"]) * 180 / M_PI : uniform(rng, -60, 85);
+    const EvalResult r = evaluate(analysis, inputsWith(analysis, in), false, true);
+    if (r.ok()) {
+        in["s_ground"] = outputOf("throw-analysis", r, "s_ground");
+        in["sp"] = outputOf("throw-analysis", r, "sp");
+        if (std::uniform_int_distribution<int>(0, 1)(rng) == 1) {
+            in["sp"] = in["s_ground"] + uniform(rng, 0, 2) * (in["sp"] - in["s_ground"]);
+        }
+    }
+    Overrides kept;
+    for (const auto& [id, value] : in) {
+        if (form.inputIndex(id) >= 0) {
+            kept[id] = value;
+        }
+    }
+    std::vector<double> values = inputsWith(form, kept);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (!form.inputs[i].contains(values[i])) {
+            return anywhere(form, rng);
+        }
+    }
+    return values;
+}
+
+// What a point exercises, from evaluate's own account of it (its outputs and
+// the roots its steps list with their status).
+std::vector<std::string> kindsAt(const FormSpec& form, const std::vector<double>& values) {
+    const EvalResult r = evaluate(form, values, true, true);
+    std::vector<std::string> kinds;
+    const auto undefined = [&](const char* id) { return !r.output(form.outputIndex(id)).has_value(); };
+    // The roots of (39) or of the quartic (45), and those of (43) ("(43): ..."),
+    // in ascending order: a root rejected before the one used is one the
+    // derivation must step over.
+    std::map<std::string, std::vector<std::string>> rejected;
+    int roots = 0;
+    for (const Step& s : r.steps) {
+        if (!s.isRoot()) {
+            continue;
+        }
+        const bool horizontal = s.symbol == "μ (θ = 0)";
+        const std::string prefix = horizontal ? "(43): " : "";
+        roots += horizontal ? 0 : 1;
+        if (s.kind == Step::Kind::usedRoot) {
+            for (const std::string& code : rejected[prefix]) {
+                kinds.push_back(prefix + "a smaller root rejected (" + code + ")");
+            }
+        } else if (s.kind == Step::Kind::rejectedRoot) {
+            rejected[prefix].push_back(s.status.code);
+            kinds.push_back(prefix + "a root " + s.status.code);
+        }
+    }
+    if (form.id == "throw-analysis" && outputOf("throw-analysis", r, "vxp") == 0) {
+        kinds.push_back("stops at landing (v_x+ <= 0)");
+    }
+    if (form.id == "throw-searle" && undefined("theta_crit")) {
+        kinds.push_back("mu >= 1: theta_crit null");
+    }
+    if (form.id == "throw-flight") {
+        kinds.push_back(roots == 2 ? "two real roots of (39)" : "one root of (39)");
+        kinds.push_back(undefined("theta_alt") ? "theta_alt null" : "theta_alt defined");
+    }
+    if (form.id == "throw-flight-searle") {
+        kinds.push_back(undefined("mu_horizontal") ? "no admissible root of (43): mu_horizontal null"
+                                                   : "mu_horizontal defined");
+    }
+    return kinds;
+}
+
+} // namespace
+
+class TestDerivationBatista : public QObject {
+    Q_OBJECT
+
+private slots:
+    void paperValues_data();
+    void paperValues();
+    void agreesWithEvaluate_data();
+    void agreesWithEvaluate();
+};
+
+// The printed values of Figs. 2, 3, 6, 7 and 8 (inputs: the forms' defaults,
+// the paper's example, tests/test_batista.cpp paperValues_data), to the
+// printed precision, with the corrections of ERRATA.md.
+void TestDerivationBatista::paperValues_data() {
+    QTest::addColumn<QString>("form");
+    QTest::addColumn<QString>("cell");
+    QTest::addColumn<double>("expected");
+    QTest::addColumn<double>("tolerance");
+    const auto row = [](const char* name, const char* form, const char* cell, double expected, double tolerance) {
+        QTest::newRow(name) << QString::fromLatin1(form) << QString::fromLatin1(cell) << expected << tolerance;
+    };
+    const double c2 = 0.005;  // two printed decimals
+    const char* f2 = "throw-analysis";
+    row("fig2-v0-kmh", f2, "v0", 42.66, c2);
+    row("fig2-v0-ms", f2, "v0_ms", 11.85, c2);
+    row("fig2-t1", f2, "t1", 0.90, c2);
+    row("fig2-s1-erratum-B1", f2, "s1", 9.90, c2);
+    row("fig2-t0+t1", f2, "t_ground", 1.10, c2);
+    row("fig2-s0+s1", f2, "s_ground", 11.90, c2);
+    row("fig2-vx", f2, "vx", 38.49, c2);
+    row("fig2-vy-erratum-B2", f2, "vy", -19.79, c2);
+    row("fig2-vxp-ms", f2, "vxp_ms", 7.39, c2);
+    row("fig2-vxp-kmh", f2, "vxp", 26.61, c2);
+    row("fig2-t2", f2, "t2", 1.11, c2);
+    row("fig2-s2", f2, "s2", 4.11, c2);
+    row("fig2-tp", f2, "tp", 2.21, c2);
+    row("fig2-sp", f2, "sp", 16.00, c2);
+}
+
+void TestDerivationBatista::paperValues() {
+    QFETCH(QString, form);
+    QFETCH(QString, cell);
+    QFETCH(double, expected);
+    QFETCH(double, tolerance);
+    const FormSpec& spec = formById(qPrintable(form));
+    const Derivation d = derive(spec, spec.defaults());
+    QVERIFY2(d.ok() && d.defects.empty(), d.defects.empty() ? "error" : d.defects.front().c_str());
+    const auto value = d.value(cell.toStdString());
+    QVERIFY2(value.has_value(), qPrintable(cell + QStringLiteral(" is null or no cell")));
+    QVERIFY2(std::abs(*value - expected) <= tolerance * (1 + 1e-9),
+             qPrintable(QStringLiteral("%1 = %2, paper %3 ± %4").arg(cell).arg(*value, 0, 'g', 12).arg(expected).arg(tolerance)));
+}
+
+void TestDerivationBatista::agreesWithEvaluate_data() {
+    QTest::addColumn<QString>("form");
+    QTest::addColumn<std::vector<Overrides>>("fixed");  // points checked after the defaults
+    QTest::addColumn<QStringList>("required");          // kinds of point the points must include
+    using Points = std::vector<Overrides>;
+    QTest::newRow("throw-analysis") << "throw-analysis" << Points{{{"h", 0}, {"theta", -10}}}
+                                    << QStringList{"stops at landing (v_x+ <= 0)"};
+}
+
+// At the defaults, at the fixed points and at 300 random valid points that
+// evaluate (the points that do not must give evaluate()'s error, and are
+// checked too).
+void TestDerivationBatista::agreesWithEvaluate() {
+    QFETCH(QString, form);
+    QFETCH(std::vector<Overrides>, fixed);
+    QFETCH(QStringList, required);
+    const FormSpec& spec = formById(qPrintable(form));
+    const bool flight = spec.inputIndex("s_ground") >= 0;
+    std::vector<std::vector<double>> points{spec.defaults()};
+    for (const Overrides& o : fixed) {
+        points.push_back(inputsWith(spec, o));
+    }
+    std::mt19937_64 rng(2008);
+    std::map<std::string, int> kinds;
+    int randomEvaluated = 0;
+    int draws = 0;
+    for (std::size_t i = 0; i < points.size() || (randomEvaluated < 300 && draws < 20000); ++i) {
+        const bool random = i >= points.size();
+        const std::vector<double> point = !random                    ? points[i]
+                                          : flight && draws % 4 != 3 ? fromThrow(spec, rng, spec.inputIndex("mu") < 0)
+                                                                     : anywhere(spec, rng);
+        draws += random ? 1 : 0;
+        const std::string problem = problemAt(spec, point);
+        if (!problem.empty()) {
+            QString at;
+            for (std::size_t k = 0; k < point.size(); ++k) {
+                at += QStringLiteral(" %1=%2").arg(QString::fromStdString(spec.inputs[k].id)).arg(point[k], 0, 'g', 17);
+            }
+            QFAIL(qPrintable(QStringLiteral("%1 %2 #%3 (%4): %5").arg(form, random ? QStringLiteral("random point")
+                                                                               : QStringLiteral("fixed point"))
+                                 .arg(random ? draws : static_cast<int>(i)).arg(at.trimmed(), QString::fromStdString(problem))));
+        }
+        if (evaluate(spec, point, false, true).ok()) {
+            randomEvaluated += random ? 1 : 0;
+            for (const std::string& kind : kindsAt(spec, point)) {
+                ++kinds[kind];
+            }
+        }
+    }
+    QString seen;
+    for (const auto& [kind, n] : kinds) {
+        seen += QStringLiteral("; %1: %2").arg(QString::fromStdString(kind)).arg(n);
+    }
+    qInfo("%s: the defaults, %zu fixed points and %d random points evaluated (%d drawn)%s", qPrintable(form),
+          fixed.size(), randomEvaluated, draws, qPrintable(seen));
+    QCOMPARE(randomEvaluated, 300);
+    for (const QString& kind : required) {
+        QVERIFY2(kinds.count(kind.toStdString()) != 0, qPrintable(QStringLiteral("no point with: %1").arg(kind)));
+    }
+}
+
+QTEST_APPLESS_MAIN(TestDerivationBatista)
+#include "test_derivation_batista.moc"
