@@ -173,6 +173,7 @@ FormSpec spec() {
                   CS_TR("The sensitivity coefficients are relative: f_k = (ξ_k / v_P0)·∂v_P0/∂ξ_k; they hold for v_C0 as well, which is proportional to v_P0.")},
         .errata = {"B6", "B7", "B8", "B15", "B16"},
         .evaluate = evaluate,
+        .derive = deriveReconstruction,
         .mainInput = "sp",
     };
 }

@@ -43,4 +43,41 @@ void deriveAnalysis(DerivationBuilder& d) {
     throwDistance(d, f.s1, s2, {});
 }
 
+// ---- throw-reconstruction, Fig. 3 and Appendix A: eqs. (21)-(24), (49)-(55) ----------
+
+void deriveReconstruction(DerivationBuilder& d) {
+    const std::string fig = "Fig. 3";
+    const Expr theta = d.radians("theta", fig);
+    const Expr tanTheta = d.cell("tan_theta", "\\tan\\theta", "", CS_TR("tangent of the launch angle"), fig, tan(theta));
+    const Expr p = grade(d, fig);
+    const Expr g = ref("g");
+    const Expr h = ref("h");
+    const Expr mu = ref("mu");
+    const Expr s0 = ref("s0");
+    const Expr sp = ref("sp");
+    const Expr rest = sp - s0 - mu * h;  // s_P − s0 − μh, > 0 (evaluate refuses it otherwise)
+    // Eq. (23) with the √(1 + p²) under the root, i.e. (21) exactly (ERRATA B16).
+    const Expr v0 = d.cell("v0_ms", "v_{P0}", "m/s", CS_TR("pedestrian launch speed"), "eq. (23), ERRATA B16",
+                           sqrt(2 * g * (p + mu) * (1 + pow(tanTheta, 2)) * rest / sqrt(1 + pow(p, 2))) /
+                               (1 + mu * tanTheta));
+    kmh(d, "v0", v0, fig);
+    const Expr vc0 = impactKmh(d, "vc0", v0);
+    // Eqs. (50)-(55): the relative sensitivities f_k = (ξ_k / v_P0) ∂v_P0/∂ξ_k, f_μ corrected (ERRATA B6).
+    const Expr fh = d.output("sens_h", "eq. (50)", -(mu * h) / (2 * rest));
+    const Expr fsp = d.output("sens_sp", "eq. (51)", sp / (2 * rest));
+    const Expr fs0 = d.output("sens_s0", "eq. (52)", -s0 / (2 * rest));
+    const Expr fp = d.output("sens_p", "eq. (53)", p / 2 * (1 - mu * p) / ((1 + pow(p, 2)) * (p + mu)));
+    const Expr ftheta = d.output("sens_theta", "eq. (54)", theta * (tanTheta - mu) / (1 + mu * tanTheta));
+    const Expr fmu = d.output("sens_mu", "eq. (55), ERRATA B6",
+                              mu * ((sp - s0 - (2 * mu + p) * h) - ((mu + 2 * p) * (sp - s0) - p * mu * h) * tanTheta) /
+                                  (2 * (mu + p) * rest * (1 + mu * tanTheta)));
+    // Eq. (49) without its trailing "/ f" (ERRATA B8): the f_k are relative already.
+    const Expr cv = d.output("cv", "eq. (49), ERRATA B8",
+                             sqrt(pow(fh * ref("cov_h"), 2) + pow(fsp * ref("cov_sp"), 2) + pow(fs0 * ref("cov_s0"), 2) +
+                                  pow(fp * ref("cov_p"), 2) + pow(ftheta * ref("cov_theta"), 2) +
+                                  pow(fmu * ref("cov_mu"), 2)));
+    d.output("vc0_min", "Fig. 3, ERRATA B7", vc0 * (1 - cv));
+    d.output("vc0_max", "Fig. 3, ERRATA B7", vc0 * (1 + cv));
+}
+
 } // namespace crashspeed::batistaSheets

@@ -227,6 +227,19 @@ void TestDerivationBatista::paperValues_data() {
     row("fig2-s2", f2, "s2", 4.11, c2);
     row("fig2-tp", f2, "tp", 2.21, c2);
     row("fig2-sp", f2, "sp", 16.00, c2);
+    const char* f3 = "throw-reconstruction";
+    row("fig3-v0-ms", f3, "v0_ms", 11.85, c2);
+    row("fig3-v0-kmh", f3, "v0", 42.66, c2);
+    row("fig3-vc0", f3, "vc0", 49.99, c2);
+    row("fig3-f_h", f3, "sens_h", -0.022, 0.0005);
+    row("fig3-f_sp", f3, "sens_sp", 0.597, 0.0005);
+    row("fig3-f_s0", f3, "sens_s0", -0.075, 0.0005);
+    row("fig3-f_p", f3, "sens_p", 0.056, 0.0005);
+    row("fig3-f_theta", f3, "sens_theta", -0.075, 0.0005);
+    row("fig3-f_mu-erratum-B6", f3, "sens_mu", 0.272, 0.0005);
+    row("fig3-cv-erratum-B7", f3, "cv", 0.0667, 0.00005);
+    row("fig3-min-erratum-B7", f3, "vc0_min", 46.66, c2);
+    row("fig3-max-erratum-B7", f3, "vc0_max", 53.33, c2);
 }
 
 void TestDerivationBatista::paperValues() {
@@ -250,6 +263,7 @@ void TestDerivationBatista::agreesWithEvaluate_data() {
     using Points = std::vector<Overrides>;
     QTest::newRow("throw-analysis") << "throw-analysis" << Points{{{"h", 0}, {"theta", -10}}}
                                     << QStringList{"stops at landing (v_x+ <= 0)"};
+    QTest::newRow("throw-reconstruction") << "throw-reconstruction" << Points{} << QStringList{};
 }
 
 // At the defaults, at the fixed points and at 300 random valid points that
