@@ -231,6 +231,7 @@ FormSpec spec() {
         .notes = {CS_TR("The Searle method brackets the launch speed over the unknown launch angle: the minimum at tanθ = μ, the maximum at θ = 0 (or θ = θ*).")},
         .errata = {"B15"},
         .evaluate = evaluate,
+        .derive = deriveSearle,
         .mainInput = "sp",
     };
 }

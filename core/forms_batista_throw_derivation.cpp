@@ -80,4 +80,27 @@ void deriveReconstruction(DerivationBuilder& d) {
     d.output("vc0_max", "Fig. 3, ERRATA B7", vc0 * (1 + cv));
 }
 
+// ---- throw-searle, Fig. 6: eqs. (29)-(34) -------------------------------------------
+
+void deriveSearle(DerivationBuilder& d) {
+    const std::string fig = "Fig. 6";
+    const Expr p = grade(d, fig);
+    const Expr mu = ref("mu");
+    // Eq. (32): the minimum of (28) is at tan θ = μ.
+    d.output("theta_min", "eq. (32)", atan(mu) * 180 / pi());
+    // Eq. (29): for μ ≥ 1, u_θ < 1 at every launch angle and there is no θ*
+    // (evaluate's output is null with a warning; the cell is null too).
+    if (d.input("mu") < 1.0) {
+        d.output("theta_crit", "eq. (29)", atan(2 * mu / (1 - pow(mu, 2))) * 180 / pi());
+    } else {
+        undefinedOutput(d, "theta_crit", "eq. (29)");
+    }
+    const Expr vmin = searleMin(d, "v0_min_ms", "v_{P0\\mathrm{min}}", mu, p, "eq. (34)");
+    kmh(d, "v0_min", vmin, fig);
+    impactKmh(d, "vc0_min", vmin);
+    const Expr vmax = searleMax(d, "v0_max_ms", "v_{P0\\mathrm{max}}", mu, p, "eq. (30)");
+    kmh(d, "v0_max", vmax, fig);
+    impactKmh(d, "vc0_max", vmax);
+}
+
 } // namespace crashspeed::batistaSheets

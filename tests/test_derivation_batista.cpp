@@ -240,6 +240,15 @@ void TestDerivationBatista::paperValues_data() {
     row("fig3-cv-erratum-B7", f3, "cv", 0.0667, 0.00005);
     row("fig3-min-erratum-B7", f3, "vc0_min", 46.66, c2);
     row("fig3-max-erratum-B7", f3, "vc0_max", 53.33, c2);
+    const char* f6 = "throw-searle";
+    row("fig6-theta", f6, "theta_min", 30.96, c2);
+    row("fig6-theta-crit", f6, "theta_crit", 61.93, c2);
+    row("fig6-v0min-ms", f6, "v0_min_ms", 11.45, c2);
+    row("fig6-v0min-kmh", f6, "v0_min", 41.21, c2);
+    row("fig6-vc0min", f6, "vc0_min", 48.30, c2);
+    row("fig6-v0max-ms", f6, "v0_max_ms", 13.35, c2);
+    row("fig6-v0max-kmh", f6, "v0_max", 48.06, c2);
+    row("fig6-vc0max", f6, "vc0_max", 56.32, c2);
 }
 
 void TestDerivationBatista::paperValues() {
@@ -264,6 +273,7 @@ void TestDerivationBatista::agreesWithEvaluate_data() {
     QTest::newRow("throw-analysis") << "throw-analysis" << Points{{{"h", 0}, {"theta", -10}}}
                                     << QStringList{"stops at landing (v_x+ <= 0)"};
     QTest::newRow("throw-reconstruction") << "throw-reconstruction" << Points{} << QStringList{};
+    QTest::newRow("throw-searle") << "throw-searle" << Points{{{"mu", 1}}} << QStringList{"mu >= 1: theta_crit null"};
 }
 
 // At the defaults, at the fixed points and at 300 random valid points that
