@@ -13,6 +13,7 @@ add_library(crashspeed_core STATIC
   forms_batista.cpp forms_batista_common.h
   forms_batista_derivation.cpp forms_batista_derivation.h
   forms_batista_flight.cpp
+  forms_batista_flight_derivation.cpp
   forms_batista_throw.cpp
   forms_batista_throw_derivation.cpp
   forms_gbt.cpp forms_gbt_common.h

@@ -239,6 +239,7 @@ FormSpec spec() {
                   CS_TR("At Fig. 7's data the root tanθ = 0.2873 (θ = 16.03°) is used; the other root, tanθ = 3.396 (73.59°), is extraneous: thrown at that angle the pedestrian would stop at landing, 11.90 m from the first contact instead of 16 m.")},
         .errata = {"B3", "B15", "B17"},
         .evaluate = evaluate,
+        .derive = deriveFlight,
         .mainInput = "s_ground",
     };
 }

@@ -249,6 +249,24 @@ void TestDerivationBatista::paperValues_data() {
     row("fig6-v0max-ms", f6, "v0_max_ms", 13.35, c2);
     row("fig6-v0max-kmh", f6, "v0_max", 48.06, c2);
     row("fig6-vc0max", f6, "vc0_max", 56.32, c2);
+    // Fig. 7's "Solve quadratic" block, from the corrected (38) (ERRATA B3).
+    const char* f7 = "throw-flight";
+    row("fig7-s1", f7, "s1", 9.90, c2);
+    row("fig7-A", f7, "A", -64.72, c2);
+    row("fig7-B", f7, "B", 238.4, 0.05);
+    row("fig7-C", f7, "C", -63.15, c2);
+    row("fig7-D", f7, "D", 40484, 0.5);
+    row("fig7-tan-theta", f7, "tan_theta", 0.2873, 0.00005);
+    row("fig7-theta", f7, "theta", 16.03, c2);
+    row("fig7-v0-ms", f7, "v0_r1", 11.85, c2);
+    row("fig7-v0-kmh", f7, "v0", 42.65, c2);
+    row("fig7-vc0", f7, "vc0", 49.99, c2);
+    // ERRATA B17: the other root, 3.396, fed into Fig. 2's analysis, stops at
+    // landing (v_x+ = −7.38 m/s, docs/formulas.md) and ends the throw at 11.90 m.
+    row("fig7-other-root-erratum-B17", f7, "tan_theta_2", 3.396, 0.0005);
+    row("fig7-other-root-vxp-erratum-B17", f7, "vxp_ms_r2", -7.38, c2);
+    row("fig7-other-root-sp-erratum-B17", f7, "sp_r2", 11.90, c2);
+    row("fig7-used-root-sp", f7, "sp_r1", 16.00, c2);
 }
 
 void TestDerivationBatista::paperValues() {
@@ -274,6 +292,11 @@ void TestDerivationBatista::agreesWithEvaluate_data() {
                                     << QStringList{"stops at landing (v_x+ <= 0)"};
     QTest::newRow("throw-reconstruction") << "throw-reconstruction" << Points{} << QStringList{};
     QTest::newRow("throw-searle") << "throw-searle" << Points{{{"mu", 1}}} << QStringList{"mu >= 1: theta_crit null"};
+    // sp = s_ground: (39) has a double root (no slide), one root reported.
+    QTest::newRow("throw-flight") << "throw-flight" << Points{{{"sp", 11.9}}}
+                                  << QStringList{"two real roots of (39)", "one root of (39)", "a root extraneous",
+                                                 "a root outside-geometry", "a smaller root rejected (outside-geometry)",
+                                                 "theta_alt null"};
 }
 
 // At the defaults, at the fixed points and at 300 random valid points that
