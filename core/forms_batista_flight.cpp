@@ -397,6 +397,7 @@ FormSpec spec() {
                   CS_TR("“θ = μ” in §3.3 of the paper means tanθ = μ.")},
         .errata = {"B3", "B4", "B5", "B14", "B15", "B17"},
         .evaluate = evaluate,
+        .derive = deriveFlightSearle,
         .mainInput = "sp",
     };
 }

@@ -267,6 +267,25 @@ void TestDerivationBatista::paperValues_data() {
     row("fig7-other-root-vxp-erratum-B17", f7, "vxp_ms_r2", -7.38, c2);
     row("fig7-other-root-sp-erratum-B17", f7, "sp_r2", 11.90, c2);
     row("fig7-used-root-sp", f7, "sp_r1", 16.00, c2);
+    // Fig. 8's "Solve quartic" block (ERRATA B5) and its results (B14).
+    const char* f8 = "throw-flight-searle";
+    row("fig8-a0-erratum-B5", f8, "a0", 96.432, 0.0005);
+    row("fig8-a1-erratum-B5", f8, "a1", 83.379, 0.0005);
+    row("fig8-a2-erratum-B5", f8, "a2", -340.03, c2);
+    row("fig8-a3-erratum-B5", f8, "a3", -99.674, 0.0005);
+    row("fig8-a4-erratum-B5", f8, "a4", 95.12, c2);
+    row("fig8-mu-newton", f8, "mu_1", 0.4278, 0.00005);
+    row("fig8-mu", f8, "mu_min", 0.43, c2);
+    row("fig8-theta", f8, "theta_min", 23.16, c2);
+    row("fig8-v0min-ms", f8, "v0_q1", 10.67, c2);
+    row("fig8-v0min-kmh", f8, "v0_min", 38.43, c2);
+    row("fig8-vc0min", f8, "vc0_min", 45.04, c2);
+    row("fig8-vc0max-ms-erratum-B14", f8, "vc0_max_ms", 13.61, c2);
+    row("fig8-vc0max-erratum-B14", f8, "vc0_max", 48.99, c2);
+    row("fig8-mu-horizontal", f8, "mu_minus", 1.99, c2);
+    row("fig8-v0max-horizontal-ms", f8, "v0_h1", 22.07, c2);
+    row("fig8-v0max-horizontal", f8, "v0_max_horizontal", 79.44, c2);
+    row("fig8-vc0max-horizontal", f8, "vc0_max_horizontal", 93.1076, 0.00005);
 }
 
 void TestDerivationBatista::paperValues() {
@@ -297,6 +316,25 @@ void TestDerivationBatista::agreesWithEvaluate_data() {
                                   << QStringList{"two real roots of (39)", "one root of (39)", "a root extraneous",
                                                  "a root outside-geometry", "a smaller root rejected (outside-geometry)",
                                                  "theta_alt null"};
+    // (43)'s roots are both positive and neither is admissible (found by a
+    // search: a steep downhill, a flight of millimetres); sp = s_ground: a
+    // double root of (45), which the last bit of a coefficient moves by ~1e-8
+    // (at p = 6.2 %, p/100 and evaluate's p × 0.01 differ in it: the reason
+    // for the p_frac cell of forms_batista_derivation.h); and no positive
+    // root of (43) (both negative: sP − s0 < p h): then the quartic has no
+    // admissible root either, and the derivation gives evaluate's error.
+    const Points flightSearle{
+        {{"s0", 0}, {"h", 0.0099211471287123636}, {"p", -16.478146371123664}, {"s_ground", 0.0016906625866736267},
+         {"sp", 290.43069102116436}},
+        {{"s0", 0.96666825428430359}, {"h", 0.011617030854995278}, {"p", -17.283737985822313},
+         {"s_ground", 0.9688668355337845}, {"sp", 390.38332500199255}},
+        {{"sp", 11.9}},
+        {{"sp", 11.9}, {"p", 6.2}},
+        {{"s0", 0}, {"h", 5}, {"p", 30}, {"s_ground", 1}, {"sp", 1}}};
+    QTest::newRow("throw-flight-searle") << "throw-flight-searle" << flightSearle
+                                         << QStringList{"a root negative", "a root extraneous", "(43): a root extraneous",
+                                                        "mu_horizontal defined",
+                                                        "no admissible root of (43): mu_horizontal null"};
 }
 
 // At the defaults, at the fixed points and at 300 random valid points that
