@@ -1,8 +1,11 @@
-// Checks of derivations shared by test_derivation and test_cli: the LaTeX
-// subset of the typesetter, and a cell's expr evaluated from earlier cells.
+// Checks of derivations shared by test_derivation, test_derivation_batista and
+// test_cli: the LaTeX subset of the typesetter, a cell's expr evaluated from
+// earlier cells, and every check of a derivation at one point.
 #pragma once
 
+#include "derivation.h"
 #include "expr.h"
+#include "form.h"
 
 #include <algorithm>
 #include <cctype>
@@ -13,6 +16,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace crashspeed::testing {
 
@@ -131,6 +135,80 @@ inline std::string exprProblem(const std::string& text, const std::optional<doub
     }
     if (got && !closeTo(*got, *value)) {
         return "evaluates to " + digits17(*got) + ", the cell holds " + digits17(*value);
+    }
+    return {};
+}
+
+// Every check of one derivation at one point (test_derivation,
+// test_derivation_batista); empty when all hold: evaluate()'s error and no
+// cells where it fails; else no defect, the input cells first as entered,
+// ids unique, the LaTeX within the subset, each cell's expr text evaluating
+// from the earlier cells to its value, a name and a source, every output a
+// cell with evaluate()'s value (null exactly where it is undefined), every
+// choice recorded once with its reason.
+inline std::string derivationProblem(const FormSpec& form, const std::vector<double>& values) {
+    const EvalResult result = evaluate(form, values, false, true);
+    const Derivation d = derive(form, values);
+    if (!result.ok()) {
+        const bool same = d.error && d.error->code == result.error->code &&
+                          d.error->parameter == result.error->parameter && d.error->english() == result.error->english();
+        return same && d.cells.empty() ? std::string() : "the derivation does not give evaluate()'s error";
+    }
+    if (d.error) {
+        return "error " + d.error->english() + " where evaluate() succeeds";
+    }
+    for (const auto& defect : d.defects) {
+        return "defect: " + defect;
+    }
+    std::map<std::string, std::optional<double>> earlier;
+    std::size_t inputCell = 0;
+    for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+        if (form.inputs[i].isChoice()) {
+            continue;
+        }
+        const DerivationCell& cell = d.cells.at(inputCell++);
+        if (cell.id != form.inputs[i].id || !cell.isInput() || cell.value != values[i]) {
+            return "input cell " + cell.id + " is not input " + form.inputs[i].id + " as entered";
+        }
+    }
+    for (std::size_t j = 0; j < d.cells.size(); ++j) {
+        const DerivationCell& cell = d.cells[j];
+        if (cell.isInput() != (j < inputCell)) {
+            return "cell " + cell.id + ": the input cells come first, and only they";
+        }
+        if (earlier.count(cell.id) != 0) {
+            return "cell id " + cell.id + " twice";
+        }
+        for (const std::string& tex : {cell.symbol, d.tex(cell), d.substitutedTex(cell), d.substitutedTex(cell, true)}) {
+            if (const std::string p = texProblem(tex); !p.empty()) {
+                return "cell " + cell.id + ": LaTeX \"" + tex + "\": " + p;
+            }
+        }
+        if (!cell.isInput()) {
+            if (const std::string p = exprProblem(d.exprText(cell), cell.value, earlier); !p.empty()) {
+                return "cell " + cell.id + " = " + d.exprText(cell) + ": " + p;
+            }
+            if (*cell.name == '\0' || cell.source.empty()) {
+                return "cell " + cell.id + " has no name or no source";
+            }
+        }
+        earlier[cell.id] = cell.value;
+    }
+    for (std::size_t k = 0; k < form.outputs.size(); ++k) {
+        const auto expected = result.output(static_cast<int>(k));
+        const auto got = d.value(form.outputs[k].id);
+        if (expected.has_value() != got.has_value() || (got && !closeTo(*got, *expected))) {
+            return "output " + form.outputs[k].id + " = " + (got ? digits17(*got) : "null") + ", evaluate() gives " +
+                   (expected ? digits17(*expected) : "null");
+        }
+    }
+    for (const auto& input : form.inputs) {
+        const auto n = std::count_if(d.choices.begin(), d.choices.end(), [&input](const DerivationChoice& c) {
+            return c.input == input.id && *c.reason != '\0';
+        });
+        if (input.isChoice() && n != 1) {
+            return "choice " + input.id + " is not recorded once with its reason";
+        }
     }
     return {};
 }

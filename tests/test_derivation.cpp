@@ -21,74 +21,6 @@ Q_DECLARE_METATYPE(crashspeed::testing::Overrides)
 
 namespace {
 
-// Every check of one derivation at one point; empty when all hold.
-std::string problemAt(const FormSpec& form, const std::vector<double>& values) {
-    const EvalResult result = evaluate(form, values, false, true);
-    const Derivation d = derive(form, values);
-    if (!result.ok()) {
-        const bool same = d.error && d.error->code == result.error->code &&
-                          d.error->parameter == result.error->parameter && d.error->english() == result.error->english();
-        return same && d.cells.empty() ? std::string() : "the derivation does not give evaluate()'s error";
-    }
-    if (d.error) {
-        return "error " + d.error->english() + " where evaluate() succeeds";
-    }
-    for (const auto& defect : d.defects) {
-        return "defect: " + defect;
-    }
-    std::map<std::string, std::optional<double>> earlier;
-    std::size_t inputCell = 0;
-    for (std::size_t i = 0; i < form.inputs.size(); ++i) {
-        if (form.inputs[i].isChoice()) {
-            continue;
-        }
-        const DerivationCell& cell = d.cells.at(inputCell++);
-        if (cell.id != form.inputs[i].id || !cell.isInput() || cell.value != values[i]) {
-            return "input cell " + cell.id + " is not input " + form.inputs[i].id + " as entered";
-        }
-    }
-    for (std::size_t j = 0; j < d.cells.size(); ++j) {
-        const DerivationCell& cell = d.cells[j];
-        if (cell.isInput() != (j < inputCell)) {
-            return "cell " + cell.id + ": the input cells come first, and only they";
-        }
-        if (earlier.count(cell.id) != 0) {
-            return "cell id " + cell.id + " twice";
-        }
-        for (const std::string& tex : {cell.symbol, d.tex(cell), d.substitutedTex(cell), d.substitutedTex(cell, true)}) {
-            if (const std::string p = texProblem(tex); !p.empty()) {
-                return "cell " + cell.id + ": LaTeX \"" + tex + "\": " + p;
-            }
-        }
-        if (!cell.isInput()) {
-            if (const std::string p = exprProblem(d.exprText(cell), cell.value, earlier); !p.empty()) {
-                return "cell " + cell.id + " = " + d.exprText(cell) + ": " + p;
-            }
-            if (*cell.name == '\0' || cell.source.empty()) {
-                return "cell " + cell.id + " has no name or no source";
-            }
-        }
-        earlier[cell.id] = cell.value;
-    }
-    for (std::size_t k = 0; k < form.outputs.size(); ++k) {
-        const auto expected = result.output(static_cast<int>(k));
-        const auto got = d.value(form.outputs[k].id);
-        if (expected.has_value() != got.has_value() || (got && !closeTo(*got, *expected))) {
-            return "output " + form.outputs[k].id + " = " + (got ? digits17(*got) : "null") + ", evaluate() gives " +
-                   (expected ? digits17(*expected) : "null");
-        }
-    }
-    for (const auto& input : form.inputs) {
-        const auto n = std::count_if(d.choices.begin(), d.choices.end(), [&input](const DerivationChoice& c) {
-            return c.input == input.id && *c.reason != '\0';
-        });
-        if (input.isChoice() && n != 1) {
-            return "choice " + input.id + " is not recorded once with its reason";
-        }
-    }
-    return {};
-}
-
 // The defaults with every combination of the choices.
 std::vector<std::vector<double>> choiceCombinations(const FormSpec& form) {
     std::vector<std::vector<double>> points{form.defaults()};
@@ -302,7 +234,7 @@ void TestDerivation::everyForm() {
             const bool random = i >= fixed.size();
             const std::vector<double> point = random ? randomPoint(form, rng) : fixed[i];
             draws += random ? 1 : 0;
-            const std::string problem = problemAt(form, point);
+            const std::string problem = derivationProblem(form, point);
             const std::string where = form.id + (random ? " random #" + std::to_string(draws) : " fixed point #" + std::to_string(i));
             QVERIFY2(problem.empty(), (where + ": " + problem).c_str());
             evaluated += random && evaluate(form, point, false, true).ok() ? 1 : 0;

@@ -1,10 +1,13 @@
 // The derivations of the five Batista (2008) sheets (core/forms_batista_*_derivation.cpp):
 // the intermediate cells against the paper's printed values (with the
-// corrections of ERRATA.md), and, at each form's defaults and at 300 random
-// valid points of each, every output cell against evaluate() (1e-12
-// relative, null exactly where the output is undefined) and every cell's
-// expr text, parsed and evaluated from the earlier cells, against the cell.
+// corrections of ERRATA.md), and, at each form's defaults, at fixed points
+// and at 300 random valid points of each, every output cell against
+// evaluate() (1e-12 relative, null exactly where the output is undefined),
+// every cell's expr text, parsed and evaluated from the earlier cells,
+// against the cell, and the LaTeX within the typesetter's subset
+// (derivation_checks.h, shared with test_derivation).
 #include "derivation.h"
+#include "derivation_checks.h"
 #include "expr.h"
 #include "test_support.h"
 
@@ -24,77 +27,6 @@ Q_DECLARE_METATYPE(crashspeed::testing::Overrides)
 Q_DECLARE_METATYPE(std::vector<crashspeed::testing::Overrides>)
 
 namespace {
-
-std::string digits17(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", v);
-    return buffer;
-}
-
-std::string text(const std::optional<double>& v) { return v ? digits17(*v) : "null"; }
-
-// 1e-12 relative, 1e-12 absolute near zero (INTERFACE.md "Derivation").
-bool closeTo(double a, double b) {
-    const double diff = std::abs(a - b);
-    return diff <= 1e-12 * std::max(std::abs(a), std::abs(b)) || diff <= 1e-12;
-}
-
-bool same(const std::optional<double>& a, const std::optional<double>& b) {
-    return a.has_value() == b.has_value() && (!a || closeTo(*a, *b));
-}
-
-// Every check of one derivation at one point; empty when all hold.
-std::string problemAt(const FormSpec& form, const std::vector<double>& values) {
-    const EvalResult result = evaluate(form, values, false, true);
-    const Derivation d = derive(form, values);
-    if (!result.ok()) {
-        return d.error && d.error->english() == result.error->english() && d.cells.empty()
-                   ? std::string()
-                   : "the derivation does not give evaluate()'s error";
-    }
-    if (d.error) {
-        return "error " + d.error->english() + " where evaluate() succeeds";
-    }
-    if (!d.defects.empty()) {
-        return "defect: " + d.defects.front();
-    }
-    std::map<std::string, std::optional<double>> earlier;
-    const auto lookup = [&earlier](std::string_view id) {
-        const auto it = earlier.find(std::string(id));
-        return it == earlier.end() ? std::nullopt : it->second;
-    };
-    for (const DerivationCell& cell : d.cells) {
-        if (!cell.isInput()) {
-            const std::string exprText = d.exprText(cell);
-            const expr::ParseResult parsed = expr::parse(exprText);
-            if (!parsed.ok()) {
-                return "cell " + cell.id + " = " + exprText + " does not parse: " + parsed.error;
-            }
-            for (const std::string& id : parsed.expr.references()) {
-                if (earlier.count(id) == 0) {
-                    return "cell " + cell.id + " references " + id + ", no earlier cell";
-                }
-            }
-            const auto got = expr::evaluate(parsed.expr, lookup);
-            if (!same(got, cell.value)) {
-                return "cell " + cell.id + " = " + exprText + " evaluates to " + text(got) + ", the cell holds " +
-                       text(cell.value);
-            }
-            if (*cell.name == '\0' || cell.source.empty() || cell.symbol.empty()) {
-                return "cell " + cell.id + " has no name, source or symbol";
-            }
-        }
-        earlier[cell.id] = cell.value;
-    }
-    for (std::size_t k = 0; k < form.outputs.size(); ++k) {
-        const auto expected = result.output(static_cast<int>(k));
-        const auto got = d.value(form.outputs[k].id);
-        if (d.find(form.outputs[k].id) == nullptr || !same(got, expected)) {
-            return "output " + form.outputs[k].id + " = " + text(got) + ", evaluate() gives " + text(expected);
-        }
-    }
-    return {};
-}
 
 // ---- random valid points ------------------------------------------------------------
 
@@ -360,7 +292,7 @@ void TestDerivationBatista::agreesWithEvaluate() {
                                           : flight && draws % 4 != 3 ? fromThrow(spec, rng, spec.inputIndex("mu") < 0)
                                                                      : anywhere(spec, rng);
         draws += random ? 1 : 0;
-        const std::string problem = problemAt(spec, point);
+        const std::string problem = derivationProblem(spec, point);
         if (!problem.empty()) {
             QString at;
             for (std::size_t k = 0; k < point.size(); ++k) {
