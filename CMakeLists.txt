@@ -26,6 +26,8 @@ add_subdirectory(core)
 # Case files (QtCore) and the PDF report (QtGui): used by the GUI and the CLI.
 add_subdirectory(ui/casefile)
 add_subdirectory(ui/report)
+# Formulas typeset from LaTeX (QtGui): for the formula view and the report.
+add_subdirectory(ui/typeset)
 if(CRASHSPEED_BUILD_GUI)
   add_subdirectory(ui)
   add_subdirectory(translations)

@@ -40,6 +40,10 @@ crashspeed_add_test(test_attachment_rule SOURCES test_attachment_rule.cpp LIBS c
 # Benchmarks print figures; they are built but not registered with ctest.
 add_executable(bench_core bench/bench_core.cpp)
 target_link_libraries(bench_core PRIVATE crashspeed_core crashspeed_warnings)
+# The typesetter's layout time; with --png DIR it renders the sample formulas.
+add_executable(bench_typeset bench/bench_typeset.cpp typeset/sample_formulas.h)
+target_include_directories(bench_typeset PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bench_typeset PRIVATE crashspeed_typeset crashspeed_warnings)
 
 # libFuzzer targets (clang only): the fuzz preset sets CRASHSPEED_FUZZ=ON.
 if(CRASHSPEED_FUZZ)
