@@ -36,6 +36,9 @@ crashspeed_add_test(test_casefile SOURCES test_casefile.cpp LIBS crashspeed_case
 crashspeed_add_test(test_report SOURCES test_report.cpp LIBS crashspeed_report)
 crashspeed_add_test(test_safe_write SOURCES test_safe_write.cpp small_disk.h LIBS crashspeed_casefile)
 crashspeed_add_test(test_attachment_rule SOURCES test_attachment_rule.cpp LIBS crashspeed_casefile)
+# The formula typesetter (QtGui only): parsing, layout, line breaking, painting.
+crashspeed_add_test(test_typeset SOURCES test_typeset.cpp typeset/sample_formulas.h LIBS crashspeed_typeset)
+target_include_directories(test_typeset PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Benchmarks print figures; they are built but not registered with ctest.
 add_executable(bench_core bench/bench_core.cpp)

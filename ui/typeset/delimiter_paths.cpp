@@ -53,7 +53,7 @@ std::vector<QPointF> strokeOutline(const std::vector<Stroke>& strokes, qreal cut
 // A left parenthesis in `box`: a crescent whose outer and inner edges are
 // cubic curves, thickest in the middle, thin at the tips.
 QPainterPath leftParenthesis(const QRectF& box, const StrokeSizes& sizes) {
-    const qreal thick = std::min(sizes.stem * 1.15, box.width() * 0.5);
+    const qreal thick = std::min(sizes.stem * 1.3, box.width() * 0.5);
     const qreal tip = sizes.stem * 0.35;
     const qreal top = box.top();
     const qreal bottom = box.bottom();

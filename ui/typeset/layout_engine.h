@@ -39,7 +39,7 @@ private:
     Fragment fraction(int node, StyleState style);
     Fragment radical(int node, StyleState style);
     Fragment fenced(int node, StyleState style);
-    Fragment delimiter(QChar which, bool left, qreal size, int node, StyleState style);
+    Fragment delimiter(QChar which, bool left, qreal content, int node, StyleState style);
 
     const TexTree& tree_;
     const MathFonts& fonts_;

@@ -84,7 +84,7 @@ Fragment Layouter::radical(int node, StyleState style) {
     const qreal rule = fonts_.rule();
     const qreal clearance = s == Style::display ? rule + fonts_.xHeight(s) / 4 : rule * 1.25;
     qreal barTop = argument.ascent + clearance + rule;
-    qreal signDepth = argument.descent;
+    qreal signDepth = argument.descent + rule;  // the foot a little below the argument
     const qreal excess = kSmallestSurd * em - (barTop + signDepth);
     if (excess > 0) {
         barTop += excess / 2;
@@ -118,9 +118,8 @@ Fragment Layouter::fenced(int node, StyleState style) {
     Fragment content = layout(n.children[0], style);
     const qreal axis = fonts_.axis(s);
     const qreal reach = std::max(content.ascent - axis, content.descent + axis);
-    const qreal size = 2 * reach + 2 * kBracketReach * fonts_.em(s);
-    Fragment left = delimiter(n.text.at(0), true, size, node, style);
-    Fragment right = delimiter(n.text.at(1), false, size, node, style);
+    Fragment left = delimiter(n.text.at(0), true, 2 * reach, node, style);
+    Fragment right = delimiter(n.text.at(1), false, 2 * reach, node, style);
 
     Fragment f;
     f.ascent = std::max({left.ascent, content.ascent, right.ascent});
@@ -134,19 +133,21 @@ Fragment Layouter::fenced(int node, StyleState style) {
     return f;
 }
 
-// The font's glyph while it is tall enough, else a path of the size asked.
-Fragment Layouter::delimiter(QChar which, bool left, qreal size, int node, StyleState style) {
+// The font's glyph while the content fits in its height, else a path a
+// little taller than the content.
+Fragment Layouter::delimiter(QChar which, bool left, qreal content, int node, StyleState style) {
     const Style s = style.style;
     const int face = fonts_.faceIndex(s, false);
     const Box::Kind kind = left ? Box::Kind::bracketLeft : Box::Kind::bracketRight;
     const QString glyph(which);
-    if (size <= fonts_.metrics(face).tightBoundingRect(glyph).height() * 1.02) {
+    if (content <= fonts_.metrics(face).tightBoundingRect(glyph).height()) {
         Fragment f = glyphRun(glyph, face, node, false);
         f.boxes.back().kind = kind;
         return f;
     }
     const qreal em = fonts_.em(s);
     const qreal axis = fonts_.axis(s);
+    const qreal size = content + 2 * kBracketReach * em;
     const StrokeSizes sizes{em, fonts_.rule(), fonts_.stem(s)};
     const qreal bearing = kBracketBearing * em;
     const QRectF shape(bearing, -(axis + size / 2), grownDelimiterWidth(which, size, sizes), size);

@@ -26,6 +26,36 @@ QFont scaledFont(const QFont& font, qreal scale, bool italic) {
     return f;
 }
 
+// The font's proportions in em, measured at a large size: at a screen's
+// small sizes the metrics come rounded to whole pixels. (tightBoundingRect
+// of a string reaches down to the baseline; boundingRect of a character is
+// its ink.)
+struct Proportions {
+    qreal xHeight = 0.45;
+    qreal axis = 0.25;            // the middle of the minus sign
+    qreal minusThickness = 0.05;  // the bars are as thick, as in TeX (0.4pt at 10pt in Computer Modern)
+    qreal stem = 0.08;            // the width of '|'
+};
+
+Proportions proportionsOf(const QFont& font) {
+    constexpr int size = 256;
+    QFont reference = font;
+    reference.setPixelSize(size);
+    reference.setItalic(false);
+    const QFontMetricsF fm(reference);
+    Proportions p;
+    p.xHeight = fm.xHeight() / size;
+    if (fm.inFont(QChar(0x2212))) {
+        const QRectF minus = fm.boundingRect(QChar(0x2212));
+        p.axis = -minus.center().y() / size;
+        p.minusThickness = std::clamp(minus.height() / size, 0.03, 0.1);
+    }
+    if (fm.inFont(QLatin1Char('|'))) {
+        p.stem = std::clamp(fm.boundingRect(QLatin1Char('|')).width() / size, 0.04, 0.14);
+    }
+    return p;
+}
+
 } // namespace
 
 StyleState superscriptStyle(StyleState s) {
@@ -91,20 +121,16 @@ MathFonts::MathFonts(const QFont& font, const QPaintDevice* device) {
         }
     }
     dpi_ = metrics_.front().fontDpi();
+    const Proportions p = proportionsOf(font);
     for (std::size_t l = 0; l < 3; ++l) {
         const QFont& f = fonts_[l * 2];
-        const QFontMetricsF& fm = metrics_[l * 2];
         em_[l] = f.pointSizeF() > 0 ? f.pointSizeF() * dpi_ / 72 : f.pixelSize();
-        xHeight_[l] = fm.xHeight();
-        const QRectF minus = fm.tightBoundingRect(QStringLiteral("−"));
-        axis_[l] = minus.isEmpty() ? 0.25 * em_[l] : -minus.center().y();
-        stem_[l] = std::clamp(fm.tightBoundingRect(QStringLiteral("|")).width(), 0.04 * em_[l], 0.14 * em_[l]);
+        xHeight_[l] = p.xHeight * em_[l];
+        axis_[l] = p.axis * em_[l];
+        stem_[l] = p.stem * em_[l];
     }
-    xHeightScale_ = std::clamp(xHeight_[0] / (kCmXHeight * em_[0]), 0.9, 1.35);
-    // The bars as thick as the minus sign, as in TeX (both 0.4pt in
-    // Computer Modern at 10pt), whatever the font's weight.
-    const QRectF minus = metrics_.front().tightBoundingRect(QStringLiteral("−"));
-    rule_ = std::max(std::clamp(minus.height(), 0.03 * em_[0], 0.1 * em_[0]), 1.0);
+    xHeightScale_ = std::clamp(p.xHeight / kCmXHeight, 0.9, 1.35);
+    rule_ = std::max(p.minusThickness * em_[0], 1.0);
 }
 
 int MathFonts::faceIndex(Style style, bool italic) const {
