@@ -67,6 +67,9 @@ if(CRASHSPEED_BUILD_GUI)
   crashspeed_add_test(test_ui_case SOURCES test_ui_case.cpp gui_fixture.h LIBS crashspeed_ui)
   # Files that must not lose data (#18): a full disk, two writers, attachments, reports off the GUI thread.
   crashspeed_add_test(test_ui_files SOURCES test_ui_files.cpp gui_fixture.h small_disk.h LIBS crashspeed_ui)
+  # The formula view: height for width, font, palette, accessible name, copies.
+  crashspeed_add_test(test_formula_view SOURCES test_formula_view.cpp typeset/sample_formulas.h LIBS crashspeed_ui)
+  target_include_directories(test_formula_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Teaching and verification: the uncertainty section, the paper verification and the errata views.
   crashspeed_add_test(test_ui_teaching SOURCES test_ui_teaching.cpp LIBS crashspeed_ui)
   # One table of hostile inputs through the CLI and the GUI panel.

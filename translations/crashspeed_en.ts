@@ -3793,6 +3793,17 @@ Autosaved: %4</source>
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::FormulaView</name>
+    <message>
+        <source>Copy as LaTeX</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy as text</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::HistogramChart</name>
     <message>
         <source>%1th</source>

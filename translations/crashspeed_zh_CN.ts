@@ -3808,6 +3808,17 @@ Autosaved: %4</source>
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::FormulaView</name>
+    <message>
+        <source>Copy as LaTeX</source>
+        <translation>复制为 LaTeX</translation>
+    </message>
+    <message>
+        <source>Copy as text</source>
+        <translation>复制为文本</translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::HistogramChart</name>
     <message>
         <source>%1th</source>

@@ -4,6 +4,7 @@
 #   models/    crashspeed_models    QtGui    view-models without widgets: the form and
 #              uncertainty models, the case document and its undo commands, number
 #              parsing and formatting, core texts
+#   typeset/   crashspeed_typeset   QtGui    formulas typeset from LaTeX (ui/typeset/CMakeLists.txt)
 #   the rest   crashspeed_ui        Widgets  the window shell, the form panel, the uncertainty,
 #              case, Annex B and teaching views, charts, common widgets
 # Every include is written from ui/ ("models/form_model.h"); core headers by name.
@@ -70,6 +71,7 @@ set(CRASHSPEED_UI_SOURCES
   widgets/action_icons.cpp widgets/action_icons.h
   widgets/band_bar.cpp widgets/band_bar.h
   widgets/cached_label.cpp widgets/cached_label.h
+  widgets/formula_view.cpp widgets/formula_view.h
   widgets/panel_title.cpp widgets/panel_title.h
 )
 add_library(crashspeed_ui STATIC ${CRASHSPEED_UI_SOURCES})
@@ -78,7 +80,7 @@ target_include_directories(crashspeed_ui PUBLIC ${CMAKE_SOURCE_DIR}/ui
                                          PRIVATE ${CRASHSPEED_GENERATED_DIR})
 target_link_libraries(crashspeed_ui PUBLIC crashspeed_models crashspeed_core crashspeed_casefile crashspeed_report
                                            Qt6::Widgets Qt6::Charts Qt6::PrintSupport
-                                    PRIVATE crashspeed_warnings)
+                                    PRIVATE crashspeed_typeset crashspeed_warnings)
 target_compile_definitions(crashspeed_ui PRIVATE QT_NO_CAST_TO_ASCII QT_NO_URL_CAST_FROM_STRING)
 
 qt_add_resources(crashspeed_ui crashspeed_resources

@@ -1,0 +1,221 @@
+#include "widgets/formula_view.h"
+
+#include "typeset/formula_layout.h"
+#include "typeset/plain_text.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QClipboard>
+#include <QContextMenuEvent>
+#include <QEvent>
+#include <QFontMetricsF>
+#include <QMenu>
+#include <QPainter>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crashspeed::ui {
+namespace {
+
+// The widest a formula asks to be before it breaks (its size hint), in em.
+constexpr qreal kPreferredWidthEm = 40;
+
+int ceilOf(qreal value) { return static_cast<int>(std::ceil(value - 1e-6)); }
+
+} // namespace
+
+FormulaView::FormulaView(QWidget* parent)
+    : QWidget(parent), copyLatex_(new QAction(this)), copyText_(new QAction(this)) {
+    QSizePolicy policy(QSizePolicy::Preferred, QSizePolicy::Preferred);
+    policy.setHeightForWidth(true);
+    setSizePolicy(policy);
+    copyLatex_->setObjectName(QStringLiteral("copy-latex"));
+    copyText_->setObjectName(QStringLiteral("copy-text"));
+    connect(copyLatex_, &QAction::triggered, this, [this] { QApplication::clipboard()->setText(latex(menuFormula_)); });
+    connect(copyText_, &QAction::triggered, this, [this] { QApplication::clipboard()->setText(text(menuFormula_)); });
+    retranslate();
+}
+
+void FormulaView::retranslate() {
+    copyLatex_->setText(tr("Copy as LaTeX"));
+    copyText_->setText(tr("Copy as text"));
+}
+
+void FormulaView::setFormulas(const QList<Formula>& formulas) {
+    formulas_ = formulas;
+    menuFormula_ = -1;
+    setAccessibleName(text());
+    updateGeometry();
+    update();
+}
+
+void FormulaView::setFormula(const QString& tex, const QString& label) { setFormulas({{tex, label}}); }
+
+QString FormulaView::latex(int index) const {
+    if (index >= 0 && index < formulas_.size()) {
+        return formulas_.at(index).tex;
+    }
+    QStringList all;
+    for (const Formula& formula : formulas_) {
+        all << formula.tex;
+    }
+    return all.join(QLatin1Char('\n'));
+}
+
+QString FormulaView::text(int index) const {
+    const auto one = [](const Formula& formula) {
+        const QString plain = typeset::texToPlainText(formula.tex);
+        return formula.label.isEmpty() ? plain : plain + QStringLiteral("   ") + formula.label;
+    };
+    if (index >= 0 && index < formulas_.size()) {
+        return one(formulas_.at(index));
+    }
+    QStringList all;
+    for (const Formula& formula : formulas_) {
+        all << one(formula);
+    }
+    return all.join(QLatin1Char('\n'));
+}
+
+std::shared_ptr<const typeset::FormulaLayout> FormulaView::layoutOf(const Formula& formula, qreal maxWidth) const {
+    return typeset::cachedLayout(formula.tex, font(), maxWidth, this);
+}
+
+qreal FormulaView::labelColumn() const {
+    const QFontMetricsF fm(font(), this);
+    qreal widest = 0;
+    for (const Formula& formula : formulas_) {
+        widest = std::max(widest, fm.horizontalAdvance(formula.label));
+    }
+    return widest > 0 ? widest + fm.horizontalAdvance(QStringLiteral("MM")) : 0;
+}
+
+qreal FormulaView::spacing() const { return QFontMetricsF(font(), this).height() * 0.6; }
+
+// A formula's size; one that does not parse shows its LaTeX on one line.
+QSizeF FormulaView::formulaSize(const Placed& placed, const Formula& formula) const {
+    if (!placed.layout->error) {
+        return placed.layout->size;
+    }
+    const QFontMetricsF fm(font(), this);
+    return {fm.horizontalAdvance(formula.tex), fm.height()};
+}
+
+std::vector<FormulaView::Placed> FormulaView::arrange(int width) const {
+    const QMargins margins = contentsMargins();
+    const qreal labels = labelColumn();
+    const qreal contentWidth = width - margins.left() - margins.right();
+    const qreal maxWidth = std::max<qreal>(1, contentWidth - labels);
+    const QFontMetricsF fm(font(), this);
+    std::vector<Placed> placed;
+    qreal y = margins.top();
+    for (const Formula& formula : formulas_) {
+        Placed p;
+        p.layout = layoutOf(formula, maxWidth);
+        const QSizeF size = formulaSize(p, formula);
+        p.rect = QRectF(QPointF(margins.left(), y), size);
+        // A label on the baseline of a one-line formula, else in the middle.
+        const bool oneLine = p.layout->error || p.layout->lineCount <= 1;
+        const qreal ascent = p.layout->error ? fm.ascent() : p.layout->ascent;
+        p.labelBaseline = oneLine ? y + ascent : y + (size.height() + fm.ascent() - fm.descent()) / 2;
+        placed.push_back(p);
+        y += size.height() + spacing();
+    }
+    return placed;
+}
+
+int FormulaView::heightForWidth(int width) const {
+    const std::vector<Placed> placed = arrange(width);
+    const QMargins margins = contentsMargins();
+    if (placed.empty()) {
+        return margins.top() + margins.bottom();
+    }
+    return ceilOf(placed.back().rect.bottom()) + margins.bottom();
+}
+
+QSize FormulaView::sizeHint() const {
+    const QMargins margins = contentsMargins();
+    qreal widest = 0;
+    for (const Formula& formula : formulas_) {
+        Placed p{layoutOf(formula, typeset::kNoLineBreaking)};
+        widest = std::max(widest, formulaSize(p, formula).width());
+    }
+    const qreal em = QFontMetricsF(font(), this).horizontalAdvance(QLatin1Char('M'));
+    const int width = ceilOf(std::min(widest, kPreferredWidthEm * em) + labelColumn()) + margins.left() + margins.right();
+    return {width, heightForWidth(width)};
+}
+
+// As narrow as the widest piece no line break can split.
+QSize FormulaView::minimumSizeHint() const {
+    const QMargins margins = contentsMargins();
+    qreal widest = 0;
+    for (const Formula& formula : formulas_) {
+        Placed p{layoutOf(formula, 1)};
+        widest = std::max(widest, formulaSize(p, formula).width());
+    }
+    const int width = ceilOf(widest + labelColumn()) + margins.left() + margins.right();
+    return {width, heightForWidth(sizeHint().width())};
+}
+
+int FormulaView::formulaAt(const QPoint& position) const {
+    const std::vector<Placed> placed = arrange(width());
+    const qreal half = spacing() / 2;
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+        const QRectF row(0, placed[i].rect.top() - half, width(), placed[i].rect.height() + 2 * half);
+        if (row.contains(position)) {
+            return static_cast<int>(i);
+        }
+    }
+    return -1;
+}
+
+void FormulaView::paintEvent(QPaintEvent*) {
+    QPainter painter(this);
+    const QColor color = palette().color(foregroundRole());
+    const std::vector<Placed> placed = arrange(width());
+    const QMargins margins = contentsMargins();
+    const qreal labelRight = width() - margins.right();
+    const QFontMetricsF fm(font(), this);
+    painter.setFont(font());
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+        const Placed& p = placed[i];
+        const Formula& formula = formulas_.at(static_cast<qsizetype>(i));
+        if (p.layout->error) {
+            painter.setPen(color);
+            painter.drawText(QPointF(p.rect.left(), p.rect.top() + fm.ascent()), formula.tex);
+        } else {
+            // Whole pixels, so that the bars fall on whole pixels too.
+            typeset::paintFormula(painter, *p.layout, QPointF(std::round(p.rect.left()), std::round(p.rect.top())), color);
+        }
+        if (!formula.label.isEmpty()) {
+            painter.setPen(color);
+            painter.setFont(font());
+            painter.drawText(QPointF(labelRight - fm.horizontalAdvance(formula.label), p.labelBaseline), formula.label);
+        }
+    }
+}
+
+void FormulaView::changeEvent(QEvent* event) {
+    switch (event->type()) {
+    case QEvent::FontChange:
+        updateGeometry();
+        update();
+        break;
+    case QEvent::PaletteChange: update(); break;
+    case QEvent::LanguageChange: retranslate(); break;
+    default: break;
+    }
+    QWidget::changeEvent(event);
+}
+
+void FormulaView::contextMenuEvent(QContextMenuEvent* event) {
+    menuFormula_ = formulaAt(event->pos());
+    QMenu menu(this);
+    menu.addAction(copyLatex_);
+    menu.addAction(copyText_);
+    menu.exec(event->globalPos());
+    menuFormula_ = -1;
+}
+
+} // namespace crashspeed::ui

@@ -1,0 +1,81 @@
+// One or more formulas, each typeset from the LaTeX the core writes
+// (typeset/formula_layout.h) with an optional label on the right, such as
+// "(24)" or "Table A.1 row 1". The formulas break into lines at the widget's
+// width (height for width), follow its font (the application's zoom) and
+// its palette's text colour. The accessible name is the formulas as plain
+// text; the context menu copies a formula (the one under the mouse, else
+// all) as LaTeX or as text. A formula that does not parse shows its LaTeX.
+#pragma once
+
+#include <QList>
+#include <QWidget>
+
+#include <memory>
+#include <vector>
+
+class QAction;
+
+namespace crashspeed::typeset {
+struct FormulaLayout;
+}
+
+namespace crashspeed::ui {
+
+class FormulaView : public QWidget {
+    Q_OBJECT
+
+public:
+    struct Formula {
+        QString tex;
+        QString label;  // right-aligned beside the formula; may be empty
+    };
+
+    explicit FormulaView(QWidget* parent = nullptr);
+
+    void setFormulas(const QList<Formula>& formulas);
+    void setFormula(const QString& tex, const QString& label = {});
+    const QList<Formula>& formulas() const { return formulas_; }
+
+    // Formula `index` (-1: all, one a line) as LaTeX, or as plain text with
+    // its label: what the context menu copies.
+    QString latex(int index = -1) const;
+    QString text(int index = -1) const;
+    // The formula at `position` in the widget, or -1.
+    int formulaAt(const QPoint& position) const;
+    // "Copy as LaTeX" and "Copy as text": they copy the formula the context
+    // menu was opened on (all when it was opened elsewhere or not at all).
+    QAction* copyLatexAction() const { return copyLatex_; }
+    QAction* copyTextAction() const { return copyText_; }
+
+    bool hasHeightForWidth() const override { return true; }
+    int heightForWidth(int width) const override;
+    QSize sizeHint() const override;
+    QSize minimumSizeHint() const override;
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void changeEvent(QEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+
+private:
+    // A formula laid out for a width of the contents: its layout (nullptr
+    // when it does not parse) and where it and its label stand.
+    struct Placed {
+        std::shared_ptr<const typeset::FormulaLayout> layout;
+        QRectF rect;        // the formula, in widget coordinates
+        qreal labelBaseline = 0;
+    };
+    std::vector<Placed> arrange(int width) const;
+    qreal labelColumn() const;  // the labels' width and the gap before them, 0 without labels
+    qreal spacing() const;
+    QSizeF formulaSize(const Placed& placed, const Formula& formula) const;
+    std::shared_ptr<const typeset::FormulaLayout> layoutOf(const Formula& formula, qreal maxWidth) const;
+    void retranslate();
+
+    QList<Formula> formulas_;
+    QAction* copyLatex_;
+    QAction* copyText_;
+    int menuFormula_ = -1;
+};
+
+} // namespace crashspeed::ui
