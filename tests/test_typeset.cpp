@@ -65,12 +65,14 @@ const GlyphItem& glyphItem(const FormulaLayout& layout, const QString& text) {
     qFatal("no glyph item %s", qPrintable(text));
 }
 
-// The content streams of a PDF, inflated (Qt writes them with FlateDecode:
-// zlib data, which qUncompress reads after a 4-byte size hint).
+// The streams of a PDF that Qt compressed (/FlateDecode: zlib data, which
+// qUncompress reads after a 4-byte size hint), inflated.
 QByteArray pdfContent(const QByteArray& pdf) {
     QByteArray content;
     qsizetype at = 0;
     while ((at = pdf.indexOf("stream", at)) >= 0) {
+        const qsizetype dictionary = pdf.lastIndexOf("<<", at);
+        const bool flate = dictionary >= 0 && pdf.mid(dictionary, at - dictionary).contains("/FlateDecode");
         qsizetype start = at + 6;
         while (start < pdf.size() && (pdf.at(start) == '\r' || pdf.at(start) == '\n')) {
             ++start;
@@ -80,9 +82,7 @@ QByteArray pdfContent(const QByteArray& pdf) {
             break;
         }
         const QByteArray data = pdf.mid(start, end - start);
-        const QByteArray inflated = qUncompress(QByteArray::fromHex("01000000") + data);
-        content += inflated.isEmpty() ? data : inflated;
-        content += '\n';
+        content += (flate ? qUncompress(QByteArray::fromHex("01000000") + data) : data) + '\n';
         at = end + 9;
     }
     return content;
@@ -98,6 +98,7 @@ private slots:
     void parseErrorsHavePositionsAndMessages_data();
     void parseErrorsHavePositionsAndMessages();
     void everyPrefixOfTheSamplesIsSafe();
+    void longestAndDeepestInputsLayOut();
     void fractionNumeratorAboveDenominatorBelowTheBar();
     void radicalBarSpansItsArgumentAbove();
     void scriptsSmallerBelowAndAboveTheBaseline();
@@ -172,6 +173,31 @@ void TestTypeset::everyPrefixOfTheSamplesIsSafe() {
             QVERIFY(layout.error || layout.lineCount >= 0);
         }
     }
+}
+
+// The longest input the parser takes, broken into many lines, and the
+// deepest nesting it takes, lay out in a bounded time.
+void TestTypeset::longestAndDeepestInputsLayOut() {
+    QString longest;
+    while (longest.size() + 5 <= kMaxTexLength) {
+        longest += QStringLiteral("x_1+");
+    }
+    longest += QLatin1Char('y');
+    QElapsedTimer timer;
+    timer.start();
+    const FormulaLayout lines = lay(longest, 300);
+    QVERIFY(!lines.error);
+    QVERIFY(lines.lineCount > 100);
+    QVERIFY(!lines.overflow);
+    QVERIFY(timer.elapsed() < 5000);
+
+    QString deep = QStringLiteral("x");
+    for (int i = 0; i < kMaxTexNesting / 2 - 1; ++i) {
+        deep = QStringLiteral("\\sqrt{\\frac{%1}{2}}").arg(deep);
+    }
+    const FormulaLayout nested = lay(deep);
+    QVERIFY2(!nested.error, qPrintable(nested.error ? nested.error->message : QString()));
+    QVERIFY(nested.size.height() > 50);
 }
 
 void TestTypeset::fractionNumeratorAboveDenominatorBelowTheBar() {

@@ -1,10 +1,11 @@
 // The typesetter's figures: the time to lay out the longest sample formula
 // (afresh and from the cache) and to paint it. With --png DIR it also
-// renders every sample at 10 pt and 20 pt, and the first one broken at a
-// narrow width, into DIR (to look at; nothing is checked); --points N
-// renders at N pt instead, --tex TEX renders TEX instead of the samples,
-// --boxes draws the layout's boxes behind, --zoom N scales the images up
-// N times pixel by pixel (to look at a screen size closely).
+// renders every sample at 10 pt and 20 pt, and the first and the sixth
+// broken at a narrow width (26 pixels a point), into DIR, to look at
+// (nothing is checked). --points N renders at N pt instead, --tex TEX
+// renders TEX instead of the samples, --boxes draws the layout's boxes
+// behind, --zoom N scales the images up N times pixel by pixel (to look at
+// a screen size closely).
 #include "typeset/formula_layout.h"
 
 #include "typeset/sample_formulas.h"
@@ -112,8 +113,12 @@ int main(int argc, char** argv) {
             }
         }
         if (all.size() == samples::formulas().size()) {
-            writePng(dir + QStringLiteral("/formula-1-narrow.png"), all.at(0), 10, 260, boxes);
-            writePng(dir + QStringLiteral("/formula-6-narrow.png"), all.at(5), 10, 260, boxes);
+            for (const int points : sizes) {
+                for (const int sample : {1, 6}) {
+                    writePng(QStringLiteral("%1/formula-%2-%3pt-narrow.png").arg(dir).arg(sample).arg(points),
+                             all.at(sample - 1), points, 26.0 * points, boxes);
+                }
+            }
         }
     }
     return 0;
