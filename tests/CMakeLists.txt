@@ -37,14 +37,15 @@ crashspeed_add_test(test_report SOURCES test_report.cpp LIBS crashspeed_report)
 crashspeed_add_test(test_safe_write SOURCES test_safe_write.cpp small_disk.h LIBS crashspeed_casefile)
 crashspeed_add_test(test_attachment_rule SOURCES test_attachment_rule.cpp LIBS crashspeed_casefile)
 # The formula typesetter (QtGui only): parsing, layout, line breaking, painting.
-crashspeed_add_test(test_typeset SOURCES test_typeset.cpp typeset/sample_formulas.h LIBS crashspeed_typeset)
+crashspeed_add_test(test_typeset SOURCES test_typeset.cpp test_typeset_layout.cpp typeset_tests/typeset_test.h
+                                  typeset_tests/sample_formulas.h LIBS crashspeed_typeset)
 target_include_directories(test_typeset PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Benchmarks print figures; they are built but not registered with ctest.
 add_executable(bench_core bench/bench_core.cpp)
 target_link_libraries(bench_core PRIVATE crashspeed_core crashspeed_warnings)
 # The typesetter's layout time; with --png DIR it renders the sample formulas.
-add_executable(bench_typeset bench/bench_typeset.cpp typeset/sample_formulas.h)
+add_executable(bench_typeset bench/bench_typeset.cpp typeset_tests/sample_formulas.h)
 target_include_directories(bench_typeset PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bench_typeset PRIVATE crashspeed_typeset crashspeed_warnings)
 
@@ -68,7 +69,7 @@ if(CRASHSPEED_BUILD_GUI)
   # Files that must not lose data (#18): a full disk, two writers, attachments, reports off the GUI thread.
   crashspeed_add_test(test_ui_files SOURCES test_ui_files.cpp gui_fixture.h small_disk.h LIBS crashspeed_ui)
   # The formula view: height for width, font, palette, accessible name, copies.
-  crashspeed_add_test(test_formula_view SOURCES test_formula_view.cpp typeset/sample_formulas.h LIBS crashspeed_ui)
+  crashspeed_add_test(test_formula_view SOURCES test_formula_view.cpp typeset_tests/sample_formulas.h LIBS crashspeed_ui)
   target_include_directories(test_formula_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Teaching and verification: the uncertainty section, the paper verification and the errata views.
   crashspeed_add_test(test_ui_teaching SOURCES test_ui_teaching.cpp LIBS crashspeed_ui)

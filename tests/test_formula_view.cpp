@@ -3,7 +3,7 @@
 // context menu's copies.
 #include "widgets/formula_view.h"
 
-#include "typeset/sample_formulas.h"
+#include "typeset_tests/sample_formulas.h"
 
 #include <QAction>
 #include <QApplication>

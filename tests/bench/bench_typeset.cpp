@@ -5,16 +5,17 @@
 // (nothing is checked). --points N renders at N pt instead, --tex TEX
 // renders TEX instead of the samples, --boxes draws the layout's boxes
 // behind, --zoom N scales the images up N times pixel by pixel (to look at
-// a screen size closely).
+// a screen size closely). --pdf FILE writes the samples into a PDF.
 #include "typeset/formula_layout.h"
 
-#include "typeset/sample_formulas.h"
+#include "typeset_tests/sample_formulas.h"
 
 #include <QDir>
 #include <QElapsedTimer>
 #include <QGuiApplication>
 #include <QImage>
 #include <QPainter>
+#include <QPdfWriter>
 
 #include <algorithm>
 #include <cstdio>
@@ -56,6 +57,24 @@ void writePng(const QString& path, const QString& tex, qreal points, qreal maxWi
                 layout.error ? qPrintable(QStringLiteral(", error: ") + layout.error->message) : "");
 }
 
+// Every sample on one A4 page at 10 pt, one under the other, the first also
+// broken at 6 cm.
+void writePdf(const QString& path) {
+    QPdfWriter writer(path);
+    QPainter painter(&writer);
+    const qreal width = 6 / 2.54 * writer.resolution();
+    qreal y = writer.resolution() / 2.0;
+    QStringList all = samples::formulas();
+    all << all.front();
+    for (qsizetype i = 0; i < all.size(); ++i) {
+        const qreal maxWidth = i + 1 == all.size() ? width : kNoLineBreaking;
+        const FormulaLayout layout = layoutFormula(all.at(i), formulaFont(10), maxWidth, &writer);
+        paintFormula(painter, layout, QPointF(writer.resolution() / 2.0, y), Qt::black);
+        y += layout.size.height() + writer.resolution() / 4.0;
+    }
+    std::printf("%s\n", qPrintable(path));
+}
+
 double microseconds(const QElapsedTimer& timer, int runs) { return static_cast<double>(timer.nsecsElapsed()) / 1000.0 / runs; }
 
 } // namespace
@@ -90,6 +109,9 @@ int main(int argc, char** argv) {
     std::printf("painting it into a QImage:                %8.1f µs\n", microseconds(timer, runs));
 
     const QStringList args = app.arguments();
+    if (const qsizetype pdf = args.indexOf(QStringLiteral("--pdf")); pdf > 0 && pdf + 1 < args.size()) {
+        writePdf(args.at(pdf + 1));
+    }
     const qsizetype png = args.indexOf(QStringLiteral("--png"));
     if (png > 0 && png + 1 < args.size()) {
         const QString dir = args.at(png + 1);

@@ -84,10 +84,25 @@ public:
             overflow = overflow || line.indent + piece > maxWidth_;
         }
         result.push_back(line);
+        alignIndents(result);
         return result;
     }
 
 private:
+    // Continuation lines that start alike start at the same place: where one
+    // of them moved left to fit, the others move with it.
+    void alignIndents(std::vector<Line>& lines) const {
+        qreal relation = kNoLineBreaking;
+        qreal binary = kNoLineBreaking;
+        for (std::size_t l = 1; l < lines.size(); ++l) {
+            qreal& indent = atoms_[lines[l].first].atom == AtomClass::rel ? relation : binary;
+            indent = std::min(indent, lines[l].indent);
+        }
+        for (std::size_t l = 1; l < lines.size(); ++l) {
+            lines[l].indent = atoms_[lines[l].first].atom == AtomClass::rel ? relation : binary;
+        }
+    }
+
     qreal indentFor(const LaidOutAtom& atom) const {
         const bool relation = atom.atom == AtomClass::rel;
         if (relationX_ >= 0) {

@@ -8,29 +8,24 @@
 namespace crashspeed::typeset {
 namespace {
 
+QHash<QChar, QChar> charMap(const QString& from, const QString& to) {
+    QHash<QChar, QChar> map;
+    for (qsizetype i = 0; i < from.size() && i < to.size(); ++i) {
+        map.insert(from.at(i), to.at(i));
+    }
+    return map;
+}
+
+// The characters with a Unicode subscript or superscript form.
 const QHash<QChar, QChar>& subscriptChars() {
-    static const QHash<QChar, QChar> map = [] {
-        QHash<QChar, QChar> m;
-        const QString from = QStringLiteral("0123456789+−=()aehijklmnoprstuvxβγρφχ");
-        const QString to = QStringLiteral("₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓᵦᵧᵨᵩᵪ");
-        for (qsizetype i = 0; i < from.size(); ++i) {
-            m.insert(from.at(i), to.at(i));
-        }
-        return m;
-    }();
+    static const QHash<QChar, QChar> map = charMap(QStringLiteral("0123456789+−=()aehijklmnoprstuvxβγρφχ"),
+                                                   QStringLiteral("₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓᵦᵧᵨᵩᵪ"));
     return map;
 }
 
 const QHash<QChar, QChar>& superscriptChars() {
-    static const QHash<QChar, QChar> map = [] {
-        QHash<QChar, QChar> m;
-        const QString from = QStringLiteral("0123456789+−=()ni");
-        const QString to = QStringLiteral("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿⁱ");
-        for (qsizetype i = 0; i < from.size(); ++i) {
-            m.insert(from.at(i), to.at(i));
-        }
-        return m;
-    }();
+    static const QHash<QChar, QChar> map =
+        charMap(QStringLiteral("0123456789+−=()ni"), QStringLiteral("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿⁱ"));
     return map;
 }
 
