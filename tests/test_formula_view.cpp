@@ -81,6 +81,15 @@ void TestFormulaView::followsFontAndPalette() {
     view.setAutoFillBackground(true);
     view.resize(large);
     const QImage image = view.grab().toImage();
+    // To look at: CRASHSPEED_FORMULA_VIEW_PNG=/tmp/view.png (never the source tree).
+    if (const QString png = qEnvironmentVariable("CRASHSPEED_FORMULA_VIEW_PNG"); !png.isEmpty()) {
+        view.setFormulas({{typeset::samples::formulas().at(0), QStringLiteral("(24)")},
+                          {typeset::samples::formulas().at(2), QStringLiteral("Table A.1 row 1")},
+                          {typeset::samples::formulas().at(5), {}}});
+        const int width = view.minimumSizeHint().width() + 40;
+        view.resize(width, view.heightForWidth(width));
+        view.grab().save(png);
+    }
     QVERIFY(pixelsLike(image, QColor(200, 0, 0)) > 200);
     QCOMPARE(pixelsLike(image, Qt::black), 0);
 }

@@ -91,6 +91,13 @@ qreal FormulaView::labelColumn() const {
     return widest > 0 ? widest + fm.horizontalAdvance(QStringLiteral("MM")) : 0;
 }
 
+// The contents margins and a little more: an italic letter's ink reaches
+// beyond its advance, and the first and last ink should not touch the edge.
+QMarginsF FormulaView::frame() const {
+    const qreal pad = QFontMetricsF(font(), this).height() * 0.12;
+    return QMarginsF(contentsMargins()) + QMarginsF(pad, pad, pad, pad);
+}
+
 qreal FormulaView::spacing() const { return QFontMetricsF(font(), this).height() * 0.6; }
 
 // A formula's size; one that does not parse shows its LaTeX on one line.
@@ -103,7 +110,7 @@ QSizeF FormulaView::formulaSize(const Placed& placed, const Formula& formula) co
 }
 
 std::vector<FormulaView::Placed> FormulaView::arrange(int width) const {
-    const QMargins margins = contentsMargins();
+    const QMarginsF margins = frame();
     const qreal labels = labelColumn();
     const qreal contentWidth = width - margins.left() - margins.right();
     const qreal maxWidth = std::max<qreal>(1, contentWidth - labels);
@@ -127,34 +134,34 @@ std::vector<FormulaView::Placed> FormulaView::arrange(int width) const {
 
 int FormulaView::heightForWidth(int width) const {
     const std::vector<Placed> placed = arrange(width);
-    const QMargins margins = contentsMargins();
+    const QMarginsF margins = frame();
     if (placed.empty()) {
-        return margins.top() + margins.bottom();
+        return ceilOf(margins.top() + margins.bottom());
     }
-    return ceilOf(placed.back().rect.bottom()) + margins.bottom();
+    return ceilOf(placed.back().rect.bottom() + margins.bottom());
 }
 
 QSize FormulaView::sizeHint() const {
-    const QMargins margins = contentsMargins();
+    const QMarginsF margins = frame();
     qreal widest = 0;
     for (const Formula& formula : formulas_) {
         Placed p{layoutOf(formula, typeset::kNoLineBreaking)};
         widest = std::max(widest, formulaSize(p, formula).width());
     }
     const qreal em = QFontMetricsF(font(), this).horizontalAdvance(QLatin1Char('M'));
-    const int width = ceilOf(std::min(widest, kPreferredWidthEm * em) + labelColumn()) + margins.left() + margins.right();
+    const int width = ceilOf(std::min(widest, kPreferredWidthEm * em) + labelColumn() + margins.left() + margins.right());
     return {width, heightForWidth(width)};
 }
 
 // As narrow as the widest piece no line break can split.
 QSize FormulaView::minimumSizeHint() const {
-    const QMargins margins = contentsMargins();
+    const QMarginsF margins = frame();
     qreal widest = 0;
     for (const Formula& formula : formulas_) {
         Placed p{layoutOf(formula, 1)};
         widest = std::max(widest, formulaSize(p, formula).width());
     }
-    const int width = ceilOf(widest + labelColumn()) + margins.left() + margins.right();
+    const int width = ceilOf(widest + labelColumn() + margins.left() + margins.right());
     return {width, heightForWidth(sizeHint().width())};
 }
 
@@ -174,7 +181,7 @@ void FormulaView::paintEvent(QPaintEvent*) {
     QPainter painter(this);
     const QColor color = palette().color(foregroundRole());
     const std::vector<Placed> placed = arrange(width());
-    const QMargins margins = contentsMargins();
+    const QMarginsF margins = frame();
     const qreal labelRight = width() - margins.right();
     const QFontMetricsF fm(font(), this);
     painter.setFont(font());

@@ -67,6 +67,7 @@ private:
     };
     std::vector<Placed> arrange(int width) const;
     qreal labelColumn() const;  // the labels' width and the gap before them, 0 without labels
+    QMarginsF frame() const;
     qreal spacing() const;
     QSizeF formulaSize(const Placed& placed, const Formula& formula) const;
     std::shared_ptr<const typeset::FormulaLayout> layoutOf(const Formula& formula, qreal maxWidth) const;
