@@ -45,7 +45,7 @@ qreal widthOf(const std::vector<LaidOutAtom>& atoms, std::size_t first, std::siz
 class LineBreaker {
 public:
     LineBreaker(const TexTree& tree, const std::vector<LaidOutAtom>& atoms, qreal maxWidth, qreal em)
-        : tree_(tree), atoms_(atoms), maxWidth_(maxWidth), em_(em) {
+        : atoms_(atoms), maxWidth_(maxWidth), em_(em) {
         for (std::size_t i = 1; i < atoms.size(); ++i) {
             if (isBreakPoint(tree, atoms[i])) {
                 starts_.push_back(i);
@@ -111,7 +111,6 @@ private:
         return relation ? em_ : 2 * em_;
     }
 
-    const TexTree& tree_;
     const std::vector<LaidOutAtom>& atoms_;
     qreal maxWidth_;
     qreal em_;
