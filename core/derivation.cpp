@@ -179,7 +179,9 @@ expr::Expr DerivationBuilder::output(std::string_view outputId, std::string sour
         return cell(std::string(outputId), std::string(outputId), "", "", std::move(source), std::move(e));
     }
     const OutputSpec& spec = form_.outputs[static_cast<std::size_t>(index)];
-    return cell(spec.id, spec.texSymbol(), spec.unit, spec.name, std::move(source), std::move(e));
+    expr::Expr made = cell(spec.id, spec.texSymbol(), spec.unit, spec.name, std::move(source), std::move(e));
+    result_.cells.back().output = true;
+    return made;
 }
 
 expr::Expr DerivationBuilder::radians(std::string_view inputId, std::string source) {

@@ -54,6 +54,7 @@ struct DerivationCell {
     expr::Expr expr;         // null for an input
     std::optional<double> value;  // null: undefined for these inputs
     bool conversion = false;      // a unit conversion of an input (<id>_rad, <id>_frac)
+    bool output = false;          // the cell of one of the form's outputs
 
     bool isInput() const { return expr.isNull(); }
 };
@@ -94,8 +95,9 @@ struct Derivation {
 
     // The cell's formula over the inputs (derivation_formula.cpp): every
     // reference to a computed cell replaced by that cell's expression, down
-    // to the input cells and the conversions of inputs (which keep the
-    // input's symbol). It evaluates, from those cells' values, to the cell's
+    // to the input cells, the conversions of inputs (which keep the input's
+    // symbol) and the other outputs (named quantities the sources write in
+    // their formulas, as x1 in Table A.1 row 1). It evaluates, from those cells' values, to the cell's
     // value. formulaTex is its LaTeX, or the cell's own expression's when the
     // formula over the inputs is longer than maxChars.
     expr::Expr formula(const DerivationCell& cell) const;

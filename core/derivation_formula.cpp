@@ -7,15 +7,15 @@ namespace crashspeed {
 
 namespace {
 
-// e with every reference to a computed cell (not an input, not a conversion
-// of one) replaced by that cell's expression, recursively.
+// e with every reference to a computed cell (not an input, a conversion of
+// one or another output) replaced by that cell's expression, recursively.
 expr::Expr inlined(const Derivation& d, const expr::Expr& e) {
     if (e.isNull()) {
         return e;
     }
     if (e.op() == expr::Op::ref) {
         const DerivationCell* cell = d.find(e.id());
-        if (cell == nullptr || cell->isInput() || cell->conversion) {
+        if (cell == nullptr || cell->isInput() || cell->conversion || cell->output) {
             return e;
         }
         return inlined(d, cell->expr);
@@ -33,6 +33,7 @@ expr::Expr inlined(const Derivation& d, const expr::Expr& e) {
 
 } // namespace
 
+// The cell's own expression is expanded; the outputs it references are not.
 expr::Expr Derivation::formula(const DerivationCell& cell) const { return inlined(*this, cell.expr); }
 
 std::string Derivation::formulaTex(const DerivationCell& cell, std::size_t maxChars) const {

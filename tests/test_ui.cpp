@@ -10,6 +10,8 @@
 #include "widgets/band_bar.h"
 #include "charts/chart_series.h"
 #include "panel/chart_tabs.h"
+#include "panel/derivation_view.h"
+#include "widgets/formula_view.h"
 #include "charts/factor_chart.h"
 #include "charts/sweep_chart.h"
 #include "charts/trajectory_chart.h"
@@ -41,6 +43,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <map>
 #include <memory>
 
 using namespace crashspeed;
@@ -184,6 +187,12 @@ void TestUi::oneRoundingRuleForPanelAndReport() {
     }
     QCOMPARE(casefile::roundedResult(-64.72296, "m²"), QStringLiteral("-64.723"));
     QCOMPARE(casefile::roundedResult(0.04278, "m²"), QStringLiteral("0.0428"));
+    // The Steps tab is the derivation: Fig. 7's A, B, C, D and Fig. 8's
+    // a0 … a4 as the paper prints them (ERRATA.md B3, B5).
+    const std::map<std::string, QString> printed = {
+        {"A", QStringLiteral("-64.72")}, {"B", QStringLiteral("238.4")},  {"C", QStringLiteral("-63.15")},
+        {"D", QStringLiteral("40484")},  {"a0", QStringLiteral("96.43")}, {"a1", QStringLiteral("83.38")},
+        {"a2", QStringLiteral("-340")},  {"a3", QStringLiteral("-99.67")}, {"a4", QStringLiteral("95.12")}};
     int seen = 0;
     for (const char* id : {"throw-flight", "throw-flight-searle"}) {
         const QString entry = QString::fromLatin1(id);
@@ -192,16 +201,20 @@ void TestUi::oneRoundingRuleForPanelAndReport() {
         window_->showEntry(entry);
         QVERIFY(panel->charts()->hasChart(ChartTabs::Kind::steps));
         panel->charts()->showChart(ChartTabs::Kind::steps);
-        const auto* steps = panel->findChild<QLabel*>(QStringLiteral("steps"));
+        const DerivationView* steps = panel->charts()->derivationView();
         QVERIFY2(steps, id);
-        for (const auto& step : panel->model().evaluation().result.nominal.steps) {
-            if (step.unit != "m²" && step.unit != "m⁴") {
+        std::size_t row = 0;
+        for (const DerivationCell& cell : steps->derivation().cells) {
+            if (cell.isInput()) {
                 continue;
             }
-            ++seen;
-            const QString cell = QStringLiteral("<td align='right'>%1</td>").arg(casefile::roundedResult(step.value, step.unit));
-            QVERIFY2(steps->text().contains(cell), qPrintable(QString::fromStdString(step.symbol) + QStringLiteral(": ") + cell));
+            const QString tex = steps->rows().at(row++)->formulas().front().tex;
+            if (const auto it = printed.find(cell.id); it != printed.end()) {
+                ++seen;
+                QVERIFY2(tex.endsWith(QStringLiteral(" = ") + it->second), qPrintable(tex));
+            }
         }
+        QCOMPARE(row, steps->rows().size());
     }
     QCOMPARE(seen, 9);
 }

@@ -43,6 +43,7 @@ set(CRASHSPEED_UI_SOURCES
   shell/zoom.cpp shell/zoom.h
   panel/basis_dialog.cpp panel/basis_dialog.h
   panel/chart_tabs.cpp panel/chart_tabs.h
+  panel/derivation_view.cpp panel/derivation_view.h
   panel/form_panel.cpp panel/form_panel.h
   panel/input_row.cpp panel/input_row.h
   panel/message_view.cpp panel/message_view.h

@@ -3,15 +3,13 @@
 #include "models/case_document.h"
 
 #include "charts/chart_series.h"
-#include "models/core_text.h"
 #include "charts/factor_chart.h"
-#include "models/number_format.h"
 #include "charts/sweep_chart.h"
 #include "charts/trajectory_chart.h"
+#include "panel/derivation_view.h"
 #include "uncertainty/uncertainty_view.h"
 
 #include <QEvent>
-#include <QLabel>
 #include <QScrollArea>
 #include <QVBoxLayout>
 
@@ -136,13 +134,7 @@ void ChartTabs::ensureBuilt(int tab) {
         auto* scroll = new QScrollArea(p.page);
         scroll->setWidgetResizable(true);
         scroll->setFrameShape(QFrame::NoFrame);
-        steps_ = new QLabel(scroll);
-        steps_->setObjectName(QStringLiteral("steps"));
-        steps_->setTextFormat(Qt::RichText);
-        steps_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
-        steps_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        steps_->setWordWrap(true);
-        steps_->setMargin(6);
+        steps_ = new DerivationView(model_, scroll);
         scroll->setWidget(steps_);
         p.content = scroll;
         break;
@@ -186,23 +178,9 @@ void ChartTabs::update(int tab) {
     case Kind::uncertainty:
         uncertainty_->refresh();
         break;
-    case Kind::steps: {
-        if (!ok) {
-            steps_->setText(missingValue());
-            break;
-        }
-        QString html = QStringLiteral("<table cellspacing='3'>");
-        for (const auto& s : model_.evaluation().result.nominal.steps) {
-            // A root also says what the results do with it (ERRATA.md B17).
-            const QString name = s.isRoot() ? tr("%1: %2").arg(coreText(s.name), messageText(s.status, &model_.form()))
-                                            : coreText(s.name);
-            html += QStringLiteral("<tr><td>%1</td><td align='right'>%2</td><td>%3</td><td>%4</td></tr>")
-                        .arg(symbolText(s.symbol).toHtmlEscaped(), formatResult(s.value, s.unit == "m²" || s.unit == "m⁴" ? "" : s.unit),
-                             unitText(s.unit).toHtmlEscaped(), name.toHtmlEscaped());
-        }
-        steps_->setText(html + QStringLiteral("</table>"));
+    case Kind::steps:
+        steps_->refresh();
         break;
-    }
     }
 }
 

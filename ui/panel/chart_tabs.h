@@ -12,11 +12,11 @@
 
 #include <vector>
 
-class QLabel;
 
 namespace crashspeed::ui {
 
 class CaseDocument;
+class DerivationView;
 class FactorChart;
 class SweepChart;
 class TrajectoryChart;
@@ -39,6 +39,7 @@ public:
     FactorChart* angleChart() const { return angle_; }
     TrajectoryChart* trajectoryChart() const { return trajectory_; }
     UncertaintyView* uncertaintyView() const { return uncertainty_; }
+    DerivationView* derivationView() const { return steps_; }
     static QString kindName(Kind kind);  // "sweep", "grade-factor", …
 
 protected:
@@ -65,7 +66,7 @@ private:
     FactorChart* angle_ = nullptr;
     TrajectoryChart* trajectory_ = nullptr;
     UncertaintyView* uncertainty_ = nullptr;
-    QLabel* steps_ = nullptr;
+    DerivationView* steps_ = nullptr;
 };
 
 } // namespace crashspeed::ui

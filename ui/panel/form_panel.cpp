@@ -1,5 +1,9 @@
 #include "panel/form_panel.h"
 
+#include "casefile/derivation_text.h"
+#include "derivation.h"
+#include "widgets/formula_view.h"
+
 #include "widgets/action_icons.h"
 #include "annex/annex_picker.h"
 #include "panel/basis_dialog.h"
@@ -84,16 +88,16 @@ void FormPanel::init() {
     formulaHeading_ = new QLabel(formulaBox);
     formulaHeading_->setTextFormat(Qt::PlainText);
     setBold(formulaHeading_, true);
-    formula_ = new CachedLabel(formulaBox);
+    // The formulas typeset from the derivation (the same trees the tests
+    // prove equal to the core's evaluate), with their equation numbers.
+    formula_ = new FormulaView(formulaBox);
     formula_->setObjectName(QStringLiteral("formula"));
     formulaSource_ = new CachedLabel(formulaBox);
     formulaSource_->setObjectName(QStringLiteral("formula-source"));
     setItalic(formulaSource_, true);
-    for (CachedLabel* label : {formula_, formulaSource_}) {
-        label->setTextFormat(Qt::PlainText);
-        label->setWordWrap(true);
-        label->setSelectableOnHover();
-    }
+    formulaSource_->setTextFormat(Qt::PlainText);
+    formulaSource_->setWordWrap(true);
+    formulaSource_->setSelectableOnHover();
     auto* formulaGrid = new QGridLayout(formulaBox);
     formulaGrid->setContentsMargins(6, 6, 6, 6);
     formulaGrid->setHorizontalSpacing(4);
@@ -244,8 +248,32 @@ void FormPanel::showInput(int input) {
     }
 }
 
+void FormPanel::showFormulas() {
+    const FormSpec& form = model_->form();
+    // The branch of the current values; while an input is invalid, the
+    // formulas stay those of the last valid values (no number is shown).
+    if (model_->evaluation().ok() || formula_->formulas().isEmpty()) {
+        const Derivation d = derive(form, model_->evaluation().ok() ? model_->nominalValues() : form.defaults());
+        QList<FormulaView::Formula> formulas;
+        for (const DerivationCell* cell : casefile::formulaBoxCells(form, d)) {
+            formulas.push_back({casefile::formulaBoxTex(d, *cell), casefile::equationLabel(form, cell->source)});
+        }
+        if (formulas.isEmpty()) {
+            formulas.push_back({QStringLiteral("\\text{") + coreText(form.formula) + QLatin1Char('}'), {}});
+        }
+        const bool same = std::equal(formulas.begin(), formulas.end(), formula_->formulas().begin(),
+                                     formula_->formulas().end(), [](const auto& a, const auto& b) {
+                                         return a.tex == b.tex && a.label == b.label;
+                                     });
+        if (!same) {
+            formula_->setFormulas(formulas);
+        }
+    }
+}
+
 void FormPanel::showEvaluation() {
     results_->showEvaluation(model_->evaluation());
+    showFormulas();
     if (solutions_ != nullptr) {
         solutions_->refresh();
     }
@@ -337,7 +365,7 @@ void FormPanel::retranslate() {
     const FormSpec& form = model_->form();
     title_->setTexts(formTitle(form), formReference(form));
     formulaHeading_->setText(tr("Formula:"));
-    formula_->setText(coreText(form.formula));
+    showFormulas();
     formulaSource_->setText(formReference(form));
     for (auto& [section, label] : sectionLabels_) {
         const QString text = *section != '\0' ? coreText(section) : tr("INPUT");

@@ -20,6 +20,7 @@ namespace crashspeed::ui {
 
 class CachedLabel;
 class CaseDocument;
+class FormulaView;
 class ChartTabs;
 class InputRow;
 class MessageView;
@@ -78,6 +79,7 @@ private:
     void showInput(int input);  // -1: all
     void showEvaluation();
     void showStatus();
+    void showFormulas();
     void retranslate();
     void init();
 
@@ -93,7 +95,7 @@ private:
     std::vector<std::pair<const char*, QLabel*>> sectionLabels_;
     PanelTitle* title_ = nullptr;
     QLabel* formulaHeading_ = nullptr;
-    CachedLabel* formula_ = nullptr;
+    FormulaView* formula_ = nullptr;
     CachedLabel* formulaSource_ = nullptr;
     CachedLabel* status_ = nullptr;
     ResultView* results_ = nullptr;

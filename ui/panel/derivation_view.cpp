@@ -1,0 +1,156 @@
+#include "panel/derivation_view.h"
+
+#include "casefile/derivation_text.h"
+#include "models/number_format.h"
+#include "widgets/cached_label.h"
+#include "widgets/formula_view.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace crashspeed::ui {
+namespace {
+
+QLabel* wrappingLabel(QWidget* parent) {
+    auto* label = new QLabel(parent);
+    label->setTextFormat(Qt::PlainText);
+    label->setWordWrap(true);
+    label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    return label;
+}
+
+casefile::Language language() { return casefile::interfaceLanguage(); }
+
+} // namespace
+
+DerivationView::DerivationView(const FormModel& model, QWidget* parent)
+    : QWidget(parent), model_(model), problem_(wrappingLabel(this)), choices_(wrappingLabel(this)),
+      inputs_(wrappingLabel(this)), copyLatex_(new QToolButton(this)), copyText_(new QToolButton(this)),
+      rowsLayout_(new QVBoxLayout) {
+    setObjectName(QStringLiteral("derivation"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 6, 6, 6);
+    auto* buttons = new QHBoxLayout;
+    copyLatex_->setObjectName(QStringLiteral("copy-derivation-latex"));
+    copyText_->setObjectName(QStringLiteral("copy-derivation-text"));
+    buttons->addWidget(copyLatex_);
+    buttons->addWidget(copyText_);
+    buttons->addStretch(1);
+    layout->addLayout(buttons);
+    layout->addWidget(problem_);
+    layout->addWidget(choices_);
+    layout->addWidget(inputs_);
+    rowsLayout_->setSpacing(2);
+    layout->addLayout(rowsLayout_);
+    layout->addStretch(1);
+    choices_->setObjectName(QStringLiteral("derivation-choices"));
+    inputs_->setObjectName(QStringLiteral("derivation-inputs"));
+    connect(copyLatex_, &QToolButton::clicked, this, [this] { QApplication::clipboard()->setText(latex()); });
+    connect(copyText_, &QToolButton::clicked, this, [this] { QApplication::clipboard()->setText(text()); });
+    retranslate();
+}
+
+void DerivationView::retranslate() {
+    copyLatex_->setText(tr("Copy Derivation as LaTeX"));
+    copyText_->setText(tr("Copy Derivation as Text"));
+    copyLatex_->setToolTip(tr("Copy every step of this calculation as LaTeX (an align* environment)"));
+    copyText_->setToolTip(tr("Copy every step of this calculation as plain text"));
+}
+
+void DerivationView::refresh() {
+    const auto& evaluation = model_.evaluation();
+    const bool ok = evaluation.ok();
+    problem_->setVisible(!ok);
+    for (QWidget* w : {static_cast<QWidget*>(choices_), static_cast<QWidget*>(inputs_),
+                       static_cast<QWidget*>(copyLatex_), static_cast<QWidget*>(copyText_)}) {
+        w->setVisible(ok);
+    }
+    if (!ok) {
+        // Never a stale derivation: the rows go with the results.
+        derivation_ = Derivation{};
+        problem_->setText(model_.evaluationProblem().isEmpty() ? missingValue() : model_.evaluationProblem());
+        rebuildRows();
+        return;
+    }
+    derivation_ = derive(model_.form(), model_.nominalValues());
+    const casefile::Language lang = language();
+    const QStringList choices = casefile::derivationChoicesText(derivation_, lang);
+    choices_->setText(choices.join(QLatin1Char('\n')));
+    choices_->setVisible(!choices.isEmpty());
+    inputs_->setText(casefile::derivationInputsText(derivation_, lang));
+    std::vector<std::string> ids;
+    for (const DerivationCell& cell : derivation_.cells) {
+        if (!cell.isInput()) {
+            ids.push_back(cell.id);
+        }
+    }
+    if (ids != cellIds_) {
+        cellIds_ = std::move(ids);
+        rebuildRows();
+    }
+    std::size_t row = 0;
+    for (const DerivationCell& cell : derivation_.cells) {
+        if (cell.isInput()) {
+            continue;
+        }
+        const auto band = casefile::outputBand(model_.form(), cell, evaluation.result.bands);
+        const QString tex = casefile::derivationLineTex(model_.form(), derivation_, cell, band, lang);
+        FormulaView* view = rows_[row];
+        if (view->formulas().size() != 1 || view->formulas().front().tex != tex) {
+            view->setFormula(tex);
+        }
+        ++row;
+    }
+}
+
+void DerivationView::rebuildRows() {
+    const std::size_t wanted = derivation_.ok() ? cellIds_.size() : 0;
+    while (rows_.size() > wanted) {
+        delete rows_.back();
+        delete captions_.back();
+        rows_.pop_back();
+        captions_.pop_back();
+    }
+    while (rows_.size() < wanted) {
+        auto* caption = wrappingLabel(this);
+        caption->setForegroundRole(QPalette::PlaceholderText);
+        auto* view = new FormulaView(this);
+        view->setObjectName(QStringLiteral("derivation-row"));
+        rowsLayout_->addWidget(caption);
+        rowsLayout_->addWidget(view);
+        captions_.push_back(caption);
+        rows_.push_back(view);
+    }
+    std::size_t row = 0;
+    for (const DerivationCell& cell : derivation_.cells) {
+        if (cell.isInput() || row >= captions_.size()) {
+            continue;
+        }
+        setBold(captions_[row], model_.form().outputIndex(cell.id) >= 0);
+        captions_[row]->setText(casefile::derivationCaption(cell, language()));
+        ++row;
+    }
+}
+
+QString DerivationView::latex() const {
+    return casefile::derivationLatex(model_.form(), derivation_, model_.evaluation().result.bands, language());
+}
+
+QString DerivationView::text() const {
+    return casefile::derivationPlainText(model_.form(), derivation_, model_.evaluation().result.bands, language());
+}
+
+void DerivationView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+        cellIds_.clear();  // the captions anew
+    }
+    QWidget::changeEvent(event);
+}
+
+} // namespace crashspeed::ui

@@ -1,0 +1,61 @@
+// The Steps tab: the form's derivation (core/derivation.h) at the panel's
+// nominal values, as the rows of the paper's spreadsheets: the choices taken,
+// the inputs, then one typeset line a cell, "symbol = formula = the numbers
+// put in = value unit", under its name and source. Copy one cell (its
+// context menu) or the whole derivation as LaTeX or as text. The rows are
+// built again only when the cells change (a choice, another branch); a
+// keystroke re-typesets the numbers.
+#pragma once
+
+#include "derivation.h"
+#include "models/form_model.h"
+
+#include <QWidget>
+
+#include <string>
+#include <vector>
+
+class QLabel;
+class QToolButton;
+class QVBoxLayout;
+
+namespace crashspeed::ui {
+
+class FormulaView;
+
+class DerivationView : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit DerivationView(const FormModel& model, QWidget* parent = nullptr);
+
+    // Shows the derivation of the model's last evaluation.
+    void refresh();
+
+    const Derivation& derivation() const { return derivation_; }
+    // The rows shown: one a computed cell, in order.
+    const std::vector<FormulaView*>& rows() const { return rows_; }
+    QString latex() const;
+    QString text() const;
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void rebuildRows();
+    void retranslate();
+
+    const FormModel& model_;
+    Derivation derivation_;
+    std::vector<std::string> cellIds_;  // the computed cells the rows show
+    QLabel* problem_;
+    QLabel* choices_;
+    QLabel* inputs_;
+    QToolButton* copyLatex_;
+    QToolButton* copyText_;
+    QVBoxLayout* rowsLayout_;
+    std::vector<QLabel*> captions_;
+    std::vector<FormulaView*> rows_;
+};
+
+} // namespace crashspeed::ui
