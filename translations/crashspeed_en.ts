@@ -2618,6 +2618,218 @@
         <source>the normal distributions together lie almost entirely outside the valid ranges: almost no sample falls inside all of them</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>angle in radians</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the percentage as a fraction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>road angle, p = tan α</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cosine of the road angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sine of the road angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>horizontal velocity at the ground impact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vertical velocity at the ground impact (negative: downwards)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>horizontal velocity after the ground impact (negative: the pedestrian stops at landing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>total throw distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>minimum launch speed, at tan θ = μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>maximum launch speed, at θ = 0 (or θ = θ*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(s1 + p·h)², the left-hand factor of the compatibility equation (38)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>root of the quadratic (39) in tan θ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>s1·tan θ + h, must be &gt; 0: the geometry of (36)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 − p·tan θ, must be &gt; 0: the geometry of (36)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 + μ·tan θ, must be &gt; 0: the geometry of (21)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch speed for this root</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch angle of this root</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>p + μ, must be &gt; 0: the pedestrian comes to rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sP − s0 − μh, must be &gt; 0: the domain of (21)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 − p·μ, must be &gt; 0: the geometry of (36) at tan θ = μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch angle of this root, tan θ = μ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>4(p + μ)(sP − s0 − μh), the right-hand factor of (38)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient A of the quadratic (39) in tan θ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient B of the quadratic (39) in tan θ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient C of the quadratic (39) in tan θ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the admissible root of (39) with the smaller tan θ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>smallest positive root of the quartic (45)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>next positive root of (45): the smallest of the deflated polynomial</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coefficient of (45) with the rejected roots divided out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>maximum vehicle impact speed in m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>discriminant of (43)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cosine of the launch angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sine of the launch angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vehicle impact speed in m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>common post-impact speed of vehicle and pedestrian</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pedestrian launch speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tangent of the launch angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the vehicle (the pedestrian&apos;s launch speed) √(2g)·μp·(√(h + x/μp) − √h) in m/s, computed as √(2g)·x/(√(h + x/μp) + √h)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>consistent reading: row 9&apos;s formula with f, √(2g)·f·(√(h + x/f) − √h) (erratum G2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>printed reading: √(2gf(√(h + x/f) − √h)) exactly as printed, for comparison (erratum G2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed of the car √(2g)·f·(√(h + x/f) − √h) in m/s (erratum G2), computed as √(2g)·x/(√(h + x/f) + √h)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the printed formula √(2gf(√(h + x/f) − √h)) before × 3.6, computed as √(2gx/(√(h + x/f) + √h)); its units are m^0.75/s, not a speed (erratum G2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the rider landed in front of the struck car: his mass moves with the motorcycle, 1 + m1/(m2 + mp)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the rider passed over the struck car&apos;s roof: 1 + m1/m2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>consistent reading: the rider&apos;s throw speed is row 9&apos;s formula √(2g)·μp·(√(h + sp/μp) − √h) (erratum G1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>printed reading: the rider term √(2gμp)·(√(h + sp/μp) − √h) exactly as printed, for comparison (erratum G1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>throw speed of the rider √(2g)·μp·(√(h + sp/μp) − √h) (row 9&apos;s formula, erratum G1), computed as √(2g)·sp/(√(h + sp/μp) + √h)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rider term as printed √(2gμp)·(√(h + sp/μp) − √h) (erratum G1), computed as √(2g)·sp/(√(μp·h + sp) + √(μp·h))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. A.1 selected: x1 = y10/y11 × (x10 + x11)/2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. A.2 selected: x1 = (x10 + x11)/2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>car 2 keeps its own direction after the impact: the “−” sign of note 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>car 2 moves with car 1 in car 1&apos;s direction after the impact: the “+” sign of note 2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>
@@ -3360,8 +3572,23 @@ Autosaved: %4</source>
         <source>Uncertainty</source>
         <translation type="unfinished"></translation>
     </message>
+</context>
+<context>
+    <name>crashspeed::ui::DerivationView</name>
     <message>
-        <source>%1: %2</source>
+        <source>Copy Derivation as LaTeX</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy Derivation as Text</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy every step of this calculation as LaTeX (an align* environment)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy every step of this calculation as plain text</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2618,6 +2618,218 @@
         <source>the normal distributions together lie almost entirely outside the valid ranges: almost no sample falls inside all of them</source>
         <translation>这些正态分布合在一起几乎完全落在有效范围之外：几乎没有样本能同时落入所有范围</translation>
     </message>
+    <message>
+        <source>angle in radians</source>
+        <translation>以弧度计的角度</translation>
+    </message>
+    <message>
+        <source>the percentage as a fraction</source>
+        <translation>百分数化为小数</translation>
+    </message>
+    <message>
+        <source>road angle, p = tan α</source>
+        <translation>道路坡角，p = tan α</translation>
+    </message>
+    <message>
+        <source>cosine of the road angle</source>
+        <translation>道路坡角的余弦</translation>
+    </message>
+    <message>
+        <source>sine of the road angle</source>
+        <translation>道路坡角的正弦</translation>
+    </message>
+    <message>
+        <source>horizontal velocity at the ground impact</source>
+        <translation>落地时水平速度</translation>
+    </message>
+    <message>
+        <source>vertical velocity at the ground impact (negative: downwards)</source>
+        <translation>落地时竖直速度（负值向下）</translation>
+    </message>
+    <message>
+        <source>horizontal velocity after the ground impact (negative: the pedestrian stops at landing)</source>
+        <translation>落地后水平速度（负值：行人落地即停止）</translation>
+    </message>
+    <message>
+        <source>total throw distance</source>
+        <translation>总抛距</translation>
+    </message>
+    <message>
+        <source>minimum launch speed, at tan θ = μ</source>
+        <translation>抛射速度最小值，在 tan θ = μ 处</translation>
+    </message>
+    <message>
+        <source>maximum launch speed, at θ = 0 (or θ = θ*)</source>
+        <translation>抛射速度最大值，在 θ = 0（或 θ = θ*）处</translation>
+    </message>
+    <message>
+        <source>(s1 + p·h)², the left-hand factor of the compatibility equation (38)</source>
+        <translation>(s1 + p·h)²，相容方程 (38) 左边的因子</translation>
+    </message>
+    <message>
+        <source>root of the quadratic (39) in tan θ</source>
+        <translation>关于 tan θ 的二次方程 (39) 的根</translation>
+    </message>
+    <message>
+        <source>s1·tan θ + h, must be &gt; 0: the geometry of (36)</source>
+        <translation>s1·tan θ + h，必须 &gt; 0：式 (36) 的几何条件</translation>
+    </message>
+    <message>
+        <source>1 − p·tan θ, must be &gt; 0: the geometry of (36)</source>
+        <translation>1 − p·tan θ，必须 &gt; 0：式 (36) 的几何条件</translation>
+    </message>
+    <message>
+        <source>1 + μ·tan θ, must be &gt; 0: the geometry of (21)</source>
+        <translation>1 + μ·tan θ，必须 &gt; 0：式 (21) 的几何条件</translation>
+    </message>
+    <message>
+        <source>launch speed for this root</source>
+        <translation>该根对应的抛射速度</translation>
+    </message>
+    <message>
+        <source>launch angle of this root</source>
+        <translation>该根对应的抛射角</translation>
+    </message>
+    <message>
+        <source>p + μ, must be &gt; 0: the pedestrian comes to rest</source>
+        <translation>p + μ，必须 &gt; 0：行人才会停下</translation>
+    </message>
+    <message>
+        <source>sP − s0 − μh, must be &gt; 0: the domain of (21)</source>
+        <translation>sP − s0 − μh，必须 &gt; 0：式 (21) 的定义域</translation>
+    </message>
+    <message>
+        <source>1 − p·μ, must be &gt; 0: the geometry of (36) at tan θ = μ</source>
+        <translation>1 − p·μ，必须 &gt; 0：tan θ = μ 时式 (36) 的几何条件</translation>
+    </message>
+    <message>
+        <source>launch angle of this root, tan θ = μ</source>
+        <translation>该根对应的抛射角，tan θ = μ</translation>
+    </message>
+    <message>
+        <source>4(p + μ)(sP − s0 − μh), the right-hand factor of (38)</source>
+        <translation>4(p + μ)(sP − s0 − μh)，式 (38) 右边的因子</translation>
+    </message>
+    <message>
+        <source>coefficient A of the quadratic (39) in tan θ</source>
+        <translation>关于 tan θ 的二次方程 (39) 的系数 A</translation>
+    </message>
+    <message>
+        <source>coefficient B of the quadratic (39) in tan θ</source>
+        <translation>关于 tan θ 的二次方程 (39) 的系数 B</translation>
+    </message>
+    <message>
+        <source>coefficient C of the quadratic (39) in tan θ</source>
+        <translation>关于 tan θ 的二次方程 (39) 的系数 C</translation>
+    </message>
+    <message>
+        <source>the admissible root of (39) with the smaller tan θ</source>
+        <translation>式 (39) 的可接受的根中 tan θ 较小的一个</translation>
+    </message>
+    <message>
+        <source>smallest positive root of the quartic (45)</source>
+        <translation>四次方程 (45) 的最小正根</translation>
+    </message>
+    <message>
+        <source>next positive root of (45): the smallest of the deflated polynomial</source>
+        <translation>式 (45) 的下一个正根：即降阶后多项式的最小正根</translation>
+    </message>
+    <message>
+        <source>coefficient of (45) with the rejected roots divided out</source>
+        <translation>式 (45) 除去已舍弃根的因式后的系数</translation>
+    </message>
+    <message>
+        <source>maximum vehicle impact speed in m/s</source>
+        <translation>碰撞瞬间车速最大值，单位 m/s</translation>
+    </message>
+    <message>
+        <source>discriminant of (43)</source>
+        <translation>式 (43) 的判别式</translation>
+    </message>
+    <message>
+        <source>cosine of the launch angle</source>
+        <translation>抛射角的余弦</translation>
+    </message>
+    <message>
+        <source>sine of the launch angle</source>
+        <translation>抛射角的正弦</translation>
+    </message>
+    <message>
+        <source>vehicle impact speed in m/s</source>
+        <translation>碰撞瞬间车速，单位 m/s</translation>
+    </message>
+    <message>
+        <source>common post-impact speed of vehicle and pedestrian</source>
+        <translation>车辆与行人碰撞后的共同速度</translation>
+    </message>
+    <message>
+        <source>pedestrian launch speed</source>
+        <translation>行人抛射速度</translation>
+    </message>
+    <message>
+        <source>tangent of the launch angle</source>
+        <translation>抛射角的正切</translation>
+    </message>
+    <message>
+        <source>speed of the vehicle (the pedestrian&apos;s launch speed) √(2g)·μp·(√(h + x/μp) − √h) in m/s, computed as √(2g)·x/(√(h + x/μp) + √h)</source>
+        <translation>汽车速度（即行人抛射速度）√(2g)·μp·(√(h + x/μp) − √h)，单位 m/s，按 √(2g)·x/(√(h + x/μp) + √h) 计算</translation>
+    </message>
+    <message>
+        <source>consistent reading: row 9&apos;s formula with f, √(2g)·f·(√(h + x/f) − √h) (erratum G2)</source>
+        <translation>一致读法：以 f 代入的序号 9 公式，√(2g)·f·(√(h + x/f) − √h)（勘误 G2）</translation>
+    </message>
+    <message>
+        <source>printed reading: √(2gf(√(h + x/f) − √h)) exactly as printed, for comparison (erratum G2)</source>
+        <translation>原文读法：完全按原文 √(2gf(√(h + x/f) − √h))，仅供比较（勘误 G2）</translation>
+    </message>
+    <message>
+        <source>speed of the car √(2g)·f·(√(h + x/f) − √h) in m/s (erratum G2), computed as √(2g)·x/(√(h + x/f) + √h)</source>
+        <translation>汽车速度 √(2g)·f·(√(h + x/f) − √h)，单位 m/s（勘误 G2），按 √(2g)·x/(√(h + x/f) + √h) 计算</translation>
+    </message>
+    <message>
+        <source>the printed formula √(2gf(√(h + x/f) − √h)) before × 3.6, computed as √(2gx/(√(h + x/f) + √h)); its units are m^0.75/s, not a speed (erratum G2)</source>
+        <translation>原文公式 √(2gf(√(h + x/f) − √h))（× 3.6 之前），按 √(2gx/(√(h + x/f) + √h)) 计算；其单位为 m^0.75/s，不是速度单位（勘误 G2）</translation>
+    </message>
+    <message>
+        <source>the rider landed in front of the struck car: his mass moves with the motorcycle, 1 + m1/(m2 + mp)</source>
+        <translation>骑车人落在被碰撞车前：其质量随摩托车运动，1 + m1/(m2 + mp)</translation>
+    </message>
+    <message>
+        <source>the rider passed over the struck car&apos;s roof: 1 + m1/m2</source>
+        <translation>骑车人越过被碰撞车顶：1 + m1/m2</translation>
+    </message>
+    <message>
+        <source>consistent reading: the rider&apos;s throw speed is row 9&apos;s formula √(2g)·μp·(√(h + sp/μp) − √h) (erratum G1)</source>
+        <translation>一致读法：骑车人抛出速度采用序号 9 的公式 √(2g)·μp·(√(h + sp/μp) − √h)（勘误 G1）</translation>
+    </message>
+    <message>
+        <source>printed reading: the rider term √(2gμp)·(√(h + sp/μp) − √h) exactly as printed, for comparison (erratum G1)</source>
+        <translation>原文读法：骑车人项完全按原文 √(2gμp)·(√(h + sp/μp) − √h)，仅供比较（勘误 G1）</translation>
+    </message>
+    <message>
+        <source>throw speed of the rider √(2g)·μp·(√(h + sp/μp) − √h) (row 9&apos;s formula, erratum G1), computed as √(2g)·sp/(√(h + sp/μp) + √h)</source>
+        <translation>骑车人抛出速度 √(2g)·μp·(√(h + sp/μp) − √h)（序号 9 的公式，勘误 G1），按 √(2g)·sp/(√(h + sp/μp) + √h) 计算</translation>
+    </message>
+    <message>
+        <source>rider term as printed √(2gμp)·(√(h + sp/μp) − √h) (erratum G1), computed as √(2g)·sp/(√(μp·h + sp) + √(μp·h))</source>
+        <translation>原文的骑车人项 √(2gμp)·(√(h + sp/μp) − √h)（勘误 G1），按 √(2g)·sp/(√(μp·h + sp) + √(μp·h)) 计算</translation>
+    </message>
+    <message>
+        <source>Fig. A.1 selected: x1 = y10/y11 × (x10 + x11)/2</source>
+        <translation>选用图 A.1：x1 = y10/y11 × (x10 + x11)/2</translation>
+    </message>
+    <message>
+        <source>Fig. A.2 selected: x1 = (x10 + x11)/2</source>
+        <translation>选用图 A.2：x1 = (x10 + x11)/2</translation>
+    </message>
+    <message>
+        <source>car 2 keeps its own direction after the impact: the “−” sign of note 2</source>
+        <translation>碰撞后 2 车沿原有方向运动：取注 2 的“−”号</translation>
+    </message>
+    <message>
+        <source>car 2 moves with car 1 in car 1&apos;s direction after the impact: the “+” sign of note 2</source>
+        <translation>碰撞后 2 车随 1 车沿 1 车方向运动：取注 2 的“+”号</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>
@@ -3375,9 +3587,24 @@ Autosaved: %4</source>
         <source>Uncertainty</source>
         <translation>不确定度</translation>
     </message>
+</context>
+<context>
+    <name>crashspeed::ui::DerivationView</name>
     <message>
-        <source>%1: %2</source>
-        <translation>%1：%2</translation>
+        <source>Copy Derivation as LaTeX</source>
+        <translation>复制推论过程（LaTeX）</translation>
+    </message>
+    <message>
+        <source>Copy Derivation as Text</source>
+        <translation>复制推论过程（文本）</translation>
+    </message>
+    <message>
+        <source>Copy every step of this calculation as LaTeX (an align* environment)</source>
+        <translation>以 LaTeX 复制本计算的全部步骤（align* 环境）</translation>
+    </message>
+    <message>
+        <source>Copy every step of this calculation as plain text</source>
+        <translation>以纯文本复制本计算的全部步骤</translation>
     </message>
 </context>
 <context>

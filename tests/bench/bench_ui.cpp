@@ -246,37 +246,51 @@ int main(int argc, char** argv) {
     window.show();
     QApplication::processEvents();
 
-    std::printf("Keystroke to updated results and charts (ms), %d keys per panel, default chart tab:\n", keys);
-    std::printf("  %-28s %17s   %17s\n", "", "updated", "updated+painted");
-    std::printf("  %-28s %8s %8s   %8s %8s\n", "panel", "median", "p99", "median", "p99");
-    QString heaviest;
-    Stats worst, worstUpdate;
-    for (const auto& form : crashspeed::forms()) {
-        const QString id = QString::fromStdString(form.id);
-        if (!only.isEmpty() && id != only) {
-            continue;
-        }
-        window.showEntry(id);
-        auto* panel = window.formPanel(id);
-        using Kind = crashspeed::ui::ChartTabs::Kind;
-        for (Kind kind : {Kind::sweep, Kind::trajectory, Kind::grade, Kind::angle, Kind::uncertainty, Kind::steps}) {
-            if (!onlyTab.isEmpty() && crashspeed::ui::ChartTabs::kindName(kind) == onlyTab && panel->charts()->hasChart(kind)) {
-                panel->charts()->showChart(kind);
+    using Kind = crashspeed::ui::ChartTabs::Kind;
+    // One pass over every panel: with its default chart tab, or with the
+    // Steps tab (the typeset derivation, issue #14) shown.
+    const auto pass = [&](bool steps) {
+        std::printf("Keystroke to updated results and charts (ms), %d keys per panel, %s:\n", keys,
+                    steps ? "Calculation steps tab (the derivation) shown" : "default chart tab");
+        std::printf("  %-28s %17s   %17s\n", "", "updated", "updated+painted");
+        std::printf("  %-28s %8s %8s   %8s %8s\n", "panel", "median", "p99", "median", "p99");
+        QString heaviest;
+        Stats worst, worstUpdate;
+        for (const auto& form : crashspeed::forms()) {
+            const QString id = QString::fromStdString(form.id);
+            if (!only.isEmpty() && id != only) {
+                continue;
+            }
+            window.showEntry(id);
+            auto* panel = window.formPanel(id);
+            for (Kind kind : {Kind::sweep, Kind::trajectory, Kind::grade, Kind::angle, Kind::uncertainty, Kind::steps}) {
+                const bool wanted = steps ? kind == Kind::steps
+                                          : !onlyTab.isEmpty() && crashspeed::ui::ChartTabs::kindName(kind) == onlyTab;
+                if (wanted && panel->charts()->hasChart(kind)) {
+                    panel->charts()->showChart(kind);
+                }
+            }
+            QApplication::processEvents();
+            const Timings t = keystrokes(panel, keys);
+            const Stats u = stats(t.update);
+            const Stats s = stats(t.painted);
+            std::printf("  %-28s %8.3f %8.3f   %8.3f %8.3f\n", form.id.c_str(), u.median, u.p99, s.median, s.p99);
+            if (s.median > worst.median) {
+                worst = s;
+                worstUpdate = u;
+                heaviest = id;
+            }
+            if (steps) {
+                panel->charts()->showChart(Kind::sweep);  // back to the default tab
             }
         }
-        QApplication::processEvents();
-        const Timings t = keystrokes(panel, keys);
-        const Stats u = stats(t.update);
-        const Stats s = stats(t.painted);
-        std::printf("  %-28s %8.3f %8.3f   %8.3f %8.3f\n", form.id.c_str(), u.median, u.p99, s.median, s.p99);
-        if (s.median > worst.median) {
-            worst = s;
-            worstUpdate = u;
-            heaviest = id;
-        }
+        std::printf("Heaviest panel %s: updated median %.3f ms, p99 %.3f ms; updated and painted median %.3f ms (target <= 2), p99 %.3f ms (target <= 8)\n\n",
+                    qPrintable(heaviest), worstUpdate.median, worstUpdate.p99, worst.median, worst.p99);
+    };
+    pass(false);
+    if (onlyTab.isEmpty()) {
+        pass(true);
     }
-    std::printf("Heaviest panel %s: updated median %.3f ms, p99 %.3f ms; updated and painted median %.3f ms (target <= 2), p99 %.3f ms (target <= 8)\n\n",
-                qPrintable(heaviest), worstUpdate.median, worstUpdate.p99, worst.median, worst.p99);
     if (!only.isEmpty()) {
         return 0;
     }
@@ -284,7 +298,6 @@ int main(int argc, char** argv) {
     // Every chart of the heaviest throw panel, each as the visible tab.
     auto* panel = window.formPanel(QStringLiteral("throw-analysis"));
     window.showEntry(QStringLiteral("throw-analysis"));
-    using Kind = crashspeed::ui::ChartTabs::Kind;
     for (Kind kind : {Kind::sweep, Kind::trajectory, Kind::grade, Kind::angle}) {
         panel->charts()->showChart(kind);
         QApplication::processEvents();

@@ -248,10 +248,36 @@ void FormPanel::showInput(int input) {
     }
 }
 
+// The formulas depend on the choices, on which outputs are defined and on
+// which root of an equation the results use (the branch a derivation
+// writes), not on the other values: derive() runs only when these change.
+QString FormPanel::formulaKey() const {
+    const auto& ev = model_->evaluation();
+    QString key = QString::number(ev.ok() ? ev.result.nominal.definedMask : 0U);
+    for (std::size_t i = 0; i < model_->form().inputs.size(); ++i) {
+        if (model_->form().inputs[i].isChoice()) {
+            key += QLatin1Char(',') + QString::number(model_->input(static_cast<int>(i)).choice);
+        }
+    }
+    if (ev.ok()) {
+        for (const Step& step : ev.result.nominal.steps) {
+            if (step.isRoot()) {
+                key += QLatin1Char(';') + QString::number(static_cast<int>(step.kind));
+            }
+        }
+    }
+    return key;
+}
+
 void FormPanel::showFormulas() {
     const FormSpec& form = model_->form();
     // The branch of the current values; while an input is invalid, the
     // formulas stay those of the last valid values (no number is shown).
+    const QString key = formulaKey();
+    if (key == formulaKey_ && !formula_->formulas().isEmpty()) {
+        return;
+    }
+    formulaKey_ = key;
     if (model_->evaluation().ok() || formula_->formulas().isEmpty()) {
         const Derivation d = derive(form, model_->evaluation().ok() ? model_->nominalValues() : form.defaults());
         QList<FormulaView::Formula> formulas;
@@ -365,6 +391,7 @@ void FormPanel::retranslate() {
     const FormSpec& form = model_->form();
     title_->setTexts(formTitle(form), formReference(form));
     formulaHeading_->setText(tr("Formula:"));
+    formulaKey_.clear();  // the labels anew
     showFormulas();
     formulaSource_->setText(formReference(form));
     for (auto& [section, label] : sectionLabels_) {

@@ -80,6 +80,7 @@ private:
     void showEvaluation();
     void showStatus();
     void showFormulas();
+    QString formulaKey() const;
     void retranslate();
     void init();
 
@@ -96,6 +97,7 @@ private:
     PanelTitle* title_ = nullptr;
     QLabel* formulaHeading_ = nullptr;
     FormulaView* formula_ = nullptr;
+    QString formulaKey_;  // what the formulas shown were derived for
     CachedLabel* formulaSource_ = nullptr;
     CachedLabel* status_ = nullptr;
     ResultView* results_ = nullptr;

@@ -43,10 +43,17 @@ void FormulaView::retranslate() {
 }
 
 void FormulaView::setFormulas(const QList<Formula>& formulas) {
+    const int before = width() > 0 ? heightForWidth(width()) : -1;
     formulas_ = formulas;
+    cacheValid_ = false;
+    arrangedWidth_ = -1;
     menuFormula_ = -1;
     setAccessibleName(text());
-    updateGeometry();
+    // New numbers in a formula of the same height (a keystroke) need no new
+    // layout of the widgets around it, only a new picture.
+    if (before < 0 || heightForWidth(width()) != before || !isVisible()) {
+        updateGeometry();
+    }
     update();
 }
 
@@ -109,7 +116,18 @@ QSizeF FormulaView::formulaSize(const Placed& placed, const Formula& formula) co
     return {fm.horizontalAdvance(formula.tex), fm.height()};
 }
 
-std::vector<FormulaView::Placed> FormulaView::arrange(int width) const {
+// Remembered for the last width asked: a layout pass asks the height for a
+// width several times, and painting asks again.
+const std::vector<FormulaView::Placed>& FormulaView::arrange(int width) const {
+    if (arrangedWidth_ == width) {
+        return arranged_;
+    }
+    arranged_ = arrangeFor(width);
+    arrangedWidth_ = width;
+    return arranged_;
+}
+
+std::vector<FormulaView::Placed> FormulaView::arrangeFor(int width) const {
     const QMarginsF margins = frame();
     const qreal labels = labelColumn();
     const qreal contentWidth = width - margins.left() - margins.right();
@@ -133,7 +151,7 @@ std::vector<FormulaView::Placed> FormulaView::arrange(int width) const {
 }
 
 int FormulaView::heightForWidth(int width) const {
-    const std::vector<Placed> placed = arrange(width);
+    const std::vector<Placed>& placed = arrange(width);
     const QMarginsF margins = frame();
     if (placed.empty()) {
         return ceilOf(margins.top() + margins.bottom());
@@ -166,7 +184,7 @@ QSize FormulaView::minimumSizeHint() const {
 }
 
 int FormulaView::formulaAt(const QPoint& position) const {
-    const std::vector<Placed> placed = arrange(width());
+    const std::vector<Placed>& placed = arrange(width());
     const qreal half = spacing() / 2;
     for (std::size_t i = 0; i < placed.size(); ++i) {
         const QRectF row(0, placed[i].rect.top() - half, width(), placed[i].rect.height() + 2 * half);
@@ -177,10 +195,32 @@ int FormulaView::formulaAt(const QPoint& position) const {
     return -1;
 }
 
+// The formulas are drawn once into a pixmap of the widget's size and then
+// copied: a keystroke repaints the panel around an unchanged formula box,
+// and drawing a formula's glyphs and paths afresh cost about 1 ms.
 void FormulaView::paintEvent(QPaintEvent*) {
+    const qreal ratio = devicePixelRatioF();
+    const QSize pixels = (QSizeF(size()) * ratio).toSize();
+    if (cache_.size() != pixels || cache_.devicePixelRatio() != ratio) {
+        cache_ = QPixmap(pixels);
+        cache_.setDevicePixelRatio(ratio);
+        cacheValid_ = false;
+    }
+    if (!cacheValid_) {
+        cache_.fill(Qt::transparent);
+        QPainter pixmapPainter(&cache_);
+        paintFormulas(pixmapPainter);
+        cacheValid_ = true;
+    }
     QPainter painter(this);
+    painter.drawPixmap(0, 0, cache_);
+}
+
+void FormulaView::paintFormulas(QPainter& painter) const {
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setRenderHint(QPainter::TextAntialiasing);
     const QColor color = palette().color(foregroundRole());
-    const std::vector<Placed> placed = arrange(width());
+    const std::vector<Placed>& placed = arrange(width());
     const QMarginsF margins = frame();
     const qreal labelRight = width() - margins.right();
     const QFontMetricsF fm(font(), this);
@@ -206,10 +246,15 @@ void FormulaView::paintEvent(QPaintEvent*) {
 void FormulaView::changeEvent(QEvent* event) {
     switch (event->type()) {
     case QEvent::FontChange:
+        cacheValid_ = false;
+        arrangedWidth_ = -1;
         updateGeometry();
         update();
         break;
-    case QEvent::PaletteChange: update(); break;
+    case QEvent::PaletteChange:
+        cacheValid_ = false;
+        update();
+        break;
     case QEvent::LanguageChange: retranslate(); break;
     default: break;
     }

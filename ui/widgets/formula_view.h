@@ -8,12 +8,14 @@
 #pragma once
 
 #include <QList>
+#include <QPixmap>
 #include <QWidget>
 
 #include <memory>
 #include <vector>
 
 class QAction;
+class QPainter;
 
 namespace crashspeed::typeset {
 struct FormulaLayout;
@@ -65,18 +67,24 @@ private:
         QRectF rect;        // the formula, in widget coordinates
         qreal labelBaseline = 0;
     };
-    std::vector<Placed> arrange(int width) const;
+    const std::vector<Placed>& arrange(int width) const;
+    std::vector<Placed> arrangeFor(int width) const;
     qreal labelColumn() const;  // the labels' width and the gap before them, 0 without labels
     QMarginsF frame() const;
     qreal spacing() const;
     QSizeF formulaSize(const Placed& placed, const Formula& formula) const;
     std::shared_ptr<const typeset::FormulaLayout> layoutOf(const Formula& formula, qreal maxWidth) const;
     void retranslate();
+    void paintFormulas(QPainter& painter) const;
 
     QList<Formula> formulas_;
     QAction* copyLatex_;
     QAction* copyText_;
     int menuFormula_ = -1;
+    QPixmap cache_;  // the formulas as last painted, at the widget's size
+    bool cacheValid_ = false;
+    mutable int arrangedWidth_ = -1;  // arranged_ is for this width
+    mutable std::vector<Placed> arranged_;
 };
 
 } // namespace crashspeed::ui
