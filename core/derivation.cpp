@@ -197,7 +197,7 @@ expr::Expr DerivationBuilder::fraction(std::string_view inputId, std::string sou
     const int index = form_.inputIndex(inputId);
     const std::string symbol = index < 0 ? std::string(inputId) : form_.inputs[static_cast<std::size_t>(index)].texSymbol();
     expr::Expr e = cell(std::string(inputId) + "_frac", symbol, "", CS_TR("the percentage as a fraction"),
-                        std::move(source), expr::ref(std::string(inputId)) / 100);
+                        std::move(source), expr::ref(std::string(inputId)) * 0.01);
     result_.cells.back().conversion = true;
     return e;
 }

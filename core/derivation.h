@@ -128,7 +128,8 @@ public:
     // An output's cell: symbol, unit and name from the form's OutputSpec.
     expr::Expr output(std::string_view outputId, std::string source, expr::Expr e);
     // Conversions: <id>_rad = <id> * pi / 180 (degrees to radians) and
-    // <id>_frac = <id> / 100 (percent to a fraction), with the input's symbol.
+    // <id>_frac = <id> * 0.01 (percent to a fraction, as the forms receive
+    // it: InputSpec::toEvaluation), with the input's symbol.
     expr::Expr radians(std::string_view inputId, std::string source);
     expr::Expr fraction(std::string_view inputId, std::string source);
 

@@ -29,7 +29,7 @@ void undefinedOutput(DerivationBuilder& d, const char* id, const std::string& so
 }
 
 Expr grade(DerivationBuilder& d, const std::string& source) {
-    return d.cell("p_frac", "p", "", CS_TR("the percentage as a fraction"), source, ref("p") * 0.01);
+    return d.fraction("p", source);
 }
 
 Expr kmh(DerivationBuilder& d, const char* id, const Expr& ms, const std::string& source) {
