@@ -230,7 +230,8 @@ void TestDerivation::everyForm() {
         }
         int evaluated = 0;
         int draws = 0;
-        for (std::size_t i = 0; i < fixed.size() || (evaluated < 200 && draws < 4000); ++i) {
+        const int wanted = casesFor(200);
+        for (std::size_t i = 0; i < fixed.size() || (evaluated < wanted && draws < 4000); ++i) {
             const bool random = i >= fixed.size();
             const std::vector<double> point = random ? randomPoint(form, rng) : fixed[i];
             draws += random ? 1 : 0;
@@ -241,7 +242,7 @@ void TestDerivation::everyForm() {
         }
         qInfo("%s: %zu combinations of choices, %zu points at the ends of the ranges, %d random points evaluated (of %d drawn; the others give evaluate()'s error, checked too)",
               form.id.c_str(), combinations, fixed.size() - combinations, evaluated, draws);
-        QVERIFY2(evaluated == 200, form.id.c_str());
+        QVERIFY2(evaluated == wanted, form.id.c_str());
     }
     qInfo("%d forms with a derivation; skipped (no derive function yet): %s", covered,
           qPrintable(skipped.join(QStringLiteral(", "))));

@@ -286,7 +286,8 @@ void TestDerivationBatista::agreesWithEvaluate() {
     std::map<std::string, int> kinds;
     int randomEvaluated = 0;
     int draws = 0;
-    for (std::size_t i = 0; i < points.size() || (randomEvaluated < 300 && draws < 20000); ++i) {
+    const int wanted = casesFor(300);
+    for (std::size_t i = 0; i < points.size() || (randomEvaluated < wanted && draws < 20000); ++i) {
         const bool random = i >= points.size();
         const std::vector<double> point = !random                    ? points[i]
                                           : flight && draws % 4 != 3 ? fromThrow(spec, rng, spec.inputIndex("mu") < 0)
@@ -315,9 +316,11 @@ void TestDerivationBatista::agreesWithEvaluate() {
     }
     qInfo("%s: the defaults, %zu fixed points and %d random points evaluated (%d drawn)%s", qPrintable(form),
           fixed.size(), randomEvaluated, draws, qPrintable(seen));
-    QCOMPARE(randomEvaluated, 300);
+    QCOMPARE(randomEvaluated, wanted);
+    // The sample covers every kind of case (with the sanitizers' tenth of it, not all).
     for (const QString& kind : required) {
-        QVERIFY2(kinds.count(kind.toStdString()) != 0, qPrintable(QStringLiteral("no point with: %1").arg(kind)));
+        QVERIFY2(kUnderSanitizer || kinds.count(kind.toStdString()) != 0,
+                 qPrintable(QStringLiteral("no point with: %1").arg(kind)));
     }
 }
 

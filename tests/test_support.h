@@ -19,6 +19,17 @@ namespace crashspeed::testing {
 
 using Overrides = std::map<std::string, double>;
 
+// The sanitizer build runs the same suites about 30 times slower: loops over
+// many random cases take fewer there (the dev build runs them all; the
+// sanitizers look at memory and undefined behaviour, not at more numbers).
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kUnderSanitizer = true;
+#else
+inline constexpr bool kUnderSanitizer = false;
+#endif
+// n cases, or a tenth of them (at least 10) under the sanitizers.
+constexpr int casesFor(int n) { return kUnderSanitizer ? (n / 10 > 10 ? n / 10 : 10) : n; }
+
 inline const FormSpec& formById(const char* id) {
     const FormSpec* form = findForm(id);
     if (form == nullptr) {
