@@ -9,18 +9,20 @@
 #include <QClipboard>
 #include <QEvent>
 #include <QHBoxLayout>
-#include <QLabel>
 #include <QToolButton>
 #include <QVBoxLayout>
 
 namespace crashspeed::ui {
 namespace {
 
-QLabel* wrappingLabel(QWidget* parent) {
-    auto* label = new QLabel(parent);
+// A word-wrapped label whose sizes are remembered per text (CachedLabel):
+// a keystroke changes the inputs' line, and the layout then asks every
+// label of the tab for its height again.
+CachedLabel* wrappingLabel(QWidget* parent) {
+    auto* label = new CachedLabel(parent);
     label->setTextFormat(Qt::PlainText);
     label->setWordWrap(true);
-    label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    label->setSelectableOnHover();
     return label;
 }
 
@@ -73,16 +75,16 @@ void DerivationView::refresh() {
     if (!ok) {
         // Never a stale derivation: the rows go with the results.
         derivation_ = Derivation{};
-        problem_->setText(model_.evaluationProblem().isEmpty() ? missingValue() : model_.evaluationProblem());
+        problem_->setTextCached(model_.evaluationProblem().isEmpty() ? missingValue() : model_.evaluationProblem());
         rebuildRows();
         return;
     }
     derivation_ = derive(model_.form(), model_.nominalValues());
     const casefile::Language lang = language();
     const QStringList choices = casefile::derivationChoicesText(derivation_, lang);
-    choices_->setText(choices.join(QLatin1Char('\n')));
+    choices_->setTextCached(choices.join(QLatin1Char('\n')));
     choices_->setVisible(!choices.isEmpty());
-    inputs_->setText(casefile::derivationInputsText(derivation_, lang));
+    inputs_->setTextCached(casefile::derivationInputsText(derivation_, lang));
     std::vector<std::string> ids;
     for (const DerivationCell& cell : derivation_.cells) {
         if (!cell.isInput()) {
@@ -132,7 +134,7 @@ void DerivationView::rebuildRows() {
             continue;
         }
         setBold(captions_[row], model_.form().outputIndex(cell.id) >= 0);
-        captions_[row]->setText(casefile::derivationCaption(cell, language()));
+        captions_[row]->setTextCached(casefile::derivationCaption(cell, language()));
         ++row;
     }
 }

@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
-class QLabel;
 class QToolButton;
 class QVBoxLayout;
 
 namespace crashspeed::ui {
 
+class CachedLabel;
 class FormulaView;
 
 class DerivationView : public QWidget {
@@ -48,13 +48,13 @@ private:
     const FormModel& model_;
     Derivation derivation_;
     std::vector<std::string> cellIds_;  // the computed cells the rows show
-    QLabel* problem_;
-    QLabel* choices_;
-    QLabel* inputs_;
+    CachedLabel* problem_;
+    CachedLabel* choices_;
+    CachedLabel* inputs_;
     QToolButton* copyLatex_;
     QToolButton* copyText_;
     QVBoxLayout* rowsLayout_;
-    std::vector<QLabel*> captions_;
+    std::vector<CachedLabel*> captions_;
     std::vector<FormulaView*> rows_;
 };
 

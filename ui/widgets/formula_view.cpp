@@ -42,9 +42,21 @@ void FormulaView::retranslate() {
     copyText_->setText(tr("Copy as text"));
 }
 
+// A view scrolled out of sight (a Steps tab's lower rows) keeps the new
+// formulas pending and typesets them when it is next painted: a keystroke
+// then lays out only the rows one can see.
 void FormulaView::setFormulas(const QList<Formula>& formulas) {
+    if (isVisible() && arrangedWidth_ == width() && visibleRegion().isEmpty()) {
+        pending_ = formulas;
+        return;
+    }
+    apply(formulas);
+}
+
+void FormulaView::apply(QList<Formula> formulas) {  // a copy: it may be pending_
+    pending_.reset();
     const int before = width() > 0 ? heightForWidth(width()) : -1;
-    formulas_ = formulas;
+    formulas_ = std::move(formulas);
     cacheValid_ = false;
     arrangedWidth_ = -1;
     menuFormula_ = -1;
@@ -60,11 +72,11 @@ void FormulaView::setFormulas(const QList<Formula>& formulas) {
 void FormulaView::setFormula(const QString& tex, const QString& label) { setFormulas({{tex, label}}); }
 
 QString FormulaView::latex(int index) const {
-    if (index >= 0 && index < formulas_.size()) {
-        return formulas_.at(index).tex;
+    if (index >= 0 && index < formulas().size()) {
+        return formulas().at(index).tex;
     }
     QStringList all;
-    for (const Formula& formula : formulas_) {
+    for (const Formula& formula : formulas()) {
         all << formula.tex;
     }
     return all.join(QLatin1Char('\n'));
@@ -75,11 +87,11 @@ QString FormulaView::text(int index) const {
         const QString plain = typeset::texToPlainText(formula.tex);
         return formula.label.isEmpty() ? plain : plain + QStringLiteral("   ") + formula.label;
     };
-    if (index >= 0 && index < formulas_.size()) {
-        return one(formulas_.at(index));
+    if (index >= 0 && index < formulas().size()) {
+        return one(formulas().at(index));
     }
     QStringList all;
-    for (const Formula& formula : formulas_) {
+    for (const Formula& formula : formulas()) {
         all << one(formula);
     }
     return all.join(QLatin1Char('\n'));
@@ -199,6 +211,9 @@ int FormulaView::formulaAt(const QPoint& position) const {
 // copied: a keystroke repaints the panel around an unchanged formula box,
 // and drawing a formula's glyphs and paths afresh cost about 1 ms.
 void FormulaView::paintEvent(QPaintEvent*) {
+    if (pending_) {
+        apply(*pending_);
+    }
     const qreal ratio = devicePixelRatioF();
     const QSize pixels = (QSizeF(size()) * ratio).toSize();
     if (cache_.size() != pixels || cache_.devicePixelRatio() != ratio) {

@@ -12,6 +12,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QAction;
@@ -36,7 +37,8 @@ public:
 
     void setFormulas(const QList<Formula>& formulas);
     void setFormula(const QString& tex, const QString& label = {});
-    const QList<Formula>& formulas() const { return formulas_; }
+    // The formulas last set (those still pending typesetting too).
+    const QList<Formula>& formulas() const { return pending_ ? *pending_ : formulas_; }
 
     // Formula `index` (-1: all, one a line) as LaTeX, or as plain text with
     // its label: what the context menu copies.
@@ -76,8 +78,10 @@ private:
     std::shared_ptr<const typeset::FormulaLayout> layoutOf(const Formula& formula, qreal maxWidth) const;
     void retranslate();
     void paintFormulas(QPainter& painter) const;
+    void apply(QList<Formula> formulas);
 
     QList<Formula> formulas_;
+    std::optional<QList<Formula>> pending_;  // set while out of sight (setFormulas)
     QAction* copyLatex_;
     QAction* copyText_;
     int menuFormula_ = -1;
