@@ -26,9 +26,10 @@ add_subdirectory(core)
 # Case files (QtCore) and the PDF report (QtGui): used by the GUI and the CLI.
 add_subdirectory(ui/casefile)
 add_subdirectory(ui/report)
-# Formulas typeset from LaTeX (QtGui): for the formula view and the report.
-add_subdirectory(ui/typeset)
 if(CRASHSPEED_BUILD_GUI)
+  # Formulas typeset from LaTeX (QtGui): the formula view now, the report
+  # next (it moves beside ui/report when the report links it).
+  add_subdirectory(ui/typeset)
   add_subdirectory(ui)
   add_subdirectory(translations)
 endif()
