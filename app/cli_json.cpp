@@ -121,6 +121,8 @@ QJsonObject formJson(const FormSpec& form) {
     o["id"] = qs(form.id);
     o["title"] = qs(form.title);
     o["title_zh"] = qs(form.titleZh);
+    o["short_title"] = qs(form.shortTitle);
+    o["short_title_zh"] = qs(form.shortTitleZh);
     o["reference"] = qs(form.reference);
     o["group"] = qs(form.group);
     o["formula"] = qs(form.formula);

@@ -163,6 +163,11 @@ struct FormSpec {
     std::string id;
     const char* title = "";  // English, CS_TR-marked
     std::string titleZh;     // the standard's / glossary's Chinese title
+    // What the navigator shows (INTERFACE.md `short_title`, `short_title_zh`):
+    // at most 32 and 14 characters, unique across forms, naming the figure or
+    // the Table A.1 row.
+    std::string shortTitle;
+    std::string shortTitleZh;
     std::string reference;   // e.g. "GB/T 33195-2016 Table A.1 row 9"
     std::string group;       // "batista" or "gbt"
     const char* formula = "";  // the formula as text, CS_TR-marked

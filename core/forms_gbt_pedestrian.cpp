@@ -40,6 +40,8 @@ FormSpec spec() {
         .id = "gbt-pedestrian",
         .title = CS_TR("Vehicle strikes a pedestrian, pedestrian thrown"),
         .titleZh = "汽车与行人碰撞且行人碰撞后被抛出",
+        .shortTitle = "Pedestrian thrown (row 9)",
+        .shortTitleZh = "行人被抛出（序号 9）",
         .reference = rowRef(row),
         .group = "gbt",
         .formula = CS_TR("v = √(2g) × μp × (√(h + x/μp) − √h) × 3.6"),

@@ -335,6 +335,11 @@ private slots:
         QCOMPARE(error.error, QJsonParseError::NoError);
         QVERIFY(doc.isArray());
         list_ = doc.array();
+        for (const auto& entry : std::as_const(list_)) {
+            const QJsonObject form = entry.toObject();
+            QVERIFY(!form[QStringLiteral("short_title")].toString().isEmpty());
+            QVERIFY(!form[QStringLiteral("short_title_zh")].toString().isEmpty());
+        }
     }
 
     // ---- version and help --------------------------------------------------

@@ -9,6 +9,7 @@
 #include "value_parse.h"
 
 #include <QtTest>
+#include <QRegularExpression>
 
 #include <cmath>
 #include <limits>
@@ -228,6 +229,27 @@ private slots:
             // Every form evaluates without error at its own defaults.
             const EvalResult r = evaluate(form, form.defaults(), true);
             QVERIFY2(r.ok(), (form.id + ": " + (r.error ? r.error->english() : "")).c_str());
+        }
+    }
+
+    // INTERFACE.md `list`: short titles of at most 32 and 14 characters,
+    // unique across forms, naming the figure or the Table A.1 row.
+    void shortTitlesAsInterface() {
+        std::set<QString> english, chinese;
+        for (const auto& form : forms()) {
+            const QString en = QString::fromStdString(form.shortTitle);
+            const QString zh = QString::fromStdString(form.shortTitleZh);
+            QVERIFY2(!en.isEmpty() && en.size() <= 32, form.id.c_str());
+            QVERIFY2(!zh.isEmpty() && zh.toUcs4().size() <= 14, form.id.c_str());
+            QVERIFY2(english.insert(en).second, qPrintable(en));
+            QVERIFY2(chinese.insert(zh).second, qPrintable(zh));
+            const QString reference = QString::fromStdString(form.reference);
+            static const QRegularExpression place(QStringLiteral("(Fig\\. \\d+|row \\d+|5\\.2)"));
+            const QString where = place.match(reference).captured(1);
+            QVERIFY2(!where.isEmpty() && en.contains(where), qPrintable(en + " / " + reference));
+            QString zhWhere = where;
+            zhWhere.replace(QStringLiteral("Fig. "), QStringLiteral("图 ")).replace(QStringLiteral("row "), QStringLiteral("序号 "));
+            QVERIFY2(zh.contains(zhWhere), qPrintable(zh + " / " + reference));
         }
     }
 

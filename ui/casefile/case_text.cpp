@@ -72,6 +72,10 @@ QString formTitle(const FormSpec& form, Language lang) {
     return QString::fromStdString(form.titleZh);
 }
 
+QString formShortTitle(const FormSpec& form, Language lang) {
+    return QString::fromStdString(zh(lang) ? form.shortTitleZh : form.shortTitle);
+}
+
 QString referenceText(const std::string& reference, Language lang) {
     QString text = QString::fromStdString(reference);
     if (!zh(lang)) {

@@ -50,6 +50,8 @@ const QTranslator* threadCoreCatalogue();
 // The one title rule: the form's title as a core text; in Chinese, while
 // the catalogue has no translation of it, FormSpec::titleZh.
 QString formTitle(const FormSpec& form, Language lang = interfaceLanguage());
+// The navigator's short title (FormSpec::shortTitle / shortTitleZh).
+QString formShortTitle(const FormSpec& form, Language lang = interfaceLanguage());
 // The reference ("Batista (2008) Fig. 2 …") with the standard's and paper's
 // words translated ("Table" → "表", "row" → "序号").
 QString formReference(const FormSpec& form, Language lang = interfaceLanguage());

@@ -20,6 +20,7 @@ namespace crashspeed::ui {
 // messageText(message, form = nullptr), unitText(unit): see case_text.h.
 using casefile::coreText;
 using casefile::formReference;
+using casefile::formShortTitle;
 using casefile::formTitle;
 using casefile::messageText;
 using casefile::referenceText;

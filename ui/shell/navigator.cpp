@@ -17,18 +17,6 @@ const QString kAnnexPrefix = QStringLiteral("annex:");
 
 } // namespace
 
-int tableRowOf(const std::string& reference) {
-    const auto at = reference.find("row ");
-    if (at == std::string::npos) {
-        return 0;
-    }
-    int row = 0;
-    for (std::size_t i = at + 4; i < reference.size() && reference[i] >= '0' && reference[i] <= '9'; ++i) {
-        row = row * 10 + (reference[i] - '0');
-    }
-    return row;
-}
-
 QString Navigator::annexEntry(const std::string& tableId) { return kAnnexPrefix + QString::fromStdString(tableId); }
 bool Navigator::isAnnexEntry(const QString& id) { return id.startsWith(kAnnexPrefix); }
 
@@ -109,11 +97,7 @@ void Navigator::retranslate() {
             if (form == nullptr) {
                 continue;
             }
-            QString text = formTitle(*form);
-            if (const int row = tableRowOf(form->reference); form->group == "gbt" && row > 0) {
-                text = QStringLiteral("%1. %2").arg(row).arg(text);
-            }
-            item->setText(0, text);
+            item->setText(0, formShortTitle(*form));
             item->setToolTip(0, QStringLiteral("%1\n%2").arg(formTitle(*form), formReference(*form)));
         }
     }

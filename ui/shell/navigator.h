@@ -40,7 +40,4 @@ private:
     QTreeWidgetItem* teaching_ = nullptr;  // paper verification, errata
 };
 
-// The row number of a Table A.1 form from its reference ("… row 9"), or 0.
-int tableRowOf(const std::string& reference);
-
 } // namespace crashspeed::ui
