@@ -34,7 +34,7 @@ double searleMin(double sp) {
     return v0 * (1 + 80.0 / 1460) / 0.9 * 3.6;
 }
 
-// Compares a run with its regression pin (tests/mc_pin_values.h), digit for digit.
+// Compares a run with its regression pin (tests/data/mc_pin_values.json), digit for digit.
 void comparePinned(const mcpin::Case& c, const MonteCarloResult& r, const mcpin::PinnedRun& pin, const char* variant) {
     const QByteArray where = QByteArray(c.name) + " (" + variant + ")";
     QVERIFY2(!r.error && !r.cancelled, where.constData());
@@ -43,7 +43,7 @@ void comparePinned(const mcpin::Case& c, const MonteCarloResult& r, const mcpin:
     QCOMPARE(form.outputs.size(), pin.outputs.size());
     for (std::size_t o = 0; o < pin.outputs.size(); ++o) {
         const mcpin::PinnedOutput& p = pin.outputs[o];
-        const QByteArray at = where + " " + p.id;
+        const QByteArray at = where + " " + QByteArray::fromStdString(p.id);
         QVERIFY2(form.outputs[o].id == p.id, at.constData());
         QVERIFY2(r.outputs[o].has_value() == (p.used > 0), at.constData());
         if (!r.outputs[o]) {
@@ -105,14 +105,15 @@ private slots:
     // mc_pin_values.h), whatever the number of threads.
     void pinnedRunsKeepTheirDigits() {
         const auto cases = mcpin::cases();
-        QCOMPARE(cases.size(), mcpin::kPinnedRuns.size());
+        const auto pins = mcpin::pinnedRuns();
+        QCOMPARE(cases.size(), pins.size());
         for (std::size_t i = 0; i < cases.size(); ++i) {
-            QCOMPARE(QByteArray(cases[i].name), QByteArray(mcpin::kPinnedRuns[i].name));
+            QCOMPARE(QByteArray(cases[i].name), QByteArray::fromStdString(pins[i].name));
             const FormSpec& form = formById(cases[i].form);
-            comparePinned(cases[i], runMonteCarlo(form, cases[i].setup), mcpin::kPinnedRuns[i], "default threads");
+            comparePinned(cases[i], runMonteCarlo(form, cases[i].setup), pins[i], "default threads");
             MonteCarloSetup one = cases[i].setup;
             one.threads = 1;
-            comparePinned(cases[i], runMonteCarlo(form, one), mcpin::kPinnedRuns[i], "one thread");
+            comparePinned(cases[i], runMonteCarlo(form, one), pins[i], "one thread");
         }
     }
 
@@ -122,15 +123,17 @@ private slots:
     // and a few blocks at a time on three threads.
     void pinnedRunsKeepTheirDigitsInBoundedMemory() {
         const auto cases = mcpin::cases();
+        const auto pins = mcpin::pinnedRuns();
+        QCOMPARE(cases.size(), pins.size());
         for (std::size_t i = 0; i < cases.size(); ++i) {
             const FormSpec& form = formById(cases[i].form);
             MonteCarloSetup tiny = cases[i].setup;
             tiny.memoryBudget = 1;
-            comparePinned(cases[i], runMonteCarlo(form, tiny), mcpin::kPinnedRuns[i], "budget of one block");
+            comparePinned(cases[i], runMonteCarlo(form, tiny), pins[i], "budget of one block");
             MonteCarloSetup small = cases[i].setup;
             small.memoryBudget = 5 * 4096 * 8 * form.outputs.size();
             small.threads = 3;
-            comparePinned(cases[i], runMonteCarlo(form, small), mcpin::kPinnedRuns[i], "budget of a few blocks");
+            comparePinned(cases[i], runMonteCarlo(form, small), pins[i], "budget of a few blocks");
         }
     }
 
