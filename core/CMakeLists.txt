@@ -1,7 +1,8 @@
 # crashspeed_core: the calculation core. Pure C++20 + Eigen, no Qt.
 add_library(crashspeed_core STATIC
   annex_b.cpp annex_b.h
-  band.cpp band.h
+  band.cpp band.h band_search.h
+  chain.cpp chain.h
   batista.cpp batista.h
   derivation.cpp derivation.h
   derivation_formula.cpp

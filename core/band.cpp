@@ -1,5 +1,7 @@
 #include "band.h"
 
+#include "band_search.h"
+
 #include "tr.h"
 
 #include <algorithm>
@@ -10,25 +12,17 @@
 namespace crashspeed {
 namespace {
 
-constexpr int kGridBudget = 4096;       // evaluations of the initial grid at most
-constexpr int kMaxGridPoints = 129;     // per dimension
-constexpr int kGoldenIterations = 40;   // per coordinate line search
-constexpr int kSweeps = 3;              // coordinate sweeps per extreme
-
-struct Box {
-    std::vector<int> dims;  // indices of the ranged inputs
-    std::vector<double> lo, hi;
-};
-
+// Evaluates the form at points of the box of its ranged inputs, counting the
+// evaluations and the points with no physical solution.
 class Searcher {
 public:
-    Searcher(const FormSpec& form, std::vector<double> base, Box box)
-        : form_(form), point_(std::move(base)), box_(std::move(box)) {}
+    Searcher(const FormSpec& form, std::vector<double> base, std::vector<int> dims)
+        : form_(form), point_(std::move(base)), dims_(std::move(dims)) {}
 
     // Evaluates at a point of the box given by its ranged coordinates.
-    const EvalResult& at(const std::vector<double>& coords) {
+    const EvalResult& operator()(const std::vector<double>& coords) {
         for (std::size_t k = 0; k < coords.size(); ++k) {
-            point_[static_cast<std::size_t>(box_.dims[k])] = coords[k];
+            point_[static_cast<std::size_t>(dims_[k])] = coords[k];
         }
         last_ = evaluate(form_, point_, false, true);
         ++samples;
@@ -44,22 +38,8 @@ public:
 private:
     const FormSpec& form_;
     std::vector<double> point_;
-    Box box_;
+    std::vector<int> dims_;
     EvalResult last_;
-};
-
-// Number of grid points per ranged dimension.
-int gridPoints(std::size_t dims) {
-    int n = 2;
-    while (n < kMaxGridPoints && std::pow(n + 1, static_cast<double>(dims)) <= kGridBudget) {
-        ++n;
-    }
-    return n;
-}
-
-struct Sample {
-    std::vector<double> coords;
-    EvalResult result;
 };
 
 } // namespace
@@ -82,6 +62,40 @@ double InputValue::rangeMidpoint(double low, double high) {
     return mid;
 }
 
+std::optional<Message> bandsearch::rangedBox(const FormSpec& form, const std::vector<InputValue>& values,
+                                             Box& box, std::vector<int>& dims) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const InputSpec& input = form.inputs[i];
+        const InputValue& v = values[i];
+        if (!v.ranged()) {
+            continue;
+        }
+        if (input.isChoice()) {
+            return makeMessage(code::invalidChoice, input.id, CS_TR("%1 is a choice and cannot be a range"), {input.id});
+        }
+        if (*v.lo > *v.hi) {  // malformed, before the ends are checked against the valid range
+            return invertedRange(input.id, *v.lo, *v.hi);
+        }
+        for (double endpoint : {*v.lo, *v.hi}) {
+            if (auto problem = validateInput(input, endpoint)) {
+                return problem;
+            }
+        }
+        if (*v.lo < *v.hi) {
+            dims.push_back(static_cast<int>(i));
+            box.lo.push_back(*v.lo);
+            box.hi.push_back(*v.hi);
+        }
+    }
+    return std::nullopt;
+}
+
+Message bandsearch::partialWarning(int failed, int samples) {
+    return makeMessage(code::bandPartial, "",
+                       CS_TR("Part of the input ranges has no physical solution (%1 of %2 points searched): the bands cover only the part that has one"),
+                       {std::to_string(failed), std::to_string(samples)});
+}
+
 BandedResult evaluateWithBands(const FormSpec& form, const std::vector<InputValue>& values,
                                bool wantSteps) {
     BandedResult out;
@@ -92,34 +106,14 @@ BandedResult evaluateWithBands(const FormSpec& form, const std::vector<InputValu
         return out;
     }
     std::vector<double> nominal(values.size());
-    Box box;
     for (std::size_t i = 0; i < values.size(); ++i) {
-        const InputSpec& input = form.inputs[i];
-        const InputValue& v = values[i];
-        nominal[i] = v.value;
-        if (!v.ranged()) {
-            continue;
-        }
-        if (input.isChoice()) {
-            out.nominal.fail(makeMessage(code::invalidChoice, input.id,
-                                         CS_TR("%1 is a choice and cannot be a range"), {input.id}));
-            return out;
-        }
-        if (*v.lo > *v.hi) {  // malformed, before the ends are checked against the valid range
-            out.nominal.fail(invertedRange(input.id, *v.lo, *v.hi));
-            return out;
-        }
-        for (double endpoint : {*v.lo, *v.hi}) {
-            if (auto problem = validateInput(input, endpoint)) {
-                out.nominal.fail(std::move(*problem));
-                return out;
-            }
-        }
-        if (*v.lo < *v.hi) {
-            box.dims.push_back(static_cast<int>(i));
-            box.lo.push_back(*v.lo);
-            box.hi.push_back(*v.hi);
-        }
+        nominal[i] = values[i].value;
+    }
+    bandsearch::Box box;
+    std::vector<int> dims;  // the ranged inputs
+    if (auto problem = bandsearch::rangedBox(form, values, box, dims)) {
+        out.nominal.fail(std::move(*problem));
+        return out;
     }
     out.nominal = evaluate(form, nominal, wantSteps);
     bool anyRanged = std::any_of(values.begin(), values.end(), [](const auto& v) { return v.ranged(); });
@@ -133,128 +127,16 @@ BandedResult evaluateWithBands(const FormSpec& form, const std::vector<InputValu
             out.bands[o] = Band{*v, *v};
         }
     }
-    const std::size_t k = box.dims.size();
-    if (k == 0) {
+    if (dims.empty()) {
         return out;  // every range is a single point
     }
 
-    Searcher searcher(form, nominal, box);
-    // 1. The grid (endpoints included, so every corner is evaluated).
-    const int n = gridPoints(k);
-    std::vector<int> index(k, 0);
-    std::vector<Sample> bestMin(nOut), bestMax(nOut);
-    std::vector<double> bestMinValue(nOut, std::numeric_limits<double>::infinity());
-    std::vector<double> bestMaxValue(nOut, -std::numeric_limits<double>::infinity());
-    std::vector<double> coords(k);
-    std::vector<double> step(k);
-    for (std::size_t d = 0; d < k; ++d) {
-        step[d] = (box.hi[d] - box.lo[d]) / (n - 1);
-    }
-    auto consider = [&](const std::vector<double>& c, const EvalResult& r) {
-        if (!r.ok()) {
-            return;
-        }
-        for (std::size_t o = 0; o < nOut; ++o) {
-            auto v = r.output(static_cast<int>(o));
-            if (!v) {
-                continue;
-            }
-            auto& band = out.bands[o];
-            band = band ? Band{std::min(band->min, *v), std::max(band->max, *v)} : Band{*v, *v};
-            if (*v < bestMinValue[o]) {
-                bestMinValue[o] = *v;
-                bestMin[o].coords = c;
-            }
-            if (*v > bestMaxValue[o]) {
-                bestMaxValue[o] = *v;
-                bestMax[o].coords = c;
-            }
-        }
-    };
-    while (true) {
-        for (std::size_t d = 0; d < k; ++d) {
-            coords[d] = index[d] == n - 1 ? box.hi[d] : box.lo[d] + step[d] * index[d];
-        }
-        consider(coords, searcher.at(coords));
-        std::size_t d = 0;
-        while (d < k && ++index[d] == n) {
-            index[d] = 0;
-            ++d;
-        }
-        if (d == k) {
-            break;
-        }
-    }
-    // 2. Refinement: coordinate-wise golden-section search within one grid
-    //    cell of the best grid point, for each output's minimum and maximum.
-    const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
-    for (std::size_t o = 0; o < nOut; ++o) {
-        for (int sense : {-1, +1}) {
-            std::vector<double> c = sense < 0 ? bestMin[o].coords : bestMax[o].coords;
-            if (c.empty()) {
-                continue;
-            }
-            // Objective to maximise: sense · output; failures are −∞.
-            auto objective = [&](const std::vector<double>& p) {
-                const EvalResult& r = searcher.at(p);
-                if (!r.ok()) {
-                    return -std::numeric_limits<double>::infinity();
-                }
-                auto v = r.output(static_cast<int>(o));
-                if (!v) {
-                    return -std::numeric_limits<double>::infinity();
-                }
-                consider(p, r);
-                return sense * *v;
-            };
-            double best = sense < 0 ? -bestMinValue[o] : bestMaxValue[o];
-            for (int sweep = 0; sweep < kSweeps; ++sweep) {
-                const double before = best;
-                for (std::size_t d = 0; d < k; ++d) {
-                    double a = std::max(box.lo[d], c[d] - step[d]);
-                    double b = std::min(box.hi[d], c[d] + step[d]);
-                    std::vector<double> p = c;
-                    p[d] = b - ratio * (b - a);
-                    double f1 = objective(p);
-                    const double x1 = p[d];
-                    p[d] = a + ratio * (b - a);
-                    double f2 = objective(p);
-                    double lo1 = x1, lo2 = p[d];
-                    for (int it = 0; it < kGoldenIterations; ++it) {
-                        if (f1 < f2) {
-                            a = lo1;
-                            lo1 = lo2;
-                            f1 = f2;
-                            lo2 = a + ratio * (b - a);
-                            p[d] = lo2;
-                            f2 = objective(p);
-                        } else {
-                            b = lo2;
-                            lo2 = lo1;
-                            f2 = f1;
-                            lo1 = b - ratio * (b - a);
-                            p[d] = lo1;
-                            f1 = objective(p);
-                        }
-                    }
-                    const double fBest = std::max(f1, f2);
-                    if (fBest > best) {
-                        best = fBest;
-                        c[d] = f1 > f2 ? lo1 : lo2;
-                    }
-                }
-                if (best <= before) {
-                    break;
-                }
-            }
-        }
-    }
+    Searcher searcher(form, nominal, dims);
+    bandsearch::search(searcher, box, out.bands);
     out.samples = searcher.samples;
     out.failedSamples = searcher.failed;
     if (out.failedSamples > 0) {
-        out.nominal.warn(makeMessage(code::bandPartial, "",
-                                     CS_TR("Part of the input ranges has no physical solution (%1 of %2 points searched): the bands cover only the part that has one"),
-                                     {std::to_string(out.failedSamples), std::to_string(out.samples)}));
+        out.nominal.warn(bandsearch::partialWarning(out.failedSamples, out.samples));
     }
     return out;
 }

@@ -16,6 +16,7 @@ inline constexpr const char* invalidNumber = "invalid-number";
 inline constexpr const char* invalidChoice = "invalid-choice";
 inline constexpr const char* outOfRange = "out-of-range";
 inline constexpr const char* noSolution = "no-solution";
+inline constexpr const char* invalidLink = "invalid-link";  // a chained input's link (chain.h)
 // warning codes
 inline constexpr const char* applicability = "applicability";
 inline constexpr const char* bound = "bound";
