@@ -4,6 +4,7 @@
 #include "tr.h"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 #include <variant>
 
@@ -280,6 +281,52 @@ ChainResult evaluateChain(const std::vector<ChainStep>& steps, bool wantSteps) {
         }
     }
     return out;
+}
+
+SampledModel chainModel(const std::vector<ChainStep>& steps, std::vector<int> order) {
+    SampledModel model;
+    for (const auto& step : steps) {
+        model.id += (model.id.empty() ? "" : " → ") + step.form->id;
+        for (const auto& input : step.form->inputs) {
+            model.inputs.push_back(&input);
+        }
+        model.outputs += step.form->outputs.size();
+    }
+    model.evaluate = [&steps, order = std::move(order)](const std::vector<double>& values, double* outputs) {
+        std::vector<std::vector<double>> points(steps.size());
+        auto value = values.begin();
+        for (std::size_t s = 0; s < steps.size(); ++s) {
+            const auto count = static_cast<std::ptrdiff_t>(steps[s].form->inputs.size());
+            points[s].assign(value, value + count);
+            value += count;
+        }
+        std::vector<EvalResult> results(steps.size());
+        evaluateInOrder(steps, order, points, results, false, true);
+        for (std::size_t s = 0; s < steps.size(); ++s) {
+            for (std::size_t o = 0; o < steps[s].form->outputs.size(); ++o) {
+                const auto v = results[s].ok() ? results[s].output(static_cast<int>(o)) : std::nullopt;
+                *outputs++ = v.value_or(std::numeric_limits<double>::quiet_NaN());
+            }
+        }
+        return true;
+    };
+    return model;
+}
+
+std::size_t chainInputIndex(const std::vector<ChainStep>& steps, std::size_t step, std::size_t input) {
+    std::size_t at = input;
+    for (std::size_t s = 0; s < step; ++s) {
+        at += steps[s].form->inputs.size();
+    }
+    return at;
+}
+
+std::size_t chainOutputIndex(const std::vector<ChainStep>& steps, std::size_t step, std::size_t output) {
+    std::size_t at = output;
+    for (std::size_t s = 0; s < step; ++s) {
+        at += steps[s].form->outputs.size();
+    }
+    return at;
 }
 
 } // namespace crashspeed

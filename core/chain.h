@@ -9,6 +9,7 @@
 
 #include "band.h"
 #include "message.h"
+#include "montecarlo.h"
 
 #include <optional>
 #include <variant>
@@ -51,5 +52,18 @@ std::variant<std::vector<int>, Message> chainOrder(const std::vector<ChainStep>&
 // joint box for every output's extremes. A step whose upstream has no value
 // fails with a message naming the link.
 ChainResult evaluateChain(const std::vector<ChainStep>& steps, bool wantSteps = false);
+
+// The chain as one model for the Monte Carlo run (montecarlo.h): its inputs
+// are every step's inputs, step by step (a linked input's distribution is
+// ignored: it takes the value of the upstream output of the same sample), its
+// outputs every step's outputs, step by step; each sample is drawn once and
+// pushed through the whole chain. A step without a solution for a sample
+// leaves its outputs (and those downstream) undefined for that sample. steps
+// must be in a valid chain order (chainOrder) and outlive the model.
+SampledModel chainModel(const std::vector<ChainStep>& steps, std::vector<int> order);
+
+// Where input `input` / output `output` of step `step` stands in chainModel.
+std::size_t chainInputIndex(const std::vector<ChainStep>& steps, std::size_t step, std::size_t input);
+std::size_t chainOutputIndex(const std::vector<ChainStep>& steps, std::size_t step, std::size_t output);
 
 } // namespace crashspeed

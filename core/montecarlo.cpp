@@ -58,18 +58,18 @@ double massInside(const InputSpec& input, double mean, double sd) {
     return cdf(input.max) - cdf(input.min);
 }
 
-std::optional<Message> validate(const FormSpec& form, const MonteCarloSetup& setup) {
-    if (setup.inputs.size() != form.inputs.size()) {
+std::optional<Message> validate(const SampledModel& model, const MonteCarloSetup& setup) {
+    if (setup.inputs.size() != model.inputs.size()) {
         return makeMessage(code::unknownParameter, "", CS_TR("%1 expects %2 inputs"),
-                           {form.id, std::to_string(form.inputs.size())});
+                           {model.id, std::to_string(model.inputs.size())});
     }
     if (setup.samples == 0 || setup.samples > 100'000'000) {
         return makeMessage(code::outOfRange, "mc",
                            CS_TR("the number of samples must be 1 to 100000000, not %1"),
                            {std::to_string(setup.samples)});
     }
-    for (std::size_t i = 0; i < form.inputs.size(); ++i) {
-        const InputSpec& input = form.inputs[i];
+    for (std::size_t i = 0; i < model.inputs.size(); ++i) {
+        const InputSpec& input = *model.inputs[i];
         const Distribution& d = setup.inputs[i];
         auto check = [&](double v) { return validateInput(input, v); };
         using K = Distribution::Kind;
@@ -112,13 +112,13 @@ std::optional<Message> validate(const FormSpec& form, const MonteCarloSetup& set
         }
     }
     for (const auto& c : setup.correlations) {
-        const auto n = static_cast<int>(form.inputs.size());
+        const auto n = static_cast<int>(model.inputs.size());
         if (c.first < 0 || c.second < 0 || c.first >= n || c.second >= n || c.first == c.second) {
             return makeMessage(code::unknownParameter, "",
                                CS_TR("a correlation must name two different inputs"));
         }
-        const auto& id1 = form.inputs[static_cast<std::size_t>(c.first)].id;
-        const auto& id2 = form.inputs[static_cast<std::size_t>(c.second)].id;
+        const auto& id1 = model.inputs[static_cast<std::size_t>(c.first)]->id;
+        const auto& id2 = model.inputs[static_cast<std::size_t>(c.second)]->id;
         if (setup.inputs[static_cast<std::size_t>(c.first)].kind != Distribution::Kind::Normal ||
             setup.inputs[static_cast<std::size_t>(c.second)].kind != Distribution::Kind::Normal) {
             return makeMessage(
@@ -156,16 +156,39 @@ double Distribution::nominal() const {
     return a;
 }
 
+SampledModel modelOf(const FormSpec& form) {
+    SampledModel model{form.id, {}, form.outputs.size(), {}};
+    for (const auto& input : form.inputs) {
+        model.inputs.push_back(&input);
+    }
+    model.evaluate = [&form](const std::vector<double>& values, double* outputs) {
+        const EvalResult r = evaluate(form, values, false, true);
+        if (!r.ok()) {
+            return false;
+        }
+        for (std::size_t o = 0; o < form.outputs.size(); ++o) {
+            outputs[o] = r.defined(static_cast<int>(o)) ? r.values[o] : monteCarlo::kNoValue;
+        }
+        return true;
+    };
+    return model;
+}
+
 MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setup,
+                               const std::function<bool(double)>& progress) {
+    return runMonteCarlo(modelOf(form), setup, progress);
+}
+
+MonteCarloResult runMonteCarlo(const SampledModel& model, const MonteCarloSetup& setup,
                                const std::function<bool(double)>& progress) {
     using namespace monteCarlo;
     MonteCarloResult out;
-    if (auto problem = validate(form, setup)) {
+    if (auto problem = validate(model, setup)) {
         out.error = std::move(problem);
         return out;
     }
-    const std::size_t nIn = form.inputs.size();
-    const std::size_t nOut = form.outputs.size();
+    const std::size_t nIn = model.inputs.size();
+    const std::size_t nOut = model.outputs;
     // The normal inputs and the Cholesky factor of their correlation matrix.
     std::vector<std::size_t> normals;
     for (std::size_t i = 0; i < nIn; ++i) {
@@ -191,7 +214,7 @@ MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setu
         return out;
     }
     const Eigen::MatrixXd lower = llt.matrixL();
-    const Sampler sampler{form, setup, normals, lower};
+    const Sampler sampler{model, setup, normals, lower};
 
     const std::uint64_t blocks = (setup.samples + kBlock - 1) / kBlock;
     const unsigned threads = workerThreads(setup, blocks);

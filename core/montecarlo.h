@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace crashspeed {
@@ -85,8 +86,25 @@ std::optional<Message> shapeProblem(const Distribution& d, const std::string& in
 // the run and of the GUI's percentile field.
 std::optional<Message> percentileProblem(double percent);
 
+// What a run samples: the inputs (their valid ranges check the set-up and
+// truncate the normals), the number of outputs, and the evaluation of one
+// sample, which writes every output (NaN where undefined) and returns false
+// where the sample has no physical solution. It is called from several
+// threads at once. A form is one (modelOf); a chain of forms another
+// (chain.h, chainModel).
+struct SampledModel {
+    std::string id;  // for messages
+    std::vector<const InputSpec*> inputs;
+    std::size_t outputs = 0;
+    std::function<bool(const std::vector<double>& values, double* outputs)> evaluate;
+};
+
+SampledModel modelOf(const FormSpec& form);
+
 // progress(fraction) is called from worker threads now and then; returning
 // false cancels the run (the result then says cancelled).
+MonteCarloResult runMonteCarlo(const SampledModel& model, const MonteCarloSetup& setup,
+                               const std::function<bool(double)>& progress = {});
 MonteCarloResult runMonteCarlo(const FormSpec& form, const MonteCarloSetup& setup,
                                const std::function<bool(double)>& progress = {});
 

@@ -52,7 +52,7 @@ class SampleStorage {
 
 // Draws the samples of one generator block and evaluates the form on them.
 struct Sampler {
-    const FormSpec& form;
+    const SampledModel& model;
     const MonteCarloSetup& setup;
     const std::vector<std::size_t>& normals; // the normal inputs
     const Eigen::MatrixXd& lower;            // Cholesky factor of their correlations

@@ -107,10 +107,11 @@ SampleStorage::~SampleStorage() {
 
 bool Sampler::draw(std::uint64_t b, const std::vector<double*>& columns, std::size_t offset, BlockResult& block,
                    const std::atomic<bool>& exhausted) const {
-    const std::size_t nIn = form.inputs.size();
-    const std::size_t nOut = form.outputs.size();
+    const std::size_t nIn = model.inputs.size();
+    const std::size_t nOut = model.outputs;
     const auto m = static_cast<Eigen::Index>(normals.size());
     std::vector<double> values(nIn);
+    std::vector<double> outputs(nOut);
     Eigen::VectorXd z(m), x(m);
     Generator rng(setup.seed, b);
     block.undefined.assign(nOut, 0);
@@ -152,13 +153,12 @@ bool Sampler::draw(std::uint64_t b, const std::vector<double*>& columns, std::si
                 for (Eigen::Index k = 0; k < m; ++k) {
                     const std::size_t i = normals[static_cast<std::size_t>(k)];
                     values[i] = setup.inputs[i].a + setup.inputs[i].b * x(k);
-                    drawn = drawn && form.inputs[i].contains(values[i]);
+                    drawn = drawn && model.inputs[i]->contains(values[i]);
                 }
             }
         }
         const std::size_t at = offset + static_cast<std::size_t>(s);
-        const EvalResult r = drawn ? evaluate(form, values, false, true) : EvalResult();
-        if (!drawn || !r.ok()) {
+        if (!drawn || !model.evaluate(values, outputs.data())) {
             ++block.failed;
             for (std::size_t o = 0; o < nOut; ++o) {
                 ++block.undefined[o];
@@ -167,11 +167,9 @@ bool Sampler::draw(std::uint64_t b, const std::vector<double*>& columns, std::si
             continue;
         }
         for (std::size_t o = 0; o < nOut; ++o) {
-            if (r.defined(static_cast<int>(o))) {
-                columns[o][at] = r.values[o];
-            } else {
+            columns[o][at] = outputs[o];
+            if (std::isnan(outputs[o])) {
                 ++block.undefined[o];
-                columns[o][at] = kNoValue;
             }
         }
     }

@@ -192,6 +192,59 @@ private slots:
         const std::string text = r.results[1].nominal.error->english();
         QVERIFY2(text.find("vc0 takes its value from vc0_min of calculation 1") != std::string::npos, text.c_str());
     }
+
+    // Monte Carlo through the chain: each sample of the primary inputs is
+    // drawn once and pushed through both forms. Recorded sample by sample,
+    // the chain's outputs equal the two forms evaluated by hand on the same
+    // values (Fig. 2's s_P fed to Fig. 3), and the statistics are those of
+    // the hand-pushed values.
+    void monteCarloPushesEachSampleThroughTheChain() {
+        const auto steps = throwRoundTrip();
+        const auto order = std::get<std::vector<int>>(chainOrder(steps));
+        const SampledModel chain = chainModel(steps, order);
+        QCOMPARE(chain.inputs.size(), steps[0].form->inputs.size() + steps[1].form->inputs.size());
+        std::vector<std::vector<double>> drawn;
+        std::vector<std::vector<double>> outputs;
+        SampledModel recording = chain;
+        recording.evaluate = [&](const std::vector<double>& values, double* out) {
+            const bool ok = chain.evaluate(values, out);
+            drawn.push_back(values);
+            outputs.emplace_back(out, out + chain.outputs);
+            return ok;
+        };
+        MonteCarloSetup setup;
+        for (const ChainStep& step : steps) {
+            for (const InputValue& v : step.values) {
+                setup.inputs.push_back(Distribution::fixed(v.value));
+            }
+        }
+        const std::size_t vc0In = chainInputIndex(steps, 0, static_cast<std::size_t>(steps[0].form->inputIndex("vc0")));
+        const std::size_t muIn = chainInputIndex(steps, 1, static_cast<std::size_t>(steps[1].form->inputIndex("mu")));
+        setup.inputs[vc0In] = Distribution::uniform(40, 60);
+        setup.inputs[muIn] = Distribution::normal(0.6, 0.03);
+        setup.samples = 500;
+        setup.seed = 17;
+        setup.threads = 1;  // the recording is not shared between threads
+        const MonteCarloResult r = runMonteCarlo(recording, setup);
+        QVERIFY(!r.error && !r.cancelled);
+        QCOMPARE(drawn.size(), std::size_t{500});
+        const std::size_t vc0Out = chainOutputIndex(steps, 1, static_cast<std::size_t>(steps[1].form->outputIndex("vc0")));
+        const auto spIn = static_cast<std::size_t>(steps[1].form->inputIndex("sp"));
+        double sum = 0;
+        for (std::size_t k = 0; k < drawn.size(); ++k) {
+            const auto& v = drawn[k];
+            const std::vector<double> a(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(steps[0].form->inputs.size()));
+            std::vector<double> b(v.begin() + static_cast<std::ptrdiff_t>(steps[0].form->inputs.size()), v.end());
+            b[spIn] = outputAt(*steps[0].form, a, "sp");
+            const double byHand = outputAt(*steps[1].form, b, "vc0");
+            QCOMPARE(outputs[k][vc0Out], byHand);
+            sum += byHand;
+        }
+        const auto& stats = r.outputs[vc0Out];
+        QVERIFY(stats.has_value());
+        QCOMPARE(stats->used, std::uint64_t{500});
+        QVERIFY(std::abs(stats->mean - sum / 500) < 1e-9);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestChain)
