@@ -160,7 +160,7 @@ FormSpec spec() {
                             kConsistent, row),
                    inG(row)},
         .outputs = {out("v", "v", "km/h", CS_TR("speed of the car at the instant of the fall"))},
-        .notes = {CS_TR("The standard prints v = √(2gf(√(h + x/f) − √h)) × 3.6, whose units are not a speed; CrashSpeed uses √(2g)·f·(√(h + x/f) − √h) × 3.6, row 9's formula with f (erratum G2). reading=printed reproduces the printed formula for comparison.")},
+        .notes = {CS_TR("The standard prints v = √(2gf(√(h + x/f) − √h)) × 3.6, whose units are not a speed; CrashSpeed uses √(2g)·f·(√(h + x/f) − √h) × 3.6, row 9's formula with f (erratum G2). The reading “as printed” reproduces the printed formula, for comparison only.")},
         .errata = {"G2"},
         .evaluate = evaluate,
         .derive = derive,

@@ -233,7 +233,7 @@ FormSpec spec() {
         .outputs = {out("v1", "v1", "km/h", CS_TR("speed of the two-wheeler at the instant of the accident")),
                     out("v2", "v2", "km/h", CS_TR("speed of the car at the instant of the accident"))},
         .notes = {CS_TR("The throw angles θ1 and θp, for which the row prints no unit, are entered in degrees, like the angles of rows 3, 4 and 7."),
-                  CS_TR("The rider term is the rider's throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). reading=printed reproduces the printed formula for comparison.")},
+                  CS_TR("The rider term is the rider's throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). The reading “as printed” reproduces the printed formula, for comparison only.")},
         .errata = {"G1"},
         .evaluate = evaluate,
         .derive = derive,

@@ -246,7 +246,7 @@ void TestReport::reportText_data() {
                                                QStringLiteral("计算原理及公式"), QStringLiteral("105.3·x1"),
                                                QStringLiteral("取值依据"), QStringLiteral("实测：现场图：车1 碰撞后滑移痕迹"),
                                                QStringLiteral("GB/T 33195-2016 表 B.1（汽车滑动附着系数参考值）"), QStringLiteral("沥青路面"),
-                                               QStringLiteral("0.6..0.7"), QStringLiteral("km/h"), QStringLiteral("道路交通事故现场图"),
+                                               QStringLiteral("0.6～0.7"), QStringLiteral("km/h"), QStringLiteral("道路交通事故现场图"),
                                                QStringLiteral("鉴定人（签字）"), QStringLiteral("鉴定机构（盖章）")};
     QTest::newRow("pedestrian-zh") << "pedestrian.json" << "zh_CN"
                                    << QStringList{QStringLiteral("汽车与行人碰撞且行人碰撞后被抛出"), QStringLiteral("表 A.1 序号 9"),

@@ -64,7 +64,7 @@ void AnnexTableView::fill() {
             setItem(line, 1, labelItem);
         }
         for (std::size_t c = 0; c < row.cells.size() && c < table_.columns.size(); ++c) {
-            auto* item = new QTableWidgetItem(annexCellText(row.cells[c]));
+            auto* item = new QTableWidgetItem(annexCellText(row.cells[c], table_.id));
             item->setTextAlignment(Qt::AlignCenter);
             item->setData(kRowRole, line);
             item->setData(kColumnRole, static_cast<int>(c));

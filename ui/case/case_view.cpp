@@ -47,8 +47,8 @@ QString mainResult(const casefile::Calculation& calc) {
                        .trimmed();
     if (static_cast<std::size_t>(o) < outcome.result.bands.size()) {
         if (const auto& band = outcome.result.bands[static_cast<std::size_t>(o)]) {
-            text += QStringLiteral(" (%1–%2)")
-                        .arg(casefile::roundedResult(band->min, out.unit), casefile::roundedResult(band->max, out.unit));
+            text += QStringLiteral(" (%1)")
+                        .arg(casefile::rangeText(casefile::roundedResult(band->min, out.unit), casefile::roundedResult(band->max, out.unit)));
         }
     }
     return text;
@@ -191,7 +191,11 @@ void CaseView::refresh() {
         // Two lines: the label (or the form), then the main result; a label
         // as the item's widget, as items do not wrap texts of two lines.
         const QString name = calc.label.isEmpty() ? title : calc.label;
-        item->setData(1, Qt::AccessibleTextRole, name + QLatin1Char(' ') + cached.second);
+        // While its panel holds an invalid input, the last valid result is
+        // not what the panel shows: the item says so instead of showing it.
+        const QString problem = document_.calculationProblem(i);
+        const QString result = problem.isEmpty() ? cached.second : tr("not current: an input in its panel is invalid");
+        item->setData(1, Qt::AccessibleTextRole, name + QLatin1Char(' ') + result);
         auto* text = qobject_cast<QLabel*>(list_->itemWidget(item, 1));
         if (text == nullptr) {
             text = new QLabel(list_);
@@ -201,13 +205,18 @@ void CaseView::refresh() {
             list_->setItemWidget(item, 1, text);
         }
         const bool isOpen = open[static_cast<std::size_t>(i)];
-        text->setText(QStringLiteral("%1%2<br><span style='color:#1b5e20'>%3</span>")
-                          .arg(isOpen ? QStringLiteral("<b>") : QString(), name.toHtmlEscaped(), cached.second.toHtmlEscaped()));
+        text->setText(QStringLiteral("%1%2<br><span style='color:%3'>%4</span>")
+                          .arg(isOpen ? QStringLiteral("<b>") : QString(), name.toHtmlEscaped(),
+                               problem.isEmpty() ? QStringLiteral("#1b5e20") : QStringLiteral("#b71c1c"), result.toHtmlEscaped()));
+        text->setProperty("current", problem.isEmpty());
         item->setSizeHint(1, QSize(0, text->fontMetrics().lineSpacing() * 2 + 8));
         QString tip = QStringLiteral("<b>%1</b><br>%2").arg(title.toHtmlEscaped(),
                                                             form != nullptr ? formReference(*form).toHtmlEscaped() : QString());
         if (!calc.notes.isEmpty()) {
             tip += QStringLiteral("<br><i>%1</i>").arg(calc.notes.toHtmlEscaped());
+        }
+        if (!problem.isEmpty()) {
+            tip += QStringLiteral("<br>") + problem.toHtmlEscaped();
         }
         if (open[static_cast<std::size_t>(i)]) {
             tip += QStringLiteral("<br>") + tr("Open in its panel: edits of the panel change this calculation.").toHtmlEscaped();

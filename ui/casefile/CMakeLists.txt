@@ -7,6 +7,7 @@ add_library(crashspeed_casefile STATIC
   case_io.cpp case_io.h
   case_eval.cpp case_eval.h
   case_text.cpp case_text.h
+  input_use.cpp input_use.h
   derivation_text.cpp derivation_text.h
   case_export.cpp case_export.h
   safe_file.cpp safe_file.h

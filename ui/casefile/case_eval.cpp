@@ -137,7 +137,7 @@ QStringList compareWithRecorded(const Calculation& calculation, int index,
     if (!rec.errorCode.isEmpty() || !today.ok()) {
         if (rec.errorCode.isEmpty()) {
             out << Text::tr("%1: %2 computed results when the case was saved; today it fails: %3")
-                       .arg(where, who, QString::fromStdString(today.result.nominal.error->english()));
+                       .arg(where, who, messageText(*today.result.nominal.error, today.form));
         } else if (today.ok()) {
             out << Text::tr("%1: it failed when the case was saved with %2 (%3); today it computes results")
                        .arg(where, who, rec.errorMessage);

@@ -6,6 +6,7 @@
 
 #include <QCoreApplication>
 #include <QLocale>
+#include <QRegularExpression>
 #include <QTranslator>
 
 #include <cmath>
@@ -77,17 +78,33 @@ QString referenceText(const std::string& reference, Language lang) {
     if (!zh(lang)) {
         return text;
     }
-    // The references are fixed data; their few words are translated here.
-    text.replace(QStringLiteral("Table A.1 row "), QStringLiteral("表 A.1 序号 "));
-    text.replace(QStringLiteral("Table "), QStringLiteral("表 "));
-    text.replace(QStringLiteral("Appendix A"), QStringLiteral("附录 A"));
-    text.replace(QStringLiteral("App. A"), QStringLiteral("附录 A"));
-    text.replace(QStringLiteral("Fig. "), QStringLiteral("图 "));
-    text.replace(QStringLiteral("eqs. "), QStringLiteral("式 "));
-    text.replace(QStringLiteral("eq. "), QStringLiteral("式 "));
-    text.replace(QStringLiteral("note "), QStringLiteral("注 "));
-    text.replace(QStringLiteral("erratum "), QStringLiteral("勘误 "));
-    text.replace(QStringLiteral("ERRATA "), QStringLiteral("勘误 "));
+    // The references are fixed data (InputSpec::source, FormSpec::reference,
+    // derivation cells): their few words follow the standard's own, in one
+    // rule ("Table A.1 row 1" → "表 A.1 序号 1", as its 6.1.4 writes
+    // "表 A.1 中序号 1"; "eq. (21)" → "式 (21)"; "Annex A" → "附录 A").
+    struct Rule {
+        QRegularExpression pattern;
+        QString replacement;
+    };
+    static const std::vector<Rule> rules = [] {
+        std::vector<Rule> r;
+        const auto add = [&r](const char* pattern, const char* replacement) {
+            r.push_back({QRegularExpression(QString::fromUtf8(pattern)), QString::fromUtf8(replacement)});
+        };
+        add("\\bnote (\\d+) of row (\\d+)", "序号 \\2 注 \\1");
+        add("\\bTables? ", "表 ");
+        add("\\brows? (\\d+)", "序号 \\1");
+        add("\\b(?:Appendix|App\\.|Annex) ([AB])\\b", "附录 \\1");
+        add("\\bFigs?\\. ", "图 ");
+        add("\\beqs?\\. ", "式 ");
+        add("\\bnotes? (\\d+)", "注 \\1");
+        add("\\b(?:erratum|errata|ERRATA) ", "勘误 ");
+        add(", ", "，");
+        return r;
+    }();
+    for (const Rule& rule : rules) {
+        text.replace(rule.pattern, rule.replacement);
+    }
     return text;
 }
 
@@ -158,11 +175,23 @@ QString roundedResult(double value, const std::string& unit, const QLocale& loca
     return locale.toString(shown, 'f', decimals);
 }
 
+QString rangeText(const QString& lo, const QString& hi, Language lang) {
+    const bool negative = lo.startsWith(QLatin1Char('-')) || hi.startsWith(QLatin1Char('-')) ||
+                          lo.startsWith(QChar(u'\u2212')) || hi.startsWith(QChar(u'\u2212'));
+    QString separator = zh(lang) ? QStringLiteral("\uFF5E") : QStringLiteral("\u2013");  // ～ or –
+    if (negative) {
+        separator = QLatin1Char(' ') + separator + QLatin1Char(' ');
+    }
+    return lo + separator + hi;
+}
+
+QString rangeText(double lo, double hi, Language lang) { return rangeText(exactNumber(lo), exactNumber(hi), lang); }
+
 QString inputValueText(const InputEntry& entry, const InputSpec* spec, Language lang, bool withUnit) {
     QString text;
     switch (entry.kind) {
     case InputEntry::Kind::Value: text = exactNumber(entry.value); break;
-    case InputEntry::Kind::Range: text = exactNumber(entry.min) + QStringLiteral("..") + exactNumber(entry.max); break;
+    case InputEntry::Kind::Range: text = rangeText(entry.min, entry.max, lang); break;
     case InputEntry::Kind::Choice: {
         if (spec != nullptr) {
             const int i = spec->choiceIndex(entry.choice.toStdString());
@@ -190,14 +219,55 @@ QString annexCellText(const QString& tableId, int row, int column, Language lang
     if (!cell) {
         return {};
     }
-    QString text = exactNumber(cell->min);
-    if (cell->max != cell->min) {
-        text += QStringLiteral("–") + exactNumber(cell->max);
-    }
+    const QString lo = annexNumber(cell->min, table->id);
+    QString text = cell->max != cell->min ? rangeText(lo, annexNumber(cell->max, table->id), lang) : lo;
     if (cell->approximate) {
         text = pick(lang, "about ", "约 ") + text;
     }
     return text;
+}
+
+int annexDecimals(const std::string& table) { return table == "B.1" || table == "B.3" ? 2 : -1; }
+
+QString annexNumber(double value, const std::string& table) {
+    const int decimals = annexDecimals(table);
+    return decimals < 0 ? exactNumber(value) : QLocale::c().toString(value, 'f', decimals);
+}
+
+namespace {
+// The cell an Annex B basis cites, when it exists and holds a value.
+const std::optional<AnnexValue>* citedCell(const Basis& basis) {
+    const AnnexTable* table = basis.kind == Basis::Kind::Annex ? findAnnexTable(basis.table.toStdString()) : nullptr;
+    if (table == nullptr || basis.row < 0 || basis.row >= static_cast<int>(table->rows.size())) {
+        return nullptr;
+    }
+    const auto& cells = table->rows[static_cast<std::size_t>(basis.row)].cells;
+    if (basis.column < 0 || basis.column >= static_cast<int>(cells.size()) || !cells[static_cast<std::size_t>(basis.column)]) {
+        return nullptr;
+    }
+    return &cells[static_cast<std::size_t>(basis.column)];
+}
+} // namespace
+
+bool annexBasisModified(const Basis& basis, double lo, double hi) {
+    const auto* cell = citedCell(basis);
+    return cell != nullptr && (lo != (*cell)->min || hi != (*cell)->max);
+}
+
+bool annexBasisModified(const InputEntry& entry) {
+    if (entry.kind == InputEntry::Kind::Choice) {
+        return false;
+    }
+    const bool range = entry.kind == InputEntry::Kind::Range;
+    return annexBasisModified(entry.basis, range ? entry.min : entry.value, range ? entry.max : entry.value);
+}
+
+QString basisText(const InputEntry& entry, Language lang) {
+    const QString basis = basisText(entry.basis, lang);
+    if (!annexBasisModified(entry)) {
+        return basis;
+    }
+    return pick(lang, "modified from %1", "由 %1 修改").arg(basis);
 }
 
 QString basisText(const Basis& basis, Language lang) {

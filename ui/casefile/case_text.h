@@ -79,12 +79,39 @@ QString exactNumber(double value);
 int resultDecimals(double value, const std::string& unit);
 QString roundedResult(double value, const std::string& unit, const QLocale& locale = QLocale::c());
 
-// "0.7", "0.65..0.75" (with unit when given), or the choice's label.
+// The one way a range is shown and printed, everywhere (panel, Annex view,
+// case view, report, tooltips): "0.45–0.55" in English (en dash),
+// "0.45～0.55" in Chinese (the standard's notation: Table B.1 prints
+// "0.80~1.00"); with spaces around it when an end is negative ("-3 – -1").
+// The ends as given (rounded or exact already). The case file and the CSV
+// keep their own LO..HI / min, max columns; the fields read every notation
+// (models/number_parse.h).
+QString rangeText(const QString& lo, const QString& hi, Language lang = interfaceLanguage());
+// The same with the ends exact (exactNumber).
+QString rangeText(double lo, double hi, Language lang = interfaceLanguage());
+
+// "0.7", "0.65–0.75" / "0.65～0.75" (with unit when given), or the choice's label.
 QString inputValueText(const InputEntry& entry, const InputSpec* spec, Language lang,
                        bool withUnit = true);
 // The basis as one sentence: "Table B.1 (…): concrete, new, dry, below 48 km/h: 0.80–1.00".
 QString basisText(const Basis& basis, Language lang);
-// The Annex B cell as "0.80–1.00" / "约 0.5"; empty when it does not exist.
+// The basis of an input: basisText(entry.basis), and for an Annex B cell
+// whose value the examiner changed since, "modified from …" / "由 … 修改".
+QString basisText(const InputEntry& entry, Language lang);
+// An Annex B basis whose cell the entry's value no longer equals (typed
+// over, or narrowed to part of the cell's range).
+bool annexBasisModified(const InputEntry& entry);
+// The same for a value lo..hi (lo == hi: one number) and an Annex B basis;
+// false for a basis that is no existing Annex B cell.
+bool annexBasisModified(const Basis& basis, double lo, double hi);
+// The Annex B cell as "0.80–1.00" / "约 0.5", with the decimals the
+// standard prints (annexDecimals); empty when it does not exist.
 QString annexCellText(const QString& table, int row, int column, Language lang);
+// The decimals GB/T 33195-2016 prints in a table's cells: Tables B.1 and
+// B.3 two throughout ("0.80~1.00", "0.31~0.40"); B.2, B.4 and B.5 as
+// few as the value needs ("0.55~0.7", "约0.5", "约0.011"): -1.
+int annexDecimals(const std::string& table);
+// One value of an Annex B table with that table's decimals (annexDecimals).
+QString annexNumber(double value, const std::string& table);
 
 } // namespace crashspeed::casefile

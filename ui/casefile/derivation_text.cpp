@@ -45,8 +45,7 @@ QString textArgument(QString text) {
 } // namespace
 
 QString bandText(const Band& band, const std::string& unit, Language lang) {
-    const QString separator = zh(lang) ? QStringLiteral("～") : QStringLiteral("–");
-    QString text = roundedResult(band.min, unit, QLocale::c()) + separator + roundedResult(band.max, unit, QLocale::c());
+    QString text = rangeText(roundedResult(band.min, unit, QLocale::c()), roundedResult(band.max, unit, QLocale::c()), lang);
     if (!unit.empty()) {
         text += QLatin1Char(' ') + unitText(unit);
     }

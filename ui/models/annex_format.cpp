@@ -33,14 +33,12 @@ QString annexRowLabel(const AnnexRow& row) {
     return label.isEmpty() ? group : group + QStringLiteral(" · ") + label;
 }
 
-QString annexCellText(const std::optional<AnnexValue>& cell, const QLocale& locale) {
+QString annexCellText(const std::optional<AnnexValue>& cell, const std::string& table) {
     if (!cell) {
         return missingValue();
     }
-    QString text = formatInput(cell->min, locale);
-    if (cell->max != cell->min) {
-        text += QStringLiteral("–") + formatInput(cell->max, locale);
-    }
+    const QString lo = casefile::annexNumber(cell->min, table);
+    QString text = cell->max != cell->min ? casefile::rangeText(lo, casefile::annexNumber(cell->max, table)) : lo;
     if (cell->approximate) {
         //: Prefix of an approximate table value (the standard prints 约).
         text = QCoreApplication::translate("crashspeed::ui", "about %1").arg(text);
@@ -69,6 +67,21 @@ const std::optional<AnnexValue>* annexCell(const AnnexChoice& choice) {
     return &row.cells[static_cast<std::size_t>(choice.column)];
 }
 
+bool annexValueModified(const AnnexChoice& choice, const InputValue& value) {
+    const auto basis = casefile::Basis::annex(QString::fromStdString(choice.table), choice.row, choice.column);
+    return value.ranged() ? casefile::annexBasisModified(basis, *value.lo, *value.hi)
+                          : casefile::annexBasisModified(basis, value.value, value.value);
+}
+
+QString annexBasisText(const AnnexChoice& choice, bool modified) {
+    const QString basis = annexBasisText(choice);
+    if (!modified || basis.isEmpty()) {
+        return basis;
+    }
+    //: The basis of a value taken from an Annex B cell and then changed: %1 the cell ("GB/T 33195-2016 Table B.1: …").
+    return QCoreApplication::translate("crashspeed::ui", "modified from %1").arg(basis);
+}
+
 QString annexBasisText(const AnnexChoice& choice) {
     const AnnexTable* table = findAnnexTable(choice.table);
     const auto* cell = annexCell(choice);
@@ -83,7 +96,7 @@ QString annexBasisText(const AnnexChoice& choice) {
     }
     //: Basis of a coefficient: %1 table id, %2 row and column, %3 the value or range.
     return QCoreApplication::translate("crashspeed::ui", "GB/T 33195-2016 Table %1: %2: %3")
-        .arg(QString::fromStdString(table->id), where, annexCellText(*cell));
+        .arg(QString::fromStdString(table->id), where, annexCellText(*cell, table->id));
 }
 
 } // namespace crashspeed::ui

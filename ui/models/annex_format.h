@@ -3,8 +3,8 @@
 #pragma once
 
 #include "annex_b.h"
+#include "band.h"
 
-#include <QLocale>
 #include <QString>
 
 #include <optional>
@@ -25,7 +25,9 @@ struct AnnexChoice {
 QString annexTableTitle(const AnnexTable& table);  // "表 B.4 着装人体与地面摩擦系数参考值"
 QString annexColumnLabel(const AnnexColumn& column);
 QString annexRowLabel(const AnnexRow& row);  // group and label joined
-QString annexCellText(const std::optional<AnnexValue>& cell, const QLocale& locale = QLocale());
+// A cell of `table` as the standard prints it, in the interface's language:
+// "0.80–1.00" / "0.80～1.00", "about 0.5" / "约 0.5"; "—" when empty.
+QString annexCellText(const std::optional<AnnexValue>& cell, const std::string& table);
 QStringList annexNotes(const AnnexTable& table);
 
 // The cell a choice names, when it exists.
@@ -33,5 +35,11 @@ const std::optional<AnnexValue>* annexCell(const AnnexChoice& choice);
 
 // "GB/T 33195-2016 Table B.4: asphalt, dry: 0.45–0.60", in the current language.
 QString annexBasisText(const AnnexChoice& choice);
+// The same for an input whose value was taken from the cell: "modified from
+// GB/T 33195-2016 Table B.1: …" / "由 GB/T 33195-2016 表 B.1：… 修改" once
+// the value no longer equals the cell's (typed over; annexValueModified).
+QString annexBasisText(const AnnexChoice& choice, bool modified);
+// Whether `value` (a range or one number) differs from the cell it cites.
+bool annexValueModified(const AnnexChoice& choice, const InputValue& value);
 
 } // namespace crashspeed::ui

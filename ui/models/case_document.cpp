@@ -99,12 +99,20 @@ void CaseDocument::replaceCase(casefile::Case c, const QString& path, bool modif
     for (std::size_t i = 0; i < case_.calculations.size(); ++i) {
         ids_.push_back(nextId_++);
     }
-    // Panels keep what they show, as scratch states: they edit no
-    // calculation of the new case until one is opened.
+    // The panel of every form the case has calculations of shows its first
+    // one (and edits it), so that panel and case agree; the other panels
+    // keep what they show, as scratch states, until one is opened.
     for (auto& [id, panel] : panels_) {
         if (panel->calculation != 0) {
             panel->calculation = 0;
             emit bindingChanged(id);
+        }
+    }
+    for (std::size_t i = 0; i < case_.calculations.size(); ++i) {
+        const casefile::Calculation& calc = case_.calculations[i];
+        Panel* p = panel(calc.formId);
+        if (p != nullptr && p->calculation == 0) {
+            applyPanelState(calc.formId, openedState(*p, calc, ids_[i]));
         }
     }
     path_ = path;
@@ -266,8 +274,7 @@ void CaseDocument::openCalculation(int index) {
         return;
     }
     const PanelState before = panelState(*p);
-    const PanelState after{statesFromCalculation(p->model.form(), calc), calculationId(index),
-                           uncertaintyState(p->model.form(), calc.uncertainty, casefile::inputValues(calc, p->model.form()))};
+    const PanelState after = openedState(*p, calc, calculationId(index));
     bool same = before.calculation == after.calculation && before.inputs.size() == after.inputs.size() &&
                 before.uncertainty == after.uncertainty;
     for (std::size_t i = 0; same && i < before.inputs.size(); ++i) {
@@ -346,6 +353,22 @@ const CaseDocument::Panel* CaseDocument::findPanel(const QString& formId) const 
 int CaseDocument::panelCalculation(const QString& formId) const {
     const Panel* p = findPanel(formId);
     return p == nullptr || p->calculation == 0 ? -1 : indexOfCalculation(p->calculation);
+}
+
+CaseDocument::PanelState CaseDocument::openedState(const Panel& panel, const casefile::Calculation& calc, quint64 id) {
+    const FormSpec& form = panel.model.form();
+    return PanelState{statesFromCalculation(form, calc), id,
+                      uncertaintyState(form, calc.uncertainty, casefile::inputValues(calc, form))};
+}
+
+QString CaseDocument::calculationProblem(int index) const {
+    const quint64 id = index >= 0 && index < calculationCount() ? calculationId(index) : 0;
+    for (const auto& [formId, p] : panels_) {
+        if (id != 0 && p->calculation == id && p->model.firstInvalid() >= 0) {
+            return p->model.evaluationProblem();
+        }
+    }
+    return {};
 }
 
 CaseDocument::PanelState CaseDocument::panelState(const Panel& panel) const {

@@ -115,6 +115,10 @@ public:
     // Inputs of bound panels that hold invalid text (the case keeps their
     // last valid value), as "calculation 2, μ".
     QStringList invalidInputs() const;
+    // Why calculation `index` is not current: the panel bound to it holds an
+    // input its formula uses that is invalid (the case keeps the last valid
+    // value, which the panel no longer shows); empty when it is current.
+    QString calculationProblem(int index) const;
 
     // ---- Recovery (autosave)
     // Where recovery files go: QStandardPaths::AppDataLocation/recovery, or
@@ -157,6 +161,8 @@ private:
     void replaceCase(casefile::Case c, const QString& path, bool modified);
     void applyInput(const QString& formId, int input, const InputState& state);
     PanelState panelState(const Panel& panel) const;
+    // The state of `panel` showing calculation `calc` (id `id`).
+    static PanelState openedState(const Panel& panel, const casefile::Calculation& calc, quint64 id);
     void applyPanelState(const QString& formId, const PanelState& state);
     void syncCalculation(const Panel& panel);
     void applyUncertainty(const QString& formId, const UncertaintyModel::State& state);

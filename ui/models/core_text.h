@@ -17,11 +17,13 @@
 namespace crashspeed::ui {
 
 // coreText(text), formTitle(form), formReference(form),
-// messageText(message, form = nullptr), unitText(unit): see case_text.h.
+// messageText(message, form = nullptr), unitText(unit), rangeText(lo, hi):
+// see case_text.h.
 using casefile::coreText;
 using casefile::formReference;
 using casefile::formTitle;
 using casefile::messageText;
+using casefile::rangeText;
 using casefile::referenceText;
 using casefile::unitText;
 

@@ -4,6 +4,8 @@
 #include "models/number_format.h"
 #include "models/number_parse.h"
 
+#include "casefile/input_use.h"
+
 namespace crashspeed::ui {
 namespace {
 
@@ -12,17 +14,21 @@ struct Checked {
     InputProblem problem = InputProblem::none;
 };
 
+InputProblem problemOf(ParseProblem problem) {
+    switch (problem) {
+    case ParseProblem::empty: return InputProblem::empty;
+    case ParseProblem::notANumber: return InputProblem::notANumber;
+    case ParseProblem::twoSeparators: return InputProblem::twoSeparators;
+    case ParseProblem::none: break;
+    }
+    return InputProblem::none;
+}
+
+// One end of a range field (the Range button's minimum and maximum).
 Checked check(const InputSpec& spec, const QString& text) {
     const ParsedNumber parsed = parseNumberText(text);
-    switch (parsed.problem) {
-    case ParseProblem::empty:
-        return {std::nullopt, InputProblem::empty};
-    case ParseProblem::notANumber:
-        return {std::nullopt, InputProblem::notANumber};
-    case ParseProblem::twoSeparators:
-        return {std::nullopt, InputProblem::twoSeparators};
-    case ParseProblem::none:
-        break;
+    if (parsed.problem != ParseProblem::none) {
+        return {std::nullopt, problemOf(parsed.problem)};
     }
     if (!spec.contains(*parsed.value)) {
         return {parsed.value, InputProblem::outOfRange};
@@ -62,12 +68,7 @@ void FormModel::validate(int i, InputState& state) const {
         return;
     }
     if (!state.ranged) {
-        const Checked c = check(s, state.text);
-        state.problem = c.problem;
-        state.problemText = state.text;
-        if (c.problem == InputProblem::none) {
-            state.value = InputValue::fixed(*c.value);
-        }
+        validateTyped(s, state);
         return;
     }
     const Checked lo = check(s, state.loText);
@@ -89,24 +90,45 @@ void FormModel::validate(int i, InputState& state) const {
     state.value = InputValue::range(*lo.value, *hi.value);
 }
 
-void FormModel::dropStaleBasis(InputState& state) const {
-    if (!state.basis.valid()) {
+// The one field: a number, or a range in any notation (parseValueText),
+// whose ends then also become the range fields' texts.
+void FormModel::validateTyped(const InputSpec& s, InputState& state) {
+    const ParsedValueText typed = parseValueText(state.text);
+    state.problemText = state.text;
+    if (typed.range) {
+        const auto ends = splitRangeText(state.text);
+        state.loText = ends->first.trimmed();
+        state.hiText = ends->second.trimmed();
+    }
+    if (typed.problem != ParseProblem::none) {
+        state.problem = typed.range && typed.problem == ParseProblem::empty ? InputProblem::incompleteRange
+                                                                             : problemOf(typed.problem);
+        if (typed.range && typed.problem != ParseProblem::empty) {
+            state.problemText = typed.bad;
+        }
         return;
     }
-    const auto* cell = annexCell(state.basis);
-    const bool matches = cell != nullptr && cell->has_value() && state.valid() &&
-                         ((state.value.ranged() && *state.value.lo == (*cell)->min &&
-                           *state.value.hi == (*cell)->max) ||
-                          (!state.value.ranged() && (*cell)->min == (*cell)->max &&
-                           state.value.value == (*cell)->min));
-    if (!matches) {
-        state.basis = AnnexChoice{};
+    for (const auto& [end, text] : {std::pair{*typed.lo, &state.loText}, std::pair{*typed.hi, &state.hiText}}) {
+        if (!s.contains(end)) {
+            state.problem = InputProblem::outOfRange;
+            state.problemText = typed.range ? *text : state.text;
+            return;
+        }
+    }
+    if (!typed.range) {
+        state.value = InputValue::fixed(*typed.lo);
+    } else if (*typed.lo > *typed.hi) {
+        state.problem = InputProblem::inverted;
+    } else {
+        state.value = InputValue::range(*typed.lo, *typed.hi);
     }
 }
 
+// An Annex B basis stays when the value is typed over: it then reads
+// "modified from Table B.x …" (annexValueModified), and undo brings back
+// the cell's value.
 InputState FormModel::revalidated(int i, InputState state) const {
     validate(i, state);
-    dropStaleBasis(state);
     return state;
 }
 
@@ -118,8 +140,9 @@ InputState FormModel::withText(int i, const QString& text) const {
 
 InputState FormModel::withRanged(int i, bool ranged) const {
     InputState state = input(i);
-    if (ranged && !state.ranged && state.valid()) {
-        // A new range starts as the current value at both ends.
+    if (ranged && !state.ranged && state.valid() && !state.value.ranged()) {
+        // A new range starts as the current value at both ends (a range
+        // typed in the field keeps its ends).
         state.loText = state.text;
         state.hiText = state.text;
     }
@@ -190,9 +213,11 @@ void FormModel::store(int i, const InputState& from) {
 }
 
 void FormModel::setInput(int i, const InputState& state) {
+    const std::vector<casefile::InputUse> usedBefore = use_;
     store(i, state);
     evaluate();
-    emit inputChanged(i);
+    // A choice that changes which inputs are used changes their rows too.
+    emit inputChanged(usedBefore != use_ ? -1 : i);
     emit evaluated();
 }
 
@@ -244,7 +269,10 @@ QString FormModel::problemMessage(int i) const {
     case InputProblem::empty:
         return tr("%1 is empty: enter a number, allowed %2.").arg(symbolText(s.symbol), allowed);
     case InputProblem::notANumber:
-        return tr("%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”.")
+        return tr("%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”; a range is written LO..HI, LO~HI or LO–HI.")
+            .arg(symbolText(s.symbol), state.problemText, allowed);
+    case InputProblem::incompleteRange:
+        return tr("%1: the range “%2” lacks an end: write both, as LO..HI, LO~HI or LO–HI (allowed %3).")
             .arg(symbolText(s.symbol), state.problemText, allowed);
     case InputProblem::twoSeparators:
         return tr("%1: “%2” has more than one separator. Write one decimal separator (“.” or “,”) and no thousands separators.")
@@ -270,7 +298,7 @@ QString FormModel::problemMessage(int i) const {
 
 int FormModel::firstInvalid() const {
     for (int i = 0; i < inputCount(); ++i) {
-        if (!input(i).valid()) {
+        if (!input(i).valid() && isUsed(i)) {
             return i;
         }
     }
@@ -279,7 +307,7 @@ int FormModel::firstInvalid() const {
 
 bool FormModel::anyRanged() const {
     for (int i = 0; i < inputCount(); ++i) {
-        if (!spec(i).isChoice() && input(i).ranged) {
+        if (!spec(i).isChoice() && (input(i).ranged || input(i).value.ranged())) {
             return true;
         }
     }
@@ -304,7 +332,33 @@ std::vector<double> FormModel::nominalValues() const {
     return out;
 }
 
+bool FormModel::isUsed(int i) const {
+    return i < 0 || static_cast<std::size_t>(i) >= use_.size() || use_[static_cast<std::size_t>(i)].used;
+}
+
+QString FormModel::unusedReason(int i) const {
+    if (isUsed(i)) {
+        return {};
+    }
+    return casefile::unusedReason(*form_, useChoices_, use_[static_cast<std::size_t>(i)]);
+}
+
+// Which inputs the choices leave out, again only when a choice changed.
+void FormModel::updateUse() {
+    std::vector<double> choices = nominalValues();
+    for (int i = 0; i < inputCount(); ++i) {
+        if (!spec(i).isChoice()) {
+            choices[static_cast<std::size_t>(i)] = spec(i).defaultValue;
+        }
+    }
+    if (choices != useChoices_ || use_.empty()) {
+        useChoices_ = std::move(choices);
+        use_ = casefile::inputUse(*form_, useChoices_);
+    }
+}
+
 void FormModel::evaluate() {
+    updateUse();
     if (firstInvalid() >= 0) {
         evaluation_ = Evaluation{};
         return;

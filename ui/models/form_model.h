@@ -10,6 +10,7 @@
 #pragma once
 
 #include "models/annex_format.h"
+#include "casefile/input_use.h"
 #include "band.h"
 #include "form.h"
 
@@ -21,17 +22,23 @@
 
 namespace crashspeed::ui {
 
-enum class InputProblem { none, empty, notANumber, twoSeparators, outOfRange, inverted };
+enum class InputProblem { none, empty, notANumber, twoSeparators, outOfRange, inverted, incompleteRange };
 
 struct InputState {
-    QString text;  // the fixed value as typed
+    // The value as typed in the one field: a number, or a range in any
+    // notation ("0.45..0.55", "0.45～0.55", …; models/number_parse.h), whose
+    // ends are then also loText and hiText. `ranged`: the two range fields
+    // (the Range button) hold the value instead.
+    QString text;
     bool ranged = false;
-    QString loText, hiText;  // the range as typed
+    QString loText, hiText;  // the range as typed in the range fields
     int choice = 0;          // choice parameters: index of the choice
     InputProblem problem = InputProblem::none;
     QString problemText;  // the offending text (for the message)
     InputValue value;     // the last valid value
-    AnnexChoice basis;    // where the value came from, when from Annex B
+    // Where the value came from, when from Annex B. It stays when the value
+    // is typed over, marked modified (annexValueModified(basis, value)).
+    AnnexChoice basis;
     // The basis in words (取值依据) when it is not an Annex B cell: measured
     // (basisNote is then the optional note) or free text (basisNote).
     bool measured = false;
@@ -55,8 +62,8 @@ public:
     const InputSpec& spec(int i) const { return form_->inputs[static_cast<std::size_t>(i)]; }
     const std::vector<InputState>& inputs() const { return inputs_; }
 
-    // What input i would be after an edit (validated; an Annex B basis that
-    // no longer matches the value dropped). Nothing changes here.
+    // What input i would be after an edit (validated; an Annex B basis is
+    // kept, "modified" once the value leaves its cell). Nothing changes here.
     InputState withText(int i, const QString& text) const;
     InputState withRanged(int i, bool ranged) const;
     InputState withRangeText(int i, const QString& lo, const QString& hi) const;
@@ -89,8 +96,14 @@ public:
 
     // Why input i is invalid, in the current language; empty when valid.
     QString problemMessage(int i) const;
-    // The first invalid input, or -1.
+    // The first invalid input the formula uses, or -1 (an unused input's
+    // text does not hold the results back).
     int firstInvalid() const;
+    // Whether the formula uses input i with the choices as they are (y10 and
+    // y11 of gbt-frontal only with Fig. A.1; casefile/input_use.h), and if
+    // not why, in the current language ("not used with “Fig. A.2: …”").
+    bool isUsed(int i) const;
+    QString unusedReason(int i) const;
     bool anyRanged() const;
 
     // Evaluates the form (with bands when any input is a range) if every
@@ -113,20 +126,23 @@ public:
     int indexOf(std::string_view inputId) const { return form_->inputIndex(inputId); }
 
 signals:
-    // Input `input` changed (-1: all of them); evaluated() follows.
+    // Input `input` changed (-1: all of them, or a choice changed which
+    // inputs are used); evaluated() follows.
     void inputChanged(int input);
     void evaluated();
 
 private:
     void validate(int i, InputState& state) const;
-    void dropStaleBasis(InputState& state) const;
-    // state validated for input i, its basis dropped when the value left it.
+    static void validateTyped(const InputSpec& spec, InputState& state);
     InputState revalidated(int i, InputState state) const;
+    void updateUse();
     void store(int i, const InputState& state);
 
     const FormSpec* form_;
     std::vector<InputState> inputs_;
     Evaluation evaluation_;
+    std::vector<double> useChoices_;  // the choices use_ is for (numeric inputs at their defaults)
+    std::vector<casefile::InputUse> use_;
 };
 
 } // namespace crashspeed::ui

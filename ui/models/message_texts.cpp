@@ -51,10 +51,22 @@ QStringList basisTexts(const FormModel& model) {
     QStringList out;
     for (int i = 0; i < model.inputCount(); ++i) {
         if (model.input(i).basis.valid()) {
-            out << QStringLiteral("%1: %2").arg(symbolText(model.spec(i).symbol), annexBasisText(model.input(i).basis));
+            out << QStringLiteral("%1: %2").arg(symbolText(model.spec(i).symbol), inputBasisText(model.input(i)));
         }
     }
     return out;
+}
+
+QString inputBasisText(const InputState& state) {
+    if (state.basis.valid()) {
+        return annexBasisText(state.basis, !state.valid() || annexValueModified(state.basis, state.value));
+    }
+    const QString note = state.basisNote.trimmed();
+    if (state.measured) {
+        return note.isEmpty() ? QCoreApplication::translate("crashspeed::ui::InputRow", "measured")
+                              : QCoreApplication::translate("crashspeed::ui::InputRow", "measured: %1").arg(note);
+    }
+    return note;
 }
 
 } // namespace crashspeed::ui

@@ -14,4 +14,9 @@ QStringList noteTexts(const FormSpec& form);
 QStringList errataTexts(const FormSpec& form);
 QStringList basisTexts(const FormModel& model);
 
+// The basis of an input as the panel shows it: the Annex B cell ("modified
+// from …" once typed over), "measured: tape, 3 readings", or the free text;
+// empty for none.
+QString inputBasisText(const InputState& state);
+
 } // namespace crashspeed::ui

@@ -62,4 +62,52 @@ ParsedNumber parseNumberText(const QString& text, const QLocale& locale) {
     return out;
 }
 
+std::optional<std::pair<QString, QString>> splitRangeText(const QString& typed) {
+    const QString text = typed.trimmed();
+    const auto split = [&](qsizetype at, qsizetype width) {
+        return std::optional<std::pair<QString, QString>>{std::pair{text.left(at), text.mid(at + width)}};
+    };
+    if (const qsizetype dots = text.indexOf(QStringLiteral("..")); dots >= 0) {
+        return split(dots, 2);
+    }
+    for (const QChar tilde : {QChar(u'~'), QChar(u'\uFF5E')}) {  // ~ and the full-width ～
+        if (const qsizetype at = text.indexOf(tilde); at >= 0) {
+            return split(at, 1);
+        }
+    }
+    // An en dash separates the ends, unless it is a sign: at the start, after
+    // another sign or after an exponent's e ("–3–-1" is −3 to −1).
+    for (qsizetype at = text.indexOf(QChar(u'\u2013'), 1); at > 0; at = text.indexOf(QChar(u'\u2013'), at + 1)) {
+        const QChar before = text.at(at - 1);
+        if (!QStringLiteral("-+eE\u2013\u2212\uFF0D\uFF0B").contains(before)) {
+            return split(at, 1);
+        }
+    }
+    return std::nullopt;
+}
+
+ParsedValueText parseValueText(const QString& text, const QLocale& locale) {
+    ParsedValueText out;
+    const auto ends = splitRangeText(text);
+    if (!ends) {
+        const ParsedNumber number = parseNumberText(text, locale);
+        out.lo = out.hi = number.value;
+        out.problem = number.problem;
+        if (number.problem != ParseProblem::none) {
+            out.bad = text;
+        }
+        return out;
+    }
+    out.range = true;
+    for (const auto& [end, value] : {std::pair{&ends->first, &out.lo}, std::pair{&ends->second, &out.hi}}) {
+        const ParsedNumber number = parseNumberText(*end, locale);
+        *value = number.value;
+        if (number.problem != ParseProblem::none && out.problem == ParseProblem::none) {
+            out.problem = number.problem;
+            out.bad = end->trimmed();
+        }
+    }
+    return out;
+}
+
 } // namespace crashspeed::ui

@@ -29,7 +29,7 @@ QString resultsText(const FormModel& model) {
         } else if (!state.valid()) {
             value = ResultsText::tr("invalid: %1").arg(model.problemMessage(i));
         } else if (state.value.ranged()) {
-            value = QStringLiteral("%1 – %2 %3").arg(formatInput(*state.value.lo), formatInput(*state.value.hi), unitText(spec.unit));
+            value = QStringLiteral("%1 %2").arg(rangeText(formatInput(*state.value.lo), formatInput(*state.value.hi)), unitText(spec.unit));
         } else {
             value = QStringLiteral("%1 %2").arg(formatInput(state.value.value), unitText(spec.unit));
         }
@@ -45,7 +45,7 @@ QString resultsText(const FormModel& model) {
             const OutputSpec& out = form.outputs[o];
             QString line = QStringLiteral("  %1\t%2 %3").arg(symbolText(out.symbol), formatResult(r.nominal.output(static_cast<int>(o)), out.unit), unitText(out.unit));
             if (r.hasBands() && r.bands[o]) {
-                line += QStringLiteral("\t[%1 – %2]").arg(formatResult(r.bands[o]->min, out.unit), formatResult(r.bands[o]->max, out.unit));
+                line += QStringLiteral("\t[%1]").arg(rangeText(formatResult(r.bands[o]->min, out.unit), formatResult(r.bands[o]->max, out.unit)));
             }
             lines << line.trimmed().prepend(QStringLiteral("  ")) + QStringLiteral("\t") + coreText(out.name);
         }

@@ -7,6 +7,7 @@
 #include "casefile/case_text.h"
 #include "models/core_text.h"
 #include "models/form_model.h"
+#include "models/message_texts.h"
 #include "models/number_format.h"
 
 #include <QAction>
@@ -73,12 +74,6 @@ InputRow::InputRow(const FormModel& model, int index, QGridLayout* grid, int row
         buildNumeric(parent);
     }
     symbol_->setBuddy(focusWidget());
-    if (!spec.used) {
-        for (QWidget* w : {static_cast<QWidget*>(symbol_), editor_, static_cast<QWidget*>(unit_),
-                           static_cast<QWidget*>(name_)}) {
-            w->setEnabled(false);
-        }
-    }
     grid->addWidget(symbol_, row, 0);
     if (spec.isChoice()) {
         // The choices take the value and unit columns; the description
@@ -271,6 +266,9 @@ void InputRow::onChoice(int choice) {
 
 void InputRow::refreshFromModel() {
     const InputState& state = model_.input(index_);
+    for (QWidget* w : {static_cast<QWidget*>(symbol_), editor_, static_cast<QWidget*>(unit_), static_cast<QWidget*>(name_)}) {
+        w->setEnabled(model_.isUsed(index_));  // the choices may leave it unused (FormModel::unusedReason)
+    }
     if (value_ != nullptr) {
         // Only a text that differs is set: the field being typed in already
         // shows what it asked for, and keeps its cursor. setText() is not an
@@ -349,15 +347,7 @@ void InputRow::updateState() {
     retranslate();
 }
 
-QString InputRow::basisText(const InputState& state) {
-    if (state.basis.valid()) {
-        return annexBasisText(state.basis);
-    }
-    if (state.measured) {
-        return state.basisNote.trimmed().isEmpty() ? tr("measured") : tr("measured: %1").arg(state.basisNote.trimmed());
-    }
-    return state.basisNote.trimmed();
-}
+QString InputRow::basisText(const InputState& state) { return inputBasisText(state); }
 
 QString InputRow::tooltip() const {
     const InputSpec& spec = model_.spec(index_);
@@ -375,13 +365,13 @@ QString InputRow::tooltip() const {
         tip += QStringLiteral("<br>") + tr("Default: %1").arg(formatInput(spec.defaultValue));
     }
     if (!spec.source.empty()) {
-        tip += QStringLiteral("<br>") + tr("Source: %1").arg(QString::fromStdString(spec.source).toHtmlEscaped());
+        tip += QStringLiteral("<br>") + tr("Source: %1").arg(referenceText(spec.source).toHtmlEscaped());
     }
     if (!spec.annexTable.empty()) {
         tip += QStringLiteral("<br>") + tr("Reference values: GB/T 33195-2016 Table %1").arg(QString::fromStdString(spec.annexTable));
     }
-    if (!spec.used) {
-        tip += QStringLiteral("<br>") + tr("Not used by this form's formula.");
+    if (!model_.isUsed(index_)) {
+        tip += QStringLiteral("<br>") + model_.unusedReason(index_).toHtmlEscaped();
     }
     tip += QStringLiteral("<br><i>") + tr("Parameter id: %1").arg(QString::fromStdString(spec.id)) + QStringLiteral("</i>");
     return tip;

@@ -125,7 +125,7 @@ void ResultView::showEvaluation(const FormModel::Evaluation& evaluation) {
             band = result.bands[o];
         }
         if (band && value) {
-            row.band->setTextCached(QStringLiteral("%1 – %2").arg(formatResult(band->min, unit), formatResult(band->max, unit)));
+            row.band->setTextCached(rangeText(formatResult(band->min, unit), formatResult(band->max, unit)));
             row.bar->setBand(value, band->min, band->max);
         } else {
             row.band->setTextCached(banded ? missingValue() : QString());

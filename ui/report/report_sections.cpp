@@ -170,7 +170,7 @@ void Builder::calculation(QString& h, std::size_t i, int& figure) {
             if (bands) {
                 const auto& b = k < out.result.bands.size() ? out.result.bands[k] : std::nullopt;
                 h += QStringLiteral("<td align=\"right\">%1</td>")
-                         .arg(b ? casefile::roundedResult(b->min, o.unit) + QStringLiteral(" – ") + casefile::roundedResult(b->max, o.unit)
+                         .arg(b ? casefile::rangeText(casefile::roundedResult(b->min, o.unit), casefile::roundedResult(b->max, o.unit), lang)
                                 : L("none"));
             }
             h += QStringLiteral("<td>%1</td></tr>").arg(esc(casefile::unitText(o.unit)));
