@@ -61,6 +61,8 @@ if(CRASHSPEED_BUILD_GUI)
   # The view-models without widgets: linked with crashspeed_models alone, so
   # that they build and run without Qt Widgets.
   crashspeed_add_test(test_models SOURCES test_models.cpp LIBS crashspeed_models)
+  # Values as typed, read and kept (#15): range notations, kept Annex B bases, unused inputs, panel and case.
+  crashspeed_add_test(test_values SOURCES test_values.cpp LIBS crashspeed_models)
   # The window and its panels, through the shared fixture (gui_fixture.h).
   crashspeed_add_test(test_ui SOURCES test_ui.cpp gui_fixture.h LIBS crashspeed_ui)
   # The same suite on a real X server (label xcb): .ci/run runs it under xvfb-run.
@@ -69,6 +71,8 @@ if(CRASHSPEED_BUILD_GUI)
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CRASHSPEED_TEST_RUNTIME};LC_ALL=C.UTF-8")
   # The case in the GUI: files, the case view, undo and redo, recovery, exports.
   crashspeed_add_test(test_ui_case SOURCES test_ui_case.cpp gui_fixture.h LIBS crashspeed_ui)
+  # Values in the window (#15): ranges typed in one field, an opened case in its panels, unused inputs, kept bases.
+  crashspeed_add_test(test_ui_values SOURCES test_ui_values.cpp gui_fixture.h LIBS crashspeed_ui)
   # Files that must not lose data (#18): a full disk, two writers, attachments, reports off the GUI thread.
   crashspeed_add_test(test_ui_files SOURCES test_ui_files.cpp gui_fixture.h small_disk.h LIBS crashspeed_ui)
   # The formula view: height for width, font, palette, accessible name, copies.

@@ -63,7 +63,9 @@ void TestModels::editsGoOneWayAndUndoComesBack() {
         doc.editInput(kFrontal, i, make(i), kind);
         QVERIFY2(doc.undoStack()->count() == steps + 1, id);  // one command
         QCOMPARE(changed.size(), 1);  // announced once, by the command
-        QCOMPARE(changed.takeFirst().at(0).toInt(), i);
+        // The input, or every input (-1) when a choice changed which are used.
+        const int announced = changed.takeFirst().at(0).toInt();
+        QVERIFY2(announced == i || (kind == InputEdit::choice && announced == -1), id);
         QCOMPARE(evaluated.size(), 1);
         evaluated.clear();
     };

@@ -1844,7 +1844,7 @@
     </message>
     <message>
         <source>Printed reading (erratum G1): the rider term uses √(2gμp) as printed, which does not reduce to the slide speed √(2gμp·sp) for h = 0 and falls as μp rises; it exceeds the consistent reading by the factor 1/√μp = %1. Use it for comparison only.</source>
-        <translation>原文读法（勘误 G1）：骑车人项按原文使用 √(2gμp)，当 h = 0 时不能化为滑移速度 √(2gμp·sp)，且随 μp 增大而减小；其值为一致读法的 1/√μp = %1 倍。仅供比较。</translation>
+        <translation>原文公式（勘误 G1）：骑车人项按原文使用 √(2gμp)，当 h = 0 时不能化为滑移速度 √(2gμp·sp)，且随 μp 增大而减小；其值为修正公式的 1/√μp = %1 倍。仅供比较。</translation>
     </message>
     <message>
         <source>post-impact speed of the two-wheeler, from its slide</source>
@@ -1852,7 +1852,7 @@
     </message>
     <message>
         <source>throw speed of the rider, printed reading (erratum G1)</source>
-        <translation>骑车人抛出速度，原文读法（勘误 G1）</translation>
+        <translation>骑车人抛出速度，原文公式（勘误 G1）</translation>
     </message>
     <message>
         <source>throw speed of the rider (row 9&apos;s formula, erratum G1)</source>
@@ -1928,19 +1928,19 @@
     </message>
     <message>
         <source>reading of the rider term</source>
-        <translation>骑车人项的读法</translation>
+        <translation>骑车人抛出速度项的公式</translation>
     </message>
     <message>
         <source>consistent: the rider&apos;s throw speed of row 9, √(2g)·μp·(…) (erratum G1); printed: √(2gμp)·(…) exactly as printed, for comparison, always with a warning</source>
-        <translation>一致读法：采用序号 9 的骑车人抛出速度 √(2g)·μp·(…)（勘误 G1）；原文读法：完全按原文 √(2gμp)·(…)，仅供比较，始终附警告</translation>
+        <translation>修正公式：采用序号 9 的骑车人抛出速度 √(2g)·μp·(…)（勘误 G1）；原文公式：完全按原文 √(2gμp)·(…)，仅供比较，始终附警告</translation>
     </message>
     <message>
         <source>consistent reading √(2g)·μp (erratum G1)</source>
-        <translation>一致读法 √(2g)·μp（勘误 G1）</translation>
+        <translation>修正公式 √(2g)·μp（勘误 G1）</translation>
     </message>
     <message>
         <source>as printed √(2gμp) (for comparison)</source>
-        <translation>原文读法 √(2gμp)（仅供比较）</translation>
+        <translation>原文公式 √(2gμp)（仅供比较）</translation>
     </message>
     <message>
         <source>speed of the two-wheeler at the instant of the accident</source>
@@ -2108,7 +2108,7 @@
     </message>
     <message>
         <source>Printed reading (erratum G2): v = √(2gf(√(h + x/f) − √h)) × 3.6 as printed has the units m^0.75/s, and its value changes with the length unit; use it for comparison only</source>
-        <translation>原文读法（勘误 G2）：按原文的 v = √(2gf(√(h + x/f) − √h)) × 3.6，单位为 m^0.75/s，其数值随长度单位而变；仅供比较</translation>
+        <translation>原文公式（勘误 G2）：按原文的 v = √(2gf(√(h + x/f) − √h)) × 3.6，单位为 m^0.75/s，其数值随长度单位而变；仅供比较</translation>
     </message>
     <message>
         <source>Run-off-road fall, first landing at the foot of the slope</source>
@@ -2144,19 +2144,19 @@
     </message>
     <message>
         <source>reading of the formula</source>
-        <translation>公式的读法</translation>
+        <translation>计算公式</translation>
     </message>
     <message>
         <source>consistent: √(2g)·f·(…), row 9&apos;s formula with f (erratum G2); printed: √(2gf(…)) exactly as printed, for comparison, always with a warning</source>
-        <translation>一致读法：√(2g)·f·(…)，即以 f 代入的序号 9 公式（勘误 G2）；原文读法：完全按原文 √(2gf(…))，仅供比较，始终附警告</translation>
+        <translation>修正公式：√(2g)·f·(…)，即以 f 代入的序号 9 公式（勘误 G2）；原文公式：完全按原文 √(2gf(…))，仅供比较，始终附警告</translation>
     </message>
     <message>
         <source>consistent reading √(2g)·f·(…) (erratum G2)</source>
-        <translation>一致读法 √(2g)·f·(…)</translation>
+        <translation>修正公式 √(2g)·f·(…)</translation>
     </message>
     <message>
         <source>as printed √(2gf(…)) (for comparison)</source>
-        <translation>原文读法 √(2gf(…))</translation>
+        <translation>原文公式 √(2gf(…))</translation>
     </message>
     <message>
         <source>speed of the car at the instant of the fall</source>
@@ -2776,11 +2776,11 @@
     </message>
     <message>
         <source>consistent reading: row 9&apos;s formula with f, √(2g)·f·(√(h + x/f) − √h) (erratum G2)</source>
-        <translation>一致读法：以 f 代入的序号 9 公式，√(2g)·f·(√(h + x/f) − √h)（勘误 G2）</translation>
+        <translation>修正公式：以 f 代入的序号 9 公式，√(2g)·f·(√(h + x/f) − √h)（勘误 G2）</translation>
     </message>
     <message>
         <source>printed reading: √(2gf(√(h + x/f) − √h)) exactly as printed, for comparison (erratum G2)</source>
-        <translation>原文读法：完全按原文 √(2gf(√(h + x/f) − √h))，仅供比较（勘误 G2）</translation>
+        <translation>原文公式：完全按原文 √(2gf(√(h + x/f) − √h))，仅供比较（勘误 G2）</translation>
     </message>
     <message>
         <source>speed of the car √(2g)·f·(√(h + x/f) − √h) in m/s (erratum G2), computed as √(2g)·x/(√(h + x/f) + √h)</source>
@@ -2800,11 +2800,11 @@
     </message>
     <message>
         <source>consistent reading: the rider&apos;s throw speed is row 9&apos;s formula √(2g)·μp·(√(h + sp/μp) − √h) (erratum G1)</source>
-        <translation>一致读法：骑车人抛出速度采用序号 9 的公式 √(2g)·μp·(√(h + sp/μp) − √h)（勘误 G1）</translation>
+        <translation>修正公式：骑车人抛出速度采用序号 9 的公式 √(2g)·μp·(√(h + sp/μp) − √h)（勘误 G1）</translation>
     </message>
     <message>
         <source>printed reading: the rider term √(2gμp)·(√(h + sp/μp) − √h) exactly as printed, for comparison (erratum G1)</source>
-        <translation>原文读法：骑车人项完全按原文 √(2gμp)·(√(h + sp/μp) − √h)，仅供比较（勘误 G1）</translation>
+        <translation>原文公式：骑车人项完全按原文 √(2gμp)·(√(h + sp/μp) − √h)，仅供比较（勘误 G1）</translation>
     </message>
     <message>
         <source>throw speed of the rider √(2g)·μp·(√(h + sp/μp) − √h) (row 9&apos;s formula, erratum G1), computed as √(2g)·sp/(√(h + sp/μp) + √h)</source>
@@ -3815,39 +3815,39 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>v1, printed reading √(2gμp)</source>
-        <translation>v1，原文读法 √(2gμp)</translation>
+        <translation>v1，原文公式 √(2gμp)</translation>
     </message>
     <message>
         <source>v1, consistent reading √(2g)·μp</source>
-        <translation>v1，一致读法 √(2g)·μp</translation>
+        <translation>v1，修正公式 √(2g)·μp</translation>
     </message>
     <message>
         <source>v2, printed reading</source>
-        <translation>v2，原文读法</translation>
+        <translation>v2，原文公式</translation>
     </message>
     <message>
         <source>v2, consistent reading</source>
-        <translation>v2，一致读法</translation>
+        <translation>v2，修正公式</translation>
     </message>
     <message>
         <source>printed / consistent rider term = 1/√μp</source>
-        <translation>骑车人项之比 原文读法 / 一致读法 = 1/√μp</translation>
+        <translation>骑车人项之比 原文公式 / 修正公式 = 1/√μp</translation>
     </message>
     <message>
         <source>v, printed reading</source>
-        <translation>v，原文读法</translation>
+        <translation>v，原文公式</translation>
     </message>
     <message>
         <source>v, consistent reading</source>
-        <translation>v，一致读法</translation>
+        <translation>v，修正公式</translation>
     </message>
     <message>
         <source>v, printed reading, computed in cm and converted</source>
-        <translation>v，原文读法，以 cm 计算后换算</translation>
+        <translation>v，原文公式，以 cm 计算后换算</translation>
     </message>
     <message>
         <source>v, consistent reading, computed in cm and converted</source>
-        <translation>v，一致读法，以 cm 计算后换算</translation>
+        <translation>v，修正公式，以 cm 计算后换算</translation>
     </message>
     <message>
         <source>g = 9.8 m/s², the standard&apos;s value</source>

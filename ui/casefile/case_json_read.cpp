@@ -572,8 +572,8 @@ ReadResult readCase(const QByteArray& input) {
                     result.warnings << Text::tr("calculation %1 (%2), input %3: the value %4 lies outside the Annex B cell it cites (%5)")
                                            .arg(i + 1)
                                            .arg(c.calculations[i].formId, e.parameter,
-                                                inputValueText(e, nullptr, Language::English, false),
-                                                annexCellText(e.basis.table, e.basis.row, e.basis.column, Language::English));
+                                                inputValueText(e, nullptr, interfaceLanguage(), false),
+                                                annexCellText(e.basis.table, e.basis.row, e.basis.column, interfaceLanguage()));
                 }
             }
         }
