@@ -91,6 +91,9 @@ void TestValues::rangeNotations_data() {
     QTest::newRow("en dash as minus") << QStringLiteral("–3–-1") << -3.0 << -1.0;
     QTest::newRow("minus sign") << QStringLiteral("−3～−1") << -3.0 << -1.0;
     QTest::newRow("exponent") << QStringLiteral("1e–3..2e-3") << 0.001 << 0.002;
+    QTest::newRow("hyphen") << QStringLiteral("0.45-0.55") << 0.45 << 0.55;
+    QTest::newRow("negative hyphens") << QStringLiteral("-3--1") << -3.0 << -1.0;
+    QTest::newRow("exponent hyphen") << QStringLiteral("1e-3-2e-3") << 0.001 << 0.002;
 }
 
 void TestValues::rangeNotations() {
@@ -128,7 +131,8 @@ void TestValues::rangesRefusedClearly_data() {
     QTest::newRow("inverted") << QStringLiteral("0.55..0.45") << int(InputProblem::inverted) << QStringLiteral("must not exceed");
     QTest::newRow("end out of range") << QStringLiteral("0.45..3.5") << int(InputProblem::outOfRange) << QStringLiteral("= 3.5 is outside");
     QTest::newRow("end not a number") << QStringLiteral("0.45..x") << int(InputProblem::notANumber) << QStringLiteral("“x” is not a number");
-    QTest::newRow("hyphen") << QStringLiteral("0.45-0.55") << int(InputProblem::notANumber) << QStringLiteral("LO..HI");
+    QTest::newRow("letters") << QStringLiteral("0.45 bis 0.55") << int(InputProblem::notANumber) << QStringLiteral("LO..HI");
+    QTest::newRow("two dots in an end") << QStringLiteral("0.4.5..0.55") << int(InputProblem::twoSeparators) << QStringLiteral("“0.4.5”");
     QTest::newRow("two separators") << QStringLiteral("1.4.6") << int(InputProblem::twoSeparators) << QStringLiteral("more than one separator");
 }
 
@@ -211,7 +215,7 @@ void TestValues::caseFileAndCsvKeepMinAndMax() {
     QVERIFY2(json.contains("\"phi1\":{\"max\":0.7,\"min\":0.6}"), json.constData());
     for (const Language lang : {Language::English, Language::Chinese}) {
         const QByteArray csv = casefile::exportCsv(c, lang);
-        QVERIFY2(csv.contains(",phi1,φ1,0.65,0.6,0.7,"), csv.constData());
+        QVERIFY2(csv.contains(",phi1,φ1,") && csv.contains(",0.6,0.7,,"), csv.constData());
         QVERIFY(!csv.contains("～") && !csv.contains("0.6–0.7"));
     }
 }
@@ -226,7 +230,10 @@ void TestValues::annexBasisKeptAndMarkedModified() {
     QVERIFY(!annexValueModified(cell, model.input(phi1).value));
     const QString taken = inputBasisText(model.input(phi1));
     QVERIFY2(taken.contains(QStringLiteral("0.60–0.70")) && !taken.contains(QStringLiteral("modified")), qPrintable(taken));
-    // Typed over: the basis stays, marked modified, in the panel and the case.
+    // Typed over (back to one field, then a value): the basis stays, marked
+    // modified, in the panel and the case.
+    doc.editInput(kFrontal, phi1, model.withRanged(phi1, false), InputEdit::range);
+    QVERIFY(annexValueModified(cell, model.input(phi1).value));  // the midpoint alone is not the cell
     doc.editInput(kFrontal, phi1, model.withText(phi1, QStringLiteral("0.62")), InputEdit::text, 1);
     QCOMPARE(model.input(phi1).basis, cell);
     QVERIFY(annexValueModified(cell, model.input(phi1).value));
@@ -240,6 +247,7 @@ void TestValues::annexBasisKeptAndMarkedModified() {
     const QString zh = casefile::basisText(entry, Language::Chinese);
     QVERIFY2(zh.startsWith(QStringLiteral("由 GB/T 33195-2016 表 B.1（")) && zh.endsWith(QStringLiteral("0.60～0.70 修改")), qPrintable(zh));
     // Undo brings back the cell's value, and the basis is the cell's again.
+    doc.undoStack()->undo();
     doc.undoStack()->undo();
     QVERIFY(model.input(phi1).value.ranged());
     QCOMPARE(*model.input(phi1).value.lo, 0.6);

@@ -2,6 +2,8 @@
 
 #include "value_parse.h"
 
+#include <QRegularExpression>
+
 namespace crashspeed::ui {
 
 QString normalizeNumberText(const QString& text) {
@@ -43,6 +45,13 @@ ParsedNumber parseNumberText(const QString& text, const QLocale& locale) {
     if (localePoint.size() == 1 && localePoint != QStringLiteral(".")) {
         s.replace(localePoint, QStringLiteral(","));
     }
+    // Letters, spaces or other signs make it no number, whatever its
+    // separators ("0.45 bis 0.55" is not "more than one separator").
+    static const QRegularExpression numberCharacters(QStringLiteral("^[0-9.,+\\-eE]*$"));
+    if (!numberCharacters.match(s).hasMatch()) {
+        out.problem = ParseProblem::notANumber;
+        return out;
+    }
     const auto commas = s.count(QLatin1Char(','));
     const auto points = s.count(QLatin1Char('.'));
     if (commas + points > 1) {
@@ -75,11 +84,13 @@ std::optional<std::pair<QString, QString>> splitRangeText(const QString& typed) 
             return split(at, 1);
         }
     }
-    // An en dash separates the ends, unless it is a sign: at the start, after
-    // another sign or after an exponent's e ("–3–-1" is −3 to −1).
-    for (qsizetype at = text.indexOf(QChar(u'\u2013'), 1); at > 0; at = text.indexOf(QChar(u'\u2013'), at + 1)) {
-        const QChar before = text.at(at - 1);
-        if (!QStringLiteral("-+eE\u2013\u2212\uFF0D\uFF0B").contains(before)) {
+    // An en dash (or a hyphen, typed for one) separates the ends, unless it
+    // is a sign: at the start, after another sign or after an exponent's e
+    // ("–3–-1" and "-3--1" are −3 to −1; "1e-3" is one number).
+    static const QString signs = QStringLiteral("-+eE\u2013\u2212\uFF0D\uFF0B");
+    for (qsizetype at = 1; at < text.size(); ++at) {
+        const QChar c = text.at(at);
+        if ((c == QChar(u'\u2013') || c == QLatin1Char('-')) && !signs.contains(text.at(at - 1))) {
             return split(at, 1);
         }
     }

@@ -27,8 +27,10 @@ ParsedNumber parseNumberText(const QString& text, const QLocale& locale = QLocal
 
 // The two ends of a range as typed, when the text is one: LO..HI, LO~HI,
 // LO～HI (full-width tilde, as a Chinese input method types it; the
-// standard's Annex B prints "0.80~1.00") or LO–HI (en dash). An en dash or
-// a minus at the start is a sign ("-3..-1", "–3–-1"). nullopt for a text
+// standard's Annex B prints "0.80~1.00"), LO–HI (en dash) or LO-HI (a
+// hyphen typed for the dash). A dash or minus at the start, after another
+// sign or after an exponent's e is a sign ("-3..-1", "–3–-1", "1e-3..2e-3").
+// nullopt for a text
 // with no range separator; the ends are returned untrimmed and unchecked.
 std::optional<std::pair<QString, QString>> splitRangeText(const QString& text);
 
