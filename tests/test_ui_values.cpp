@@ -13,14 +13,18 @@
 #include "models/case_document.h"
 #include "panel/form_panel.h"
 #include "panel/input_row.h"
+#include "models/core_text.h"
+#include "models/number_format.h"
 #include "shell/main_window.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QToolButton>
 #include <QTreeWidget>
+#include <QUndoStack>
 #include <QtTest>
 
 #include <cmath>
@@ -135,6 +139,7 @@ void TestUiValues::rangesTypedInOneField() {
     const QString en = rangeText(formatResult(band->min, "km/h"), formatResult(band->max, "km/h"));
     QVERIFY2(en.contains(QStringLiteral("–")), qPrintable(en));
     QVERIFY(fixture_->language().apply(QStringLiteral("zh_CN")));
+    typeInto(panel->row("phi1")->valueEdit(), QStringLiteral("0.45-0.55"), test::Leave::tab);  // a hyphen too
     const QString zh = rangeText(formatResult(band->min, "km/h"), formatResult(band->max, "km/h"));
     QVERIFY2(zh.contains(QStringLiteral("～")), qPrintable(zh));
     bool shown = false;
