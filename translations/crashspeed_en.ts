@@ -1947,10 +1947,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The rider term is the rider&apos;s throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). reading=printed reproduces the printed formula for comparison.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>v1 ignores the masses (erratum G4): it is a lower bound for the two-wheeler&apos;s speed; momentum conservation gives more unless the masses are equal</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2160,10 +2156,6 @@
     </message>
     <message>
         <source>speed of the car at the instant of the fall</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The standard prints v = √(2gf(√(h + x/f) − √h)) × 3.6, whose units are not a speed; CrashSpeed uses √(2g)·f·(√(h + x/f) − √h) × 3.6, row 9&apos;s formula with f (erratum G2). reading=printed reproduces the printed formula for comparison.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2830,6 +2822,14 @@
         <source>car 2 moves with car 1 in car 1&apos;s direction after the impact: the “+” sign of note 2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The standard prints v = √(2gf(√(h + x/f) − √h)) × 3.6, whose units are not a speed; CrashSpeed uses √(2g)·f·(√(h + x/f) − √h) × 3.6, row 9&apos;s formula with f (erratum G2). The reading “as printed” reproduces the printed formula, for comparison only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rider term is the rider&apos;s throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). The reading “as printed” reproduces the printed formula, for comparison only.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>
@@ -2850,6 +2850,11 @@
     <message>
         <source>Erratum %1, %2: printed %3; used: %4</source>
         <extracomment>An erratum of a reference: %1 erratum id, %2 where, %3 what is printed, %4 what is used.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>modified from %1</source>
+        <extracomment>The basis of a value taken from an Annex B cell and then changed: %1 the cell (&quot;GB/T 33195-2016 Table B.1: …&quot;).</extracomment>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3522,6 +3527,10 @@ Autosaved: %4</source>
         <source>No calculations yet. “Add to Case” in a form&apos;s panel stores its values here; the case file saves them with their bases.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>not current: an input in its panel is invalid</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::CdfChart</name>
@@ -3956,10 +3965,6 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1: “%2” has more than one separator. Write one decimal separator (“.” or “,”) and no thousands separators.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3977,6 +3982,14 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>No result: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”; a range is written LO..HI, LO~HI or LO–HI.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the range “%2” lacks an end: write both, as LO..HI, LO~HI or LO–HI (allowed %3).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4093,10 +4106,6 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Reference values: GB/T 33195-2016 Table %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Not used by this form&apos;s formula.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -1947,10 +1947,6 @@
         <translation>交通事故瞬间二轮摩托车或自行车速度</translation>
     </message>
     <message>
-        <source>The rider term is the rider&apos;s throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). reading=printed reproduces the printed formula for comparison.</source>
-        <translation>骑车人项为序号 9 的骑车人抛出速度 √(2g)·μp·(√(h + sp/μp) − √h)；标准原文以 √(2gμp) 代替了 √(2g)·μp（勘误 G1）。reading=printed 按原文公式计算，供比较。</translation>
-    </message>
-    <message>
         <source>v1 ignores the masses (erratum G4): it is a lower bound for the two-wheeler&apos;s speed; momentum conservation gives more unless the masses are equal</source>
         <translation>v1 未考虑质量（勘误 G4）：所得为二轮车车速的下限；除非两者质量相等，按动量守恒计算的结果更大</translation>
     </message>
@@ -2161,10 +2157,6 @@
     <message>
         <source>speed of the car at the instant of the fall</source>
         <translation>汽车坠车前的瞬间速度</translation>
-    </message>
-    <message>
-        <source>The standard prints v = √(2gf(√(h + x/f) − √h)) × 3.6, whose units are not a speed; CrashSpeed uses √(2g)·f·(√(h + x/f) − √h) × 3.6, row 9&apos;s formula with f (erratum G2). reading=printed reproduces the printed formula for comparison.</source>
-        <translation>标准原文为 v = √(2gf(√(h + x/f) − √h)) × 3.6，其单位不是速度单位；CrashSpeed 采用 √(2g)·f·(√(h + x/f) − √h) × 3.6，即以 f 代入的序号 9 公式（勘误 G2）。reading=printed 按原文公式计算，供比较。</translation>
     </message>
     <message>
         <source>Empirical formula from frontal crash tests of cars against a concrete pole 25 cm in diameter (note of row 12): other objects, vehicles or impact configurations may give other speeds</source>
@@ -2830,6 +2822,14 @@
         <source>car 2 moves with car 1 in car 1&apos;s direction after the impact: the “+” sign of note 2</source>
         <translation>碰撞后 2 车随 1 车沿 1 车方向运动：取注 2 的“+”号</translation>
     </message>
+    <message>
+        <source>The standard prints v = √(2gf(√(h + x/f) − √h)) × 3.6, whose units are not a speed; CrashSpeed uses √(2g)·f·(√(h + x/f) − √h) × 3.6, row 9&apos;s formula with f (erratum G2). The reading “as printed” reproduces the printed formula, for comparison only.</source>
+        <translation>标准原文为 v = √(2gf(√(h + x/f) − √h)) × 3.6，其单位不是速度单位；CrashSpeed 采用 √(2g)·f·(√(h + x/f) − √h) × 3.6，即以 f 代入的序号 9 公式（勘误 G2）。选用“原文公式”时按标准原文计算，仅供比较。</translation>
+    </message>
+    <message>
+        <source>The rider term is the rider&apos;s throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). The reading “as printed” reproduces the printed formula, for comparison only.</source>
+        <translation>骑车人项为序号 9 的骑车人抛出速度 √(2g)·μp·(√(h + sp/μp) − √h)；标准原文以 √(2gμp) 代替了 √(2g)·μp（勘误 G1）。选用“原文公式”时按标准原文计算，仅供比较。</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>
@@ -2851,6 +2851,11 @@
         <source>Erratum %1, %2: printed %3; used: %4</source>
         <extracomment>An erratum of a reference: %1 erratum id, %2 where, %3 what is printed, %4 what is used.</extracomment>
         <translation>勘误 %1，%2：原文为 %3；本软件采用：%4</translation>
+    </message>
+    <message>
+        <source>modified from %1</source>
+        <extracomment>The basis of a value taken from an Annex B cell and then changed: %1 the cell (&quot;GB/T 33195-2016 Table B.1: …&quot;).</extracomment>
+        <translation>由 %1 修改</translation>
     </message>
 </context>
 <context>
@@ -3537,6 +3542,10 @@ Autosaved: %4</source>
         <source>No calculations yet. “Add to Case” in a form&apos;s panel stores its values here; the case file saves them with their bases.</source>
         <translation>尚无计算。在形态面板中点击“加入案件”，即可将其取值保存到此处；案件文件连同取值依据一并保存。</translation>
     </message>
+    <message>
+        <source>not current: an input in its panel is invalid</source>
+        <translation>非当前结果：其面板中有参数取值无效</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::CdfChart</name>
@@ -3971,10 +3980,6 @@ Autosaved: %4</source>
         <translation>%1 为空：请输入数值，允许范围 %2。</translation>
     </message>
     <message>
-        <source>%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”.</source>
-        <translation>%1：“%2”不是数值。允许范围：%3；小数点可用“.”或“,”。</translation>
-    </message>
-    <message>
         <source>%1: “%2” has more than one separator. Write one decimal separator (“.” or “,”) and no thousands separators.</source>
         <translation>%1：“%2”含有多个分隔符。请只写一个小数点（“.”或“,”），不要使用千位分隔符。</translation>
     </message>
@@ -3993,6 +3998,14 @@ Autosaved: %4</source>
     <message>
         <source>No result: %1</source>
         <translation>无结果：%1</translation>
+    </message>
+    <message>
+        <source>%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”; a range is written LO..HI, LO~HI or LO–HI.</source>
+        <translation>%1：“%2”不是数值。允许范围：%3；小数点可用“.”或“,”；取值范围写作 下限..上限、下限~上限 或 下限–上限。</translation>
+    </message>
+    <message>
+        <source>%1: the range “%2” lacks an end: write both, as LO..HI, LO~HI or LO–HI (allowed %3).</source>
+        <translation>%1：取值范围“%2”缺少一端：请写出下限和上限，如 下限..上限、下限~上限 或 下限–上限（允许范围 %3）。</translation>
     </message>
 </context>
 <context>
@@ -4109,10 +4122,6 @@ Autosaved: %4</source>
     <message>
         <source>Reference values: GB/T 33195-2016 Table %1</source>
         <translation>参考值：GB/T 33195-2016 表 %1</translation>
-    </message>
-    <message>
-        <source>Not used by this form&apos;s formula.</source>
-        <translation>本形态的计算公式不使用此参数。</translation>
     </message>
     <message>
         <source>Parameter id: %1</source>
