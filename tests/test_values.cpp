@@ -66,6 +66,7 @@ private slots:
     void aRangeTypedInTheFieldIsARange();
     void rangesShownInTheLanguage();
     void caseFileAndCsvKeepMinAndMax();
+    void summaryLeavesOutUnusedAndMarksModified();
     void annexBasisKeptAndMarkedModified();
     void unusedInputsAreKnownWithTheReason();
     void unusedInputsChangeNoOutput();
@@ -218,6 +219,22 @@ void TestValues::caseFileAndCsvKeepMinAndMax() {
         QVERIFY2(csv.contains(",phi1,φ1,") && csv.contains(",0.6,0.7,,"), csv.constData());
         QVERIFY(!csv.contains("～") && !csv.contains("0.6–0.7"));
     }
+}
+
+void TestValues::summaryLeavesOutUnusedAndMarksModified() {
+    casefile::Case c;
+    casefile::Calculation calc = casefile::newCalculation(*findForm("gbt-frontal"));
+    // φ1 typed over Table B.1, asphalt, new, dry, above 48 km/h (0.60~0.70).
+    *calc.input(QStringLiteral("phi1")) = casefile::InputEntry::number(QStringLiteral("phi1"), 0.62,
+                                                                       casefile::Basis::annex(QStringLiteral("B.1"), 3, 1));
+    c.calculations.push_back(calc);
+    const QString text = casefile::resultsSummary(c, Language::English);
+    QVERIFY2(text.contains(QStringLiteral("x10 = ")) && !text.contains(QStringLiteral("y10 = ")) &&
+                 !text.contains(QStringLiteral("y11 = ")),
+             qPrintable(text));  // Fig. A.2 (the default) reads no y10, y11
+    QVERIFY2(text.contains(QStringLiteral("φ1 = 0.62   [modified from GB/T 33195-2016 Table B.1 (")), qPrintable(text));
+    const QByteArray csv = casefile::exportCsv(c, Language::Chinese);
+    QVERIFY2(csv.contains("\"由 GB/T 33195-2016 表 B.1（") || csv.contains(",由 GB/T 33195-2016 表 B.1（"), csv.constData());
 }
 
 void TestValues::annexBasisKeptAndMarkedModified() {

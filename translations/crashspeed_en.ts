@@ -3528,7 +3528,7 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>not current: an input in its panel is invalid</source>
+        <source>not current: an input is invalid</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

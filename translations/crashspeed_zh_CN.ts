@@ -3543,8 +3543,8 @@ Autosaved: %4</source>
         <translation>尚无计算。在形态面板中点击“加入案件”，即可将其取值保存到此处；案件文件连同取值依据一并保存。</translation>
     </message>
     <message>
-        <source>not current: an input in its panel is invalid</source>
-        <translation>非当前结果：其面板中有参数取值无效</translation>
+        <source>not current: an input is invalid</source>
+        <translation>非当前结果：有参数取值无效</translation>
     </message>
 </context>
 <context>

@@ -194,7 +194,7 @@ void CaseView::refresh() {
         // While its panel holds an invalid input, the last valid result is
         // not what the panel shows: the item says so instead of showing it.
         const QString problem = document_.calculationProblem(i);
-        const QString result = problem.isEmpty() ? cached.second : tr("not current: an input in its panel is invalid");
+        const QString result = problem.isEmpty() ? cached.second : tr("not current: an input is invalid");
         item->setData(1, Qt::AccessibleTextRole, name + QLatin1Char(' ') + result);
         auto* text = qobject_cast<QLabel*>(list_->itemWidget(item, 1));
         if (text == nullptr) {

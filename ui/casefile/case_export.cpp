@@ -2,6 +2,7 @@
 
 #include "casefile/case_eval.h"
 #include "casefile/case_json.h"
+#include "casefile/input_use.h"
 
 #include "registry.h"
 
@@ -72,7 +73,7 @@ QByteArray exportCsv(const Case& c, Language lang, bool withBom) {
             }
             csvRow(out, {n, calc.formId, calc.label, QStringLiteral("input"), e->parameter,
                          QString::fromStdString(spec.symbol), value, lo, hi, unitText(spec.unit),
-                         e->basis.kind == Basis::Kind::None ? QString() : basisText(e->basis, lang)});
+                         e->basis.kind == Basis::Kind::None ? QString() : basisText(*e, lang)});
         }
         if (!outcome.ok()) {
             csvRow(out, {n, calc.formId, calc.label, QStringLiteral("error"),
@@ -117,14 +118,16 @@ QString resultsSummary(const Case& c, Language lang) {
             out += QStringLiteral(" — ") + calc.label;
         }
         out += QStringLiteral(" (") + formReference(form, lang) + QStringLiteral(")\n");
-        for (const auto& spec : form.inputs) {
+        const std::vector<InputUse> use = inputUse(calc, form);  // y10, y11 only with Fig. A.1, …
+        for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+            const InputSpec& spec = form.inputs[i];
             const InputEntry* e = calc.input(QString::fromStdString(spec.id));
-            if (e == nullptr || !spec.used) {
+            if (e == nullptr || !use[i].used) {
                 continue;
             }
             out += QStringLiteral("   %1 = %2").arg(QString::fromStdString(spec.symbol), inputValueText(*e, &spec, lang));
             if (e->basis.kind != Basis::Kind::None) {
-                out += QStringLiteral("   [") + basisText(e->basis, lang) + QLatin1Char(']');
+                out += QStringLiteral("   [") + basisText(*e, lang) + QLatin1Char(']');
             }
             out += QLatin1Char('\n');
         }

@@ -23,6 +23,9 @@ QString resultsText(const FormModel& model) {
     for (int i = 0; i < model.inputCount(); ++i) {
         const InputSpec& spec = model.spec(i);
         const InputState& state = model.input(i);
+        if (!model.isUsed(i)) {
+            continue;  // as the report: what the choices leave unused is left out
+        }
         QString value;
         if (spec.isChoice()) {
             value = coreText(spec.choices[static_cast<std::size_t>(state.choice)].label);
