@@ -119,10 +119,10 @@ QString resultsSummary(const Case& c, Language lang) {
         }
         out += QStringLiteral(" (") + formReference(form, lang) + QStringLiteral(")\n");
         const std::vector<InputUse> use = inputUse(calc, form);  // y10, y11 only with Fig. A.1, …
-        for (std::size_t i = 0; i < form.inputs.size(); ++i) {
-            const InputSpec& spec = form.inputs[i];
+        for (std::size_t k = 0; k < form.inputs.size(); ++k) {
+            const InputSpec& spec = form.inputs[k];
             const InputEntry* e = calc.input(QString::fromStdString(spec.id));
-            if (e == nullptr || !use[i].used) {
+            if (e == nullptr || !use[k].used) {
                 continue;
             }
             out += QStringLiteral("   %1 = %2").arg(QString::fromStdString(spec.symbol), inputValueText(*e, &spec, lang));
