@@ -266,7 +266,7 @@ void TestUi::rangeGivesBand() {
     QVERIFY(expected.hasBands());
     const Band band = *expected.bands[static_cast<std::size_t>(out)];
     QCOMPARE(panel->results()->bandLabel(out)->text(),
-             QStringLiteral("%1 – %2").arg(formatResult(band.min, "km/h"), formatResult(band.max, "km/h")));
+             QStringLiteral("%1–%2").arg(formatResult(band.min, "km/h"), formatResult(band.max, "km/h")));  // casefile::rangeText, English
     QVERIFY(panel->results()->bandLabel(out)->isVisible());
     BandBar* bar = panel->results()->bandBar(out);
     QVERIFY(bar->hasBand());
