@@ -1844,7 +1844,7 @@
     </message>
     <message>
         <source>Printed reading (erratum G1): the rider term uses √(2gμp) as printed, which does not reduce to the slide speed √(2gμp·sp) for h = 0 and falls as μp rises; it exceeds the consistent reading by the factor 1/√μp = %1. Use it for comparison only.</source>
-        <translation>原文读法（勘误 G1）：骑车人项按原文使用 √(2gμp)，当 h = 0 时不能化为滑移速度 √(2gμp·sp)，且随 μp 增大而减小；其值为一致读法的 1/√μp = %1 倍。仅供比较。</translation>
+        <translation>原文公式（勘误 G1）：骑车人项按原文使用 √(2gμp)，当 h = 0 时不能化为滑移速度 √(2gμp·sp)，且随 μp 增大而减小；其值为修正公式的 1/√μp = %1 倍。仅供比较。</translation>
     </message>
     <message>
         <source>post-impact speed of the two-wheeler, from its slide</source>
@@ -1852,7 +1852,7 @@
     </message>
     <message>
         <source>throw speed of the rider, printed reading (erratum G1)</source>
-        <translation>骑车人抛出速度，原文读法（勘误 G1）</translation>
+        <translation>骑车人抛出速度，原文公式（勘误 G1）</translation>
     </message>
     <message>
         <source>throw speed of the rider (row 9&apos;s formula, erratum G1)</source>
@@ -1928,27 +1928,23 @@
     </message>
     <message>
         <source>reading of the rider term</source>
-        <translation>骑车人项的读法</translation>
+        <translation>骑车人抛出速度项的公式</translation>
     </message>
     <message>
         <source>consistent: the rider&apos;s throw speed of row 9, √(2g)·μp·(…) (erratum G1); printed: √(2gμp)·(…) exactly as printed, for comparison, always with a warning</source>
-        <translation>一致读法：采用序号 9 的骑车人抛出速度 √(2g)·μp·(…)（勘误 G1）；原文读法：完全按原文 √(2gμp)·(…)，仅供比较，始终附警告</translation>
+        <translation>修正公式：采用序号 9 的骑车人抛出速度 √(2g)·μp·(…)（勘误 G1）；原文公式：完全按原文 √(2gμp)·(…)，仅供比较，始终附警告</translation>
     </message>
     <message>
         <source>consistent reading √(2g)·μp (erratum G1)</source>
-        <translation>一致读法 √(2g)·μp（勘误 G1）</translation>
+        <translation>修正公式 √(2g)·μp（勘误 G1）</translation>
     </message>
     <message>
         <source>as printed √(2gμp) (for comparison)</source>
-        <translation>原文读法 √(2gμp)（仅供比较）</translation>
+        <translation>原文公式 √(2gμp)（仅供比较）</translation>
     </message>
     <message>
         <source>speed of the two-wheeler at the instant of the accident</source>
         <translation>交通事故瞬间二轮摩托车或自行车速度</translation>
-    </message>
-    <message>
-        <source>The rider term is the rider&apos;s throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). reading=printed reproduces the printed formula for comparison.</source>
-        <translation>骑车人项为序号 9 的骑车人抛出速度 √(2g)·μp·(√(h + sp/μp) − √h)；标准原文以 √(2gμp) 代替了 √(2g)·μp（勘误 G1）。reading=printed 按原文公式计算，供比较。</translation>
     </message>
     <message>
         <source>v1 ignores the masses (erratum G4): it is a lower bound for the two-wheeler&apos;s speed; momentum conservation gives more unless the masses are equal</source>
@@ -2108,7 +2104,7 @@
     </message>
     <message>
         <source>Printed reading (erratum G2): v = √(2gf(√(h + x/f) − √h)) × 3.6 as printed has the units m^0.75/s, and its value changes with the length unit; use it for comparison only</source>
-        <translation>原文读法（勘误 G2）：按原文的 v = √(2gf(√(h + x/f) − √h)) × 3.6，单位为 m^0.75/s，其数值随长度单位而变；仅供比较</translation>
+        <translation>原文公式（勘误 G2）：按原文的 v = √(2gf(√(h + x/f) − √h)) × 3.6，单位为 m^0.75/s，其数值随长度单位而变；仅供比较</translation>
     </message>
     <message>
         <source>Run-off-road fall, first landing at the foot of the slope</source>
@@ -2144,27 +2140,23 @@
     </message>
     <message>
         <source>reading of the formula</source>
-        <translation>公式的读法</translation>
+        <translation>计算公式</translation>
     </message>
     <message>
         <source>consistent: √(2g)·f·(…), row 9&apos;s formula with f (erratum G2); printed: √(2gf(…)) exactly as printed, for comparison, always with a warning</source>
-        <translation>一致读法：√(2g)·f·(…)，即以 f 代入的序号 9 公式（勘误 G2）；原文读法：完全按原文 √(2gf(…))，仅供比较，始终附警告</translation>
+        <translation>修正公式：√(2g)·f·(…)，即以 f 代入的序号 9 公式（勘误 G2）；原文公式：完全按原文 √(2gf(…))，仅供比较，始终附警告</translation>
     </message>
     <message>
         <source>consistent reading √(2g)·f·(…) (erratum G2)</source>
-        <translation>一致读法 √(2g)·f·(…)</translation>
+        <translation>修正公式 √(2g)·f·(…)</translation>
     </message>
     <message>
         <source>as printed √(2gf(…)) (for comparison)</source>
-        <translation>原文读法 √(2gf(…))</translation>
+        <translation>原文公式 √(2gf(…))</translation>
     </message>
     <message>
         <source>speed of the car at the instant of the fall</source>
         <translation>汽车坠车前的瞬间速度</translation>
-    </message>
-    <message>
-        <source>The standard prints v = √(2gf(√(h + x/f) − √h)) × 3.6, whose units are not a speed; CrashSpeed uses √(2g)·f·(√(h + x/f) − √h) × 3.6, row 9&apos;s formula with f (erratum G2). reading=printed reproduces the printed formula for comparison.</source>
-        <translation>标准原文为 v = √(2gf(√(h + x/f) − √h)) × 3.6，其单位不是速度单位；CrashSpeed 采用 √(2g)·f·(√(h + x/f) − √h) × 3.6，即以 f 代入的序号 9 公式（勘误 G2）。reading=printed 按原文公式计算，供比较。</translation>
     </message>
     <message>
         <source>Empirical formula from frontal crash tests of cars against a concrete pole 25 cm in diameter (note of row 12): other objects, vehicles or impact configurations may give other speeds</source>
@@ -2776,11 +2768,11 @@
     </message>
     <message>
         <source>consistent reading: row 9&apos;s formula with f, √(2g)·f·(√(h + x/f) − √h) (erratum G2)</source>
-        <translation>一致读法：以 f 代入的序号 9 公式，√(2g)·f·(√(h + x/f) − √h)（勘误 G2）</translation>
+        <translation>修正公式：以 f 代入的序号 9 公式，√(2g)·f·(√(h + x/f) − √h)（勘误 G2）</translation>
     </message>
     <message>
         <source>printed reading: √(2gf(√(h + x/f) − √h)) exactly as printed, for comparison (erratum G2)</source>
-        <translation>原文读法：完全按原文 √(2gf(√(h + x/f) − √h))，仅供比较（勘误 G2）</translation>
+        <translation>原文公式：完全按原文 √(2gf(√(h + x/f) − √h))，仅供比较（勘误 G2）</translation>
     </message>
     <message>
         <source>speed of the car √(2g)·f·(√(h + x/f) − √h) in m/s (erratum G2), computed as √(2g)·x/(√(h + x/f) + √h)</source>
@@ -2800,11 +2792,11 @@
     </message>
     <message>
         <source>consistent reading: the rider&apos;s throw speed is row 9&apos;s formula √(2g)·μp·(√(h + sp/μp) − √h) (erratum G1)</source>
-        <translation>一致读法：骑车人抛出速度采用序号 9 的公式 √(2g)·μp·(√(h + sp/μp) − √h)（勘误 G1）</translation>
+        <translation>修正公式：骑车人抛出速度采用序号 9 的公式 √(2g)·μp·(√(h + sp/μp) − √h)（勘误 G1）</translation>
     </message>
     <message>
         <source>printed reading: the rider term √(2gμp)·(√(h + sp/μp) − √h) exactly as printed, for comparison (erratum G1)</source>
-        <translation>原文读法：骑车人项完全按原文 √(2gμp)·(√(h + sp/μp) − √h)，仅供比较（勘误 G1）</translation>
+        <translation>原文公式：骑车人项完全按原文 √(2gμp)·(√(h + sp/μp) − √h)，仅供比较（勘误 G1）</translation>
     </message>
     <message>
         <source>throw speed of the rider √(2g)·μp·(√(h + sp/μp) − √h) (row 9&apos;s formula, erratum G1), computed as √(2g)·sp/(√(h + sp/μp) + √h)</source>
@@ -2830,6 +2822,14 @@
         <source>car 2 moves with car 1 in car 1&apos;s direction after the impact: the “+” sign of note 2</source>
         <translation>碰撞后 2 车随 1 车沿 1 车方向运动：取注 2 的“+”号</translation>
     </message>
+    <message>
+        <source>The standard prints v = √(2gf(√(h + x/f) − √h)) × 3.6, whose units are not a speed; CrashSpeed uses √(2g)·f·(√(h + x/f) − √h) × 3.6, row 9&apos;s formula with f (erratum G2). The reading “as printed” reproduces the printed formula, for comparison only.</source>
+        <translation>标准原文为 v = √(2gf(√(h + x/f) − √h)) × 3.6，其单位不是速度单位；CrashSpeed 采用 √(2g)·f·(√(h + x/f) − √h) × 3.6，即以 f 代入的序号 9 公式（勘误 G2）。选用“原文公式”时按标准原文计算，仅供比较。</translation>
+    </message>
+    <message>
+        <source>The rider term is the rider&apos;s throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). The reading “as printed” reproduces the printed formula, for comparison only.</source>
+        <translation>骑车人项为序号 9 的骑车人抛出速度 √(2g)·μp·(√(h + sp/μp) − √h)；标准原文以 √(2gμp) 代替了 √(2g)·μp（勘误 G1）。选用“原文公式”时按标准原文计算，仅供比较。</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>
@@ -2851,6 +2851,11 @@
         <source>Erratum %1, %2: printed %3; used: %4</source>
         <extracomment>An erratum of a reference: %1 erratum id, %2 where, %3 what is printed, %4 what is used.</extracomment>
         <translation>勘误 %1，%2：原文为 %3；本软件采用：%4</translation>
+    </message>
+    <message>
+        <source>modified from %1</source>
+        <extracomment>The basis of a value taken from an Annex B cell and then changed: %1 the cell (&quot;GB/T 33195-2016 Table B.1: …&quot;).</extracomment>
+        <translation>由 %1 修改</translation>
     </message>
 </context>
 <context>
@@ -3537,6 +3542,10 @@ Autosaved: %4</source>
         <source>No calculations yet. “Add to Case” in a form&apos;s panel stores its values here; the case file saves them with their bases.</source>
         <translation>尚无计算。在形态面板中点击“加入案件”，即可将其取值保存到此处；案件文件连同取值依据一并保存。</translation>
     </message>
+    <message>
+        <source>not current: an input is invalid</source>
+        <translation>非当前结果：有参数取值无效</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::CdfChart</name>
@@ -3815,39 +3824,39 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>v1, printed reading √(2gμp)</source>
-        <translation>v1，原文读法 √(2gμp)</translation>
+        <translation>v1，原文公式 √(2gμp)</translation>
     </message>
     <message>
         <source>v1, consistent reading √(2g)·μp</source>
-        <translation>v1，一致读法 √(2g)·μp</translation>
+        <translation>v1，修正公式 √(2g)·μp</translation>
     </message>
     <message>
         <source>v2, printed reading</source>
-        <translation>v2，原文读法</translation>
+        <translation>v2，原文公式</translation>
     </message>
     <message>
         <source>v2, consistent reading</source>
-        <translation>v2，一致读法</translation>
+        <translation>v2，修正公式</translation>
     </message>
     <message>
         <source>printed / consistent rider term = 1/√μp</source>
-        <translation>骑车人项之比 原文读法 / 一致读法 = 1/√μp</translation>
+        <translation>骑车人项之比 原文公式 / 修正公式 = 1/√μp</translation>
     </message>
     <message>
         <source>v, printed reading</source>
-        <translation>v，原文读法</translation>
+        <translation>v，原文公式</translation>
     </message>
     <message>
         <source>v, consistent reading</source>
-        <translation>v，一致读法</translation>
+        <translation>v，修正公式</translation>
     </message>
     <message>
         <source>v, printed reading, computed in cm and converted</source>
-        <translation>v，原文读法，以 cm 计算后换算</translation>
+        <translation>v，原文公式，以 cm 计算后换算</translation>
     </message>
     <message>
         <source>v, consistent reading, computed in cm and converted</source>
-        <translation>v，一致读法，以 cm 计算后换算</translation>
+        <translation>v，修正公式，以 cm 计算后换算</translation>
     </message>
     <message>
         <source>g = 9.8 m/s², the standard&apos;s value</source>
@@ -3971,10 +3980,6 @@ Autosaved: %4</source>
         <translation>%1 为空：请输入数值，允许范围 %2。</translation>
     </message>
     <message>
-        <source>%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”.</source>
-        <translation>%1：“%2”不是数值。允许范围：%3；小数点可用“.”或“,”。</translation>
-    </message>
-    <message>
         <source>%1: “%2” has more than one separator. Write one decimal separator (“.” or “,”) and no thousands separators.</source>
         <translation>%1：“%2”含有多个分隔符。请只写一个小数点（“.”或“,”），不要使用千位分隔符。</translation>
     </message>
@@ -3993,6 +3998,14 @@ Autosaved: %4</source>
     <message>
         <source>No result: %1</source>
         <translation>无结果：%1</translation>
+    </message>
+    <message>
+        <source>%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”; a range is written LO..HI, LO~HI or LO–HI.</source>
+        <translation>%1：“%2”不是数值。允许范围：%3；小数点可用“.”或“,”；取值范围写作 下限..上限、下限~上限 或 下限–上限。</translation>
+    </message>
+    <message>
+        <source>%1: the range “%2” lacks an end: write both, as LO..HI, LO~HI or LO–HI (allowed %3).</source>
+        <translation>%1：取值范围“%2”缺少一端：请写出下限和上限，如 下限..上限、下限~上限 或 下限–上限（允许范围 %3）。</translation>
     </message>
 </context>
 <context>
@@ -4109,10 +4122,6 @@ Autosaved: %4</source>
     <message>
         <source>Reference values: GB/T 33195-2016 Table %1</source>
         <translation>参考值：GB/T 33195-2016 表 %1</translation>
-    </message>
-    <message>
-        <source>Not used by this form&apos;s formula.</source>
-        <translation>本形态的计算公式不使用此参数。</translation>
     </message>
     <message>
         <source>Parameter id: %1</source>

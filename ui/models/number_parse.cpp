@@ -2,6 +2,8 @@
 
 #include "value_parse.h"
 
+#include <QRegularExpression>
+
 namespace crashspeed::ui {
 
 QString normalizeNumberText(const QString& text) {
@@ -43,6 +45,13 @@ ParsedNumber parseNumberText(const QString& text, const QLocale& locale) {
     if (localePoint.size() == 1 && localePoint != QStringLiteral(".")) {
         s.replace(localePoint, QStringLiteral(","));
     }
+    // Letters, spaces or other signs make it no number, whatever its
+    // separators ("0.45 bis 0.55" is not "more than one separator").
+    static const QRegularExpression numberCharacters(QStringLiteral("^[0-9.,+\\-eE]*$"));
+    if (!numberCharacters.match(s).hasMatch()) {
+        out.problem = ParseProblem::notANumber;
+        return out;
+    }
     const auto commas = s.count(QLatin1Char(','));
     const auto points = s.count(QLatin1Char('.'));
     if (commas + points > 1) {
@@ -58,6 +67,56 @@ ParsedNumber parseNumberText(const QString& text, const QLocale& locale) {
     out.value = parseNumber(std::string_view(ascii.constData(), static_cast<std::size_t>(ascii.size())));
     if (!out.value) {
         out.problem = ParseProblem::notANumber;
+    }
+    return out;
+}
+
+std::optional<std::pair<QString, QString>> splitRangeText(const QString& typed) {
+    const QString text = typed.trimmed();
+    const auto split = [&](qsizetype at, qsizetype width) {
+        return std::optional<std::pair<QString, QString>>{std::pair{text.left(at), text.mid(at + width)}};
+    };
+    if (const qsizetype dots = text.indexOf(QStringLiteral("..")); dots >= 0) {
+        return split(dots, 2);
+    }
+    for (const QChar tilde : {QChar(u'~'), QChar(u'\uFF5E')}) {  // ~ and the full-width ～
+        if (const qsizetype at = text.indexOf(tilde); at >= 0) {
+            return split(at, 1);
+        }
+    }
+    // An en dash (or a hyphen, typed for one) separates the ends, unless it
+    // is a sign: at the start, after another sign or after an exponent's e
+    // ("–3–-1" and "-3--1" are −3 to −1; "1e-3" is one number).
+    static const QString signs = QStringLiteral("-+eE\u2013\u2212\uFF0D\uFF0B");
+    for (qsizetype at = 1; at < text.size(); ++at) {
+        const QChar c = text.at(at);
+        if ((c == QChar(u'\u2013') || c == QLatin1Char('-')) && !signs.contains(text.at(at - 1))) {
+            return split(at, 1);
+        }
+    }
+    return std::nullopt;
+}
+
+ParsedValueText parseValueText(const QString& text, const QLocale& locale) {
+    ParsedValueText out;
+    const auto ends = splitRangeText(text);
+    if (!ends) {
+        const ParsedNumber number = parseNumberText(text, locale);
+        out.lo = out.hi = number.value;
+        out.problem = number.problem;
+        if (number.problem != ParseProblem::none) {
+            out.bad = text;
+        }
+        return out;
+    }
+    out.range = true;
+    for (const auto& [end, value] : {std::pair{&ends->first, &out.lo}, std::pair{&ends->second, &out.hi}}) {
+        const ParsedNumber number = parseNumberText(*end, locale);
+        *value = number.value;
+        if (number.problem != ParseProblem::none && out.problem == ParseProblem::none) {
+            out.problem = number.problem;
+            out.bad = end->trimmed();
+        }
     }
     return out;
 }
