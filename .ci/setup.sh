@@ -10,6 +10,7 @@ packages=(
   xvfb xauth fonts-wqy-microhei poppler-utils
   clang-14 libclang-rt-14-dev
   desktop-file-utils appstream dpkg-dev
+  at-spi2-core python3-pyatspi dbus-daemon
 )
 
 missing=()

@@ -71,6 +71,18 @@ if(CRASHSPEED_BUILD_GUI)
   crashspeed_add_test(test_ui_case SOURCES test_ui_case.cpp gui_fixture.h LIBS crashspeed_ui)
   # Files that must not lose data (#18): a full disk, two writers, attachments, reports off the GUI thread.
   crashspeed_add_test(test_ui_files SOURCES test_ui_files.cpp gui_fixture.h small_disk.h LIBS crashspeed_ui)
+  # Menus, toolbar and keys: unique accelerators in both languages, no shared key, Save As (#15).
+  crashspeed_add_test(test_ui_menus SOURCES test_ui_menus.cpp gui_fixture.h LIBS crashspeed_ui)
+  # The user guide: every form's page in both languages, the guide, links, shortcuts, F1 (#15).
+  crashspeed_add_test(test_help SOURCES test_help.cpp gui_fixture.h LIBS crashspeed_ui)
+  # Accessibility through AT-SPI on a real X server (label xcb, #15): every control
+  # named, no HTML in a name or description, in both languages (tests/a11y).
+  foreach(lang en zh_CN)
+    add_test(NAME test_a11y_${lang}_xcb
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/a11y/a11y_check.sh $<TARGET_FILE:crashspeed>
+                     ${CMAKE_SOURCE_DIR}/resources/examples/gbt-frontal.json ${lang})
+    set_tests_properties(test_a11y_${lang}_xcb PROPERTIES LABELS xcb TIMEOUT 120)
+  endforeach()
   # The formula view: height for width, font, palette, accessible name, copies.
   crashspeed_add_test(test_formula_view SOURCES test_formula_view.cpp typeset_tests/sample_formulas.h LIBS crashspeed_ui)
   target_include_directories(test_formula_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

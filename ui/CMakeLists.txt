@@ -41,6 +41,10 @@ set(CRASHSPEED_UI_SOURCES
   shell/navigator.cpp shell/navigator.h
   shell/screenshot.cpp shell/screenshot.h
   shell/zoom.cpp shell/zoom.h
+  help/action_text.cpp help/action_text.h
+  help/help_browser.cpp help/help_browser.h
+  help/help_pages.cpp help/help_pages.h
+  help/help_window.cpp help/help_window.h
   panel/basis_dialog.cpp panel/basis_dialog.h
   panel/chart_tabs.cpp panel/chart_tabs.h
   panel/derivation_view.cpp panel/derivation_view.h
@@ -89,4 +93,6 @@ qt_add_resources(crashspeed_ui crashspeed_resources
   BASE ${CMAKE_SOURCE_DIR}/resources
   FILES ${CMAKE_SOURCE_DIR}/resources/icons/hicolor/32x32/crashspeed.png
         ${CMAKE_SOURCE_DIR}/resources/icons/hicolor/64x64/crashspeed.png
-        ${CMAKE_SOURCE_DIR}/resources/icons/hicolor/256x256/crashspeed.png)
+        ${CMAKE_SOURCE_DIR}/resources/icons/hicolor/256x256/crashspeed.png
+        ${CMAKE_SOURCE_DIR}/resources/help/en/guide.html
+        ${CMAKE_SOURCE_DIR}/resources/help/zh_CN/guide.html)

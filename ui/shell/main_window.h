@@ -15,6 +15,7 @@ class QLabel;
 class QLineEdit;
 class QMenu;
 class QUndoStack;
+class QUrl;
 class QSplitter;
 class QStackedWidget;
 class QToolBar;
@@ -25,6 +26,7 @@ class CaseDocument;
 class CaseFileController;
 class CaseView;
 class FormPanel;
+class HelpWindow;
 class Language;
 class Navigator;
 class Zoom;
@@ -70,6 +72,10 @@ public:
     bool editCaseInfo();  // the case information dialog; true when accepted
 
     bool offerRecovery();
+
+    // The user guide at `page` (help_url); the window is made on first use.
+    void showHelp(const QUrl& page);
+    HelpWindow* helpWindow() const { return help_; }
     QStringList recentFiles() const;
 
 protected:
@@ -117,6 +123,7 @@ private:
     QMenu* languageMenu_ = nullptr;
     QMenu* helpMenu_ = nullptr;
     QActionGroup* languageGroup_ = nullptr;
+    HelpWindow* help_ = nullptr;
     std::map<QString, QAction*> actions_;
 };
 

@@ -5,6 +5,8 @@
 #include "teaching/teaching_entries.h"
 
 #include "shell/about.h"
+#include "help/help_pages.h"
+#include "help/help_window.h"
 #include "widgets/action_icons.h"
 #include "annex/annex_panel.h"
 #include "shell/app_setup.h"
@@ -50,6 +52,13 @@
 
 namespace crashspeed::ui {
 
+namespace {
+// The platform's key for a standard command, else `fallback`.
+QKeySequence platformKey(QKeySequence::StandardKey key, QKeyCombination fallback) {
+    return QKeySequence::keyBindings(key).isEmpty() ? QKeySequence(fallback) : QKeySequence(key);
+}
+} // namespace
+
 void MainWindow::createActions() {
     auto make = [this](const QString& name, QKeySequence shortcut = {}, std::optional<ActionIcon> icon = {}) {
         auto* a = new QAction(this);
@@ -70,7 +79,10 @@ void MainWindow::createActions() {
             &CaseFileController::openDialog);
     connect(make(QStringLiteral("save"), QKeySequence::Save, ActionIcon::save), &QAction::triggered, files_,
             [this] { files_->saveCase(); });
-    connect(make(QStringLiteral("save-as"), QKeySequence::SaveAs), &QAction::triggered, files_, [this] { files_->saveAsDialog(); });
+    // Save As: the platform's key (KDE, GNOME, macOS), else Ctrl+Shift+S
+    // (Windows and a bare X11 have none).
+    connect(make(QStringLiteral("save-as"), platformKey(QKeySequence::SaveAs, Qt::CTRL | Qt::SHIFT | Qt::Key_S)),
+            &QAction::triggered, files_, [this] { files_->saveAsDialog(); });
     connect(make(QStringLiteral("export-pdf"), QKeySequence(Qt::CTRL | Qt::Key_E)), &QAction::triggered, files_,
             &CaseFileController::exportPdfDialog);
     connect(make(QStringLiteral("export-csv")), &QAction::triggered, files_, &CaseFileController::exportCsvDialog);
@@ -152,6 +164,10 @@ void MainWindow::createActions() {
             QSettings().setValue(QLatin1String(settings_key::language), code);
         });
     }
+    // F1: the user guide at the page of the current form or table.
+    connect(make(QStringLiteral("help-guide"), platformKey(QKeySequence::HelpContents, Qt::Key_F1)), &QAction::triggered, this,
+            [this] { showHelp(help_url::forEntry(currentEntry())); });
+    connect(make(QStringLiteral("help-shortcuts")), &QAction::triggered, this, [this] { showHelp(help_url::shortcuts()); });
     connect(make(QStringLiteral("about")), &QAction::triggered, this, &MainWindow::about);
     action(QStringLiteral("about"))->setMenuRole(QAction::AboutRole);
     QAction* aboutQt = make(QStringLiteral("about-qt"));
@@ -191,7 +207,7 @@ void MainWindow::createMenus() {
         languageMenu_->addAction(action(QStringLiteral("language-") + code));
     }
     helpMenu_ = menuBar()->addMenu(QString());
-    addActions(helpMenu_, {"about", "about-qt"});
+    addActions(helpMenu_, {"help-guide", "help-shortcuts", "|", "about", "about-qt"});
 
     toolbar_ = addToolBar(QString());
     toolbar_->setObjectName(QStringLiteral("main-toolbar"));
@@ -205,6 +221,14 @@ void MainWindow::createMenus() {
         const int side = static_cast<int>(std::lround(iconSide * factor));
         toolbar_->setIconSize(QSize(side, side));
     });
+}
+
+void MainWindow::showHelp(const QUrl& page) {
+    if (help_ == nullptr) {
+        // The shortcuts page lists the window's commands and the current panel's.
+        help_ = new HelpWindow([this] { return shortcutGroups(menuBar(), currentPanel()); }, this);
+    }
+    help_->showPage(page);
 }
 
 void MainWindow::retranslate() {
@@ -226,7 +250,7 @@ void MainWindow::retranslate() {
         {"open", tr("&Open Case…"), tr("Open a case file")},
         {"save", tr("&Save"), tr("Save the case")},
         {"save-as", tr("Save &As…"), tr("Save the case under another name")},
-        {"export-pdf", tr("Export &Report (PDF)…"), tr("Write the speed identification report of the case as PDF")},
+        {"export-pdf", tr("&Export Report (PDF)…"), tr("Write the speed identification report of the case as PDF")},
         {"export-csv", tr("Export &CSV…"), tr("Write the inputs and results of every calculation as CSV (Excel, WPS)")},
         {"print", tr("&Print Report…"), tr("Print the speed identification report of the case")},
         {"clear-recent", tr("&Clear List"), {}},
@@ -244,16 +268,18 @@ void MainWindow::retranslate() {
         {"cut", tr("Cu&t"), {}},
         {"copy", tr("&Copy"), {}},
         {"paste", tr("&Paste"), {}},
-        {"copy-results", tr("Copy &Results"), tr("Copy the inputs, results, bands and warnings of this panel as text")},
+        {"copy-results", tr("Copy Re&sults"), tr("Copy the inputs, results, bands and warnings of this panel as text")},
         {"reset", tr("Reset &Inputs"), tr("Set every input of this panel back to its default value")},
         {"show-navigator", tr("&Navigator"), tr("Show or hide the list of forms and tables")},
-        {"focus-navigator", tr("Go to Na&vigator"), tr("Move the keyboard focus to the navigator")},
+        {"focus-navigator", tr("&Go to Navigator"), tr("Move the keyboard focus to the navigator")},
         {"next-entry", tr("Ne&xt Form"), tr("Show the next form or table")},
-        {"previous-entry", tr("Pre&vious Form"), tr("Show the previous form or table")},
+        {"previous-entry", tr("&Previous Form"), tr("Show the previous form or table")},
         {"zoom-in", tr("Zoom &In"), tr("Larger text, fields and charts (for a projector)")},
         {"zoom-out", tr("Zoom &Out"), tr("Smaller text, fields and charts")},
         {"zoom-reset", tr("&Actual Size"), tr("Reset the presentation zoom")},
         {"full-screen", tr("&Full Screen"), tr("Use the whole screen (for a projector)")},
+        {"help-guide", tr("&User Guide"), tr("The user guide, at the page of the current form")},
+        {"help-shortcuts", tr("&Keyboard Shortcuts"), tr("Every command that has a key")},
         {"about", tr("&About CrashSpeed"), {}},
         {"about-qt", tr("About &Qt"), {}},
     };
@@ -265,11 +291,18 @@ void MainWindow::retranslate() {
         }
     }
     toolbar_->toggleViewAction()->setText(tr("&Toolbar"));
-    // Short toolbar texts.
-    action(QStringLiteral("new"))->setIconText(tr("New"));
-    action(QStringLiteral("open"))->setIconText(tr("Open"));
-    action(QStringLiteral("save"))->setIconText(tr("Save"));
-    action(QStringLiteral("add-to-case"))->setIconText(tr("Add to Case"));
+    // Short toolbar texts, without accelerators: a tool button has none (Qt
+    // would show the Chinese "(&V)" as "(V)").
+    const Text iconTexts[] = {
+        {"new", tr("New"), {}},           {"open", tr("Open"), {}},
+        {"save", tr("Save"), {}},         {"add-to-case", tr("Add to Case"), {}},
+        {"previous-entry", tr("Previous"), {}}, {"next-entry", tr("Next"), {}},
+        {"reset", tr("Reset"), {}},       {"copy-results", tr("Copy Results"), {}},
+        {"zoom-in", tr("Zoom In"), {}},   {"zoom-out", tr("Zoom Out"), {}},
+    };
+    for (const auto& t : iconTexts) {
+        action(QLatin1String(t.name))->setIconText(t.text);
+    }
     for (const auto& [id, widget] : panels_) {
         updateBinding(id);
     }
