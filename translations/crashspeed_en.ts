@@ -4031,6 +4031,164 @@ Autosaved: %4</source>
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::Help</name>
+    <message>
+        <source>Table %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Symbol</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Allowed values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Values from</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Formulas</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For the default inputs (a choice of another option takes its own branch, as the formula in words below says):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Errata applied</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>In the panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opening and starting a case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Entering inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ranges of values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bases from Annex B</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Uncertainty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The speed identification report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exports and copies</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Annex B tables</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Teaching and verification</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pedestrian throw (Batista 2008)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table A.1: typical accident forms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>User Guide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How to work a case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Source: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Read from the program&apos;s own commands: what the menus show is what the keys do.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::HelpWindow</name>
+    <message>
+        <source>CrashSpeed User Guide — %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Contents</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Contents of the user guide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>User guide page</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::HistogramChart</name>
     <message>
         <source>%1th</source>
@@ -4215,10 +4373,6 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Copy &amp;Results</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Copy the inputs, results, bands and warnings of this panel as text</source>
         <translation type="unfinished"></translation>
     </message>
@@ -4239,10 +4393,6 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Go to Na&amp;vigator</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Move the keyboard focus to the navigator</source>
         <translation type="unfinished"></translation>
     </message>
@@ -4252,10 +4402,6 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Show the next form or table</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Pre&amp;vious Form</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -4392,10 +4538,6 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Save the case under another name</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export &amp;Report (PDF)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -4562,6 +4704,62 @@ Autosaved: %4</source>
         <source>The image could not be written; any file already there is unchanged.
 
 %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export Report (PDF)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy Re&amp;sults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Go to Navigator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Previous Form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;User Guide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The user guide, at the page of the current form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every command that has a key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy Results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom In</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom Out</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

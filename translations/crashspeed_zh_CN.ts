@@ -4046,6 +4046,164 @@ Autosaved: %4</source>
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::Help</name>
+    <message>
+        <source>Table %1</source>
+        <translation>表 %1</translation>
+    </message>
+    <message>
+        <source>Symbol</source>
+        <translation>符号</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Allowed values</source>
+        <translation>允许取值</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>默认值</translation>
+    </message>
+    <message>
+        <source>Values from</source>
+        <translation>参考值表</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Formulas</source>
+        <translation>计算公式</translation>
+    </message>
+    <message>
+        <source>For the default inputs (a choice of another option takes its own branch, as the formula in words below says):</source>
+        <translation>按默认输入给出（选择其他选项时采用相应的公式，见下面的文字公式）：</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>注</translation>
+    </message>
+    <message>
+        <source>Errata applied</source>
+        <translation>采用的勘误</translation>
+    </message>
+    <message>
+        <source>In the panel</source>
+        <translation>面板中</translation>
+    </message>
+    <message>
+        <source>Opening and starting a case</source>
+        <translation>新建与打开案件</translation>
+    </message>
+    <message>
+        <source>Entering inputs</source>
+        <translation>输入参数</translation>
+    </message>
+    <message>
+        <source>Ranges of values</source>
+        <translation>取值范围</translation>
+    </message>
+    <message>
+        <source>Bases from Annex B</source>
+        <translation>附录 B 的取值依据</translation>
+    </message>
+    <message>
+        <source>Uncertainty</source>
+        <translation>不确定度</translation>
+    </message>
+    <message>
+        <source>The speed identification report</source>
+        <translation>车速鉴定报告</translation>
+    </message>
+    <message>
+        <source>Exports and copies</source>
+        <translation>导出与复制</translation>
+    </message>
+    <message>
+        <source>The Annex B tables</source>
+        <translation>附录 B 的表格</translation>
+    </message>
+    <message>
+        <source>Teaching and verification</source>
+        <translation>教学与验证</translation>
+    </message>
+    <message>
+        <source>Pedestrian throw (Batista 2008)</source>
+        <translation>行人抛距（Batista 2008）</translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table A.1: typical accident forms</source>
+        <translation>GB/T 33195-2016 表 A.1：典型事故形态</translation>
+    </message>
+    <message>
+        <source>User Guide</source>
+        <translation>用户指南</translation>
+    </message>
+    <message>
+        <source>How to work a case</source>
+        <translation>案件鉴定的操作步骤</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>键盘快捷键</translation>
+    </message>
+    <message>
+        <source>Source: %1</source>
+        <translation>来源：%1</translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation>输入参数</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>计算结果</translation>
+    </message>
+    <message>
+        <source>Read from the program&apos;s own commands: what the menus show is what the keys do.</source>
+        <translation>取自程序本身的命令：菜单中所列即为各键的作用。</translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation>命令</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>按键</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::HelpWindow</name>
+    <message>
+        <source>CrashSpeed User Guide — %1</source>
+        <translation>CrashSpeed 用户指南 — %1</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>后退</translation>
+    </message>
+    <message>
+        <source>Forward</source>
+        <translation>前进</translation>
+    </message>
+    <message>
+        <source>Contents</source>
+        <translation>目录</translation>
+    </message>
+    <message>
+        <source>Contents of the user guide</source>
+        <translation>用户指南目录</translation>
+    </message>
+    <message>
+        <source>User guide page</source>
+        <translation>用户指南页面</translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::HistogramChart</name>
     <message>
         <source>%1th</source>
@@ -4230,10 +4388,6 @@ Autosaved: %4</source>
         <translation>粘贴(&amp;P)</translation>
     </message>
     <message>
-        <source>Copy &amp;Results</source>
-        <translation>复制结果(&amp;R)</translation>
-    </message>
-    <message>
         <source>Copy the inputs, results, bands and warnings of this panel as text</source>
         <translation>以文本形式复制本面板的输入、结果、取值区间和警告</translation>
     </message>
@@ -4254,10 +4408,6 @@ Autosaved: %4</source>
         <translation>显示或隐藏事故形态与参考表列表</translation>
     </message>
     <message>
-        <source>Go to Na&amp;vigator</source>
-        <translation>转到导航栏(&amp;V)</translation>
-    </message>
-    <message>
         <source>Move the keyboard focus to the navigator</source>
         <translation>将键盘焦点移到导航栏</translation>
     </message>
@@ -4268,10 +4418,6 @@ Autosaved: %4</source>
     <message>
         <source>Show the next form or table</source>
         <translation>显示下一个计算形态或参考表</translation>
-    </message>
-    <message>
-        <source>Pre&amp;vious Form</source>
-        <translation>上一项(&amp;V)</translation>
     </message>
     <message>
         <source>Show the previous form or table</source>
@@ -4408,10 +4554,6 @@ Autosaved: %4</source>
     <message>
         <source>Save the case under another name</source>
         <translation>以其他文件名保存案件</translation>
-    </message>
-    <message>
-        <source>Export &amp;Report (PDF)…</source>
-        <translation>导出车速鉴定报告 (PDF)(&amp;R)…</translation>
     </message>
     <message>
         <source>Write the speed identification report of the case as PDF</source>
@@ -4580,6 +4722,62 @@ Autosaved: %4</source>
         <translation>无法写入图像；原有文件未被改动。
 
 %1</translation>
+    </message>
+    <message>
+        <source>&amp;Export Report (PDF)…</source>
+        <translation>导出车速鉴定报告 (PDF)(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Copy Re&amp;sults</source>
+        <translation>复制结果(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Go to Navigator</source>
+        <translation>转到导航栏(&amp;G)</translation>
+    </message>
+    <message>
+        <source>&amp;Previous Form</source>
+        <translation>上一项(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;User Guide</source>
+        <translation>用户指南(&amp;U)</translation>
+    </message>
+    <message>
+        <source>The user guide, at the page of the current form</source>
+        <translation>打开用户指南中当前形态的页面</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>键盘快捷键(&amp;K)</translation>
+    </message>
+    <message>
+        <source>Every command that has a key</source>
+        <translation>所有设有快捷键的命令</translation>
+    </message>
+    <message>
+        <source>Previous</source>
+        <translation>上一项</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>下一项</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>恢复默认</translation>
+    </message>
+    <message>
+        <source>Copy Results</source>
+        <translation>复制结果</translation>
+    </message>
+    <message>
+        <source>Zoom In</source>
+        <translation>放大</translation>
+    </message>
+    <message>
+        <source>Zoom Out</source>
+        <translation>缩小</translation>
     </message>
 </context>
 <context>
