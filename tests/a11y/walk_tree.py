@@ -6,7 +6,9 @@ button, tab, menu item, table, tree, list, spin box, slider -- has an empty
 name, or when any name or description contains an HTML tag (a screen
 reader would read the tags out). Hidden subtrees (the other panels of a
 stack, closed menus' windows) are skipped, except the menus of the menu
-bar, whose items are walked. Prints every failure with its path.
+bar, whose items are walked. Then each tab of the panel is pressed and its
+page walked, and the user guide is opened (the menu item whose key is F1)
+and its window walked. Prints every failure once, with its path.
 """
 import argparse
 import re
@@ -52,7 +54,7 @@ def label(node):
         return "?"
 
 
-def walk(node, path, failures, counts, in_menu=False):
+def walk(node, path, failures, counts, in_menu=False, menus=True):
     try:
         role = node.getRole()
         name = node.name or ""
@@ -62,13 +64,14 @@ def walk(node, path, failures, counts, in_menu=False):
         return
     showing = states.contains(pyatspi.STATE_SHOWING)
     menu = in_menu or role in MENUS
-    if not showing and not menu:
+    if (not showing and not menu) or (menu and not menus):
         return
     here = path + [label(node)]
     if role in CONTROLS:
         counts[0] += 1
+        counts[1][node.getRoleName()] = counts[1].get(node.getRoleName(), 0) + 1
         if not name.strip():
-            failures.append("empty name: " + " > ".join(here[-4:]))
+            failures.append("empty name: " + " > ".join(here[-6:]))
     for what, text in (("name", name), ("description", description)):
         if TAG.search(text):
             failures.append("HTML in %s: %s: %r" % (what, " > ".join(here[-3:]), text[:160]))
@@ -81,7 +84,47 @@ def walk(node, path, failures, counts, in_menu=False):
         return
     for child in children:
         if child is not None:
-            walk(child, here, failures, counts, menu)
+            walk(child, here, failures, counts, menu, menus)
+
+
+def find_all(node, role, found):
+    try:
+        if node.getRole() == role and node.getState().contains(pyatspi.STATE_SHOWING):
+            found.append(node)
+        children = [node.getChildAtIndex(i) for i in range(node.childCount)]
+    except Exception:
+        return found
+    for child in children:
+        if child is not None:
+            find_all(child, role, found)
+    return found
+
+
+def press(node):
+    try:
+        action = node.queryAction()
+        action.doAction(0)
+        return True
+    except Exception:
+        return False
+
+
+def menu_item_with_key(node, key):
+    try:
+        role = node.getRole()
+        if role == pyatspi.ROLE_MENU_ITEM:
+            action = node.queryAction()
+            if any(action.getKeyBinding(i) == key for i in range(action.nActions)):
+                return node
+        children = [node.getChildAtIndex(i) for i in range(node.childCount)]
+    except Exception:
+        return None
+    for child in children:
+        if child is not None:
+            found = menu_item_with_key(child, key)
+            if found is not None:
+                return found
+    return None
 
 
 def main():
@@ -94,12 +137,43 @@ def main():
     if app is None:
         print("a11y: no accessible application with pid %d within %.0f s" % (args.pid, args.timeout))
         return 1
+    found = time.monotonic() - start
     time.sleep(0.5)  # the case's calculations and the first panel's results
     failures = []
-    counts = [0]
+    counts = [0, {}]
     walk(app, [], failures, counts)
+    phases = ["window %.1f s" % (time.monotonic() - start - found)]
+    # Each tab's page: the charts, the Uncertainty tab, the calculation steps.
+    for tab in find_all(app, pyatspi.ROLE_PAGE_TAB, []):
+        if press(tab):
+            time.sleep(0.1)
+            # The tab widget (the tab list's parent): its page, not the whole window again.
+            try:
+                widget = tab.parent.parent
+            except Exception:
+                widget = None
+            if widget is not None:
+                walk(widget, [label(widget)], failures, counts, menus=False)
+    phases.append("tabs %.1f s" % (time.monotonic() - start - found))
+    # The user guide (F1).
+    guide = menu_item_with_key(app, "F1")
+    if guide is None or not press(guide):
+        failures.append("no menu item with the key F1 (Help > User Guide)")
+    else:
+        deadline = time.monotonic() + 5
+        while app.childCount < 2 and time.monotonic() < deadline:
+            time.sleep(0.1)
+        if app.childCount < 2:
+            failures.append("the user guide's window did not open")
+        else:
+            time.sleep(0.3)
+            for i in range(1, app.childCount):
+                walk(app.getChildAtIndex(i), [], failures, counts, menus=False)
+    phases.append("guide %.1f s" % (time.monotonic() - start - found))
+    failures = list(dict.fromkeys(failures))
     elapsed = time.monotonic() - start
-    print("a11y: %d controls checked in %.1f s" % (counts[0], elapsed))
+    print("a11y: %d controls checked in %.1f s, the window found after %.1f s; %s (%s)" % (
+        counts[0], elapsed, found, ", ".join(phases), ", ".join("%s %d" % kv for kv in sorted(counts[1].items()))))
     for failure in failures:
         print("a11y: " + failure)
     if counts[0] < 20:

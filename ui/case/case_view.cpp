@@ -244,6 +244,7 @@ void CaseView::changeEvent(QEvent* event) {
 
 void CaseView::retranslate() {
     list_->setHeaderLabels({tr("#"), tr("Calculation and main result")});
+    list_->setAccessibleName(tr("Calculations of the case"));
     empty_->setText(tr("No calculations yet. “Add to Case” in a form's panel stores its values here; the case file saves them with their bases."));
     open_->setText(tr("&Open"));
     open_->setToolTip(tr("Show this calculation in its form's panel, where its edits go"));

@@ -85,6 +85,7 @@ void Navigator::changeEvent(QEvent* event) {
 }
 
 void Navigator::retranslate() {
+    setAccessibleName(tr("Forms and tables"));
     batista_->setText(0, tr("Pedestrian throw (Batista 2008)"));
     gbt_->setText(0, tr("GB/T 33195-2016 Table A.1"));
     annex_->setText(0, tr("GB/T 33195-2016 Annex B"));

@@ -164,6 +164,8 @@ void UncertaintyInputs::refreshRow(const Row& row) {
         f->setVisible(k < n);
         f->setEnabled(kind != DistributionKind::Fixed);
         f->setPlaceholderText(names.value(k));
+        // A screen reader hears which parameter of which input: "mean of φ1".
+        f->setAccessibleName(tr("%1 of %2").arg(names.value(k), inputLabel(model_.form().inputs[static_cast<std::size_t>(row.input)])));
         markSetupField(f, false);
         if (k < n) {
             f->setText(formatInput(parameter(d, k)));
@@ -268,6 +270,10 @@ void UncertaintyInputs::addPairRow(int first, int second, double r) {
     QWidget* box = pair.box;
     connect(remove, &QToolButton::clicked, this, [this, box] { removePair(box); });
     pair.r->setToolTip(tr("Correlation coefficient, strictly between −1 and 1; both inputs must be normal"));
+    pair.r->setAccessibleName(tr("Correlation coefficient r"));
+    remove->setAccessibleName(tr("Remove this correlation"));
+    pair.first->setAccessibleName(tr("First input of the correlation"));
+    pair.second->setAccessibleName(tr("Second input of the correlation"));
 }
 
 void UncertaintyInputs::removePair(QWidget* box) {
@@ -315,6 +321,7 @@ void UncertaintyInputs::retranslate() {
         row.kind->setItemText(3, tr("triangular"));
         row.kind->setToolTip(tr("Distribution of %1 in the Monte Carlo run").arg(symbolText(in.symbol)));
         row.reset->setToolTip(tr("Back to the panel's value or range"));
+        row.reset->setAccessibleName(tr("Back to the panel's value or range of %1").arg(inputLabel(in)));
     }
     corrTitle_->setText(tr("Correlations between normal inputs:"));
     addPair_->setText(tr("Add correlation"));

@@ -89,6 +89,10 @@ UncertaintyView::UncertaintyView(const FormModel& panel, CaseDocument& document,
     percentiles_->setObjectName(QStringLiteral("mc-percentiles"));
     percentiles_->setText(percentilesText(model_.percentiles));
     percentilesLabel_->setBuddy(percentiles_);
+    // The labels name their fields (for a screen reader as on the screen).
+    samplesLabel_->setBuddy(samples_);
+    seedLabel_->setBuddy(seed_);
+    outputLabel_->setBuddy(output_);
     status_->setObjectName(QStringLiteral("mc-status"));
     status_->setWordWrap(true);
     summary_->setObjectName(QStringLiteral("mc-summary"));
