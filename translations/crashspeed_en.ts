@@ -3522,6 +3522,10 @@ Autosaved: %4</source>
         <source>No calculations yet. “Add to Case” in a form&apos;s panel stores its values here; the case file saves them with their bases.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Calculations of the case</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::CdfChart</name>
@@ -4804,6 +4808,10 @@ Autosaved: %4</source>
         <source>GB/T 33195-2016 Annex B</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Forms and tables</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::ResultView</name>
@@ -5101,6 +5109,30 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Add correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correlation coefficient r</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove this correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>First input of the correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Second input of the correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back to the panel&apos;s value or range of %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

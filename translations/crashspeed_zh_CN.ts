@@ -3537,6 +3537,10 @@ Autosaved: %4</source>
         <source>No calculations yet. “Add to Case” in a form&apos;s panel stores its values here; the case file saves them with their bases.</source>
         <translation>尚无计算。在形态面板中点击“加入案件”，即可将其取值保存到此处；案件文件连同取值依据一并保存。</translation>
     </message>
+    <message>
+        <source>Calculations of the case</source>
+        <translation>案件的各项计算</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::CdfChart</name>
@@ -4821,6 +4825,10 @@ Autosaved: %4</source>
         <source>GB/T 33195-2016 Annex B</source>
         <translation>GB/T 33195-2016 附录 B</translation>
     </message>
+    <message>
+        <source>Forms and tables</source>
+        <translation>事故形态与参考表</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::ResultView</name>
@@ -5119,6 +5127,30 @@ Autosaved: %4</source>
     <message>
         <source>Add correlation</source>
         <translation>添加相关系数</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%2 的%1</translation>
+    </message>
+    <message>
+        <source>Correlation coefficient r</source>
+        <translation>相关系数 r</translation>
+    </message>
+    <message>
+        <source>Remove this correlation</source>
+        <translation>删除此相关关系</translation>
+    </message>
+    <message>
+        <source>First input of the correlation</source>
+        <translation>相关关系的第一个输入</translation>
+    </message>
+    <message>
+        <source>Second input of the correlation</source>
+        <translation>相关关系的第二个输入</translation>
+    </message>
+    <message>
+        <source>Back to the panel&apos;s value or range of %1</source>
+        <translation>%1 恢复为面板中的数值或范围</translation>
     </message>
 </context>
 <context>
