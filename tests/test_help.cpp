@@ -206,6 +206,15 @@ void TestHelp::shortcutsPageListsTheCommands() {
         }
     }
     QVERIFY(!html.contains(QLatin1Char('&') + QStringLiteral("Save")));  // accelerators removed
+
+    // Undo is listed by its name, not by the step it would undo now.
+    QVERIFY(window_->showEntry(QStringLiteral("gbt-frontal")));
+    auto* field = window_->currentPanel()->findChild<QLineEdit*>();
+    QVERIFY(field != nullptr);
+    QTest::keyClicks(field, QStringLiteral("5"));
+    QVERIFY(window_->action(QStringLiteral("undo"))->text() != QLatin1String("&Undo"));
+    const QString after = HelpPages::shortcutsPage(shortcutGroups(window_->menuBar(), window_->currentPanel()));
+    QVERIFY(after.contains(QStringLiteral(">Undo</td>")));
 }
 
 // F1 in a field of a form's panel opens that form's page; on an Annex B

@@ -204,7 +204,8 @@ QList<ShortcutGroup> shortcutGroups(const QMenuBar* menuBar, const QWidget* pane
         for (const QKeySequence& k : a->shortcuts()) {
             keys << k.toString(QKeySequence::NativeText);
         }
-        return ShortcutEntry{plainActionText(a->text()), keys.join(QStringLiteral(", "))};
+        const QVariant name = a->property(kCommandNameProperty);
+        return ShortcutEntry{plainActionText(name.isValid() ? name.toString() : a->text()), keys.join(QStringLiteral(", "))};
     };
     for (const QAction* top : menuBar->actions()) {
         if (top->menu() == nullptr) {

@@ -44,6 +44,10 @@ struct ShortcutGroup {
     QList<ShortcutEntry> entries;
 };
 
+// The dynamic property of a QAction that holds its command's stable name
+// (its menu text may change, as Undo's does); else the text is listed.
+inline constexpr const char* kCommandNameProperty = "commandName";
+
 // The commands that have a key sequence: each menu of the bar in order (its
 // title without the accelerator), then the actions of `panel` (the current
 // panel, its field commands) that are in no menu.

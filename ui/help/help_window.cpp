@@ -5,6 +5,8 @@
 
 #include <QAction>
 #include <QEvent>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QHeaderView>
 #include <QSignalBlocker>
 #include <QSplitter>
@@ -60,13 +62,18 @@ HelpWindow::HelpWindow(HelpBrowser::ShortcutSource shortcuts, QWidget* parent)
     splitter->setStretchFactor(0, 0);
     splitter->setStretchFactor(1, 1);
     const int em = fontMetrics().horizontalAdvance(QLatin1Char('M'));
-    splitter->setSizes({em * 18, em * 50});
+    splitter->setSizes({em * 24, em * 80});
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     layout->addWidget(tools);
     layout->addWidget(splitter);
-    resize(em * 70, fontMetrics().height() * 40);
+    // Room for a form's tables, within the screen.
+    QSize size(em * 104, fontMetrics().height() * 46);
+    if (const QScreen* screen = parent != nullptr ? parent->screen() : QGuiApplication::primaryScreen()) {
+        size = size.boundedTo(screen->availableSize() * 0.9);
+    }
+    resize(size);
     retranslate();
 }
 

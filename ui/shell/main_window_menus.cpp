@@ -286,6 +286,8 @@ void MainWindow::retranslate() {
     for (const auto& t : texts) {
         if (QAction* a = action(QLatin1String(t.name))) {
             a->setText(t.text);
+            // The command's own name, which the shortcuts page lists (undo's text changes with the step).
+            a->setProperty(kCommandNameProperty, t.text);
             a->setToolTip(t.tip.isEmpty() ? QString(t.text).remove(QLatin1Char('&')) : t.tip);
             a->setStatusTip(t.tip);
         }
