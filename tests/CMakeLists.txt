@@ -75,6 +75,8 @@ if(CRASHSPEED_BUILD_GUI)
   crashspeed_add_test(test_ui_menus SOURCES test_ui_menus.cpp gui_fixture.h LIBS crashspeed_ui)
   # The user guide: every form's page in both languages, the guide, links, shortcuts, F1 (#15).
   crashspeed_add_test(test_help SOURCES test_help.cpp gui_fixture.h LIBS crashspeed_ui)
+  # Accessible names of the shell, Annex B, teaching, Uncertainty and help views, offscreen (#15).
+  crashspeed_add_test(test_ui_accessible SOURCES test_ui_accessible.cpp gui_fixture.h LIBS crashspeed_ui)
   # Accessibility through AT-SPI on a real X server (label xcb, #15): every control
   # named, no HTML in a name or description, in both languages (tests/a11y).
   foreach(lang en zh_CN)

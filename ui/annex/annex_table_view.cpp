@@ -37,6 +37,7 @@ void AnnexTableView::fill() {
         headers << annexColumnLabel(column);
     }
     setHorizontalHeaderLabels(headers);
+    setAccessibleName(annexTableTitle(table_));
     QString previousGroup;
     for (std::size_t r = 0; r < table_.rows.size(); ++r) {
         const AnnexRow& row = table_.rows[r];

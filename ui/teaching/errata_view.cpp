@@ -113,6 +113,7 @@ QString ErrataView::erratumHtml(const QString& id) {
 
 void ErrataView::rebuild() {
     title_->setTexts(tr("Errata of the references"));
+    list_->setAccessibleName(tr("Errata of the references"));
     intro_->setText(tr("Every correction CrashSpeed applies to Batista (2008) and to GB/T 33195-2016, with the printed "
                        "and the applied formula. The numbers are computed now, by the same functions the forms use: "
                        "red is what the printed formula gives, green what CrashSpeed uses, blue an independent check, "

@@ -114,6 +114,7 @@ void VerificationView::rebuild() {
                                        form != nullptr ? formTitle(*form).toHtmlEscaped() : QString::fromStdString(pt.formId),
                                        commonText(pt).toHtmlEscaped(), errataIds.join(QStringLiteral(", "))));
         QTableWidget* table = tables_[t];
+        table->setAccessibleName(coreText(pt.caption));
         QStringList headers{tr("Row"), tr("v_C0 %1 (km/h)").arg(coreText(pt.referenceLabel))};
         for (const auto& column : pt.columns) {
             const QString name = coreText(column.label);
