@@ -78,11 +78,14 @@ if(CRASHSPEED_BUILD_GUI)
   # Accessible names of the shell, Annex B, teaching, Uncertainty and help views, offscreen (#15).
   crashspeed_add_test(test_ui_accessible SOURCES test_ui_accessible.cpp gui_fixture.h LIBS crashspeed_ui)
   # Accessibility through AT-SPI on a real X server (label xcb, #15): every control
-  # named, no HTML in a name or description, in both languages (tests/a11y).
-  foreach(lang en zh_CN)
+  # named, no HTML in a name or description (tests/a11y). English on a GB/T case,
+  # Chinese on a case whose first calculation is a Batista form (its throw charts).
+  foreach(run "en;gbt-frontal" "zh_CN;batista-fig2")
+    list(GET run 0 lang)
+    list(GET run 1 example)
     add_test(NAME test_a11y_${lang}_xcb
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/a11y/a11y_check.sh $<TARGET_FILE:crashspeed>
-                     ${CMAKE_SOURCE_DIR}/resources/examples/gbt-frontal.json ${lang})
+                     ${CMAKE_SOURCE_DIR}/resources/examples/${example}.json ${lang})
     set_tests_properties(test_a11y_${lang}_xcb PROPERTIES LABELS xcb TIMEOUT 120)
   endforeach()
   # The formula view: height for width, font, palette, accessible name, copies.
