@@ -4,11 +4,14 @@
 #include "gui_fixture.h"
 
 #include "help/action_text.h"
+#include "panel/chart_tabs.h"
 #include "shell/main_window.h"
 #include "shell/navigator.h"
 
 #include <QAction>
+#include <QAbstractButton>
 #include <QFileDialog>
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QRegularExpression>
@@ -61,6 +64,8 @@ private slots:
     void everyMenuEntryHasAnAccelerator();
     void toolbarTextsCarryNoAccelerator_data();
     void toolbarTextsCarryNoAccelerator();
+    void windowMnemonicsAreUnique_data();
+    void windowMnemonicsAreUnique();
     void noTwoCommandsShareAKey();
     void saveAsHasAKey();
     void helpMenuHasTheGuide();
@@ -151,6 +156,44 @@ void TestUiMenus::toolbarTextsCarryNoAccelerator() {
         QVERIFY2(!button->text().isEmpty(), qPrintable(button->defaultAction()->objectName()));
     }
     QVERIFY(buttons >= 10);
+}
+
+void TestUiMenus::windowMnemonicsAreUnique_data() { addLanguages(); }
+
+// Alt+letter in the window: the menu bar's titles and the visible buttons and
+// labelled fields (case view, chart controls, Uncertainty tab) each take a
+// letter once; a clash makes Alt+letter only cycle between them.
+void TestUiMenus::windowMnemonicsAreUnique() {
+    QFETCH(QString, language);
+    QVERIFY(fixture_->language().apply(language));
+    QVERIFY(window_->showEntry(QStringLiteral("throw-analysis")));
+    QVERIFY(window_->addCurrentToCase() >= 0);  // the case view's buttons enabled
+    auto* tabs = window_->currentPanel()->findChild<ChartTabs*>();
+    QVERIFY(tabs != nullptr);
+    for (ChartTabs::Kind kind : {ChartTabs::Kind::sweep, ChartTabs::Kind::uncertainty}) {
+        QVERIFY(tabs->showChart(kind) != nullptr);
+        QList<QAction*> fake;  // the texts, as actions for clashes()
+        auto add = [&fake, this](const QString& text) {
+            auto* a = new QAction(text, window_.get());
+            fake << a;
+        };
+        for (QAction* top : window_->menuBar()->actions()) {
+            add(top->text());
+        }
+        for (QWidget* w : window_->findChildren<QWidget*>()) {
+            if (!w->isVisibleTo(window_.get())) {
+                continue;
+            }
+            if (auto* button = qobject_cast<QAbstractButton*>(w)) {
+                add(button->text());
+            } else if (auto* label = qobject_cast<QLabel*>(w); label != nullptr && label->buddy() != nullptr) {
+                add(label->text());
+            }
+        }
+        const QStringList found = clashes(QStringLiteral("window"), fake);
+        qDeleteAll(fake);
+        QVERIFY2(found.isEmpty(), qPrintable(found.join(QLatin1Char('\n'))));
+    }
 }
 
 // Every panel built, then every command of the window with its keys: no key

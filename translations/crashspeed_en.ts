@@ -3491,10 +3491,6 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&amp;Add Current Panel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Store the current panel&apos;s values as a new calculation of the case</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3524,6 +3520,10 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Calculations of the case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A&amp;dd Current Panel</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -3506,10 +3506,6 @@ Autosaved: %4</source>
         <translation>在对应形态的面板中显示此项计算，编辑将作用于该计算</translation>
     </message>
     <message>
-        <source>&amp;Add Current Panel</source>
-        <translation>添加当前面板(&amp;A)</translation>
-    </message>
-    <message>
         <source>Store the current panel&apos;s values as a new calculation of the case</source>
         <translation>将当前面板的取值保存为案件的一项新计算</translation>
     </message>
@@ -3540,6 +3536,10 @@ Autosaved: %4</source>
     <message>
         <source>Calculations of the case</source>
         <translation>案件的各项计算</translation>
+    </message>
+    <message>
+        <source>A&amp;dd Current Panel</source>
+        <translation>添加当前面板(&amp;D)</translation>
     </message>
 </context>
 <context>

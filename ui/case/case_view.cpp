@@ -248,7 +248,7 @@ void CaseView::retranslate() {
     empty_->setText(tr("No calculations yet. “Add to Case” in a form's panel stores its values here; the case file saves them with their bases."));
     open_->setText(tr("&Open"));
     open_->setToolTip(tr("Show this calculation in its form's panel, where its edits go"));
-    add_->setText(tr("&Add Current Panel"));
+    add_->setText(tr("A&dd Current Panel"));  // Alt+A is the chart's "Against"
     add_->setToolTip(tr("Store the current panel's values as a new calculation of the case"));
     rename_->setText(tr("La&bel and Notes…"));
     remove_->setText(tr("Re&move"));
