@@ -72,11 +72,11 @@ if(CRASHSPEED_BUILD_GUI)
   # Files that must not lose data (#18): a full disk, two writers, attachments, reports off the GUI thread.
   crashspeed_add_test(test_ui_files SOURCES test_ui_files.cpp gui_fixture.h small_disk.h LIBS crashspeed_ui)
   # Menus, toolbar and keys: unique accelerators in both languages, no shared key, Save As (#15).
-  crashspeed_add_test(test_ui_menus SOURCES test_ui_menus.cpp gui_fixture.h LIBS crashspeed_ui)
+  crashspeed_add_test(test_ui_menus SOURCES test_ui_menus.cpp gui_fixture.h language_rows.h LIBS crashspeed_ui)
   # The user guide: every form's page in both languages, the guide, links, shortcuts, F1 (#15).
-  crashspeed_add_test(test_help SOURCES test_help.cpp gui_fixture.h LIBS crashspeed_ui)
+  crashspeed_add_test(test_help SOURCES test_help.cpp gui_fixture.h language_rows.h LIBS crashspeed_ui)
   # Accessible names of the shell, Annex B, teaching, Uncertainty and help views, offscreen (#15).
-  crashspeed_add_test(test_ui_accessible SOURCES test_ui_accessible.cpp gui_fixture.h LIBS crashspeed_ui)
+  crashspeed_add_test(test_ui_accessible SOURCES test_ui_accessible.cpp gui_fixture.h language_rows.h LIBS crashspeed_ui)
   # Accessibility through AT-SPI on a real X server (label xcb, #15): every control
   # named, no HTML in a name or description (tests/a11y). English on a GB/T case,
   # Chinese on a case whose first calculation is a Batista form (its throw charts).

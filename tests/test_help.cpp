@@ -4,6 +4,7 @@
 // somewhere; the shortcuts page read from the actions; F1 opens the current
 // form's page, and the window follows a change of language.
 #include "gui_fixture.h"
+#include "language_rows.h"
 
 #include "help/help_browser.h"
 #include "help/help_pages.h"
@@ -50,11 +51,6 @@ private:
 
 namespace {
 
-void addLanguages() {
-    QTest::addColumn<QString>("language");
-    QTest::newRow("en") << QStringLiteral("en");
-    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
-}
 
 // The help: links of a page.
 QStringList helpLinks(const QString& html) {
@@ -84,7 +80,7 @@ void TestHelp::cleanup() {
     QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
 }
 
-void TestHelp::everyFormHasAPage_data() { addLanguages(); }
+void TestHelp::everyFormHasAPage_data() { test::addLanguageRows(); }
 
 // Every form of the registry: its title, reference, every used input's symbol
 // and every output's symbol on its page, and each formula typesets to an image.
@@ -139,7 +135,7 @@ void TestHelp::frontalPageFollowsTheStandard() {
     QVERIFY(zh != en);
 }
 
-void TestHelp::guideHasEverySection_data() { addLanguages(); }
+void TestHelp::guideHasEverySection_data() { test::addLanguageRows(); }
 
 void TestHelp::guideHasEverySection() {
     QFETCH(QString, language);
@@ -160,7 +156,7 @@ void TestHelp::guideHasEverySection() {
     }
 }
 
-void TestHelp::linksLeadToPages_data() { addLanguages(); }
+void TestHelp::linksLeadToPages_data() { test::addLanguageRows(); }
 
 // From the contents, every page and every link on it: each help: address is
 // a page, each anchor is in its page.

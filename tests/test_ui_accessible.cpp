@@ -6,6 +6,7 @@
 // The form panels' input rows and results are the sheet's (ui/panel); the
 // AT-SPI walk on the X server (tests/a11y) checks the whole window.
 #include "gui_fixture.h"
+#include "language_rows.h"
 
 #include "case/case_view.h"
 #include "help/help_pages.h"
@@ -129,13 +130,8 @@ void TestUiAccessible::cleanup() {
     QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
 }
 
-static void addLanguages() {
-    QTest::addColumn<QString>("language");
-    QTest::newRow("en") << QStringLiteral("en");
-    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
-}
 
-void TestUiAccessible::shellControlsHavePlainNames_data() { addLanguages(); }
+void TestUiAccessible::shellControlsHavePlainNames_data() { test::addLanguageRows(); }
 
 // The navigator, the case view (with a calculation), the toolbar, every
 // Annex B table and teaching view, and the user guide's window.
@@ -163,7 +159,7 @@ void TestUiAccessible::shellControlsHavePlainNames() {
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join(QLatin1Char('\n'))));
 }
 
-void TestUiAccessible::uncertaintyTabsHavePlainNames_data() { addLanguages(); }
+void TestUiAccessible::uncertaintyTabsHavePlainNames_data() { test::addLanguageRows(); }
 
 // The Uncertainty tab of every form: distributions, their parameters (which
 // parameter of which input), samples, seed, run, outputs, statistics.

@@ -2,6 +2,7 @@
 // the menu bar and the toolbar have unique accelerators in both languages;
 // no two commands share a key sequence; Save As has a key.
 #include "gui_fixture.h"
+#include "language_rows.h"
 
 #include "help/action_text.h"
 #include "panel/chart_tabs.h"
@@ -90,13 +91,8 @@ void TestUiMenus::cleanup() {
     QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
 }
 
-static void addLanguages() {
-    QTest::addColumn<QString>("language");
-    QTest::newRow("en") << QStringLiteral("en");
-    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
-}
 
-void TestUiMenus::acceleratorsAreUniqueInEveryMenu_data() { addLanguages(); }
+void TestUiMenus::acceleratorsAreUniqueInEveryMenu_data() { test::addLanguageRows(); }
 
 void TestUiMenus::acceleratorsAreUniqueInEveryMenu() {
     QFETCH(QString, language);
@@ -111,7 +107,7 @@ void TestUiMenus::acceleratorsAreUniqueInEveryMenu() {
     QVERIFY2(found.isEmpty(), qPrintable(found.join(QLatin1Char('\n'))));
 }
 
-void TestUiMenus::everyMenuEntryHasAnAccelerator_data() { addLanguages(); }
+void TestUiMenus::everyMenuEntryHasAnAccelerator_data() { test::addLanguageRows(); }
 
 // Every command of the menus can be reached with its letter; the languages
 // (each named in itself) are the exception.
@@ -136,7 +132,7 @@ void TestUiMenus::everyMenuEntryHasAnAccelerator() {
     QVERIFY2(missing.isEmpty(), qPrintable(missing.join(QLatin1Char('\n'))));
 }
 
-void TestUiMenus::toolbarTextsCarryNoAccelerator_data() { addLanguages(); }
+void TestUiMenus::toolbarTextsCarryNoAccelerator_data() { test::addLanguageRows(); }
 
 // A tool button has no accelerator: its text must show none, neither "&"
 // nor the Chinese "(V)" that Qt leaves of "(&V)" (issue #15: 上一项(V)).
@@ -158,7 +154,7 @@ void TestUiMenus::toolbarTextsCarryNoAccelerator() {
     QVERIFY(buttons >= 10);
 }
 
-void TestUiMenus::windowMnemonicsAreUnique_data() { addLanguages(); }
+void TestUiMenus::windowMnemonicsAreUnique_data() { test::addLanguageRows(); }
 
 // Alt+letter in the window: the menu bar's titles and the visible buttons and
 // labelled fields (case view, chart controls, Uncertainty tab) each take a
