@@ -23,13 +23,12 @@ include(cmake/Warnings.cmake)
 include(cmake/GitVersion.cmake)
 
 add_subdirectory(core)
-# Case files (QtCore) and the PDF report (QtGui): used by the GUI and the CLI.
+# Case files (QtCore), formulas typeset from LaTeX (QtGui) and the report
+# (QtGui, which typesets its formulas): used by the GUI and the CLI.
 add_subdirectory(ui/casefile)
+add_subdirectory(ui/typeset)
 add_subdirectory(ui/report)
 if(CRASHSPEED_BUILD_GUI)
-  # Formulas typeset from LaTeX (QtGui): the formula view now, the report
-  # next (it moves beside ui/report when the report links it).
-  add_subdirectory(ui/typeset)
   add_subdirectory(ui)
   add_subdirectory(translations)
 endif()

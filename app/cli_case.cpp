@@ -132,9 +132,10 @@ int runReportCommand(const QStringList& args) {
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString& a = args[i];
         if (isHelp(a)) {
-            printText("Usage: crashspeed-cli report CASE.json -o OUT.pdf [--lang en|zh_CN]\n"
-                      "Writes the speed identification report (GB/T 33195-2016 4.2.6) of a case file as PDF.\n"
-                      "OUT.pdf appears only when the whole report is written (a failure, e.g. a full disk, leaves\n"
+            printText("Usage: crashspeed-cli report CASE.json -o OUT.pdf|OUT.odt [--lang en|zh_CN]\n"
+                      "Writes the speed identification report (GB/T 33195-2016 4.2.6) of a case file as PDF,\n"
+                      "or as an OpenDocument text file for a word processor when OUT ends in .odt.\n"
+                      "OUT appears only when the whole report is written (a failure, e.g. a full disk, leaves\n"
                       "what was there before); it must not be the case file, nor a pipe, a device or a folder.\n"
                       "Exit status: 0 success; 2 bad command line, invalid case file or unwritable output.\n");
             return kExitOk;
@@ -160,7 +161,7 @@ int runReportCommand(const QStringList& args) {
         }
     }
     if (input.isEmpty() || output.isEmpty()) {
-        printError("usage: crashspeed-cli report CASE.json -o OUT.pdf [--lang en|zh_CN]");
+        printError("usage: crashspeed-cli report CASE.json -o OUT.pdf|OUT.odt [--lang en|zh_CN]");
         return kExitUsage;
     }
     const auto language = casefile::languageFromCode(lang);
@@ -187,7 +188,7 @@ int runReportCommand(const QStringList& args) {
     }
     report::ReportOptions options;
     options.language = *language;
-    const report::ReportResult r = report::writeReportPdf(*opened->value, output, options);
+    const report::ReportResult r = report::writeReport(*opened->value, output, options);  // by the suffix
     if (!r.ok) {
         printError("cannot write the report: " + r.error.toStdString());
         return kExitUsage;

@@ -39,6 +39,15 @@ crashspeed_add_test(test_report SOURCES test_report.cpp LIBS crashspeed_report)
 crashspeed_add_test(test_safe_write SOURCES test_safe_write.cpp small_disk.h LIBS crashspeed_casefile)
 crashspeed_add_test(test_attachment_rule SOURCES test_attachment_rule.cpp LIBS crashspeed_casefile)
 
+# The formula typesetter (QtGui only): parsing, layout, line breaking, painting.
+crashspeed_add_test(test_typeset SOURCES test_typeset.cpp test_typeset_layout.cpp typeset_tests/typeset_test.h
+                                  typeset_tests/sample_formulas.h LIBS crashspeed_typeset)
+target_include_directories(test_typeset PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The typesetter's layout time; with --png DIR it renders the sample formulas.
+add_executable(bench_typeset bench/bench_typeset.cpp typeset_tests/sample_formulas.h)
+target_include_directories(bench_typeset PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bench_typeset PRIVATE crashspeed_typeset crashspeed_warnings)
+
 # Benchmarks print figures; they are built but not registered with ctest.
 add_executable(bench_core bench/bench_core.cpp)
 target_link_libraries(bench_core PRIVATE crashspeed_core crashspeed_warnings)
@@ -49,15 +58,6 @@ if(CRASHSPEED_FUZZ)
 endif()
 
 if(CRASHSPEED_BUILD_GUI)
-  # The formula typesetter (QtGui only): parsing, layout, line breaking, painting.
-  crashspeed_add_test(test_typeset SOURCES test_typeset.cpp test_typeset_layout.cpp typeset_tests/typeset_test.h
-                                    typeset_tests/sample_formulas.h LIBS crashspeed_typeset)
-  target_include_directories(test_typeset PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # The typesetter's layout time; with --png DIR it renders the sample formulas.
-  add_executable(bench_typeset bench/bench_typeset.cpp typeset_tests/sample_formulas.h)
-  target_include_directories(bench_typeset PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(bench_typeset PRIVATE crashspeed_typeset crashspeed_warnings)
-
   # The view-models without widgets: linked with crashspeed_models alone, so
   # that they build and run without Qt Widgets.
   crashspeed_add_test(test_models SOURCES test_models.cpp LIBS crashspeed_models)

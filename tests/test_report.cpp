@@ -4,7 +4,9 @@
 // its header and "page x of y". Runs on the offscreen platform.
 #include "report/report.h"
 #include "report/report_chart.h"
+#include "report/report_checks.h"
 #include "report/report_labels.h"
+#include "report/report_opinion.h"
 
 #include "casefile/case_eval.h"
 #include "casefile/case_io.h"
@@ -169,6 +171,15 @@ private slots:
     void reportText_data();
     void reportText();
     void everyPageHasHeaderAndFooter();
+    void derivationWithTheCasesNumbers_data();
+    void derivationWithTheCasesNumbers();
+    void aDocumentNotProgramOutput_data();
+    void aDocumentNotProgramOutput();
+    void opinionDraftedFromResults_data();
+    void opinionDraftedFromResults();
+    void odtHoldsTheSameNumbers_data();
+    void odtHoldsTheSameNumbers();
+    void exportCheckListsWhatIsMissing();
     void failuresLeaveOldFile();
     void pagesAsPng();
     void millionLineAttachment();
@@ -200,7 +211,10 @@ void TestReport::labelsAreBilingual() {
         QVERIFY(report::label(key, Language::English) != report::label(key, Language::Chinese));
     }
     // GLOSSARY.md terms.
-    QCOMPARE(report::label("title", Language::Chinese), QStringLiteral("车速鉴定报告"));
+    QCOMPARE(report::label("title", Language::Chinese), QStringLiteral("司法鉴定意见书"));
+    QCOMPARE(report::label("derivation", Language::Chinese), QStringLiteral("推论过程"));       // GLOSSARY.md, 4.2.6 b)
+    QCOMPARE(report::label("section.analysis", Language::Chinese), QStringLiteral("四、分析说明"));  // GLOSSARY.md
+    QCOMPARE(report::label("section.opinion", Language::Chinese), QStringLiteral("五、鉴定意见"));
     QCOMPARE(report::label("commissioningParty", Language::Chinese), QStringLiteral("委托方"));
     QCOMPARE(report::label("summary", Language::Chinese), QStringLiteral("简要案情"));
     QCOMPARE(report::label("accepted", Language::Chinese), QStringLiteral("受理时间"));
@@ -234,19 +248,23 @@ void TestReport::reportText_data() {
                                             QStringLiteral("Commissioning party"), QStringLiteral("(example) Traffic police brigade"),
                                             QStringLiteral("Date of acceptance"), QStringLiteral("2024-05-06"),
                                             QStringLiteral("A. Examiner"), QStringLiteral("Batista (2008) Fig. 2, eqs. (3)-(20)"),
-                                            QStringLiteral("Calculation principle and formula"), QStringLiteral("v_P0 = η·v_C0/(1 + m_P/m_C)"),
+                                            QStringLiteral("Calculation principle and formulas"), QStringLiteral("Derivation"),
                                             QStringLiteral("Basis"), QStringLiteral("Batista (2008) Fig. 3"),
-                                            QStringLiteral("erratum B16"), QStringLiteral("km/h"), QStringLiteral("Errata of the reference applied")};
+                                            QStringLiteral("B16"), QStringLiteral("km/h"), QStringLiteral("Errata of the reference applied")};
     QTest::newRow("frontal-zh") << "gbt-frontal.json" << "zh_CN"
-                                << QStringList{QStringLiteral("车速鉴定报告"), QStringLiteral("委托方"), QStringLiteral("某市公安局交通警察支队（示例）"),
-                                               QStringLiteral("简要案情"), QStringLiteral("受理时间"), QStringLiteral("2024-03-12"),
+                                << QStringList{QStringLiteral("司法鉴定意见书"), QStringLiteral("车速鉴定报告"), QStringLiteral("委托方"),
+                                               QStringLiteral("某市公安局交通警察支队（示例）"), QStringLiteral("委托事项"),
+                                               QStringLiteral("基本案情"), QStringLiteral("资料摘要"), QStringLiteral("分析说明"),
+                                               QStringLiteral("推论过程"), QStringLiteral("受理时间"), QStringLiteral("2024-03-12"),
                                                QStringLiteral("鉴定人"), QStringLiteral("张三"), QStringLiteral("鉴定机构"),
                                                QStringLiteral("车辆相关技术参数"), QStringLiteral("损坏状况"), QStringLiteral("检材"),
                                                QStringLiteral("轿车与轿车正面碰撞"), QStringLiteral("表 A.1 序号 1"),
-                                               QStringLiteral("计算原理及公式"), QStringLiteral("105.3·x1"),
+                                               QStringLiteral("计算原理及公式"), QStringLiteral("105.3"),
+                                               // The choices in words, not their ids.
+                                               QStringLiteral("2 车沿原方向运动"),
                                                QStringLiteral("取值依据"), QStringLiteral("实测：现场图：车1 碰撞后滑移痕迹"),
                                                QStringLiteral("GB/T 33195-2016 表 B.1（汽车滑动附着系数参考值）"), QStringLiteral("沥青路面"),
-                                               QStringLiteral("0.6..0.7"), QStringLiteral("km/h"), QStringLiteral("道路交通事故现场图"),
+                                               QStringLiteral("km/h"), QStringLiteral("道路交通事故现场图"),
                                                QStringLiteral("鉴定人（签字）"), QStringLiteral("鉴定机构（盖章）")};
     QTest::newRow("pedestrian-zh") << "pedestrian.json" << "zh_CN"
                                    << QStringList{QStringLiteral("汽车与行人碰撞且行人碰撞后被抛出"), QStringLiteral("表 A.1 序号 9"),
@@ -329,10 +347,257 @@ void TestReport::everyPageHasHeaderAndFooter() {
             const QString pageOf = squeeze(report::label("page", lang).arg(i + 1).arg(r.pages));
             QVERIFY2(page.contains(pageOf), qPrintable(pageOf));
             QVERIFY(page.contains(squeeze(c.metadata.caseNumber)));
+            QVERIFY(page.contains(squeeze(c.metadata.institution)));
             QVERIFY(page.contains(softwareCommit()));
             QVERIFY(page.contains(r.sha256.left(16)));
         }
     }
+}
+
+namespace {
+
+// Every example in both languages.
+void addEveryExample() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("lang");
+    for (const char* file : {"gbt-frontal.json", "pedestrian.json", "batista-fig2.json"}) {
+        for (const char* lang : {"en", "zh_CN"}) {
+            QTest::newRow(qPrintable(QStringLiteral("%1-%2").arg(QLatin1String(file), QLatin1String(lang))))
+                << QString::fromLatin1(file) << QString::fromLatin1(lang);
+        }
+    }
+}
+
+// The numbers of each example's derivation, by hand from the sources, as
+// the report prints them (white space ignored):
+// gbt-frontal, GB/T 33195-2016 Table A.1 row 1, Fig. A.2, car 2 in its own
+// direction, φ at the midpoint 0.65 of 0.6..0.7:
+//   x1 = (0.28 + 0.46)/2 = 0.37 m; u1 = √(2·0.65·9.8·3.2·1) = √40.768 = 6.385 m/s;
+//   u2 = √(2·0.65·9.8·2.1·1) = √26.754 = 5.172 m/s;
+//   v1 = 105.3·0.37 + (1520·6.385 − 1310·5.172)/2830·3.6 = 38.96 + 3.727 = 42.69 km/h,
+//   band φ1 = 0.6, φ2 = 0.7 … φ1 = 0.7, φ2 = 0.6: 41.88 … 43.49 km/h;
+//   v2 = 105.3·0.37·1520/1310 − 3.727 = 41.48 km/h.
+// pedestrian, Table A.1 row 9: v0 = √(2·9.8)·16/(√(1 + 16/0.52) + 1) = 10.67 m/s,
+//   v = 38.43 km/h; Batista (2008) eqs. (21), (23), μ = 0.52 (mid of 0.44..0.6), θ = 16°:
+//   v_P0 = √(2·9.81·0.52·(1 + tan²16°)·(16 − 2 − 0.52))/(1 + 0.52·tan 16°) = 10.62 m/s,
+//   v_C0 = (1 + 80/1460)·v_P0/0.9 = 44.79 km/h, band (μ 0.44 … 0.6) 42.17 … 47.03 km/h.
+// batista-fig2, Batista (2008) Fig. 2: v_P0 = 0.9·50/(1 + 80/1460) = 42.66 km/h, the
+//   total throw distance s_P = 16.00 m of Fig. 2; Fig. 3 reconstructs v_C0 = 49.99 km/h.
+QStringList handNumbers(const QString& file) {
+    if (file == QLatin1String("gbt-frontal.json")) {
+        return {QStringLiteral("0.28"), QStringLiteral("0.46"), QStringLiteral("0.37"),
+                QStringLiteral("6.385"), QStringLiteral("5.172"), QStringLiteral("105.3"), QStringLiteral("42.69"),
+                QStringLiteral("41.48")};
+    }
+    if (file == QLatin1String("pedestrian.json")) {
+        return {QStringLiteral("10.67"), QStringLiteral("38.43"), QStringLiteral("10.62"), QStringLiteral("44.79")};
+    }
+    return {QStringLiteral("42.66"), QStringLiteral("16.00"), QStringLiteral("49.99")};
+}
+
+// The bands of the drafted opinion (hand numbers above), per language.
+QStringList handBands(const QString& file, Language lang) {
+    const QString dash = lang == Language::Chinese ? QStringLiteral("～") : QStringLiteral("–");
+    if (file == QLatin1String("gbt-frontal.json")) {
+        return {QStringLiteral("41.88") + dash + QStringLiteral("43.49 km/h")};
+    }
+    if (file == QLatin1String("pedestrian.json")) {
+        return {QStringLiteral("38.43 km/h"), QStringLiteral("42.17") + dash + QStringLiteral("47.03 km/h")};
+    }
+    return {QStringLiteral("42.66 km/h"), QStringLiteral("49.99 km/h")};
+}
+
+QString writtenText(const Case& c, const QString& pdf, Language lang, report::ReportResult* result = nullptr) {
+    report::ReportOptions options;
+    options.language = lang;
+    const report::ReportResult r = report::writeReportPdf(c, pdf, options);
+    if (result != nullptr) {
+        *result = r;
+    }
+    return r.ok ? pdfText(pdf) : QString();
+}
+
+QString run(const QString& program, const QStringList& args) {
+    QProcess p;
+    p.start(program, args);
+    if (!p.waitForFinished(60000) || p.exitCode() != 0) {
+        return {};
+    }
+    return QString::fromUtf8(p.readAllStandardOutput());
+}
+
+} // namespace
+
+void TestReport::derivationWithTheCasesNumbers_data() { addEveryExample(); }
+
+void TestReport::derivationWithTheCasesNumbers() {
+    QFETCH(QString, file);
+    QFETCH(QString, lang);
+    const Language language = *languageFromCode(lang);
+    const QString flat = squeeze(writtenText(example(file), dir_.filePath(QStringLiteral("derivation.pdf")), language));
+    QVERIFY(!flat.isEmpty());
+    QVERIFY(flat.contains(squeeze(report::label("derivation", language))));
+    for (const QString& number : handNumbers(file)) {
+        QVERIFY2(flat.contains(number), qPrintable(QStringLiteral("missing: ") + number));
+    }
+    if (file == QLatin1String("gbt-frontal.json")) {
+        // Each intermediate quantity is named, in the language.
+        QVERIFY(flat.contains(squeeze(language == Language::Chinese ? QStringLiteral("1 车事故瞬间车速") : QStringLiteral("speed of car 1"))));
+        QVERIFY(flat.contains(squeeze(language == Language::Chinese ? QStringLiteral("表 A.1 序号 1") : QStringLiteral("Table A.1 row 1"))));
+    }
+}
+
+void TestReport::aDocumentNotProgramOutput_data() { addEveryExample(); }
+
+void TestReport::aDocumentNotProgramOutput() {
+    QFETCH(QString, file);
+    QFETCH(QString, lang);
+    const Language language = *languageFromCode(lang);
+    const Case c = example(file);
+    const QString pdf = dir_.filePath(QStringLiteral("document.pdf"));
+    report::ReportResult r;
+    const QString text = writtenText(c, pdf, language, &r);
+    QVERIFY2(r.ok, qPrintable(r.error));
+    // No internal ids: forms, choices; no formula in program syntax, file
+    // names, command lines or Markdown.
+    QStringList banned{QStringLiteral("sqrt("), QStringLiteral("`"), QStringLiteral(".json"), QStringLiteral(".md"),
+                       QStringLiteral(".png"), QStringLiteral("docs/"), QStringLiteral("crashspeed-cli"), QStringLiteral("ERRATA")};
+    for (const FormSpec& form : forms()) {
+        banned << QString::fromStdString(form.id);
+        for (const InputSpec& input : form.inputs) {
+            for (const Choice& choice : input.choices) {
+                // Ids like own-direction and with-car1; a short one (a2) is
+                // also a symbol, banned as the old "a2 (图 A.2…)"; a plain word
+                // (consistent) may be English.
+                const QString id = QString::fromStdString(choice.id);
+                if (id.size() <= 2) {
+                    banned << id + QStringLiteral(" (");
+                } else if (id.contains(QLatin1Char('-')) || id.contains(QRegularExpression(QStringLiteral("[0-9]")))) {
+                    banned << id;
+                }
+            }
+        }
+    }
+    for (const QString& word : banned) {
+        QVERIFY2(!text.contains(word), qPrintable(QStringLiteral("the report holds \"%1\"").arg(word)));
+    }
+    // The institution and the case number head every page; the signature
+    // block is whole on one page.
+    const QStringList pages = text.split(QLatin1Char('\f'), Qt::SkipEmptyParts);
+    QCOMPARE(pages.size(), r.pages);
+    int signaturePage = -1;
+    for (int i = 0; i < r.pages; ++i) {
+        const QString page = squeeze(pages[i]);
+        QVERIFY2(page.contains(squeeze(c.metadata.institution)), qPrintable(QStringLiteral("page %1").arg(i + 1)));
+        QVERIFY(page.contains(squeeze(c.metadata.caseNumber)));
+        if (page.contains(squeeze(report::label("section.signature", language)))) {
+            signaturePage = i;
+            QVERIFY(page.contains(squeeze(report::label("examinerSignature", language))));
+            QVERIFY2(page.contains(squeeze(report::label("institutionSeal", language))), "the seal row on the signatures' page");
+        }
+    }
+    QVERIFY(signaturePage >= 0);
+    // The body in a serif face (GB/T reports are set in 宋体-like faces).
+    if (!QStandardPaths::findExecutable(QStringLiteral("pdffonts")).isEmpty()) {
+        const QString fonts = run(QStringLiteral("pdffonts"), {pdf});
+        // Serif body: DejaVu Serif and, for Chinese, AR PL UMing (report_pages.cpp
+        // says why not Noto Serif CJK); sans-serif headings.
+        QVERIFY2(fonts.contains(QStringLiteral("DejaVuSerif ")), qPrintable(fonts));
+        QVERIFY2(fonts.contains(QStringLiteral("DejaVuSans-Bold")), qPrintable(fonts));
+        if (language == Language::Chinese) {
+            QVERIFY2(fonts.contains(QStringLiteral("UMing")), qPrintable(fonts));
+        }
+    }
+}
+
+void TestReport::opinionDraftedFromResults_data() { addEveryExample(); }
+
+void TestReport::opinionDraftedFromResults() {
+    QFETCH(QString, file);
+    QFETCH(QString, lang);
+    const Language language = *languageFromCode(lang);
+    Case c = example(file);
+    c.metadata.opinion.clear();  // none: the report drafts it
+    const QString draft = report::draftOpinion(c, language);
+    const QString flat = squeeze(writtenText(c, dir_.filePath(QStringLiteral("opinion.pdf")), language));
+    QVERIFY(flat.contains(squeeze(draft)));
+    for (const QString& band : handBands(file, language)) {
+        QVERIFY2(draft.contains(band), qPrintable(draft));
+    }
+    if (file == QLatin1String("gbt-frontal.json")) {
+        QVERIFY2(draft.contains(language == Language::Chinese ? QStringLiteral("1 车事故瞬间车速约为 41.88～43.49 km/h")
+                                                           : QStringLiteral("the speed of car 1 at the instant of the accident was about 41.88–43.49 km/h")),
+                 qPrintable(draft));
+    }
+    // An opinion the examiner wrote is printed as written, never the draft.
+    c.metadata.opinion = QStringLiteral("OPINION-AS-WRITTEN");
+    const QString written = squeeze(writtenText(c, dir_.filePath(QStringLiteral("opinion.pdf")), language));
+    QVERIFY(written.contains(QStringLiteral("OPINION-AS-WRITTEN")));
+    QVERIFY(!written.contains(squeeze(draft)));
+}
+
+void TestReport::odtHoldsTheSameNumbers_data() { addEveryExample(); }
+
+void TestReport::odtHoldsTheSameNumbers() {
+    // The .odt read back by an independent reader (its content.xml through unzip).
+    if (QStandardPaths::findExecutable(QStringLiteral("unzip")).isEmpty()) {
+        QSKIP("unzip is not installed");
+    }
+    QFETCH(QString, file);
+    QFETCH(QString, lang);
+    const Language language = *languageFromCode(lang);
+    Case c = example(file);
+    c.metadata.opinion.clear();
+    const QString odt = dir_.filePath(QStringLiteral("report.odt"));
+    report::ReportOptions options;
+    options.language = language;
+    const report::ReportResult r = report::writeReportOdt(c, odt, options);
+    QVERIFY2(r.ok, qPrintable(r.error));
+    QCOMPARE(r.sha256, canonicalSha256(c));
+    QCOMPARE(run(QStringLiteral("unzip"), {QStringLiteral("-p"), odt, QStringLiteral("mimetype")}),
+             QStringLiteral("application/vnd.oasis.opendocument.text"));
+    const QString xml = run(QStringLiteral("unzip"), {QStringLiteral("-p"), odt, QStringLiteral("content.xml")});
+    QVERIFY(!xml.isEmpty());
+    // The numbers of the PDF: its results and drafted opinion (the
+    // derivation's formulas are pictures in the .odt).
+    for (const QString& band : handBands(file, language)) {
+        QVERIFY2(xml.contains(band), qPrintable(band));
+    }
+    QVERIFY(xml.contains(c.metadata.caseNumber.toHtmlEscaped()));
+    QVERIFY(xml.contains(c.metadata.institution.toHtmlEscaped()));
+    QVERIFY(xml.contains(canonicalSha256(c)));
+    QVERIFY(!xml.contains(QStringLiteral("sqrt(")));
+    // Formulas and charts as pictures inside the file.
+    const QString listing = run(QStringLiteral("unzip"), {QStringLiteral("-l"), odt});
+    QVERIFY2(listing.count(QStringLiteral("Pictures/")) >= 3, qPrintable(listing));
+}
+
+void TestReport::exportCheckListsWhatIsMissing() {
+    // gbt-frontal: y10 and y11 have no basis but Fig. A.2 does not use them;
+    // every input it uses has one. The draft opinion is listed when the case
+    // has none.
+    Case c = example(QStringLiteral("gbt-frontal.json"));
+    c.metadata.opinion = QStringLiteral("written");
+    report::ExportCheck check = report::exportCheck(c, Language::English);
+    QVERIFY2(check.inputsWithoutBasis.isEmpty(), qPrintable(check.inputsWithoutBasis.join(QLatin1Char('\n'))));
+    QVERIFY(check.notCurrent.isEmpty());
+    QVERIFY(!check.opinionDrafted);
+    QVERIFY(check.clean());
+    c.metadata.opinion.clear();
+    for (auto& e : c.calculations[0].inputs) {
+        // car2_after: a choice the formula uses; s1: a distance.
+        if (e.parameter == QLatin1String("s1") || e.parameter == QLatin1String("car2_after")) {
+            e.basis = Basis::none();
+        }
+    }
+    check = report::exportCheck(c, Language::English);
+    QVERIFY(check.opinionDrafted);
+    QCOMPARE(check.inputsWithoutBasis.size(), 2);
+    QVERIFY2(check.inputsWithoutBasis.join(QLatin1Char('\n')).contains(QStringLiteral("s1")), qPrintable(check.inputsWithoutBasis.join(QLatin1Char('\n'))));
+    // A calculation whose recorded results differ from today's is not current.
+    c.calculations[0].recorded->outputs[0].value = 1.0;
+    check = report::exportCheck(c, Language::English);
+    QCOMPARE(check.notCurrent.size(), 1);
 }
 
 void TestReport::failuresLeaveOldFile() {
@@ -520,7 +785,7 @@ void TestReport::longCaseNumberElidedInHeader() {
                 header.push_back(w);
             }
         }
-        QVERIFY(header.size() >= 3);
+        QVERIFY(header.size() >= 2);  // the institution, the case number
         std::sort(header.begin(), header.end(), [](const Word& a, const Word& b) { return a.x0 < b.x0; });
         for (std::size_t i = 0; i < header.size(); ++i) {
             QVERIFY2(header[i].x0 >= margin - 1 && header[i].x1 <= pageWidth - margin + 1, qPrintable(header[i].text));

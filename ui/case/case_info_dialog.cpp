@@ -20,6 +20,7 @@
 #include <QPixmap>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QStringDecoder>
 #include <QTableWidget>
 #include <QTabWidget>
@@ -136,11 +137,31 @@ CaseInfoDialog::CaseInfoDialog(const casefile::Metadata& metadata, const std::ve
         {QT_TR_NOOP("Case &summary:"), summary_},     {QT_TR_NOOP("Examination &materials:"), materials_},
         {QT_TR_NOOP("&Vehicle technical data:"), vehicleData_}, {QT_TR_NOOP("&Damage:"), damage_},
         {QT_TR_NOOP("&Opinion:"), opinion_},           {QT_TR_NOOP("No&tes:"), notes_}};
+    opinionState_ = new QLabel(facts);
+    opinionState_->setObjectName(QStringLiteral("opinion-state"));
+    opinionState_->setWordWrap(true);
+    confirmOpinion_ = new QCheckBox(facts);
+    confirmOpinion_->setObjectName(QStringLiteral("confirm-opinion"));
     for (const auto& [text, edit] : longFields) {
         QLabel* l = label(text);
         l->setBuddy(edit);
-        factsForm->addRow(l, edit);
+        if (edit != opinion_) {
+            factsForm->addRow(l, edit);
+            continue;
+        }
+        // The opinion, and whether it is the draft from the results.
+        auto* opinionBox = new QVBoxLayout;
+        opinionBox->addWidget(edit);
+        auto* stateLine = new QHBoxLayout;
+        stateLine->addWidget(opinionState_, 1);
+        stateLine->addWidget(confirmOpinion_);
+        opinionBox->addLayout(stateLine);
+        factsForm->addRow(l, opinionBox);
     }
+    opinionState_->hide();
+    confirmOpinion_->hide();
+    connect(opinion_, &QPlainTextEdit::textChanged, this, &CaseInfoDialog::showOpinionState);
+    connect(confirmOpinion_, &QCheckBox::toggled, this, &CaseInfoDialog::showOpinionState);
 
     // The attachments
     auto* files = new QWidget(tabs_);
@@ -237,7 +258,7 @@ casefile::Metadata CaseInfoDialog::metadata() const {
     m.materials = materials_->toPlainText();
     m.vehicleData = vehicleData_->toPlainText();
     m.damage = damage_->toPlainText();
-    m.opinion = opinion_->toPlainText();
+    m.opinion = opinionDrafted() ? QString() : opinion_->toPlainText();  // empty: the report drafts it
     m.notes = notes_->toPlainText();
     return m;
 }
@@ -365,6 +386,37 @@ void CaseInfoDialog::changeEvent(QEvent* event) {
     QDialog::changeEvent(event);
 }
 
+void CaseInfoDialog::setDraftOpinion(const QString& draft) {
+    draft_ = draft;
+    const bool drafted = opinion_->toPlainText().trimmed().isEmpty() && !draft.trimmed().isEmpty();
+    if (drafted) {
+        const QSignalBlocker block(opinion_);
+        opinion_->setPlainText(draft);
+    }
+    drafting_ = drafted;
+    opinionState_->setVisible(drafted);
+    confirmOpinion_->setVisible(drafted);
+    showOpinionState();
+}
+
+bool CaseInfoDialog::opinionDrafted() const {
+    return !draft_.isEmpty() && opinion_->toPlainText() == draft_ && !confirmOpinion_->isChecked();
+}
+
+void CaseInfoDialog::showOpinionState() {
+    if (!drafting_) {
+        return;  // the case's own opinion: nothing to say
+    }
+    if (opinionDrafted()) {
+        opinionState_->setText(tr("Drafted from the results: the report prints this draft, following the results, until you change or confirm it."));
+    } else if (opinion_->toPlainText() == draft_) {
+        opinionState_->setText(tr("Confirmed: the case keeps this opinion as written."));
+    } else {
+        opinionState_->setText(tr("Changed: the case keeps this opinion as written."));
+    }
+    confirmOpinion_->setEnabled(opinion_->toPlainText() == draft_);
+}
+
 void CaseInfoDialog::retranslate() {
     setWindowTitle(tr("Case Information"));
     for (const auto& [l, text] : labels_) {
@@ -380,6 +432,9 @@ void CaseInfoDialog::retranslate() {
     addDiagram_->setText(tr("Add Scene &Diagram…"));
     addOther_->setText(tr("Add &Other…"));
     removeAttachment_->setText(tr("&Remove"));
+    confirmOpinion_->setText(tr("Con&firm"));
+    confirmOpinion_->setToolTip(tr("Keep the drafted opinion as written, whatever the results become"));
+    showOpinionState();
     refreshAttachments();
 }
 

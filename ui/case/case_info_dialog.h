@@ -1,7 +1,8 @@
 // The case information (案件信息): case number, commissioning party (委托方),
 // date of acceptance (受理时间), institution (鉴定机构), examiners (鉴定人),
 // case summary (简要案情), examination materials (检材), vehicle technical data
-// (车辆相关技术参数), damage (损坏状况), opinion (鉴定意见), notes, and the
+// (车辆相关技术参数), damage (损坏状况), opinion (鉴定意见, drafted from the
+// results when the case has none), notes, and the
 // attachments, the scene diagram (道路交通事故现场图) first. OK makes it one
 // undoable edit of the case.
 #pragma once
@@ -31,6 +32,14 @@ public:
     CaseInfoDialog(const casefile::Metadata& metadata, const std::vector<casefile::Attachment>& attachments,
                    QWidget* parent = nullptr);
 
+    // The opinion drafted from the results (report/report_opinion.h). When
+    // the case has no opinion, the field shows the draft, marked as drafted
+    // until the examiner changes or confirms it; a draft left as it is is
+    // kept as no opinion, so that the report drafts it from the results it
+    // prints.
+    void setDraftOpinion(const QString& draft);
+    bool opinionDrafted() const;
+
     casefile::Metadata metadata() const;
     std::vector<casefile::Attachment> attachments() const { return attachments_; }
 
@@ -48,6 +57,7 @@ private:
     void refreshAttachments();
     void showAttachment(int index);
     void chooseAttachment(casefile::Attachment::Role role);
+    void showOpinionState();
 
 
     std::vector<casefile::Attachment> attachments_;
@@ -66,6 +76,10 @@ private:
     QPlainTextEdit* damage_;
     QPlainTextEdit* opinion_;
     QPlainTextEdit* notes_;
+    QLabel* opinionState_;
+    QCheckBox* confirmOpinion_;
+    QString draft_;
+    bool drafting_ = false;  // the case had no opinion, and the field shows the draft
     QListWidget* attachmentList_;
     QLabel* preview_;
     QLineEdit* description_;

@@ -1,8 +1,15 @@
-# crashspeed_report: the speed identification report as PDF (QtGui, no Widgets).
+# crashspeed_report: the speed identification report as PDF and .odt (QtGui,
+# no Widgets), its formulas typeset by crashspeed_typeset.
 add_library(crashspeed_report STATIC
   report.cpp report.h
   report_builder.cpp report_builder.h
   report_sections.cpp
+  report_calculation.cpp
+  report_checks.cpp report_checks.h
+  report_formula.cpp report_formula.h
+  report_odt.cpp
+  report_opinion.cpp report_opinion.h
+  report_pages.cpp report_pages.h
   report_progress.h
   report_text.cpp report_text.h
   report_chart.cpp report_chart.h
@@ -10,7 +17,7 @@ add_library(crashspeed_report STATIC
   report_images.cpp report_images.h
   report_language.cpp report_language.h
 )
-target_link_libraries(crashspeed_report PUBLIC crashspeed_casefile Qt6::Gui PRIVATE crashspeed_warnings)
+target_link_libraries(crashspeed_report PUBLIC crashspeed_casefile Qt6::Gui PRIVATE crashspeed_typeset crashspeed_warnings)
 target_include_directories(crashspeed_report PUBLIC ${CMAKE_SOURCE_DIR}/ui)
 target_compile_definitions(crashspeed_report PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
 

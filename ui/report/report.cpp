@@ -4,9 +4,11 @@
 #include "report/report.h"
 
 #include "report/report_builder.h"
+#include "report/report_formula.h"
 #include "report/report_images.h"
 #include "report/report_labels.h"
 #include "report/report_language.h"
+#include "report/report_pages.h"
 #include "report/report_progress.h"
 #include "report/report_text.h"
 
@@ -39,129 +41,14 @@ using detail::kChartUnits;
 using detail::monteCarloUnits;
 using detail::isolated;
 using detail::visibleBidiControls;
+using detail::Text;
+using detail::reportFont;
+using detail::styleDocument;
+using detail::keepBlocksTogether;
+using detail::layoutProblem;
+using detail::relayout;
 
 namespace {
-
-// The report's own messages (its errors), for the interface's catalogue.
-struct Text {
-    Q_DECLARE_TR_FUNCTIONS(report)
-};
-
-// The most pages a report may have. Ordinary cases need a few per
-// calculation and attachment; only a case whose own texts (bases, notes,
-// summary: 100,000 characters each, within a 32 MiB file) run to thousands of
-// pages reaches it, and QTextDocument's fixed-point layout ends not far
-// beyond (about 11,000 pages at 300 dpi). Past it the report fails, naming
-// the count, rather than print a broken document.
-constexpr int kMaxPages = 5000;
-
-QFont reportFont(Language lang) {
-    QFont font;
-    if (lang == Language::Chinese) {
-        font.setFamilies({QStringLiteral("WenQuanYi Micro Hei"), QStringLiteral("DejaVu Sans")});
-    } else {
-        font.setFamilies({QStringLiteral("DejaVu Sans"), QStringLiteral("WenQuanYi Micro Hei")});
-    }
-    font.setPointSizeF(9.5);
-    // A non-zero letter spacing turns ligatures off, so that the PDF's text
-    // reads "fi", not "ﬁ" (copy and paste, search, pdftotext).
-    font.setLetterSpacing(QFont::AbsoluteSpacing, 0.05);
-    return font;
-}
-
-const char* kStyle =
-    "h1 { font-size: 18pt; } h2 { font-size: 13pt; margin-top: 14px; } h3 { font-size: 11pt; margin-top: 12px; }"
-    " th { font-weight: bold; } code { font-family: 'DejaVu Sans Mono'; font-size: 8pt; }"
-    " pre { font-family: 'DejaVu Sans Mono', 'WenQuanYi Micro Hei'; font-size: 8.5pt; }";
-
-// Lays the whole document out again. After a change of one block's format,
-// QTextDocumentLayout relays out incrementally and may leave the blocks below
-// where they were and the document's size stale: the pages after would come
-// out blank. setPageSize() starts a full layout; pageCount() finishes it.
-void relayout(QTextDocument& doc) {
-    doc.setPageSize(doc.pageSize());
-    doc.pageCount();
-}
-
-// A heading left at the bottom of a page, its text on the next, moves to the
-// next page too (QTextDocument has no "keep with next").
-void keepHeadingsWithNext(QTextDocument& doc, double pageHeight) {
-    for (int pass = 0; pass < 8; ++pass) {
-        bool moved = false;
-        for (QTextBlock block = doc.begin(); block.isValid(); block = block.next()) {
-            const QTextBlock next = block.next();
-            if (block.blockFormat().headingLevel() == 0 || !next.isValid() ||
-                block.blockFormat().pageBreakPolicy() == QTextFormat::PageBreak_AlwaysBefore) {
-                continue;
-            }
-            const QRectF here = doc.documentLayout()->blockBoundingRect(block);
-            const QRectF after = doc.documentLayout()->blockBoundingRect(next);
-            if (std::floor(here.top() / pageHeight) != std::floor(after.bottom() / pageHeight) &&
-                here.top() > pageHeight * 0.5 + std::floor(here.top() / pageHeight) * pageHeight) {
-                QTextCursor cursor(block);
-                QTextBlockFormat format = block.blockFormat();
-                format.setPageBreakPolicy(QTextFormat::PageBreak_AlwaysBefore);
-                cursor.setBlockFormat(format);
-                relayout(doc);
-                moved = true;
-                break;  // the layout below has changed
-            }
-        }
-        if (!moved) {
-            return;
-        }
-    }
-}
-
-// Whether the laid-out document is one the pages can show: every block of
-// the body laid out, in order, inside the pages counted, and the last on the
-// last page. Empty when it is; else what is wrong. (QTextDocument's layout
-// has no error: past its fixed-point range, a million-line text came out as
-// one blank page.)
-QString layoutProblem(QTextDocument& doc, double pageHeight, int pages) {
-    if (pages < 1) {
-        return Text::tr("the report's layout has no page");
-    }
-    if (pages > kMaxPages) {
-        return Text::tr("the report would have %1 pages, more than the %2 a report may have").arg(pages).arg(kMaxPages);
-    }
-    const double height = doc.documentLayout()->documentSize().height();
-    // QFixed (26.6 fixed point in an int) holds about 3.3e7: stay well inside.
-    if (!std::isfinite(height) || height > 1.6e7 || height > pages * pageHeight + 1) {
-        return Text::tr("the report's layout is %1 pixels long, which %2 pages cannot hold").arg(height).arg(pages);
-    }
-    const QTextFrame* root = doc.rootFrame();
-    double lastTop = -1;
-    QTextBlock last;
-    for (QTextBlock block = doc.begin(); block.isValid(); block = block.next()) {
-        const QRectF r = doc.documentLayout()->blockBoundingRect(block);
-        if (!std::isfinite(r.top()) || !std::isfinite(r.bottom()) || r.top() < -1 || r.bottom() > pages * pageHeight + 1) {
-            return Text::tr("block %1 of the report is laid out outside its %2 pages").arg(block.blockNumber()).arg(pages);
-        }
-        if (!block.text().isEmpty() && (block.layout() == nullptr || block.layout()->lineCount() == 0)) {
-            return Text::tr("block %1 of the report is not laid out").arg(block.blockNumber());
-        }
-        if (QTextCursor(block).currentFrame() == root) {
-            if (r.top() < lastTop - 1) {
-                return Text::tr("block %1 of the report is laid out above the one before it").arg(block.blockNumber());
-            }
-            lastTop = r.top();
-            if (!block.text().trimmed().isEmpty()) {
-                last = block;
-            }
-        }
-    }
-    if (!last.isValid()) {
-        return Text::tr("the report's layout is empty");
-    }
-    const QRectF end = doc.documentLayout()->blockBoundingRect(last);
-    if (static_cast<int>(std::floor(end.top() / pageHeight)) != pages - 1) {
-        return Text::tr("the end of the report is laid out on page %1, not on the last (%2)")
-            .arg(static_cast<int>(std::floor(end.top() / pageHeight)) + 1)
-            .arg(pages);
-    }
-    return {};
-}
 
 // User text for one line of the page header: isolated, and elided to `width`
 // (device pixels) in the metrics given.
@@ -182,6 +69,9 @@ ReportResult cancelledResult() {
 QString reportHtml(const casefile::Case& c, const ReportOptions& options) {
     const CoreTextLanguage coreTexts(options.language);
     Builder b{c, options.language, casefile::canonicalSha256(c), 600};
+    if (options.generated.isValid()) {
+        b.generated = options.generated;
+    }
     b.evaluate(true);
     b.runUncertainty();
     b.readImageSizes();
@@ -228,6 +118,9 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
     // own handler assumes), whatever the screen: the same pages everywhere.
     const double imageScale = device.logicalDpiY() / 96.0;
     Builder b{c, lang, casefile::canonicalSha256(c), body.width() / imageScale, &progress};
+    if (options.generated.isValid()) {
+        b.generated = options.generated;
+    }
     if (!b.evaluate(true) || !b.runUncertainty()) {
         return cancelledResult();
     }
@@ -238,16 +131,17 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
     QTextDocument doc;
     doc.documentLayout()->setPaintDevice(&device);
     doc.documentLayout()->registerHandler(QTextFormat::ImageObject, &imageHandler);
-    doc.setDefaultFont(reportFont(lang));
-    doc.setDefaultStyleSheet(QString::fromLatin1(kStyle));
-    doc.setDocumentMargin(0);
+    FormulaObjectHandler formulaHandler(body.width());
+    doc.documentLayout()->registerHandler(kFormulaObject, &formulaHandler);
+    styleDocument(doc, lang);
     doc.setPageSize(body.size());
     doc.setHtml(b.html());
+    embedFormulas(doc, b.formulas);
     if (progress.cancelled()) {
         return cancelledResult();
     }
     relayout(doc);
-    keepHeadingsWithNext(doc, body.height());
+    keepBlocksTogether(doc, body.height(), detail::kSignatureAnchor);
     const int pages = doc.pageCount();
     if (const QString problem = layoutProblem(doc, body.height(), pages); !problem.isEmpty()) {
         result.error = problem;
@@ -266,14 +160,16 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
     QFont small = reportFont(lang);
     small.setPointSizeF(7.5);
     const QFontMetricsF smallMetrics(small, &device);
-    const QString header = label("header", lang).arg(QStringLiteral("CrashSpeed"), casefile::softwareVersion(), casefile::softwareCommit());
-    // The case number takes what the header's left part leaves, less a gap;
-    // a longer one is elided (the first page's table holds all of it).
-    const QString caseLabel = label("caseShort", lang);
-    const double caseWidth = body.width() - smallMetrics.horizontalAdvance(header) - 8 * dpm -
-                             smallMetrics.horizontalAdvance(caseLabel.arg(QString()));
+    // The header: the institution and the case number, each elided to its
+    // share of the line (the first page's table holds them whole); the
+    // footer: the software and the case's hash, and the page.
+    const QString institution = c.metadata.institution.trimmed().isEmpty()
+                                    ? QString()
+                                    : headerText(c.metadata.institution, smallMetrics, body.width() * 0.55);
+    const double caseWidth = body.width() - smallMetrics.horizontalAdvance(institution) - 8 * dpm;
     const QString caseText =
-        caseLabel.arg(c.metadata.caseNumber.isEmpty() ? label("none", lang) : headerText(c.metadata.caseNumber, smallMetrics, caseWidth));
+        c.metadata.caseNumber.isEmpty() ? label("none", lang) : headerText(c.metadata.caseNumber, smallMetrics, caseWidth);
+    const QString footer = label("footer", lang).arg(casefile::softwareVersion(), casefile::softwareCommit(), b.sha.left(16));
     for (int i = 0; i < pages; ++i) {
         if (progress.cancelled()) {
             painter.end();
@@ -288,12 +184,12 @@ ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, con
         painter.setFont(small);
         painter.setPen(QPen(Qt::black, 0.25 * dpm));
         const QRectF head(body.left(), 10 * dpm, body.width(), 8 * dpm);
-        painter.drawText(head, Qt::AlignLeft | Qt::AlignBottom, header);
+        painter.drawText(head, Qt::AlignLeft | Qt::AlignBottom, institution);
         painter.drawText(head, Qt::AlignRight | Qt::AlignBottom, caseText);
         painter.drawLine(QPointF(body.left(), 19 * dpm), QPointF(body.right(), 19 * dpm));
         const QRectF foot(body.left(), page.height() - 16 * dpm, body.width(), 8 * dpm);
         painter.drawLine(QPointF(body.left(), foot.top()), QPointF(body.right(), foot.top()));
-        painter.drawText(foot, Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("SHA-256 ") + b.sha.left(16) + QStringLiteral("…"));
+        painter.drawText(foot, Qt::AlignLeft | Qt::AlignVCenter, footer);
         painter.drawText(foot, Qt::AlignRight | Qt::AlignVCenter, label("page", lang).arg(i + 1).arg(pages));
         // The body: the document's page i.
         painter.save();
@@ -358,6 +254,12 @@ ReportResult writeReportPdf(const casefile::Case& c, const QString& pdfPath, con
         result.error = file.errorString();
     }
     return result;
+}
+
+bool isOdtPath(const QString& path) { return path.endsWith(QLatin1String(".odt"), Qt::CaseInsensitive); }
+
+ReportResult writeReport(const casefile::Case& c, const QString& path, const ReportOptions& options) {
+    return isOdtPath(path) ? writeReportOdt(c, path, options) : writeReportPdf(c, path, options);
 }
 
 } // namespace crashspeed::report

@@ -65,6 +65,17 @@ struct ReportResult {
 // must be valid (casefile::validateCase).
 ReportResult writeReportPdf(const casefile::Case& c, const QString& pdfPath, const ReportOptions& options = {});
 
+// Writes the same report as an OpenDocument text file (.odt) for a word
+// processor (LibreOffice, WPS, Word), through QTextDocumentWriter and
+// casefile::SafeFile as writeReportPdf: its formulas, charts and images are
+// pictures in it; the page header and footer are the PDF's alone (pages
+// is 0: the word processor paginates).
+ReportResult writeReportOdt(const casefile::Case& c, const QString& odtPath, const ReportOptions& options = {});
+
+// Writes the report as PDF, or as .odt when the path ends in ".odt".
+ReportResult writeReport(const casefile::Case& c, const QString& path, const ReportOptions& options = {});
+bool isOdtPath(const QString& path);
+
 // Paints the report on any paged device (a QPdfWriter, or a QPrinter for the
 // GUI's Print); the device's page size is set to A4 portrait.
 ReportResult paintReport(const casefile::Case& c, QPagedPaintDevice& device, const ReportOptions& options = {});

@@ -15,6 +15,15 @@ bool Builder::evaluate(bool withCharts) {
             return false;
         }
         outcomes.push_back(casefile::evaluateCalculation(calculation));
+        const casefile::CalculationOutcome& outcome = outcomes.back();
+        derivations.emplace_back();
+        if (outcome.ok()) {
+            std::vector<double> nominal;
+            for (const InputValue& v : outcome.values) {
+                nominal.push_back(v.value);
+            }
+            derivations.back() = derive(*outcome.form, nominal);
+        }
         if (progress != nullptr) {
             progress->step(kCalculationUnits);
         }

@@ -12,6 +12,9 @@
 #include "casefile/case_model.h"
 #include "casefile/case_text.h"
 
+#include "derivation.h"
+
+#include <QDateTime>
 #include <QImage>
 #include <QSize>
 #include <QString>
@@ -28,12 +31,16 @@ namespace crashspeed::report::detail {
 inline constexpr QSize kChartPixels(1800, 950);
 inline constexpr QSize kDistributionPixels(1800, 900);
 
+// The anchor at the signature block's heading.
+inline constexpr char kSignatureAnchor[] = "signature-block";
+
 struct Builder {
     const casefile::Case& c;
     casefile::Language lang;
     QString sha;
     double bodyWidth = 0;  // layout units, for image widths
     Progress* progress = nullptr;
+    QDateTime generated = QDateTime::currentDateTime();  // the report's date
     std::vector<casefile::CalculationOutcome> outcomes;
     std::vector<ChartData> charts;                    // report://chart/i (invalid: none)
     std::vector<std::optional<MonteCarloResult>> mc;  // per calculation: its kept uncertainty set-up, run
@@ -58,27 +65,51 @@ struct Builder {
     static std::vector<std::pair<double, double>> percentileMarks(const std::vector<double>& percents, const OutputStatistics& st);
 
     // ---- The body as HTML (report_sections.cpp) ----
+    // The structure of a 司法鉴定意见书: 基本情况, 基本案情, 资料摘要,
+    // 分析说明 (technical basis, every calculation), 鉴定意见, 落款, 附件,
+    // and the verification data.
     QString html();
     QString L(const char* key) const;
     QString orNone(const QString& s) const;
     void row(QString& h, const char* key, const QString& valueHtml) const;
     QString examinersHtml() const;
-    void caseSection(QString& h) const;
+    void titleBlock(QString& h) const;
+    void basicInformation(QString& h) const;
+    void caseFacts(QString& h) const;
+    void materialsSection(QString& h) const;
+    void analysisSection(QString& h);
+    void basisPart(QString& h) const;
+    void opinionSection(QString& h) const;
+    void signatureSection(QString& h) const;
+    void attachmentSection(QString& h) const;
+    void integritySection(QString& h) const;
     QString tableStart() const;
     QString headerRow(const QStringList& cells, const std::vector<int>& widths = {}) const;
-    void processSection(QString& h);
-    void calculation(QString& h, std::size_t i, int& figure);
     QString number(double v) const;
     // An image of `pixels`' proportions, `width` layout units wide: width
     // and height both given, so that the layout needs no image.
     static QString img(const QString& name, double width, QSize pixels);
+    // A typeset formula (report_formula.h), kept in `formulas`.
+    QString formula(const QString& tex);
+    QStringList formulas;
+
+    // ---- One calculation (report_calculation.cpp) ----
+    // "（二）" / "4.2 " and the title, as a heading.
+    QString partHeading(int part, const QString& title) const;
+    void calculation(QString& h, std::size_t i, int& figure);
+    void inputsTable(QString& h, std::size_t i) const;
+    void resultsTable(QString& h, std::size_t i) const;
+    // 推论过程: the choices taken and every computed cell, its name and
+    // source, then "symbol = formula = the numbers put in = value".
+    void derivationPart(QString& h, std::size_t i);
+    void warningsAndErrata(QString& h, std::size_t i) const;
     // The kept Monte Carlo set-up (distributions, correlations, N, seed) and
     // its statistics for every output, with the main output's distribution.
     void uncertaintySection(QString& h, std::size_t i, int& figure) const;
-    void basisSection(QString& h) const;
-    void signatureSection(QString& h) const;
-    void attachmentSection(QString& h) const;
-    void integritySection(QString& h) const;
+    // Whether the calculation's inputs use the input (a choice does not
+    // use the inputs of the options it did not take).
+    bool inputShown(std::size_t i, const InputSpec& spec) const;
+    std::vector<Derivation> derivations;  // per calculation (empty cells: none)
 };
 
 } // namespace crashspeed::report::detail

@@ -4,7 +4,9 @@
 // basis, the opinion, the signatures, the attachments and the hash.
 #include "report/report_builder.h"
 
+#include "report/report_formula.h"
 #include "report/report_labels.h"
+#include "report/report_opinion.h"
 #include "report/report_text.h"
 
 #include "errata.h"
@@ -25,14 +27,12 @@ QString Builder::orNone(const QString& s) const { return s.trimmed().isEmpty() ?
 QString Builder::html() {
     QString h;
     h += QStringLiteral("<html><body>");
-    h += QStringLiteral("<h1 align=\"center\">%1</h1>").arg(esc(L("title")));
-    h += QStringLiteral("<p align=\"center\">%1</p>").arg(esc(L("subtitle")));
-    h += QStringLiteral("<p align=\"center\"><b>%1: %2</b></p>").arg(esc(L("caseNumber")), orNone(c.metadata.caseNumber));
-    caseSection(h);
-    processSection(h);
-    basisSection(h);
-    h += QStringLiteral("<h2>%1</h2><p>%2</p>").arg(esc(L("section.opinion")),
-                                                   c.metadata.opinion.trimmed().isEmpty() ? esc(L("opinionEmpty")) : para(c.metadata.opinion));
+    titleBlock(h);
+    basicInformation(h);
+    caseFacts(h);
+    materialsSection(h);
+    analysisSection(h);
+    opinionSection(h);
     signatureSection(h);
     attachmentSection(h);
     integritySection(h);
@@ -41,7 +41,7 @@ QString Builder::html() {
 }
 
 void Builder::row(QString& h, const char* key, const QString& valueHtml) const {
-    h += QStringLiteral("<tr><td width=\"24%\" bgcolor=\"#eeeeee\"><b>%1</b></td><td>%2</td></tr>").arg(esc(L(key)), valueHtml);
+    h += QStringLiteral("<tr><td width=\"24%\" bgcolor=\"#f0f0f0\">%1</td><td>%2</td></tr>").arg(esc(L(key)), valueHtml);
 }
 
 QString Builder::examinersHtml() const {
@@ -53,23 +53,81 @@ QString Builder::examinersHtml() const {
     return list.isEmpty() ? L("none") : list.join(QStringLiteral("<br/>"));
 }
 
-void Builder::caseSection(QString& h) const {
+void Builder::titleBlock(QString& h) const {
     const casefile::Metadata& m = c.metadata;
-    h += QStringLiteral("<h2>%1</h2>").arg(esc(L("section.case")));
-    h += QStringLiteral("<table width=\"100%\" border=\"1\" cellspacing=\"0\" cellpadding=\"4\" style=\"border-collapse: collapse\">");
-    row(h, "caseNumber", orNone(m.caseNumber));
+    if (!m.institution.trimmed().isEmpty()) {
+        h += QStringLiteral("<p align=\"center\" class=\"institution\">%1</p>").arg(para(m.institution));
+    }
+    h += QStringLiteral("<h1 align=\"center\">%1</h1>").arg(esc(L("title")));
+    h += QStringLiteral("<p align=\"center\">%1</p>").arg(esc(L("subtitle")));
+    h += QStringLiteral("<p align=\"center\">%1</p>").arg(orNone(m.caseNumber));
+}
+
+void Builder::basicInformation(QString& h) const {
+    const casefile::Metadata& m = c.metadata;
+    h += QStringLiteral("<h2>%1</h2>").arg(esc(L("section.basic")));
+    h += tableStart();
     row(h, "commissioningParty", orNone(m.commissioningParty));
+    row(h, "commissionedMatter", esc(L("commissionedMatterText")));
     row(h, "accepted", m.accepted.isValid() ? m.accepted.toString(Qt::ISODate) : L("none"));
+    row(h, "materials", orNone(m.materials));
+    row(h, "reportDate", esc(generated.date().toString(Qt::ISODate)));
     row(h, "institution", orNone(m.institution));
     row(h, "examiners", examinersHtml());
-    row(h, "materials", orNone(m.materials));
-    row(h, "summary", orNone(m.summary));
+    h += QStringLiteral("</table>");
+}
+
+void Builder::caseFacts(QString& h) const {
+    h += QStringLiteral("<h2>%1</h2><p>%2</p>").arg(esc(L("section.facts")), orNone(c.metadata.summary));
+}
+
+void Builder::materialsSection(QString& h) const {
+    const casefile::Metadata& m = c.metadata;
+    h += QStringLiteral("<h2>%1</h2>").arg(esc(L("section.materials")));
+    h += tableStart();
     row(h, "vehicleData", orNone(m.vehicleData));
     row(h, "damage", orNone(m.damage));
     if (!m.notes.trimmed().isEmpty()) {
         row(h, "notes", para(m.notes));
     }
+    if (!c.attachments.empty()) {
+        QStringList list;
+        for (std::size_t i = 0; i < c.attachments.size(); ++i) {
+            const QByteArray roleKey = "role." + casefile::roleId(c.attachments[i].role).toLatin1();
+            list << esc(L("attachment").arg(i + 1)) + QStringLiteral(" ") + esc(L(roleKey.constData()));
+        }
+        row(h, "section.attachmentsShort", list.join(QStringLiteral("<br/>")));
+    }
     h += QStringLiteral("</table>");
+}
+
+void Builder::analysisSection(QString& h) {
+    h += QStringLiteral("<h2>%1</h2>").arg(esc(L("section.analysis")));
+    h += QStringLiteral("<p>%1</p>").arg(esc(L("analysisIntro")));
+    basisPart(h);
+    int figure = 0;
+    for (std::size_t i = 0; i < c.calculations.size(); ++i) {
+        calculation(h, i, figure);
+    }
+}
+
+void Builder::basisPart(QString& h) const {
+    h += QStringLiteral("<h3>%1</h3><ul>").arg(esc(L("part.basis")));
+    h += QStringLiteral("<li>%1</li>").arg(esc(L("technicalBasis1")));
+    const bool batista = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) {
+        return o.form != nullptr && o.form->group == "batista";
+    });
+    if (batista) {
+        h += QStringLiteral("<li>%1</li>").arg(esc(L("technicalBasis2")));
+    }
+    h += QStringLiteral("<li>%1</li></ul>")
+             .arg(esc(L("softwareLine").arg(casefile::softwareVersion(), casefile::softwareCommit())));
+}
+
+void Builder::opinionSection(QString& h) const {
+    const QString opinion = reportOpinion(c, outcomes, lang);
+    h += QStringLiteral("<h2>%1</h2><p>%2</p>").arg(esc(L("section.opinion")),
+                                                   opinion.trimmed().isEmpty() ? esc(L("opinionEmpty")) : para(opinion));
 }
 
 QString Builder::tableStart() const {
@@ -86,134 +144,6 @@ QString Builder::headerRow(const QStringList& cells, const std::vector<int>& wid
     return r + QStringLiteral("</tr></thead>");
 }
 
-void Builder::processSection(QString& h) {
-    h += QStringLiteral("<h2>%1</h2>").arg(esc(L("section.process")));
-    h += QStringLiteral("<p>%1</p>").arg(esc(L("processIntro")));
-    h += QStringLiteral("<p><b>%1:</b> CrashSpeed %2 (commit %3)</p>")
-             .arg(esc(L("software")), esc(casefile::softwareVersion()), esc(casefile::softwareCommit()));
-    int figure = 0;
-    for (std::size_t i = 0; i < c.calculations.size(); ++i) {
-        calculation(h, i, figure);
-    }
-}
-
-void Builder::calculation(QString& h, std::size_t i, int& figure) {
-    const casefile::Calculation& calc = c.calculations[i];
-    const casefile::CalculationOutcome& out = outcomes[i];
-    const FormSpec* form = out.form;
-    const QString number = QString::number(i + 1);
-    QString title = esc(form != nullptr ? casefile::formTitle(*form, lang) : isolated(calc.formId));
-    if (!calc.label.isEmpty()) {
-        title += QStringLiteral(" — ") + para(calc.label);
-    }
-    h += QStringLiteral("<h3>2.%1 %2</h3>").arg(number, title);
-    if (form == nullptr) {
-        h += QStringLiteral("<p>%1</p>").arg(esc(L("noResult").arg(calc.formId)));
-        return;
-    }
-    h += QStringLiteral("<p><b>%1:</b> %2 (<code>%3</code>)<br/><b>%4:</b> %5</p>")
-             .arg(esc(L("form")), esc(casefile::formTitle(*form, lang)), esc(calc.formId), esc(L("reference")),
-                  esc(casefile::formReference(*form, lang)));
-    h += QStringLiteral("<p><b>%1:</b><br/>%2</p>").arg(esc(L("principle")), esc(casefile::coreText(form->formula, lang)));
-    if (!form->notes.empty()) {
-        h += QStringLiteral("<p><b>%1:</b></p><ul>").arg(esc(L("formNotes")));
-        for (const char* note : form->notes) {
-            h += QStringLiteral("<li>%1</li>").arg(esc(casefile::coreText(note, lang)));
-        }
-        h += QStringLiteral("</ul>");
-    }
-    // Inputs.
-    bool anyRange = false;
-    h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("inputs")));
-    h += tableStart() + headerRow({L("symbol"), L("quantity"), L("value"), L("unit"), L("basis")}, {11, 26, 15, 8, 40});
-    for (const auto& spec : form->inputs) {
-        const casefile::InputEntry* e = calc.input(qs(spec.id));
-        if (e == nullptr) {
-            continue;
-        }
-        anyRange = anyRange || e->kind == casefile::InputEntry::Kind::Range;
-        QString name = esc(casefile::coreText(spec.name, lang));
-        if (!spec.used) {
-            name += QStringLiteral(" <i>%1</i>").arg(esc(L("notUsed")));
-        }
-        h += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td></tr>")
-                 .arg(esc(casefile::inputSymbol(spec)), name, esc(casefile::inputValueText(*e, &spec, lang, false)),
-                      esc(casefile::unitText(spec.unit)), para(casefile::basisText(e->basis, lang)));
-    }
-    h += QStringLiteral("</table>");
-    if (anyRange) {
-        h += QStringLiteral("<p><small>%1</small></p>").arg(esc(L("rangeNote")));
-    }
-    // Results.
-    h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("results")));
-    if (!out.ok()) {
-        h += QStringLiteral("<p><b>%1</b></p>")
-                 .arg(esc(L("noResult").arg(casefile::messageText(*out.result.nominal.error, form, lang))));
-    } else {
-        const bool bands = out.result.hasBands();
-        QStringList head{L("symbol"), L("quantity"), L("result")};
-        if (bands) {
-            head << L("range");
-        }
-        head << L("unit");
-        h += tableStart() + headerRow(head, bands ? std::vector<int>{11, 44, 13, 22, 10} : std::vector<int>{11, 56, 18, 15});
-        for (std::size_t k = 0; k < form->outputs.size(); ++k) {
-            const OutputSpec& o = form->outputs[k];
-            const auto v = out.result.nominal.output(static_cast<int>(k));
-            const bool speed = o.unit == "km/h";
-            QString value = v ? casefile::roundedResult(*v, o.unit) : L("none");
-            if (speed) {
-                value = QStringLiteral("<b>%1</b>").arg(value);
-            }
-            h += QStringLiteral("<tr><td>%1</td><td>%2</td><td align=\"right\">%3</td>")
-                     .arg(esc(qs(o.symbol)), esc(casefile::coreText(o.name, lang)), value);
-            if (bands) {
-                const auto& b = k < out.result.bands.size() ? out.result.bands[k] : std::nullopt;
-                h += QStringLiteral("<td align=\"right\">%1</td>")
-                         .arg(b ? casefile::roundedResult(b->min, o.unit) + QStringLiteral(" – ") + casefile::roundedResult(b->max, o.unit)
-                                : L("none"));
-            }
-            h += QStringLiteral("<td>%1</td></tr>").arg(esc(casefile::unitText(o.unit)));
-        }
-        h += QStringLiteral("</table>");
-    }
-    const auto& warnings = out.result.nominal.warnings;
-    if (!warnings.empty()) {
-        h += QStringLiteral("<p><b>%1:</b></p><ul>").arg(esc(L("warnings")));
-        for (const auto& w : warnings) {
-            h += QStringLiteral("<li>%1</li>").arg(esc(casefile::messageText(w, form, lang)));
-        }
-        h += QStringLiteral("</ul>");
-    }
-    if (!form->errata.empty()) {
-        h += QStringLiteral("<p><b>%1:</b></p><ul>").arg(esc(L("errata")));
-        for (const auto& id : form->errata) {
-            if (const Erratum* e = findErratum(id)) {
-                h += QStringLiteral("<li>%1</li>").arg(esc(casefile::erratumText(*e, lang)));
-            }
-        }
-        h += QStringLiteral("</ul>");
-    }
-    if (!calc.notes.trimmed().isEmpty()) {
-        h += QStringLiteral("<p><b>%1:</b> %2</p>").arg(esc(L("calcNotes")), para(calc.notes));
-    }
-    if (i < charts.size() && charts[i].valid()) {
-        ++figure;
-        const ChartData& data = charts[i];
-        QStringList ys;
-        for (const int k : data.outputs) {
-            ys << qs(form->outputs[static_cast<std::size_t>(k)].symbol);
-        }
-        const InputSpec& x = form->inputs[static_cast<std::size_t>(data.input)];
-        h += QStringLiteral("<p align=\"center\">%1<br/><small>%2</small></p>")
-                 .arg(img(QStringLiteral("report://chart/%1").arg(i), bodyWidth * 0.8, kChartPixels))
-                 .arg(esc(L("chart").arg(QString::number(figure), ys.join(QStringLiteral(", ")), qs(x.symbol))));
-    }
-    if (calc.uncertainty) {
-        uncertaintySection(h, i, figure);
-    }
-}
-
 QString Builder::number(double v) const { return casefile::exactNumber(v); }
 
 QString Builder::img(const QString& name, double width, QSize pixels) {
@@ -224,118 +154,15 @@ QString Builder::img(const QString& name, double width, QSize pixels) {
         .arg(std::max(1, static_cast<int>(std::lround(height))));
 }
 
-void Builder::uncertaintySection(QString& h, std::size_t i, int& figure) const {
-    const casefile::Uncertainty& u = *c.calculations[i].uncertainty;
-    const FormSpec& form = *outcomes[i].form;
-    h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("mc.title")));
-    h += QStringLiteral("<p>%1</p>").arg(esc(L("mc.intro").arg(QLocale(lang == Language::Chinese ? QLocale::Chinese : QLocale::English).toString(u.samples),
-                                                           QString::number(u.seed))));
-    if (u.inputs.empty()) {
-        h += QStringLiteral("<p>%1</p>").arg(esc(L("mc.noInputs")));
-    } else {
-        h += tableStart() + headerRow({L("symbol"), L("quantity"), L("mc.distribution"), L("mc.parameters"), L("unit")}, {11, 30, 24, 27, 8});
-        for (const auto& in : u.inputs) {
-            const int index = form.inputIndex(in.parameter.toStdString());
-            const InputSpec& spec = form.inputs[static_cast<std::size_t>(index)];
-            QString kind, params;
-            switch (in.kind) {
-            case Distribution::Kind::Fixed: break;
-            case Distribution::Kind::Uniform:
-                kind = L("mc.uniform");
-                params = L("mc.uniformParams").arg(number(in.a), number(in.b));
-                break;
-            case Distribution::Kind::Normal:
-                kind = L("mc.normal");
-                params = L("mc.normalParams").arg(number(in.a), number(in.b));
-                break;
-            case Distribution::Kind::Triangular:
-                kind = L("mc.triangular");
-                params = L("mc.triangularParams").arg(number(in.a), number(in.b), number(in.c));
-                break;
-            }
-            h += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td></tr>")
-                     .arg(esc(qs(spec.symbol)), esc(casefile::coreText(spec.name, lang)), esc(kind), esc(params),
-                          esc(casefile::unitText(spec.unit)));
-        }
-        h += QStringLiteral("</table>");
-    }
-    if (!u.correlations.empty()) {
-        QStringList pairs;
-        for (const auto& cor : u.correlations) {
-            const auto symbol = [&](const QString& id) {
-                return qs(form.inputs[static_cast<std::size_t>(form.inputIndex(id.toStdString()))].symbol);
-            };
-            pairs << QStringLiteral("r(%1, %2) = %3").arg(symbol(cor.first), symbol(cor.second), number(cor.r));
-        }
-        h += QStringLiteral("<p><b>%1:</b> %2</p>").arg(esc(L("mc.correlations")), esc(pairs.join(QStringLiteral("; "))));
-    }
-    const auto& r = mc[i];
-    if (!r) {
-        return;
-    }
-    if (r->error) {
-        h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("mc.error").arg(casefile::messageText(*r->error, &form, lang))));
-        return;
-    }
-    h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("mc.statistics")));
-    QStringList head{L("symbol"), L("mc.mean"), L("mc.sd")};
-    for (double p : u.percentiles) {
-        head << L("mc.percentile").arg(QLocale::c().toString(p, 'g', 6));
-    }
-    head << L("unit");
-    h += tableStart() + headerRow(head);
-    for (std::size_t k = 0; k < form.outputs.size(); ++k) {
-        const OutputSpec& o = form.outputs[k];
-        h += QStringLiteral("<tr><td>%1</td>").arg(esc(qs(o.symbol)));
-        const auto& st = k < r->outputs.size() ? r->outputs[k] : std::nullopt;
-        if (!st) {
-            h += QStringLiteral("<td colspan=\"%1\">%2</td>").arg(static_cast<int>(u.percentiles.size()) + 2).arg(esc(L("mc.noValue")));
-        } else {
-            const auto cell = [&](double v) {
-                const QString text = casefile::roundedResult(v, o.unit);
-                return QStringLiteral("<td align=\"right\">%1</td>").arg(o.unit == "km/h" ? QStringLiteral("<b>%1</b>").arg(text) : text);
-            };
-            h += cell(st->mean) + cell(st->sd);
-            for (const double v : st->percentiles) {
-                h += cell(v);
-            }
-        }
-        h += QStringLiteral("<td>%1</td></tr>").arg(esc(casefile::unitText(o.unit)));
-    }
-    h += QStringLiteral("</table>");
-    h += QStringLiteral("<p><small>%1</small></p>")
-             .arg(esc(r->failedSamples == 0 ? L("mc.allOk")
-                                            : L("mc.failed").arg(QString::number(r->failedSamples), QString::number(r->samples))));
-    if (i < mcCharts.size() && mcCharts[i] >= 0) {
-        ++figure;
-        const int k = mcCharts[i];
-        const auto marks = percentileMarks(u.percentiles, *r->outputs[static_cast<std::size_t>(k)]);
-        QStringList names;
-        for (const auto& m : marks) {
-            names << QLocale::c().toString(m.first, 'g', 6);
-        }
-        h += QStringLiteral("<p align=\"center\">%1<br/><small>%2</small></p>")
-                 .arg(img(QStringLiteral("report://mc/%1").arg(i), bodyWidth * 0.8, kDistributionPixels))
-                 .arg(esc(L("mc.chart").arg(QString::number(figure), qs(form.outputs[static_cast<std::size_t>(k)].symbol),
-                                            names.join(QStringLiteral(", ")))));
-    }
-}
-
-void Builder::basisSection(QString& h) const {
-    h += QStringLiteral("<h2>%1</h2><ul>").arg(esc(L("section.basis")));
-    h += QStringLiteral("<li>%1</li>").arg(esc(L("technicalBasis1")));
-    const bool batista = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) {
-        return o.form != nullptr && o.form->group == "batista";
-    });
-    if (batista) {
-        h += QStringLiteral("<li>%1</li>").arg(esc(L("technicalBasis2")));
-    }
-    h += QStringLiteral("<li>%1: CrashSpeed %2 (commit %3)</li></ul>")
-             .arg(esc(L("software")), esc(casefile::softwareVersion()), esc(casefile::softwareCommit()));
+QString Builder::formula(const QString& tex) {
+    formulas << tex;
+    return QStringLiteral("<img src=\"%1\"/>").arg(formulaImageName(formulas.size() - 1));
 }
 
 void Builder::signatureSection(QString& h) const {
-    h += QStringLiteral("<h2>%1</h2>").arg(esc(L("section.signature")));
+    // The anchor names the block from which the signature block is kept
+    // on one page (report.cpp keepTogether).
+    h += QStringLiteral("<h2><a name=\"%1\"></a>%2</h2>").arg(QLatin1String(kSignatureAnchor), esc(L("section.signature")));
     h += QStringLiteral("<table width=\"100%\" border=\"1\" cellspacing=\"0\" cellpadding=\"10\" style=\"border-collapse: collapse\">");
     const auto& ex = c.metadata.examiners;
     const std::size_t rows = std::max<std::size_t>(ex.size(), 2);
@@ -361,8 +188,8 @@ void Builder::attachmentSection(QString& h) const {
     for (std::size_t i = 0; i < c.attachments.size(); ++i) {
         const casefile::Attachment& a = c.attachments[i];
         const QByteArray roleKey = "role." + casefile::roleId(a.role).toLatin1();
-        h += QStringLiteral("<h3>%1 %2: %3</h3>")
-                 .arg(esc(L("attachment").arg(i + 1)), esc(L(roleKey.constData())), para(a.name));
+        // Its description, not its file name (a document names no files).
+        h += QStringLiteral("<h3>%1 %2</h3>").arg(esc(L("attachment").arg(i + 1)), esc(L(roleKey.constData())));
         if (!a.description.isEmpty()) {
             h += QStringLiteral("<p>%1</p>").arg(para(a.description));
         }
@@ -398,7 +225,7 @@ void Builder::attachmentSection(QString& h) const {
 void Builder::integritySection(QString& h) const {
     h += QStringLiteral("<h2>%1</h2>").arg(esc(L("section.integrity")));
     h += QStringLiteral("<p>%1</p>").arg(esc(L("hashIntro")));
-    h += QStringLiteral("<p><b>SHA-256:</b> <code>%1</code></p>").arg(sha);
+    h += QStringLiteral("<p><b>SHA-256:</b> %1</p>").arg(sha);
     h += QStringLiteral("<p align=\"center\">— %1 —</p>").arg(esc(L("endOfReport")));
 }
 

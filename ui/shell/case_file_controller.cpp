@@ -5,6 +5,7 @@
 #include "casefile/case_export.h"
 #include "shell/language.h"
 #include "report/report.h"
+#include "report/report_checks.h"
 #include "casefile/safe_file.h"
 
 #include <QApplication>
@@ -15,7 +16,7 @@
 #include <QLocale>
 #include <QEventLoop>
 #include <QMessageBox>
-#include <QPrintDialog>
+#include <QPrintPreviewDialog>
 #include <QPrinter>
 #include <QProgressDialog>
 #include <QPushButton>
@@ -345,10 +346,67 @@ QString CaseFileController::askExportPath(const QString& title, const QString& s
 }
 
 void CaseFileController::exportPdfDialog() {
-    const QString path = askExportPath(tr("Export Report"), QStringLiteral(".pdf"), tr("PDF documents (*.pdf)"));
-    if (!path.isEmpty()) {
-        exportPdf(path);
+    if (!caseHasCalculations(tr("Export Report")) || !confirmReport(tr("Export Report"))) {
+        return;
     }
+    // PDF to sign and file, or OpenDocument text to finish in a word processor.
+    const QString pdf = tr("PDF documents (*.pdf)");
+    const QString odt = tr("OpenDocument text, for a word processor (*.odt)");
+    QString filter = pdf;
+    document_->autosaveNow();
+    QString path = QFileDialog::getSaveFileName(window_, tr("Export Report"), suggestedName(QStringLiteral(".pdf")),
+                                                pdf + QStringLiteral(";;") + odt, &filter);
+    if (path.isEmpty()) {
+        return;
+    }
+    const bool odtChosen = filter == odt;
+    if (QFileInfo(path).suffix().isEmpty()) {
+        path += odtChosen ? QStringLiteral(".odt") : QStringLiteral(".pdf");
+    }
+    exportPdf(path);
+}
+
+bool CaseFileController::confirmReport(const QString& title) {
+    const report::ExportCheck check = report::exportCheck(document_->caseData(), caseLanguage());
+    const QStringList invalid = document_->invalidInputs();
+    if (check.clean() && invalid.isEmpty()) {
+        return true;
+    }
+    // At most a screenful of each list.
+    const auto listed = [](const QStringList& items) {
+        constexpr qsizetype most = 12;
+        QStringList lines;
+        for (qsizetype k = 0; k < items.size() && k < most; ++k) {
+            lines << QStringLiteral("• ") + items[k];
+        }
+        if (items.size() > most) {
+            lines << tr("… and %n more", nullptr, static_cast<int>(items.size() - most));
+        }
+        return lines.join(QLatin1Char('\n'));
+    };
+    QStringList parts;
+    if (!check.inputsWithoutBasis.isEmpty()) {
+        parts << tr("Inputs without a basis (the report prints \"not given\"):") + QLatin1Char('\n') + listed(check.inputsWithoutBasis);
+    }
+    if (!check.notCurrent.isEmpty() || !invalid.isEmpty()) {
+        QStringList notCurrent = check.notCurrent;
+        for (const QString& input : invalid) {
+            notCurrent << tr("%1: the field holds text that is no value; the report uses the last valid value").arg(input);
+        }
+        parts << tr("Calculations that are not current:") + QLatin1Char('\n') + listed(notCurrent);
+    }
+    if (check.opinionDrafted) {
+        parts << tr("The opinion is the draft from the results; Case Information changes or confirms it.");
+    }
+    QMessageBox box(QMessageBox::Warning, title, tr("Before the report is made, look at these:"), QMessageBox::NoButton, window_);
+    box.setObjectName(QStringLiteral("report-check"));
+    box.setInformativeText(parts.join(QStringLiteral("\n\n")));
+    QPushButton* goOn = box.addButton(tr("&Go On"), QMessageBox::AcceptRole);
+    QPushButton* back = box.addButton(tr("Go &Back"), QMessageBox::RejectRole);
+    box.setDefaultButton(goOn);
+    box.setEscapeButton(back);
+    box.exec();
+    return box.clickedButton() == goOn;
 }
 
 report::ReportResult CaseFileController::runReport(const QString& title, const ReportJob& job) {
@@ -394,7 +452,7 @@ report::ReportResult CaseFileController::runReport(const QString& title, const R
 bool CaseFileController::exportPdf(const QString& path) {
     const casefile::Case c = document_->caseData();  // the report's own copy
     const report::ReportResult r = runReport(tr("Export Report"), [&c, &path](const report::ReportOptions& options) {
-        return report::writeReportPdf(c, path, options);
+        return report::writeReport(c, path, options);  // PDF, or .odt by the suffix
     });
     if (r.cancelled) {
         emit statusMessage(tr("The report was cancelled; nothing was written."), 6000);
@@ -404,7 +462,11 @@ bool CaseFileController::exportPdf(const QString& path) {
         QMessageBox::critical(window_, tr("Export Report"), tr("The report could not be written.\n\n%1").arg(r.error));
         return false;
     }
-    emit statusMessage(tr("Report written to %1 (%n page(s)).", nullptr, r.pages).arg(QDir::toNativeSeparators(path)), 6000);
+    if (report::isOdtPath(path)) {
+        emit statusMessage(tr("Report written to %1").arg(QDir::toNativeSeparators(path)), 6000);
+    } else {
+        emit statusMessage(tr("Report written to %1 (%n page(s)).", nullptr, r.pages).arg(QDir::toNativeSeparators(path)), 6000);
+    }
     return true;
 }
 
@@ -433,31 +495,36 @@ void CaseFileController::copyCaseResults() {
 }
 
 void CaseFileController::printCase() {
-    if (!caseHasCalculations(tr("Print Report"))) {
+    if (!caseHasCalculations(tr("Print Report")) || !confirmReport(tr("Print Report"))) {
         return;
     }
     document_->autosaveNow();
     QPrinter printer(QPrinter::HighResolution);
     printer.setDocName(suggestedName(QString()));
-    QPrintDialog dialog(&printer, window_);
-    dialog.setWindowTitle(tr("Print Report"));
-    if (dialog.exec() != QDialog::Accepted) {
-        return;
-    }
+    // The pages first, then Print (the preview's own button, which asks
+    // for the printer). Each painting (the preview, the print) is made here,
+    // on the GUI thread: QPrintPreviewDialog paints in its signal.
+    QPrintPreviewDialog preview(&printer, window_);
+    preview.setObjectName(QStringLiteral("print-preview"));
+    preview.setWindowTitle(tr("Print Report"));
     const casefile::Case c = document_->caseData();
-    const report::ReportResult r = runReport(tr("Print Report"), [&c, &printer](const report::ReportOptions& options) {
-        return report::paintReport(c, printer, options);
+    report::ReportResult last;
+    connect(&preview, &QPrintPreviewDialog::paintRequested, &preview, [this, &c, &last](QPrinter* target) {
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        report::ReportOptions options;
+        options.language = caseLanguage();
+        last = report::paintReport(c, *target, options);
+        QApplication::restoreOverrideCursor();
+        if (!last.ok) {
+            QMessageBox::critical(window_, tr("Print Report"), tr("The report could not be printed.\n\n%1").arg(last.error));
+        }
     });
-    if (r.cancelled) {
-        printer.abort();  // pages may have gone to the printer already
-        emit statusMessage(tr("Printing was cancelled."), 6000);
+    if (preview.exec() != QDialog::Accepted) {
         return;
     }
-    if (!r.ok) {
-        QMessageBox::critical(window_, tr("Print Report"), tr("The report could not be printed.\n\n%1").arg(r.error));
-        return;
+    if (last.ok) {
+        emit statusMessage(tr("Report sent to the printer (%n page(s)).", nullptr, last.pages), 6000);
     }
-    emit statusMessage(tr("Report sent to the printer (%n page(s)).", nullptr, r.pages), 6000);
 }
 
 } // namespace crashspeed::ui

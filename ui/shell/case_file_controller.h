@@ -40,7 +40,7 @@ public:
     // Asks to save unsaved changes: true when the case may be replaced.
     bool maybeSave();
 
-    bool exportPdf(const QString& path);
+    bool exportPdf(const QString& path);  // PDF, or .odt when the path ends so
     bool exportCsv(const QString& path);
     void exportPdfDialog();
     void exportCsvDialog();
@@ -68,6 +68,11 @@ private:
     ChangedOnDisk askChangedOnDisk();
     void addRecentFile(const QString& path);
     bool caseHasCalculations(const QString& title);
+    // Before a report is exported or printed: lists the inputs without a
+    // basis, the calculations that are not current and a drafted opinion
+    // (report/report_checks.h); true to go on (nothing blocks), false to go
+    // back. True at once when there is nothing to list.
+    bool confirmReport(const QString& title);
     // The path to export to, or empty when the case has no calculations
     // (the user is told) or the dialog was cancelled; autosaves first.
     QString askExportPath(const QString& title, const QString& suffix, const QString& filter);

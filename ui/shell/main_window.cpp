@@ -9,6 +9,7 @@
 #include "models/case_document.h"
 #include "shell/case_file_controller.h"
 #include "case/case_info_dialog.h"
+#include "report/report_opinion.h"
 #include "case/case_view.h"
 #include "panel/chart_tabs.h"
 #include "models/core_text.h"
@@ -460,6 +461,7 @@ void MainWindow::removeCalculation(int index) {
 
 bool MainWindow::editCaseInfo() {
     CaseInfoDialog dialog(document_->caseData().metadata, document_->caseData().attachments, this);
+    dialog.setDraftOpinion(report::draftOpinion(document_->caseData(), casefile::interfaceLanguage()));
     if (dialog.exec() != QDialog::Accepted) {
         return false;
     }

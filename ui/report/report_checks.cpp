@@ -1,0 +1,52 @@
+#include "report/report_checks.h"
+
+#include "report/report_labels.h"
+#include "report/report_language.h"
+
+#include "casefile/case_eval.h"
+#include "casefile/derivation_text.h"
+
+#include "derivation.h"
+
+namespace crashspeed::report {
+
+ExportCheck exportCheck(const casefile::Case& c, casefile::Language lang) {
+    const CoreTextLanguage coreTexts(lang);
+    ExportCheck check;
+    check.opinionDrafted = c.metadata.opinion.trimmed().isEmpty();
+    for (std::size_t i = 0; i < c.calculations.size(); ++i) {
+        const casefile::Calculation& calc = c.calculations[i];
+        const casefile::CalculationOutcome out = casefile::evaluateCalculation(calc);
+        const QString which = calc.label.trimmed().isEmpty()
+                                  ? label("check.calculation", lang).arg(i + 1)
+                                  : label("check.calculationLabel", lang).arg(QString::number(i + 1), calc.label.trimmed());
+        if (out.form == nullptr) {
+            continue;  // never for a validated case
+        }
+        if (!out.ok()) {
+            check.notCurrent << which + QStringLiteral(": ") +
+                                    label("noResult", lang).arg(casefile::messageText(*out.result.nominal.error, out.form, lang));
+        }
+        for (const QString& difference : casefile::compareWithRecorded(calc, static_cast<int>(i), out)) {
+            check.notCurrent << difference;
+        }
+        std::vector<double> nominal;
+        for (const InputValue& v : out.values) {
+            nominal.push_back(v.value);
+        }
+        const Derivation d = out.ok() ? derive(*out.form, nominal) : Derivation{};
+        for (const InputSpec& spec : out.form->inputs) {
+            const casefile::InputEntry* e = calc.input(QString::fromStdString(spec.id));
+            if (e == nullptr || e->basis.kind != casefile::Basis::Kind::None || !spec.used || !casefile::derivationUses(d, spec)) {
+                continue;
+            }
+            const QString symbol = casefile::inputSymbol(spec);
+            const QString name = casefile::coreText(spec.name, lang);
+            check.inputsWithoutBasis << which + QStringLiteral(": ") +
+                                            (symbol.isEmpty() ? name : QStringLiteral("%1 (%2)").arg(symbol, name));
+        }
+    }
+    return check;
+}
+
+} // namespace crashspeed::report

@@ -1,0 +1,56 @@
+#include "report/report_opinion.h"
+
+#include "report/report_labels.h"
+#include "report/report_language.h"
+
+#include "casefile/derivation_text.h"
+
+#include <QStringList>
+
+namespace crashspeed::report {
+
+using casefile::Language;
+
+QString draftOpinion(const casefile::Case& c, const std::vector<casefile::CalculationOutcome>& outcomes, Language lang) {
+    const bool zh = lang == Language::Chinese;
+    QStringList sentences;
+    for (std::size_t i = 0; i < outcomes.size() && i < c.calculations.size(); ++i) {
+        const casefile::CalculationOutcome& out = outcomes[i];
+        if (!out.ok()) {
+            continue;
+        }
+        QStringList speeds;
+        for (std::size_t k = 0; k < out.form->outputs.size(); ++k) {
+            const OutputSpec& o = out.form->outputs[k];
+            const auto v = out.result.nominal.output(static_cast<int>(k));
+            if (o.unit != "km/h" || !v) {
+                continue;
+            }
+            const auto& band = k < out.result.bands.size() ? out.result.bands[k] : std::nullopt;
+            // A band whose ends round alike says no more than the value.
+            const bool wide = band && casefile::roundedResult(band->min, o.unit) != casefile::roundedResult(band->max, o.unit);
+            const QString amount = wide ? casefile::bandText(*band, o.unit, lang)
+                                        : casefile::roundedResult(*v, o.unit) + QStringLiteral(" km/h");
+            speeds << label("opinion.speed", lang).arg(casefile::coreText(o.name, lang), amount);
+        }
+        if (speeds.isEmpty()) {
+            continue;
+        }
+        const QString& name = c.calculations[i].label;
+        const QString which = name.trimmed().isEmpty() ? casefile::formTitle(*out.form, lang) : name.trimmed();
+        sentences << label("opinion.calculation", lang)
+                         .arg(QString::number(i + 1), which, speeds.join(zh ? QStringLiteral("；") : QStringLiteral("; ")));
+    }
+    return sentences.join(zh ? QString() : QStringLiteral(" "));
+}
+
+QString draftOpinion(const casefile::Case& c, Language lang) {
+    const CoreTextLanguage coreTexts(lang);  // the outputs' names in the language
+    return draftOpinion(c, casefile::evaluateCase(c), lang);
+}
+
+QString reportOpinion(const casefile::Case& c, const std::vector<casefile::CalculationOutcome>& outcomes, Language lang) {
+    return c.metadata.opinion.trimmed().isEmpty() ? draftOpinion(c, outcomes, lang) : c.metadata.opinion;
+}
+
+} // namespace crashspeed::report
