@@ -7,7 +7,7 @@ packages=(
   git cmake ninja-build g++
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev qt6-tools-dev qt6-l10n-tools
   qt6-translations-l10n libeigen3-dev
-  xvfb xauth fonts-wqy-microhei poppler-utils
+  xvfb xauth fonts-wqy-microhei fonts-arphic-uming fonts-noto-cjk poppler-utils unzip
   clang-14 libclang-rt-14-dev
   desktop-file-utils appstream dpkg-dev
 )

@@ -150,8 +150,11 @@ void Builder::derivationPart(QString& h, std::size_t i) {
             continue;
         }
         const auto band = casefile::outputBand(form, cell, outcomes[i].result.bands);
-        // The sources' "ERRATA B1" as a reader writes it.
-        QString caption = casefile::derivationCaption(cell, lang);
+        // The name and the source, once (a name may cite its equation), and
+        // the sources' "ERRATA B1" as a reader writes it.
+        const QString name = casefile::coreText(cell.name, lang);
+        const QString source = casefile::referenceText(cell.source, lang);
+        QString caption = source.isEmpty() || name.contains(source) ? name : casefile::derivationCaption(cell, lang);
         caption.replace(QLatin1String("ERRATA "), lang == Language::Chinese ? QStringLiteral("勘误 ") : QStringLiteral("erratum "));
         h += QStringLiteral("<p class=\"step\">%1. %2</p>").arg(++step).arg(esc(caption));
         h += QStringLiteral("<p class=\"formula\">%1</p>").arg(formula(casefile::derivationLineTex(form, d, cell, band, lang)));
@@ -193,14 +196,14 @@ void Builder::warningsAndErrata(QString& h, std::size_t i) const {
     const FormSpec& form = *outcomes[i].form;
     const auto& warnings = outcomes[i].result.nominal.warnings;
     if (!warnings.empty()) {
-        h += QStringLiteral("<p><b>%1:</b></p><ul>").arg(esc(L("warnings")));
+        h += QStringLiteral("<h4>%1</h4><ul>").arg(esc(L("warnings")));
         for (const auto& w : warnings) {
             h += QStringLiteral("<li>%1</li>").arg(esc(casefile::messageText(w, &form, lang)));
         }
         h += QStringLiteral("</ul>");
     }
     if (!form.errata.empty()) {
-        h += QStringLiteral("<p><b>%1:</b></p><ul>").arg(esc(L("errata")));
+        h += QStringLiteral("<h4>%1</h4><ul>").arg(esc(L("errata")));
         for (const auto& id : form.errata) {
             if (const Erratum* e = findErratum(id)) {
                 // In the reader's notation: √(…), not the program's sqrt(…).
@@ -216,7 +219,7 @@ void Builder::warningsAndErrata(QString& h, std::size_t i) const {
 void Builder::uncertaintySection(QString& h, std::size_t i, int& figure) const {
     const casefile::Uncertainty& u = *c.calculations[i].uncertainty;
     const FormSpec& form = *outcomes[i].form;
-    h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("mc.title")));
+    h += QStringLiteral("<h4>%1</h4>").arg(esc(L("mc.title")));
     h += QStringLiteral("<p>%1</p>").arg(esc(L("mc.intro").arg(QLocale(lang == Language::Chinese ? QLocale::Chinese : QLocale::English).toString(u.samples),
                                                            QString::number(u.seed))));
     if (u.inputs.empty()) {
@@ -266,7 +269,7 @@ void Builder::uncertaintySection(QString& h, std::size_t i, int& figure) const {
         h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("mc.error").arg(casefile::messageText(*r->error, &form, lang))));
         return;
     }
-    h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("mc.statistics")));
+    h += QStringLiteral("<h4>%1</h4>").arg(esc(L("mc.statistics")));
     QStringList head{L("symbol"), L("mc.mean"), L("mc.sd")};
     for (double p : u.percentiles) {
         head << L("mc.percentile").arg(QLocale::c().toString(p, 'g', 6));

@@ -63,6 +63,13 @@ QFont formulaFont() {
     return font;
 }
 
+namespace {
+// What no line break can narrow enough (a long radicand) is shrunk to the width.
+double fitScale(const typeset::FormulaLayout& layout, double maxWidth) {
+    return layout.size.width() > maxWidth && layout.size.width() > 0 ? maxWidth / layout.size.width() : 1.0;
+}
+} // namespace
+
 QSizeF FormulaObjectHandler::intrinsicSize(QTextDocument* doc, int /*posInDocument*/, const QTextFormat& format) {
     const QString tex = format.property(kFormulaTexProperty).toString();
     const QPaintDevice* device = doc != nullptr ? doc->documentLayout()->paintDevice() : nullptr;
@@ -70,7 +77,7 @@ QSizeF FormulaObjectHandler::intrinsicSize(QTextDocument* doc, int /*posInDocume
     if (layout->error) {
         return {1, 1};
     }
-    return layout->size;
+    return layout->size * fitScale(*layout, maxWidth_);
 }
 
 void FormulaObjectHandler::drawObject(QPainter* painter, const QRectF& rect, QTextDocument* doc, int /*posInDocument*/,
@@ -78,9 +85,15 @@ void FormulaObjectHandler::drawObject(QPainter* painter, const QRectF& rect, QTe
     const QString tex = format.property(kFormulaTexProperty).toString();
     const QPaintDevice* device = doc != nullptr ? doc->documentLayout()->paintDevice() : painter->device();
     const auto layout = typeset::cachedLayout(tex, formulaFont(), maxWidth_, device);
-    if (!layout->error) {
-        typeset::paintFormula(*painter, *layout, rect.topLeft(), Qt::black);
+    if (layout->error) {
+        return;
     }
+    painter->save();
+    painter->translate(rect.topLeft());
+    const double scale = fitScale(*layout, maxWidth_);
+    painter->scale(scale, scale);
+    typeset::paintFormula(*painter, *layout, QPointF(0, 0), Qt::black);
+    painter->restore();
 }
 
 void embedFormulas(QTextDocument& doc, const QStringList& formulas) {
@@ -112,8 +125,9 @@ void formulaPictures(QTextDocument& doc, const QStringList& formulas, double max
         typeset::paintFormula(painter, *layout, QPointF(0, 0), Qt::black);
         painter.end();
         doc.addResource(QTextDocument::ImageResource, QUrl(image.name()), picture);
-        image.setWidth(picture.width() / scale);
-        image.setHeight(picture.height() / scale);
+        const double fit = fitScale(*layout, maxWidth * scale);
+        image.setWidth(picture.width() / scale * fit);
+        image.setHeight(picture.height() / scale * fit);
         cursor.setCharFormat(image);
     });
 }
