@@ -1262,6 +1262,16 @@ private slots:
         QVERIFY(file.open(QIODevice::ReadOnly));
         QVERIFY(file.read(5) == "%PDF-");
         QCOMPARE(run({QStringLiteral("report"), QStringLiteral("nope.json"), QStringLiteral("-o"), pdf}).code, 2);
+        // OUT.odt: an OpenDocument text file (a zip whose first entry, stored,
+        // is its mimetype: ODF 1.2 part 3, 3.3), the same report.
+        const QString odt = dir.filePath(QStringLiteral("report.odt"));
+        QCOMPARE(run({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
+                      QStringLiteral("-o"), odt, QStringLiteral("--lang"), QStringLiteral("zh_CN")}).code, 0);
+        QFile odf(odt);
+        QVERIFY(odf.open(QIODevice::ReadOnly));
+        const QByteArray head = odf.read(80);
+        QVERIFY(head.startsWith("PK"));
+        QVERIFY(head.contains("mimetypeapplication/vnd.oasis.opendocument.text"));
         QCOMPARE(run({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
                       QStringLiteral("-o"), pdf, QStringLiteral("--lang"), QStringLiteral("fr")}).code, 2);
     }

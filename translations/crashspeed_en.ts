@@ -3284,10 +3284,6 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Printing was cancelled.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The report could not be printed.
 
 %1</source>
@@ -3299,6 +3295,49 @@ Autosaved: %4</source>
             <numerusform>Report sent to the printer (%n page).</numerusform>
             <numerusform>Report sent to the printer (%n pages).</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>OpenDocument text, for a word processor (*.odt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Inputs without a basis (the report prints &quot;not given&quot;):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the field holds text that is no value; the report uses the last valid value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calculations that are not current:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The opinion is the draft from the results; Case Information changes or confirms it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before the report is made, look at these:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Go On</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go &amp;Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3461,6 +3500,26 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>%1 cannot be attached: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drafted from the results: the report prints this draft, following the results, until you change or confirm it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Confirmed: the case keeps this opinion as written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Changed: the case keeps this opinion as written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Con&amp;firm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep the drafted opinion as written, whatever the results become</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -5190,6 +5249,10 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>cannot write %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write %1: the OpenDocument writer failed</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

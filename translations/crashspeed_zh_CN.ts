@@ -3298,10 +3298,6 @@ Autosaved: %4</source>
         <translation>打印车速鉴定报告</translation>
     </message>
     <message>
-        <source>Printing was cancelled.</source>
-        <translation>打印已取消。</translation>
-    </message>
-    <message>
         <source>The report could not be printed.
 
 %1</source>
@@ -3314,6 +3310,48 @@ Autosaved: %4</source>
         <translation>
             <numerusform>车速鉴定报告已发送到打印机（共 %n 页）。</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>OpenDocument text, for a word processor (*.odt)</source>
+        <translation>OpenDocument 文本，供文字处理软件编辑 (*.odt)</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… 另有 %n 项</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Inputs without a basis (the report prints &quot;not given&quot;):</source>
+        <translation>未注明取值依据的参数（报告中印为“未注明”）：</translation>
+    </message>
+    <message>
+        <source>%1: the field holds text that is no value; the report uses the last valid value</source>
+        <translation>%1：输入框中的文字不是有效数值，报告采用最后一个有效值</translation>
+    </message>
+    <message>
+        <source>Calculations that are not current:</source>
+        <translation>计算结果不是最新的计算：</translation>
+    </message>
+    <message>
+        <source>The opinion is the draft from the results; Case Information changes or confirms it.</source>
+        <translation>鉴定意见为根据计算结果拟定的草稿，可在“案件信息”中修改或确认。</translation>
+    </message>
+    <message>
+        <source>Before the report is made, look at these:</source>
+        <translation>生成报告前，请查看以下各项：</translation>
+    </message>
+    <message>
+        <source>&amp;Go On</source>
+        <translation>继续(&amp;G)</translation>
+    </message>
+    <message>
+        <source>Go &amp;Back</source>
+        <translation>返回(&amp;B)</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>报告已写入 %1</translation>
     </message>
 </context>
 <context>
@@ -3477,6 +3515,26 @@ Autosaved: %4</source>
     <message>
         <source>%1 cannot be attached: %2.</source>
         <translation>无法附加 %1：%2。</translation>
+    </message>
+    <message>
+        <source>Drafted from the results: the report prints this draft, following the results, until you change or confirm it.</source>
+        <translation>根据计算结果拟定：在您修改或确认之前，报告印出此草稿，并随计算结果更新。</translation>
+    </message>
+    <message>
+        <source>Confirmed: the case keeps this opinion as written.</source>
+        <translation>已确认：案件按所写内容保存此鉴定意见。</translation>
+    </message>
+    <message>
+        <source>Changed: the case keeps this opinion as written.</source>
+        <translation>已修改：案件按所写内容保存此鉴定意见。</translation>
+    </message>
+    <message>
+        <source>Con&amp;firm</source>
+        <translation>确认(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Keep the drafted opinion as written, whatever the results become</source>
+        <translation>按所写内容保存拟定的鉴定意见，不再随计算结果变化</translation>
     </message>
 </context>
 <context>
@@ -5208,6 +5266,10 @@ Autosaved: %4</source>
     <message>
         <source>cannot write %1: %2</source>
         <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>cannot write %1: the OpenDocument writer failed</source>
+        <translation>无法写入 %1：OpenDocument 写入失败</translation>
     </message>
 </context>
 </TS>
