@@ -89,6 +89,7 @@ private slots:
     void cleanup();
 
     void titleShowsFileAndModifiedMark();
+    void caseInfoShowsTheDraftedOpinion();
     void roundTripThroughTheGui();
     void undoRedoValueRangeChoiceBasis();
     void undoRedoCaseEdits();
@@ -204,6 +205,41 @@ void TestUiCase::fillCaseInfo(const QString& diagram) {
     });
     QVERIFY(window_->editCaseInfo());
     QVERIFY(fixture_->dialogHandled());
+}
+
+void TestUiCase::caseInfoShowsTheDraftedOpinion() {
+    // No opinion in the case: the field shows the draft, marked as drafted,
+    // and keeps none (the report drafts it) until it is changed or confirmed.
+    casefile::Metadata none;
+    const QString draft = QStringLiteral("1 车事故瞬间车速约为 41.88～43.49 km/h。");
+    {
+        CaseInfoDialog dialog(none, {});
+        dialog.setDraftOpinion(draft);
+        auto* opinion = dialog.findChild<QPlainTextEdit*>(QStringLiteral("opinion"));
+        auto* state = dialog.findChild<QLabel*>(QStringLiteral("opinion-state"));
+        auto* confirm = dialog.findChild<QCheckBox*>(QStringLiteral("confirm-opinion"));
+        QVERIFY(opinion && state && confirm);
+        QCOMPARE(opinion->toPlainText(), draft);
+        QVERIFY(dialog.opinionDrafted());
+        QVERIFY(!state->isHidden() && !confirm->isHidden());
+        QVERIFY(dialog.metadata().opinion.isEmpty());
+        confirm->setChecked(true);
+        QVERIFY(!dialog.opinionDrafted());
+        QCOMPARE(dialog.metadata().opinion, draft);
+        confirm->setChecked(false);
+        opinion->setPlainText(draft + QStringLiteral("（经复核）"));
+        QVERIFY(!dialog.opinionDrafted());
+        QCOMPARE(dialog.metadata().opinion, draft + QStringLiteral("（经复核）"));
+    }
+    // The examiner's own opinion: shown as written, no draft, no mark.
+    casefile::Metadata own;
+    own.opinion = QStringLiteral("written");
+    CaseInfoDialog dialog(own, {});
+    dialog.setDraftOpinion(draft);
+    QCOMPARE(dialog.findChild<QPlainTextEdit*>(QStringLiteral("opinion"))->toPlainText(), QStringLiteral("written"));
+    QVERIFY(!dialog.opinionDrafted());
+    QVERIFY(dialog.findChild<QLabel*>(QStringLiteral("opinion-state"))->isHidden());
+    QCOMPARE(dialog.metadata().opinion, QStringLiteral("written"));
 }
 
 void TestUiCase::titleShowsFileAndModifiedMark() {

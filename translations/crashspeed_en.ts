@@ -4454,14 +4454,6 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Export &amp;Report (PDF)…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Write the speed identification report of the case as PDF</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Export &amp;CSV…</source>
         <translation type="unfinished"></translation>
     </message>
@@ -4621,6 +4613,14 @@ Autosaved: %4</source>
         <source>The image could not be written; any file already there is unchanged.
 
 %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export &amp;Report…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the speed identification report of the case as PDF, or as OpenDocument text for a word processor</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -4468,14 +4468,6 @@ Autosaved: %4</source>
         <translation>以其他文件名保存案件</translation>
     </message>
     <message>
-        <source>Export &amp;Report (PDF)…</source>
-        <translation>导出车速鉴定报告 (PDF)(&amp;R)…</translation>
-    </message>
-    <message>
-        <source>Write the speed identification report of the case as PDF</source>
-        <translation>将案件的车速鉴定报告导出为 PDF</translation>
-    </message>
-    <message>
         <source>Export &amp;CSV…</source>
         <translation>导出 CSV(&amp;C)…</translation>
     </message>
@@ -4638,6 +4630,14 @@ Autosaved: %4</source>
         <translation>无法写入图像；原有文件未被改动。
 
 %1</translation>
+    </message>
+    <message>
+        <source>Export &amp;Report…</source>
+        <translation>导出车速鉴定报告(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>Write the speed identification report of the case as PDF, or as OpenDocument text for a word processor</source>
+        <translation>将本案的车速鉴定报告写成 PDF，或写成可在文字处理软件中编辑的 OpenDocument 文本</translation>
     </message>
 </context>
 <context>

@@ -226,7 +226,7 @@ void MainWindow::retranslate() {
         {"open", tr("&Open Case…"), tr("Open a case file")},
         {"save", tr("&Save"), tr("Save the case")},
         {"save-as", tr("Save &As…"), tr("Save the case under another name")},
-        {"export-pdf", tr("Export &Report (PDF)…"), tr("Write the speed identification report of the case as PDF")},
+        {"export-pdf", tr("Export &Report…"), tr("Write the speed identification report of the case as PDF, or as OpenDocument text for a word processor")},
         {"export-csv", tr("Export &CSV…"), tr("Write the inputs and results of every calculation as CSV (Excel, WPS)")},
         {"print", tr("&Print Report…"), tr("Print the speed identification report of the case")},
         {"clear-recent", tr("&Clear List"), {}},
