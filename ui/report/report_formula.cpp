@@ -3,6 +3,7 @@
 #include "typeset/formula_layout.h"
 
 #include <QAbstractTextDocumentLayout>
+#include <QFontMetricsF>
 #include <QImage>
 #include <QPainter>
 #include <QTextBlock>
@@ -68,6 +69,11 @@ namespace {
 double fitScale(const typeset::FormulaLayout& layout, double maxWidth) {
     return layout.size.width() > maxWidth && layout.size.width() > 0 ? maxWidth / layout.size.width() : 1.0;
 }
+
+// Room above and below a formula: a denominator's subscript reaches a
+// little below the layout's box (m₂ of Table A.1 row 1 lost its foot in
+// the .odt's pictures).
+double padding(const QPaintDevice* device) { return QFontMetricsF(formulaFont(), device).height() * 0.15; }
 } // namespace
 
 QSizeF FormulaObjectHandler::intrinsicSize(QTextDocument* doc, int /*posInDocument*/, const QTextFormat& format) {
@@ -77,7 +83,7 @@ QSizeF FormulaObjectHandler::intrinsicSize(QTextDocument* doc, int /*posInDocume
     if (layout->error) {
         return {1, 1};
     }
-    return layout->size * fitScale(*layout, maxWidth_);
+    return layout->size * fitScale(*layout, maxWidth_) + QSizeF(0, 2 * padding(device));
 }
 
 void FormulaObjectHandler::drawObject(QPainter* painter, const QRectF& rect, QTextDocument* doc, int /*posInDocument*/,
@@ -89,7 +95,7 @@ void FormulaObjectHandler::drawObject(QPainter* painter, const QRectF& rect, QTe
         return;
     }
     painter->save();
-    painter->translate(rect.topLeft());
+    painter->translate(rect.topLeft() + QPointF(0, padding(device)));
     const double scale = fitScale(*layout, maxWidth_);
     painter->scale(scale, scale);
     typeset::paintFormula(*painter, *layout, QPointF(0, 0), Qt::black);
@@ -116,13 +122,14 @@ void formulaPictures(QTextDocument& doc, const QStringList& formulas, double max
         if (layout->error || layout->size.isEmpty()) {
             return;
         }
+        const double pad = padding(&probe);
         QImage picture(std::max(1, static_cast<int>(std::ceil(layout->size.width()))),
-                       std::max(1, static_cast<int>(std::ceil(layout->size.height()))), QImage::Format_ARGB32);
+                       std::max(1, static_cast<int>(std::ceil(layout->size.height() + 2 * pad))), QImage::Format_ARGB32);
         picture.setDotsPerMeterX(probe.dotsPerMeterX());
         picture.setDotsPerMeterY(probe.dotsPerMeterY());
         picture.fill(Qt::white);
         QPainter painter(&picture);
-        typeset::paintFormula(painter, *layout, QPointF(0, 0), Qt::black);
+        typeset::paintFormula(painter, *layout, QPointF(0, pad), Qt::black);
         painter.end();
         doc.addResource(QTextDocument::ImageResource, QUrl(image.name()), picture);
         const double fit = fitScale(*layout, maxWidth * scale);
