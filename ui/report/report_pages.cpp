@@ -4,6 +4,7 @@
 #include "report/report_formula.h"
 
 #include <QAbstractTextDocumentLayout>
+#include <QSet>
 #include <QTextBlock>
 #include <QTextCursor>
 #include <QTextDocument>
@@ -62,45 +63,34 @@ bool isFormula(const QTextBlock& block) {
     return !it.atEnd() && it.fragment().charFormat().objectType() == kFormulaObject;
 }
 
-// A heading, or a derivation step's caption (the block before a formula),
-// in the lower half of a page whose next block ends on the next page.
-bool moveWithNext(QTextDocument& doc, double pageHeight) {
-    for (QTextBlock block = doc.begin(); block.isValid(); block = block.next()) {
-        const QTextBlock next = block.next();
-        if (!next.isValid() || breaksBefore(block) || (block.blockFormat().headingLevel() == 0 && !isFormula(next))) {
-            continue;
-        }
-        const QRectF here = blockRect(doc, block);
-        const QRectF after = blockRect(doc, next);
-        const int page = pageOf(here.top(), pageHeight);
-        if (page != pageOf(after.bottom() - 1, pageHeight) && here.top() > (page + 0.5) * pageHeight && breakBefore(doc, block)) {
-            return true;
-        }
+// A heading, or a derivation step's caption (a block before a formula), in
+// the lower half of a page whose next block ends on the next page, moves.
+bool fixKeepWithNext(QTextDocument& doc, const QTextBlock& block, double pageHeight) {
+    const QTextBlock next = block.next();
+    if (!next.isValid() || breaksBefore(block) || isFormula(block) ||
+        (block.blockFormat().headingLevel() == 0 && !isFormula(next))) {
+        return false;
     }
-    return false;
+    const QRectF here = blockRect(doc, block);
+    const QRectF after = blockRect(doc, next);
+    const int page = pageOf(here.top(), pageHeight);
+    return page != pageOf(after.bottom() - 1, pageHeight) && here.top() > (page + 0.5) * pageHeight && breakBefore(doc, block);
 }
 
-// The block at `anchor` and the table after it on one page.
-bool moveAnchoredTable(QTextDocument& doc, double pageHeight, const char* anchor) {
-    const QString name = QString::fromLatin1(anchor);
-    for (QTextBlock block = doc.begin(); block.isValid(); block = block.next()) {
-        bool named = false;
-        for (auto it = block.begin(); !it.atEnd() && !named; ++it) {
-            named = it.fragment().charFormat().anchorNames().contains(name);
-        }
-        if (!named) {
-            continue;
-        }
-        QTextTable* table = block.next().isValid() ? QTextCursor(block.next()).currentTable() : nullptr;
-        if (table == nullptr || breaksBefore(block)) {
-            return false;
-        }
-        const QRectF head = blockRect(doc, block);
-        const QRectF frame = doc.documentLayout()->frameBoundingRect(table);
-        return pageOf(head.top(), pageHeight) != pageOf(frame.bottom() - 1, pageHeight) && frame.bottom() - head.top() < pageHeight &&
-               breakBefore(doc, block);
+// The block named by `anchor` and the table after it, when not on one page, move.
+bool fixAnchoredTable(QTextDocument& doc, const QTextBlock& block, double pageHeight, const QString& anchor) {
+    bool named = false;
+    for (auto it = block.begin(); !it.atEnd() && !named; ++it) {
+        named = it.fragment().charFormat().anchorNames().contains(anchor);
     }
-    return false;
+    QTextTable* table = named && block.next().isValid() ? QTextCursor(block.next()).currentTable() : nullptr;
+    if (table == nullptr || breaksBefore(block)) {
+        return false;
+    }
+    const QRectF head = blockRect(doc, block);
+    const QRectF frame = doc.documentLayout()->frameBoundingRect(table);
+    return pageOf(head.top(), pageHeight) != pageOf(frame.bottom() - 1, pageHeight) && frame.bottom() - head.top() < pageHeight &&
+           breakBefore(doc, block);
 }
 
 // The extent of a table row: from the top of its cells' first blocks to
@@ -121,46 +111,60 @@ std::pair<double, double> rowExtent(QTextDocument& doc, QTextTable& table, int r
     return {top, bottom};
 }
 
-// A row split across pages goes whole to the next page. QTextDocument
-// splits rows between lines of text and moves a whole row only when the
-// first line of every cell is past the page's foot
+// The table's first row split across pages goes whole to the next page.
+// QTextDocument splits rows between lines of text and moves a whole row
+// only when the first line of every cell is past the page's foot
 // (QTextDocumentLayout::layoutTable); so the row above grows, by bottom
-// padding, to put them there. A split first row moves its table.
-bool moveSplitRow(QTextDocument& doc, double pageHeight) {
-    for (QTextFrame* frame : doc.rootFrame()->childFrames()) {
-        auto* table = qobject_cast<QTextTable*>(frame);
-        if (table == nullptr) {
+// padding, to put them there. A split first row (or header) moves its table.
+bool fixSplitRow(QTextDocument& doc, QTextTable& table, double pageHeight) {
+    for (int row = 0; row < table.rows(); ++row) {
+        const auto [top, bottom] = rowExtent(doc, table, row);
+        if (!std::isfinite(top) || pageOf(top, pageHeight) == pageOf(bottom - 1, pageHeight) || bottom - top > 0.8 * pageHeight) {
+            continue;  // on one page, or too tall for one (it splits, as in a word processor)
+        }
+        if (row <= table.format().headerRowCount()) {
+            QTextTableFormat format = table.format();
+            if (format.pageBreakPolicy() == QTextFormat::PageBreak_AlwaysBefore) {
+                continue;
+            }
+            format.setPageBreakPolicy(QTextFormat::PageBreak_AlwaysBefore);
+            table.setFormat(format);
+            relayout(doc);
+            return true;
+        }
+        const double missing = (pageOf(top, pageHeight) + 1) * pageHeight - top + 2;
+        const double padding = table.format().cellPadding();
+        for (int column = 0; column < table.columns(); ++column) {
+            QTextTableCell cell = table.cellAt(row - 1, column);
+            if (!cell.isValid() || cell.column() != column) {
+                continue;
+            }
+            QTextTableCellFormat format = cell.format().toTableCellFormat();
+            const double now = format.hasProperty(QTextFormat::TableCellBottomPadding) ? format.bottomPadding() : padding;
+            format.setBottomPadding(now + missing);
+            cell.setFormat(format);
+        }
+        relayout(doc);
+        return true;
+    }
+    return false;
+}
+
+// Fixes the first problem in the document's order, if any: a fix moves
+// only what is below it, so the fixes made before stay right.
+bool fixFirstProblem(QTextDocument& doc, double pageHeight, const QString& anchor) {
+    QSet<const QTextTable*> seen;
+    for (QTextBlock block = doc.begin(); block.isValid(); block = block.next()) {
+        if (QTextTable* table = QTextCursor(block).currentTable()) {
+            if (!seen.contains(table)) {
+                seen.insert(table);
+                if (fixSplitRow(doc, *table, pageHeight)) {
+                    return true;
+                }
+            }
             continue;
         }
-        for (int row = 0; row < table->rows(); ++row) {
-            const auto [top, bottom] = rowExtent(doc, *table, row);
-            if (!std::isfinite(top) || pageOf(top, pageHeight) == pageOf(bottom - 1, pageHeight) ||
-                bottom - top > 0.8 * pageHeight) {
-                continue;  // on one page, or too tall for one (it splits, as in a word processor)
-            }
-            if (row <= table->format().headerRowCount()) {
-                QTextTableFormat format = table->format();
-                if (format.pageBreakPolicy() == QTextFormat::PageBreak_AlwaysBefore) {
-                    continue;
-                }
-                format.setPageBreakPolicy(QTextFormat::PageBreak_AlwaysBefore);
-                table->setFormat(format);
-                relayout(doc);
-                return true;
-            }
-            const double missing = (pageOf(top, pageHeight) + 1) * pageHeight - top + 2;
-            const double padding = table->format().cellPadding();
-            for (int column = 0; column < table->columns(); ++column) {
-                QTextTableCell cell = table->cellAt(row - 1, column);
-                if (!cell.isValid() || cell.column() != column) {
-                    continue;
-                }
-                QTextTableCellFormat format = cell.format().toTableCellFormat();
-                const double now = format.hasProperty(QTextFormat::TableCellBottomPadding) ? format.bottomPadding() : padding;
-                format.setBottomPadding(now + missing);
-                cell.setFormat(format);
-            }
-            relayout(doc);
+        if (fixAnchoredTable(doc, block, pageHeight, anchor) || fixKeepWithNext(doc, block, pageHeight)) {
             return true;
         }
     }
@@ -213,10 +217,8 @@ void styleDocument(QTextDocument& doc, casefile::Language lang) {
 }
 
 void keepBlocksTogether(QTextDocument& doc, double pageHeight, const char* anchor) {
-    for (int moves = 0; moves < kMostMoves; ++moves) {
-        if (!moveAnchoredTable(doc, pageHeight, anchor) && !moveWithNext(doc, pageHeight) && !moveSplitRow(doc, pageHeight)) {
-            return;
-        }
+    const QString name = QString::fromLatin1(anchor);
+    for (int moves = 0; moves < kMostMoves && fixFirstProblem(doc, pageHeight, name); ++moves) {
     }
 }
 
