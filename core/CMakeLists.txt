@@ -18,6 +18,7 @@ add_library(crashspeed_core STATIC
   forms_batista_throw.cpp
   forms_batista_throw_derivation.cpp
   forms_gbt.cpp forms_gbt_common.h
+  forms_gbt_braking.cpp
   forms_gbt_pedestrian.cpp
   forms_gbt_single_vehicle.cpp
   forms_gbt_two_wheelers.cpp

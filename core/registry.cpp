@@ -5,8 +5,10 @@ namespace crashspeed {
 const std::vector<FormSpec>& forms() {
     static const std::vector<FormSpec> all = [] {
         std::vector<FormSpec> list = batistaForms();
-        for (auto& form : gbtForms()) {
-            list.push_back(std::move(form));
+        for (auto* family : {gbtForms, gbtBrakingForms}) {
+            for (auto& form : family()) {
+                list.push_back(std::move(form));
+            }
         }
         for (auto& form : list) {
             for (auto& input : form.inputs) {

@@ -11,8 +11,9 @@ namespace crashspeed {
 const std::vector<FormSpec>& forms();
 const FormSpec* findForm(std::string_view id);
 
-// Defined by each family of forms (forms_batista.cpp, forms_gbt.cpp).
+// Defined by each family of forms (forms_batista.cpp, forms_gbt.cpp: Table A.1).
 std::vector<FormSpec> batistaForms();
 std::vector<FormSpec> gbtForms();
+std::vector<FormSpec> gbtBrakingForms();  // GB/T 33195 5.2, forms_gbt_braking.cpp
 
 } // namespace crashspeed

@@ -222,6 +222,8 @@ const std::vector<Expected>& gbtExpected() {
         {"gbt-fixed-object", words("l"), words("v")},
         {"gbt-rollover-slide", words("mu i s g"), words("v")},
         {"gbt-vault", words("s h"), words("v")},
+        {"gbt-braking", words("v_end phi1 k1 s1 phi2 k2 s2 phi3 k3 s3 i g"), words("v0 v1_end v2_end t")},
+        {"gbt-time-distance", words("v0 v phi k i t_r g"), words("a t_b s_b s_r t s")},
     };
     return all;
 }

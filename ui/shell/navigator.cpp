@@ -74,7 +74,7 @@ void Navigator::changeEvent(QEvent* event) {
 
 void Navigator::retranslate() {
     batista_->setText(0, tr("Pedestrian throw (Batista 2008)"));
-    gbt_->setText(0, tr("GB/T 33195-2016 Table A.1"));
+    gbt_->setText(0, tr("GB/T 33195-2016 (Table A.1, 5.2)"));
     annex_->setText(0, tr("GB/T 33195-2016 Annex B"));
     teaching_->setText(0, TeachingEntries::groupTitle());
     for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
