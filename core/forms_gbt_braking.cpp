@@ -121,39 +121,34 @@ void evaluate(const double* in, EvalResult& res, bool steps) {
     }
 }
 
-// The same calculation as evaluate, as cells (derivation.h). A segment of
-// length 0 is not braked: it has no cells.
+// The same calculation as evaluate, as cells (derivation.h), in km/h from
+// the end of braking back to its start: the speed at the start of segment j
+// is that at the end of segment j − 1 (v0 for segment 1). A segment of
+// length 0 is not braked: it has no cells, and the speed does not change.
 void derive(DerivationBuilder& d) {
     using namespace expr;
     static const std::array<const char*, kSegments> ids = {"1", "2", "3"};
+    static const std::array<const char*, kSegments> startOutputs = {"v0", "v1_end", "v2_end"};
     const Expr grade = d.fraction("i", kGradeSource);
-    Expr speed = d.cell("v_end_ms", "v_{e}", "m/s", CS_TR("speed at the end of braking in m/s"), kClause521,
-                        ref("v_end") / 3.6);
-    Expr speedKmh = ref("v_end");  // the same speed in km/h: the input, or the last output cell
+    Expr speed = ref("v_end");  // km/h at the end of the segment in hand
     std::array<Expr, kSegments> time;
     std::array<bool, kSegments> braked{};
     for (int j = kSegments - 1; j >= 0; --j) {
         const std::string n = ids[j];
-        if (j < kSegments - 1) {  // the speed at the end of segments 1 and 2
-            const std::string output = "v" + n + "_end";
-            speedKmh = braked[j + 1] ? d.output(output, kClause521, speed * 3.6)
-                                     : d.output(output, kClause521 + ", segment " + ids[j + 1] + " not braked", speedKmh);
-        }
         braked[j] = d.input("s" + n) > 0;
         if (!braked[j]) {
+            speed = d.output(startOutputs[j], kClause521 + ", segment " + n + " not braked", speed);
             continue;
         }
         const Expr a = d.cell("a" + n, "a_{" + n + "}", "m/s²", CS_TR("deceleration on the segment, g·(φk + i/100)"),
                               kGradeSource, ref("g") * (ref("phi" + n) * ref("k" + n) + grade));
-        const Expr start = d.cell("v" + n + "_start_ms", j == 0 ? std::string("v_{0}") : "v_{" + std::string(ids[j - 1]) + "}", "m/s",
-                                  CS_TR("speed at the start of the segment in m/s, from v² − v0² = 2as′"),
-                                  kClause521, sqrt(pow(speed, 2) + 2 * a * ref("s" + n)));
+        // v² − v0² = 2as′ with the speeds in m/s.
+        const Expr start = d.output(startOutputs[j], kClause521, 3.6 * sqrt(pow(speed / 3.6, 2) + 2 * a * ref("s" + n)));
         time[j] = d.cell("t" + n, "t_{" + n + "}", "s", CS_TR("braking time on the segment, from v = v0 + at"),
-                         kClause521, (start - speed) / a);
+                         kClause521, (start - speed) / (3.6 * a));
         speed = start;
     }
-    d.output("v0", kClause521, speed * 3.6);
-    Expr total = time[0];
+    Expr total = time[0];  // segment 1 is braked: s1 > 0
     for (int j = 1; j < kSegments; ++j) {
         if (braked[j]) {
             total = total + time[j];
@@ -164,8 +159,8 @@ void derive(DerivationBuilder& d) {
 
 // The panel's sections, one a segment.
 const char* const segment1 = CS_TR("SEGMENT 1 (where braking starts)");
-const char* const segment2 = CS_TR("SEGMENT 2 (not used while s2 = 0)");
-const char* const segment3 = CS_TR("SEGMENT 3 (the last before v_end; not used while s3 = 0)");
+const char* const segment2 = CS_TR("SEGMENT 2 (unused while s2 = 0)");
+const char* const segment3 = CS_TR("SEGMENT 3 (last; unused while s3 = 0)");
 
 // Segment 1 must be braked (s1 > 0): it is where braking starts.
 InputSpec firstLength(const char* description) {

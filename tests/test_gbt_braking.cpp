@@ -256,7 +256,7 @@ void TestGbtBraking::derivationAgreesWithEvaluate() {
     const FormSpec& spec = formById(kBraking);
     const Derivation d = derive(spec, inputsFromText(spec, QStringLiteral("v_end=18 phi1=0.8 s1=9 phi2=0.5 k2=0.6 s2=26 phi3=0.6 s3=6.25 g=10")));
     QVERIFY(near(*d.value("a3"), 6.0) && near(*d.value("a2"), 3.0) && near(*d.value("a1"), 8.0));
-    QVERIFY(near(*d.value("t2"), 2.0));
+    QVERIFY(near(*d.value("t2"), 2.0) && near(*d.value("v1_end"), 57.6));
     // Unused segments have no cells.
     const Derivation one = derive(spec, spec.defaults());
     QVERIFY(one.find("a1") != nullptr && one.find("a2") == nullptr && one.find("t3") == nullptr);
