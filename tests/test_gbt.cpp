@@ -99,8 +99,8 @@ private slots:
 // ---- registry and INTERFACE.md ----------------------------------------------
 
 void TestGbt::registryHasAllForms() {
-    // INTERFACE.md: 5 Batista forms + 14 GB/T forms.
-    QCOMPARE(forms().size(), std::size_t{19});
+    // INTERFACE.md: 5 Batista forms + 14 GB/T Table A.1 forms + 2 GB/T 5.2 forms.
+    QCOMPARE(forms().size(), std::size_t{21});
     const QStringList batista = {QStringLiteral("throw-analysis"), QStringLiteral("throw-reconstruction"),
                                  QStringLiteral("throw-searle"), QStringLiteral("throw-flight"),
                                  QStringLiteral("throw-flight-searle")};

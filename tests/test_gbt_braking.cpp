@@ -43,6 +43,22 @@ std::vector<InputValue> fixedInputs(const FormSpec& form, const QString& overrid
     return values;
 }
 
+// "id:unit=default ..." of a form's inputs, "id:unit ..." of its outputs.
+QString inputsText(const FormSpec& form) {
+    QStringList ids;
+    for (const auto& input : form.inputs) {
+        ids << QString::fromStdString(input.id + ":" + input.unit + "=" + formatNumber(input.defaultValue));
+    }
+    return ids.join(u' ');
+}
+QString outputsText(const FormSpec& form) {
+    QStringList ids;
+    for (const auto& output : form.outputs) {
+        ids << QString::fromStdString(output.id + ":" + output.unit);
+    }
+    return ids.join(u' ');
+}
+
 } // namespace
 
 class TestGbtBraking : public QObject {
@@ -65,29 +81,12 @@ private slots:
 // INTERFACE.md "GB/T 33195-2016, 5.2": ids, units and defaults.
 void TestGbtBraking::interfaceIds() {
     const FormSpec& braking = formById(kBraking);
-    QStringList ids;
-    for (const auto& input : braking.inputs) {
-        ids << QString::fromStdString(input.id + ":" + input.unit + "=" + formatNumber(input.defaultValue));
-    }
-    QCOMPARE(ids.join(u' '), QStringLiteral("v_end:km/h=0 phi1:=0.7 k1:=1 s1:m=20 phi2:=0.7 k2:=1 s2:m=0 "
-                                            "phi3:=0.7 k3:=1 s3:m=0 i:%=0 g:m/s²=9.8"));
-    QStringList outputs;
-    for (const auto& output : braking.outputs) {
-        outputs << QString::fromStdString(output.id + ":" + output.unit);
-    }
-    QCOMPARE(outputs.join(u' '), QStringLiteral("v0:km/h v1_end:km/h v2_end:km/h t:s"));
-
+    QCOMPARE(inputsText(braking), QStringLiteral("v_end:km/h=0 phi1:=0.7 k1:=1 s1:m=20 phi2:=0.7 k2:=1 s2:m=0 "
+                                                 "phi3:=0.7 k3:=1 s3:m=0 i:%=0 g:m/s²=9.8"));
+    QCOMPARE(outputsText(braking), QStringLiteral("v0:km/h v1_end:km/h v2_end:km/h t:s"));
     const FormSpec& timeDistance = formById(kTimeDistance);
-    ids.clear();
-    for (const auto& input : timeDistance.inputs) {
-        ids << QString::fromStdString(input.id + ":" + input.unit + "=" + formatNumber(input.defaultValue));
-    }
-    QCOMPARE(ids.join(u' '), QStringLiteral("v0:km/h=60 v:km/h=0 phi:=0.7 k:=1 i:%=0 t_r:s=1 g:m/s²=9.8"));
-    outputs.clear();
-    for (const auto& output : timeDistance.outputs) {
-        outputs << QString::fromStdString(output.id + ":" + output.unit);
-    }
-    QCOMPARE(outputs.join(u' '), QStringLiteral("a:m/s² t_b:s s_b:m s_r:m t:s s:m"));
+    QCOMPARE(inputsText(timeDistance), QStringLiteral("v0:km/h=60 v:km/h=0 phi:=0.7 k:=1 i:%=0 t_r:s=1 g:m/s²=9.8"));
+    QCOMPARE(outputsText(timeDistance), QStringLiteral("a:m/s² t_b:s s_b:m s_r:m t:s s:m"));
     // The Annex B picker offers Table B.1 for every φ.
     for (const char* phi : {"phi1", "phi2", "phi3"}) {
         QCOMPARE(QString::fromStdString(braking.inputs[static_cast<std::size_t>(braking.inputIndex(phi))].annexTable),

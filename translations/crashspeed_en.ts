@@ -2830,6 +2830,222 @@
         <source>car 2 moves with car 1 in car 1&apos;s direction after the impact: the “+” sign of note 2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>road grade in percent: positive uphill, negative downhill (7.5.6; the sign rule of Table A.1 row 13)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment %1: φ%1·k%1 + i/100 = %2 × %3 + (%4)/100 = %5 ≤ 0, so the vehicle does not decelerate on this downhill grade (a%1 = g·(φ%1·k%1 + i/100) ≤ 0); on a braked segment (s%1 &gt; 0) φ%1·k%1 + i/100 must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deceleration on the segment, g·(φk + i/100)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deceleration the segment would have; not used: its length is 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>braking time on the segment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>braking time on the segment, from v = v0 + at</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SEGMENT 1 (where braking starts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SEGMENT 2 (unused while s2 = 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SEGMENT 3 (last; unused while s3 = 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length of segment 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length of the braked segment, from the tyre marks (7.5.3); 0: the segment is not used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed before braking over up to three braked segments</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v0 = 3.6·√((v_end/3.6)² + 2·Σ aj·sj), aj = g·(φj·kj + i/100)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the end of braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the end of the last braked segment: 0 when the vehicle stopped, else e.g. the speed at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length of segment 1, where braking starts, from the tyre marks (7.5.3); must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length of segment 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length of segment 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the start of braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the end of segment 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the end of segment 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>braking time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment 1 is where braking starts, segment 3 the last before the speed v_end; each segment j decelerates at aj = g·(φj·kj + i/100) (5.2.2 with the grade) over its length sj, and v² − v0² = 2as′ (5.2.1) gives the speed at its start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A segment of length 0 is not braked: its φ and k are not used (segments 2 and 3 have length 0 by default). The speed at the end of segment 2 is then v_end when segment 3 is not used.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>i is the road grade: “+” uphill, “−” downhill (as in Table A.1 row 13); it is entered in percent and used as a fraction. On a braked segment φk + i/100 must be &gt; 0.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The braking time is Σ (v_start − v_end)j / aj, from v = v0 + at on each segment (5.2.1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>φ·k + i/100 = %1 × %2 + (%3)/100 = %4 ≤ 0, so the vehicle does not decelerate on this downhill grade (a = g·(φ·k + i/100) ≤ 0); to brake from v0 to v &lt; v0, φ·k + i/100 must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v = %1 km/h exceeds v0 = %2 km/h: braking only slows the vehicle; v must be ≤ v0 (0 for a stop)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a = %1 m/s² ≤ 0: on this downhill grade the vehicle could not brake at all; the results hold only because v = v0 asks for no braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed before braking in m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed after braking in m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reaction, braking and stopping: time and distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a = g·(φk + i/100), t_b = (v0 − v)/a, s_b = (v0² − v²)/(2a), s_r = v0·t_r, s = s_r + s_b</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed before braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the onset of the reaction, e.g. the speed limit or the speed at the start of braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed after braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the end of braking: 0 for a stop; must be ≤ v0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reaction time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time from the perception of the danger to the onset of braking, travelled at the constant speed v0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deceleration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>braking distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reaction distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>total time (reaction and braking)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopping distance (reaction and braking)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>First the reaction time t_r at the constant speed v0 (s_r = v0·t_r), then braking at the deceleration a = g·(φk + i/100) (5.2.2 with the grade) from v0 to v: t_b = (v0 − v)/a and s_b = (v0² − v²)/(2a) (5.2.1 with a taken as a deceleration, a &gt; 0).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With v = 0 (a stop), s is the stopping distance from v0, e.g. at the speed limit, to compare with the distance to the point of impact.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>i is the road grade: “+” uphill, “−” downhill (as in Table A.1 row 13); it is entered in percent and used as a fraction.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>
@@ -4599,11 +4815,11 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>GB/T 33195-2016 Table A.1</source>
+        <source>GB/T 33195-2016 Annex B</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>GB/T 33195-2016 Annex B</source>
+        <source>GB/T 33195-2016 (Table A.1, 5.2)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2830,6 +2830,222 @@
         <source>car 2 moves with car 1 in car 1&apos;s direction after the impact: the “+” sign of note 2</source>
         <translation>碰撞后 2 车随 1 车沿 1 车方向运动：取注 2 的“+”号</translation>
     </message>
+    <message>
+        <source>road grade in percent: positive uphill, negative downhill (7.5.6; the sign rule of Table A.1 row 13)</source>
+        <translation>坡度，以百分数输入：上坡为正，下坡为负（7.5.6；同表 A.1 序号 13 的符号规定）</translation>
+    </message>
+    <message>
+        <source>Segment %1: φ%1·k%1 + i/100 = %2 × %3 + (%4)/100 = %5 ≤ 0, so the vehicle does not decelerate on this downhill grade (a%1 = g·(φ%1·k%1 + i/100) ≤ 0); on a braked segment (s%1 &gt; 0) φ%1·k%1 + i/100 must be &gt; 0</source>
+        <translation>分段 %1：φ%1·k%1 + i/100 = %2 × %3 + (%4)/100 = %5 ≤ 0，车辆在此下坡上不减速（a%1 = g·(φ%1·k%1 + i/100) ≤ 0）；制动分段（s%1 &gt; 0）上 φ%1·k%1 + i/100 必须 &gt; 0</translation>
+    </message>
+    <message>
+        <source>deceleration on the segment, g·(φk + i/100)</source>
+        <translation>该分段的减速度 g·(φk + i/100)</translation>
+    </message>
+    <message>
+        <source>deceleration the segment would have; not used: its length is 0</source>
+        <translation>该分段的减速度；不参与计算：分段长度为 0</translation>
+    </message>
+    <message>
+        <source>braking time on the segment</source>
+        <translation>该分段的制动时间</translation>
+    </message>
+    <message>
+        <source>braking time on the segment, from v = v0 + at</source>
+        <translation>该分段的制动时间，由 v = v0 + at 求得</translation>
+    </message>
+    <message>
+        <source>SEGMENT 1 (where braking starts)</source>
+        <translation>分段 1（制动开始处）</translation>
+    </message>
+    <message>
+        <source>SEGMENT 2 (unused while s2 = 0)</source>
+        <translation>分段 2（s2 = 0 时不用）</translation>
+    </message>
+    <message>
+        <source>SEGMENT 3 (last; unused while s3 = 0)</source>
+        <translation>分段 3（最后一段；s3 = 0 时不用）</translation>
+    </message>
+    <message>
+        <source>length of segment 1</source>
+        <translation>分段 1 长度</translation>
+    </message>
+    <message>
+        <source>length of the braked segment, from the tyre marks (7.5.3); 0: the segment is not used</source>
+        <translation>制动分段的长度，按轮胎痕迹确定（7.5.3）；0 表示不用该分段</translation>
+    </message>
+    <message>
+        <source>Speed before braking over up to three braked segments</source>
+        <translation>依据制动痕迹分段（至多三段）计算制动前车速</translation>
+    </message>
+    <message>
+        <source>v0 = 3.6·√((v_end/3.6)² + 2·Σ aj·sj), aj = g·(φj·kj + i/100)</source>
+        <translation>v0 = 3.6·√((v_end/3.6)² + 2·Σ aj·sj)，aj = g·(φj·kj + i/100)</translation>
+    </message>
+    <message>
+        <source>speed at the end of braking</source>
+        <translation>制动结束时车速</translation>
+    </message>
+    <message>
+        <source>speed at the end of the last braked segment: 0 when the vehicle stopped, else e.g. the speed at the instant of the accident</source>
+        <translation>最后一个制动分段结束时的车速：车辆停止时为 0，否则例如取事故瞬间车速</translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 1</source>
+        <translation>滑动附着系数（分段 1）</translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 1</source>
+        <translation>附着系数修正值（分段 1）</translation>
+    </message>
+    <message>
+        <source>length of segment 1, where braking starts, from the tyre marks (7.5.3); must be &gt; 0</source>
+        <translation>制动开始处分段 1 的长度，按轮胎痕迹确定（7.5.3）；必须 &gt; 0</translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 2</source>
+        <translation>滑动附着系数（分段 2）</translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 2</source>
+        <translation>附着系数修正值（分段 2）</translation>
+    </message>
+    <message>
+        <source>length of segment 2</source>
+        <translation>分段 2 长度</translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 3</source>
+        <translation>滑动附着系数（分段 3）</translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 3</source>
+        <translation>附着系数修正值（分段 3）</translation>
+    </message>
+    <message>
+        <source>length of segment 3</source>
+        <translation>分段 3 长度</translation>
+    </message>
+    <message>
+        <source>speed at the start of braking</source>
+        <translation>制动前车速（制动开始时车速）</translation>
+    </message>
+    <message>
+        <source>speed at the end of segment 1</source>
+        <translation>分段 1 结束时车速</translation>
+    </message>
+    <message>
+        <source>speed at the end of segment 2</source>
+        <translation>分段 2 结束时车速</translation>
+    </message>
+    <message>
+        <source>braking time</source>
+        <translation>制动时间</translation>
+    </message>
+    <message>
+        <source>Segment 1 is where braking starts, segment 3 the last before the speed v_end; each segment j decelerates at aj = g·(φj·kj + i/100) (5.2.2 with the grade) over its length sj, and v² − v0² = 2as′ (5.2.1) gives the speed at its start.</source>
+        <translation>分段 1 为制动开始处，分段 3 为车速 v_end 之前的最后一段；分段 j 在其长度 sj 上以减速度 aj = g·(φj·kj + i/100)（5.2.2，计入坡度）减速，由 v² − v0² = 2as′（5.2.1）求其起点车速。</translation>
+    </message>
+    <message>
+        <source>A segment of length 0 is not braked: its φ and k are not used (segments 2 and 3 have length 0 by default). The speed at the end of segment 2 is then v_end when segment 3 is not used.</source>
+        <translation>长度为 0 的分段未制动：其 φ 与 k 不参与计算（分段 2、3 的长度默认为 0）。分段 3 不用时，分段 2 结束时车速即为 v_end。</translation>
+    </message>
+    <message>
+        <source>i is the road grade: “+” uphill, “−” downhill (as in Table A.1 row 13); it is entered in percent and used as a fraction. On a braked segment φk + i/100 must be &gt; 0.</source>
+        <translation>i 为坡度，上坡取“+”号，下坡取“−”号（同表 A.1 序号 13）；以百分数输入，按小数计算。制动分段上 φk + i/100 必须 &gt; 0。</translation>
+    </message>
+    <message>
+        <source>The braking time is Σ (v_start − v_end)j / aj, from v = v0 + at on each segment (5.2.1).</source>
+        <translation>制动时间为 Σ (v_start − v_end)j / aj，由各分段的 v = v0 + at（5.2.1）求得。</translation>
+    </message>
+    <message>
+        <source>φ·k + i/100 = %1 × %2 + (%3)/100 = %4 ≤ 0, so the vehicle does not decelerate on this downhill grade (a = g·(φ·k + i/100) ≤ 0); to brake from v0 to v &lt; v0, φ·k + i/100 must be &gt; 0</source>
+        <translation>φ·k + i/100 = %1 × %2 + (%3)/100 = %4 ≤ 0，车辆在此下坡上不减速（a = g·(φ·k + i/100) ≤ 0）；由 v0 制动至 v &lt; v0 时，φ·k + i/100 必须 &gt; 0</translation>
+    </message>
+    <message>
+        <source>v = %1 km/h exceeds v0 = %2 km/h: braking only slows the vehicle; v must be ≤ v0 (0 for a stop)</source>
+        <translation>v = %1 km/h 大于 v0 = %2 km/h：制动只能使车辆减速；v 必须 ≤ v0（停车为 0）</translation>
+    </message>
+    <message>
+        <source>a = %1 m/s² ≤ 0: on this downhill grade the vehicle could not brake at all; the results hold only because v = v0 asks for no braking</source>
+        <translation>a = %1 m/s² ≤ 0：车辆在此下坡上无法制动减速；结果成立仅因 v = v0，无需制动</translation>
+    </message>
+    <message>
+        <source>speed before braking in m/s</source>
+        <translation>制动前车速（m/s）</translation>
+    </message>
+    <message>
+        <source>speed after braking in m/s</source>
+        <translation>制动后车速（m/s）</translation>
+    </message>
+    <message>
+        <source>Reaction, braking and stopping: time and distance</source>
+        <translation>反应、制动与停车的时间和距离</translation>
+    </message>
+    <message>
+        <source>a = g·(φk + i/100), t_b = (v0 − v)/a, s_b = (v0² − v²)/(2a), s_r = v0·t_r, s = s_r + s_b</source>
+        <translation>a = g·(φk + i/100)，t_b = (v0 − v)/a，s_b = (v0² − v²)/(2a)，s_r = v0·t_r，s = s_r + s_b</translation>
+    </message>
+    <message>
+        <source>speed before braking</source>
+        <translation>制动前车速</translation>
+    </message>
+    <message>
+        <source>speed at the onset of the reaction, e.g. the speed limit or the speed at the start of braking</source>
+        <translation>反应开始时的车速，例如限速或制动前车速</translation>
+    </message>
+    <message>
+        <source>speed after braking</source>
+        <translation>制动后车速</translation>
+    </message>
+    <message>
+        <source>speed at the end of braking: 0 for a stop; must be ≤ v0</source>
+        <translation>制动结束时车速：停车为 0；必须 ≤ v0</translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient</source>
+        <translation>滑动附着系数</translation>
+    </message>
+    <message>
+        <source>reaction time</source>
+        <translation>反应时间</translation>
+    </message>
+    <message>
+        <source>time from the perception of the danger to the onset of braking, travelled at the constant speed v0</source>
+        <translation>自察觉危险至开始制动的时间，期间以车速 v0 匀速行驶</translation>
+    </message>
+    <message>
+        <source>deceleration</source>
+        <translation>减速度</translation>
+    </message>
+    <message>
+        <source>braking distance</source>
+        <translation>制动距离</translation>
+    </message>
+    <message>
+        <source>reaction distance</source>
+        <translation>反应距离</translation>
+    </message>
+    <message>
+        <source>total time (reaction and braking)</source>
+        <translation>总时间（反应与制动）</translation>
+    </message>
+    <message>
+        <source>stopping distance (reaction and braking)</source>
+        <translation>停车距离（反应与制动）</translation>
+    </message>
+    <message>
+        <source>First the reaction time t_r at the constant speed v0 (s_r = v0·t_r), then braking at the deceleration a = g·(φk + i/100) (5.2.2 with the grade) from v0 to v: t_b = (v0 − v)/a and s_b = (v0² − v²)/(2a) (5.2.1 with a taken as a deceleration, a &gt; 0).</source>
+        <translation>先以车速 v0 匀速行驶反应时间 t_r（s_r = v0·t_r），再以减速度 a = g·(φk + i/100)（5.2.2，计入坡度）由 v0 制动至 v：t_b = (v0 − v)/a，s_b = (v0² − v²)/(2a)（5.2.1，a 取减速度，a &gt; 0）。</translation>
+    </message>
+    <message>
+        <source>With v = 0 (a stop), s is the stopping distance from v0, e.g. at the speed limit, to compare with the distance to the point of impact.</source>
+        <translation>v = 0（停车）时，s 为由 v0（例如限速）起的停车距离，可与至碰撞点的距离比较。</translation>
+    </message>
+    <message>
+        <source>i is the road grade: “+” uphill, “−” downhill (as in Table A.1 row 13); it is entered in percent and used as a fraction.</source>
+        <translation>i 为坡度，上坡取“+”号，下坡取“−”号（同表 A.1 序号 13）；以百分数输入，按小数计算。</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>
@@ -4616,12 +4832,12 @@ Autosaved: %4</source>
         <translation>行人抛距（Batista 2008）</translation>
     </message>
     <message>
-        <source>GB/T 33195-2016 Table A.1</source>
-        <translation>GB/T 33195-2016 表 A.1</translation>
-    </message>
-    <message>
         <source>GB/T 33195-2016 Annex B</source>
         <translation>GB/T 33195-2016 附录 B</translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 (Table A.1, 5.2)</source>
+        <translation>GB/T 33195-2016（表 A.1、5.2）</translation>
     </message>
 </context>
 <context>
