@@ -21,7 +21,7 @@ using namespace tableA1;
 
 const std::string kClause521 = "GB/T 33195-2016 5.2.1";
 const std::string kClause522 = "GB/T 33195-2016 5.2.2";
-const std::string kGradeSource = "GB/T 33195-2016 5.2.2, grade as Table A.1 row 13";
+const std::string kGradeSource = "GB/T 33195-2016 5.2.2, Table A.1 row 13";  // the grade's sign rule
 constexpr double kKmh = 3.6;
 
 InputSpec withSource(InputSpec spec, const std::string& source, const char* section = kInput) {
@@ -137,7 +137,7 @@ void derive(DerivationBuilder& d) {
         const std::string n = ids[j];
         braked[j] = d.input("s" + n) > 0;
         if (!braked[j]) {
-            speed = d.output(startOutputs[j], kClause521 + ", segment " + n + " not braked", speed);
+            speed = d.output(startOutputs[j], kClause521 + ", s" + n + " = 0", speed);
             continue;
         }
         const Expr a = d.cell("a" + n, "a_{" + n + "}", "m/s²", CS_TR("deceleration on the segment, g·(φk + i/100)"),
@@ -258,11 +258,11 @@ void derive(DerivationBuilder& d) {
     const Expr u0 = d.cell("v0_ms", "v_{0}", "m/s", CS_TR("speed before braking in m/s"), kClause521, ref("v0") / 3.6);
     const Expr u = d.cell("v_ms", "v", "m/s", CS_TR("speed after braking in m/s"), kClause521, ref("v") / 3.6);
     const bool braking = d.input("v") < d.input("v0");
-    const std::string noBraking = kClause521 + ", v = v0: no braking";
+    const std::string noBraking = kClause521 + ", v = v0";  // nothing braked
     const Expr tb = d.output("t_b", braking ? kClause521 : noBraking, braking ? (u0 - u) / deceleration : num(0));
     const Expr sb = d.output("s_b", braking ? kClause521 : noBraking,
                              braking ? (pow(u0, 2) - pow(u, 2)) / (2 * deceleration) : num(0));
-    const Expr sr = d.output("s_r", kClause521 + ", constant speed v0 during t_r", u0 * ref("t_r"));
+    const Expr sr = d.output("s_r", kClause521, u0 * ref("t_r"));  // constant speed v0 during t_r
     d.output("t", kClause521, ref("t_r") + tb);
     d.output("s", kClause521, sr + sb);
 }
