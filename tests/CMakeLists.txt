@@ -67,6 +67,8 @@ if(CRASHSPEED_BUILD_GUI)
   add_test(NAME test_ui_xcb COMMAND test_ui)
   set_tests_properties(test_ui_xcb PROPERTIES LABELS xcb TIMEOUT 600
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CRASHSPEED_TEST_RUNTIME};LC_ALL=C.UTF-8")
+  # The panel as a sheet (#15): layout at 1440 × 900 and 1920 × 1080 at 150 %, keyboard, accessible texts.
+  crashspeed_add_test(test_ui_layout SOURCES test_ui_layout.cpp gui_fixture.h LIBS crashspeed_ui)
   # The case in the GUI: files, the case view, undo and redo, recovery, exports.
   crashspeed_add_test(test_ui_case SOURCES test_ui_case.cpp gui_fixture.h LIBS crashspeed_ui)
   # Files that must not lose data (#18): a full disk, two writers, attachments, reports off the GUI thread.

@@ -2,6 +2,8 @@
 // results, bands, validation, the Annex B picker, language switching, the
 // charts, zoom and the screenshots. Through the shared UiTestFixture.
 #include "gui_fixture.h"
+#include "widgets/symbol_label.h"
+#include "widgets/elided_label.h"
 
 #include "annex_b.h"
 #include "casefile/case_text.h"
@@ -400,7 +402,7 @@ void TestUi::annexPickerFillsRange() {
         const InputState& mu = throwPanel->model().input(throwPanel->form().inputIndex("mu"));
         QCOMPARE(mu.value.value, b4->rows.front().cells.front()->min);
         QVERIFY(mu.basis.valid());
-        QVERIFY(throwPanel->findChild<QLabel*>(QStringLiteral("name-mu"))->text().contains(QStringLiteral("B.4")));
+        QVERIFY(throwPanel->findChild<ElidedLabel*>(QStringLiteral("basis-text-mu"))->text().contains(QStringLiteral("B.4")));
     }
 }
 
@@ -855,11 +857,12 @@ void TestUi::resultNumbersAreSelectableUnderTheMouse() {
 void TestUi::choicesShowNoSymbol() {
     FormPanel* panel = window_->formPanel(QStringLiteral("gbt-frontal"));
     window_->showEntry(QStringLiteral("gbt-frontal"));
-    auto* shape = panel->findChild<QLabel*>(QStringLiteral("symbol-shape"));
-    auto* m1 = panel->findChild<QLabel*>(QStringLiteral("symbol-m1"));
+    auto* shape = panel->findChild<SymbolLabel*>(QStringLiteral("symbol-shape"));
+    auto* m1 = panel->findChild<SymbolLabel*>(QStringLiteral("symbol-m1"));
     QVERIFY(shape && m1);
-    QVERIFY2(shape->text().isEmpty(), qPrintable(shape->text()));
-    QCOMPARE(m1->text(), QStringLiteral("m1"));
+    QVERIFY2(shape->tex().isEmpty(), qPrintable(shape->tex()));
+    // GB/T 33195 writes m₁ (issue #14, "one notation"), typeset from m_{1}.
+    QCOMPARE(m1->text(), QStringLiteral("m₁"));
 }
 
 // main() sets the window icon, offers a recovery and opens the file named on

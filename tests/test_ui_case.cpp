@@ -3,6 +3,7 @@
 // recovery file after a crash; a failed save; the unsaved-changes question;
 // the exports. Through the shared UiTestFixture.
 #include "gui_fixture.h"
+#include "widgets/elided_label.h"
 #include "test_support.h"
 
 #include "annex/annex_picker.h"
@@ -310,9 +311,9 @@ void TestUiCase::roundTripThroughTheGui() {
     QCOMPARE(reopened->row("s1")->valueEdit()->text(), QStringLiteral("3.2"));
     QVERIFY(reopened->row("m2")->rangeButton()->isChecked());
     QCOMPARE(reopened->row("m2")->lowEdit()->text(), QStringLiteral("1290"));
-    QVERIFY(reopened->findChild<QLabel*>(QStringLiteral("name-m1"))->text().contains(QStringLiteral("车辆检验记录")));
-    QVERIFY(reopened->findChild<QLabel*>(QStringLiteral("name-s1"))->text().contains(QStringLiteral("measured")));
-    QVERIFY(reopened->findChild<QLabel*>(QStringLiteral("name-phi1"))->text().contains(QStringLiteral("B.1")));
+    QVERIFY(reopened->findChild<ElidedLabel*>(QStringLiteral("basis-text-m1"))->text().contains(QStringLiteral("车辆检验记录")));
+    QVERIFY(reopened->findChild<ElidedLabel*>(QStringLiteral("basis-text-s1"))->text().contains(QStringLiteral("measured")));
+    QVERIFY(reopened->findChild<ElidedLabel*>(QStringLiteral("basis-text-phi1"))->text().contains(QStringLiteral("B.1")));
     QCOMPARE(reopened->model().input(reopened->form().inputIndex("shape")).choice, 0);
     QVERIFY(!window_->isWindowModified());
     QCOMPARE(window_->caseView()->list()->topLevelItemCount(), 2);
@@ -384,7 +385,7 @@ void TestUiCase::undoRedoValueRangeChoiceBasis() {
     QCOMPARE(entry("phi1").basis, casefile::Basis::fromText(QStringLiteral("现场勘验")));
     undo->trigger();
     QCOMPARE(entry("phi1").basis, casefile::Basis::annex(QStringLiteral("B.1"), 4, 1));
-    QVERIFY(panel->findChild<QLabel*>(QStringLiteral("name-phi1"))->text().contains(QStringLiteral("B.1")));
+    QVERIFY(panel->findChild<ElidedLabel*>(QStringLiteral("basis-text-phi1"))->text().contains(QStringLiteral("B.1")));
     undo->trigger();  // the pick itself
     QCOMPARE(entry("phi1").basis.kind, casefile::Basis::Kind::None);
     QCOMPARE(entry("phi1").value, 0.7);

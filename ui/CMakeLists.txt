@@ -72,8 +72,11 @@ set(CRASHSPEED_UI_SOURCES
   widgets/action_icons.cpp widgets/action_icons.h
   widgets/band_bar.cpp widgets/band_bar.h
   widgets/cached_label.cpp widgets/cached_label.h
+  widgets/elided_label.cpp widgets/elided_label.h
+  widgets/focus_ring.cpp widgets/focus_ring.h
   widgets/formula_view.cpp widgets/formula_view.h
   widgets/panel_title.cpp widgets/panel_title.h
+  widgets/symbol_label.cpp widgets/symbol_label.h
 )
 add_library(crashspeed_ui STATIC ${CRASHSPEED_UI_SOURCES})
 add_dependencies(crashspeed_ui crashspeed_git_version)

@@ -1,5 +1,7 @@
 #include "panel/basis_dialog.h"
 
+#include "typeset/plain_text.h"
+
 #include "models/annex_format.h"
 #include "models/core_text.h"
 
@@ -121,11 +123,14 @@ void BasisDialog::changeEvent(QEvent* event) {
 
 void BasisDialog::retranslate() {
     const InputSpec& spec = model_.spec(input_);
-    setWindowTitle(tr("Basis of %1").arg(inputShortName(spec)));
-    const QString what = spec.isChoice() ? QStringLiteral("<b>%1</b>").arg(coreText(spec.name).toHtmlEscaped())
-                                         : QStringLiteral("<b>%1</b> — %2").arg(symbolText(spec.symbol).toHtmlEscaped(),
-                                                                              coreText(spec.name).toHtmlEscaped());
-    intro_->setText(tr("%1<br>Where does this value come from? The basis is saved with the case and printed in the report.").arg(what));
+    // The symbol in the source's notation, as the sheet shows it (v_C0, φ₁).
+    const QString symbol = spec.isChoice() ? coreText(spec.name)
+                                           : typeset::texToPlainText(QString::fromStdString(spec.texSymbol()));
+    setWindowTitle(tr("Basis of %1").arg(symbol));
+    const QString what = spec.isChoice() ? coreText(spec.name) : QStringLiteral("%1 — %2").arg(symbol, coreText(spec.name));
+    const QString question = tr("Where does this value come from? The basis is saved with the case and printed in the report.");
+    intro_->setText(QStringLiteral("<b>%1</b><br>%2").arg(what.toHtmlEscaped(), question.toHtmlEscaped()));
+    intro_->setAccessibleName(what + QLatin1Char('\n') + question);
     none_->setText(tr("&Not given"));
     text_->setText(tr("&Text (a document, a record, a reference)"));
     measured_->setText(tr("&Measured"));

@@ -2,9 +2,11 @@
 
 #include "casefile/derivation_text.h"
 #include "derivation.h"
+#include "typeset/plain_text.h"
 #include "widgets/formula_view.h"
 
 #include "widgets/action_icons.h"
+#include "widgets/focus_ring.h"
 #include "annex/annex_picker.h"
 #include "panel/basis_dialog.h"
 #include "models/case_document.h"
@@ -18,6 +20,7 @@
 #include "models/results_text.h"
 #include "panel/solutions_view.h"
 
+#include <QApplication>
 #include <QEvent>
 #include <QFrame>
 #include <QGridLayout>
@@ -25,6 +28,8 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QScrollArea>
+#include <QScrollBar>
+#include <QShortcut>
 #include <QSplitter>
 #include <QToolButton>
 #include <QUndoStack>
@@ -54,6 +59,41 @@ std::vector<const char*> inputSections(const FormSpec& form) {
         }
     }
     return sections;
+}
+
+// The sheet's scroll area never takes less width than the sheet's minimum
+// (every unit and name whole, the icon actions in view): the charts beside
+// it give way instead, and no horizontal scroll bar appears.
+class SheetScroll : public QScrollArea {
+public:
+    using QScrollArea::QScrollArea;
+
+    QSize minimumSizeHint() const override {
+        QSize size = QScrollArea::minimumSizeHint();
+        if (widget() != nullptr) {
+            size.setWidth(widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() +
+                          2 * frameWidth());
+        }
+        return size;
+    }
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (watched == widget() && event->type() == QEvent::LayoutRequest) {
+            updateGeometry();  // a font or a language changed the sheet's minimum
+        }
+        return QScrollArea::eventFilter(watched, event);
+    }
+};
+
+// The first control inside `area` that takes the keyboard focus by Tab.
+QWidget* firstFocusableIn(QWidget* area) {
+    for (QWidget* w = area->nextInFocusChain(); w != nullptr && w != area; w = w->nextInFocusChain()) {
+        if (area->isAncestorOf(w) && (w->focusPolicy() & Qt::TabFocus) != 0 && w->isVisibleTo(area) && w->isEnabled()) {
+            return w;
+        }
+    }
+    return nullptr;
 }
 
 QFrame* rule(QWidget* parent) {
@@ -107,7 +147,7 @@ void FormPanel::init() {
     formulaGrid->addWidget(formulaSource_, 1, 0, 1, 2);
     formulaGrid->setColumnStretch(1, 1);
 
-    auto* scroll = new QScrollArea(this);
+    auto* scroll = new SheetScroll(this);
     scroll->setObjectName(QStringLiteral("sheet-scroll"));
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
@@ -121,6 +161,7 @@ void FormPanel::init() {
     splitter_->setStretchFactor(1, 2);
     splitter_->setChildrenCollapsible(false);
     splitter_->installEventFilter(this);
+    installShortcuts();
 
     caseLabel_ = new CachedLabel(this);
     caseLabel_->setObjectName(QStringLiteral("case-binding"));
@@ -162,9 +203,13 @@ QWidget* FormPanel::buildSheet() {
     auto* inputs = new QWidget(sheet);
     auto* grid = new QGridLayout(inputs);
     grid->setContentsMargins(0, 0, 0, 0);
-    grid->setHorizontalSpacing(8);
+    grid->setHorizontalSpacing(6);
     grid->setVerticalSpacing(3);
-    grid->setColumnStretch(3, 1);
+    // The basis takes what the names leave; the icon actions stand close.
+    grid->setColumnStretch(InputRow::basisColumn, 1);
+    for (int c : {InputRow::rangeColumn, InputRow::basisActionColumn, InputRow::annexColumn}) {
+        grid->setColumnMinimumWidth(c, 0);
+    }
     const FormSpec& form = model_->form();
     rows_.assign(form.inputs.size(), nullptr);
     int line = 0;
@@ -173,7 +218,7 @@ QWidget* FormPanel::buildSheet() {
         heading->setObjectName(QStringLiteral("section"));
         heading->setTextFormat(Qt::PlainText);
         setBold(heading, true);
-        grid->addWidget(heading, line++, 0, 1, 5);
+        grid->addWidget(heading, line++, 0, 1, InputRow::columnCount);
         sectionLabels_.emplace_back(section, heading);
         for (std::size_t i = 0; i < form.inputs.size(); ++i) {
             if (std::strcmp(form.inputs[i].section, section) != 0) {
@@ -191,24 +236,22 @@ QWidget* FormPanel::buildSheet() {
             connect(row, &InputRow::redoRequested, document_->undoStack(), &QUndoStack::redo);
         }
     }
-    // Tab order follows the sheet, top to bottom.
+    // Tab order follows the sheet, row by row, left to right.
     QWidget* previous = nullptr;
     for (const char* section : inputSections(form)) {
         for (std::size_t i = 0; i < form.inputs.size(); ++i) {
             if (std::strcmp(form.inputs[i].section, section) != 0) {
                 continue;
             }
-            for (QWidget* w : {static_cast<QWidget*>(rows_[i]->valueEdit()), static_cast<QWidget*>(rows_[i]->lowEdit()),
-                               static_cast<QWidget*>(rows_[i]->highEdit())}) {
-                if (w != nullptr) {
-                    if (previous != nullptr) {
-                        QWidget::setTabOrder(previous, w);
-                    }
-                    previous = w;
+            for (QWidget* w : rows_[i]->tabOrder()) {
+                if (previous != nullptr) {
+                    QWidget::setTabOrder(previous, w);
                 }
+                previous = w;
             }
         }
     }
+    new FocusRing(inputs);
     layout->addWidget(inputs);
     layout->addWidget(rule(sheet));
     status_ = new CachedLabel(sheet);
@@ -232,6 +275,91 @@ QWidget* FormPanel::buildSheet() {
 }
 
 QLabel* FormPanel::status() const { return status_; }
+
+QScrollArea* FormPanel::sheetScroll() const { return findChild<QScrollArea*>(QStringLiteral("sheet-scroll")); }
+
+QWidget* FormPanel::firstInput() const {
+    for (InputRow* row : rows_) {
+        if (QWidget* w = row->focusWidget(); w != nullptr && w->isEnabled()) {
+            return w;
+        }
+    }
+    return nullptr;
+}
+
+InputRow* FormPanel::focusedRow() const {
+    const QWidget* focused = QApplication::focusWidget();
+    for (InputRow* row : rows_) {
+        if (row->owns(focused)) {
+            return row;
+        }
+    }
+    return nullptr;
+}
+
+// The keys of the focused row's actions, and Ctrl+Tab between the sheet
+// and the charts; active while the focus is in this panel.
+void FormPanel::installShortcuts() {
+    auto add = [this](const QKeySequence& keys, auto slot) {
+        auto* shortcut = new QShortcut(keys, this);
+        shortcut->setContext(Qt::WidgetWithChildrenShortcut);
+        connect(shortcut, &QShortcut::activated, this, slot);
+    };
+    add(InputRow::rangeShortcut(), [this] {
+        if (InputRow* row = focusedRow()) {
+            row->toggleRange();
+        }
+    });
+    add(InputRow::basisShortcut(), [this] {
+        if (InputRow* row = focusedRow()) {
+            row->requestBasis();
+        }
+    });
+    add(InputRow::annexShortcut(), [this] {
+        if (InputRow* row = focusedRow()) {
+            row->requestAnnex();
+        }
+    });
+    for (const QKeySequence& keys : {QKeySequence(Qt::CTRL | Qt::Key_Tab), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Backtab)}) {
+        add(keys, [this] { switchSheetAndCharts(); });
+    }
+}
+
+void FormPanel::switchSheetAndCharts() {
+    QWidget* focused = QApplication::focusWidget();
+    if (focused != nullptr && charts_->isAncestorOf(focused)) {
+        // Back to the field the sheet had, else its first input.
+        QWidget* back = lastSheetFocus_ != nullptr && lastSheetFocus_->isVisible() ? lastSheetFocus_.data() : firstInput();
+        if (back != nullptr) {
+            back->setFocus(Qt::TabFocusReason);
+        }
+        return;
+    }
+    if (focused != nullptr && isAncestorOf(focused)) {
+        lastSheetFocus_ = focused;
+    }
+    if (QWidget* target = firstFocusableIn(charts_)) {
+        target->setFocus(Qt::TabFocusReason);
+    }
+}
+
+void FormPanel::placeInTabChainAfter(QWidget* previous) {
+    // The panel's controls in their order, moved as one block behind
+    // `previous`: Tab from the navigator reaches the first input next.
+    QList<QWidget*> own;
+    for (QWidget* w = nextInFocusChain(); w != nullptr && w != this; w = w->nextInFocusChain()) {
+        if (isAncestorOf(w) && (w->focusPolicy() & Qt::TabFocus) != 0) {
+            own << w;
+        }
+    }
+    if (QWidget* first = firstInput(); first != nullptr && own.removeOne(first)) {
+        own.prepend(first);  // the sheet's first input comes first
+    }
+    for (QWidget* w : own) {
+        QWidget::setTabOrder(previous, w);
+        previous = w;
+    }
+}
 
 InputRow* FormPanel::row(std::string_view inputId) const {
     const int i = model_->form().inputIndex(inputId);
@@ -332,7 +460,7 @@ bool FormPanel::pickFromAnnex(int input) {
     if (table == nullptr) {
         return false;
     }
-    AnnexPicker picker(*table, symbolText(spec.symbol), this);
+    AnnexPicker picker(*table, typeset::texToPlainText(QString::fromStdString(spec.texSymbol())), this);
     if (model_->input(input).basis.valid() && model_->input(input).basis.table == table->id) {
         picker.selectCell(model_->input(input).basis.row, model_->input(input).basis.column);
     }

@@ -6,12 +6,14 @@
 
 #include "models/form_model.h"
 
+#include <QPointer>
 #include <QWidget>
 
 #include <memory>
 #include <vector>
 
 class QLabel;
+class QScrollArea;
 class QSplitter;
 class QToolButton;
 class QUndoStack;
@@ -59,6 +61,16 @@ public:
     MessageView* messages() const { return messages_; }
     QLabel* status() const;
     QSplitter* splitter() const { return splitter_; }
+    QScrollArea* sheetScroll() const;
+    // The first input of the sheet that takes the focus.
+    QWidget* firstInput() const;
+    // The row whose control has the keyboard focus, or nullptr.
+    InputRow* focusedRow() const;
+    // Puts the panel's controls in the window's Tab chain right after
+    // `previous` (the navigator), the sheet's first input first.
+    void placeInTabChainAfter(QWidget* previous);
+    // Ctrl+Tab: from the sheet to the charts, from the charts back.
+    void switchSheetAndCharts();
 
     // Opens the Annex B picker for an input; true when a cell was chosen.
     bool pickFromAnnex(int input);
@@ -83,6 +95,7 @@ private:
     QString formulaKey() const;
     void retranslate();
     void init();
+    void installShortcuts();
 
     std::unique_ptr<CaseDocument> ownDocument_;  // a panel of its own
     CaseDocument* document_;
@@ -106,6 +119,7 @@ private:
     ChartTabs* charts_ = nullptr;
     QSplitter* splitter_ = nullptr;
     bool sized_ = false;
+    QPointer<QWidget> lastSheetFocus_;  // where Ctrl+Tab from the charts returns
 };
 
 } // namespace crashspeed::ui

@@ -1,8 +1,8 @@
 #include "panel/input_row.h"
 
-#include "widgets/cached_label.h"
-
 #include "widgets/action_icons.h"
+#include "widgets/elided_label.h"
+#include "widgets/symbol_label.h"
 #include "models/annex_format.h"
 #include "casefile/case_text.h"
 #include "models/core_text.h"
@@ -52,19 +52,27 @@ void focusNext(QWidget* from) {
     }
 }
 
+QString shortcutText(const QKeySequence& keys) { return keys.toString(QKeySequence::NativeText); }
+
 } // namespace
 
 InputRow::InputRow(const FormModel& model, int index, QGridLayout* grid, int row, QWidget* parent)
     : QObject(parent), model_(model), index_(index) {
     const InputSpec& spec = model_.spec(index_);
     const QString id = QString::fromStdString(spec.id);
-    symbol_ = new QLabel(casefile::inputSymbol(spec), parent);  // none for a choice
+    // The source's own symbol, typeset (none for a choice).
+    symbol_ = new SymbolLabel(spec.isChoice() ? QString() : QString::fromStdString(spec.texSymbol()), parent);
     symbol_->setObjectName(QStringLiteral("symbol-") + id);
     unit_ = new QLabel(unitText(spec.unit), parent);
-    name_ = new CachedLabel(parent);
+    unit_->setObjectName(QStringLiteral("unit-") + id);
+    unit_->setTextFormat(Qt::PlainText);
+    // The name on one line, whole: the sheet is as wide as its longest name.
+    name_ = new QLabel(parent);
     name_->setObjectName(QStringLiteral("name-") + id);
-    name_->setWordWrap(true);
-    name_->setMinimumWidth(name_->fontMetrics().horizontalAdvance(QLatin1Char('x')) * 16);
+    name_->setTextFormat(Qt::PlainText);
+    basisLabel_ = new ElidedLabel(parent);
+    basisLabel_->setObjectName(QStringLiteral("basis-text-") + id);
+    basisLabel_->setTextColor(QColor(0x15, 0x65, 0xc0));
     editor_ = new QWidget(parent);
     editor_->setObjectName(QStringLiteral("editor-") + id);
     if (spec.isChoice()) {
@@ -72,45 +80,93 @@ InputRow::InputRow(const FormModel& model, int index, QGridLayout* grid, int row
     } else {
         buildNumeric(parent);
     }
-    symbol_->setBuddy(focusWidget());
-    if (!spec.used) {
-        for (QWidget* w : {static_cast<QWidget*>(symbol_), editor_, static_cast<QWidget*>(unit_),
-                           static_cast<QWidget*>(name_)}) {
-            w->setEnabled(false);
+    basis_ = makeAction(parent, QStringLiteral("basis-") + id, ActionIcon::basis);
+    connect(basis_, &QToolButton::clicked, this, [this] { emit basisRequested(index_); });
+    grid->addWidget(symbol_, row, symbolColumn);
+    if (spec.isChoice()) {
+        // The choices take the value and unit columns.
+        unit_->hide();
+        grid->addWidget(editor_, row, editorColumn, 1, 2);
+    } else {
+        grid->addWidget(editor_, row, editorColumn);
+        grid->addWidget(unit_, row, unitColumn);
+        grid->addWidget(range_, row, rangeColumn);
+    }
+    grid->addWidget(name_, row, nameColumn);
+    grid->addWidget(basisLabel_, row, basisColumn);
+    grid->addWidget(basis_, row, basisActionColumn);
+    if (annex_ != nullptr) {
+        grid->addWidget(annex_, row, annexColumn);
+    }
+    retranslate();
+    setInputUsed(spec.used);
+    refreshFromModel();
+}
+
+QToolButton* InputRow::makeAction(QWidget* parent, const QString& objectName, ActionIcon icon) {
+    auto* button = new QToolButton(parent);
+    button->setObjectName(objectName);
+    button->setAutoRaise(true);
+    button->setToolButtonStyle(Qt::ToolButtonIconOnly);
+    button->setIcon(actionIcon(icon));
+    return button;
+}
+
+void InputRow::setInputUsed(bool used) {
+    for (QWidget* w : {static_cast<QWidget*>(symbol_), editor_, static_cast<QWidget*>(unit_), static_cast<QWidget*>(name_),
+                       static_cast<QWidget*>(basisLabel_), static_cast<QWidget*>(range_), static_cast<QWidget*>(basis_),
+                       static_cast<QWidget*>(annex_)}) {
+        if (w != nullptr) {
+            w->setEnabled(used);
         }
     }
-    grid->addWidget(symbol_, row, 0);
-    if (spec.isChoice()) {
-        // The choices take the value and unit columns; the description
-        // stays in its column.
-        unit_->hide();
-        grid->addWidget(editor_, row, 1);
-        grid->addWidget(name_, row, 3);
-    } else {
-        grid->addWidget(editor_, row, 1);
-        grid->addWidget(unit_, row, 2);
-        grid->addWidget(name_, row, 3);
+}
+
+QList<QWidget*> InputRow::tabOrder() const {
+    QList<QWidget*> order;
+    if (value_ != nullptr) {
+        order << value_ << low_ << high_;
+    } else if (combo_ != nullptr) {
+        order << combo_;
+    } else if (group_ != nullptr) {
+        for (QAbstractButton* b : group_->buttons()) {
+            order << b;
+        }
     }
-    auto* actions = new QWidget(parent);
-    auto* actionsLayout = new QHBoxLayout(actions);
-    actionsLayout->setContentsMargins(0, 0, 0, 0);
-    actionsLayout->setSpacing(2);
-    // The basis first: it lines up in every row, choices included.
-    basis_ = new QToolButton(parent);
-    basis_->setObjectName(QStringLiteral("basis-") + id);
-    basis_->setAutoRaise(true);
-    connect(basis_, &QToolButton::clicked, this, [this] { emit basisRequested(index_); });
-    actionsLayout->addWidget(basis_);
-    if (range_ != nullptr) {
-        actionsLayout->addWidget(range_);
+    for (QWidget* w : {static_cast<QWidget*>(range_), static_cast<QWidget*>(basis_), static_cast<QWidget*>(annex_)}) {
+        if (w != nullptr) {
+            order << w;
+        }
     }
-    if (annex_ != nullptr) {
-        actionsLayout->addWidget(annex_);
+    return order;
+}
+
+bool InputRow::owns(const QWidget* w) const {
+    return w != nullptr && (w == range_ || w == basis_ || w == annex_ || editor_->isAncestorOf(w));
+}
+
+bool InputRow::toggleRange() {
+    if (range_ == nullptr || !range_->isEnabled()) {
+        return false;
     }
-    actionsLayout->addStretch();
-    grid->addWidget(actions, row, 4);
-    retranslate();
-    refreshFromModel();
+    range_->click();
+    return true;
+}
+
+bool InputRow::requestBasis() {
+    if (!basis_->isEnabled()) {
+        return false;
+    }
+    emit basisRequested(index_);
+    return true;
+}
+
+bool InputRow::requestAnnex() {
+    if (annex_ == nullptr || !annex_->isEnabled()) {
+        return false;
+    }
+    emit annexRequested(index_);
+    return true;
 }
 
 void InputRow::buildNumeric(QWidget* parent) {
@@ -138,15 +194,11 @@ void InputRow::buildNumeric(QWidget* parent) {
         connect(edit, &QLineEdit::editingFinished, this, [this] { ++session_; });
         edit->installEventFilter(this);
     }
-    range_ = new QToolButton(parent);
-    range_->setObjectName(QStringLiteral("range-") + id);
+    range_ = makeAction(parent, QStringLiteral("range-") + id, ActionIcon::range);
     range_->setCheckable(true);
-    range_->setAutoRaise(true);
     connect(range_, &QToolButton::clicked, this, &InputRow::onRangeClicked);
     if (!spec.annexTable.empty()) {
-        annex_ = new QToolButton(parent);
-        annex_->setObjectName(QStringLiteral("annex-") + id);
-        annex_->setAutoRaise(true);
+        annex_ = makeAction(parent, QStringLiteral("annex-") + id, ActionIcon::annexTable);
         connect(annex_, &QToolButton::clicked, this, [this] { emit annexRequested(index_); });
     }
     showRangeFields(false);
@@ -342,11 +394,7 @@ void InputRow::updateState() {
         markInvalid(high_, highBad, message);
         markInvalid(value_, false, {});
     }
-    const QString tip = invalid ? message + QStringLiteral("<hr>") + tooltip() : tooltip();
-    for (QLineEdit* edit : {value_, low_, high_}) {
-        edit->setToolTip(tip);
-    }
-    retranslate();
+    setDescriptions(describe(), invalid ? message : QString());
 }
 
 QString InputRow::basisText(const InputState& state) {
@@ -359,57 +407,94 @@ QString InputRow::basisText(const InputState& state) {
     return state.basisNote.trimmed();
 }
 
-QString InputRow::tooltip() const {
+InputRow::Description InputRow::describe() const {
     const InputSpec& spec = model_.spec(index_);
-    QString tip = spec.isChoice() ? QStringLiteral("<b>%1</b>").arg(coreText(spec.name).toHtmlEscaped())
-                                  : QStringLiteral("<b>%1</b> — %2").arg(symbolText(spec.symbol).toHtmlEscaped(),
-                                                                       coreText(spec.name).toHtmlEscaped());
-    if (!spec.unit.empty()) {
-        tip += QStringLiteral(" [%1]").arg(unitText(spec.unit).toHtmlEscaped());
+    const QString name = coreText(spec.name);
+    const QString unit = spec.unit.empty() ? QString() : QStringLiteral(" [%1]").arg(unitText(spec.unit));
+    Description d;
+    if (spec.isChoice()) {
+        d.html = QStringLiteral("<b>%1</b>").arg(name.toHtmlEscaped());
+        d.plain = name;
+    } else {
+        const QString symbol = symbol_->text();
+        d.html = QStringLiteral("<b>%1</b> — %2").arg(symbol.toHtmlEscaped(), (name + unit).toHtmlEscaped());
+        d.plain = QStringLiteral("%1 — %2").arg(symbol, name + unit);
     }
-    if (const QString d = coreText(spec.description); !d.isEmpty() && d != coreText(spec.name)) {
-        tip += QStringLiteral("<br>") + d.toHtmlEscaped();
+    QStringList lines;
+    if (const QString text = coreText(spec.description); !text.isEmpty() && text != name) {
+        lines << text;
     }
     if (!spec.isChoice()) {
-        tip += QStringLiteral("<br>") + tr("Allowed: %1").arg(allowedRangeText(spec).toHtmlEscaped());
-        tip += QStringLiteral("<br>") + tr("Default: %1").arg(formatInput(spec.defaultValue));
+        lines << tr("Allowed: %1").arg(allowedRangeText(spec)) << tr("Default: %1").arg(formatInput(spec.defaultValue));
     }
     if (!spec.source.empty()) {
-        tip += QStringLiteral("<br>") + tr("Source: %1").arg(QString::fromStdString(spec.source).toHtmlEscaped());
+        lines << tr("Source: %1").arg(QString::fromStdString(spec.source));
     }
     if (!spec.annexTable.empty()) {
-        tip += QStringLiteral("<br>") + tr("Reference values: GB/T 33195-2016 Table %1").arg(QString::fromStdString(spec.annexTable));
+        lines << tr("Reference values: GB/T 33195-2016 Table %1").arg(QString::fromStdString(spec.annexTable));
+    }
+    if (const QString basis = basisText(model_.input(index_)); !basis.isEmpty()) {
+        lines << tr("Basis: %1").arg(basis);
     }
     if (!spec.used) {
-        tip += QStringLiteral("<br>") + tr("Not used by this form's formula.");
+        lines << tr("Not used by this form's formula.");
     }
-    tip += QStringLiteral("<br><i>") + tr("Parameter id: %1").arg(QString::fromStdString(spec.id)) + QStringLiteral("</i>");
-    return tip;
+    for (const QString& line : lines) {
+        d.html += QStringLiteral("<br>") + line.toHtmlEscaped();
+        d.plain += QLatin1Char('\n') + line;
+    }
+    const QString idLine = tr("Parameter id: %1").arg(QString::fromStdString(spec.id));
+    d.html += QStringLiteral("<br><i>") + idLine.toHtmlEscaped() + QStringLiteral("</i>");
+    d.plain += QLatin1Char('\n') + idLine;
+    return d;
+}
+
+// Tooltips in rich text; the accessible descriptions the same in plain
+// text (a screen reader reads a tooltip's tags out otherwise). A problem
+// with the value leads the fields' texts.
+void InputRow::setDescriptions(const Description& tip, const QString& problem) {
+    for (QWidget* w : {static_cast<QWidget*>(symbol_), static_cast<QWidget*>(name_), static_cast<QWidget*>(unit_)}) {
+        w->setToolTip(tip.html);
+        w->setAccessibleDescription(tip.plain);
+    }
+    QList<QWidget*> controls;
+    if (value_ != nullptr) {
+        controls << value_ << low_ << high_;
+    } else if (combo_ != nullptr) {
+        controls << combo_;
+    } else if (group_ != nullptr) {
+        for (QAbstractButton* b : group_->buttons()) {
+            controls << b;
+        }
+    }
+    const QString html = problem.isEmpty() ? tip.html : problem.toHtmlEscaped() + QStringLiteral("<hr>") + tip.html;
+    const QString plain = problem.isEmpty() ? tip.plain : problem + QLatin1Char('\n') + tip.plain;
+    for (QWidget* w : controls) {
+        if (w->toolTip() != html) {
+            w->setToolTip(html);
+            w->setAccessibleDescription(plain);
+        }
+    }
+    if (combo_ != nullptr) {
+        combo_->setToolTip(combo_->currentText().toHtmlEscaped() + QStringLiteral("<hr>") + tip.html);
+    }
 }
 
 void InputRow::retranslate() {
     const InputSpec& spec = model_.spec(index_);
     const InputState& state = model_.input(index_);
-    // Plain text, unless a basis adds its small blue line: a rich-text label
-    // builds and lays out a text document for every size question, and a
-    // panel has a name in every row.
-    QString name = coreText(spec.name);
+    const QString name = coreText(spec.name);
     const QString basis = basisText(state);
     shownBasis_ = basis;
     shownChoice_ = state.choice;
-    if (!basis.isEmpty()) {
-        name = name.toHtmlEscaped() + QStringLiteral("<br><small style='color:#1565c0'>%1</small>")
-                                          .arg(tr("Basis: %1").arg(basis).toHtmlEscaped());
-    }
-    name_->setTextFormat(basis.isEmpty() ? Qt::PlainText : Qt::RichText);
-    basis_->setText(tr("Basis…"));
-    basis_->setToolTip(tr("Record where the value of %1 comes from: a text, a measurement, or the Annex B cell")
-                           .arg(symbolText(spec.symbol)));
     name_->setText(name);
-    const QString tip = tooltip();
-    symbol_->setToolTip(tip);
-    name_->setToolTip(tip);
-    unit_->setToolTip(tip);
+    basisLabel_->setText(basis.isEmpty() ? QString() : tr("Basis: %1").arg(basis));
+    const QString symbol = spec.isChoice() ? name : symbol_->text();
+    // Icon-only buttons: their names say what they do, for screen readers.
+    basis_->setAccessibleName(tr("Basis of %1").arg(symbol));
+    basis_->setToolTip(tr("Record where the value of %1 comes from: a text, a measurement, or the Annex B cell (%2)")
+                           .arg(symbol, shortcutText(basisShortcut())));
+    basis_->setAccessibleDescription(basis_->toolTip());
     if (value_ == nullptr) {
         for (std::size_t c = 0; c < spec.choices.size(); ++c) {
             const QString label = coreText(spec.choices[c].label);
@@ -418,33 +503,34 @@ void InputRow::retranslate() {
                 combo_->setItemData(static_cast<int>(c), label, Qt::ToolTipRole);
             } else if (auto* button = group_->button(static_cast<int>(c))) {
                 button->setText(label);
-                button->setToolTip(tip);
             }
         }
         if (combo_ != nullptr) {
-            combo_->setToolTip(combo_->currentText().toHtmlEscaped() + QStringLiteral("<hr>") + tip);
+            combo_->setAccessibleName(name);
         }
+        setDescriptions(describe(), QString());
         return;
     }
-    if (!state.valid()) {
-        // keep the tooltips with the message set by updateState()
-    } else {
-        for (QLineEdit* edit : {value_, low_, high_}) {
-            edit->setToolTip(tip);
-        }
-    }
-    value_->setAccessibleName(coreText(spec.name));
-    low_->setAccessibleName(tr("%1, minimum").arg(coreText(spec.name)));
-    high_->setAccessibleName(tr("%1, maximum").arg(coreText(spec.name)));
+    setDescriptions(describe(), state.valid() ? QString() : model_.problemMessage(index_));
+    value_->setAccessibleName(QStringLiteral("%1 (%2)").arg(name, symbol));
+    low_->setAccessibleName(tr("%1, minimum").arg(QStringLiteral("%1 (%2)").arg(name, symbol)));
+    high_->setAccessibleName(tr("%1, maximum").arg(QStringLiteral("%1 (%2)").arg(name, symbol)));
     low_->setPlaceholderText(tr("min"));
     high_->setPlaceholderText(tr("max"));
-    range_->setText(tr("Range"));
-    range_->setToolTip(tr("Enter %1 as a range (minimum and maximum); the results then show their band.")
-                           .arg(symbolText(spec.symbol)));
+    range_->setAccessibleName(tr("Range of %1").arg(symbol));
+    range_->setToolTip(tr("Enter %1 as a range (minimum and maximum); the results then show their band (%2).")
+                           .arg(symbol, shortcutText(rangeShortcut())));
+    range_->setAccessibleDescription(range_->toolTip());
     if (annex_ != nullptr) {
-        annex_->setText(tr("From %1…").arg(QString::fromStdString(spec.annexTable)));
-        annex_->setToolTip(tr("Choose %1 from GB/T 33195-2016 Table %2").arg(symbolText(spec.symbol), QString::fromStdString(spec.annexTable)));
+        const QString table = QString::fromStdString(spec.annexTable);
+        annex_->setAccessibleName(tr("%1 from Table %2").arg(symbol, table));
+        annex_->setToolTip(tr("Choose %1 from GB/T 33195-2016 Table %2 (%3)").arg(symbol, table, shortcutText(annexShortcut())));
+        annex_->setAccessibleDescription(annex_->toolTip());
     }
 }
+
+QKeySequence InputRow::rangeShortcut() { return QKeySequence(Qt::CTRL | Qt::Key_R); }
+QKeySequence InputRow::basisShortcut() { return QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B); }
+QKeySequence InputRow::annexShortcut() { return QKeySequence(Qt::CTRL | Qt::Key_T); }
 
 } // namespace crashspeed::ui

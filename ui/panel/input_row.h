@@ -1,11 +1,15 @@
-// One input of a form panel, laid out as a spreadsheet row: symbol, value,
-// unit, description, then the range toggle, the Annex B action and the
-// basis (取值依据). An edit is asked for (editRequested, with the state it
-// gives); the row shows the model, whoever set it.
+// One input of a form panel, laid out as one line of a spreadsheet: the
+// symbol (typeset, in the source's notation), the value (or its minimum and
+// maximum), the unit, the name, the basis (取值依据, one elided line, the
+// whole text in its tooltip), then three icon actions in fixed columns:
+// range, basis, Annex B table. The row never changes height: a basis set
+// changes one line's text. An edit is asked for (editRequested, with the
+// state it gives); the row shows the model, whoever set it.
 #pragma once
 
 #include "models/form_model.h"
 
+#include <QKeySequence>
 #include <QObject>
 #include <QPointer>
 
@@ -20,10 +24,17 @@ class QWidget;
 
 namespace crashspeed::ui {
 
+enum class ActionIcon;
+class ElidedLabel;
+class SymbolLabel;
+
 class InputRow : public QObject {
     Q_OBJECT
 
 public:
+    // The grid's columns, shared by every row of a sheet.
+    enum Column { symbolColumn, editorColumn, unitColumn, nameColumn, basisColumn, rangeColumn, basisActionColumn, annexColumn, columnCount };
+
     // Adds the row's widgets to grid at row; parent owns them.
     InputRow(const FormModel& model, int index, QGridLayout* grid, int row, QWidget* parent);
 
@@ -35,6 +46,9 @@ public:
     void retranslate();
     // The basis as the row shows it ("measured: tape, 3 readings"); empty for none.
     static QString basisText(const InputState& state);
+    // Enables or disables the whole row (an input the form or the current
+    // choice does not use).
+    void setInputUsed(bool used);
 
     QLineEdit* valueEdit() const { return value_; }
     QLineEdit* lowEdit() const { return low_; }
@@ -45,6 +59,24 @@ public:
     QComboBox* choiceCombo() const { return combo_; }
     QButtonGroup* choiceGroup() const { return group_; }
     QWidget* focusWidget() const;
+    SymbolLabel* symbolLabel() const { return symbol_; }
+    QLabel* unitLabel() const { return unit_; }
+    QLabel* nameLabel() const { return name_; }
+    ElidedLabel* basisLabel() const { return basisLabel_; }
+    // The row's controls in Tab order, left to right: the field(s) or
+    // choices, then range, basis and Annex table.
+    QList<QWidget*> tabOrder() const;
+    // True when w is one of the row's controls (or inside its editor).
+    bool owns(const QWidget* w) const;
+    // The keyboard's actions on the focused row (FormPanel's shortcuts):
+    // each does what its button does, if the row has it and it is enabled.
+    bool toggleRange();
+    bool requestBasis();
+    bool requestAnnex();
+    // Their keys (none is taken by a menu: main_window_menus.cpp).
+    static QKeySequence rangeShortcut();   // Ctrl+R
+    static QKeySequence basisShortcut();   // Ctrl+Shift+B
+    static QKeySequence annexShortcut();   // Ctrl+T
     // Ctrl+Z / Ctrl+Shift+Z in the fields ask for undoRequested() and
     // redoRequested() (the document's stack) instead of the field's own undo.
 
@@ -69,11 +101,19 @@ private:
     void showRangeFields(bool on);
     void updateWidths();
     static void markInvalid(QLineEdit* edit, bool invalid, const QString& message);
-    QString tooltip() const;
+    QToolButton* makeAction(QWidget* parent, const QString& objectName, ActionIcon icon);
+    // The input described, as rich text for the tooltips and as plain text
+    // for the screen readers' accessible descriptions.
+    struct Description {
+        QString html;
+        QString plain;
+    };
+    Description describe() const;
+    void setDescriptions(const Description& tip, const QString& problem);
 
     const FormModel& model_;
     int index_;
-    QLabel* symbol_ = nullptr;
+    SymbolLabel* symbol_ = nullptr;
     QWidget* editor_ = nullptr;
     QLineEdit* value_ = nullptr;
     QLineEdit* low_ = nullptr;
@@ -81,6 +121,7 @@ private:
     QLabel* dash_ = nullptr;
     QLabel* unit_ = nullptr;
     QLabel* name_ = nullptr;
+    ElidedLabel* basisLabel_ = nullptr;
     QToolButton* range_ = nullptr;
     QToolButton* annex_ = nullptr;
     QToolButton* basis_ = nullptr;

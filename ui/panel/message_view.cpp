@@ -87,11 +87,17 @@ void MessageView::refresh() {
     const QStringList warnings = warningTexts(model_);
     const QStringList bases = basisTexts(model_);
     QString html;
+    QStringList plain;  // the same for screen readers, without the tags
     if (!warnings.isEmpty()) {
         html += QStringLiteral("<b style='color:#8a5a00'>%1</b>").arg(tr("Warnings").toHtmlEscaped()) + htmlList(warnings);
+        plain << tr("Warnings") << warnings;
     }
     if (!bases.isEmpty()) {
         html += QStringLiteral("<b>%1</b>").arg(tr("Basis of the coefficients").toHtmlEscaped()) + htmlList(bases);
+        plain << tr("Basis of the coefficients") << bases;
+    }
+    if (html != warnings_->text()) {
+        warnings_->setAccessibleName(plain.join(QLatin1Char('\n')));
     }
     warnings_->setTextCached(html);
     warningsHolder_->setVisible(!html.isEmpty());

@@ -2,6 +2,7 @@
 
 #include "widgets/band_bar.h"
 #include "widgets/cached_label.h"
+#include "widgets/symbol_label.h"
 #include "models/core_text.h"
 #include "models/number_format.h"
 
@@ -44,15 +45,19 @@ ResultView::ResultView(const FormSpec& form, QWidget* parent) : QWidget(parent),
         }
         Row& row = rows_[o];
         const QString id = QString::fromStdString(out.id);
-        row.symbol = new QLabel(symbolText(out.symbol), this);
+        row.symbol = new SymbolLabel(QString::fromStdString(out.texSymbol()), this);
+        row.symbol->setObjectName(QStringLiteral("result-symbol-") + id);
         row.value = new CachedLabel(this);
         row.value->setObjectName(QStringLiteral("result-") + id);
         row.value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
         row.value->setSelectableOnHover();
         row.value->setGrowOnly(true, row.value->fontMetrics().horizontalAdvance(QStringLiteral("00000.00")));
         row.unit = new QLabel(unitText(out.unit), this);
+        row.unit->setTextFormat(Qt::PlainText);
+        // One line, whole: the sheet is as wide as its longest name.
         row.name = new CachedLabel(this);
-        row.name->setWordWrap(true);
+        row.name->setObjectName(QStringLiteral("result-name-") + id);
+        row.name->setTextFormat(Qt::PlainText);
         row.band = new CachedLabel(this);
         row.band->setObjectName(QStringLiteral("band-") + id);
         row.band->setSelectableOnHover();
@@ -90,19 +95,26 @@ void ResultView::retranslate() {
     for (std::size_t o = 0; o < rows_.size(); ++o) {
         const OutputSpec& out = form_.outputs[o];
         rows_[o].name->setText(coreText(out.name));
-        QString tip = QStringLiteral("<b>%1</b> — %2").arg(symbolText(out.symbol).toHtmlEscaped(),
-                                                            coreText(out.description).toHtmlEscaped());
+        // The tooltip in rich text, the accessible description the same in
+        // plain text (a screen reader would read the tags out).
+        const QString symbol = rows_[o].symbol->text();
+        QString head = coreText(out.description);
         if (!out.unit.empty()) {
-            tip += QStringLiteral(" [%1]").arg(unitText(out.unit).toHtmlEscaped());
+            head += QStringLiteral(" [%1]").arg(unitText(out.unit));
         }
-        tip += QStringLiteral("<br>") + tr("Reference: %1").arg(formReference(form_).toHtmlEscaped());
-        tip += QStringLiteral("<br><i>") + tr("Output id: %1").arg(QString::fromStdString(out.id)) + QStringLiteral("</i>");
+        const QString reference = tr("Reference: %1").arg(formReference(form_));
+        const QString idLine = tr("Output id: %1").arg(QString::fromStdString(out.id));
+        const QString tip = QStringLiteral("<b>%1</b> — %2<br>%3<br><i>%4</i>")
+                                .arg(symbol.toHtmlEscaped(), head.toHtmlEscaped(), reference.toHtmlEscaped(), idLine.toHtmlEscaped());
+        const QString plain = QStringLiteral("%1 — %2\n%3\n%4").arg(symbol, head, reference, idLine);
         for (QWidget* w : {static_cast<QWidget*>(rows_[o].symbol), static_cast<QWidget*>(rows_[o].value),
                            static_cast<QWidget*>(rows_[o].name)}) {
             w->setToolTip(tip);
+            w->setAccessibleDescription(plain);
         }
         rows_[o].bar->setToolTip(tr("The bar spans the band of %1 over the ranged inputs; the line marks the nominal value.")
-                                     .arg(symbolText(out.symbol)));
+                                     .arg(symbol));
+        rows_[o].bar->setAccessibleName(tr("Band of %1").arg(symbol));
     }
     showEvaluation(last_);
 }

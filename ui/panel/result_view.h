@@ -1,5 +1,6 @@
-// The outputs of a form as spreadsheet rows (symbol, value, unit,
-// description), grouped in the form's sections, each with its min–max band.
+// The outputs of a form as spreadsheet rows, one line each (symbol typeset
+// in the source's notation, value, unit, name), grouped in the form's
+// sections, each with its min–max band.
 #pragma once
 
 #include "models/form_model.h"
@@ -15,6 +16,7 @@ namespace crashspeed::ui {
 
 class BandBar;
 class CachedLabel;
+class SymbolLabel;
 
 class ResultView : public QWidget {
     Q_OBJECT
@@ -28,13 +30,16 @@ public:
     QLabel* valueLabel(int output) const;
     QLabel* bandLabel(int output) const;
     BandBar* bandBar(int output) const { return rows_[static_cast<std::size_t>(output)].bar; }
+    SymbolLabel* symbolLabel(int output) const { return rows_[static_cast<std::size_t>(output)].symbol; }
+    QLabel* nameLabel(int output) const { return rows_[static_cast<std::size_t>(output)].name; }
+    QLabel* unitLabel(int output) const { return rows_[static_cast<std::size_t>(output)].unit; }
 
 protected:
     void changeEvent(QEvent* event) override;
 
 private:
     struct Row {
-        QLabel* symbol = nullptr;
+        SymbolLabel* symbol = nullptr;
         CachedLabel* value = nullptr;
         QLabel* unit = nullptr;
         QLabel* name = nullptr;

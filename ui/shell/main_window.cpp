@@ -180,6 +180,7 @@ QWidget* MainWindow::panel(const QString& id) {
         // The panel shows the document's state of its form; its edits go
         // through the document's undo stack.
         auto* formPanel = new FormPanel(*document_, id, stack_);
+        formPanel->placeInTabChainAfter(navigator_);  // Tab from the navigator: the first input
         connect(formPanel, &FormPanel::evaluated, this, [this] { updateStatus(); });
         connect(formPanel, &FormPanel::addToCaseRequested, this, [this] { addCurrentToCase(); });
         created = formPanel;

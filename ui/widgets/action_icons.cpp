@@ -135,6 +135,26 @@ void draw(QPainter& painter, ActionIcon which, const QColor& ink) {
         painter.drawPolyline(QPolygonF{{6, 6}, {12, 12}, {18, 6}});
         painter.drawPolyline(QPolygonF{{6, 12}, {12, 18}, {18, 12}});
         break;
+    case ActionIcon::range:
+        painter.drawLine(QPointF(3.5, 5), QPointF(3.5, 19));
+        painter.drawLine(QPointF(20.5, 5), QPointF(20.5, 19));
+        painter.drawLine(QPointF(7, 12), QPointF(17, 12));
+        painter.drawPolyline(QPolygonF{{10, 9}, {7, 12}, {10, 15}});
+        painter.drawPolyline(QPolygonF{{14, 9}, {17, 12}, {14, 15}});
+        break;
+    case ActionIcon::basis:
+        painter.drawPolygon(QPolygonF{{2.5, 12}, {8, 5.5}, {21.5, 5.5}, {21.5, 18.5}, {8, 18.5}});
+        painter.drawEllipse(QPointF(8.5, 12), 1.5, 1.5);
+        painter.drawLine(QPointF(12.5, 10), QPointF(18.5, 10));
+        painter.drawLine(QPointF(12.5, 14), QPointF(17, 14));
+        break;
+    case ActionIcon::annexTable:
+        painter.drawRect(QRectF(2.5, 4, 19, 16));
+        painter.drawLine(QPointF(2.5, 9), QPointF(21.5, 9));
+        painter.drawLine(QPointF(2.5, 14.5), QPointF(21.5, 14.5));
+        painter.drawLine(QPointF(9, 4), QPointF(9, 20));
+        painter.drawLine(QPointF(15, 4), QPointF(15, 20));
+        break;
     case ActionIcon::warning: {
         const QPolygonF triangle{{12, 2}, {22.5, 21}, {1.5, 21}};
         painter.setPen(QPen(QColor(0x8d, 0x5a, 0x00), 1.2, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));

@@ -25,6 +25,9 @@ enum class ActionIcon {
     warning,      // an amber triangle with "!" (its own colours)
     moreRight,    // a double chevron to the right (a toolbar's or menu bar's hidden rest)
     moreDown,     // a double chevron down
+    range,        // a double arrow between two bars (a value's minimum and maximum)
+    basis,        // a tag (where a value comes from)
+    annexTable,   // a table of three columns with a heading row (GB/T 33195 Annex B)
 };
 
 QIcon actionIcon(ActionIcon which);
