@@ -2940,7 +2940,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1&lt;br&gt;Where does this value come from? The basis is saved with the case and printed in the report.</source>
+        <source>Where does this value come from? The basis is saved with the case and printed in the report.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4124,22 +4124,6 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Range</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Enter %1 as a range (minimum and maximum); the results then show their band.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>From %1…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Choose %1 from GB/T 33195-2016 Table %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>measured</source>
         <translation type="unfinished"></translation>
     </message>
@@ -4148,11 +4132,27 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Basis…</source>
+        <source>Basis of %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Record where the value of %1 comes from: a text, a measurement, or the Annex B cell</source>
+        <source>Record where the value of %1 comes from: a text, a measurement, or the Annex B cell (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter %1 as a range (minimum and maximum); the results then show their band (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 from Table %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose %1 from GB/T 33195-2016 Table %2 (%3)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4627,6 +4627,10 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>The bar spans the band of %1 over the ranged inputs; the line marks the nominal value.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Band of %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2940,8 +2940,8 @@
         <translation>取消</translation>
     </message>
     <message>
-        <source>%1&lt;br&gt;Where does this value come from? The basis is saved with the case and printed in the report.</source>
-        <translation>%1&lt;br&gt;该取值从何而来？取值依据随案件保存，并打印在车速鉴定报告中。</translation>
+        <source>Where does this value come from? The basis is saved with the case and printed in the report.</source>
+        <translation>该取值从何而来？取值依据随案件保存，并打印在车速鉴定报告中。</translation>
     </message>
 </context>
 <context>
@@ -4139,22 +4139,6 @@ Autosaved: %4</source>
         <translation>最大值</translation>
     </message>
     <message>
-        <source>Range</source>
-        <translation>范围</translation>
-    </message>
-    <message>
-        <source>Enter %1 as a range (minimum and maximum); the results then show their band.</source>
-        <translation>以范围（最小值与最大值）输入 %1；结果随之给出取值区间。</translation>
-    </message>
-    <message>
-        <source>From %1…</source>
-        <translation>查表 %1…</translation>
-    </message>
-    <message>
-        <source>Choose %1 from GB/T 33195-2016 Table %2</source>
-        <translation>从 GB/T 33195-2016 表 %2 选取 %1</translation>
-    </message>
-    <message>
         <source>measured</source>
         <translation>实测</translation>
     </message>
@@ -4163,12 +4147,28 @@ Autosaved: %4</source>
         <translation>实测：%1</translation>
     </message>
     <message>
-        <source>Basis…</source>
-        <translation>取值依据…</translation>
+        <source>Basis of %1</source>
+        <translation>%1 的取值依据</translation>
     </message>
     <message>
-        <source>Record where the value of %1 comes from: a text, a measurement, or the Annex B cell</source>
-        <translation>记录 %1 的取值来源：文字说明、实测，或附录 B 的单元格</translation>
+        <source>Record where the value of %1 comes from: a text, a measurement, or the Annex B cell (%2)</source>
+        <translation>记录 %1 的取值来源：文字说明、实测，或附录 B 的单元格（%2）</translation>
+    </message>
+    <message>
+        <source>Range of %1</source>
+        <translation>%1 的范围</translation>
+    </message>
+    <message>
+        <source>Enter %1 as a range (minimum and maximum); the results then show their band (%2).</source>
+        <translation>以范围（最小值与最大值）输入 %1；结果随之给出取值区间（%2）。</translation>
+    </message>
+    <message>
+        <source>%1 from Table %2</source>
+        <translation>从表 %2 选取 %1</translation>
+    </message>
+    <message>
+        <source>Choose %1 from GB/T 33195-2016 Table %2 (%3)</source>
+        <translation>从 GB/T 33195-2016 表 %2 选取 %1（%3）</translation>
     </message>
 </context>
 <context>
@@ -4645,6 +4645,10 @@ Autosaved: %4</source>
     <message>
         <source>The bar spans the band of %1 over the ranged inputs; the line marks the nominal value.</source>
         <translation>色条表示 %1 在各输入范围内的取值区间；竖线为名义值。</translation>
+    </message>
+    <message>
+        <source>Band of %1</source>
+        <translation>%1 的取值区间</translation>
     </message>
 </context>
 <context>
