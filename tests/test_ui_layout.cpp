@@ -9,6 +9,7 @@
 #include "annex/annex_picker.h"
 #include "models/case_document.h"
 #include "models/form_model.h"
+#include "case/case_view.h"
 #include "panel/chart_tabs.h"
 #include "panel/form_panel.h"
 #include "panel/input_row.h"
@@ -136,7 +137,11 @@ void TestUiLayout::sheetFitsEveryFormAtBothSizes() {
         FormPanel* panel = w.formPanel(id);
         QTest::qWait(0);
         QCoreApplication::processEvents();
-        QVERIFY2(w.width() <= s.width, qPrintable(QStringLiteral("%1: window %2 px wide").arg(id).arg(w.width())));
+        QVERIFY2(w.width() <= s.width,
+                 qPrintable(QStringLiteral("%1: window %2 px wide; sheet minimum %3, charts minimum %4, left column %5")
+                                .arg(id).arg(w.width()).arg(panel->sheetScroll()->minimumSizeHint().width())
+                                .arg(panel->charts()->minimumSizeHint().width())
+                                .arg(w.navigator()->parentWidget()->minimumSizeHint().width())));
         QScrollArea* scroll = panel->sheetScroll();
         QVERIFY(scroll != nullptr);
         QVERIFY2(!scroll->horizontalScrollBar()->isVisible(),
@@ -248,6 +253,11 @@ void TestUiLayout::tabRunsRowByRowLeftToRight() {
     QStringList expected;
     std::vector<std::string> sections;
     for (const auto& in : form.inputs) {
+        if (std::string(in.section) == "CONSTANTS" && sections.empty()) {
+            sections.emplace_back(in.section);  // the spreadsheets put their constants first
+        }
+    }
+    for (const auto& in : form.inputs) {
         if (std::find(sections.begin(), sections.end(), in.section) == sections.end()) {
             sections.emplace_back(in.section);
         }
@@ -339,6 +349,8 @@ void TestUiLayout::shortcutsActOnTheFocusedField() {
         opened = dialog->objectName();
         dialog->reject();
     });
+    QCOMPARE(QApplication::focusWidget(), static_cast<QWidget*>(mu->valueEdit()));
+    QCOMPARE(panel->focusedRow(), mu);
     QTest::keySequence(mu->valueEdit(), InputRow::basisShortcut());
     QVERIFY(fixture_->dialogHandled());
     QCOMPARE(opened, QStringLiteral("basis-dialog"));

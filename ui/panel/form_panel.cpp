@@ -151,12 +151,23 @@ void FormPanel::init() {
     scroll->setObjectName(QStringLiteral("sheet-scroll"));
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setFocusPolicy(Qt::NoFocus);  // Tab goes through the fields, which the area scrolls into view
     scroll->setWidget(buildSheet());
+    chainSheetTabOrder();  // once the sheet is in the panel (reparenting rebuilt its focus chain)
 
     charts_ = new ChartTabs(*document_, formId_, this);
     splitter_ = new QSplitter(Qt::Horizontal, this);
     splitter_->addWidget(scroll);
-    splitter_->addWidget(charts_);
+    // The charts take what the sheet leaves; below their own minimum they
+    // scroll rather than squeeze the sheet or widen the window.
+    auto* chartsScroll = new QScrollArea(this);
+    chartsScroll->setObjectName(QStringLiteral("charts-scroll"));
+    chartsScroll->setWidgetResizable(true);
+    chartsScroll->setFrameShape(QFrame::NoFrame);
+    chartsScroll->setFocusPolicy(Qt::NoFocus);
+    chartsScroll->setWidget(charts_);
+    chartsScroll->setMinimumWidth(fontMetrics().horizontalAdvance(QLatin1Char('x')) * 30);
+    splitter_->addWidget(chartsScroll);
     splitter_->setStretchFactor(0, 3);
     splitter_->setStretchFactor(1, 2);
     splitter_->setChildrenCollapsible(false);
@@ -236,21 +247,6 @@ QWidget* FormPanel::buildSheet() {
             connect(row, &InputRow::redoRequested, document_->undoStack(), &QUndoStack::redo);
         }
     }
-    // Tab order follows the sheet, row by row, left to right.
-    QWidget* previous = nullptr;
-    for (const char* section : inputSections(form)) {
-        for (std::size_t i = 0; i < form.inputs.size(); ++i) {
-            if (std::strcmp(form.inputs[i].section, section) != 0) {
-                continue;
-            }
-            for (QWidget* w : rows_[i]->tabOrder()) {
-                if (previous != nullptr) {
-                    QWidget::setTabOrder(previous, w);
-                }
-                previous = w;
-            }
-        }
-    }
     new FocusRing(inputs);
     layout->addWidget(inputs);
     layout->addWidget(rule(sheet));
@@ -274,14 +270,38 @@ QWidget* FormPanel::buildSheet() {
     return sheet;
 }
 
+// Tab order follows the sheet, row by row, left to right.
+void FormPanel::chainSheetTabOrder() {
+    const FormSpec& form = model_->form();
+    QWidget* previous = nullptr;
+    for (const char* section : inputSections(form)) {
+        for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+            if (std::strcmp(form.inputs[i].section, section) != 0) {
+                continue;
+            }
+            for (QWidget* w : rows_[i]->tabOrder()) {
+                if (previous != nullptr) {
+                    QWidget::setTabOrder(previous, w);
+                }
+                previous = w;
+            }
+        }
+    }
+}
+
 QLabel* FormPanel::status() const { return status_; }
 
 QScrollArea* FormPanel::sheetScroll() const { return findChild<QScrollArea*>(QStringLiteral("sheet-scroll")); }
 
 QWidget* FormPanel::firstInput() const {
-    for (InputRow* row : rows_) {
-        if (QWidget* w = row->focusWidget(); w != nullptr && w->isEnabled()) {
-            return w;
+    for (const char* section : inputSections(model_->form())) {
+        for (InputRow* row : rows_) {
+            if (std::strcmp(model_->spec(row->index()).section, section) != 0) {
+                continue;
+            }
+            if (QWidget* w = row->focusWidget(); w != nullptr && w->isEnabled()) {
+                return w;
+            }
         }
     }
     return nullptr;
@@ -329,7 +349,10 @@ void FormPanel::switchSheetAndCharts() {
     QWidget* focused = QApplication::focusWidget();
     if (focused != nullptr && charts_->isAncestorOf(focused)) {
         // Back to the field the sheet had, else its first input.
-        QWidget* back = lastSheetFocus_ != nullptr && lastSheetFocus_->isVisible() ? lastSheetFocus_.data() : firstInput();
+        QWidget* back = firstInput();
+        if (QWidget* saved = lastSheetFocus_.data(); saved != nullptr && saved->isVisible()) {
+            back = saved;
+        }
         if (back != nullptr) {
             back->setFocus(Qt::TabFocusReason);
         }

@@ -96,6 +96,7 @@ private:
     void retranslate();
     void init();
     void installShortcuts();
+    void chainSheetTabOrder();
 
     std::unique_ptr<CaseDocument> ownDocument_;  // a panel of its own
     CaseDocument* document_;

@@ -243,7 +243,7 @@ void InputRow::buildChoice(QWidget* parent) {
 // Fields keep a spreadsheet cell's width however wide the column, and follow
 // the font (presentation zoom).
 void InputRow::updateWidths() {
-    const int cell = value_->fontMetrics().horizontalAdvance(QStringLiteral("000000.000")) + 16;
+    const int cell = value_->fontMetrics().horizontalAdvance(QStringLiteral("00000.000")) + 14;
     value_->setFixedWidth(cell * 2 + dash_->sizeHint().width() + 4);
     low_->setFixedWidth(cell);
     high_->setFixedWidth(cell);

@@ -23,25 +23,26 @@ void FocusRing::follow(QWidget* focused) {
     if (inside == target_) {
         return;
     }
-    if (target_ != nullptr) {
-        target_->removeEventFilter(this);
+    if (QWidget* old = target_.data()) {
+        old->removeEventFilter(this);
     }
     target_ = inside;
-    if (target_ == nullptr) {
+    if (inside == nullptr) {
         hide();
         return;
     }
-    target_->installEventFilter(this);
+    inside->installEventFilter(this);
     place();
 }
 
 void FocusRing::place() {
-    if (target_ == nullptr || !target_->isVisible()) {
+    QWidget* target = target_.data();
+    if (target == nullptr || !target->isVisible()) {
         hide();
         return;
     }
     const int t = thickness();
-    const QRect r(target_->mapTo(area_, QPoint(0, 0)), target_->size());
+    const QRect r(target->mapTo(area_, QPoint(0, 0)), target->size());
     setGeometry(r.adjusted(-t, -t, t, t));
     raise();
     show();
