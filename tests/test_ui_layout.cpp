@@ -354,6 +354,10 @@ void TestUiLayout::shortcutsActOnTheFocusedField() {
     QTest::keySequence(mu->valueEdit(), InputRow::basisShortcut());
     QVERIFY(fixture_->dialogHandled());
     QCOMPARE(opened, QStringLiteral("basis-dialog"));
+    // The window active again, as a window manager makes it once the dialog has gone.
+    QApplication::setActiveWindow(&w);
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    mu->valueEdit()->setFocus();
 
     fixture_->expectDialog([&](QDialog* dialog) {
         opened = dialog->objectName();
