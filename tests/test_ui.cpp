@@ -456,7 +456,8 @@ void TestUi::switchingLanguageRetranslates() {
     QVERIFY(panel->status()->text().contains(QStringLiteral("Results are current")));
 }
 
-// The sheet and the charts share the panel 60 : 40 from its first layout,
+// The sheet and the charts share the panel 60 : 40 from its first layout
+// (the sheet no narrower than its minimum),
 // for the panel shown at start-up (built before the window is shown) and
 // for a panel built later, while the window is visible.
 void TestUi::sheetTakesSixtyPercentOfThePanel() {
@@ -472,7 +473,9 @@ void TestUi::sheetTakesSixtyPercentOfThePanel() {
         QCOMPARE(sizes.size(), 2);
         const int total = sizes[0] + sizes[1];
         QVERIFY2(total > 400, id);
-        QVERIFY2(std::abs(sizes[0] - total * 60 / 100) <= 1, qPrintable(QStringLiteral("%1: %2 of %3").arg(QLatin1String(id)).arg(sizes[0]).arg(total)));
+        // 60 %, or the sheet's minimum (every unit and name whole, issue #15) when that is more.
+        const int expected = std::max(total * 60 / 100, splitter->widget(0)->minimumSizeHint().width());
+        QVERIFY2(std::abs(sizes[0] - expected) <= 1, qPrintable(QStringLiteral("%1: %2 of %3").arg(QLatin1String(id)).arg(sizes[0]).arg(total)));
     }
 }
 

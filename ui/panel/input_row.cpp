@@ -488,7 +488,8 @@ void InputRow::retranslate() {
     shownBasis_ = basis;
     shownChoice_ = state.choice;
     name_->setText(name);
-    basisLabel_->setText(basis.isEmpty() ? QString() : tr("Basis: %1").arg(basis));
+    basisLabel_->setText(basis);  // its column says what it is; the tooltip says it in words
+    basisLabel_->setToolTip(basis.isEmpty() ? QString() : tr("Basis: %1").arg(basis));
     const QString symbol = spec.isChoice() ? name : symbol_->text();
     // Icon-only buttons: their names say what they do, for screen readers.
     basis_->setAccessibleName(tr("Basis of %1").arg(symbol));
