@@ -107,6 +107,11 @@ MainWindow& TestUiLayout::window(int width, int height, double zoom) {
     window_->resize(width, height);
     window_->show();
     [&] { QVERIFY(QTest::qWaitForWindowExposed(window_.get())); }();
+    // Active, as a window manager makes it (xvfb-run has none): the keyboard
+    // tests need the focus.
+    window_->activateWindow();
+    QApplication::setActiveWindow(window_.get());
+    (void)QTest::qWaitForWindowActive(window_.get(), 2000);  // offscreen: at once; xcb without a window manager: maybe never
     return *window_;
 }
 
