@@ -10,8 +10,14 @@
 //    the medians (target <= 1.3); the same to the process's exit; and the
 //    median of each start-up stage (CRASHSPEED_STARTUP_TRACE).
 //    `bench_ui --startup` prints these only.
+// 3. `bench_ui --grab DIR [en|zh_CN] [ZOOM]`: after three keystrokes in each
+//    panel, saves its Calculation steps tab (the whole derivation, scrolled
+//    parts too) and its formula box to DIR/steps-<form>.png and
+//    DIR/formula-<form>.png: pictures to compare before and after a change
+//    of the typesetter or the views, pixel for pixel.
 #include "shell/app_setup.h"
 #include "panel/chart_tabs.h"
+#include "panel/derivation_view.h"
 #include "panel/form_panel.h"
 #include "panel/input_row.h"
 #include "shell/language.h"
@@ -20,6 +26,7 @@
 #include "shell/zoom.h"
 
 #include <QApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QProcess>
@@ -63,6 +70,38 @@ struct Timings {
     std::vector<double> painted;  // and the changed widgets repainted
 };
 
+// CRASHSPEED_BENCH_CENSUS=1: counts, per keystroke, the paint, move,
+// resize and layout-request events each class of widget receives (what a
+// keystroke repaints and lays out again), printed after each panel.
+class EventCensus : public QObject {
+public:
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        const char* kind = nullptr;
+        switch (event->type()) {
+        case QEvent::Paint: kind = "paint"; break;
+        case QEvent::Move: kind = "move"; break;
+        case QEvent::Resize: kind = "resize"; break;
+        case QEvent::LayoutRequest: kind = "layout-request"; break;
+        default: return false;
+        }
+        QString name = QString::fromLatin1(watched->metaObject()->className());
+        if (!watched->objectName().isEmpty()) {
+            name += QLatin1Char('#') + watched->objectName();
+        } else if (const QObject* parent = watched->parent()) {
+            name += QStringLiteral(" in ") + QString::fromLatin1(parent->metaObject()->className()) +
+                    QLatin1Char('#') + parent->objectName();
+        }
+        ++counts[{kind, name.toStdString()}];
+        return false;
+    }
+    void print(int keys) const {
+        for (const auto& [key, n] : counts) {
+            std::printf("    %-15s %6.2f  %s\n", key.first.c_str(), static_cast<double>(n) / keys, key.second.c_str());
+        }
+    }
+    std::map<std::pair<std::string, std::string>, int> counts;
+};
+
 Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
     const auto& form = panel->form();
     int input = form.inputIndex(form.mainInput);
@@ -81,6 +120,11 @@ Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
     QApplication::processEvents();
     Timings t;
     QElapsedTimer timer;
+    EventCensus census;
+    const bool counting = qEnvironmentVariableIsSet("CRASHSPEED_BENCH_CENSUS");
+    if (counting) {
+        QApplication::instance()->installEventFilter(&census);
+    }
     for (int k = 0; k < count; ++k) {
         const bool type = k % 2 == 0;
         timer.start();
@@ -93,6 +137,11 @@ Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
         // The posted events: the repaint of what changed (results, chart).
         QApplication::processEvents();
         t.painted.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+    }
+    if (counting) {
+        QApplication::instance()->removeEventFilter(&census);
+        std::printf("  events per keystroke in %s:\n", form.id.c_str());
+        census.print(count);
     }
     return t;
 }
@@ -217,6 +266,32 @@ void startupFigures(int runs) {
     }
 }
 
+// bench_ui --grab DIR [LANG] [ZOOM] (see the top of the file).
+int grabPanels(crashspeed::ui::MainWindow& window, const QString& dir) {
+    using Kind = crashspeed::ui::ChartTabs::Kind;
+    QDir().mkpath(dir);
+    for (const auto& form : crashspeed::forms()) {
+        const QString id = QString::fromStdString(form.id);
+        window.showEntry(id);
+        auto* panel = window.formPanel(id);
+        if (!panel->charts()->hasChart(Kind::steps)) {
+            continue;
+        }
+        panel->charts()->showChart(Kind::steps);
+        QApplication::processEvents();
+        keystrokes(panel, 3);  // a digit typed, erased and typed again
+        QApplication::processEvents();
+        QWidget* steps = panel->charts()->derivationView();
+        QWidget* formula = panel->findChild<QWidget*>(QStringLiteral("formula-box"));
+        if (!steps->grab().save(QStringLiteral("%1/steps-%2.png").arg(dir, id)) || formula == nullptr ||
+            !formula->grab().save(QStringLiteral("%1/formula-%2.png").arg(dir, id))) {
+            std::fprintf(stderr, "bench_ui: cannot write into %s\n", qPrintable(dir));
+            return 1;
+        }
+    }
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -232,19 +307,27 @@ int main(int argc, char** argv) {
         startupFigures(runs);
         return 0;
     }
-    const int keys = argc > 1 ? std::max(20, QString::fromLocal8Bit(argv[1]).toInt()) : 400;
+    const bool grab = argc > 2 && QByteArray(argv[1]) == "--grab";
+    const int keys = grab ? 0 : argc > 1 ? std::max(20, QString::fromLocal8Bit(argv[1]).toInt()) : 400;
     // bench_ui KEYS FORM-ID [TAB]: only that panel's keystrokes, with that
-    // chart tab shown (sweep, trajectory, grade-factor, ...), for profiling.
-    const QString only = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
-    const QString onlyTab = argc > 3 ? QString::fromLocal8Bit(argv[3]) : QString();
+    // chart tab shown (sweep, trajectory, grade-factor, steps, ...), for
+    // profiling.
+    const QString only = !grab && argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
+    const QString onlyTab = !grab && argc > 3 ? QString::fromLocal8Bit(argv[3]) : QString();
 
     crashspeed::ui::Language language;
-    language.apply(QStringLiteral("zh_CN"));
+    language.apply(grab && argc > 3 ? QString::fromLocal8Bit(argv[3]) : QStringLiteral("zh_CN"));
     crashspeed::ui::Zoom zoom;
+    if (grab && argc > 4) {
+        zoom.setFactor(QString::fromLocal8Bit(argv[4]).toDouble());
+    }
     crashspeed::ui::MainWindow window(language, zoom);
     window.resize(1440, 900);
     window.show();
     QApplication::processEvents();
+    if (grab) {
+        return grabPanels(window, QString::fromLocal8Bit(argv[2]));
+    }
 
     using Kind = crashspeed::ui::ChartTabs::Kind;
     // One pass over every panel: with its default chart tab, or with the

@@ -67,13 +67,17 @@ void DerivationView::retranslate() {
 void DerivationView::refresh() {
     const auto& evaluation = model_.evaluation();
     const bool ok = evaluation.ok();
+    // Each widget shown or hidden once: showing a widget lays its parents
+    // out at once, and a line shown and hidden again in one refresh moved
+    // every row below it down and back up (and so repainted them all).
     problem_->setVisible(!ok);
-    for (QWidget* w : {static_cast<QWidget*>(choices_), static_cast<QWidget*>(inputs_),
-                       static_cast<QWidget*>(copyLatex_), static_cast<QWidget*>(copyText_)}) {
+    for (QWidget* w : {static_cast<QWidget*>(inputs_), static_cast<QWidget*>(copyLatex_),
+                       static_cast<QWidget*>(copyText_)}) {
         w->setVisible(ok);
     }
     if (!ok) {
         // Never a stale derivation: the rows go with the results.
+        choices_->setVisible(false);
         derivation_ = Derivation{};
         problem_->setTextCached(model_.evaluationProblem().isEmpty() ? missingValue() : model_.evaluationProblem());
         rebuildRows();

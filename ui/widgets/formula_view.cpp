@@ -21,6 +21,9 @@ namespace {
 // The widest a formula asks to be before it breaks (its size hint), in em.
 constexpr qreal kPreferredWidthEm = 40;
 
+// The widths whose arrangement a view remembers.
+constexpr std::size_t kArrangedWidths = 4;
+
 int ceilOf(qreal value) { return static_cast<int>(std::ceil(value - 1e-6)); }
 
 } // namespace
@@ -46,7 +49,7 @@ void FormulaView::retranslate() {
 // formulas pending and typesets them when it is next painted: a keystroke
 // then lays out only the rows one can see.
 void FormulaView::setFormulas(const QList<Formula>& formulas) {
-    if (isVisible() && arrangedWidth_ == width() && visibleRegion().isEmpty()) {
+    if (isVisible() && isArrangedFor(width()) && visibleRegion().isEmpty()) {
         pending_ = formulas;
         return;
     }
@@ -58,7 +61,7 @@ void FormulaView::apply(QList<Formula> formulas) {  // a copy: it may be pending
     const int before = width() > 0 ? heightForWidth(width()) : -1;
     formulas_ = std::move(formulas);
     cacheValid_ = false;
-    arrangedWidth_ = -1;
+    forgetArrangements();
     menuFormula_ = -1;
     setAccessibleName(text());
     // New numbers in a formula of the same height (a keystroke) need no new
@@ -128,15 +131,22 @@ QSizeF FormulaView::formulaSize(const Placed& placed, const Formula& formula) co
     return {fm.horizontalAdvance(formula.tex), fm.height()};
 }
 
-// Remembered for the last width asked: a layout pass asks the height for a
-// width several times, and painting asks again.
+bool FormulaView::isArrangedFor(int width) const {
+    return std::any_of(arranged_.begin(), arranged_.end(), [width](const Arrangement& a) { return a.width == width; });
+}
+
+// Remembered for the last few widths asked: a layout pass asks the height
+// for several widths, and painting asks again.
 const std::vector<FormulaView::Placed>& FormulaView::arrange(int width) const {
-    if (arrangedWidth_ == width) {
-        return arranged_;
+    const auto found = std::find_if(arranged_.begin(), arranged_.end(), [width](const Arrangement& a) { return a.width == width; });
+    if (found != arranged_.end()) {
+        return found->placed;
     }
-    arranged_ = arrangeFor(width);
-    arrangedWidth_ = width;
-    return arranged_;
+    if (arranged_.size() >= kArrangedWidths) {
+        arranged_.erase(arranged_.begin());
+    }
+    arranged_.push_back({width, arrangeFor(width)});
+    return arranged_.back().placed;
 }
 
 std::vector<FormulaView::Placed> FormulaView::arrangeFor(int width) const {
@@ -262,7 +272,7 @@ void FormulaView::changeEvent(QEvent* event) {
     switch (event->type()) {
     case QEvent::FontChange:
         cacheValid_ = false;
-        arrangedWidth_ = -1;
+        forgetArrangements();
         updateGeometry();
         update();
         break;

@@ -85,10 +85,19 @@ private:
     QAction* copyLatex_;
     QAction* copyText_;
     int menuFormula_ = -1;
+    void forgetArrangements() const { arranged_.clear(); }
+    bool isArrangedFor(int width) const;
+
     QPixmap cache_;  // the formulas as last painted, at the widget's size
     bool cacheValid_ = false;
-    mutable int arrangedWidth_ = -1;  // arranged_ is for this width
-    mutable std::vector<Placed> arranged_;
+    // The formulas arranged for the last few widths asked: a layout pass asks
+    // the height for several widths (a scroll area with and without its
+    // scroll bar, the size hint's, the widget's), again and again.
+    struct Arrangement {
+        int width = -1;
+        std::vector<Placed> placed;
+    };
+    mutable std::vector<Arrangement> arranged_;  // the most recent last
 };
 
 } // namespace crashspeed::ui
