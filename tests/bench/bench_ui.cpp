@@ -12,8 +12,8 @@
 //    `bench_ui --startup` prints these only.
 // 3. `bench_ui --grab DIR [en|zh_CN] [ZOOM]`: after three keystrokes in each
 //    panel, saves its Calculation steps tab (the whole derivation, scrolled
-//    parts too) and its formula box to DIR/steps-<form>.png and
-//    DIR/formula-<form>.png: pictures to compare before and after a change
+//    parts too), its formula box and its solutions to DIR/steps-<form>.png,
+//    DIR/formula-<form>.png and DIR/solutions-<form>.png: pictures to compare before and after a change
 //    of the typesetter or the views, pixel for pixel.
 #include "shell/app_setup.h"
 #include "panel/chart_tabs.h"
@@ -287,6 +287,9 @@ int grabPanels(crashspeed::ui::MainWindow& window, const QString& dir) {
             !formula->grab().save(QStringLiteral("%1/formula-%2.png").arg(dir, id))) {
             std::fprintf(stderr, "bench_ui: cannot write into %s\n", qPrintable(dir));
             return 1;
+        }
+        if (QWidget* solutions = panel->findChild<QWidget*>(QStringLiteral("solutions"))) {
+            solutions->grab().save(QStringLiteral("%1/solutions-%2.png").arg(dir, id));
         }
     }
     return 0;

@@ -117,13 +117,14 @@ void SolutionsView::changeEvent(QEvent* event) {
 SolutionsView::RootRow& SolutionsView::rootRow(int k) {
     while (static_cast<int>(rootRows_.size()) <= k) {
         const int line = static_cast<int>(rootRows_.size());
-        RootRow row{new QLabel(this), numberCell(this), new CachedLabel(this), new CachedLabel(this)};
+        auto* status = new CachedLabel;
+        RootRow row{new QLabel(this), numberCell(this), new CachedLabel(this), status, new LabelHolder(status, this)};
         row.status->setObjectName(QStringLiteral("root-status"));
         row.status->setOneLineFirst();  // a long reason wraps rather than widen the sheet
         roots_->addWidget(row.symbol, line, 0);
         roots_->addWidget(row.value, line, 1, Qt::AlignRight);
         roots_->addWidget(row.equation, line, 2);
-        roots_->addWidget(row.status, line, 3);
+        roots_->addWidget(row.statusCell, line, 3);
         rootRows_.push_back(row);
     }
     return rootRows_[static_cast<std::size_t>(k)];
@@ -160,8 +161,9 @@ void SolutionsView::refresh() {
     for (std::size_t k = 0; k < rootRows_.size(); ++k) {
         const bool visible = static_cast<int>(k) < shown;
         const RootRow& row = rootRows_[k];
-        for (QLabel* cell : {row.symbol, static_cast<QLabel*>(row.value), static_cast<QLabel*>(row.equation),
-                             static_cast<QLabel*>(row.status)}) {
+        for (QWidget* cell : {static_cast<QWidget*>(row.symbol), static_cast<QWidget*>(row.value),
+                              static_cast<QWidget*>(row.equation), static_cast<QWidget*>(row.status),
+                              static_cast<QWidget*>(row.statusCell)}) {
             cell->setVisible(visible);
         }
     }

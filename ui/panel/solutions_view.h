@@ -22,6 +22,7 @@ class QLabel;
 namespace crashspeed::ui {
 
 class CachedLabel;
+class LabelHolder;
 
 // True when the form can have several solutions: it has "_alt" outputs or
 // its evaluation reports roots among its steps.
@@ -48,6 +49,10 @@ private:
         CachedLabel* value;
         CachedLabel* equation;
         CachedLabel* status;
+        // The status's cell: a status naming a number (an extraneous root's
+        // v_x+) is new at every keystroke, and the holder keeps it from
+        // laying the whole sheet out again while its size stays the same.
+        LabelHolder* statusCell;
     };
     // A result and the other root's: "θ", used value, other value, unit.
     struct PairRow {
