@@ -46,7 +46,10 @@ DerivationView::DerivationView(const FormModel& model, QWidget* parent)
     layout->addLayout(buttons);
     layout->addWidget(problem_);
     layout->addWidget(choices_);
-    layout->addWidget(inputs_);
+    // The inputs' line is new at every keystroke: held, it lays the tab out
+    // again only when its size changes.
+    inputsHolder_ = new LabelHolder(inputs_, this);
+    layout->addWidget(inputsHolder_);
     rowsLayout_->setSpacing(2);
     layout->addLayout(rowsLayout_);
     layout->addStretch(1);
@@ -71,8 +74,8 @@ void DerivationView::refresh() {
     // out at once, and a line shown and hidden again in one refresh moved
     // every row below it down and back up (and so repainted them all).
     problem_->setVisible(!ok);
-    for (QWidget* w : {static_cast<QWidget*>(inputs_), static_cast<QWidget*>(copyLatex_),
-                       static_cast<QWidget*>(copyText_)}) {
+    for (QWidget* w : {static_cast<QWidget*>(inputs_), static_cast<QWidget*>(inputsHolder_),
+                       static_cast<QWidget*>(copyLatex_), static_cast<QWidget*>(copyText_)}) {
         w->setVisible(ok);
     }
     if (!ok) {

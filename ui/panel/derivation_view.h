@@ -21,6 +21,7 @@ class QVBoxLayout;
 namespace crashspeed::ui {
 
 class CachedLabel;
+class LabelHolder;
 class FormulaView;
 
 class DerivationView : public QWidget {
@@ -51,6 +52,7 @@ private:
     CachedLabel* problem_;
     CachedLabel* choices_;
     CachedLabel* inputs_;
+    LabelHolder* inputsHolder_ = nullptr;
     QToolButton* copyLatex_;
     QToolButton* copyText_;
     QVBoxLayout* rowsLayout_;

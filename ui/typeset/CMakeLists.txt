@@ -13,6 +13,7 @@ add_library(crashspeed_typeset STATIC
   line_breaking.cpp
   formula_cache.cpp
   formula_painter.cpp
+  shaped_text.cpp shaped_text.h
   formula_layout.h
 )
 target_link_libraries(crashspeed_typeset PUBLIC Qt6::Gui PRIVATE crashspeed_warnings)

@@ -1,6 +1,8 @@
 #include "typeset/formula_layout.h"
+#include "typeset/shaped_text.h"
 
 #include <QPaintDevice>
+#include <QPaintEngine>
 #include <QPainter>
 
 #include <cmath>
@@ -18,6 +20,14 @@ bool snapsToPixels(const QPainter& painter) {
            painter.deviceTransform().type() <= QTransform::TxTranslate;
 }
 
+// Glyphs shaped once and kept (shaped_text.h) on a screen's raster
+// devices: a PDF gets its text as text, shaped by the writer.
+bool drawsShapedText(const QPainter& painter) {
+    const QPaintDevice* device = painter.device();
+    return device != nullptr && painter.paintEngine() != nullptr &&
+           painter.paintEngine()->type() == QPaintEngine::Raster && device->logicalDpiY() < 150;
+}
+
 } // namespace
 
 void paintFormula(QPainter& painter, const FormulaLayout& layout, const QPointF& topLeft, const QColor& color) {
@@ -25,13 +35,22 @@ void paintFormula(QPainter& painter, const FormulaLayout& layout, const QPointF&
     painter.setRenderHint(QPainter::Antialiasing, true);
     painter.setRenderHint(QPainter::TextAntialiasing, true);
     painter.setPen(color);
+    const bool shaped = drawsShapedText(painter);
     int font = -1;
+    ShapedFont* shapedTexts = nullptr;
     for (const GlyphItem& glyph : layout.glyphs) {
         if (glyph.font != font) {
             font = glyph.font;
             painter.setFont(layout.fonts[static_cast<std::size_t>(font)]);
+            shapedTexts = shaped ? &shapedFont(painter.font(), painter.device()) : nullptr;
         }
-        painter.drawText(topLeft + glyph.origin, glyph.text);
+        if (shapedTexts != nullptr) {
+            for (const QGlyphRun& run : shapedTexts->runs(glyph.text)) {
+                painter.drawGlyphRun(topLeft + glyph.origin, run);
+            }
+        } else {
+            painter.drawText(topLeft + glyph.origin, glyph.text);
+        }
     }
 
     painter.setPen(Qt::NoPen);

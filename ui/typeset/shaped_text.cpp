@@ -1,0 +1,74 @@
+#include "typeset/shaped_text.h"
+
+#include <QPaintDevice>
+#include <QTextLayout>
+
+#include <memory>
+#include <vector>
+
+namespace crashspeed::typeset {
+namespace {
+
+// Texts a font keeps (symbols, names and numbers of the formulas shown),
+// and fonts a thread keeps, before starting afresh.
+constexpr std::size_t kTextsPerFont = 4000;
+constexpr std::size_t kFonts = 24;
+
+QList<QGlyphRun> shape(const QString& text, const QFont& font) {
+    QTextLayout layout(text, font);
+    layout.beginLayout();
+    QTextLine line = layout.createLine();
+    layout.endLayout();
+    if (!line.isValid()) {
+        return {};
+    }
+    // The runs' positions lie on the line's baseline (y = its ascent); moved
+    // onto y = 0.
+    QList<QGlyphRun> runs = line.glyphRuns();
+    const qreal ascent = line.ascent();
+    for (QGlyphRun& run : runs) {
+        QList<QPointF> positions = run.positions();
+        for (QPointF& p : positions) {
+            p.ry() -= ascent;
+        }
+        run.setPositions(positions);
+    }
+    return runs;
+}
+
+struct KnownFont {
+    QFont font;
+    int dpiX = 0;
+    int dpiY = 0;
+    std::unique_ptr<ShapedFont> shaped;
+};
+
+} // namespace
+
+const QList<QGlyphRun>& ShapedFont::runs(const QString& text) {
+    if (const auto it = runs_.find(text); it != runs_.end()) {
+        return it->second;
+    }
+    if (runs_.size() >= kTextsPerFont) {
+        runs_.clear();
+    }
+    return runs_.emplace(text, shape(text, font_)).first->second;
+}
+
+ShapedFont& shapedFont(const QFont& font, const QPaintDevice* device) {
+    thread_local std::vector<KnownFont> known;
+    const int dpiX = device == nullptr ? 0 : device->logicalDpiX();
+    const int dpiY = device == nullptr ? 0 : device->logicalDpiY();
+    for (KnownFont& k : known) {
+        if (k.dpiX == dpiX && k.dpiY == dpiY && k.font == font && k.font.families() == font.families()) {
+            return *k.shaped;
+        }
+    }
+    if (known.size() >= kFonts) {
+        known.clear();
+    }
+    known.push_back({font, dpiX, dpiY, std::make_unique<ShapedFont>(font, device)});
+    return *known.back().shaped;
+}
+
+} // namespace crashspeed::typeset
