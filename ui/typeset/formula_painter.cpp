@@ -37,12 +37,12 @@ void paintFormula(QPainter& painter, const FormulaLayout& layout, const QPointF&
     painter.setPen(color);
     const bool shaped = drawsShapedText(painter);
     int font = -1;
-    ShapedFont* shapedTexts = nullptr;
+    std::shared_ptr<ShapedFont> shapedTexts;
     for (const GlyphItem& glyph : layout.glyphs) {
         if (glyph.font != font) {
             font = glyph.font;
             painter.setFont(layout.fonts[static_cast<std::size_t>(font)]);
-            shapedTexts = shaped ? &shapedFont(painter.font(), painter.device()) : nullptr;
+            shapedTexts = shaped ? shapedFont(painter.font(), painter.device()) : nullptr;
         }
         if (shapedTexts != nullptr) {
             for (const QGlyphRun& run : shapedTexts->runs(glyph.text)) {

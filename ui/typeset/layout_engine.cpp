@@ -60,14 +60,13 @@ Fragment Layouter::layout(int node, StyleState style) {
 // A run of characters in one face. Its height and depth are those of its
 // ink, as TeX takes a character's from its font metrics.
 Fragment Layouter::glyphRun(const QString& text, int face, int node, bool italic) {
-    const QFontMetricsF& fm = fonts_.metrics(face);
+    const ShapedFont::Metrics& m = fonts_.textMetrics(face, text);
     Fragment f;
-    f.width = fm.horizontalAdvance(text);
-    const QRectF ink = fm.tightBoundingRect(text);
-    f.ascent = std::max<qreal>(0, -ink.top());
-    f.descent = std::max<qreal>(0, ink.bottom());
+    f.width = m.advance;
+    f.ascent = std::max<qreal>(0, -m.ink.top());
+    f.descent = std::max<qreal>(0, m.ink.bottom());
     if (italic && !text.isEmpty()) {
-        f.italicCorrection = std::max<qreal>(0, -fm.rightBearing(text.back()));
+        f.italicCorrection = std::max<qreal>(0, -m.lastRightBearing);
     }
     f.character = text.size() == 1 || (text.size() == 2 && text.at(0).isHighSurrogate());
     f.glyphs.push_back({QPointF(0, 0), text, face});

@@ -140,7 +140,7 @@ Fragment Layouter::delimiter(QChar which, bool left, qreal content, int node, St
     const int face = fonts_.faceIndex(s, false);
     const Box::Kind kind = left ? Box::Kind::bracketLeft : Box::Kind::bracketRight;
     const QString glyph(which);
-    if (content <= fonts_.metrics(face).tightBoundingRect(glyph).height()) {
+    if (content <= fonts_.textMetrics(face, glyph).ink.height()) {
         Fragment f = glyphRun(glyph, face, node, false);
         f.boxes.back().kind = kind;
         return f;

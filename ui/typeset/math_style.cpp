@@ -118,6 +118,7 @@ MathFonts::MathFonts(const QFont& font, const QPaintDevice* device) {
         for (const bool italic : {false, true}) {
             fonts_.push_back(scaledFont(font, kLevelScale[l], italic));
             metrics_.emplace_back(fonts_.back(), device);
+            measured_.push_back(shapedFont(fonts_.back(), device));
         }
     }
     dpi_ = metrics_.front().fontDpi();

@@ -3,6 +3,7 @@
 // sizes TeX uses (text, script, scriptscript), upright and italic.
 #pragma once
 
+#include "typeset/shaped_text.h"
 #include "typeset/tex_tree.h"
 
 #include <QFont>
@@ -49,6 +50,13 @@ public:
     // Index into fonts(): the face of a style, italic or upright.
     int faceIndex(Style style, bool italic) const;
     const QFontMetricsF& metrics(int face) const { return metrics_[static_cast<std::size_t>(face)]; }
+    // A text's advance, ink and last right bearing in a face, measured once
+    // per thread (shaped_text.h): a keystroke's new formula measures only
+    // its new numbers.
+    const ShapedFont::Metrics& textMetrics(int face, const QString& text) const {
+        const auto f = static_cast<std::size_t>(face);
+        return measured_[f]->metrics(text, metrics_[f]);
+    }
     const std::vector<QFont>& fonts() const { return fonts_; }
 
     qreal em(Style style) const { return em_[level(style)]; }
@@ -73,6 +81,7 @@ private:
 
     std::vector<QFont> fonts_;             // level * 2 + italic
     std::vector<QFontMetricsF> metrics_;   // the same order
+    std::vector<std::shared_ptr<ShapedFont>> measured_;  // the same order
     std::array<qreal, 3> em_{};
     std::array<qreal, 3> xHeight_{};
     std::array<qreal, 3> axis_{};

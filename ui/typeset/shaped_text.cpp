@@ -3,7 +3,6 @@
 #include <QPaintDevice>
 #include <QTextLayout>
 
-#include <memory>
 #include <vector>
 
 namespace crashspeed::typeset {
@@ -40,7 +39,7 @@ struct KnownFont {
     QFont font;
     int dpiX = 0;
     int dpiY = 0;
-    std::unique_ptr<ShapedFont> shaped;
+    std::shared_ptr<ShapedFont> shaped;
 };
 
 } // namespace
@@ -55,20 +54,31 @@ const QList<QGlyphRun>& ShapedFont::runs(const QString& text) {
     return runs_.emplace(text, shape(text, font_)).first->second;
 }
 
-ShapedFont& shapedFont(const QFont& font, const QPaintDevice* device) {
+const ShapedFont::Metrics& ShapedFont::metrics(const QString& text, const QFontMetricsF& fm) {
+    if (const auto it = metrics_.find(text); it != metrics_.end()) {
+        return it->second;
+    }
+    if (metrics_.size() >= kTextsPerFont) {
+        metrics_.clear();
+    }
+    Metrics m{fm.horizontalAdvance(text), fm.tightBoundingRect(text), text.isEmpty() ? 0 : fm.rightBearing(text.back())};
+    return metrics_.emplace(text, m).first->second;
+}
+
+std::shared_ptr<ShapedFont> shapedFont(const QFont& font, const QPaintDevice* device) {
     thread_local std::vector<KnownFont> known;
     const int dpiX = device == nullptr ? 0 : device->logicalDpiX();
     const int dpiY = device == nullptr ? 0 : device->logicalDpiY();
     for (KnownFont& k : known) {
         if (k.dpiX == dpiX && k.dpiY == dpiY && k.font == font && k.font.families() == font.families()) {
-            return *k.shaped;
+            return k.shaped;
         }
     }
     if (known.size() >= kFonts) {
         known.clear();
     }
-    known.push_back({font, dpiX, dpiY, std::make_unique<ShapedFont>(font, device)});
-    return *known.back().shaped;
+    known.push_back({font, dpiX, dpiY, std::make_shared<ShapedFont>(font, device)});
+    return known.back().shaped;
 }
 
 } // namespace crashspeed::typeset
