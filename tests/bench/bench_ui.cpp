@@ -35,6 +35,7 @@
 #include <QtTest>
 
 #include <sched.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -68,7 +69,16 @@ Stats stats(std::vector<double> ms) {
 struct Timings {
     std::vector<double> update;   // key handled: evaluation, results and chart series updated
     std::vector<double> painted;  // and the changed widgets repainted
+    // The same span in CPU time of this thread: on a machine shared with
+    // other work the wall time waits for the CPU, this figure does not.
+    std::vector<double> paintedCpu;
 };
+
+double threadCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
 
 // CRASHSPEED_BENCH_CENSUS=1: counts, per keystroke, the paint, move,
 // resize and layout-request events each class of widget receives (what a
@@ -128,6 +138,7 @@ Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
     for (int k = 0; k < count; ++k) {
         const bool type = k % 2 == 0;
         timer.start();
+        const double cpuStart = threadCpuMs();
         if (type) {
             QTest::keyClick(edit, static_cast<Qt::Key>(Qt::Key_1 + (k / 2) % 9));
         } else {
@@ -137,6 +148,7 @@ Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
         // The posted events: the repaint of what changed (results, chart).
         QApplication::processEvents();
         t.painted.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+        t.paintedCpu.push_back(threadCpuMs() - cpuStart);
     }
     if (counting) {
         QApplication::instance()->removeEventFilter(&census);
@@ -338,8 +350,8 @@ int main(int argc, char** argv) {
     const auto pass = [&](bool steps) {
         std::printf("Keystroke to updated results and charts (ms), %d keys per panel, %s:\n", keys,
                     steps ? "Calculation steps tab (the derivation) shown" : "default chart tab");
-        std::printf("  %-28s %17s   %17s\n", "", "updated", "updated+painted");
-        std::printf("  %-28s %8s %8s   %8s %8s\n", "panel", "median", "p99", "median", "p99");
+        std::printf("  %-28s %17s   %17s   %17s\n", "", "updated", "updated+painted", "painted, CPU time");
+        std::printf("  %-28s %8s %8s   %8s %8s   %8s %8s\n", "panel", "median", "p99", "median", "p99", "median", "p99");
         QString heaviest;
         Stats worst, worstUpdate;
         for (const auto& form : crashspeed::forms()) {
@@ -360,7 +372,9 @@ int main(int argc, char** argv) {
             const Timings t = keystrokes(panel, keys);
             const Stats u = stats(t.update);
             const Stats s = stats(t.painted);
-            std::printf("  %-28s %8.3f %8.3f   %8.3f %8.3f\n", form.id.c_str(), u.median, u.p99, s.median, s.p99);
+            const Stats c = stats(t.paintedCpu);
+            std::printf("  %-28s %8.3f %8.3f   %8.3f %8.3f   %8.3f %8.3f\n", form.id.c_str(), u.median, u.p99, s.median,
+                        s.p99, c.median, c.p99);
             if (s.median > worst.median) {
                 worst = s;
                 worstUpdate = u;
