@@ -10,8 +10,14 @@
 //    the medians (target <= 1.3); the same to the process's exit; and the
 //    median of each start-up stage (CRASHSPEED_STARTUP_TRACE).
 //    `bench_ui --startup` prints these only.
+// 3. `bench_ui --grab DIR [en|zh_CN] [ZOOM]`: after three keystrokes in each
+//    panel, saves its Calculation steps tab (the whole derivation, scrolled
+//    parts too), its formula box and its solutions to DIR/steps-<form>.png,
+//    DIR/formula-<form>.png and DIR/solutions-<form>.png: pictures to compare before and after a change
+//    of the typesetter or the views, pixel for pixel.
 #include "shell/app_setup.h"
 #include "panel/chart_tabs.h"
+#include "panel/derivation_view.h"
 #include "panel/form_panel.h"
 #include "panel/input_row.h"
 #include "shell/language.h"
@@ -20,6 +26,7 @@
 #include "shell/zoom.h"
 
 #include <QApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QProcess>
@@ -28,6 +35,7 @@
 #include <QtTest>
 
 #include <sched.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -61,6 +69,47 @@ Stats stats(std::vector<double> ms) {
 struct Timings {
     std::vector<double> update;   // key handled: evaluation, results and chart series updated
     std::vector<double> painted;  // and the changed widgets repainted
+    // The same span in CPU time of this thread: on a machine shared with
+    // other work the wall time waits for the CPU, this figure does not.
+    std::vector<double> paintedCpu;
+};
+
+double threadCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
+
+// CRASHSPEED_BENCH_CENSUS=1: counts, per keystroke, the paint, move,
+// resize and layout-request events each class of widget receives (what a
+// keystroke repaints and lays out again), printed after each panel.
+class EventCensus : public QObject {
+public:
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        const char* kind = nullptr;
+        switch (event->type()) {
+        case QEvent::Paint: kind = "paint"; break;
+        case QEvent::Move: kind = "move"; break;
+        case QEvent::Resize: kind = "resize"; break;
+        case QEvent::LayoutRequest: kind = "layout-request"; break;
+        default: return false;
+        }
+        QString name = QString::fromLatin1(watched->metaObject()->className());
+        if (!watched->objectName().isEmpty()) {
+            name += QLatin1Char('#') + watched->objectName();
+        } else if (const QObject* parent = watched->parent()) {
+            name += QStringLiteral(" in ") + QString::fromLatin1(parent->metaObject()->className()) +
+                    QLatin1Char('#') + parent->objectName();
+        }
+        ++counts[{kind, name.toStdString()}];
+        return false;
+    }
+    void print(int keys) const {
+        for (const auto& [key, n] : counts) {
+            std::printf("    %-15s %6.2f  %s\n", key.first.c_str(), static_cast<double>(n) / keys, key.second.c_str());
+        }
+    }
+    std::map<std::pair<std::string, std::string>, int> counts;
 };
 
 Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
@@ -81,9 +130,15 @@ Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
     QApplication::processEvents();
     Timings t;
     QElapsedTimer timer;
+    EventCensus census;
+    const bool counting = qEnvironmentVariableIsSet("CRASHSPEED_BENCH_CENSUS");
+    if (counting) {
+        QApplication::instance()->installEventFilter(&census);
+    }
     for (int k = 0; k < count; ++k) {
         const bool type = k % 2 == 0;
         timer.start();
+        const double cpuStart = threadCpuMs();
         if (type) {
             QTest::keyClick(edit, static_cast<Qt::Key>(Qt::Key_1 + (k / 2) % 9));
         } else {
@@ -93,6 +148,12 @@ Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
         // The posted events: the repaint of what changed (results, chart).
         QApplication::processEvents();
         t.painted.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+        t.paintedCpu.push_back(threadCpuMs() - cpuStart);
+    }
+    if (counting) {
+        QApplication::instance()->removeEventFilter(&census);
+        std::printf("  events per keystroke in %s:\n", form.id.c_str());
+        census.print(count);
     }
     return t;
 }
@@ -217,6 +278,35 @@ void startupFigures(int runs) {
     }
 }
 
+// bench_ui --grab DIR [LANG] [ZOOM] (see the top of the file).
+int grabPanels(crashspeed::ui::MainWindow& window, const QString& dir) {
+    using Kind = crashspeed::ui::ChartTabs::Kind;
+    QDir().mkpath(dir);
+    for (const auto& form : crashspeed::forms()) {
+        const QString id = QString::fromStdString(form.id);
+        window.showEntry(id);
+        auto* panel = window.formPanel(id);
+        if (!panel->charts()->hasChart(Kind::steps)) {
+            continue;
+        }
+        panel->charts()->showChart(Kind::steps);
+        QApplication::processEvents();
+        keystrokes(panel, 3);  // a digit typed, erased and typed again
+        QApplication::processEvents();
+        QWidget* steps = panel->charts()->derivationView();
+        QWidget* formula = panel->findChild<QWidget*>(QStringLiteral("formula-box"));
+        if (!steps->grab().save(QStringLiteral("%1/steps-%2.png").arg(dir, id)) || formula == nullptr ||
+            !formula->grab().save(QStringLiteral("%1/formula-%2.png").arg(dir, id))) {
+            std::fprintf(stderr, "bench_ui: cannot write into %s\n", qPrintable(dir));
+            return 1;
+        }
+        if (QWidget* solutions = panel->findChild<QWidget*>(QStringLiteral("solutions"))) {
+            solutions->grab().save(QStringLiteral("%1/solutions-%2.png").arg(dir, id));
+        }
+    }
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -232,19 +322,27 @@ int main(int argc, char** argv) {
         startupFigures(runs);
         return 0;
     }
-    const int keys = argc > 1 ? std::max(20, QString::fromLocal8Bit(argv[1]).toInt()) : 400;
+    const bool grab = argc > 2 && QByteArray(argv[1]) == "--grab";
+    const int keys = grab ? 0 : argc > 1 ? std::max(20, QString::fromLocal8Bit(argv[1]).toInt()) : 400;
     // bench_ui KEYS FORM-ID [TAB]: only that panel's keystrokes, with that
-    // chart tab shown (sweep, trajectory, grade-factor, ...), for profiling.
-    const QString only = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
-    const QString onlyTab = argc > 3 ? QString::fromLocal8Bit(argv[3]) : QString();
+    // chart tab shown (sweep, trajectory, grade-factor, steps, ...), for
+    // profiling.
+    const QString only = !grab && argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
+    const QString onlyTab = !grab && argc > 3 ? QString::fromLocal8Bit(argv[3]) : QString();
 
     crashspeed::ui::Language language;
-    language.apply(QStringLiteral("zh_CN"));
+    language.apply(grab && argc > 3 ? QString::fromLocal8Bit(argv[3]) : QStringLiteral("zh_CN"));
     crashspeed::ui::Zoom zoom;
+    if (grab && argc > 4) {
+        zoom.setFactor(QString::fromLocal8Bit(argv[4]).toDouble());
+    }
     crashspeed::ui::MainWindow window(language, zoom);
     window.resize(1440, 900);
     window.show();
     QApplication::processEvents();
+    if (grab) {
+        return grabPanels(window, QString::fromLocal8Bit(argv[2]));
+    }
 
     using Kind = crashspeed::ui::ChartTabs::Kind;
     // One pass over every panel: with its default chart tab, or with the
@@ -252,8 +350,8 @@ int main(int argc, char** argv) {
     const auto pass = [&](bool steps) {
         std::printf("Keystroke to updated results and charts (ms), %d keys per panel, %s:\n", keys,
                     steps ? "Calculation steps tab (the derivation) shown" : "default chart tab");
-        std::printf("  %-28s %17s   %17s\n", "", "updated", "updated+painted");
-        std::printf("  %-28s %8s %8s   %8s %8s\n", "panel", "median", "p99", "median", "p99");
+        std::printf("  %-28s %17s   %17s   %17s\n", "", "updated", "updated+painted", "painted, CPU time");
+        std::printf("  %-28s %8s %8s   %8s %8s   %8s %8s\n", "panel", "median", "p99", "median", "p99", "median", "p99");
         QString heaviest;
         Stats worst, worstUpdate;
         for (const auto& form : crashspeed::forms()) {
@@ -274,7 +372,9 @@ int main(int argc, char** argv) {
             const Timings t = keystrokes(panel, keys);
             const Stats u = stats(t.update);
             const Stats s = stats(t.painted);
-            std::printf("  %-28s %8.3f %8.3f   %8.3f %8.3f\n", form.id.c_str(), u.median, u.p99, s.median, s.p99);
+            const Stats c = stats(t.paintedCpu);
+            std::printf("  %-28s %8.3f %8.3f   %8.3f %8.3f   %8.3f %8.3f\n", form.id.c_str(), u.median, u.p99, s.median,
+                        s.p99, c.median, c.p99);
             if (s.median > worst.median) {
                 worst = s;
                 worstUpdate = u;

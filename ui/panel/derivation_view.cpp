@@ -46,7 +46,10 @@ DerivationView::DerivationView(const FormModel& model, QWidget* parent)
     layout->addLayout(buttons);
     layout->addWidget(problem_);
     layout->addWidget(choices_);
-    layout->addWidget(inputs_);
+    // The inputs' line is new at every keystroke: held, it lays the tab out
+    // again only when its size changes.
+    inputsHolder_ = new LabelHolder(inputs_, this);
+    layout->addWidget(inputsHolder_);
     rowsLayout_->setSpacing(2);
     layout->addLayout(rowsLayout_);
     layout->addStretch(1);
@@ -67,13 +70,17 @@ void DerivationView::retranslate() {
 void DerivationView::refresh() {
     const auto& evaluation = model_.evaluation();
     const bool ok = evaluation.ok();
+    // Each widget shown or hidden once: showing a widget lays its parents
+    // out at once, and a line shown and hidden again in one refresh moved
+    // every row below it down and back up (and so repainted them all).
     problem_->setVisible(!ok);
-    for (QWidget* w : {static_cast<QWidget*>(choices_), static_cast<QWidget*>(inputs_),
+    for (QWidget* w : {static_cast<QWidget*>(inputs_), static_cast<QWidget*>(inputsHolder_),
                        static_cast<QWidget*>(copyLatex_), static_cast<QWidget*>(copyText_)}) {
         w->setVisible(ok);
     }
     if (!ok) {
         // Never a stale derivation: the rows go with the results.
+        choices_->setVisible(false);
         derivation_ = Derivation{};
         problem_->setTextCached(model_.evaluationProblem().isEmpty() ? missingValue() : model_.evaluationProblem());
         rebuildRows();
