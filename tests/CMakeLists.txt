@@ -76,6 +76,8 @@ if(CRASHSPEED_BUILD_GUI)
   target_include_directories(test_formula_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Teaching and verification: the uncertainty section, the paper verification and the errata views.
   crashspeed_add_test(test_ui_teaching SOURCES test_ui_teaching.cpp LIBS crashspeed_ui)
+  # Issue #15: charts' legends and labels, palette, navigator titles, zoom, side panes, Annex picker, uncertainty labels.
+  crashspeed_add_test(test_ui_charts SOURCES test_ui_charts.cpp gui_fixture.h LIBS crashspeed_ui)
   # One table of hostile inputs through the CLI and the GUI panel.
   crashspeed_add_test(test_bad_input SOURCES test_bad_input.cpp gui_fixture.h LIBS crashspeed_ui)
   add_dependencies(test_bad_input crashspeed-cli)

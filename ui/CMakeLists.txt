@@ -62,6 +62,8 @@ set(CRASHSPEED_UI_SOURCES
   teaching/verification_view.cpp teaching/verification_view.h
   charts/cdf_chart.cpp charts/cdf_chart.h
   charts/chart_canvas.cpp charts/chart_canvas.h
+  charts/chart_legend.cpp charts/chart_legend.h
+  charts/chart_style.cpp charts/chart_style.h
   charts/chart_series.cpp charts/chart_series.h
   charts/factor_chart.cpp charts/factor_chart.h
   charts/histogram_chart.cpp charts/histogram_chart.h

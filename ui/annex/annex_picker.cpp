@@ -6,7 +6,10 @@
 #include <QEvent>
 #include <QLabel>
 #include <QPushButton>
+#include <QScreen>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace crashspeed::ui {
 
@@ -33,7 +36,17 @@ AnnexPicker::AnnexPicker(const AnnexTable& table, const QString& symbol, QWidget
             [this] { buttons_->button(QDialogButtonBox::Ok)->setEnabled(choice().valid()); });
     retranslate();
     buttons_->button(QDialogButtonBox::Ok)->setEnabled(false);
-    resize(fontMetrics().height() * 46, fontMetrics().height() * 30);
+    fitToScreen();
+}
+
+// As large as the table needs (every column and row in view), within the
+// screen: at 1440 × 900 Table B.1 shows without scrolling.
+void AnnexPicker::fitToScreen() {
+    const QScreen* on = parentWidget() != nullptr ? parentWidget()->screen() : screen();
+    const QRect available = on->availableGeometry();
+    const int width = std::min(layout()->sizeHint().width(), available.width() * 95 / 100);
+    const int height = layout()->hasHeightForWidth() ? layout()->totalHeightForWidth(width) : layout()->sizeHint().height();
+    resize(width, std::min(height, available.height() * 90 / 100));
 }
 
 AnnexChoice AnnexPicker::choice() const { return view_->choice(); }

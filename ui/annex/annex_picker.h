@@ -29,6 +29,7 @@ protected:
 
 private:
     void retranslate();
+    void fitToScreen();
 
     const AnnexTable& table_;
     QString symbol_;

@@ -24,7 +24,20 @@ AnnexTableView::AnnexTableView(const AnnexTable& table, bool selectable, QWidget
     fill();
 }
 
-QSize AnnexTableView::sizeHint() const { return {fontMetrics().height() * 40, fontMetrics().height() * 22}; }
+// Every column and row at the width and height their texts take.
+QSize AnnexTableView::contentSize() const {
+    int width = 2 * frameWidth();
+    for (int c = 0; c < columnCount(); ++c) {
+        width += columnWidth(c);
+    }
+    int height = 2 * frameWidth() + horizontalHeader()->sizeHint().height();
+    for (int r = 0; r < rowCount(); ++r) {
+        height += rowHeight(r);
+    }
+    return {width, height};
+}
+
+QSize AnnexTableView::sizeHint() const { return contentSize(); }
 
 void AnnexTableView::fill() {
     const AnnexChoice selected = choice();
@@ -104,10 +117,11 @@ bool AnnexTableView::selectCell(int row, int column) {
 }
 
 void AnnexTableView::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        fill();
-    }
     QTableWidget::changeEvent(event);
+    if (event->type() == QEvent::LanguageChange || event->type() == QEvent::FontChange) {
+        fill();  // the columns and rows fit the texts in the new font or language
+        updateGeometry();
+    }
 }
 
 } // namespace crashspeed::ui

@@ -19,6 +19,8 @@ public:
     AnnexChoice choice() const;
     bool selectCell(int row, int column);
     QSize sizeHint() const override;
+    // The size that shows every cell without scrolling.
+    QSize contentSize() const;
 
 protected:
     void changeEvent(QEvent* event) override;

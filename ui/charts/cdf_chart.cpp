@@ -1,5 +1,6 @@
 #include "charts/cdf_chart.h"
 
+#include "charts/chart_style.h"
 #include "charts/histogram_chart.h"
 
 #include <QChart>
@@ -16,8 +17,8 @@ namespace crashspeed::ui {
 
 CdfChart::CdfChart(QWidget* parent) : ChartCanvas(parent) {
     setObjectName(QStringLiteral("chart-cdf"));
-    curve_ = addLine(QColor(0x15, 0x65, 0xc0), 2.5);
-    points_ = addPoints(QColor(0xc6, 0x28, 0x28), 9);
+    curve_ = addLine(chartstyle::kBlue, 2.5);
+    points_ = addPoints(chartstyle::current(), 9);
     axisX()->setLabelFormat(QStringLiteral("%.4g"));
     axisY()->setRange(0, 100);
     axisY()->setTickCount(6);
@@ -44,7 +45,7 @@ void CdfChart::setData(const OutputSpec* out, const OutputStatistics* stats, con
     }
     curve_->replace(curve);
     points_->replace(marks);
-    outputName_ = out != nullptr ? outputAxisLabel(*out) : QString();
+    outputName_ = out != nullptr ? chartstyle::quantityHtml(out->texSymbol(), out->unit) : QString();
     retranslate();
 }
 

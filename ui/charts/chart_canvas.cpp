@@ -1,11 +1,14 @@
 #include "charts/chart_canvas.h"
 
+#include "charts/chart_legend.h"
+
 #include <QChart>
 #include <QEvent>
 #include <QGraphicsItem>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QScatterSeries>
+#include <QTimer>
 #include <QValueAxis>
 
 #include <algorithm>
@@ -68,10 +71,10 @@ void ChartCanvas::setNiceRange(QValueAxis* axis, double lo, double hi, int ticks
 }
 
 ChartCanvas::ChartCanvas(QWidget* parent)
-    : QChartView(new QChart, parent), axisX_(new QValueAxis), axisY_(new QValueAxis) {
+    : QChartView(new QChart, parent), legend_(new ChartLegend(this)), axisX_(new QValueAxis), axisY_(new QValueAxis) {
     setRenderHint(QPainter::Antialiasing);
     chart()->setAnimationOptions(QChart::NoAnimation);
-    chart()->legend()->setAlignment(Qt::AlignBottom);
+    chart()->legend()->hide();  // its markers stay: a chart hides an entry through them
     chart()->setMargins(QMargins(4, 4, 4, 4));
     chart()->addAxis(axisX_, Qt::AlignBottom);
     chart()->addAxis(axisY_, Qt::AlignLeft);
@@ -85,8 +88,48 @@ QSize ChartCanvas::minimumSizeHint() const { return {fontMetrics().height() * 14
 
 QList<QAbstractSeries*> ChartCanvas::allSeries() const { return chart()->series(); }
 
+void ChartCanvas::refreshLegend() {
+    legendPending_ = false;
+    legend_->setEntries(ChartLegend::entriesOf(*chart()));
+    placeLegend();
+}
+
+void ChartCanvas::scheduleLegend() {
+    if (!legendPending_) {
+        legendPending_ = true;
+        QTimer::singleShot(0, this, &ChartCanvas::refreshLegend);
+    }
+}
+
+// The legend below the viewport, in the bottom margin it needs.
+void ChartCanvas::placeLegend() {
+    const int pad = fontMetrics().height() / 4;
+    const int width = std::max(1, this->width() - 2 * pad);
+    const int height = legend_->layOut(width);
+    const int margin = height > 0 ? height + pad : 0;
+    if (viewportMargins().bottom() != margin) {
+        setViewportMargins(0, 0, 0, margin);
+    }
+    legend_->setGeometry(pad, this->height() - margin, width, height);
+    legend_->setVisible(height > 0);
+}
+
+void ChartCanvas::resizeEvent(QResizeEvent* event) {
+    placeLegend();
+    QChartView::resizeEvent(event);
+    // QChartView sizes the chart to the whole widget; it gets the viewport,
+    // above the legend's margin.
+    chart()->resize(viewport()->size());
+    setSceneRect(chart()->geometry());
+}
+
 void ChartCanvas::paintEvent(QPaintEvent* event) {
     QChartView::paintEvent(event);
+    // The series' names and markers change with the data: the legend
+    // follows after the paint (not inside it: it changes the viewport).
+    if (!legendPending_ && ChartLegend::entriesOf(*chart()) != legend_->entries()) {
+        scheduleLegend();
+    }
     // From the next paint on, the series' items keep their pixels until they
     // change: the moving current point then repaints without stroking every
     // curve again (a factor chart's repaint 3.1 -> 1.2 ms). Not for the
@@ -108,6 +151,8 @@ void ChartCanvas::changeEvent(QEvent* event) {
         retranslate();
     } else if (event->type() == QEvent::FontChange) {
         applyFonts();
+        legend_->setEntries({});  // measured in the old font
+        scheduleLegend();
     }
     QChartView::changeEvent(event);
 }
@@ -117,7 +162,6 @@ void ChartCanvas::applyFonts() {
     QFont title = base;
     title.setBold(true);
     chart()->setTitleFont(title);
-    chart()->legend()->setFont(base);
     QFont small = base;
     small.setPointSizeF(base.pointSizeF() * 0.9);
     for (QValueAxis* axis : {axisX_, axisY_}) {

@@ -1,5 +1,7 @@
 // The common base of the charts: a QChartView whose chart fonts follow the
-// widget font (presentation zoom) and whose texts follow the language.
+// widget font (presentation zoom), whose texts follow the language, and
+// whose legend (ChartLegend, below the plot) takes as many lines as its
+// entries need.
 #pragma once
 
 #include <QChartView>
@@ -10,6 +12,8 @@ class QScatterSeries;
 class QValueAxis;
 
 namespace crashspeed::ui {
+
+class ChartLegend;
 
 class ChartCanvas : public QChartView {
     Q_OBJECT
@@ -23,10 +27,15 @@ public:
     QList<QAbstractSeries*> allSeries() const;
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
+    ChartLegend* legend() const { return legend_; }
+    // Takes the entries from the series' names (rich text) and lays the
+    // legend out; runs by itself after a change is painted.
+    void refreshLegend();
 
 protected:
     void changeEvent(QEvent* event) override;
     void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
     virtual void retranslate() = 0;
 
     QLineSeries* addLine(const QColor& color, qreal width, Qt::PenStyle style = Qt::SolidLine);
@@ -51,6 +60,11 @@ protected:
     void applyFonts();
 
 private:
+    void placeLegend();
+    void scheduleLegend();
+
+    ChartLegend* legend_;
+    bool legendPending_ = false;
     QValueAxis* axisX_;
     QValueAxis* axisY_;
 };

@@ -1,5 +1,6 @@
 #include "charts/histogram_chart.h"
 
+#include "charts/chart_style.h"
 #include "models/core_text.h"
 #include "models/number_format.h"
 
@@ -20,8 +21,9 @@ namespace {
 
 // The percentiles marked on the charts (the median and the 90 % interval).
 constexpr double kMarked[] = {5, 50, 95};
-const QColor kMarkerColor[] = {QColor(0xef, 0x6c, 0x00), QColor(0xc6, 0x28, 0x28), QColor(0xef, 0x6c, 0x00),
-                               QColor(0x2e, 0x7d, 0x32)};
+// P5 and P95, the bounds of one interval, share a colour.
+const QColor kMarkerColor[] = {chartstyle::kOrange, chartstyle::kVermillion, chartstyle::kOrange,
+                               chartstyle::kBluishGreen};
 
 } // namespace
 
@@ -61,11 +63,13 @@ QString percentileName(double percent) {
 
 HistogramChart::HistogramChart(QWidget* parent) : ChartCanvas(parent), outline_(new QLineSeries) {
     setObjectName(QStringLiteral("chart-histogram"));
-    outline_->setPen(QPen(QColor(0x15, 0x65, 0xc0), 1.2));
+    outline_->setPen(QPen(chartstyle::kBlue, 1.2));
     bars_ = new QAreaSeries(outline_);
     outline_->setParent(bars_);  // a QAreaSeries does not own its boundary series
-    bars_->setPen(QPen(QColor(0x15, 0x65, 0xc0), 1.2));
-    bars_->setBrush(QColor(0x64, 0xb5, 0xf6, 150));
+    bars_->setPen(QPen(chartstyle::kBlue, 1.2));
+    QColor fill = chartstyle::kSkyBlue;
+    fill.setAlpha(150);
+    bars_->setBrush(fill);
     chart()->addSeries(bars_);
     bars_->attachAxis(axisX());
     bars_->attachAxis(axisY());
@@ -109,7 +113,7 @@ void HistogramChart::setData(const OutputSpec* out, const OutputStatistics* stat
         const double x = k < markerValues_.size() ? markerValues_[k] : std::numeric_limits<double>::quiet_NaN();
         markers_[k]->replace(std::isfinite(x) ? QList<QPointF>{{x, 0.0}, {x, top * 1.05}} : QList<QPointF>{});
     }
-    outputName_ = out != nullptr ? outputAxisLabel(*out) : QString();
+    outputName_ = out != nullptr ? chartstyle::quantityHtml(out->texSymbol(), out->unit) : QString();
     unit_ = out != nullptr ? out->unit : std::string();
     retranslate();
 }

@@ -1,6 +1,7 @@
 #include "charts/sweep_chart.h"
 
 #include "charts/chart_series.h"
+#include "charts/chart_style.h"
 #include "models/core_text.h"
 #include "models/number_format.h"
 
@@ -23,7 +24,6 @@ namespace crashspeed::ui {
 namespace {
 
 constexpr int kMaxCurves = 3;
-const QColor kCurveColor[kMaxCurves] = {QColor(0x15, 0x65, 0xc0), QColor(0x2e, 0x7d, 0x32), QColor(0xc6, 0x28, 0x28)};
 
 QString outputLabel(const OutputSpec& out) {
     return out.unit.empty() ? symbolText(out.symbol)
@@ -46,11 +46,17 @@ std::pair<double, double> niceRange(double lo, double hi) {
 SweepCanvas::SweepCanvas(QWidget* parent) : ChartCanvas(parent) {
     setObjectName(QStringLiteral("chart-sweep"));
     for (int c = 0; c < kMaxCurves; ++c) {
-        curves_.append(addLine(kCurveColor[c], c == 0 ? 2.5 : 2.0, c == 0 ? Qt::SolidLine : Qt::DashLine));
+        curves_.append(addLine(chartstyle::kSeries[static_cast<std::size_t>(c)], c == 0 ? 2.5 : 2.0,
+                               c == 0 ? Qt::SolidLine : Qt::DashLine));
     }
-    range_ = addLine(QColor(0xef, 0x6c, 0x00, 200), 6.0);
-    band_ = addLine(QColor(0x6a, 0x1b, 0x9a, 200), 6.0);
-    point_ = addPoints(QColor(0x6a, 0x1b, 0x9a), 12);
+    QColor rangeColor = chartstyle::kSkyBlue;
+    rangeColor.setAlpha(200);
+    QColor bandColor = chartstyle::kReddishPurple;
+    bandColor.setAlpha(200);
+    range_ = addLine(rangeColor, 6.0);
+    band_ = addLine(bandColor, 6.0);
+    point_ = addPoints(chartstyle::current(), 11);
+    point_->setBorderColor(Qt::white);
     axisX()->setLabelFormat(QStringLiteral("%.3g"));
     axisY()->setLabelFormat(QStringLiteral("%.4g"));
 }
@@ -148,15 +154,15 @@ void SweepCanvas::retranslate() {
     }
     const FormSpec& form = model_->form();
     const InputSpec& in = form.inputs[static_cast<std::size_t>(input_)];
-    const QString xName = in.unit.empty() ? symbolText(in.symbol)
-                                          : QStringLiteral("%1 (%2)").arg(symbolText(in.symbol), unitText(in.unit));
-    axisX()->setTitleText(QStringLiteral("%1 — %2").arg(coreText(in.name), xName));
+    const QString xSymbol = chartstyle::symbolHtml(in.texSymbol());
+    axisX()->setTitleText(QStringLiteral("%1 — %2").arg(coreText(in.name).toHtmlEscaped(),
+                                                        chartstyle::quantityHtml(in.texSymbol(), in.unit)));
     QStringList names;
     for (std::size_t c = 0; c < static_cast<std::size_t>(kMaxCurves); ++c) {
         if (c < outputs_.size()) {
             const OutputSpec& out = form.outputs[static_cast<std::size_t>(outputs_[c])];
-            curves_[static_cast<int>(c)]->setName(outputLabel(out));
-            names << symbolText(out.symbol);
+            curves_[static_cast<int>(c)]->setName(chartstyle::quantityHtml(out.texSymbol(), out.unit));
+            names << chartstyle::symbolHtml(out.texSymbol());
         } else {
             curves_[static_cast<int>(c)]->setName(QString());
         }
@@ -164,12 +170,13 @@ void SweepCanvas::retranslate() {
     if (!outputs_.empty()) {
         const OutputSpec& first = form.outputs[static_cast<std::size_t>(outputs_.front())];
         axisY()->setTitleText(first.unit.empty() ? names.join(QStringLiteral(", "))
-                                                 : QStringLiteral("%1 (%2)").arg(names.join(QStringLiteral(", ")), unitText(first.unit)));
+                                                 : QStringLiteral("%1 (%2)").arg(names.join(QStringLiteral(", ")),
+                                                                                 unitText(first.unit).toHtmlEscaped()));
     }
     point_->setName(tr("current case"));
     band_->setName(tr("band of %1").arg(names.value(0)));
-    range_->setName(tr("range of %1").arg(symbolText(in.symbol)));
-    setTitle(current_ ? tr("%1 against %2").arg(names.join(QStringLiteral(", ")), symbolText(in.symbol))
+    range_->setName(tr("range of %1").arg(xSymbol));
+    setTitle(current_ ? tr("%1 against %2").arg(names.join(QStringLiteral(", ")), xSymbol)
                       : tr("Results are not current"));
     // Empty series stay out of the legend.
     const auto markers = chart()->legend()->markers();

@@ -1,5 +1,6 @@
 #include "charts/tornado_chart.h"
 
+#include "charts/chart_style.h"
 #include "models/core_text.h"
 #include "charts/histogram_chart.h"
 #include "models/number_format.h"
@@ -19,8 +20,8 @@ namespace crashspeed::ui {
 namespace {
 
 constexpr double kHalfHeight = 0.34;
-const QColor kLowColor(0x15, 0x65, 0xc0);
-const QColor kHighColor(0xef, 0x6c, 0x00);
+const QColor& kLowColor = chartstyle::kBlue;
+const QColor& kHighColor = chartstyle::kOrange;
 
 } // namespace
 
@@ -34,7 +35,7 @@ TornadoChart::TornadoChart(QWidget* parent) : ChartCanvas(parent), inputs_(new Q
     small.setPointSizeF(small.pointSizeF() * 0.9);
     inputs_->setLabelsFont(small);
     inputs_->setTitleFont(font());
-    nominal_ = addLine(QColor(0x33, 0x33, 0x33), 1.5, Qt::DashLine);
+    nominal_ = addLine(chartstyle::current(), 1.5, Qt::DashLine);
     nominal_->detachAxis(axisY());
     nominal_->attachAxis(inputs_);
     axisX()->setLabelFormat(QStringLiteral("%.4g"));
@@ -111,7 +112,7 @@ void TornadoChart::retranslate() {
     std::string unit;
     if (form_ != nullptr && tornado_.output >= 0) {
         const OutputSpec& out = form_->outputs[static_cast<std::size_t>(tornado_.output)];
-        outName = outputAxisLabel(out);
+        outName = chartstyle::quantityHtml(out.texSymbol(), out.unit);
         unit = out.unit;
     }
     // The input labels, in the axis' order (bottom-up).

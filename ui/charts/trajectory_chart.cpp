@@ -2,6 +2,7 @@
 
 #include <QScopedValueRollback>
 
+#include "charts/chart_style.h"
 #include "models/number_format.h"
 
 #include <QChart>
@@ -35,11 +36,11 @@ void setTicks(QValueAxis* axis, double span, double finest) {
 
 TrajectoryChart::TrajectoryChart(QWidget* parent) : ChartCanvas(parent) {
     setObjectName(QStringLiteral("chart-trajectory"));
-    road_ = addLine(QColor(0x61, 0x61, 0x61), 3.0);
-    contact_ = addLine(QColor(0xef, 0x6c, 0x00), 3.0);
-    flight_ = addLine(QColor(0x15, 0x65, 0xc0), 2.5);
-    slide_ = addLine(QColor(0x2e, 0x7d, 0x32), 4.0);
-    marks_ = addPoints(QColor(0x21, 0x21, 0x21), 8);
+    road_ = addLine(chartstyle::kGrey, 3.0);
+    contact_ = addLine(chartstyle::kOrange, 3.0);
+    flight_ = addLine(chartstyle::kBlue, 2.5);
+    slide_ = addLine(chartstyle::kBluishGreen, 4.0);
+    marks_ = addPoints(chartstyle::current(), 8);
     axisX()->setLabelFormat(QStringLiteral("%.0f"));
     axisY()->setLabelFormat(QStringLiteral("%.1f"));
     connect(chart(), &QChart::plotAreaChanged, this, [this] { fitToScale(); });
@@ -140,9 +141,13 @@ void TrajectoryChart::retranslate() {
     road_->setName(tr("road"));
     marks_->setName(tr("launch, first ground impact, rest"));
     if (trajectory_.valid) {
-        contact_->setName(tr("contact s0 = %1 m").arg(formatResult(trajectory_.s0, "m")));
-        flight_->setName(tr("flight s1 = %1 m").arg(formatResult(trajectory_.s1, "m")));
-        slide_->setName(tr("slide s2 = %1 m").arg(formatResult(trajectory_.s2, "m")));
+        // Eqs. (1), (15), (18): the symbols as the paper writes them.
+        //: %1 is the symbol s0 (with its subscript), %2 the distance.
+        contact_->setName(tr("contact %1 = %2 m").arg(chartstyle::symbolHtml("s_{0}"), formatResult(trajectory_.s0, "m")));
+        //: %1 is the symbol s1 (with its subscript), %2 the distance.
+        flight_->setName(tr("flight %1 = %2 m").arg(chartstyle::symbolHtml("s_{1}"), formatResult(trajectory_.s1, "m")));
+        //: %1 is the symbol s2 (with its subscript), %2 the distance.
+        slide_->setName(tr("slide %1 = %2 m").arg(chartstyle::symbolHtml("s_{2}"), formatResult(trajectory_.s2, "m")));
     } else {
         contact_->setName(tr("contact"));
         flight_->setName(tr("flight"));

@@ -1,5 +1,6 @@
 #include "charts/verification_chart.h"
 
+#include "charts/chart_style.h"
 #include "models/core_text.h"
 #include "verification.h"
 
@@ -16,19 +17,17 @@
 namespace crashspeed::ui {
 namespace {
 
-const QColor kTableColor[] = {QColor(0x15, 0x65, 0xc0), QColor(0x2e, 0x7d, 0x32), QColor(0x6a, 0x1b, 0x9a),
-                              QColor(0xef, 0x6c, 0x00), QColor(0xc6, 0x28, 0x28)};
 
 } // namespace
 
 VerificationChart::VerificationChart(QWidget* parent) : ChartCanvas(parent) {
     setObjectName(QStringLiteral("chart-verification"));
-    equal_ = addLine(QColor(0x33, 0x33, 0x33), 1.5);
-    upper_ = addLine(QColor(0x75, 0x75, 0x75), 1.2, Qt::DashLine);
-    lower_ = addLine(QColor(0x75, 0x75, 0x75), 1.2, Qt::DashLine);
+    equal_ = addLine(chartstyle::kBlack, 1.5);
+    upper_ = addLine(chartstyle::kGrey, 1.2, Qt::DashLine);
+    lower_ = addLine(chartstyle::kGrey, 1.2, Qt::DashLine);
     const auto& tables = paperTables();
     for (std::size_t t = 0; t < tables.size(); ++t) {
-        points_.append(addPoints(kTableColor[t % std::size(kTableColor)], 10));
+        points_.append(addPoints(chartstyle::kSeries[t % chartstyle::kSeries.size()], 10));
     }
     axisX()->setLabelFormat(QStringLiteral("%.0f"));
     axisY()->setLabelFormat(QStringLiteral("%.0f"));
@@ -61,7 +60,7 @@ void VerificationChart::rebuild() {
             }
             if (speeds.size() > 1) {
                 const auto [lo, hi] = std::minmax_element(speeds.begin(), speeds.end());
-                QLineSeries* bar = addLine(kTableColor[t % std::size(kTableColor)], 2.0);
+                QLineSeries* bar = addLine(chartstyle::kSeries[t % chartstyle::kSeries.size()], 2.0);
                 bar->replace({{row.reference, *lo}, {row.reference, *hi}});
                 ranges_.append(bar);
                 top = std::max(top, *hi);
@@ -75,7 +74,7 @@ void VerificationChart::rebuild() {
     lower_->replace({{0, 0}, {axisTop, axisTop * (1 - kBand)}});
     axisX()->setRange(0, axisTop);
     axisY()->setRange(0, axisTop);
-    axisX()->setTickCount(static_cast<int>(axisTop / 10) + 1);
+    axisX()->setTickCount(static_cast<int>(axisTop / 20) + 1);  // labels that stay apart at 200 %
     axisY()->setTickCount(static_cast<int>(axisTop / 20) + 1);
     retranslate();
 }
@@ -83,7 +82,8 @@ void VerificationChart::rebuild() {
 void VerificationChart::retranslate() {
     setTitle(tr("Computed against measured or simulated impact speed, Batista (2008) Tables 1, 2, 6, 7, 8"));
     axisX()->setTitleText(tr("measured or simulated impact speed (km/h)"));
-    axisY()->setTitleText(tr("computed v_C0 (km/h)"));
+    //: %1 is the symbol v_C0 with its subscript.
+    axisY()->setTitleText(tr("computed %1 (km/h)").arg(chartstyle::symbolHtml("v_{C0}")));
     equal_->setName(tr("computed = reference"));
     upper_->setName(tr("±15 %"));
     lower_->setName(QString());

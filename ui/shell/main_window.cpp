@@ -67,7 +67,11 @@ MainWindow::MainWindow(Language& language, Zoom& zoom, QWidget* parent)
     splitter_->addWidget(stack_);
     splitter_->setStretchFactor(0, 0);
     splitter_->setStretchFactor(1, 1);
-    splitter_->setSizes({fontMetrics().horizontalAdvance(QLatin1Char('x')) * 42, 1000});
+    splitter_->setSizes({navigator_->sizeHint().width(), 1000});
+    // Hidden side panes give their room to the panel: with the navigator
+    // and the case view both hidden the left column goes too.
+    navigator_->installEventFilter(this);
+    caseView_->installEventFilter(this);
     setCentralWidget(splitter_);
     stateLabel_->setObjectName(QStringLiteral("state"));
     statusBar()->addPermanentWidget(stateLabel_);
@@ -350,6 +354,16 @@ void MainWindow::saveSettings() const {
     if (settings.status() != QSettings::NoError) {
         qWarning("CrashSpeed: the settings could not be written to %s", qPrintable(QDir::toNativeSeparators(settings.fileName())));
     }
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    // ShowToParent / HideToParent: the pane's own visibility, sent also while
+    // the column is hidden (a Show is not).
+    if ((watched == navigator_ || watched == caseView_) &&
+        (event->type() == QEvent::ShowToParent || event->type() == QEvent::HideToParent)) {
+        leftColumn_->setVisible(!navigator_->isHidden() || !caseView_->isHidden());
+    }
+    return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -8,6 +8,10 @@
 
 #include <QEvent>
 #include <QHeaderView>
+#include <QScrollBar>
+#include <QStyle>
+
+#include <algorithm>
 
 namespace crashspeed::ui {
 namespace {
@@ -24,9 +28,11 @@ Navigator::Navigator(QWidget* parent) : QTreeWidget(parent) {
     setObjectName(QStringLiteral("navigator"));
     setHeaderHidden(true);
     setRootIsDecorated(true);
-    setUniformRowHeights(true);
     setSelectionMode(QAbstractItemView::SingleSelection);
-    setTextElideMode(Qt::ElideRight);
+    // Long titles wrap (rows then differ in height) instead of being elided.
+    setWordWrap(true);
+    setTextElideMode(Qt::ElideNone);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     build();
     retranslate();
     expandAll();
@@ -44,10 +50,8 @@ void Navigator::build() {
     teaching_ = new QTreeWidgetItem(this);
     for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
         group->setFlags(Qt::ItemIsEnabled);
-        QFont bold = group->font(0);
-        bold.setBold(true);
-        group->setFont(0, bold);
     }
+    setGroupFonts();
     for (const auto& form : forms()) {
         auto* item = new QTreeWidgetItem(form.group == "gbt" ? gbt_ : batista_);
         item->setData(0, kIdRole, QString::fromStdString(form.id));
@@ -65,12 +69,49 @@ void Navigator::build() {
     }
 }
 
+// The groups' headings in bold of the widget's font (an item's own font
+// would not follow the zoom).
+void Navigator::setGroupFonts() {
+    QFont bold = font();
+    bold.setBold(true);
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
+        group->setFont(0, bold);
+    }
+}
+
 void Navigator::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) {
         retranslate();
     }
     QTreeWidget::changeEvent(event);
+    if (event->type() == QEvent::FontChange) {
+        setGroupFonts();
+    }
+    if (event->type() == QEvent::LanguageChange || event->type() == QEvent::FontChange) {
+        updateGeometry();  // neededWidth() follows the texts and the zoom
+        doItemsLayout();
+    }
 }
+
+int Navigator::neededWidth() const {
+    int widest = 0;
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
+        widest = std::max(widest, QFontMetrics(group->font(0)).horizontalAdvance(group->text(0)));
+        for (int k = 0; k < group->childCount(); ++k) {
+            const QString id = group->child(k)->data(0, kIdRole).toString();
+            if (!isAnnexEntry(id) && !TeachingEntries::contains(id)) {  // a form: one level deeper
+                widest = std::max(widest, indentation() + fontMetrics().horizontalAdvance(group->child(k)->text(0)));
+            }
+        }
+    }
+    // The item's text margins (the style's focus frame, on both sides), the
+    // branch indentation of the items, the frame and the vertical scroll bar.
+    const int margin = 2 * (style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, this) + 1) + 4;
+    return widest + indentation() + margin + 2 * frameWidth() + verticalScrollBar()->sizeHint().width();
+}
+
+QSize Navigator::minimumSizeHint() const { return {neededWidth(), QTreeWidget::minimumSizeHint().height()}; }
+QSize Navigator::sizeHint() const { return {neededWidth(), QTreeWidget::sizeHint().height()}; }
 
 void Navigator::retranslate() {
     batista_->setText(0, tr("Pedestrian throw (Batista 2008)"));

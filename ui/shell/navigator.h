@@ -1,5 +1,7 @@
 // The navigator: the forms and tables grouped as their sources are (the
-// Batista spreadsheets, GB/T 33195 Table A.1 rows, GB/T 33195 Annex B).
+// Batista spreadsheets, GB/T 33195 Table A.1 rows, GB/T 33195 Annex B), by
+// their short titles (INTERFACE.md short_title, short_title_zh), which are
+// unique; the full title is the panel's heading and the tooltip.
 #pragma once
 
 #include <QTreeWidget>
@@ -26,12 +28,21 @@ public:
 signals:
     void entrySelected(const QString& id);
 
+    // The width that shows every form's short title and every group's
+    // heading on one line (the tables' and teaching entries' longer titles
+    // wrap): the navigator is never narrower, so nothing is elided, in
+    // either language, at any zoom.
+    int neededWidth() const;
+    QSize minimumSizeHint() const override;
+    QSize sizeHint() const override;
+
 protected:
     void changeEvent(QEvent* event) override;
 
 private:
     void build();
     void retranslate();
+    void setGroupFonts();
     QTreeWidgetItem* itemFor(const QString& id) const;
 
     QTreeWidgetItem* batista_ = nullptr;

@@ -9,6 +9,7 @@
 
 #include <QEvent>
 #include <QHeaderView>
+#include <QTimer>
 #include <QLabel>
 #include <QSplitter>
 #include <QTabWidget>
@@ -162,14 +163,26 @@ void VerificationView::rebuild() {
             }
             table->setItem(y, x++, n);
         }
-        table->resizeColumnsToContents();
     }
+    fitTables();
     chart_->rebuild();
+}
+
+// The columns and rows fit their texts in the current font: the
+// presentation zoom changes it (at 175 % the widths of 100 % cut "0.…").
+void VerificationView::fitTables() {
+    for (QTableWidget* table : tables_) {
+        table->resizeColumnsToContents();
+        table->resizeRowsToContents();
+    }
 }
 
 void VerificationView::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) {
         rebuild();
+    } else if (event->type() == QEvent::FontChange) {
+        // After the children have their new font (they get it after this widget).
+        QTimer::singleShot(0, this, &VerificationView::fitTables);
     }
     QWidget::changeEvent(event);
 }

@@ -40,6 +40,7 @@ protected:
 
 private:
     void rebuild();
+    void fitTables();
 
     PanelTitle* title_;
     QLabel* intro_;

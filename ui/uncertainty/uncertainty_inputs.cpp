@@ -52,15 +52,17 @@ UncertaintyInputs::UncertaintyInputs(UncertaintyModel& model, const FormModel& p
     grid_->setContentsMargins(0, 0, 0, 0);
     grid_->setHorizontalSpacing(4);
     grid_->setVerticalSpacing(2);
+    // Columns: input, distribution, then per parameter its caption and its
+    // field, the reset button last.
     for (int k = 0; k < 3; ++k) {
         header_[k] = new QLabel(this);
-        grid_->addWidget(header_[k], 0, 2 + k);
+        grid_->addWidget(header_[k], 0, 2 + 2 * k, 1, 2);
     }
     for (int i : model.eligibleInputs()) {
         buildRow(i);
     }
     for (int k = 0; k < 3; ++k) {
-        grid_->setColumnStretch(2 + k, 1);
+        grid_->setColumnStretch(3 + 2 * k, 1);
     }
     addPair_->setObjectName(QStringLiteral("add-correlation"));
     connect(addPair_, &QPushButton::clicked, this, [this] {
@@ -99,7 +101,11 @@ void UncertaintyInputs::buildRow(int input) {
         row.fields[k] = new QLineEdit(this);
         row.fields[k]->setObjectName(QStringLiteral("param%1-").arg(k) + id);
         row.fields[k]->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("0000.000")));
-        grid_->addWidget(row.fields[k], r, 2 + k);
+        row.captions[k] = new QLabel(this);
+        row.captions[k]->setObjectName(QStringLiteral("param%1-caption-").arg(k) + id);
+        row.captions[k]->setBuddy(row.fields[k]);
+        grid_->addWidget(row.captions[k], r, 2 + 2 * k, Qt::AlignRight);
+        grid_->addWidget(row.fields[k], r, 3 + 2 * k);
         connect(row.fields[k], &QLineEdit::editingFinished, this, [this, input] {
             for (const Row& each : rows_) {
                 if (each.input == input) {
@@ -111,7 +117,7 @@ void UncertaintyInputs::buildRow(int input) {
     row.reset = new QToolButton(this);
     row.reset->setText(QStringLiteral("↺"));
     row.reset->setAutoRaise(true);
-    grid_->addWidget(row.reset, r, 5);
+    grid_->addWidget(row.reset, r, 8);
     rows_.push_back(row);
     connect(row.kind, &QComboBox::activated, this, [this, input](int index) {
         for (const Row& each : rows_) {
@@ -164,6 +170,11 @@ void UncertaintyInputs::refreshRow(const Row& row) {
         f->setVisible(k < n);
         f->setEnabled(kind != DistributionKind::Fixed);
         f->setPlaceholderText(names.value(k));
+        row.captions[k]->setVisible(k < n);
+        row.captions[k]->setText(names.value(k));
+        const InputSpec& in = model_.form().inputs[static_cast<std::size_t>(row.input)];
+        //: The accessible name of a distribution parameter field: "mean of v_C0".
+        f->setAccessibleName(tr("%1 of %2").arg(names.value(k), symbolText(in.symbol)));
         markSetupField(f, false);
         if (k < n) {
             f->setText(formatInput(parameter(d, k)));

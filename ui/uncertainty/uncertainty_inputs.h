@@ -41,6 +41,9 @@ public:
         QLabel* label = nullptr;
         QComboBox* kind = nullptr;
         QLineEdit* fields[3] = {nullptr, nullptr, nullptr};
+        // What each field holds ("mean", "sd", "min", …), beside it: a
+        // placeholder goes as soon as the field has a value.
+        QLabel* captions[3] = {nullptr, nullptr, nullptr};
         QToolButton* reset = nullptr;
     };
     const std::vector<Row>& rows() const { return rows_; }
