@@ -9,6 +9,7 @@
 #include "annex/annex_picker.h"
 #include "annex/annex_table_view.h"
 #include "annex_b.h"
+#include "case/case_view.h"
 #include "charts/chart_legend.h"
 #include "charts/chart_series.h"
 #include "charts/chart_style.h"
@@ -29,6 +30,7 @@
 #include <QGraphicsSimpleTextItem>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLayout>
 #include <QLineEdit>
 #include <QLineSeries>
 #include <QScrollBar>
@@ -265,7 +267,9 @@ void TestUiCharts::navigatorTitlesShortUniqueAndWhole() {
         seen.insert(text);
         const QRect rect = nav->visualItemRect(item);
         const int needed = nav->fontMetrics().horizontalAdvance(text);
-        QVERIFY2(needed < rect.width(), qPrintable(QStringLiteral("%1: %2 px in %3").arg(text).arg(needed).arg(rect.width())));
+        QVERIFY2(needed < rect.width(), qPrintable(QStringLiteral("%1: %2 px in %3 (navigator %4, needs %5, viewport %6, x %7)")
+                                                     .arg(text).arg(needed).arg(rect.width()).arg(nav->width())
+                                                     .arg(nav->neededWidth()).arg(nav->viewport()->width()).arg(rect.x())));
         QVERIFY2(rect.height() < 2 * nav->fontMetrics().height() + 4, qPrintable(text));  // one line
     }
 }

@@ -26,11 +26,11 @@ AnnexTableView::AnnexTableView(const AnnexTable& table, bool selectable, QWidget
 
 // Every column and row at the width and height their texts take.
 QSize AnnexTableView::contentSize() const {
-    int width = 2 * frameWidth();
+    int width = 2 * frameWidth() + 4;  // the grid's last line, and a pixel of rounding
     for (int c = 0; c < columnCount(); ++c) {
         width += columnWidth(c);
     }
-    int height = 2 * frameWidth() + horizontalHeader()->sizeHint().height();
+    int height = 2 * frameWidth() + 2 + horizontalHeader()->sizeHint().height();
     for (int r = 0; r < rowCount(); ++r) {
         height += rowHeight(r);
     }

@@ -74,7 +74,12 @@ ChartCanvas::ChartCanvas(QWidget* parent)
     : QChartView(new QChart, parent), legend_(new ChartLegend(this)), axisX_(new QValueAxis), axisY_(new QValueAxis) {
     setRenderHint(QPainter::Antialiasing);
     chart()->setAnimationOptions(QChart::NoAnimation);
-    chart()->legend()->hide();  // its markers stay: a chart hides an entry through them
+    // Qt Charts' legend is not shown but stays "visible" (detached, fully
+    // transparent, taking no room): the charts hide an entry through its
+    // marker, and a hidden legend's markers all read as hidden.
+    chart()->legend()->detachFromChart();
+    chart()->legend()->setGeometry(QRectF(0, 0, 1, 1));
+    chart()->legend()->setOpacity(0);
     chart()->setMargins(QMargins(4, 4, 4, 4));
     chart()->addAxis(axisX_, Qt::AlignBottom);
     chart()->addAxis(axisY_, Qt::AlignLeft);

@@ -96,13 +96,21 @@ void FactorChart::placeLabels() {
     // Right-aligned at the end, centred on it vertically, inside the plot;
     // then, from the top down, each label at least its height below the last.
     std::sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) { return a.at.y() < b.at.y(); });
+    // Then, from the bottom up, none below the plot (nor over the one below).
     qreal nextTop = plot.top();
     for (const Placed& p : placed) {
         const QSizeF size = p.label->boundingRect().size();
         const qreal x = std::max(plot.left() + 2, std::min(p.at.x() - size.width() - 4, plot.right() - size.width() - 2));
-        const qreal y = std::max(nextTop, std::min(p.at.y() - size.height() / 2, plot.bottom() - size.height()));
+        const qreal y = std::max(nextTop, p.at.y() - size.height() / 2);
         p.label->setPos(x, y);
         nextTop = y + size.height();
+    }
+    qreal nextBottom = plot.bottom();
+    for (auto it = placed.rbegin(); it != placed.rend(); ++it) {
+        const qreal height = it->label->boundingRect().height();
+        const qreal y = std::min(it->label->y(), nextBottom - height);
+        it->label->setY(y);
+        nextBottom = y;
     }
 }
 

@@ -36,6 +36,7 @@ Navigator::Navigator(QWidget* parent) : QTreeWidget(parent) {
     build();
     retranslate();
     expandAll();
+    setMinimumWidth(neededWidth());
     connect(this, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
         if (item != nullptr && item->data(0, kIdRole).isValid()) {
             emit entrySelected(item->data(0, kIdRole).toString());
@@ -88,7 +89,8 @@ void Navigator::changeEvent(QEvent* event) {
         setGroupFonts();
     }
     if (event->type() == QEvent::LanguageChange || event->type() == QEvent::FontChange) {
-        updateGeometry();  // neededWidth() follows the texts and the zoom
+        // A minimum width, not a hint: the splitters keep it when the zoom grows.
+        setMinimumWidth(neededWidth());
         doItemsLayout();
     }
 }
@@ -106,11 +108,11 @@ int Navigator::neededWidth() const {
     }
     // The item's text margins (the style's focus frame, on both sides), the
     // branch indentation of the items, the frame and the vertical scroll bar.
-    const int margin = 2 * (style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, this) + 1) + 4;
+    const int margin = 2 * (style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, this) + 1) +
+                       2 * fontMetrics().averageCharWidth();
     return widest + indentation() + margin + 2 * frameWidth() + verticalScrollBar()->sizeHint().width();
 }
 
-QSize Navigator::minimumSizeHint() const { return {neededWidth(), QTreeWidget::minimumSizeHint().height()}; }
 QSize Navigator::sizeHint() const { return {neededWidth(), QTreeWidget::sizeHint().height()}; }
 
 void Navigator::retranslate() {

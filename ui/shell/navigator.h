@@ -28,12 +28,12 @@ public:
 signals:
     void entrySelected(const QString& id);
 
+public:
     // The width that shows every form's short title and every group's
     // heading on one line (the tables' and teaching entries' longer titles
     // wrap): the navigator is never narrower, so nothing is elided, in
     // either language, at any zoom.
     int neededWidth() const;
-    QSize minimumSizeHint() const override;
     QSize sizeHint() const override;
 
 protected:
