@@ -3901,51 +3901,41 @@ Autosaved: %4</source>
 <context>
     <name>crashspeed::ui::FactorChart</name>
     <message>
-        <source>μ = %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>current μ = %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>current μ</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>current case</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Grade factor u_α(μ, p), eq. (26), Batista (2008) Fig. 4</source>
+        <source>current %1 = %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>road grade p (%)</source>
+        <source>current %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>u_α = v_P0(α, θ) / v_P0(0, θ)</source>
+        <source>Grade factor %1(μ, p), eq. (26), Batista (2008) Fig. 4</source>
+        <extracomment>%1 is the symbol u_α with its subscript.</extracomment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Launch angle factor u_θ(μ, θ), eq. (28), Batista (2008) Fig. 5</source>
+        <source>road grade %1 (%)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>launch angle θ (°)</source>
+        <source>Launch angle factor %1(μ, θ), eq. (28), Batista (2008) Fig. 5</source>
+        <extracomment>%1 is the symbol u_θ with its subscript.</extracomment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>u_θ = v_P0(α, θ) / v_P0(α, 0)</source>
+        <source>launch angle %1 (°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>critical angle θ* = %1°</source>
+        <source>critical angle %1 = %2°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>critical angle θ* (none for μ ≥ 1)</source>
+        <source>critical angle %1 (none for μ ≥ 1)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4791,18 +4781,6 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>contact s0 = %1 m</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>flight s1 = %1 m</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>slide s2 = %1 m</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>contact</source>
         <translation type="unfinished"></translation>
     </message>
@@ -4812,6 +4790,21 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>slide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>contact %1 = %2 m</source>
+        <extracomment>%1 is the symbol s0 (with its subscript), %2 the distance.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flight %1 = %2 m</source>
+        <extracomment>%1 is the symbol s1 (with its subscript), %2 the distance.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide %1 = %2 m</source>
+        <extracomment>%1 is the symbol s2 (with its subscript), %2 the distance.</extracomment>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4903,6 +4896,11 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Add correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <extracomment>The accessible name of a distribution parameter field: &quot;mean of v_C0&quot;.</extracomment>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -5075,15 +5073,16 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>computed v_C0 (km/h)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>computed = reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>±15 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>computed %1 (km/h)</source>
+        <extracomment>%1 is the symbol v_C0 with its subscript.</extracomment>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -3916,52 +3916,42 @@ Autosaved: %4</source>
 <context>
     <name>crashspeed::ui::FactorChart</name>
     <message>
-        <source>μ = %1</source>
-        <translation>μ = %1</translation>
-    </message>
-    <message>
-        <source>current μ = %1</source>
-        <translation>当前 μ = %1</translation>
-    </message>
-    <message>
-        <source>current μ</source>
-        <translation>当前 μ</translation>
-    </message>
-    <message>
         <source>current case</source>
         <translation>当前工况</translation>
     </message>
     <message>
-        <source>Grade factor u_α(μ, p), eq. (26), Batista (2008) Fig. 4</source>
-        <translation>坡度系数 u_α(μ, p)，式 (26)，Batista (2008) 图 4</translation>
+        <source>current %1 = %2</source>
+        <translation>当前 %1 = %2</translation>
     </message>
     <message>
-        <source>road grade p (%)</source>
-        <translation>道路坡度 p（%）</translation>
+        <source>current %1</source>
+        <translation>当前 %1</translation>
     </message>
     <message>
-        <source>u_α = v_P0(α, θ) / v_P0(0, θ)</source>
-        <translation>u_α = v_P0(α, θ) / v_P0(0, θ)</translation>
+        <source>Grade factor %1(μ, p), eq. (26), Batista (2008) Fig. 4</source>
+        <extracomment>%1 is the symbol u_α with its subscript.</extracomment>
+        <translation>坡度系数 %1(μ, p)，式 (26)，Batista (2008) 图 4</translation>
     </message>
     <message>
-        <source>Launch angle factor u_θ(μ, θ), eq. (28), Batista (2008) Fig. 5</source>
-        <translation>抛射角系数 u_θ(μ, θ)，式 (28)，Batista (2008) 图 5</translation>
+        <source>road grade %1 (%)</source>
+        <translation>道路坡度 %1（%）</translation>
     </message>
     <message>
-        <source>launch angle θ (°)</source>
-        <translation>抛射角 θ（°）</translation>
+        <source>Launch angle factor %1(μ, θ), eq. (28), Batista (2008) Fig. 5</source>
+        <extracomment>%1 is the symbol u_θ with its subscript.</extracomment>
+        <translation>抛射角系数 %1(μ, θ)，式 (28)，Batista (2008) 图 5</translation>
     </message>
     <message>
-        <source>u_θ = v_P0(α, θ) / v_P0(α, 0)</source>
-        <translation>u_θ = v_P0(α, θ) / v_P0(α, 0)</translation>
+        <source>launch angle %1 (°)</source>
+        <translation>抛射角 %1（°）</translation>
     </message>
     <message>
-        <source>critical angle θ* = %1°</source>
-        <translation>临界抛射角 θ* = %1°</translation>
+        <source>critical angle %1 = %2°</source>
+        <translation>临界抛射角 %1 = %2°</translation>
     </message>
     <message>
-        <source>critical angle θ* (none for μ ≥ 1)</source>
-        <translation>临界抛射角 θ*（μ ≥ 1 时不存在）</translation>
+        <source>critical angle %1 (none for μ ≥ 1)</source>
+        <translation>临界抛射角 %1（μ ≥ 1 时不存在）</translation>
     </message>
 </context>
 <context>
@@ -4808,18 +4798,6 @@ Autosaved: %4</source>
         <translation>抛出点、第一落地点、停止位置</translation>
     </message>
     <message>
-        <source>contact s0 = %1 m</source>
-        <translation>接触距离 s0 = %1 m</translation>
-    </message>
-    <message>
-        <source>flight s1 = %1 m</source>
-        <translation>飞行距离 s1 = %1 m</translation>
-    </message>
-    <message>
-        <source>slide s2 = %1 m</source>
-        <translation>滑移距离 s2 = %1 m</translation>
-    </message>
-    <message>
         <source>contact</source>
         <translation>接触</translation>
     </message>
@@ -4830,6 +4808,21 @@ Autosaved: %4</source>
     <message>
         <source>slide</source>
         <translation>滑移</translation>
+    </message>
+    <message>
+        <source>contact %1 = %2 m</source>
+        <extracomment>%1 is the symbol s0 (with its subscript), %2 the distance.</extracomment>
+        <translation>接触距离 %1 = %2 m</translation>
+    </message>
+    <message>
+        <source>flight %1 = %2 m</source>
+        <extracomment>%1 is the symbol s1 (with its subscript), %2 the distance.</extracomment>
+        <translation>飞行距离 %1 = %2 m</translation>
+    </message>
+    <message>
+        <source>slide %1 = %2 m</source>
+        <extracomment>%1 is the symbol s2 (with its subscript), %2 the distance.</extracomment>
+        <translation>滑移距离 %1 = %2 m</translation>
     </message>
 </context>
 <context>
@@ -4921,6 +4914,11 @@ Autosaved: %4</source>
     <message>
         <source>Add correlation</source>
         <translation>添加相关系数</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <extracomment>The accessible name of a distribution parameter field: &quot;mean of v_C0&quot;.</extracomment>
+        <translation>%2 的%1</translation>
     </message>
 </context>
 <context>
@@ -5092,16 +5090,17 @@ Autosaved: %4</source>
         <translation>实测或仿真碰撞速度 (km/h)</translation>
     </message>
     <message>
-        <source>computed v_C0 (km/h)</source>
-        <translation>v_C0 计算值 (km/h)</translation>
-    </message>
-    <message>
         <source>computed = reference</source>
         <translation>计算值 = 参考值</translation>
     </message>
     <message>
         <source>±15 %</source>
         <translation>±15 %</translation>
+    </message>
+    <message>
+        <source>computed %1 (km/h)</source>
+        <extracomment>%1 is the symbol v_C0 with its subscript.</extracomment>
+        <translation>%1 计算值 (km/h)</translation>
     </message>
 </context>
 <context>

@@ -26,7 +26,7 @@ AnnexTableView::AnnexTableView(const AnnexTable& table, bool selectable, QWidget
 
 // Every column and row at the width and height their texts take.
 QSize AnnexTableView::contentSize() const {
-    int width = 2 * frameWidth() + 4;  // the grid's last line, and a pixel of rounding
+    int width = 2 * frameWidth() + 4;  // the grid line, and a pixel of rounding
     for (int c = 0; c < columnCount(); ++c) {
         width += columnWidth(c);
     }
