@@ -8,6 +8,10 @@
 
 #include <QEvent>
 #include <QHeaderView>
+#include <QScrollBar>
+#include <QStyle>
+
+#include <algorithm>
 
 namespace crashspeed::ui {
 namespace {
@@ -24,12 +28,15 @@ Navigator::Navigator(QWidget* parent) : QTreeWidget(parent) {
     setObjectName(QStringLiteral("navigator"));
     setHeaderHidden(true);
     setRootIsDecorated(true);
-    setUniformRowHeights(true);
     setSelectionMode(QAbstractItemView::SingleSelection);
-    setTextElideMode(Qt::ElideRight);
+    // Long titles wrap (rows then differ in height) instead of being elided.
+    setWordWrap(true);
+    setTextElideMode(Qt::ElideNone);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     build();
     retranslate();
     expandAll();
+    setMinimumWidth(neededWidth());
     connect(this, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
         if (item != nullptr && item->data(0, kIdRole).isValid()) {
             emit entrySelected(item->data(0, kIdRole).toString());
@@ -44,10 +51,8 @@ void Navigator::build() {
     teaching_ = new QTreeWidgetItem(this);
     for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
         group->setFlags(Qt::ItemIsEnabled);
-        QFont bold = group->font(0);
-        bold.setBold(true);
-        group->setFont(0, bold);
     }
+    setGroupFonts();
     for (const auto& form : forms()) {
         auto* item = new QTreeWidgetItem(form.group == "gbt" ? gbt_ : batista_);
         item->setData(0, kIdRole, QString::fromStdString(form.id));
@@ -65,12 +70,50 @@ void Navigator::build() {
     }
 }
 
+// The groups' headings in bold of the widget's font (an item's own font
+// would not follow the zoom).
+void Navigator::setGroupFonts() {
+    QFont bold = font();
+    bold.setBold(true);
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
+        group->setFont(0, bold);
+    }
+}
+
 void Navigator::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) {
         retranslate();
     }
     QTreeWidget::changeEvent(event);
+    if (event->type() == QEvent::FontChange) {
+        setGroupFonts();
+    }
+    if (event->type() == QEvent::LanguageChange || event->type() == QEvent::FontChange) {
+        // A minimum width, not a hint: the splitters keep it when the zoom grows.
+        setMinimumWidth(neededWidth());
+        doItemsLayout();
+    }
 }
+
+int Navigator::neededWidth() const {
+    int widest = 0;
+    for (QTreeWidgetItem* group : {batista_, gbt_, annex_, teaching_}) {
+        widest = std::max(widest, QFontMetrics(group->font(0)).horizontalAdvance(group->text(0)));
+        for (int k = 0; k < group->childCount(); ++k) {
+            const QString id = group->child(k)->data(0, kIdRole).toString();
+            if (!isAnnexEntry(id) && !TeachingEntries::contains(id)) {  // a form: one level deeper
+                widest = std::max(widest, indentation() + fontMetrics().horizontalAdvance(group->child(k)->text(0)));
+            }
+        }
+    }
+    // The item's text margins (the style's focus frame, on both sides), the
+    // branch indentation of the items, the frame and the vertical scroll bar.
+    const int margin = 2 * (style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, this) + 1) +
+                       2 * fontMetrics().averageCharWidth();
+    return widest + indentation() + margin + 2 * frameWidth() + verticalScrollBar()->sizeHint().width();
+}
+
+QSize Navigator::sizeHint() const { return {neededWidth(), QTreeWidget::sizeHint().height()}; }
 
 void Navigator::retranslate() {
     setAccessibleName(tr("Forms and tables"));
