@@ -2830,6 +2830,246 @@
         <source>The rider term is the rider&apos;s throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). The reading “as printed” reproduces the printed formula, for comparison only.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 takes its value from %2 of calculation %3, which has no value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calculation %1: %2 is not a numeric input and cannot be linked</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calculation %1: %2 is linked to calculation %3, which is not another calculation of this case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calculation %1: %2 is linked to an output that calculation %3 does not have</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calculation %1: %2 is in %3 but %4 of calculation %5 is in %6; a link joins quantities of the same unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the links of calculation %1 form a cycle: a calculation cannot take its input from its own result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>road grade in percent: positive uphill, negative downhill (7.5.6; the sign rule of Table A.1 row 13)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment %1: φ%1·k%1 + i/100 = %2 × %3 + (%4)/100 = %5 ≤ 0, so the vehicle does not decelerate on this downhill grade (a%1 = g·(φ%1·k%1 + i/100) ≤ 0); on a braked segment (s%1 &gt; 0) φ%1·k%1 + i/100 must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deceleration on the segment, g·(φk + i/100)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deceleration the segment would have; not used: its length is 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>braking time on the segment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>braking time on the segment, from v = v0 + at</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SEGMENT 1 (where braking starts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SEGMENT 2 (unused while s2 = 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SEGMENT 3 (last; unused while s3 = 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length of segment 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length of the braked segment, from the tyre marks (7.5.3); 0: the segment is not used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed before braking over up to three braked segments</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v0 = 3.6·√((v_end/3.6)² + 2·Σ aj·sj), aj = g·(φj·kj + i/100)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the end of braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the end of the last braked segment: 0 when the vehicle stopped, else e.g. the speed at the instant of the accident</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length of segment 1, where braking starts, from the tyre marks (7.5.3); must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length of segment 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>length of segment 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the start of braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the end of segment 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the end of segment 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>braking time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment 1 is where braking starts, segment 3 the last before the speed v_end; each segment j decelerates at aj = g·(φj·kj + i/100) (5.2.2 with the grade) over its length sj, and v² − v0² = 2as′ (5.2.1) gives the speed at its start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A segment of length 0 is not braked: its φ and k are not used (segments 2 and 3 have length 0 by default). The speed at the end of segment 2 is then v_end when segment 3 is not used.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>i is the road grade: “+” uphill, “−” downhill (as in Table A.1 row 13); it is entered in percent and used as a fraction. On a braked segment φk + i/100 must be &gt; 0.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The braking time is Σ (v_start − v_end)j / aj, from v = v0 + at on each segment (5.2.1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>φ·k + i/100 = %1 × %2 + (%3)/100 = %4 ≤ 0, so the vehicle does not decelerate on this downhill grade (a = g·(φ·k + i/100) ≤ 0); to brake from v0 to v &lt; v0, φ·k + i/100 must be &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v = %1 km/h exceeds v0 = %2 km/h: braking only slows the vehicle; v must be ≤ v0 (0 for a stop)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a = %1 m/s² ≤ 0: on this downhill grade the vehicle could not brake at all; the results hold only because v = v0 asks for no braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed before braking in m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed after braking in m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reaction, braking and stopping: time and distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a = g·(φk + i/100), t_b = (v0 − v)/a, s_b = (v0² − v²)/(2a), s_r = v0·t_r, s = s_r + s_b</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed before braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the onset of the reaction, e.g. the speed limit or the speed at the start of braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed after braking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed at the end of braking: 0 for a stop; must be ≤ v0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reaction time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time from the perception of the danger to the onset of braking, travelled at the constant speed v0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deceleration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>braking distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reaction distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>total time (reaction and braking)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopping distance (reaction and braking)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>First the reaction time t_r at the constant speed v0 (s_r = v0·t_r), then braking at the deceleration a = g·(φk + i/100) (5.2.2 with the grade) from v0 to v: t_b = (v0 − v)/a and s_b = (v0² − v²)/(2a) (5.2.1 with a taken as a deceleration, a &gt; 0).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With v = 0 (a stop), s is the stopping distance from v0, e.g. at the speed limit, to compare with the distance to the point of impact.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>i is the road grade: “+” uphill, “−” downhill (as in Table A.1 row 13); it is entered in percent and used as a fraction.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>
@@ -3555,10 +3795,6 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&amp;Add Current Panel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Store the current panel&apos;s values as a new calculation of the case</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3588,6 +3824,14 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>not current: an input is invalid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calculations of the case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A&amp;dd Current Panel</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4093,6 +4337,164 @@ Autosaved: %4</source>
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::Help</name>
+    <message>
+        <source>Table %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Symbol</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Allowed values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Values from</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Formulas</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For the default inputs (a choice of another option takes its own branch, as the formula in words below says):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Errata applied</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>In the panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opening and starting a case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Entering inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ranges of values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bases from Annex B</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Uncertainty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The speed identification report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exports and copies</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Annex B tables</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Teaching and verification</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pedestrian throw (Batista 2008)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table A.1: typical accident forms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>User Guide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How to work a case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Source: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Read from the program&apos;s own commands: what the menus show is what the keys do.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::HelpWindow</name>
+    <message>
+        <source>CrashSpeed User Guide — %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Contents</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Contents of the user guide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>User guide page</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::HistogramChart</name>
     <message>
         <source>%1th</source>
@@ -4273,10 +4675,6 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Copy &amp;Results</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Copy the inputs, results, bands and warnings of this panel as text</source>
         <translation type="unfinished"></translation>
     </message>
@@ -4297,10 +4695,6 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Go to Na&amp;vigator</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Move the keyboard focus to the navigator</source>
         <translation type="unfinished"></translation>
     </message>
@@ -4310,10 +4704,6 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Show the next form or table</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Pre&amp;vious Form</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -4615,11 +5005,63 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Export &amp;Report…</source>
+        <source>Write the speed identification report of the case as PDF, or as OpenDocument text for a word processor</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Write the speed identification report of the case as PDF, or as OpenDocument text for a word processor</source>
+        <source>&amp;Export Report…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy Re&amp;sults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Go to Navigator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Previous Form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;User Guide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The user guide, at the page of the current form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every command that has a key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy Results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom In</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom Out</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4657,11 +5099,15 @@ Autosaved: %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>GB/T 33195-2016 Table A.1</source>
+        <source>GB/T 33195-2016 Annex B</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>GB/T 33195-2016 Annex B</source>
+        <source>Forms and tables</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 (Table A.1, 5.2)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4973,6 +5419,26 @@ Autosaved: %4</source>
     <message>
         <source>%1 of %2</source>
         <extracomment>The accessible name of a distribution parameter field: &quot;mean of v_C0&quot;.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correlation coefficient r</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove this correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>First input of the correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Second input of the correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back to the panel&apos;s value or range of %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2830,6 +2830,246 @@
         <source>The rider term is the rider&apos;s throw speed of row 9, √(2g)·μp·(√(h + sp/μp) − √h); the standard prints √(2gμp) in place of √(2g)·μp (erratum G1). The reading “as printed” reproduces the printed formula, for comparison only.</source>
         <translation>骑车人项为序号 9 的骑车人抛出速度 √(2g)·μp·(√(h + sp/μp) − √h)；标准原文以 √(2gμp) 代替了 √(2g)·μp（勘误 G1）。选用“原文公式”时按标准原文计算，仅供比较。</translation>
     </message>
+    <message>
+        <source>%1 takes its value from %2 of calculation %3, which has no value</source>
+        <translation>%1 取自计算 %3 的 %2，而该值不存在</translation>
+    </message>
+    <message>
+        <source>calculation %1: %2 is not a numeric input and cannot be linked</source>
+        <translation>计算 %1：%2 不是数值参数，不能链接</translation>
+    </message>
+    <message>
+        <source>calculation %1: %2 is linked to calculation %3, which is not another calculation of this case</source>
+        <translation>计算 %1：%2 链接到计算 %3，但它不是本案的另一项计算</translation>
+    </message>
+    <message>
+        <source>calculation %1: %2 is linked to an output that calculation %3 does not have</source>
+        <translation>计算 %1：%2 链接到计算 %3 没有的结果</translation>
+    </message>
+    <message>
+        <source>calculation %1: %2 is in %3 but %4 of calculation %5 is in %6; a link joins quantities of the same unit</source>
+        <translation>计算 %1：%2 的单位为 %3，而计算 %5 的 %4 的单位为 %6；链接只能连接单位相同的量</translation>
+    </message>
+    <message>
+        <source>the links of calculation %1 form a cycle: a calculation cannot take its input from its own result</source>
+        <translation>计算 %1 的链接构成循环：计算不能以自身的结果作为参数</translation>
+    </message>
+    <message>
+        <source>road grade in percent: positive uphill, negative downhill (7.5.6; the sign rule of Table A.1 row 13)</source>
+        <translation>坡度，以百分数输入：上坡为正，下坡为负（7.5.6；同表 A.1 序号 13 的符号规定）</translation>
+    </message>
+    <message>
+        <source>Segment %1: φ%1·k%1 + i/100 = %2 × %3 + (%4)/100 = %5 ≤ 0, so the vehicle does not decelerate on this downhill grade (a%1 = g·(φ%1·k%1 + i/100) ≤ 0); on a braked segment (s%1 &gt; 0) φ%1·k%1 + i/100 must be &gt; 0</source>
+        <translation>分段 %1：φ%1·k%1 + i/100 = %2 × %3 + (%4)/100 = %5 ≤ 0，车辆在此下坡上不减速（a%1 = g·(φ%1·k%1 + i/100) ≤ 0）；制动分段（s%1 &gt; 0）上 φ%1·k%1 + i/100 必须 &gt; 0</translation>
+    </message>
+    <message>
+        <source>deceleration on the segment, g·(φk + i/100)</source>
+        <translation>该分段的减速度 g·(φk + i/100)</translation>
+    </message>
+    <message>
+        <source>deceleration the segment would have; not used: its length is 0</source>
+        <translation>该分段的减速度；不参与计算：分段长度为 0</translation>
+    </message>
+    <message>
+        <source>braking time on the segment</source>
+        <translation>该分段的制动时间</translation>
+    </message>
+    <message>
+        <source>braking time on the segment, from v = v0 + at</source>
+        <translation>该分段的制动时间，由 v = v0 + at 求得</translation>
+    </message>
+    <message>
+        <source>SEGMENT 1 (where braking starts)</source>
+        <translation>分段 1（制动开始处）</translation>
+    </message>
+    <message>
+        <source>SEGMENT 2 (unused while s2 = 0)</source>
+        <translation>分段 2（s2 = 0 时不用）</translation>
+    </message>
+    <message>
+        <source>SEGMENT 3 (last; unused while s3 = 0)</source>
+        <translation>分段 3（最后一段；s3 = 0 时不用）</translation>
+    </message>
+    <message>
+        <source>length of segment 1</source>
+        <translation>分段 1 长度</translation>
+    </message>
+    <message>
+        <source>length of the braked segment, from the tyre marks (7.5.3); 0: the segment is not used</source>
+        <translation>制动分段的长度，按轮胎痕迹确定（7.5.3）；0 表示不用该分段</translation>
+    </message>
+    <message>
+        <source>Speed before braking over up to three braked segments</source>
+        <translation>依据制动痕迹分段（至多三段）计算制动前车速</translation>
+    </message>
+    <message>
+        <source>v0 = 3.6·√((v_end/3.6)² + 2·Σ aj·sj), aj = g·(φj·kj + i/100)</source>
+        <translation>v0 = 3.6·√((v_end/3.6)² + 2·Σ aj·sj)，aj = g·(φj·kj + i/100)</translation>
+    </message>
+    <message>
+        <source>speed at the end of braking</source>
+        <translation>制动结束时车速</translation>
+    </message>
+    <message>
+        <source>speed at the end of the last braked segment: 0 when the vehicle stopped, else e.g. the speed at the instant of the accident</source>
+        <translation>最后一个制动分段结束时的车速：车辆停止时为 0，否则例如取事故瞬间车速</translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 1</source>
+        <translation>滑动附着系数（分段 1）</translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 1</source>
+        <translation>附着系数修正值（分段 1）</translation>
+    </message>
+    <message>
+        <source>length of segment 1, where braking starts, from the tyre marks (7.5.3); must be &gt; 0</source>
+        <translation>制动开始处分段 1 的长度，按轮胎痕迹确定（7.5.3）；必须 &gt; 0</translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 2</source>
+        <translation>滑动附着系数（分段 2）</translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 2</source>
+        <translation>附着系数修正值（分段 2）</translation>
+    </message>
+    <message>
+        <source>length of segment 2</source>
+        <translation>分段 2 长度</translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient, segment 3</source>
+        <translation>滑动附着系数（分段 3）</translation>
+    </message>
+    <message>
+        <source>adhesion coefficient correction factor, segment 3</source>
+        <translation>附着系数修正值（分段 3）</translation>
+    </message>
+    <message>
+        <source>length of segment 3</source>
+        <translation>分段 3 长度</translation>
+    </message>
+    <message>
+        <source>speed at the start of braking</source>
+        <translation>制动前车速（制动开始时车速）</translation>
+    </message>
+    <message>
+        <source>speed at the end of segment 1</source>
+        <translation>分段 1 结束时车速</translation>
+    </message>
+    <message>
+        <source>speed at the end of segment 2</source>
+        <translation>分段 2 结束时车速</translation>
+    </message>
+    <message>
+        <source>braking time</source>
+        <translation>制动时间</translation>
+    </message>
+    <message>
+        <source>Segment 1 is where braking starts, segment 3 the last before the speed v_end; each segment j decelerates at aj = g·(φj·kj + i/100) (5.2.2 with the grade) over its length sj, and v² − v0² = 2as′ (5.2.1) gives the speed at its start.</source>
+        <translation>分段 1 为制动开始处，分段 3 为车速 v_end 之前的最后一段；分段 j 在其长度 sj 上以减速度 aj = g·(φj·kj + i/100)（5.2.2，计入坡度）减速，由 v² − v0² = 2as′（5.2.1）求其起点车速。</translation>
+    </message>
+    <message>
+        <source>A segment of length 0 is not braked: its φ and k are not used (segments 2 and 3 have length 0 by default). The speed at the end of segment 2 is then v_end when segment 3 is not used.</source>
+        <translation>长度为 0 的分段未制动：其 φ 与 k 不参与计算（分段 2、3 的长度默认为 0）。分段 3 不用时，分段 2 结束时车速即为 v_end。</translation>
+    </message>
+    <message>
+        <source>i is the road grade: “+” uphill, “−” downhill (as in Table A.1 row 13); it is entered in percent and used as a fraction. On a braked segment φk + i/100 must be &gt; 0.</source>
+        <translation>i 为坡度，上坡取“+”号，下坡取“−”号（同表 A.1 序号 13）；以百分数输入，按小数计算。制动分段上 φk + i/100 必须 &gt; 0。</translation>
+    </message>
+    <message>
+        <source>The braking time is Σ (v_start − v_end)j / aj, from v = v0 + at on each segment (5.2.1).</source>
+        <translation>制动时间为 Σ (v_start − v_end)j / aj，由各分段的 v = v0 + at（5.2.1）求得。</translation>
+    </message>
+    <message>
+        <source>φ·k + i/100 = %1 × %2 + (%3)/100 = %4 ≤ 0, so the vehicle does not decelerate on this downhill grade (a = g·(φ·k + i/100) ≤ 0); to brake from v0 to v &lt; v0, φ·k + i/100 must be &gt; 0</source>
+        <translation>φ·k + i/100 = %1 × %2 + (%3)/100 = %4 ≤ 0，车辆在此下坡上不减速（a = g·(φ·k + i/100) ≤ 0）；由 v0 制动至 v &lt; v0 时，φ·k + i/100 必须 &gt; 0</translation>
+    </message>
+    <message>
+        <source>v = %1 km/h exceeds v0 = %2 km/h: braking only slows the vehicle; v must be ≤ v0 (0 for a stop)</source>
+        <translation>v = %1 km/h 大于 v0 = %2 km/h：制动只能使车辆减速；v 必须 ≤ v0（停车为 0）</translation>
+    </message>
+    <message>
+        <source>a = %1 m/s² ≤ 0: on this downhill grade the vehicle could not brake at all; the results hold only because v = v0 asks for no braking</source>
+        <translation>a = %1 m/s² ≤ 0：车辆在此下坡上无法制动减速；结果成立仅因 v = v0，无需制动</translation>
+    </message>
+    <message>
+        <source>speed before braking in m/s</source>
+        <translation>制动前车速（m/s）</translation>
+    </message>
+    <message>
+        <source>speed after braking in m/s</source>
+        <translation>制动后车速（m/s）</translation>
+    </message>
+    <message>
+        <source>Reaction, braking and stopping: time and distance</source>
+        <translation>反应、制动与停车的时间和距离</translation>
+    </message>
+    <message>
+        <source>a = g·(φk + i/100), t_b = (v0 − v)/a, s_b = (v0² − v²)/(2a), s_r = v0·t_r, s = s_r + s_b</source>
+        <translation>a = g·(φk + i/100)，t_b = (v0 − v)/a，s_b = (v0² − v²)/(2a)，s_r = v0·t_r，s = s_r + s_b</translation>
+    </message>
+    <message>
+        <source>speed before braking</source>
+        <translation>制动前车速</translation>
+    </message>
+    <message>
+        <source>speed at the onset of the reaction, e.g. the speed limit or the speed at the start of braking</source>
+        <translation>反应开始时的车速，例如限速或制动前车速</translation>
+    </message>
+    <message>
+        <source>speed after braking</source>
+        <translation>制动后车速</translation>
+    </message>
+    <message>
+        <source>speed at the end of braking: 0 for a stop; must be ≤ v0</source>
+        <translation>制动结束时车速：停车为 0；必须 ≤ v0</translation>
+    </message>
+    <message>
+        <source>sliding adhesion coefficient</source>
+        <translation>滑动附着系数</translation>
+    </message>
+    <message>
+        <source>reaction time</source>
+        <translation>反应时间</translation>
+    </message>
+    <message>
+        <source>time from the perception of the danger to the onset of braking, travelled at the constant speed v0</source>
+        <translation>自察觉危险至开始制动的时间，期间以车速 v0 匀速行驶</translation>
+    </message>
+    <message>
+        <source>deceleration</source>
+        <translation>减速度</translation>
+    </message>
+    <message>
+        <source>braking distance</source>
+        <translation>制动距离</translation>
+    </message>
+    <message>
+        <source>reaction distance</source>
+        <translation>反应距离</translation>
+    </message>
+    <message>
+        <source>total time (reaction and braking)</source>
+        <translation>总时间（反应与制动）</translation>
+    </message>
+    <message>
+        <source>stopping distance (reaction and braking)</source>
+        <translation>停车距离（反应与制动）</translation>
+    </message>
+    <message>
+        <source>First the reaction time t_r at the constant speed v0 (s_r = v0·t_r), then braking at the deceleration a = g·(φk + i/100) (5.2.2 with the grade) from v0 to v: t_b = (v0 − v)/a and s_b = (v0² − v²)/(2a) (5.2.1 with a taken as a deceleration, a &gt; 0).</source>
+        <translation>先以车速 v0 匀速行驶反应时间 t_r（s_r = v0·t_r），再以减速度 a = g·(φk + i/100)（5.2.2，计入坡度）由 v0 制动至 v：t_b = (v0 − v)/a，s_b = (v0² − v²)/(2a)（5.2.1，a 取减速度，a &gt; 0）。</translation>
+    </message>
+    <message>
+        <source>With v = 0 (a stop), s is the stopping distance from v0, e.g. at the speed limit, to compare with the distance to the point of impact.</source>
+        <translation>v = 0（停车）时，s 为由 v0（例如限速）起的停车距离，可与至碰撞点的距离比较。</translation>
+    </message>
+    <message>
+        <source>i is the road grade: “+” uphill, “−” downhill (as in Table A.1 row 13); it is entered in percent and used as a fraction.</source>
+        <translation>i 为坡度，上坡取“+”号，下坡取“−”号（同表 A.1 序号 13）；以百分数输入，按小数计算。</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>
@@ -3569,10 +3809,6 @@ Autosaved: %4</source>
         <translation>在对应形态的面板中显示此项计算，编辑将作用于该计算</translation>
     </message>
     <message>
-        <source>&amp;Add Current Panel</source>
-        <translation>添加当前面板(&amp;A)</translation>
-    </message>
-    <message>
         <source>Store the current panel&apos;s values as a new calculation of the case</source>
         <translation>将当前面板的取值保存为案件的一项新计算</translation>
     </message>
@@ -3603,6 +3839,14 @@ Autosaved: %4</source>
     <message>
         <source>not current: an input is invalid</source>
         <translation>非当前结果：有参数取值无效</translation>
+    </message>
+    <message>
+        <source>Calculations of the case</source>
+        <translation>案件的各项计算</translation>
+    </message>
+    <message>
+        <source>A&amp;dd Current Panel</source>
+        <translation>添加当前面板(&amp;D)</translation>
     </message>
 </context>
 <context>
@@ -4107,6 +4351,164 @@ Autosaved: %4</source>
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::Help</name>
+    <message>
+        <source>Table %1</source>
+        <translation>表 %1</translation>
+    </message>
+    <message>
+        <source>Symbol</source>
+        <translation>符号</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Allowed values</source>
+        <translation>允许取值</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>默认值</translation>
+    </message>
+    <message>
+        <source>Values from</source>
+        <translation>参考值表</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Formulas</source>
+        <translation>计算公式</translation>
+    </message>
+    <message>
+        <source>For the default inputs (a choice of another option takes its own branch, as the formula in words below says):</source>
+        <translation>按默认输入给出（选择其他选项时采用相应的公式，见下面的文字公式）：</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>注</translation>
+    </message>
+    <message>
+        <source>Errata applied</source>
+        <translation>采用的勘误</translation>
+    </message>
+    <message>
+        <source>In the panel</source>
+        <translation>面板中</translation>
+    </message>
+    <message>
+        <source>Opening and starting a case</source>
+        <translation>新建与打开案件</translation>
+    </message>
+    <message>
+        <source>Entering inputs</source>
+        <translation>输入参数</translation>
+    </message>
+    <message>
+        <source>Ranges of values</source>
+        <translation>取值范围</translation>
+    </message>
+    <message>
+        <source>Bases from Annex B</source>
+        <translation>附录 B 的取值依据</translation>
+    </message>
+    <message>
+        <source>Uncertainty</source>
+        <translation>不确定度</translation>
+    </message>
+    <message>
+        <source>The speed identification report</source>
+        <translation>车速鉴定报告</translation>
+    </message>
+    <message>
+        <source>Exports and copies</source>
+        <translation>导出与复制</translation>
+    </message>
+    <message>
+        <source>The Annex B tables</source>
+        <translation>附录 B 的表格</translation>
+    </message>
+    <message>
+        <source>Teaching and verification</source>
+        <translation>教学与验证</translation>
+    </message>
+    <message>
+        <source>Pedestrian throw (Batista 2008)</source>
+        <translation>行人抛距（Batista 2008）</translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 Table A.1: typical accident forms</source>
+        <translation>GB/T 33195-2016 表 A.1：典型事故形态</translation>
+    </message>
+    <message>
+        <source>User Guide</source>
+        <translation>用户指南</translation>
+    </message>
+    <message>
+        <source>How to work a case</source>
+        <translation>案件鉴定的操作步骤</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>键盘快捷键</translation>
+    </message>
+    <message>
+        <source>Source: %1</source>
+        <translation>来源：%1</translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation>输入参数</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>计算结果</translation>
+    </message>
+    <message>
+        <source>Read from the program&apos;s own commands: what the menus show is what the keys do.</source>
+        <translation>取自程序本身的命令：菜单中所列即为各键的作用。</translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation>命令</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>按键</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::HelpWindow</name>
+    <message>
+        <source>CrashSpeed User Guide — %1</source>
+        <translation>CrashSpeed 用户指南 — %1</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>后退</translation>
+    </message>
+    <message>
+        <source>Forward</source>
+        <translation>前进</translation>
+    </message>
+    <message>
+        <source>Contents</source>
+        <translation>目录</translation>
+    </message>
+    <message>
+        <source>Contents of the user guide</source>
+        <translation>用户指南目录</translation>
+    </message>
+    <message>
+        <source>User guide page</source>
+        <translation>用户指南页面</translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::HistogramChart</name>
     <message>
         <source>%1th</source>
@@ -4287,10 +4689,6 @@ Autosaved: %4</source>
         <translation>粘贴(&amp;P)</translation>
     </message>
     <message>
-        <source>Copy &amp;Results</source>
-        <translation>复制结果(&amp;R)</translation>
-    </message>
-    <message>
         <source>Copy the inputs, results, bands and warnings of this panel as text</source>
         <translation>以文本形式复制本面板的输入、结果、取值区间和警告</translation>
     </message>
@@ -4311,10 +4709,6 @@ Autosaved: %4</source>
         <translation>显示或隐藏事故形态与参考表列表</translation>
     </message>
     <message>
-        <source>Go to Na&amp;vigator</source>
-        <translation>转到导航栏(&amp;V)</translation>
-    </message>
-    <message>
         <source>Move the keyboard focus to the navigator</source>
         <translation>将键盘焦点移到导航栏</translation>
     </message>
@@ -4325,10 +4719,6 @@ Autosaved: %4</source>
     <message>
         <source>Show the next form or table</source>
         <translation>显示下一个计算形态或参考表</translation>
-    </message>
-    <message>
-        <source>Pre&amp;vious Form</source>
-        <translation>上一项(&amp;V)</translation>
     </message>
     <message>
         <source>Show the previous form or table</source>
@@ -4631,12 +5021,64 @@ Autosaved: %4</source>
 %1</translation>
     </message>
     <message>
-        <source>Export &amp;Report…</source>
-        <translation>导出车速鉴定报告(&amp;R)…</translation>
-    </message>
-    <message>
         <source>Write the speed identification report of the case as PDF, or as OpenDocument text for a word processor</source>
         <translation>将本案的车速鉴定报告写成 PDF，或写成可在文字处理软件中编辑的 OpenDocument 文本</translation>
+    </message>
+    <message>
+        <source>&amp;Export Report…</source>
+        <translation>导出车速鉴定报告(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Copy Re&amp;sults</source>
+        <translation>复制结果(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Go to Navigator</source>
+        <translation>转到导航栏(&amp;G)</translation>
+    </message>
+    <message>
+        <source>&amp;Previous Form</source>
+        <translation>上一项(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;User Guide</source>
+        <translation>用户指南(&amp;U)</translation>
+    </message>
+    <message>
+        <source>The user guide, at the page of the current form</source>
+        <translation>打开用户指南中当前形态的页面</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>键盘快捷键(&amp;K)</translation>
+    </message>
+    <message>
+        <source>Every command that has a key</source>
+        <translation>所有设有快捷键的命令</translation>
+    </message>
+    <message>
+        <source>Previous</source>
+        <translation>上一项</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>下一项</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>恢复默认</translation>
+    </message>
+    <message>
+        <source>Copy Results</source>
+        <translation>复制结果</translation>
+    </message>
+    <message>
+        <source>Zoom In</source>
+        <translation>放大</translation>
+    </message>
+    <message>
+        <source>Zoom Out</source>
+        <translation>缩小</translation>
     </message>
 </context>
 <context>
@@ -4673,12 +5115,16 @@ Autosaved: %4</source>
         <translation>行人抛距（Batista 2008）</translation>
     </message>
     <message>
-        <source>GB/T 33195-2016 Table A.1</source>
-        <translation>GB/T 33195-2016 表 A.1</translation>
-    </message>
-    <message>
         <source>GB/T 33195-2016 Annex B</source>
         <translation>GB/T 33195-2016 附录 B</translation>
+    </message>
+    <message>
+        <source>Forms and tables</source>
+        <translation>事故形态与参考表</translation>
+    </message>
+    <message>
+        <source>GB/T 33195-2016 (Table A.1, 5.2)</source>
+        <translation>GB/T 33195-2016（表 A.1、5.2）</translation>
     </message>
 </context>
 <context>
@@ -4990,6 +5436,26 @@ Autosaved: %4</source>
         <source>%1 of %2</source>
         <extracomment>The accessible name of a distribution parameter field: &quot;mean of v_C0&quot;.</extracomment>
         <translation>%2 的%1</translation>
+    </message>
+    <message>
+        <source>Correlation coefficient r</source>
+        <translation>相关系数 r</translation>
+    </message>
+    <message>
+        <source>Remove this correlation</source>
+        <translation>删除此相关关系</translation>
+    </message>
+    <message>
+        <source>First input of the correlation</source>
+        <translation>相关关系的第一个输入</translation>
+    </message>
+    <message>
+        <source>Second input of the correlation</source>
+        <translation>相关关系的第二个输入</translation>
+    </message>
+    <message>
+        <source>Back to the panel&apos;s value or range of %1</source>
+        <translation>%1 恢复为面板中的数值或范围</translation>
     </message>
 </context>
 <context>
