@@ -76,7 +76,8 @@ void checkLegendWhole(ChartCanvas* chart, const char* what) {
         QVERIFY2(legend->text().contains(entry), what);
     }
     // The plot keeps most of the height.
-    QVERIFY2(chart->chart()->plotArea().height() > 0.4 * chart->height(), what);
+    QVERIFY2(chart->chart()->plotArea().height() > 0.4 * chart->height(),
+             qPrintable(QStringLiteral("%1: plot %2 of %3 px high, chart %4 px wide").arg(what).arg(chart->chart()->plotArea().height()).arg(chart->height()).arg(chart->width())));
 }
 
 } // namespace
@@ -221,6 +222,7 @@ void TestUiCharts::legendsWholeAt200() {
     QFETCH(int, kind);
     QVERIFY(fixture_->language().apply(language));
     fixture_->zoom().setFactor(2.0);
+    window_->resize(1920, 1080);  // 200 % is the projector's zoom (1440 × 900 at 200 % leaves the chart 280 px high)
     FormPanel* panel = openPanel("throw-analysis");
     QWidget* page = panel->charts()->showChart(static_cast<ChartTabs::Kind>(kind));
     ChartCanvas* chart = kind == int(ChartTabs::Kind::sweep) ? static_cast<ChartCanvas*>(panel->charts()->sweepChart()->canvas())

@@ -269,7 +269,8 @@ void TestUiLayout::tabRunsRowByRowLeftToRight() {
     }
     for (const std::string& section : sections) {
         for (const auto& in : form.inputs) {
-            if (in.section != section) {
+            // An input the chosen options leave unused is disabled (no Tab stop).
+            if (in.section != section || !panel->model().isUsed(form.inputIndex(in.id))) {
                 continue;
             }
             const QString i = QString::fromStdString(in.id);
