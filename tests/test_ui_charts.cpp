@@ -165,6 +165,7 @@ void TestUiCharts::factorChartsLabelEveryCurve() {
     QFETCH(int, kind);
     QVERIFY(fixture_->language().apply(language));
     fixture_->zoom().setFactor(2.0);
+    window_->resize(1920, 1080);  // 200 % is the projector's zoom: six labels need the height
     FormPanel* panel = openPanel("throw-analysis");
     auto* chart = qobject_cast<FactorChart*>(panel->charts()->showChart(static_cast<ChartTabs::Kind>(kind)));
     QVERIFY(chart);

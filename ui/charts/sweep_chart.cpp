@@ -201,6 +201,13 @@ SweepChart::SweepChart(const FormModel& model, QWidget* parent)
     for (std::size_t o = 0; o < form.outputs.size(); ++o) {
         outputs_->addItem(QString(), static_cast<int>(o));
     }
+    // The choices are long ("x11 — 车辆塑性变形量最大值"): the boxes shrink
+    // with the chart and elide, their lists show every item whole, so that
+    // the chart never needs more width than the panel leaves it.
+    for (QComboBox* box : {inputs_, outputs_}) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(8);
+    }
     inputLabel_->setBuddy(inputs_);
     outputLabel_->setBuddy(outputs_);
     auto* bar = new QHBoxLayout;
