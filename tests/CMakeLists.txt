@@ -94,7 +94,7 @@ if(CRASHSPEED_BUILD_GUI)
     add_test(NAME test_a11y_${lang}_xcb
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/a11y/a11y_check.sh $<TARGET_FILE:crashspeed>
                      ${CMAKE_SOURCE_DIR}/resources/examples/${example}.json ${lang})
-    set_tests_properties(test_a11y_${lang}_xcb PROPERTIES LABELS xcb TIMEOUT 120)
+    set_tests_properties(test_a11y_${lang}_xcb PROPERTIES LABELS xcb TIMEOUT 120 RUN_SERIAL TRUE)  # one D-Bus session and X client at a time (a parallel run once lost the display)
   endforeach()
   # The formula view: height for width, font, palette, accessible name, copies.
   crashspeed_add_test(test_formula_view SOURCES test_formula_view.cpp typeset_tests/sample_formulas.h LIBS crashspeed_ui)
