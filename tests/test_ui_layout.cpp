@@ -88,6 +88,17 @@ private:
     std::unique_ptr<MainWindow> window_;
 };
 
+// Shows a form's panel in the window and lets it lay out; nullptr when the
+// form is not there.
+FormPanel* openPanel(MainWindow& w, const QString& id) {
+    if (!w.showEntry(id)) {
+        return nullptr;
+    }
+    FormPanel* panel = w.formPanel(id);
+    QCoreApplication::processEvents();
+    return panel;
+}
+
 void TestUiLayout::initTestCase() {
     fixture_ = std::make_unique<test::UiTestFixture>();
     QVERIFY(fixture_->language().apply(QStringLiteral("en")));
@@ -185,9 +196,8 @@ void TestUiLayout::sheetFitsEveryFormAtBothSizes() {
 void TestUiLayout::rowsKeepTheirHeightWhenABasisIsSet() {
     MainWindow& w = window(1440, 900, 1.0);
     const QString id = QStringLiteral("throw-analysis");
-    QVERIFY(w.showEntry(id));
-    FormPanel* panel = w.formPanel(id);
-    QCoreApplication::processEvents();
+    FormPanel* panel = openPanel(w, id);
+    QVERIFY(panel != nullptr);
     InputRow* mu = panel->row("mu");
     QVERIFY(mu != nullptr && mu->annexButton() != nullptr);
     const FormModel& model = panel->model();
@@ -249,9 +259,8 @@ void TestUiLayout::symbolsAreTheSourcesNotation() {
 void TestUiLayout::tabRunsRowByRowLeftToRight() {
     MainWindow& w = window(1440, 900, 1.0);
     const QString id = QStringLiteral("gbt-frontal");
-    QVERIFY(w.showEntry(id));
-    FormPanel* panel = w.formPanel(id);
-    QCoreApplication::processEvents();
+    FormPanel* panel = openPanel(w, id);
+    QVERIFY(panel != nullptr);
     const FormSpec& form = panel->form();
     // The expected order, from the descriptor: the rows as the sheet lists
     // them (by section), and in each the controls it has.
@@ -320,9 +329,8 @@ void TestUiLayout::tabFromTheNavigatorReachesTheFirstInput() {
 void TestUiLayout::ctrlTabSwitchesBetweenSheetAndCharts() {
     MainWindow& w = window(1440, 900, 1.0);
     const QString id = QStringLiteral("gbt-frontal");
-    QVERIFY(w.showEntry(id));
-    FormPanel* panel = w.formPanel(id);
-    QCoreApplication::processEvents();
+    FormPanel* panel = openPanel(w, id);
+    QVERIFY(panel != nullptr);
     QLineEdit* m2 = panel->row("m2")->valueEdit();
     m2->setFocus();
     QTest::keyClick(m2, Qt::Key_Tab, Qt::ControlModifier);
@@ -337,9 +345,8 @@ void TestUiLayout::ctrlTabSwitchesBetweenSheetAndCharts() {
 void TestUiLayout::shortcutsActOnTheFocusedField() {
     MainWindow& w = window(1440, 900, 1.0);
     const QString id = QStringLiteral("throw-analysis");
-    QVERIFY(w.showEntry(id));
-    FormPanel* panel = w.formPanel(id);
-    QCoreApplication::processEvents();
+    FormPanel* panel = openPanel(w, id);
+    QVERIFY(panel != nullptr);
     InputRow* mu = panel->row("mu");
     const int index = mu->index();
     mu->valueEdit()->setFocus();
@@ -379,9 +386,8 @@ void TestUiLayout::shortcutsActOnTheFocusedField() {
 void TestUiLayout::focusRingFollowsTheFocus() {
     MainWindow& w = window(1440, 900, 1.0);
     const QString id = QStringLiteral("gbt-frontal");
-    QVERIFY(w.showEntry(id));
-    FormPanel* panel = w.formPanel(id);
-    QCoreApplication::processEvents();
+    FormPanel* panel = openPanel(w, id);
+    QVERIFY(panel != nullptr);
     auto* ring = panel->findChild<FocusRing*>();
     QVERIFY(ring != nullptr);
     QLineEdit* m1 = panel->row("m1")->valueEdit();
