@@ -143,25 +143,6 @@ QString equationLabel(const FormSpec& form, const std::string& source, Language 
     return referenceText(rest.toStdString(), lang);
 }
 
-bool derivationUses(const Derivation& d, const InputSpec& spec) {
-    if (spec.isChoice()) {
-        return true;
-    }
-    bool anyComputed = false;
-    for (const DerivationCell& cell : d.cells) {
-        if (cell.isInput()) {
-            continue;
-        }
-        anyComputed = true;
-        for (const std::string& id : cell.expr.references()) {
-            if (id == spec.id || id == spec.id + "_rad" || id == spec.id + "_frac") {
-                return true;
-            }
-        }
-    }
-    return !anyComputed;
-}
-
 std::optional<Band> outputBand(const FormSpec& form, const DerivationCell& cell,
                                const std::vector<std::optional<Band>>& bands) {
     const int index = form.outputIndex(cell.id);

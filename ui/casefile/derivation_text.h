@@ -56,13 +56,6 @@ QString derivationLatex(const FormSpec& form, const Derivation& d, const std::ve
 QString derivationPlainText(const FormSpec& form, const Derivation& d, const std::vector<std::optional<Band>>& bands,
                             Language lang = interfaceLanguage());
 
-// Whether the derivation's computed cells use the input (directly or
-// through its conversion to radians or to a fraction): a choice leaves out
-// the inputs of the options it did not take. True for a choice input, and
-// for every input when the derivation has no computed cell (no derive
-// function, or an error).
-bool derivationUses(const Derivation& d, const InputSpec& spec);
-
 // The band of the output `cell` is (nullopt when it is no output or has none).
 std::optional<Band> outputBand(const FormSpec& form, const DerivationCell& cell,
                                const std::vector<std::optional<Band>>& bands);
