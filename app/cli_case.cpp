@@ -4,6 +4,7 @@
 #include "cli_json.h"
 #include "cli_montecarlo.h"
 
+#include "casefile/case_chain.h"
 #include "casefile/case_eval.h"
 #include "casefile/case_io.h"
 #include "casefile/case_json.h"
@@ -76,9 +77,11 @@ int runCaseCommand(const QStringList& args) {
     o[QStringLiteral("sha256")] = casefile::canonicalSha256(c);
     QJsonArray calculations;
     bool failed = false;
-    for (std::size_t i = 0; i < c.calculations.size(); ++i) {
+    // In chain order: every calculation after those it takes inputs from.
+    for (const int index : casefile::chainOrder(c)) {
+        const auto i = static_cast<std::size_t>(index);
         const casefile::Calculation& calc = c.calculations[i];
-        const casefile::CalculationOutcome outcome = casefile::evaluateCalculation(calc);
+        const casefile::CalculationOutcome outcome = casefile::evaluateInCase(c, index);
         QJsonObject one;
         if (!outcome.ok()) {
             failed = true;
@@ -92,13 +95,19 @@ int runCaseCommand(const QStringList& args) {
                 in[QStringLiteral("basis")] = e.basis.kind == casefile::Basis::Kind::None
                                                   ? QJsonValue(QJsonValue::Null)
                                                   : QJsonValue(casefile::basisText(e.basis, casefile::Language::English));
+                if (e.link) {
+                    // Its value, min and max are the upstream output's (evalJson).
+                    in[QStringLiteral("link")] = QJsonObject{{QStringLiteral("calculation"), e.link->calculation + 1},
+                                                             {QStringLiteral("output"), e.link->output}};
+                }
                 inputs[e.parameter] = in;
             }
             one[QStringLiteral("inputs")] = inputs;
             // A kept uncertainty set-up: its run, in the shape of eval --mc.
             if (calc.uncertainty) {
+                // Through its chain: the upstream inputs are drawn with each sample.
                 const MonteCarloSetup setup = casefile::monteCarloSetup(*calc.uncertainty, *outcome.form, outcome.values);
-                const MonteCarloResult mc = runMonteCarlo(*outcome.form, setup);
+                const MonteCarloResult mc = casefile::runUncertainty(c, index).value_or(MonteCarloResult{});
                 if (mc.error) {
                     failed = true;
                     one[QStringLiteral("monte_carlo")] = QJsonObject{

@@ -11,7 +11,11 @@
 namespace crashspeed {
 namespace {
 
-std::string calculationNumber(int step) { return std::to_string(step + 1); }
+// The calculation's number in messages: its own (ChainStep::number), or its place.
+std::string calculationNumber(const std::vector<ChainStep>& steps, int step) {
+    const bool known = step >= 0 && static_cast<std::size_t>(step) < steps.size() && steps[static_cast<std::size_t>(step)].number > 0;
+    return std::to_string(known ? steps[static_cast<std::size_t>(step)].number : step + 1);
+}
 
 Message linkProblem(const char* text, std::vector<std::string> args, std::string parameter = {}) {
     return makeMessage(code::invalidLink, std::move(parameter), text, std::move(args));
@@ -54,7 +58,7 @@ void evaluateInOrder(const std::vector<ChainStep>& steps, const std::vector<int>
                 missing = makeMessage(code::noSolution, step.form->inputs[i].id,
                                       CS_TR("%1 takes its value from %2 of calculation %3, which has no value"),
                                       {step.form->inputs[i].id, from.outputs[static_cast<std::size_t>(link->output)].id,
-                                       calculationNumber(link->from)});
+                                       calculationNumber(steps, link->from)});
                 break;
             }
             points[su][i] = *value;
@@ -103,23 +107,23 @@ std::variant<std::vector<int>, Message> chainOrder(const std::vector<ChainStep>&
             const std::string& inputId = i < step.form->inputs.size() ? step.form->inputs[i].id : std::string("?");
             if (i >= step.form->inputs.size() || step.form->inputs[i].isChoice()) {
                 return linkProblem(CS_TR("calculation %1: %2 is not a numeric input and cannot be linked"),
-                                   {calculationNumber(s), inputId}, inputId);
+                                   {calculationNumber(steps, s), inputId}, inputId);
             }
             if (link->from < 0 || link->from >= n || link->from == s) {
                 return linkProblem(CS_TR("calculation %1: %2 is linked to calculation %3, which is not another calculation of this case"),
-                                   {calculationNumber(s), inputId, calculationNumber(link->from)}, inputId);
+                                   {calculationNumber(steps, s), inputId, calculationNumber(steps, link->from)}, inputId);
             }
             const FormSpec& from = *steps[static_cast<std::size_t>(link->from)].form;
             if (link->output < 0 || static_cast<std::size_t>(link->output) >= from.outputs.size()) {
                 return linkProblem(CS_TR("calculation %1: %2 is linked to an output that calculation %3 does not have"),
-                                   {calculationNumber(s), inputId, calculationNumber(link->from)}, inputId);
+                                   {calculationNumber(steps, s), inputId, calculationNumber(steps, link->from)}, inputId);
             }
             const OutputSpec& output = from.outputs[static_cast<std::size_t>(link->output)];
             const InputSpec& input = step.form->inputs[i];
             if (output.unit != input.unit) {
                 return linkProblem(CS_TR("calculation %1: %2 is in %3 but %4 of calculation %5 is in %6; a link joins quantities of the same unit"),
-                                   {calculationNumber(s), input.id, input.unit.empty() ? "1" : input.unit, output.id,
-                                    calculationNumber(link->from), output.unit.empty() ? "1" : output.unit},
+                                   {calculationNumber(steps, s), input.id, input.unit.empty() ? "1" : input.unit, output.id,
+                                    calculationNumber(steps, link->from), output.unit.empty() ? "1" : output.unit},
                                    inputId);
             }
             ++pending[static_cast<std::size_t>(s)];
@@ -141,7 +145,7 @@ std::variant<std::vector<int>, Message> chainOrder(const std::vector<ChainStep>&
                 ++inCycle;
             }
             return linkProblem(CS_TR("the links of calculation %1 form a cycle: a calculation cannot take its input from its own result"),
-                               {calculationNumber(inCycle)});
+                               {calculationNumber(steps, inCycle)});
         }
         done[static_cast<std::size_t>(next)] = true;
         order.push_back(next);

@@ -28,6 +28,7 @@ struct ChainStep {
     const FormSpec* form = nullptr;
     std::vector<InputValue> values;               // one per input; a linked input's entry is ignored
     std::vector<std::optional<ChainLink>> links;  // one per input, or empty (no links)
+    int number = 0;  // the calculation's number in messages (1-based); 0: its place in the steps
 
     const std::optional<ChainLink>& link(std::size_t input) const;
 };

@@ -530,7 +530,7 @@ void TestCaseFile::hostileSizes() {
 
 void TestCaseFile::newerVersionRefused() {
     QJsonObject o = fileObject(fullCase());
-    o[QStringLiteral("version")] = 3;
+    o[QStringLiteral("version")] = kFormatVersion + 1;  // 4: this CrashSpeed reads 1 to 3
     o[QStringLiteral("something_new")] = QJsonObject();
     QJsonObject w = o[QStringLiteral("written_by")].toObject();
     w[QStringLiteral("version")] = QStringLiteral("3.0.0");
@@ -538,8 +538,8 @@ void TestCaseFile::newerVersionRefused() {
     const ReadResult r = readCase(bytesOf(o));
     QVERIFY(!r.ok());
     QCOMPARE(r.error.pointer, QStringLiteral("/version"));
-    QVERIFY2(r.error.text().contains(QStringLiteral("format version 3 (written by CrashSpeed 3.0.0)")) &&
-                 r.error.text().contains(QStringLiteral("reads format version 2")) &&
+    QVERIFY2(r.error.text().contains(QStringLiteral("format version 4 (written by CrashSpeed 3.0.0)")) &&
+                 r.error.text().contains(QStringLiteral("reads format version 3")) &&
                  r.error.text().contains(QStringLiteral("newer CrashSpeed")),
              qPrintable(r.error.text()));
     o[QStringLiteral("version")] = 0;

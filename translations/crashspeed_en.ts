@@ -152,14 +152,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected {&quot;value&quot;: n}, {&quot;min&quot;: a, &quot;max&quot;: b} or {&quot;choice&quot;: &quot;id&quot;}; none of them is given</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>expected only one of &quot;value&quot;, &quot;min&quot;/&quot;max&quot; and &quot;choice&quot;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>basis</source>
         <translation type="unfinished"></translation>
     </message>
@@ -549,6 +541,42 @@
     </message>
     <message>
         <source>the file on the disk has %1 bytes, not the %2 written</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected {&quot;value&quot;: n}, {&quot;min&quot;: a, &quot;max&quot;: b}, {&quot;choice&quot;: &quot;id&quot;} or {&quot;link&quot;: …}; none of them is given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected only one of &quot;value&quot;, &quot;min&quot;/&quot;max&quot;, &quot;choice&quot; and &quot;link&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>link</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a linked input needs format version 3 (this file says version %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a calculation of this case, 1 to %1, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calculation %1 (%2) has no output %3 (its outputs are: %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of calculation %2 is in %3 but the input is in %4; a link joins quantities of the same unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a linked input cannot be uncertain: each sample takes the upstream calculation&apos;s output</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -152,14 +152,6 @@
         <translation>应为 &quot;text&quot;、&quot;annex&quot;、&quot;measured&quot; 或 &quot;none&quot;，实际为 %1</translation>
     </message>
     <message>
-        <source>expected {&quot;value&quot;: n}, {&quot;min&quot;: a, &quot;max&quot;: b} or {&quot;choice&quot;: &quot;id&quot;}; none of them is given</source>
-        <translation>应为 {&quot;value&quot;: n}、{&quot;min&quot;: a, &quot;max&quot;: b} 或 {&quot;choice&quot;: &quot;id&quot;} 之一；均未给出</translation>
-    </message>
-    <message>
-        <source>expected only one of &quot;value&quot;, &quot;min&quot;/&quot;max&quot; and &quot;choice&quot;</source>
-        <translation>&quot;value&quot;、&quot;min&quot;/&quot;max&quot; 与 &quot;choice&quot; 只能给出其中一种</translation>
-    </message>
-    <message>
         <source>basis</source>
         <translation>取值依据</translation>
     </message>
@@ -550,6 +542,42 @@
     <message>
         <source>the file on the disk has %1 bytes, not the %2 written</source>
         <translation>磁盘上的文件为 %1 字节，而不是写入的 %2 字节</translation>
+    </message>
+    <message>
+        <source>expected {&quot;value&quot;: n}, {&quot;min&quot;: a, &quot;max&quot;: b}, {&quot;choice&quot;: &quot;id&quot;} or {&quot;link&quot;: …}; none of them is given</source>
+        <translation>应为 {&quot;value&quot;: n}、{&quot;min&quot;: a, &quot;max&quot;: b}、{&quot;choice&quot;: &quot;id&quot;} 或 {&quot;link&quot;: …} 之一；均未给出</translation>
+    </message>
+    <message>
+        <source>expected only one of &quot;value&quot;, &quot;min&quot;/&quot;max&quot;, &quot;choice&quot; and &quot;link&quot;</source>
+        <translation>&quot;value&quot;、&quot;min&quot;/&quot;max&quot;、&quot;choice&quot; 与 &quot;link&quot; 只能给出其一</translation>
+    </message>
+    <message>
+        <source>link</source>
+        <translation>引用</translation>
+    </message>
+    <message>
+        <source>a linked input needs format version 3 (this file says version %1)</source>
+        <translation>引用其他计算结果的输入参数需要格式版本 3（本文件为版本 %1）</translation>
+    </message>
+    <message>
+        <source>expected a calculation of this case, 1 to %1, found %2</source>
+        <translation>应为本案件中的计算 1 至 %1，实际为 %2</translation>
+    </message>
+    <message>
+        <source>calculation %1 (%2) has no output %3 (its outputs are: %4)</source>
+        <translation>计算 %1（%2）没有输出量 %3（其输出量为：%4）</translation>
+    </message>
+    <message>
+        <source>no unit</source>
+        <translation>无单位</translation>
+    </message>
+    <message>
+        <source>%1 of calculation %2 is in %3 but the input is in %4; a link joins quantities of the same unit</source>
+        <translation>计算 %2 的 %1 单位为 %3，而该输入参数单位为 %4；只能引用单位相同的量</translation>
+    </message>
+    <message>
+        <source>a linked input cannot be uncertain: each sample takes the upstream calculation&apos;s output</source>
+        <translation>引用其他计算结果的输入参数不能设为不确定量：每个样本都取上游计算的输出值</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,7 @@ add_library(crashspeed_casefile STATIC
   case_validate.cpp case_check.cpp case_check.h
   case_io.cpp case_io.h
   case_eval.cpp case_eval.h
+  case_chain.cpp case_chain.h
   case_text.cpp case_text.h
   input_use.cpp input_use.h
   derivation_text.cpp derivation_text.h

@@ -1,5 +1,6 @@
 #include "casefile/case_eval.h"
 
+#include "casefile/case_chain.h"
 #include "casefile/case_text.h"
 #include "registry.h"
 
@@ -64,8 +65,8 @@ CalculationOutcome evaluateCalculation(const Calculation& calculation, bool want
 std::vector<CalculationOutcome> evaluateCase(const Case& c, bool wantSteps) {
     std::vector<CalculationOutcome> all;
     all.reserve(c.calculations.size());
-    for (const auto& calculation : c.calculations) {
-        all.push_back(evaluateCalculation(calculation, wantSteps));
+    for (std::size_t i = 0; i < c.calculations.size(); ++i) {
+        all.push_back(evaluateInCase(c, static_cast<int>(i), wantSteps));
     }
     return all;
 }

@@ -26,8 +26,11 @@ struct CalculationOutcome {
 // are missing or unknown take the form's defaults (never for a validated case).
 std::vector<InputValue> inputValues(const Calculation& calculation, const FormSpec& form);
 
-// Evaluates one calculation (with bands when an input is a range).
+// Evaluates one calculation on its own (with bands when an input is a
+// range); a linked input takes its entry's value (resolveLinks). A
+// calculation of a case: evaluateInCase (case_chain.h).
 CalculationOutcome evaluateCalculation(const Calculation& calculation, bool wantSteps = false);
+// Every calculation of the case, in the case's order, each in its chain.
 std::vector<CalculationOutcome> evaluateCase(const Case& c, bool wantSteps = false);
 
 // The Monte Carlo set-up of a calculation's uncertainty: its listed inputs

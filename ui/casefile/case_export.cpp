@@ -1,5 +1,6 @@
 #include "casefile/case_export.h"
 
+#include "casefile/case_chain.h"
 #include "casefile/case_eval.h"
 #include "casefile/case_json.h"
 #include "casefile/input_use.h"
@@ -46,7 +47,7 @@ QByteArray exportCsv(const Case& c, Language lang, bool withBom) {
                  QStringLiteral("max"), QStringLiteral("unit"), QStringLiteral("basis")});
     for (std::size_t i = 0; i < c.calculations.size(); ++i) {
         const Calculation& calc = c.calculations[i];
-        const CalculationOutcome outcome = evaluateCalculation(calc);
+        const CalculationOutcome outcome = evaluateInCase(c, static_cast<int>(i));
         const QString n = QString::number(i + 1);
         if (outcome.form == nullptr) {
             csvRow(out, {n, calc.formId, calc.label, QStringLiteral("error"), {}, {}, {}, {}, {}, {},
@@ -105,7 +106,7 @@ QString resultsSummary(const Case& c, Language lang) {
     out += QStringLiteral(" — CrashSpeed %1 (%2)\n").arg(softwareVersion(), softwareCommit());
     for (std::size_t i = 0; i < c.calculations.size(); ++i) {
         const Calculation& calc = c.calculations[i];
-        const CalculationOutcome outcome = evaluateCalculation(calc);
+        const CalculationOutcome outcome = evaluateInCase(c, static_cast<int>(i));
         out += QLatin1Char('\n');
         if (outcome.form == nullptr) {
             out += QStringLiteral("%1. %2: %3\n").arg(i + 1).arg(calc.formId,

@@ -6,6 +6,7 @@
 #include "casefile/case_json.h"
 
 #include "casefile/case_check.h"
+#include "casefile/case_chain.h"
 #include "casefile/case_eval.h"
 #include "casefile/case_keys.h"
 #include "casefile/case_text.h"
@@ -149,7 +150,7 @@ Basis readBasis(const QJsonValue& v, const Loc& loc) {
     loc.field(key::kind).fail(Text::tr("expected \"text\", \"annex\", \"measured\" or \"none\", found %1").arg(shortQuote(kind)));
 }
 
-InputEntry readInput(const QString& parameter, const QJsonValue& v, const Loc& loc) {
+InputEntry readInput(const QString& parameter, const QJsonValue& v, const Loc& loc, int version) {
     const QJsonObject o = object(v, loc);
     InputEntry e;
     e.parameter = parameter;
@@ -157,10 +158,11 @@ InputEntry readInput(const QString& parameter, const QJsonValue& v, const Loc& l
     const bool hasMin = o.contains(key::min);
     const bool hasMax = o.contains(key::max);
     const bool hasChoice = o.contains(key::choice);
-    const int shapes = int(hasValue) + int(hasMin || hasMax) + int(hasChoice);
+    const bool hasLink = o.contains(key::link);
+    const int shapes = int(hasValue) + int(hasMin || hasMax) + int(hasChoice) + int(hasLink);
     if (shapes != 1) {
-        loc.fail(shapes == 0 ? Text::tr("expected {\"value\": n}, {\"min\": a, \"max\": b} or {\"choice\": \"id\"}; none of them is given")
-                             : Text::tr("expected only one of \"value\", \"min\"/\"max\" and \"choice\""));
+        loc.fail(shapes == 0 ? Text::tr("expected {\"value\": n}, {\"min\": a, \"max\": b}, {\"choice\": \"id\"} or {\"link\": …}; none of them is given")
+                             : Text::tr("expected only one of \"value\", \"min\"/\"max\", \"choice\" and \"link\""));
     }
     if (hasValue) {
         checkKeys(o, loc, {key::value}, {key::basis});
@@ -170,6 +172,17 @@ InputEntry readInput(const QString& parameter, const QJsonValue& v, const Loc& l
         checkKeys(o, loc, {key::choice}, {key::basis});
         e.kind = InputEntry::Kind::Choice;
         e.choice = text(o.value(key::choice), loc.field(key::choice), limits::kMaxShortText);
+    } else if (hasLink) {
+        checkKeys(o, loc, {key::link}, {key::basis});
+        const Loc l = loc.child(key::link, Text::tr("link"));
+        if (version < 3) {
+            l.fail(Text::tr("a linked input needs format version 3 (this file says version %1)").arg(version));
+        }
+        const QJsonObject link = object(o.value(key::link), l);
+        checkKeys(link, l, {key::calculation, key::output});
+        // Which calculation and output exist is validateCase's to say.
+        e.link = InputLink{integer(link.value(key::calculation), l.field(key::calculation), 1, limits::kMaxCalculations) - 1,
+                           text(link.value(key::output), l.field(key::output), limits::kMaxShortText)};
     } else {
         checkKeys(o, loc, {key::min, key::max}, {key::basis});
         e.kind = InputEntry::Kind::Range;
@@ -342,7 +355,7 @@ Calculation readCalculation(const QJsonValue& v, const Loc& at, int version) {
             inLoc.fail(Text::tr("the input \"%1\" (%2) is missing: a case file gives every input of the form")
                            .arg(id, QString::fromUtf8(spec.name)));
         }
-        c.inputs.push_back(readInput(id, inputs.value(id), inLoc.child(id, Text::tr("input %1").arg(id))));
+        c.inputs.push_back(readInput(id, inputs.value(id), inLoc.child(id, Text::tr("input %1").arg(id)), version));
     }
     if (o.contains(key::uncertainty)) {
         const Loc l = loc.child(key::uncertainty, Text::tr("uncertainty set-up"));
@@ -556,12 +569,13 @@ ReadResult readCase(const QByteArray& input) {
         if (const CaseError e = validateCase(c); e.isError()) {
             return failWith(e);
         }
+        resolveLinks(c);
         // Results are recomputed; the recorded ones only prompt warnings.
         const auto outcomes = evaluateCase(c);
         for (std::size_t i = 0; i < outcomes.size(); ++i) {
             result.warnings += compareWithRecorded(c.calculations[i], static_cast<int>(i), outcomes[i]);
             for (const auto& e : c.calculations[i].inputs) {
-                if (e.basis.kind != Basis::Kind::Annex || outcomes[i].form == nullptr) {
+                if (e.basis.kind != Basis::Kind::Annex || e.link || outcomes[i].form == nullptr) {
                     continue;
                 }
                 const AnnexTable* table = findAnnexTable(e.basis.table.toStdString());

@@ -36,13 +36,19 @@ QJsonObject basisJson(const Basis& b) {
 
 QJsonObject inputJson(const InputEntry& e) {
     QJsonObject o;
-    switch (e.kind) {
-    case InputEntry::Kind::Value: o[key::value] = e.value; break;
-    case InputEntry::Kind::Range:
+    if (e.link) {
+        // Only the link: the value is the upstream output's (case_eval.h).
+        QJsonObject link;
+        link[key::calculation] = e.link->calculation + 1;
+        link[key::output] = e.link->output;
+        o[key::link] = link;
+    } else if (e.kind == InputEntry::Kind::Value) {
+        o[key::value] = e.value;
+    } else if (e.kind == InputEntry::Kind::Range) {
         o[key::min] = e.min;
         o[key::max] = e.max;
-        break;
-    case InputEntry::Kind::Choice: o[key::choice] = e.choice; break;
+    } else {
+        o[key::choice] = e.choice;
     }
     if (e.basis.kind != Basis::Kind::None) {
         o[key::basis] = basisJson(e.basis);

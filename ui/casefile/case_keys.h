@@ -31,6 +31,8 @@ inline constexpr QLatin1String form{"form"}, label{"label"}, notes{"notes"};
 inline constexpr QLatin1String inputs{"inputs"}, value{"value"}, min{"min"}, max{"max"},
     choice{"choice"}, basis{"basis"}, kind{"kind"}, text{"text"}, note{"note"}, table{"table"},
     row{"row"}, column{"column"};
+// A linked input's link (format version 3): the calculation (1-based) and its output.
+inline constexpr QLatin1String link{"link"}, calculation{"calculation"}, output{"output"};
 // The uncertainty set-up (and inputs), an uncertain input (distribution and
 // min, max, mean, sd, mode), a correlation (first, second, r).
 inline constexpr QLatin1String uncertainty{"uncertainty"}, samples{"samples"}, seed{"seed"},
@@ -59,6 +61,6 @@ inline constexpr std::array writeOrder{
     // uncertain input, correlation
     distribution, mean, sd, first, second, r,
     // input, basis, recorded output
-    value, min, mode, max, choice, basis, kind, text, table, row, column, note, outputs, error, code, message, data};
+    value, min, mode, max, choice, link, calculation, output, basis, kind, text, table, row, column, note, outputs, error, code, message, data};
 
 } // namespace crashspeed::casefile::key

@@ -38,9 +38,13 @@ const UncertainInput* Uncertainty::input(const QString& parameter) const {
 }
 
 int formatVersionFor(const Case& c) {
-    const bool uncertain = std::any_of(c.calculations.begin(), c.calculations.end(),
-                                       [](const Calculation& calc) { return calc.uncertainty.has_value(); });
-    return uncertain ? 2 : 1;
+    const auto any = [&c](auto&& has) { return std::any_of(c.calculations.begin(), c.calculations.end(), has); };
+    if (any([](const Calculation& calc) {
+            return std::any_of(calc.inputs.begin(), calc.inputs.end(), [](const InputEntry& e) { return e.link.has_value(); });
+        })) {
+        return 3;
+    }
+    return any([](const Calculation& calc) { return calc.uncertainty.has_value(); }) ? 2 : 1;
 }
 
 Calculation newCalculation(const FormSpec& form) {

@@ -21,10 +21,11 @@ namespace crashspeed::casefile {
 
 inline constexpr const char* kFormatName = "crashspeed-case";
 // The newest format version this program reads and writes. A case is written
-// with the lowest version that holds it: 1, or 2 when a calculation keeps an
-// uncertainty set-up (older programs then refuse it with a clear message
-// instead of failing on an unknown field).
-inline constexpr int kFormatVersion = 2;
+// with the lowest version that holds it: 1; 2 when a calculation keeps an
+// uncertainty set-up; 3 when an input is linked to another calculation's
+// output (older programs then refuse it with a clear message instead of
+// failing on an unknown field).
+inline constexpr int kFormatVersion = 3;
 
 // The limits a case file must respect (docs/case-format.md "Limits"). Opening
 // refuses a file beyond any of them; saving refuses a case beyond them.
@@ -63,7 +64,20 @@ struct Basis {
     friend bool operator==(const Basis&, const Basis&) = default;
 };
 
-// One input of a calculation: a number, a range LO..HI or a choice, with its basis.
+// Where a linked input takes its value (format version 3, issue #17): output
+// `output` of calculation `calculation` (0-based in the case; the file and
+// the CLI count from 1).
+struct InputLink {
+    int calculation = -1;
+    QString output;  // an output id of that calculation's form
+    friend bool operator==(const InputLink&, const InputLink&) = default;
+};
+
+// One input of a calculation: a number, a range LO..HI or a choice, with its
+// basis; or a link to an output of another calculation of the case. A linked
+// input's entry is kind Value at the upstream output's nominal value, with
+// min and max its band, filled in by resolveLinks (case_chain.h); the file
+// keeps only the link.
 struct InputEntry {
     enum class Kind { Value, Range, Choice };
     QString parameter;  // parameter id (INTERFACE.md)
@@ -73,6 +87,7 @@ struct InputEntry {
     double max = 0;     // Kind::Range
     QString choice;     // Kind::Choice: the choice id, e.g. "a2"
     Basis basis;
+    std::optional<InputLink> link;  // set: the value comes from another calculation
 
     static InputEntry number(QString parameter, double value, Basis basis = {}) {
         InputEntry e;
@@ -96,6 +111,11 @@ struct InputEntry {
         e.kind = Kind::Choice;
         e.choice = std::move(choice);
         e.basis = std::move(basis);
+        return e;
+    }
+    static InputEntry linked(QString parameter, int calculation, QString output, Basis basis = {}) {
+        InputEntry e = number(std::move(parameter), 0, std::move(basis));
+        e.link = InputLink{calculation, std::move(output)};
         return e;
     }
     friend bool operator==(const InputEntry&, const InputEntry&) = default;
@@ -224,7 +244,8 @@ struct RecoveryInfo {
     friend bool operator==(const RecoveryInfo&, const RecoveryInfo&) = default;
 };
 
-// The format version a case needs (1, or 2 with an uncertainty set-up).
+// The format version a case needs (1; 2 with an uncertainty set-up; 3 with a
+// linked input).
 int formatVersionFor(const Case& c);
 
 // Stable ids of the enumerations, as written in the file.

@@ -5,6 +5,7 @@
 #include "casefile/case_json.h"
 
 #include "casefile/attachment_rule.h"
+#include "casefile/case_chain.h"
 #include "casefile/case_check.h"
 #include "casefile/case_eval.h"
 #include "casefile/case_keys.h"
@@ -98,6 +99,35 @@ void validateUncertainty(const Uncertainty& u, const FormSpec& form, const Loc& 
     }
 }
 
+// One link: to another calculation of the case, to an output it has, of the
+// input's unit.
+void validateLink(const Case& c, const InputLink& link, const InputSpec& input, const Loc& loc) {
+    const int n = static_cast<int>(c.calculations.size());
+    if (link.calculation < 0 || link.calculation >= n) {
+        loc.field(key::calculation).fail(Text::tr("expected a calculation of this case, 1 to %1, found %2").arg(n).arg(link.calculation + 1));
+    }
+    const Calculation& from = c.calculations[static_cast<std::size_t>(link.calculation)];
+    const FormSpec* form = findForm(from.formId.toStdString());
+    if (form == nullptr) {
+        return;  // its own unknown form is the error
+    }
+    const int o = form->outputIndex(link.output.toStdString());
+    if (o < 0) {
+        QStringList ids;
+        for (const auto& out : form->outputs) {
+            ids << qs(out.id);
+        }
+        loc.field(key::output).fail(Text::tr("calculation %1 (%2) has no output %3 (its outputs are: %4)")
+                                        .arg(link.calculation + 1).arg(from.formId, shortQuote(link.output), ids.join(QStringLiteral(", "))));
+    }
+    const OutputSpec& out = form->outputs[static_cast<std::size_t>(o)];
+    if (out.unit != input.unit) {
+        const auto unit = [](const std::string& u) { return u.empty() ? Text::tr("no unit") : unitText(u); };
+        loc.field(key::output).fail(Text::tr("%1 of calculation %2 is in %3 but the input is in %4; a link joins quantities of the same unit")
+                                        .arg(link.output).arg(link.calculation + 1).arg(unit(out.unit), unit(input.unit)));
+    }
+}
+
 } // namespace
 
 CaseError validateCase(const Case& c) {
@@ -157,13 +187,15 @@ CaseError validateCase(const Case& c) {
                     for (const auto& ch : spec.choices) {
                         ids << qs(ch.id);
                     }
-                    if (e.kind != InputEntry::Kind::Choice) {
+                    if (e.kind != InputEntry::Kind::Choice || e.link) {
                         l.fail(Text::tr("expected a choice {\"choice\": …} (one of %1)").arg(ids.join(QStringLiteral(", "))));
                     }
                     if (spec.choiceIndex(e.choice.toStdString()) < 0) {
                         l.field(key::choice).fail(Text::tr("unknown choice %1 (the choices are: %2)")
                                                                    .arg(shortQuote(e.choice), ids.join(QStringLiteral(", "))));
                     }
+                } else if (e.link) {
+                    validateLink(c, *e.link, spec, l.child(key::link, Text::tr("link")));
                 } else if (e.kind == InputEntry::Kind::Choice) {
                     l.fail(Text::tr("expected a number {\"value\": n} or a range {\"min\": a, \"max\": b}, found a choice"));
                 } else if (e.kind == InputEntry::Kind::Value) {
@@ -209,8 +241,20 @@ CaseError validateCase(const Case& c) {
                 }
             }
             if (calc.uncertainty) {
-                validateUncertainty(*calc.uncertainty, *form, loc.child(key::uncertainty, Text::tr("uncertainty set-up")));
+                const Loc ul = loc.child(key::uncertainty, Text::tr("uncertainty set-up"));
+                validateUncertainty(*calc.uncertainty, *form, ul);
+                for (const auto& in : calc.uncertainty->inputs) {
+                    if (const InputEntry* e = calc.input(in.parameter); e != nullptr && e->link) {
+                        ul.child(key::inputs, QString()).child(in.parameter, Text::tr("input %1").arg(in.parameter.left(40)))
+                            .fail(Text::tr("a linked input cannot be uncertain: each sample takes the upstream calculation's output"));
+                    }
+                }
             }
+        }
+
+        // The links together: no cycle (each link alone is checked above).
+        if (const auto problem = linkProblem(c)) {
+            calcs.fail(messageText(*problem, nullptr));
         }
 
         const Loc atts = root.child(key::attachments, Text::tr("the list of attachments"));

@@ -10,11 +10,11 @@ bool Builder::cancelled() const { return progress != nullptr && progress->cancel
 
 bool Builder::evaluate(bool withCharts) {
     outcomes.reserve(c.calculations.size());
-    for (const auto& calculation : c.calculations) {
+    for (std::size_t i = 0; i < c.calculations.size(); ++i) {
         if (cancelled()) {
             return false;
         }
-        outcomes.push_back(casefile::evaluateCalculation(calculation));
+        outcomes.push_back(casefile::evaluateInCase(c, static_cast<int>(i)));
         const casefile::CalculationOutcome& outcome = outcomes.back();
         derivations.emplace_back();
         if (outcome.ok()) {
@@ -47,7 +47,7 @@ bool Builder::runUncertainty() {
         if (progress != nullptr) {
             report = [this, units](double f) { return progress->part(units, f); };
         }
-        mc.push_back(casefile::runUncertainty(c.calculations[i], 0, report));
+        mc.push_back(casefile::runUncertainty(c, static_cast<int>(i), 0, report));
         if ((mc.back() && mc.back()->cancelled) || cancelled()) {
             return false;
         }

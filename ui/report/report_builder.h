@@ -8,7 +8,7 @@
 #include "report/report_chart.h"
 #include "report/report_progress.h"
 
-#include "casefile/case_eval.h"
+#include "casefile/case_chain.h"
 #include "casefile/case_model.h"
 #include "casefile/case_text.h"
 

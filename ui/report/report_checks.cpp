@@ -4,7 +4,7 @@
 #include "report/report_language.h"
 
 #include "casefile/input_use.h"
-#include "casefile/case_eval.h"
+#include "casefile/case_chain.h"
 #include "casefile/derivation_text.h"
 
 #include "derivation.h"
@@ -17,7 +17,7 @@ ExportCheck exportCheck(const casefile::Case& c, casefile::Language lang) {
     check.opinionDrafted = c.metadata.opinion.trimmed().isEmpty();
     for (std::size_t i = 0; i < c.calculations.size(); ++i) {
         const casefile::Calculation& calc = c.calculations[i];
-        const casefile::CalculationOutcome out = casefile::evaluateCalculation(calc);
+        const casefile::CalculationOutcome out = casefile::evaluateInCase(c, static_cast<int>(i));
         const QString which = calc.label.trimmed().isEmpty()
                                   ? label("check.calculation", lang).arg(i + 1)
                                   : label("check.calculationLabel", lang).arg(QString::number(i + 1), calc.label.trimmed());
