@@ -5,6 +5,7 @@
 // against the same samples pushed by hand, the file's links (version 3),
 // their refusals and the chain order.
 #include "casefile/case_chain.h"
+#include "casefile/case_export.h"
 #include "casefile/case_io.h"
 #include "casefile/case_json.h"
 #include "test_support.h"
@@ -284,6 +285,24 @@ private slots:
         const QJsonObject out = calcs[1].toObject().value(QStringLiteral("outputs")).toObject().value(QStringLiteral("v0")).toObject();
         QVERIFY(near(out.value(QStringLiteral("value")).toDouble(), v0, 1e-12));
         QVERIFY(out.value(QStringLiteral("mc")).toObject().value(QStringLiteral("n")).toInt() == 20000);
+    }
+
+    // The CSV export: a linked input with the upstream value, band and
+    // origin; a range's value is its nominal midpoint (18.2..19.6 → 18.9).
+    void csvCarriesTheLink() {
+        const Case c = example();
+        const QString csv = QString::fromUtf8(exportCsv(c));
+        const auto outcomes = evaluateCase(c);
+        const Band& v = bandOf(outcomes[0], "v");
+        const QString vEnd = QStringLiteral("2,gbt-braking,开始制动时车速（5.2）,input,v_end,");
+        const qsizetype at = csv.indexOf(vEnd);
+        QVERIFY(at >= 0);
+        const QStringList cells = csv.mid(at, csv.indexOf(QLatin1Char('\n'), at) - at).split(QLatin1Char(','));
+        QCOMPARE(cells[6].toDouble(), outputOf(outcomes[0], "v"));
+        QCOMPARE(cells[7].toDouble(), v.min);
+        QCOMPARE(cells[8].toDouble(), v.max);
+        QVERIFY2(cells[10].startsWith(QLatin1String("output v of calculation 1")), qPrintable(cells[10]));
+        QVERIFY(csv.contains(QLatin1String("input,x,x,18.9,18.2,19.6,m,")));
     }
 
     // A linked input cannot be uncertain, nor a choice linked.

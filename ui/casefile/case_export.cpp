@@ -63,18 +63,28 @@ QByteArray exportCsv(const Case& c, Language lang, bool withBom) {
             QString value;
             QString lo;
             QString hi;
-            switch (e->kind) {
-            case InputEntry::Kind::Value: value = exactNumber(e->value); break;
-            case InputEntry::Kind::Range:
-                value = exactNumber((e->min + e->max) / 2.0);
+            QString basis = e->basis.kind == Basis::Kind::None ? QString() : basisText(*e, lang);
+            if (e->link) {
+                // The upstream output's value and band (resolveLinks), and where it comes from.
+                value = exactNumber(e->value);
+                if (e->min < e->max) {
+                    lo = exactNumber(e->min);
+                    hi = exactNumber(e->max);
+                }
+                const QString from = pick(lang, "output %1 of calculation %2", "计算 %2 的输出 %1")
+                                         .arg(e->link->output).arg(e->link->calculation + 1);
+                basis = basis.isEmpty() ? from : from + QStringLiteral("; ") + basis;
+            } else if (e->kind == InputEntry::Kind::Value) {
+                value = exactNumber(e->value);
+            } else if (e->kind == InputEntry::Kind::Range) {
+                value = exactNumber(InputValue::rangeMidpoint(e->min, e->max));  // the core's nominal value
                 lo = exactNumber(e->min);
                 hi = exactNumber(e->max);
-                break;
-            case InputEntry::Kind::Choice: value = e->choice; break;
+            } else {
+                value = e->choice;
             }
             csvRow(out, {n, calc.formId, calc.label, QStringLiteral("input"), e->parameter,
-                         QString::fromStdString(spec.symbol), value, lo, hi, unitText(spec.unit),
-                         e->basis.kind == Basis::Kind::None ? QString() : basisText(*e, lang)});
+                         QString::fromStdString(spec.symbol), value, lo, hi, unitText(spec.unit), basis});
         }
         if (!outcome.ok()) {
             csvRow(out, {n, calc.formId, calc.label, QStringLiteral("error"),
