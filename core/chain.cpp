@@ -199,9 +199,15 @@ ChainResult evaluateChain(const std::vector<ChainStep>& steps, bool wantSteps) {
             dims.emplace_back(static_cast<int>(s), i);
         }
     }
+    if (dims.size() > static_cast<std::size_t>(kMaxJointRanges)) {
+        for (auto& r : out.results) {
+            r.nominal.fail(makeMessage(code::outOfRange, "", CS_TR("the chain has %1 ranged inputs; at most %2 can be searched jointly (give some of them as single values)"),
+                                       {std::to_string(dims.size()), std::to_string(kMaxJointRanges)}));
+        }
+    }
     for (const auto& r : out.results) {
         if (!r.nominal.ok()) {
-            return out;  // a malformed range: nothing is evaluated
+            return out;  // a malformed range, or too many: nothing is evaluated
         }
     }
 

@@ -47,11 +47,16 @@ struct ChainResult {
 // order (stable: unlinked steps keep their places) or the first problem.
 std::variant<std::vector<int>, Message> chainOrder(const std::vector<ChainStep>& steps);
 
+// The primary ranged inputs one joint search takes at most (its grid has
+// 2^k points beyond 12; band_search.h).
+inline constexpr int kMaxJointRanges = 12;
+
 // Evaluates the chain at its nominal values, in chain order (a linked input
 // gets the upstream output's nominal value, and its band as the input's
 // range for display), and, when any primary input is ranged, searches the
 // joint box for every output's extremes. A step whose upstream has no value
-// fails with a message naming the link.
+// fails with a message naming the link; a chain with more than
+// kMaxJointRanges primary ranged inputs fails whole, saying so.
 ChainResult evaluateChain(const std::vector<ChainStep>& steps, bool wantSteps = false);
 
 // The chain as one model for the Monte Carlo run (montecarlo.h): its inputs

@@ -305,6 +305,37 @@ private slots:
         QVERIFY(csv.contains(QLatin1String("input,x,x,18.9,18.2,19.6,m,")));
     }
 
+    // A chain is at most limits::kMaxChain calculations long (a file error),
+    // and its joint search takes at most kMaxJointRanges ranged inputs (the
+    // calculation says so instead of searching a grid of 2^k points).
+    void chainLimits() {
+        Case c;
+        for (int k = 0; k <= limits::kMaxChain; ++k) {
+            c.calculations.push_back(newCalculation(*findForm("gbt-braking")));
+            if (k > 0) {
+                c.calculations.back().input(QStringLiteral("v_end"))->link = InputLink{k - 1, QStringLiteral("v0")};
+            }
+        }
+        const CaseError e = validateCase(c);
+        QVERIFY2(e.text().contains(QLatin1String("chain of 9 calculations; at most 8")), qPrintable(e.text()));
+        c.calculations.resize(limits::kMaxChain);
+        QVERIFY(!validateCase(c).isError());
+        c.calculations.push_back(newCalculation(*findForm("gbt-braking")));
+        QVERIFY(!mayLink(c, limits::kMaxChain, limits::kMaxChain - 1));  // a ninth in the chain
+        QVERIFY(mayLink(c, limits::kMaxChain, 0));  // 1 then 9: two
+        c.calculations.resize(2);
+        for (auto& calc : c.calculations) {
+            for (const char* id : {"phi1", "k1", "phi2", "k2", "phi3", "k3", "i"}) {
+                InputEntry* in = calc.input(QLatin1String(id));
+                *in = InputEntry::range(in->parameter, 0.5, 0.6);  // 14 ranged inputs in the chain
+            }
+        }
+        const CalculationOutcome out = evaluateInCase(c, 1);
+        QVERIFY(!out.ok());
+        QVERIFY2(out.result.nominal.error->english().find("at most 12") != std::string::npos, out.result.nominal.error->english().c_str());
+        QVERIFY(evaluateInCase(c, 0).ok());  // alone, seven ranges are searched
+    }
+
     // A linked input cannot be uncertain, nor a choice linked.
     void linkedInputsAreNotUncertain() {
         Case c = example();

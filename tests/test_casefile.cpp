@@ -676,7 +676,9 @@ void TestCaseFile::csvAndSummary() {
     const QList<QByteArray> lines = csv.split('\n');
     QVERIFY(lines[0].startsWith("calculation,form,label,kind,parameter,symbol,value,min,max,unit,basis\r"));
     QVERIFY(csv.contains("1,gbt-frontal,car 1,input,m1,m1,1499.3,,,kg,\r\n"));
-    QVERIFY(csv.contains("1,gbt-frontal,car 1,input,phi1,φ1,0.6499999999999999,0.6,0.7,,"));
+    // A range's value is its nominal midpoint, (0.6 + 0.7)/2 = 0.65 (the
+    // core's InputValue::rangeMidpoint, not the double 0.6499999999999999).
+    QVERIFY(csv.contains("1,gbt-frontal,car 1,input,phi1,φ1,0.65,0.6,0.7,,"));
     QVERIFY(csv.contains("1,gbt-frontal,car 1,input,s1,s1,3.0000000000000004,,,m,\"measured: tape, 3 m\"\r\n"));
     QVERIFY(csv.contains(",output,v1,v1,"));
     QVERIFY(csv.contains("3,gbt-pedestrian,,error,x"));

@@ -579,6 +579,10 @@
         <source>a linked input cannot be uncertain: each sample takes the upstream calculation&apos;s output</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>takes its inputs through a chain of %1 calculations; at most %2 can be chained</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>core</name>
@@ -3096,6 +3100,14 @@
     </message>
     <message>
         <source>i is the road grade: “+” uphill, “−” downhill (as in Table A.1 row 13); it is entered in percent and used as a fraction.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calculation %1 takes its inputs through a chain of %2 calculations; at most %3 can be chained</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the chain has %1 ranged inputs; at most %2 can be searched jointly (give some of them as single values)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -579,6 +579,10 @@
         <source>a linked input cannot be uncertain: each sample takes the upstream calculation&apos;s output</source>
         <translation>引用其他计算结果的输入参数不能设为不确定量：每个样本都取上游计算的输出值</translation>
     </message>
+    <message>
+        <source>takes its inputs through a chain of %1 calculations; at most %2 can be chained</source>
+        <translation>经由 %1 个计算组成的链取得输入参数；最多只能串联 %2 个计算</translation>
+    </message>
 </context>
 <context>
     <name>core</name>
@@ -3097,6 +3101,14 @@
     <message>
         <source>i is the road grade: “+” uphill, “−” downhill (as in Table A.1 row 13); it is entered in percent and used as a fraction.</source>
         <translation>i 为坡度，上坡取“+”号，下坡取“−”号（同表 A.1 序号 13）；以百分数输入，按小数计算。</translation>
+    </message>
+    <message>
+        <source>calculation %1 takes its inputs through a chain of %2 calculations; at most %3 can be chained</source>
+        <translation>计算 %1 经由 %2 个计算组成的链取得输入参数；最多只能串联 %3 个计算</translation>
+    </message>
+    <message>
+        <source>the chain has %1 ranged inputs; at most %2 can be searched jointly (give some of them as single values)</source>
+        <translation>该计算链有 %1 个以范围给出的输入参数；联合搜索最多只能处理 %2 个（请将其中一些改为单一数值）</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,7 @@
 
 #include "chain.h"
 #include "registry.h"
+#include "tr.h"
 
 #include <algorithm>
 #include <set>
@@ -104,32 +105,61 @@ std::vector<int> upstreamOf(const Case& c, int index) {
 bool mayLink(const Case& c, int downstream, int upstream) {
     std::set<int> above;
     collectUpstream(c, upstream, above);
-    return downstream != upstream && above.count(downstream) == 0;
+    if (downstream == upstream || above.count(downstream) > 0) {
+        return false;  // a cycle
+    }
+    // No chain longer than limits::kMaxChain: the case with the new link
+    // (on an entry of its own: which input does not matter here).
+    Case linked = c;
+    linked.calculations[static_cast<std::size_t>(downstream)].inputs.push_back(InputEntry::linked({}, upstream, {}));
+    for (std::size_t i = 0; i < linked.calculations.size(); ++i) {
+        std::set<int> chain;
+        collectUpstream(linked, static_cast<int>(i), chain);
+        if (static_cast<int>(chain.size()) > limits::kMaxChain) {
+            return false;
+        }
+    }
+    return true;
 }
 
-CalculationOutcome evaluateInCase(const Case& c, int index, bool wantSteps) {
+namespace {
+
+// Calculation `index` in its chain, with the outcomes of the calculations
+// upstream kept in `memo` (each evaluated once).
+const CalculationOutcome& outcomeOf(const Case& c, int index, bool wantSteps,
+                                    std::vector<std::optional<CalculationOutcome>>& memo) {
+    auto& slot = memo[static_cast<std::size_t>(index)];
+    if (slot) {
+        return *slot;
+    }
     const Calculation& calc = c.calculations[static_cast<std::size_t>(index)];
     std::set<int> upstream;
     collectUpstream(c, index, upstream);
     if (upstream.size() == 1 || !formsKnown(c)) {
-        return evaluateCalculation(calc, wantSteps);
+        slot = evaluateCalculation(calc, wantSteps);
+        return *slot;
     }
     CalculationOutcome out;
     out.form = findForm(calc.formId.toStdString());
-    if (const auto problem = linkProblem(c)) {
-        out.values = inputValues(calc, *out.form);
+    out.values = inputValues(calc, *out.form);
+    std::optional<Message> problem = linkProblem(c);
+    const std::vector<int> calcs = problem ? std::vector<int>{} : upstreamOf(c, index);
+    if (!problem && static_cast<int>(calcs.size()) > limits::kMaxChain) {
+        problem = makeMessage(code::invalidLink, "", QT_TRANSLATE_NOOP("core", "calculation %1 takes its inputs through a chain of %2 calculations; at most %3 can be chained"),
+                              {std::to_string(index + 1), std::to_string(calcs.size()), std::to_string(limits::kMaxChain)});
+    }
+    if (problem) {
         out.result.nominal.fail(*problem);
-        return out;
+        slot = std::move(out);
+        return *slot;
     }
-    const std::vector<int> calcs = upstreamOf(c, index);
-    const std::vector<ChainStep> steps = stepsOf(c, calcs);
-    ChainResult chain = evaluateChain(steps, wantSteps);
-    const std::size_t last = calcs.size() - 1;  // index is the last in chain order
+    ChainResult chain = evaluateChain(stepsOf(c, calcs), wantSteps);
     if (chain.error) {
-        out.values = inputValues(calc, *out.form);
         out.result.nominal.fail(*chain.error);
-        return out;
+        slot = std::move(out);
+        return *slot;
     }
+    const std::size_t last = calcs.size() - 1;  // index is the last in chain order
     out.values = std::move(chain.inputs[last]);
     out.result = std::move(chain.results[last]);
     // A linked input shows the upstream calculation's own value and band,
@@ -140,19 +170,44 @@ CalculationOutcome evaluateInCase(const Case& c, int index, bool wantSteps) {
         if (e == nullptr || !e->link) {
             continue;
         }
-        const CalculationOutcome up = evaluateInCase(c, e->link->calculation);
+        const CalculationOutcome& up = outcomeOf(c, e->link->calculation, false, memo);
         const int o = up.form != nullptr ? up.form->outputIndex(e->link->output.toStdString()) : -1;
         if (!up.ok() || o < 0 || !up.result.nominal.output(o)) {
             continue;
         }
-        const double v = *up.result.nominal.output(o);
-        out.values[i] = InputValue::fixed(v);
+        out.values[i] = InputValue::fixed(*up.result.nominal.output(o));
         if (up.result.hasBands() && up.result.bands[static_cast<std::size_t>(o)]) {
             out.values[i].lo = up.result.bands[static_cast<std::size_t>(o)]->min;
             out.values[i].hi = up.result.bands[static_cast<std::size_t>(o)]->max;
         }
     }
-    return out;
+    slot = std::move(out);
+    return *slot;
+}
+
+} // namespace
+
+CalculationOutcome evaluateInCase(const Case& c, int index, bool wantSteps) {
+    std::vector<std::optional<CalculationOutcome>> memo(c.calculations.size());
+    for (const int up : upstreamOf(c, index)) {
+        if (up != index) {
+            outcomeOf(c, up, false, memo);
+        }
+    }
+    return outcomeOf(c, index, wantSteps, memo);
+}
+
+std::vector<CalculationOutcome> evaluateCase(const Case& c, bool wantSteps) {
+    std::vector<std::optional<CalculationOutcome>> memo(c.calculations.size());
+    for (const int i : chainOrder(c)) {
+        outcomeOf(c, i, wantSteps, memo);
+    }
+    std::vector<CalculationOutcome> all;
+    all.reserve(memo.size());
+    for (auto& m : memo) {
+        all.push_back(std::move(*m));
+    }
+    return all;
 }
 
 void resolveLinks(Case& c) {

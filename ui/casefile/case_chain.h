@@ -26,8 +26,9 @@ std::vector<int> chainOrder(const Case& c);
 // or not, in chain order; {index} for an unlinked calculation.
 std::vector<int> upstreamOf(const Case& c, int index);
 
-// Whether calculation `upstream` takes no input from `downstream`, directly
-// or not, so that `downstream` may link to it (no cycle).
+// Whether `downstream` may take an input from `upstream`: `upstream` takes
+// none from `downstream`, directly or not (no cycle), and no chain grows
+// beyond limits::kMaxChain calculations.
 bool mayLink(const Case& c, int downstream, int upstream);
 
 // Calculation `index` evaluated in its case: linked inputs take the nominal

@@ -1,6 +1,5 @@
 #include "casefile/case_eval.h"
 
-#include "casefile/case_chain.h"
 #include "casefile/case_text.h"
 #include "registry.h"
 
@@ -60,15 +59,6 @@ CalculationOutcome evaluateCalculation(const Calculation& calculation, bool want
     out.values = inputValues(calculation, *out.form);
     out.result = evaluateWithBands(*out.form, out.values, wantSteps);
     return out;
-}
-
-std::vector<CalculationOutcome> evaluateCase(const Case& c, bool wantSteps) {
-    std::vector<CalculationOutcome> all;
-    all.reserve(c.calculations.size());
-    for (std::size_t i = 0; i < c.calculations.size(); ++i) {
-        all.push_back(evaluateInCase(c, static_cast<int>(i), wantSteps));
-    }
-    return all;
 }
 
 MonteCarloSetup monteCarloSetup(const Uncertainty& uncertainty, const FormSpec& form,

@@ -30,7 +30,8 @@ std::vector<InputValue> inputValues(const Calculation& calculation, const FormSp
 // range); a linked input takes its entry's value (resolveLinks). A
 // calculation of a case: evaluateInCase (case_chain.h).
 CalculationOutcome evaluateCalculation(const Calculation& calculation, bool wantSteps = false);
-// Every calculation of the case, in the case's order, each in its chain.
+// Every calculation of the case, in the case's order, each in its chain
+// (case_chain.cpp: each calculation evaluated once).
 std::vector<CalculationOutcome> evaluateCase(const Case& c, bool wantSteps = false);
 
 // The Monte Carlo set-up of a calculation's uncertainty: its listed inputs

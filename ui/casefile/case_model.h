@@ -36,6 +36,7 @@ inline constexpr int kMaxDepth = 16;                                  // nesting
 inline constexpr int kMaxShortText = 500;                             // names, numbers, labels (characters)
 inline constexpr int kMaxLongText = 100000;                           // summary, notes, opinion (characters)
 inline constexpr int kMaxCalculations = 100;
+inline constexpr int kMaxChain = 8;  // calculations in one chain (a calculation and those upstream of it)
 inline constexpr int kMaxExaminers = 20;
 inline constexpr int kMaxAttachments = 32;
 inline constexpr qint64 kMaxAttachmentBytes = 16 * kMebibyte;       // one attachment, decoded

@@ -256,6 +256,12 @@ CaseError validateCase(const Case& c) {
         if (const auto problem = linkProblem(c)) {
             calcs.fail(messageText(*problem, nullptr));
         }
+        for (std::size_t i = 0; i < c.calculations.size(); ++i) {
+            if (const auto n = upstreamOf(c, static_cast<int>(i)).size(); static_cast<int>(n) > limits::kMaxChain) {
+                calcs.item(static_cast<int>(i), Text::tr("calculation %1 (%2)").arg(i + 1).arg(c.calculations[i].formId.left(40)))
+                    .fail(Text::tr("takes its inputs through a chain of %1 calculations; at most %2 can be chained").arg(n).arg(limits::kMaxChain));
+            }
+        }
 
         const Loc atts = root.child(key::attachments, Text::tr("the list of attachments"));
         if (static_cast<int>(c.attachments.size()) > limits::kMaxAttachments) {
