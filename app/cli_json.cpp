@@ -43,12 +43,26 @@ QJsonValue stringOrNull(std::string_view text) {
     return text.empty() ? QJsonValue(QJsonValue::Null) : QJsonValue(qs(text));
 }
 
-QJsonArray stringArray(const std::vector<std::string>& list) {
+// A JSON array with toJson(item) for every item of a list.
+template <typename List, typename ToJson>
+QJsonArray arrayOf(const List& list, ToJson toJson) {
     QJsonArray out;
-    for (const auto& s : list) {
-        out.append(qs(s));
+    for (const auto& item : list) {
+        out.append(toJson(item));
     }
     return out;
+}
+
+QJsonArray stringArray(const auto& list) {
+    return arrayOf(list, [](const auto& text) { return qs(text); });
+}
+
+// The fields an input and an output share (INTERFACE.md "list").
+template <typename Spec>
+QJsonObject quantityJson(const Spec& spec) {
+    return QJsonObject{{"id", qs(spec.id)},     {"symbol", qs(spec.symbol)},
+                       {"unit", qs(spec.unit)}, {"name", qs(spec.name)},
+                       {"description", qs(spec.description)}, {"section", qs(spec.section)}};
 }
 
 QString choiceId(const InputSpec& input, double index) {
@@ -59,13 +73,7 @@ QString choiceId(const InputSpec& input, double index) {
 }
 
 QJsonObject inputSpecJson(const InputSpec& input) {
-    QJsonObject o;
-    o["id"] = qs(input.id);
-    o["symbol"] = qs(input.symbol);
-    o["unit"] = qs(input.unit);
-    o["name"] = qs(input.name);
-    o["description"] = qs(input.description);
-    o["section"] = qs(input.section);
+    QJsonObject o = quantityJson(input);
     o["used"] = input.used;
     if (!input.source.empty()) {
         o["source"] = qs(input.source);
@@ -77,14 +85,8 @@ QJsonObject inputSpecJson(const InputSpec& input) {
         o["default"] = choiceId(input, input.defaultValue);
         o["min"] = QJsonValue(QJsonValue::Null);
         o["max"] = QJsonValue(QJsonValue::Null);
-        QJsonArray ids;
-        QJsonArray labels;
-        for (const auto& choice : input.choices) {
-            ids.append(qs(choice.id));
-            labels.append(qs(choice.label));
-        }
-        o["choices"] = ids;
-        o["choice_labels"] = labels;
+        o["choices"] = arrayOf(input.choices, [](const Choice& choice) { return qs(choice.id); });
+        o["choice_labels"] = arrayOf(input.choices, [](const Choice& choice) { return qs(choice.label); });
     } else {
         o["default"] = number(input.defaultValue);
         o["min"] = number(input.min);
@@ -127,15 +129,10 @@ QJsonObject formJson(const FormSpec& form) {
     o["group"] = qs(form.group);
     o["formula"] = qs(form.formula);
     o["main_input"] = stringOrNull(form.mainInput);
-    QJsonArray notes;
-    for (const char* note : form.notes) {
-        notes.append(qs(note));
-    }
-    o["notes"] = notes;
+    o["notes"] = stringArray(form.notes);
     // Each erratum that touches the form, with its text (issue #12), so that a
     // script can show what was corrected.
-    QJsonArray errata;
-    for (const auto& id : form.errata) {
+    o["errata"] = arrayOf(form.errata, [](const std::string& id) {
         QJsonObject e;
         e["id"] = qs(id);
         if (const Erratum* erratum = findErratum(id)) {
@@ -146,73 +143,38 @@ QJsonObject formJson(const FormSpec& form) {
         } else {
             e["text"] = QJsonValue(QJsonValue::Null);
         }
-        errata.append(e);
-    }
-    o["errata"] = errata;
-    QJsonArray inputs;
-    for (const auto& input : form.inputs) {
-        inputs.append(inputSpecJson(input));
-    }
-    o["inputs"] = inputs;
-    QJsonArray outputs;
-    for (const auto& output : form.outputs) {
-        QJsonObject out;
-        out["id"] = qs(output.id);
-        out["symbol"] = qs(output.symbol);
-        out["unit"] = qs(output.unit);
-        out["name"] = qs(output.name);
-        out["description"] = qs(output.description);
-        out["section"] = qs(output.section);
-        outputs.append(out);
-    }
-    o["outputs"] = outputs;
+        return e;
+    });
+    o["inputs"] = arrayOf(form.inputs, inputSpecJson);
+    o["outputs"] = arrayOf(form.outputs, quantityJson<OutputSpec>);
     return o;
 }
 
-QJsonArray formsJson() {
-    QJsonArray all;
-    for (const auto& form : forms()) {
-        all.append(formJson(form));
-    }
-    return all;
-}
+QJsonArray formsJson() { return arrayOf(forms(), formJson); }
 
 QJsonArray tablesJson() {
-    QJsonArray all;
-    for (const auto& table : annexTables()) {
+    return arrayOf(annexTables(), [](const AnnexTable& table) {
         QJsonObject t;
         t["id"] = qs(table.id);
         t["title"] = qs(table.title);
         t["title_zh"] = qs(table.titleZh);
         t["quantity"] = qs(table.quantity);
-        QJsonArray columns;
-        for (const auto& column : table.columns) {
-            QJsonObject c;
-            c["label"] = qs(column.label);
-            c["label_zh"] = qs(column.labelZh);
-            columns.append(c);
-        }
-        t["columns"] = columns;
-        QJsonArray rows;
-        for (const auto& row : table.rows) {
+        t["columns"] = arrayOf(table.columns, [](const auto& column) {
+            return QJsonObject{{"label", qs(column.label)}, {"label_zh", qs(column.labelZh)}};
+        });
+        t["rows"] = arrayOf(table.rows, [](const auto& row) {
             QJsonObject r;
             r["group"] = qs(row.group);
             r["group_zh"] = qs(row.groupZh);
             r["label"] = qs(row.label);
             r["label_zh"] = qs(row.labelZh);
-            QJsonArray cells;
-            for (const auto& cell : row.cells) {
-                cells.append(cellJson(cell));
-            }
-            r["cells"] = cells;
-            rows.append(r);
-        }
-        t["rows"] = rows;
+            r["cells"] = arrayOf(row.cells, cellJson);
+            return r;
+        });
         t["notes"] = stringArray(table.notes);
         t["notes_zh"] = stringArray(table.notesZh);
-        all.append(t);
-    }
-    return all;
+        return t;
+    });
 }
 
 QJsonObject evalJson(const FormSpec& form, const std::vector<InputValue>& values,
@@ -258,8 +220,7 @@ QJsonObject evalJson(const FormSpec& form, const std::vector<InputValue>& values
     o["outputs"] = outputs;
 
     if (withSteps) {
-        QJsonArray steps;
-        for (const auto& step : r.steps) {
+        o["steps"] = arrayOf(r.steps, [&nonFinite](const Step& step) {
             QJsonObject s;
             s["symbol"] = qs(step.symbol);
             s["name"] = qs(step.name);
@@ -270,14 +231,10 @@ QJsonObject evalJson(const FormSpec& form, const std::vector<InputValue>& values
                 s["root"] = qs(step.status.code);
                 s["status"] = qs(step.status.english());
             }
-            steps.append(s);
-        }
-        o["steps"] = steps;
+            return s;
+        });
     }
-    QJsonArray warnings;
-    for (const auto& w : r.warnings) {
-        warnings.append(messageJson(w));
-    }
+    QJsonArray warnings = arrayOf(r.warnings, messageJson);
     if (nonFinite) {
         // Defensive only: the core never returns a non-finite value.
         warnings.append(messageJson(makeMessage(
@@ -303,23 +260,19 @@ void addDerivation(const FormSpec& form, const Derivation& derivation, QJsonObje
         return;
     }
     const QJsonValue null(QJsonValue::Null);
-    QJsonArray cells;
-    for (const DerivationCell& cell : derivation.cells) {
-        cells.append(QJsonObject{{"id", qs(cell.id)},
-                                 {"symbol", qs(cell.symbol)},
-                                 {"unit", qs(cell.unit)},
-                                 {"value", cell.value ? number(*cell.value) : null},
-                                 {"expr", cell.isInput() ? null : QJsonValue(qs(derivation.exprText(cell)))},
-                                 {"tex", cell.isInput() ? null : QJsonValue(qs(derivation.tex(cell)))},
-                                 {"name", qs(cell.name)},
-                                 {"source", qs(cell.source)}});
-    }
-    document["derivation"] = cells;
-    QJsonArray choices;
-    for (const DerivationChoice& choice : derivation.choices) {
-        choices.append(QJsonObject{{"input", qs(choice.input)}, {"choice", qs(choice.choice)}, {"reason", qs(choice.reason)}});
-    }
-    document["derivation_choices"] = choices;
+    document["derivation"] = arrayOf(derivation.cells, [&](const DerivationCell& cell) {
+        return QJsonObject{{"id", qs(cell.id)},
+                           {"symbol", qs(cell.symbol)},
+                           {"unit", qs(cell.unit)},
+                           {"value", cell.value ? number(*cell.value) : null},
+                           {"expr", cell.isInput() ? null : QJsonValue(qs(derivation.exprText(cell)))},
+                           {"tex", cell.isInput() ? null : QJsonValue(qs(derivation.tex(cell)))},
+                           {"name", qs(cell.name)},
+                           {"source", qs(cell.source)}};
+    });
+    document["derivation_choices"] = arrayOf(derivation.choices, [](const DerivationChoice& choice) {
+        return QJsonObject{{"input", qs(choice.input)}, {"choice", qs(choice.choice)}, {"reason", qs(choice.reason)}};
+    });
 }
 
 QJsonObject errorJson(std::string_view formId, const Message& error) {

@@ -710,6 +710,33 @@ struct FlightCase {
     double trueTheta = std::numeric_limits<double>::quiet_NaN();  // the launch that made the case, when known
 };
 
+// The measured quantities of a case as the inputs of throw-flight (with μ)
+// or of throw-flight-searle (without).
+Overrides flightInputs(const FlightCase& f, bool withMu) {
+    Overrides in{{"mc", f.mc}, {"mp", f.mp}, {"eta", f.eta}, {"s0", f.s0},
+                 {"h", f.h},   {"p", f.p},   {"s_ground", f.sGround}, {"sp", f.sp}};
+    if (withMu) {
+        in["mu"] = f.mu;
+    }
+    return in;
+}
+
+// A root (μ, θ, v_C0) fed into throw-analysis: empty when it gives back the
+// case's s_ground and sp to 1e-9 relative, else what it gives instead.
+QString throwMismatch(const FlightCase& f, double mu, double thetaDeg, double vc0) {
+    const EvalResult back = analysisAt(f.mc, f.mp, vc0, f.eta, f.s0, f.h, thetaDeg, f.p, mu, f.g);
+    if (!back.ok()) {
+        return QStringLiteral("throw-analysis fails: ") + describe(back);
+    }
+    const double sGround = outputOf("throw-analysis", back, "s_ground");
+    const double sp = outputOf("throw-analysis", back, "sp");
+    if (relativeTo(sGround, f.sGround, 1e-9) && relativeTo(sp, f.sp, 1e-9)) {
+        return {};
+    }
+    return QStringLiteral("s_ground %1 / %2, sp %3 / %4")
+        .arg(sGround, 0, 'g', 17).arg(f.sGround, 0, 'g', 17).arg(sp, 0, 'g', 17).arg(f.sp, 0, 'g', 17);
+}
+
 FlightCase randomFlightCase(std::mt19937_64& rng, bool fromForward, bool searle) {
     auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
     FlightCase f{};
@@ -752,9 +779,7 @@ void TestBatista::flightRootsReproduceTheThrow() {
         if (f.sGround <= f.s0 || f.sp < f.sGround) {
             continue;
         }
-        const EvalResult r = run("throw-flight", {{"mc", f.mc}, {"mp", f.mp}, {"eta", f.eta}, {"s0", f.s0}, {"h", f.h},
-                                                  {"p", f.p}, {"mu", f.mu}, {"s_ground", f.sGround}, {"sp", f.sp}},
-                                 true);
+        const EvalResult r = run("throw-flight", flightInputs(f, true), true);
         if (!std::isnan(f.trueTheta)) {
             QVERIFY2(r.ok(), qPrintable(describe(r)));
         }
@@ -769,14 +794,9 @@ void TestBatista::flightRootsReproduceTheThrow() {
             if (!angle) {
                 continue;
             }
-            const EvalResult back = analysisAt(f.mc, f.mp, *speed, f.eta, f.s0, f.h, *angle, f.p, f.mu, f.g);
-            QVERIFY(back.ok());
-            const double sGround = outputOf("throw-analysis", back, "s_ground");
-            const double sp = outputOf("throw-analysis", back, "sp");
-            QVERIFY2(relativeTo(sGround, f.sGround, 1e-9) && relativeTo(sp, f.sp, 1e-9),
-                     qPrintable(QStringLiteral("case %1, %2 = %3°: s_ground %4 / %5, sp %6 / %7")
-                                    .arg(i).arg(QLatin1String(theta)).arg(*angle, 0, 'g', 17).arg(sGround, 0, 'g', 17)
-                                    .arg(f.sGround, 0, 'g', 17).arg(sp, 0, 'g', 17).arg(f.sp, 0, 'g', 17)));
+            const QString mismatch = throwMismatch(f, f.mu, *angle, *speed);
+            QVERIFY2(mismatch.isEmpty(), qPrintable(QStringLiteral("case %1, %2 = %3°: ").arg(i).arg(QLatin1String(theta))
+                                                        .arg(*angle, 0, 'g', 17) + mismatch));
             ++reported;
             alternatives += theta == std::string_view("theta_alt");
             if (!std::isnan(f.trueTheta) && std::abs(*angle - f.trueTheta) <= 1e-7 * std::max(1.0, std::abs(f.trueTheta))) {
@@ -831,9 +851,7 @@ void TestBatista::flightSearleRootsReproduceTheThrow() {
         if (f.sGround <= f.s0 || f.sp < f.sGround) {
             continue;
         }
-        const EvalResult r = run("throw-flight-searle", {{"mc", f.mc}, {"mp", f.mp}, {"eta", f.eta}, {"s0", f.s0},
-                                                         {"h", f.h}, {"p", f.p}, {"s_ground", f.sGround}, {"sp", f.sp}},
-                                 true);
+        const EvalResult r = run("throw-flight-searle", flightInputs(f, false), true);
         if (!std::isnan(f.trueTheta)) {
             QVERIFY2(r.ok(), qPrintable(describe(r)));  // the case's own μ is a physical root
         }
@@ -841,14 +859,9 @@ void TestBatista::flightSearleRootsReproduceTheThrow() {
             continue;
         }
         const auto check = [&](double mu, double thetaDeg, double vc0, const char* what) {
-            const EvalResult back = analysisAt(f.mc, f.mp, vc0, f.eta, f.s0, f.h, thetaDeg, f.p, mu, f.g);
-            QVERIFY(back.ok());
-            const double sGround = outputOf("throw-analysis", back, "s_ground");
-            const double sp = outputOf("throw-analysis", back, "sp");
-            QVERIFY2(relativeTo(sGround, f.sGround, 1e-9) && relativeTo(sp, f.sp, 1e-9),
-                     qPrintable(QStringLiteral("case %1, %2 μ = %3: s_ground %4 / %5, sp %6 / %7")
-                                    .arg(i).arg(QLatin1String(what)).arg(mu, 0, 'g', 17).arg(sGround, 0, 'g', 17)
-                                    .arg(f.sGround, 0, 'g', 17).arg(sp, 0, 'g', 17).arg(f.sp, 0, 'g', 17)));
+            const QString mismatch = throwMismatch(f, mu, thetaDeg, vc0);
+            QVERIFY2(mismatch.isEmpty(), qPrintable(QStringLiteral("case %1, %2 μ = %3: ").arg(i).arg(QLatin1String(what))
+                                                        .arg(mu, 0, 'g', 17) + mismatch));
         };
         const double muMin = *r.output(form.outputIndex("mu_min"));
         // tanθ = μ: theta_min is atan(mu_min).

@@ -318,14 +318,19 @@ void TestCaseFile::corrupted_data() {
         change(o);
         return bytesOf(o);
     };
-    const auto editCalc = [&](int i, auto change) {
+    // Element i of the array `key` (calculations, attachments), changed.
+    const auto editElement = [&](const char* key, int i, auto change) {
         return edit([&](QJsonObject& o) {
-            QJsonArray a = o[QStringLiteral("calculations")].toArray();
-            QJsonObject calc = a[i].toObject();
-            change(calc);
-            a[i] = calc;
-            o[QStringLiteral("calculations")] = a;
+            QJsonArray a = o[QString::fromLatin1(key)].toArray();
+            QJsonObject element = a[i].toObject();
+            change(element);
+            a[i] = element;
+            o[QString::fromLatin1(key)] = a;
         });
+    };
+    const auto editCalc = [&](int i, auto change) { return editElement("calculations", i, change); };
+    const auto editAttachment = [&](int i, const char* field, const QString& value) {
+        return editElement("attachments", i, [&](QJsonObject& at) { at[QString::fromLatin1(field)] = value; });
     };
     const auto editInput = [&](int i, const char* id, auto change) {
         return editCalc(i, [&](QJsonObject& calc) {
@@ -433,34 +438,14 @@ void TestCaseFile::corrupted_data() {
     }) << "/calculations/0/inputs/phi1/basis/table" << "unknown Annex B table";
     QTest::newRow("recorded-type") << editCalc(0, [](QJsonObject& calc) { calc[QStringLiteral("recorded")] = QStringLiteral("x"); })
                                    << "/calculations/0/recorded" << "expected an object";
-    QTest::newRow("attachment-base64") << edit([](QJsonObject& o) {
-        QJsonArray a = o[QStringLiteral("attachments")].toArray();
-        QJsonObject at = a[0].toObject();
-        at[QStringLiteral("data")] = QStringLiteral("!!not base64!!");
-        a[0] = at;
-        o[QStringLiteral("attachments")] = a;
-    }) << "/attachments/0/data" << "base64";
-    QTest::newRow("attachment-not-png") << edit([](QJsonObject& o) {
-        QJsonArray a = o[QStringLiteral("attachments")].toArray();
-        QJsonObject at = a[0].toObject();
-        at[QStringLiteral("data")] = QString::fromLatin1(QByteArray("GIF89a....").toBase64());
-        a[0] = at;
-        o[QStringLiteral("attachments")] = a;
-    }) << "/attachments/0/data" << "not a PNG image";
-    QTest::newRow("attachment-mime") << edit([](QJsonObject& o) {
-        QJsonArray a = o[QStringLiteral("attachments")].toArray();
-        QJsonObject at = a[1].toObject();
-        at[QStringLiteral("mime")] = QStringLiteral("application/x-msdownload");
-        a[1] = at;
-        o[QStringLiteral("attachments")] = a;
-    }) << "/attachments/1/mime" << "expected \"image/png\"";
-    QTest::newRow("attachment-path-name") << edit([](QJsonObject& o) {
-        QJsonArray a = o[QStringLiteral("attachments")].toArray();
-        QJsonObject at = a[1].toObject();
-        at[QStringLiteral("name")] = QStringLiteral("../../etc/passwd");
-        a[1] = at;
-        o[QStringLiteral("attachments")] = a;
-    }) << "/attachments/1/name" << "without /";
+    QTest::newRow("attachment-base64") << editAttachment(0, "data", QStringLiteral("!!not base64!!"))
+                                       << "/attachments/0/data" << "base64";
+    QTest::newRow("attachment-not-png") << editAttachment(0, "data", QString::fromLatin1(QByteArray("GIF89a....").toBase64()))
+                                        << "/attachments/0/data" << "not a PNG image";
+    QTest::newRow("attachment-mime") << editAttachment(1, "mime", QStringLiteral("application/x-msdownload"))
+                                     << "/attachments/1/mime" << "expected \"image/png\"";
+    QTest::newRow("attachment-path-name") << editAttachment(1, "name", QStringLiteral("../../etc/passwd"))
+                                          << "/attachments/1/name" << "without /";
     QTest::newRow("lone-surrogate") << QByteArray(good).replace("\"notes\": \"notes\"", "\"notes\": \"\\ud800\"")
                                     << "/metadata/notes" << "not valid Unicode";
 }

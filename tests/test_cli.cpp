@@ -79,11 +79,6 @@ QByteArray readAll(const QString& path) {
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-bool writeAll(const QString& path, const QByteArray& bytes) {
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
-}
-
 // The names in a folder, hidden ones too (a temporary left behind would show).
 QStringList namesIn(const QString& dir) {
     return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot, QDir::Name);
@@ -1068,10 +1063,7 @@ private slots:
         QVERIFY(dir.isValid());
         const QString in = dir.filePath(QStringLiteral("in.csv"));
         const QString outPath = dir.filePath(QStringLiteral("out dir é.csv"));
-        QFile file(in);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write("mu,sp\n0.6,16\n0.65,18\n");
-        file.close();
+        QVERIFY(testing::writeAll(in, "mu,sp\n0.6,16\n0.65,18\n"));
         const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in,
                            QStringLiteral("--out"), outPath});
         QCOMPARE(r.code, 0);
@@ -1087,6 +1079,7 @@ private slots:
         const Run same = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in,
                               QStringLiteral("--out"), in});
         QCOMPARE(same.code, 2);
+        QFile file(in);
         QVERIFY(file.open(QIODevice::ReadOnly));
         QCOMPARE(file.readAll(), QByteArray("mu,sp\n0.6,16\n0.65,18\n"));
     }
@@ -1218,11 +1211,9 @@ private slots:
         QVERIFY(found);
         // A damaged file: exit 2, one sentence on stderr.
         QTemporaryDir dir;
-        QFile bad(dir.filePath(QStringLiteral("bad.json")));
-        QVERIFY(bad.open(QIODevice::WriteOnly));
-        bad.write("{\"format\": \"crashspeed-case\", \"version\": 1, \"calculations\": [");
-        bad.close();
-        const Run broken = run({QStringLiteral("case"), bad.fileName()});
+        const QString bad = dir.filePath(QStringLiteral("bad.json"));
+        QVERIFY(testing::writeAll(bad, "{\"format\": \"crashspeed-case\", \"version\": 1, \"calculations\": ["));
+        const Run broken = run({QStringLiteral("case"), bad});
         QCOMPARE(broken.code, 2);
         QCOMPARE(broken.err.count('\n'), qsizetype{1});
         QCOMPARE(run({QStringLiteral("case"), dir.filePath(QStringLiteral("missing.json"))}).code, 2);
@@ -1305,7 +1296,7 @@ private slots:
                                                    QStringLiteral("sub")}));
         // The same through a link for batch: --out a link to --in.
         const QString in = dir.filePath(QStringLiteral("in.csv"));
-        QVERIFY(writeAll(in, "mu,sp\n0.6,16\n"));
+        QVERIFY(testing::writeAll(in, "mu,sp\n0.6,16\n"));
         QVERIFY(QFile::link(in, dir.filePath(QStringLiteral("in-link.csv"))));
         const Run b = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"),
                            dir.filePath(QStringLiteral("in-link.csv"))});
@@ -1348,7 +1339,7 @@ private slots:
         QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains("File too large") || r.err.contains("space"), r.err.constData());
         QVERIFY(namesIn(dir.path()).isEmpty());
-        QVERIFY(writeAll(pdf, "an older report"));
+        QVERIFY(testing::writeAll(pdf, "an older report"));
         r = run({QStringLiteral("report"), example, QStringLiteral("-o"), pdf}, {}, fileSizeLimit(16 * 1024));
         QCOMPARE(r.code, 2);
         QCOMPARE(readAll(pdf), QByteArray("an older report"));
@@ -1370,9 +1361,9 @@ private slots:
         for (int i = 0; i < 5000; ++i) {
             rows += "0.6," + QByteArray::number(10 + i % 20) + "\n";
         }
-        QVERIFY(writeAll(in, rows));
+        QVERIFY(testing::writeAll(in, rows));
         const QString out = dir.filePath(QStringLiteral("out.csv"));
-        QVERIFY(writeAll(out, "the previous results\n"));
+        QVERIFY(testing::writeAll(out, "the previous results\n"));
         const QStringList args{QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"), out};
         Run r = run(args, {}, fileSizeLimit(64 * 1024));
         QCOMPARE(r.code, 2);
@@ -1399,7 +1390,7 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         const QString in = dir.filePath(QStringLiteral("in.csv"));
-        QVERIFY(writeAll(in, "mu,sp\n0.6,16\n0.65,18\n"));
+        QVERIFY(testing::writeAll(in, "mu,sp\n0.6,16\n0.65,18\n"));
         Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"),
                      QStringLiteral("/dev/null")});
         QCOMPARE(r.code, 0);

@@ -14,6 +14,7 @@
 #include "casefile/safe_file.h"
 
 #include "registry.h"
+#include "test_support.h"
 
 #include <QBuffer>
 #include <QDir>
@@ -603,11 +604,7 @@ void TestReport::exportCheckListsWhatIsMissing() {
 void TestReport::failuresLeaveOldFile() {
     const Case c = example(QStringLiteral("gbt-frontal.json"));
     const QString pdf = dir_.filePath(QStringLiteral("keep.pdf"));
-    {
-        QFile f(pdf);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("old");
-    }
+    QVERIFY(testing::writeAll(pdf, "old"));
     Case bad = c;
     bad.calculations[0].inputs[0].value = std::numeric_limits<double>::infinity();
     const report::ReportResult r = report::writeReportPdf(bad, pdf);
@@ -883,11 +880,7 @@ void TestReport::workerThreadCompletes() {
 void TestReport::workerThreadCancelledAfterFirstProgress() {
     const Case c = example(QStringLiteral("pedestrian.json"));
     const QString pdf = dir_.filePath(QStringLiteral("cancelled.pdf"));
-    {
-        QFile old(pdf);
-        QVERIFY(old.open(QIODevice::WriteOnly));
-        old.write("old");
-    }
+    QVERIFY(testing::writeAll(pdf, "old"));
     std::atomic<bool> cancel{false};
     std::atomic<int> calls{0};
     report::ReportOptions options;

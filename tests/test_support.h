@@ -30,6 +30,13 @@ inline constexpr bool kUnderSanitizer = false;
 // n cases, or a tenth of them (at least 10) under the sanitizers.
 constexpr int casesFor(int n) { return kUnderSanitizer ? (n / 10 > 10 ? n / 10 : 10) : n; }
 
+// Writes a file a test reads or expects to be kept (a damaged case, an older
+// report); false when it cannot.
+inline bool writeAll(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
+}
+
 inline const FormSpec& formById(const char* id) {
     const FormSpec* form = findForm(id);
     if (form == nullptr) {

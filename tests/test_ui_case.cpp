@@ -594,11 +594,7 @@ void TestUiCase::failedSaveKeepsTheOldFile() {
 
     // Save As into a folder that cannot be: the path's parent is a file.
     const QString notAFolder = QDir(dir_.path()).filePath(QStringLiteral("not-a-folder.txt"));
-    {
-        QFile f(notAFolder);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("x");
-    }
+    QVERIFY(testing::writeAll(notAFolder, "x"));
     fixture_->answerMessageBox(QMessageBox::Ok);
     QVERIFY(!window_->saveCaseAs(notAFolder + QStringLiteral("/case.json")));
     QVERIFY(fixture_->dialogHandled());
@@ -680,11 +676,7 @@ void TestUiCase::openAsksAboutUnsavedChanges() {
     QVERIFY(!window_->document()->isModified());
     // A file that does not open: an error, and the open case stays.
     const QString bad = QDir(dir_.path()).filePath(QStringLiteral("bad.json"));
-    {
-        QFile f(bad);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("{\"format\": \"crashspeed-case\", \"version\": 1,");
-    }
+    QVERIFY(testing::writeAll(bad, "{\"format\": \"crashspeed-case\", \"version\": 1,"));
     fixture_->answerMessageBox(QMessageBox::Ok);
     QVERIFY(!window_->openCase(bad));
     QCOMPARE(window_->document()->caseData().metadata.caseNumber, QStringLiteral("B-2"));

@@ -155,8 +155,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (size < 1) {
         return 0;
     }
-    const auto& all = forms();
-    const FormSpec& form = all[data[0] % all.size()];
+    const FormSpec& form = fuzz::formOf(data[0]);
     const std::string_view csv(reinterpret_cast<const char*>(data + 1), size - 1);
     FUZZ_CHECK(writeFile(inPath(), csv), "cannot write a scratch file");
 

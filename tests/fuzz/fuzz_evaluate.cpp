@@ -53,8 +53,7 @@ long long sampleBudget(std::size_t dims, std::size_t outputs) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     Bytes in(data, size);
-    const auto& all = forms();
-    const FormSpec& form = all[in.below(all.size())];
+    const FormSpec& form = fuzz::formOf(in.byte());
     const std::size_t n = form.inputs.size();
     const bool steps = (in.byte() & 1U) != 0;
 

@@ -55,8 +55,7 @@ bool close(double a, double b) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     Bytes in(data, size);
-    const auto& all = forms();
-    const FormSpec& form = all[in.below(all.size())];
+    const FormSpec& form = fuzz::formOf(in.byte());
     const std::size_t n = form.inputs.size();
 
     MonteCarloSetup setup;

@@ -12,6 +12,8 @@
 #include <limits>
 #include <string_view>
 
+#include "registry.h"
+
 #include <sanitizer/common_interface_defs.h>
 
 // The message goes through the sanitizers' report channel, which libFuzzer
@@ -107,6 +109,12 @@ private:
     std::size_t size_;
     std::size_t pos_ = 0;
 };
+
+// The form a byte picks: every form of the registry, in turn.
+inline const FormSpec& formOf(std::uint8_t byte) {
+    const auto& all = forms();
+    return all[byte % all.size()];
+}
 
 // True when the bytes are well-formed UTF-8 (no overlongs, no surrogates).
 inline bool validUtf8(std::string_view text) {

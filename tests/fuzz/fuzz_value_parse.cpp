@@ -80,8 +80,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (size < 2) {
         return 0;
     }
-    const auto& all = forms();
-    const FormSpec& form = all[data[0] % all.size()];
+    const FormSpec& form = fuzz::formOf(data[0]);
     const InputSpec& input = form.inputs[data[1] % form.inputs.size()];
     const std::string_view text(reinterpret_cast<const char*>(data + 2), size - 2);
     checkNumber(text);
