@@ -763,6 +763,29 @@ FlightCase randomFlightCase(std::mt19937_64& rng, bool fromForward, bool searle)
     return f;
 }
 
+// Runs throw-flight (searle false, with the case's μ) or throw-flight-searle
+// on 10,000 random cases, every other one made by the forward model, which
+// the form must solve; calls check(i, case, result) for each case solved.
+// Stops at the first failed check.
+template <typename Check>
+void forEachSolvedFlightCase(std::uint64_t seed, bool searle, Check check) {
+    std::mt19937_64 rng(seed);
+    const char* formId = searle ? "throw-flight-searle" : "throw-flight";
+    for (int i = 0; i < 10000 && !QTest::currentTestFailed(); ++i) {
+        const bool fromForward = i % 2 == 0;
+        const FlightCase f = randomFlightCase(rng, fromForward, searle);
+        if (f.sGround <= f.s0 || f.sp < f.sGround) {
+            continue;
+        }
+        const EvalResult r = run(formId, flightInputs(f, !searle), true);
+        // Forward model: the case's own launch (its own μ, for a Searle form) is a physical root.
+        QVERIFY2(r.ok() || std::isnan(f.trueTheta), qPrintable(describe(r)));
+        if (r.ok()) {
+            check(i, f, r);
+        }
+    }
+}
+
 } // namespace
 
 void TestBatista::flightRootsReproduceTheThrow() {
@@ -770,22 +793,9 @@ void TestBatista::flightRootsReproduceTheThrow() {
     // theta_alt with v0_alt and vc0_alt), fed into throw-analysis, gives back
     // s_ground and sp to 1e-9 relative; a root listed as extraneous does not;
     // and a case made by the forward model gets its launch angle back.
-    std::mt19937_64 rng(17);
     int reported = 0, alternatives = 0, extraneous = 0, recovered = 0;
     const FormSpec& form = formById("throw-flight");
-    for (int i = 0; i < 10000; ++i) {
-        const bool fromForward = i % 2 == 0;
-        const FlightCase f = randomFlightCase(rng, fromForward, false);
-        if (f.sGround <= f.s0 || f.sp < f.sGround) {
-            continue;
-        }
-        const EvalResult r = run("throw-flight", flightInputs(f, true), true);
-        if (!std::isnan(f.trueTheta)) {
-            QVERIFY2(r.ok(), qPrintable(describe(r)));
-        }
-        if (!r.ok()) {
-            continue;
-        }
+    forEachSolvedFlightCase(17, false, [&](int i, const FlightCase& f, const EvalResult& r) {
         const int recoveredBefore = recovered;
         for (const auto& [theta, vc0] : {std::pair{"theta", "vc0"}, std::pair{"theta_alt", "vc0_alt"}}) {
             const auto angle = r.output(form.outputIndex(theta));
@@ -828,6 +838,9 @@ void TestBatista::flightRootsReproduceTheThrow() {
             QVERIFY(f.sp == f.sGround || outputOf("throw-analysis", back, "sp") < f.sp);
             ++extraneous;
         }
+    });
+    if (QTest::currentTestFailed()) {
+        return;
     }
     // Every case made by the forward model got its launch back (both halves of
     // the loop ran), and the rule had roots to reject.
@@ -842,22 +855,9 @@ void TestBatista::flightSearleRootsReproduceTheThrow() {
     // The same for throw-flight-searle: mu_min with tanθ = μ and v0_min
     // (vc0_min), and mu_horizontal with θ = 0 and v0_max_horizontal
     // (vc0_max_horizontal), fed into throw-analysis, give back s_ground and sp.
-    std::mt19937_64 rng(45);
     int reported = 0, horizontal = 0, extraneous = 0, lower = 0;
     const FormSpec& form = formById("throw-flight-searle");
-    for (int i = 0; i < 10000; ++i) {
-        const bool fromForward = i % 2 == 0;
-        const FlightCase f = randomFlightCase(rng, fromForward, true);
-        if (f.sGround <= f.s0 || f.sp < f.sGround) {
-            continue;
-        }
-        const EvalResult r = run("throw-flight-searle", flightInputs(f, false), true);
-        if (!std::isnan(f.trueTheta)) {
-            QVERIFY2(r.ok(), qPrintable(describe(r)));  // the case's own μ is a physical root
-        }
-        if (!r.ok()) {
-            continue;
-        }
+    forEachSolvedFlightCase(45, true, [&](int i, const FlightCase& f, const EvalResult& r) {
         const auto check = [&](double mu, double thetaDeg, double vc0, const char* what) {
             const QString mismatch = throwMismatch(f, mu, thetaDeg, vc0);
             QVERIFY2(mismatch.isEmpty(), qPrintable(QStringLiteral("case %1, %2 μ = %3: ").arg(i).arg(QLatin1String(what))
@@ -881,6 +881,9 @@ void TestBatista::flightSearleRootsReproduceTheThrow() {
         for (const auto& step : r.steps) {
             extraneous += step.kind == Step::Kind::rejectedRoot && step.status.code == "extraneous";
         }
+    });
+    if (QTest::currentTestFailed()) {
+        return;
     }
     QVERIFY2(reported >= 7000, qPrintable(QString::number(reported)));
     QVERIFY2(horizontal >= 3000, qPrintable(QString::number(horizontal)));
