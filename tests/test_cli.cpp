@@ -152,14 +152,6 @@ QList<QStringList> parseCsv(const QByteArray& bytes) {
 // Column index by name; -1 when absent.
 int column(const QStringList& header, const QString& name) { return static_cast<int>(header.indexOf(name)); }
 
-const FormSpec& form(const char* id) {
-    const FormSpec* f = findForm(id);
-    if (f == nullptr) {
-        qFatal("form %s is missing from the registry", id);
-    }
-    return *f;
-}
-
 bool hasGbt() { return findForm("gbt-pedestrian") != nullptr || findForm("gbt-frontal") != nullptr; }
 
 // The first choice parameter in the registry: form id, parameter id.
@@ -611,7 +603,7 @@ private slots:
         if (!choice) {
             QSKIP("no choice parameter in the registry yet");
         }
-        const FormSpec& f = form(choice->first.c_str());
+        const FormSpec& f = testing::formById(choice->first.c_str());
         const InputSpec& in = f.inputs[static_cast<std::size_t>(f.inputIndex(choice->second))];
         for (const auto& c : in.choices) {
             const Run r = run({QStringLiteral("eval"), QString::fromStdString(f.id),
@@ -645,7 +637,7 @@ private slots:
         QVERIFY(out(doc, "vc0_min", "min") < out(doc, "vc0_min"));
         QVERIFY(out(doc, "vc0_min") < out(doc, "vc0_min", "max"));
         // The bands are the core's, to the last digit.
-        const FormSpec& f = form("throw-searle");
+        const FormSpec& f = testing::formById("throw-searle");
         std::vector<InputValue> values;
         for (const auto& in : f.inputs) {
             values.push_back(in.id == "mu" ? InputValue::range(0.55, 0.65) : InputValue::fixed(in.defaultValue));

@@ -105,6 +105,7 @@ private slots:
 
 private:
     FormPanel* openPanel(const char* formId);
+    FormPanel* openAt200(const char* formId);
     std::unique_ptr<test::UiTestFixture> fixture_;
     std::unique_ptr<MainWindow> window_;
 };
@@ -137,6 +138,29 @@ FormPanel* TestUiCharts::openPanel(const char* formId) {
     return panel;
 }
 
+// A panel at 200 %, the projector's zoom, in the projector's 1920 × 1080
+// (1440 × 900 at 200 % leaves a chart 280 px high; six curve labels need the height).
+FormPanel* TestUiCharts::openAt200(const char* formId) {
+    fixture_->zoom().setFactor(2.0);
+    window_->resize(1920, 1080);
+    return openPanel(formId);
+}
+
+namespace {
+
+// Rows (language, chart kind): each kind in English and in Chinese.
+void chartsInBothLanguages(std::initializer_list<std::pair<const char*, ChartTabs::Kind>> kinds) {
+    QTest::addColumn<QString>("language");
+    QTest::addColumn<int>("kind");
+    for (const char* lang : {"en", "zh_CN"}) {
+        for (const auto& [name, kind] : kinds) {
+            QTest::addRow("%s %s", lang, name) << QString::fromLatin1(lang) << int(kind);
+        }
+    }
+}
+
+} // namespace
+
 // Hand-written: the LaTeX of core/forms_*.cpp to HTML sub/superscripts.
 void TestUiCharts::symbolsAsRichText() {
     QCOMPARE(chartstyle::symbolHtml(QStringLiteral("v_{C0}")), QStringLiteral("v<sub>C0</sub>"));
@@ -150,12 +174,7 @@ void TestUiCharts::symbolsAsRichText() {
 }
 
 void TestUiCharts::factorChartsLabelEveryCurve_data() {
-    QTest::addColumn<QString>("language");
-    QTest::addColumn<int>("kind");
-    for (const char* lang : {"en", "zh_CN"}) {
-        QTest::addRow("%s grade", lang) << QString::fromLatin1(lang) << int(ChartTabs::Kind::grade);
-        QTest::addRow("%s angle", lang) << QString::fromLatin1(lang) << int(ChartTabs::Kind::angle);
-    }
+    chartsInBothLanguages({{"grade", ChartTabs::Kind::grade}, {"angle", ChartTabs::Kind::angle}});
 }
 
 // Paper Figs. 4 and 5 label each μ curve at its end; here too, at 200 %,
@@ -164,9 +183,7 @@ void TestUiCharts::factorChartsLabelEveryCurve() {
     QFETCH(QString, language);
     QFETCH(int, kind);
     QVERIFY(fixture_->language().apply(language));
-    fixture_->zoom().setFactor(2.0);
-    window_->resize(1920, 1080);  // 200 % is the projector's zoom: six labels need the height
-    FormPanel* panel = openPanel("throw-analysis");
+    FormPanel* panel = openAt200("throw-analysis");
     auto* chart = qobject_cast<FactorChart*>(panel->charts()->showChart(static_cast<ChartTabs::Kind>(kind)));
     QVERIFY(chart);
     QTest::qWait(50);
@@ -208,12 +225,7 @@ void TestUiCharts::factorChartsLabelEveryCurve() {
 }
 
 void TestUiCharts::legendsWholeAt200_data() {
-    QTest::addColumn<QString>("language");
-    QTest::addColumn<int>("kind");
-    for (const char* lang : {"en", "zh_CN"}) {
-        QTest::addRow("%s trajectory", lang) << QString::fromLatin1(lang) << int(ChartTabs::Kind::trajectory);
-        QTest::addRow("%s sweep", lang) << QString::fromLatin1(lang) << int(ChartTabs::Kind::sweep);
-    }
+    chartsInBothLanguages({{"trajectory", ChartTabs::Kind::trajectory}, {"sweep", ChartTabs::Kind::sweep}});
 }
 
 // The trajectory read "接触距离 s0 = …": at 200 % every entry is whole, with
@@ -222,9 +234,7 @@ void TestUiCharts::legendsWholeAt200() {
     QFETCH(QString, language);
     QFETCH(int, kind);
     QVERIFY(fixture_->language().apply(language));
-    fixture_->zoom().setFactor(2.0);
-    window_->resize(1920, 1080);  // 200 % is the projector's zoom (1440 × 900 at 200 % leaves the chart 280 px high)
-    FormPanel* panel = openPanel("throw-analysis");
+    FormPanel* panel = openAt200("throw-analysis");
     QWidget* page = panel->charts()->showChart(static_cast<ChartTabs::Kind>(kind));
     ChartCanvas* chart = kind == int(ChartTabs::Kind::sweep) ? static_cast<ChartCanvas*>(panel->charts()->sweepChart()->canvas())
                                                              : panel->charts()->trajectoryChart();

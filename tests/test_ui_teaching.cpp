@@ -22,6 +22,7 @@
 #include "uncertainty/uncertainty_view.h"
 #include "verification.h"
 #include "teaching/verification_view.h"
+#include "test_support.h"
 
 #include <QAreaSeries>
 #include <QCategoryAxis>
@@ -47,14 +48,9 @@
 
 using namespace crashspeed;
 using namespace crashspeed::ui;
+using crashspeed::testing::formById;
 
 namespace {
-
-const FormSpec& formById(const char* id) {
-    const FormSpec* f = findForm(id);
-    Q_ASSERT(f != nullptr);
-    return *f;
-}
 
 int inputOf(const FormSpec& form, const char* id) { return form.inputIndex(id); }
 
