@@ -9,6 +9,7 @@
 #include "shell/app_setup.h"
 #include "models/case_document.h"
 #include "shell/language.h"
+#include "shell/main_window.h"
 #include "shell/zoom.h"
 
 #include <QApplication>
@@ -80,6 +81,23 @@ public:
         unexpected_.clear();
         handled_ = false;
         return out;
+    }
+    // Fails the current test when a dialog nobody expected came since the
+    // last call (a test's cleanup).
+    void verifyNoUnexpectedDialog() {
+        const QStringList unexpected = takeUnexpected();
+        QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+    }
+
+    // A new main window in the fixture's language and zoom (of `size`, when
+    // given), shown; false when the platform did not expose it.
+    [[nodiscard]] bool openWindow(std::unique_ptr<ui::MainWindow>& window, QSize size = QSize()) {
+        window = std::make_unique<ui::MainWindow>(language_, zoom_);
+        if (size.isValid()) {
+            window->resize(size);
+        }
+        window->show();
+        return QTest::qWaitForWindowExposed(window.get());
     }
 
 private:

@@ -53,9 +53,7 @@ private slots:
     void initTestCase() {
         fixture_ = std::make_unique<test::UiTestFixture>();
         QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-        window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        QVERIFY(fixture_->openWindow(window_));
     }
     void cleanup() {
         if (restore_) {

@@ -69,15 +69,12 @@ void TestHelp::initTestCase() { fixture_ = std::make_unique<test::UiTestFixture>
 
 void TestHelp::init() {
     QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(fixture_->openWindow(window_));
 }
 
 void TestHelp::cleanup() {
     window_.reset();
-    const QStringList unexpected = fixture_->takeUnexpected();
-    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+    fixture_->verifyNoUnexpectedDialog();
 }
 
 void TestHelp::everyFormHasAPage_data() { test::addLanguageRows(); }

@@ -119,15 +119,12 @@ void TestUi::initTestCase() {
 void TestUi::init() {
     fixture_->language().apply(QStringLiteral("en"));
     fixture_->zoom().reset();
-    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(fixture_->openWindow(window_));
 }
 
 void TestUi::cleanup() {
     window_.reset();
-    const QStringList unexpected = fixture_->takeUnexpected();
-    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+    fixture_->verifyNoUnexpectedDialog();
 }
 
 void TestUi::numberParsing_data() {

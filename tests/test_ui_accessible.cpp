@@ -118,16 +118,12 @@ void TestUiAccessible::initTestCase() { fixture_ = std::make_unique<test::UiTest
 
 void TestUiAccessible::init() {
     QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
-    window_->resize(1440, 900);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(fixture_->openWindow(window_, QSize(1440, 900)));
 }
 
 void TestUiAccessible::cleanup() {
     window_.reset();
-    const QStringList unexpected = fixture_->takeUnexpected();
-    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+    fixture_->verifyNoUnexpectedDialog();
 }
 
 

@@ -135,8 +135,7 @@ void TestUiCase::cleanup() {
         window_->document()->discard();  // no question, no recovery file left
         window_.reset();
     }
-    const QStringList unexpected = fixture_->takeUnexpected();
-    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+    fixture_->verifyNoUnexpectedDialog();
 }
 
 MainWindow* TestUiCase::makeWindow() {

@@ -118,18 +118,14 @@ void TestUiCharts::initTestCase() {
 void TestUiCharts::init() {
     fixture_->language().apply(QStringLiteral("en"));
     fixture_->zoom().reset();
-    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
-    window_->resize(1440, 900);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(fixture_->openWindow(window_, QSize(1440, 900)));
 }
 
 void TestUiCharts::cleanup() {
     window_.reset();
     fixture_->zoom().reset();
     fixture_->language().apply(QStringLiteral("en"));
-    const QStringList unexpected = fixture_->takeUnexpected();
-    QVERIFY2(unexpected.isEmpty(), qPrintable(unexpected.join(QStringLiteral(", "))));
+    fixture_->verifyNoUnexpectedDialog();
 }
 
 FormPanel* TestUiCharts::openPanel(const char* formId) {

@@ -80,9 +80,7 @@ void TestUiFiles::initTestCase() {
 void TestUiFiles::init() {
     fixture_->clearRecovery();
     CaseDocument::setRecoveryDirectory(fixture_->recoveryPath());
-    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(fixture_->openWindow(window_));
 }
 
 void TestUiFiles::cleanup() {
@@ -91,8 +89,7 @@ void TestUiFiles::cleanup() {
         window_.reset();
     }
     CaseDocument::setRecoveryDirectory(fixture_->recoveryPath());
-    const QStringList unexpected = fixture_->takeUnexpected();
-    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+    fixture_->verifyNoUnexpectedDialog();
 }
 
 void TestUiFiles::openAndEdit(const QString& path, const QString& m1) {

@@ -108,16 +108,12 @@ void TestUiLayout::cleanup() {
     window_.reset();
     fixture_->zoom().reset();
     fixture_->language().apply(QStringLiteral("en"));
-    const QStringList unexpected = fixture_->takeUnexpected();
-    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+    fixture_->verifyNoUnexpectedDialog();
 }
 
 MainWindow& TestUiLayout::window(int width, int height, double zoom) {
     fixture_->zoom().setFactor(zoom);
-    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
-    window_->resize(width, height);
-    window_->show();
-    [&] { QVERIFY(QTest::qWaitForWindowExposed(window_.get())); }();
+    [&] { QVERIFY(fixture_->openWindow(window_, QSize(width, height))); }();
     // Active, as a window manager makes it (xvfb-run has none): the keyboard
     // tests need the focus.
     window_->activateWindow();

@@ -80,15 +80,12 @@ void TestUiMenus::initTestCase() { fixture_ = std::make_unique<test::UiTestFixtu
 
 void TestUiMenus::init() {
     QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(fixture_->openWindow(window_));
 }
 
 void TestUiMenus::cleanup() {
     window_.reset();
-    const QStringList unexpected = fixture_->takeUnexpected();
-    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+    fixture_->verifyNoUnexpectedDialog();
 }
 
 

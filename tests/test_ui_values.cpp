@@ -99,9 +99,7 @@ void TestUiValues::initTestCase() {
 void TestUiValues::init() {
     fixture_->language().apply(QStringLiteral("en"));
     fixture_->clearRecovery();
-    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(fixture_->openWindow(window_));
 }
 
 void TestUiValues::cleanup() {
@@ -109,8 +107,7 @@ void TestUiValues::cleanup() {
         window_->document()->discard();
         window_.reset();
     }
-    const QStringList unexpected = fixture_->takeUnexpected();
-    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+    fixture_->verifyNoUnexpectedDialog();
 }
 
 FormPanel* TestUiValues::show(const QString& formId) {
