@@ -83,23 +83,18 @@ std::optional<Message> validate(const SampledModel& model, const MonteCarloSetup
                 return m;
             break;
         case K::Uniform:
-            if (d.a > d.b)  // an inverted range is malformed, whatever its ends
+        case K::Triangular: {
+            // Both ends (uniform a..b, triangular a..c) are values of the input; then the shape.
+            if (d.kind == K::Uniform && d.a > d.b)  // an inverted range is malformed, whatever its ends
                 return invertedRange(input.id, d.a, d.b);
-            if (auto m = check(d.a))
-                return m;
-            if (auto m = check(d.b))
-                return m;
+            for (const double end : {d.a, d.kind == K::Uniform ? d.b : d.c}) {
+                if (auto m = check(end))
+                    return m;
+            }
             if (auto m = shapeProblem(d, input.id))
                 return m;
             break;
-        case K::Triangular:
-            if (auto m = check(d.a))
-                return m;
-            if (auto m = check(d.c))
-                return m;
-            if (auto m = shapeProblem(d, input.id))
-                return m;
-            break;
+        }
         case K::Normal:
             if (auto m = shapeProblem(d, input.id))
                 return m;
