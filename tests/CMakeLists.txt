@@ -18,9 +18,9 @@ function(crashspeed_add_test name)
 endfunction()
 
 # The core, the case file, the report and the CLI (no Qt Widgets).
-crashspeed_add_test(test_batista SOURCES test_batista.cpp)
+crashspeed_add_test(test_batista SOURCES test_batista.cpp batista_figures.h)
 crashspeed_add_test(test_core SOURCES test_core.cpp)
-crashspeed_add_test(test_derivation_batista SOURCES test_derivation_batista.cpp)
+crashspeed_add_test(test_derivation_batista SOURCES test_derivation_batista.cpp batista_figures.h)
 crashspeed_add_test(test_bands SOURCES test_bands.cpp)
 crashspeed_add_test(test_chain SOURCES test_chain.cpp)
 crashspeed_add_test(test_montecarlo SOURCES test_montecarlo.cpp mc_pin_cases.h mc_pin_values.h data/mc_pin_values.json)

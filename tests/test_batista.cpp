@@ -3,6 +3,7 @@
 // numerical implementation written in this file.
 #include "batista.h"
 #include "polynomial.h"
+#include "batista_figures.h"
 #include "test_support.h"
 #include "units.h"
 
@@ -131,65 +132,12 @@ void TestBatista::paperValues_data() {
                             << QString::fromLatin1(output) << expected << tolerance;
     };
     const double c2 = 0.005;  // two printed decimals
-    // Fig. 2 (defaults are the paper's example); vy corrected by erratum B2.
-    row("fig2-v0-kmh", "throw-analysis", "", "v0", 42.66, c2);
-    row("fig2-v0-ms", "throw-analysis", "", "v0", 11.85 * 3.6, 0.005 * 3.6);
-    row("fig2-t1", "throw-analysis", "", "t1", 0.90, c2);
-    row("fig2-s1", "throw-analysis", "", "s1", 9.90, c2);
-    row("fig2-t0+t1", "throw-analysis", "", "t_ground", 1.10, c2);
-    row("fig2-s0+s1", "throw-analysis", "", "s_ground", 11.90, c2);
-    row("fig2-vx", "throw-analysis", "", "vx", 38.49, c2);
-    row("fig2-vy-erratum-B2", "throw-analysis", "", "vy", -19.79, c2);
-    row("fig2-vxp-kmh", "throw-analysis", "", "vxp", 26.61, c2);
-    row("fig2-vxp-ms", "throw-analysis", "", "vxp", 7.39 * 3.6, 0.005 * 3.6);
-    row("fig2-t2", "throw-analysis", "", "t2", 1.11, c2);
-    row("fig2-s2", "throw-analysis", "", "s2", 4.11, c2);
-    row("fig2-tp", "throw-analysis", "", "tp", 2.21, c2);
-    row("fig2-sp", "throw-analysis", "", "sp", 16.00, c2);
-    // Fig. 3, corrected by errata B6-B8.
-    row("fig3-v0-ms", "throw-reconstruction", "", "v0", 11.85 * 3.6, 0.005 * 3.6);
-    row("fig3-v0-kmh", "throw-reconstruction", "", "v0", 42.66, c2);
-    row("fig3-vc0", "throw-reconstruction", "", "vc0", 49.99, c2);
-    row("fig3-min-erratum-B7", "throw-reconstruction", "", "vc0_min", 46.66, c2);
-    row("fig3-max-erratum-B7", "throw-reconstruction", "", "vc0_max", 53.33, c2);
-    row("fig3-cov-erratum-B7", "throw-reconstruction", "", "cv", 0.0667, 0.00005);
-    row("fig3-f_h", "throw-reconstruction", "", "sens_h", -0.022, 0.0005);
-    row("fig3-f_sp", "throw-reconstruction", "", "sens_sp", 0.597, 0.0005);
-    row("fig3-f_s0", "throw-reconstruction", "", "sens_s0", -0.075, 0.0005);
-    row("fig3-f_p", "throw-reconstruction", "", "sens_p", 0.056, 0.0005);
-    row("fig3-f_theta", "throw-reconstruction", "", "sens_theta", -0.075, 0.0005);
-    row("fig3-f_mu-erratum-B6", "throw-reconstruction", "", "sens_mu", 0.272, 0.0005);
-    // Fig. 6.
-    row("fig6-theta", "throw-searle", "", "theta_min", 30.96, c2);
-    row("fig6-theta-crit", "throw-searle", "", "theta_crit", 61.93, c2);
-    row("fig6-v0min-ms", "throw-searle", "", "v0_min", 11.45 * 3.6, 0.005 * 3.6);
-    row("fig6-v0min-kmh", "throw-searle", "", "v0_min", 41.21, c2);
-    row("fig6-vc0min", "throw-searle", "", "vc0_min", 48.30, c2);
-    row("fig6-v0max-ms", "throw-searle", "", "v0_max", 13.35 * 3.6, 0.005 * 3.6);
-    row("fig6-v0max-kmh", "throw-searle", "", "v0_max", 48.06, c2);
-    row("fig6-vc0max", "throw-searle", "", "vc0_max", 56.32, c2);
-    // Fig. 7.
-    row("fig7-s1", "throw-flight", "", "s1", 9.90, c2);
-    row("fig7-theta", "throw-flight", "", "theta", 16.03, c2);
-    row("fig7-v0-ms", "throw-flight", "", "v0", 11.85 * 3.6, 0.005 * 3.6);
-    row("fig7-v0-kmh", "throw-flight", "", "v0", 42.65, c2);
-    row("fig7-vc0", "throw-flight", "", "vc0", 49.99, c2);
-    // theta_alt is null: the other root, tanθ = 3.396, is extraneous (ERRATA.md
-    // B17; fig7OtherRootIsExtraneous).
-    // Fig. 8, labels corrected by erratum B14.
-    row("fig8-s1", "throw-flight-searle", "", "s1", 9.90, c2);
-    row("fig8-mu", "throw-flight-searle", "", "mu_min", 0.43, c2);
-    row("fig8-mu-newton", "throw-flight-searle", "", "mu_min", 0.4278, 0.00005);
-    row("fig8-theta", "throw-flight-searle", "", "theta_min", 23.16, c2);
-    row("fig8-v0min-ms", "throw-flight-searle", "", "v0_min", 10.67 * 3.6, 0.005 * 3.6);
-    row("fig8-v0min-kmh", "throw-flight-searle", "", "v0_min", 38.43, c2);
-    row("fig8-vc0min", "throw-flight-searle", "", "vc0_min", 45.04, c2);
-    row("fig8-vc0max-erratum-B14", "throw-flight-searle", "", "vc0_max", 48.99, c2);
-    row("fig8-vc0max-ms-erratum-B14", "throw-flight-searle", "", "vc0_max", 13.61 * 3.6, 0.005 * 3.6);
-    row("fig8-mu-horizontal", "throw-flight-searle", "", "mu_horizontal", 1.99, c2);
-    row("fig8-v0max-horizontal-ms", "throw-flight-searle", "", "v0_max_horizontal", 22.07 * 3.6, 0.005 * 3.6);
-    row("fig8-v0max-horizontal", "throw-flight-searle", "", "v0_max_horizontal", 79.44, c2);
-    row("fig8-vc0max-horizontal", "throw-flight-searle", "", "vc0_max_horizontal", 93.1076, 0.00005);
+    // Figs. 2, 3, 6, 7 and 8 at the forms' defaults (batista_figures.h).
+    for (const FigureValue& v : kFigureValues) {
+        if (v.output != nullptr) {
+            row(v.name, v.form, "", v.output, v.printed * v.outputPerPrinted, v.tolerance * v.outputPerPrinted);
+        }
+    }
 
     // Table 1, Searle method, parameters of erratum B9.
     const char* t1 = "mc=1542 mp=80 s0=1 eta=1.0 h=1.0 mu=0.6 p=0";

@@ -9,6 +9,7 @@
 #include "derivation.h"
 #include "derivation_checks.h"
 #include "expr.h"
+#include "batista_figures.h"
 #include "test_support.h"
 
 #include <QtTest>
@@ -133,8 +134,8 @@ private slots:
 };
 
 // The printed values of Figs. 2, 3, 6, 7 and 8 (inputs: the forms' defaults,
-// the paper's example, tests/test_batista.cpp paperValues_data), to the
-// printed precision, with the corrections of ERRATA.md.
+// the paper's example), to the printed precision, with the corrections of
+// ERRATA.md: the cells of batista_figures.h, whose outputs test_batista checks.
 void TestDerivationBatista::paperValues_data() {
     QTest::addColumn<QString>("form");
     QTest::addColumn<QString>("cell");
@@ -143,81 +144,11 @@ void TestDerivationBatista::paperValues_data() {
     const auto row = [](const char* name, const char* form, const char* cell, double expected, double tolerance) {
         QTest::newRow(name) << QString::fromLatin1(form) << QString::fromLatin1(cell) << expected << tolerance;
     };
-    const double c2 = 0.005;  // two printed decimals
-    const char* f2 = "throw-analysis";
-    row("fig2-v0-kmh", f2, "v0", 42.66, c2);
-    row("fig2-v0-ms", f2, "v0_ms", 11.85, c2);
-    row("fig2-t1", f2, "t1", 0.90, c2);
-    row("fig2-s1-erratum-B1", f2, "s1", 9.90, c2);
-    row("fig2-t0+t1", f2, "t_ground", 1.10, c2);
-    row("fig2-s0+s1", f2, "s_ground", 11.90, c2);
-    row("fig2-vx", f2, "vx", 38.49, c2);
-    row("fig2-vy-erratum-B2", f2, "vy", -19.79, c2);
-    row("fig2-vxp-ms", f2, "vxp_ms", 7.39, c2);
-    row("fig2-vxp-kmh", f2, "vxp", 26.61, c2);
-    row("fig2-t2", f2, "t2", 1.11, c2);
-    row("fig2-s2", f2, "s2", 4.11, c2);
-    row("fig2-tp", f2, "tp", 2.21, c2);
-    row("fig2-sp", f2, "sp", 16.00, c2);
-    const char* f3 = "throw-reconstruction";
-    row("fig3-v0-ms", f3, "v0_ms", 11.85, c2);
-    row("fig3-v0-kmh", f3, "v0", 42.66, c2);
-    row("fig3-vc0", f3, "vc0", 49.99, c2);
-    row("fig3-f_h", f3, "sens_h", -0.022, 0.0005);
-    row("fig3-f_sp", f3, "sens_sp", 0.597, 0.0005);
-    row("fig3-f_s0", f3, "sens_s0", -0.075, 0.0005);
-    row("fig3-f_p", f3, "sens_p", 0.056, 0.0005);
-    row("fig3-f_theta", f3, "sens_theta", -0.075, 0.0005);
-    row("fig3-f_mu-erratum-B6", f3, "sens_mu", 0.272, 0.0005);
-    row("fig3-cv-erratum-B7", f3, "cv", 0.0667, 0.00005);
-    row("fig3-min-erratum-B7", f3, "vc0_min", 46.66, c2);
-    row("fig3-max-erratum-B7", f3, "vc0_max", 53.33, c2);
-    const char* f6 = "throw-searle";
-    row("fig6-theta", f6, "theta_min", 30.96, c2);
-    row("fig6-theta-crit", f6, "theta_crit", 61.93, c2);
-    row("fig6-v0min-ms", f6, "v0_min_ms", 11.45, c2);
-    row("fig6-v0min-kmh", f6, "v0_min", 41.21, c2);
-    row("fig6-vc0min", f6, "vc0_min", 48.30, c2);
-    row("fig6-v0max-ms", f6, "v0_max_ms", 13.35, c2);
-    row("fig6-v0max-kmh", f6, "v0_max", 48.06, c2);
-    row("fig6-vc0max", f6, "vc0_max", 56.32, c2);
-    // Fig. 7's "Solve quadratic" block, from the corrected (38) (ERRATA B3).
-    const char* f7 = "throw-flight";
-    row("fig7-s1", f7, "s1", 9.90, c2);
-    row("fig7-A", f7, "A", -64.72, c2);
-    row("fig7-B", f7, "B", 238.4, 0.05);
-    row("fig7-C", f7, "C", -63.15, c2);
-    row("fig7-D", f7, "D", 40484, 0.5);
-    row("fig7-tan-theta", f7, "tan_theta", 0.2873, 0.00005);
-    row("fig7-theta", f7, "theta", 16.03, c2);
-    row("fig7-v0-ms", f7, "v0_r1", 11.85, c2);
-    row("fig7-v0-kmh", f7, "v0", 42.65, c2);
-    row("fig7-vc0", f7, "vc0", 49.99, c2);
-    // ERRATA B17: the other root, 3.396, fed into Fig. 2's analysis, stops at
-    // landing (v_x+ = −7.38 m/s, docs/formulas.md) and ends the throw at 11.90 m.
-    row("fig7-other-root-erratum-B17", f7, "tan_theta_2", 3.396, 0.0005);
-    row("fig7-other-root-vxp-erratum-B17", f7, "vxp_ms_r2", -7.38, c2);
-    row("fig7-other-root-sp-erratum-B17", f7, "sp_r2", 11.90, c2);
-    row("fig7-used-root-sp", f7, "sp_r1", 16.00, c2);
-    // Fig. 8's "Solve quartic" block (ERRATA B5) and its results (B14).
-    const char* f8 = "throw-flight-searle";
-    row("fig8-a0-erratum-B5", f8, "a0", 96.432, 0.0005);
-    row("fig8-a1-erratum-B5", f8, "a1", 83.379, 0.0005);
-    row("fig8-a2-erratum-B5", f8, "a2", -340.03, c2);
-    row("fig8-a3-erratum-B5", f8, "a3", -99.674, 0.0005);
-    row("fig8-a4-erratum-B5", f8, "a4", 95.12, c2);
-    row("fig8-mu-newton", f8, "mu_1", 0.4278, 0.00005);
-    row("fig8-mu", f8, "mu_min", 0.43, c2);
-    row("fig8-theta", f8, "theta_min", 23.16, c2);
-    row("fig8-v0min-ms", f8, "v0_q1", 10.67, c2);
-    row("fig8-v0min-kmh", f8, "v0_min", 38.43, c2);
-    row("fig8-vc0min", f8, "vc0_min", 45.04, c2);
-    row("fig8-vc0max-ms-erratum-B14", f8, "vc0_max_ms", 13.61, c2);
-    row("fig8-vc0max-erratum-B14", f8, "vc0_max", 48.99, c2);
-    row("fig8-mu-horizontal", f8, "mu_minus", 1.99, c2);
-    row("fig8-v0max-horizontal-ms", f8, "v0_h1", 22.07, c2);
-    row("fig8-v0max-horizontal", f8, "v0_max_horizontal", 79.44, c2);
-    row("fig8-vc0max-horizontal", f8, "vc0_max_horizontal", 93.1076, 0.00005);
+    for (const FigureValue& v : kFigureValues) {
+        if (v.cell != nullptr) {
+            row(v.name, v.form, v.cell, v.printed, v.tolerance);
+        }
+    }
 }
 
 void TestDerivationBatista::paperValues() {
