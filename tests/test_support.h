@@ -45,6 +45,26 @@ inline const FormSpec& formById(const char* id) {
     return *form;
 }
 
+// The form's defaults with its choice inputs in every combination of their
+// choices (the defaults alone for a form without choices).
+inline std::vector<std::vector<double>> choiceSettings(const FormSpec& form) {
+    std::vector<std::vector<double>> settings{form.defaults()};
+    for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+        if (!form.inputs[i].isChoice()) {
+            continue;
+        }
+        std::vector<std::vector<double>> next;
+        for (const auto& setting : settings) {
+            for (std::size_t c = 0; c < form.inputs[i].choices.size(); ++c) {
+                next.push_back(setting);
+                next.back()[i] = static_cast<double>(c);
+            }
+        }
+        settings = std::move(next);
+    }
+    return settings;
+}
+
 // The form's defaults with some inputs replaced (display units).
 inline std::vector<double> inputsWith(const FormSpec& form, const Overrides& overrides) {
     std::vector<double> values = form.defaults();

@@ -25,6 +25,7 @@
 #include "models/number_parse.h"
 #include "models/uncertainty_model.h"
 #include "registry.h"
+#include "test_support.h"
 
 #include <QUndoStack>
 #include <QtTest>
@@ -317,21 +318,7 @@ void TestValues::unusedInputsChangeNoOutput() {
     // not the derivation the rule reads) when moved across its valid range.
     int unused = 0;
     for (const FormSpec& form : forms()) {
-        std::vector<std::vector<double>> settings{form.defaults()};
-        for (std::size_t c = 0; c < form.inputs.size(); ++c) {
-            if (!form.inputs[c].isChoice()) {
-                continue;
-            }
-            std::vector<std::vector<double>> next;
-            for (const auto& s : settings) {
-                for (std::size_t option = 0; option < form.inputs[c].choices.size(); ++option) {
-                    next.push_back(s);
-                    next.back()[c] = static_cast<double>(option);
-                }
-            }
-            settings = std::move(next);
-        }
-        for (const auto& values : settings) {
+        for (const auto& values : testing::choiceSettings(form)) {
             const auto use = casefile::inputUse(form, values);
             QCOMPARE(use.size(), form.inputs.size());
             const EvalResult base = evaluate(form, values);

@@ -15,6 +15,7 @@
 // evaluate function reads nothing beyond its inputs.
 #include "form.h"
 #include "registry.h"
+#include "test_support.h"
 
 #include <QtTest>
 
@@ -27,28 +28,9 @@
 #include <vector>
 
 using namespace crashspeed;
+using crashspeed::testing::choiceSettings;
 
 namespace {
-
-// The form's defaults with its choice inputs in every combination of their
-// choices (the defaults alone for a form without choices).
-std::vector<std::vector<double>> choiceSettings(const FormSpec& form) {
-    std::vector<std::vector<double>> settings{form.defaults()};
-    for (std::size_t i = 0; i < form.inputs.size(); ++i) {
-        if (!form.inputs[i].isChoice()) {
-            continue;
-        }
-        std::vector<std::vector<double>> next;
-        for (const auto& setting : settings) {
-            for (std::size_t c = 0; c < form.inputs[i].choices.size(); ++c) {
-                next.push_back(setting);
-                next.back()[i] = static_cast<double>(c);
-            }
-        }
-        settings = std::move(next);
-    }
-    return settings;
-}
 
 // Values to try for an input set to `current`: for a choice every other
 // choice; for a number points between it and either end of the valid range.
