@@ -84,6 +84,17 @@ QStringList namesIn(const QString& dir) {
     return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot, QDir::Name);
 }
 
+// A command's output as a JSON array; nullopt when it is not one.
+std::optional<QJsonArray> jsonArray(const QByteArray& text) {
+    QJsonParseError error{};
+    const QJsonDocument doc = QJsonDocument::fromJson(text, &error);
+    if (error.error != QJsonParseError::NoError || !doc.isArray()) {
+        qWarning("not a JSON array (%s): %s", qPrintable(error.errorString()), text.left(400).constData());
+        return std::nullopt;
+    }
+    return doc.array();
+}
+
 QJsonObject jsonObject(const QByteArray& text) {
     QJsonParseError error{};
     const QJsonDocument doc = QJsonDocument::fromJson(text, &error);
@@ -319,11 +330,9 @@ private slots:
         QVERIFY2(QFileInfo::exists(QStringLiteral(CRASHSPEED_CLI)), CRASHSPEED_CLI);
         const Run r = run({QStringLiteral("list")});
         QCOMPARE(r.code, 0);
-        QJsonParseError error{};
-        const QJsonDocument doc = QJsonDocument::fromJson(r.out, &error);
-        QCOMPARE(error.error, QJsonParseError::NoError);
-        QVERIFY(doc.isArray());
-        list_ = doc.array();
+        const auto list = jsonArray(r.out);
+        QVERIFY(list);
+        list_ = *list;
         for (const auto& entry : std::as_const(list_)) {
             const QJsonObject form = entry.toObject();
             QVERIFY(!form[QStringLiteral("short_title")].toString().isEmpty());
@@ -491,15 +500,13 @@ private slots:
     void tables() {
         const Run r = run({QStringLiteral("tables")});
         QCOMPARE(r.code, 0);
-        QJsonParseError error{};
-        const QJsonDocument doc = QJsonDocument::fromJson(r.out, &error);
-        QCOMPARE(error.error, QJsonParseError::NoError);
-        QVERIFY(doc.isArray());
-        if (doc.array().isEmpty()) {
+        const auto tables = jsonArray(r.out);
+        QVERIFY(tables);
+        if (tables->isEmpty()) {
             QSKIP("the Annex B tables are not in the core yet");
         }
         QStringList ids;
-        for (const auto& v : doc.array()) {
+        for (const auto& v : *tables) {
             const QJsonObject t = v.toObject();
             ids << t.value(QStringLiteral("id")).toString();
             for (const char* key : {"id", "title", "title_zh", "quantity", "columns", "rows", "notes", "notes_zh"}) {

@@ -67,6 +67,7 @@ private slots:
 
 private:
     void openAndEdit(const QString& path, const QString& m1);
+    QString writableExample(const QString& name) const;
     std::unique_ptr<test::UiTestFixture> fixture_;
     std::unique_ptr<MainWindow> window_;
     QTemporaryDir dir_;
@@ -90,6 +91,17 @@ void TestUiFiles::cleanup() {
     }
     CaseDocument::setRecoveryDirectory(fixture_->recoveryPath());
     fixture_->verifyNoUnexpectedDialog();
+}
+
+// A copy of the example case in the test's folder that its owner may write;
+// empty when it cannot be made.
+QString TestUiFiles::writableExample(const QString& name) const {
+    const QString path = dir_.filePath(name);
+    if (!QFile::copy(kExample, path) ||
+        !QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner)) {
+        return {};
+    }
+    return path;
 }
 
 void TestUiFiles::openAndEdit(const QString& path, const QString& m1) {
@@ -139,9 +151,8 @@ void TestUiFiles::fullDiskKeepsCaseRecoveryAndMark() {
 // Where the recovery file cannot be written either, the message says so
 // instead of promising one.
 void TestUiFiles::recoveryThatCannotBeWrittenIsNotClaimed() {
-    const QString path = dir_.filePath(QStringLiteral("no-recovery.json"));
-    QVERIFY(QFile::copy(kExample, path));
-    QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    const QString path = writableExample(QStringLiteral("no-recovery.json"));
+    QVERIFY(!path.isEmpty());
     // A recovery folder that cannot be: its parent is a file.
     const QString blocker = dir_.filePath(QStringLiteral("blocker"));
     QVERIFY(casefile::writeFileSafely(blocker, "x").isEmpty());
@@ -160,9 +171,8 @@ void TestUiFiles::recoveryThatCannotBeWrittenIsNotClaimed() {
 // §2: a second CrashSpeed (here a second document in this process) opening
 // a case that is open is told who has it, and opens it read-only.
 void TestUiFiles::secondWindowIsWarnedAndOpensReadOnly() {
-    const QString path = dir_.filePath(QStringLiteral("shared.json"));
-    QVERIFY(QFile::copy(kExample, path));
-    QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    const QString path = writableExample(QStringLiteral("shared.json"));
+    QVERIFY(!path.isEmpty());
     CaseDocument first;
     QVERIFY(first.open(path).ok());
     QVERIFY(QFile::exists(CaseFileGuard::lockPath(path)));
@@ -207,9 +217,8 @@ void TestUiFiles::secondWindowIsWarnedAndOpensReadOnly() {
 // §2: A and B have the case open (B "anyway"); A saves; B's save is not a
 // silent overwrite: B is asked, and Cancel, Overwrite and Reload do what they say.
 void TestUiFiles::fileChangedOnDiskIsNotOverwrittenSilently() {
-    const QString path = dir_.filePath(QStringLiteral("two-writers.json"));
-    QVERIFY(QFile::copy(kExample, path));
-    QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    const QString path = writableExample(QStringLiteral("two-writers.json"));
+    QVERIFY(!path.isEmpty());
     {
         CaseDocument first;
         QVERIFY(first.open(path).ok());
