@@ -3,6 +3,7 @@
 // numerical implementation written in this file.
 #include "batista.h"
 #include "polynomial.h"
+#include "batista_figures.h"
 #include "test_support.h"
 #include "units.h"
 
@@ -131,65 +132,12 @@ void TestBatista::paperValues_data() {
                             << QString::fromLatin1(output) << expected << tolerance;
     };
     const double c2 = 0.005;  // two printed decimals
-    // Fig. 2 (defaults are the paper's example); vy corrected by erratum B2.
-    row("fig2-v0-kmh", "throw-analysis", "", "v0", 42.66, c2);
-    row("fig2-v0-ms", "throw-analysis", "", "v0", 11.85 * 3.6, 0.005 * 3.6);
-    row("fig2-t1", "throw-analysis", "", "t1", 0.90, c2);
-    row("fig2-s1", "throw-analysis", "", "s1", 9.90, c2);
-    row("fig2-t0+t1", "throw-analysis", "", "t_ground", 1.10, c2);
-    row("fig2-s0+s1", "throw-analysis", "", "s_ground", 11.90, c2);
-    row("fig2-vx", "throw-analysis", "", "vx", 38.49, c2);
-    row("fig2-vy-erratum-B2", "throw-analysis", "", "vy", -19.79, c2);
-    row("fig2-vxp-kmh", "throw-analysis", "", "vxp", 26.61, c2);
-    row("fig2-vxp-ms", "throw-analysis", "", "vxp", 7.39 * 3.6, 0.005 * 3.6);
-    row("fig2-t2", "throw-analysis", "", "t2", 1.11, c2);
-    row("fig2-s2", "throw-analysis", "", "s2", 4.11, c2);
-    row("fig2-tp", "throw-analysis", "", "tp", 2.21, c2);
-    row("fig2-sp", "throw-analysis", "", "sp", 16.00, c2);
-    // Fig. 3, corrected by errata B6-B8.
-    row("fig3-v0-ms", "throw-reconstruction", "", "v0", 11.85 * 3.6, 0.005 * 3.6);
-    row("fig3-v0-kmh", "throw-reconstruction", "", "v0", 42.66, c2);
-    row("fig3-vc0", "throw-reconstruction", "", "vc0", 49.99, c2);
-    row("fig3-min-erratum-B7", "throw-reconstruction", "", "vc0_min", 46.66, c2);
-    row("fig3-max-erratum-B7", "throw-reconstruction", "", "vc0_max", 53.33, c2);
-    row("fig3-cov-erratum-B7", "throw-reconstruction", "", "cv", 0.0667, 0.00005);
-    row("fig3-f_h", "throw-reconstruction", "", "sens_h", -0.022, 0.0005);
-    row("fig3-f_sp", "throw-reconstruction", "", "sens_sp", 0.597, 0.0005);
-    row("fig3-f_s0", "throw-reconstruction", "", "sens_s0", -0.075, 0.0005);
-    row("fig3-f_p", "throw-reconstruction", "", "sens_p", 0.056, 0.0005);
-    row("fig3-f_theta", "throw-reconstruction", "", "sens_theta", -0.075, 0.0005);
-    row("fig3-f_mu-erratum-B6", "throw-reconstruction", "", "sens_mu", 0.272, 0.0005);
-    // Fig. 6.
-    row("fig6-theta", "throw-searle", "", "theta_min", 30.96, c2);
-    row("fig6-theta-crit", "throw-searle", "", "theta_crit", 61.93, c2);
-    row("fig6-v0min-ms", "throw-searle", "", "v0_min", 11.45 * 3.6, 0.005 * 3.6);
-    row("fig6-v0min-kmh", "throw-searle", "", "v0_min", 41.21, c2);
-    row("fig6-vc0min", "throw-searle", "", "vc0_min", 48.30, c2);
-    row("fig6-v0max-ms", "throw-searle", "", "v0_max", 13.35 * 3.6, 0.005 * 3.6);
-    row("fig6-v0max-kmh", "throw-searle", "", "v0_max", 48.06, c2);
-    row("fig6-vc0max", "throw-searle", "", "vc0_max", 56.32, c2);
-    // Fig. 7.
-    row("fig7-s1", "throw-flight", "", "s1", 9.90, c2);
-    row("fig7-theta", "throw-flight", "", "theta", 16.03, c2);
-    row("fig7-v0-ms", "throw-flight", "", "v0", 11.85 * 3.6, 0.005 * 3.6);
-    row("fig7-v0-kmh", "throw-flight", "", "v0", 42.65, c2);
-    row("fig7-vc0", "throw-flight", "", "vc0", 49.99, c2);
-    // theta_alt is null: the other root, tanθ = 3.396, is extraneous (ERRATA.md
-    // B17; fig7OtherRootIsExtraneous).
-    // Fig. 8, labels corrected by erratum B14.
-    row("fig8-s1", "throw-flight-searle", "", "s1", 9.90, c2);
-    row("fig8-mu", "throw-flight-searle", "", "mu_min", 0.43, c2);
-    row("fig8-mu-newton", "throw-flight-searle", "", "mu_min", 0.4278, 0.00005);
-    row("fig8-theta", "throw-flight-searle", "", "theta_min", 23.16, c2);
-    row("fig8-v0min-ms", "throw-flight-searle", "", "v0_min", 10.67 * 3.6, 0.005 * 3.6);
-    row("fig8-v0min-kmh", "throw-flight-searle", "", "v0_min", 38.43, c2);
-    row("fig8-vc0min", "throw-flight-searle", "", "vc0_min", 45.04, c2);
-    row("fig8-vc0max-erratum-B14", "throw-flight-searle", "", "vc0_max", 48.99, c2);
-    row("fig8-vc0max-ms-erratum-B14", "throw-flight-searle", "", "vc0_max", 13.61 * 3.6, 0.005 * 3.6);
-    row("fig8-mu-horizontal", "throw-flight-searle", "", "mu_horizontal", 1.99, c2);
-    row("fig8-v0max-horizontal-ms", "throw-flight-searle", "", "v0_max_horizontal", 22.07 * 3.6, 0.005 * 3.6);
-    row("fig8-v0max-horizontal", "throw-flight-searle", "", "v0_max_horizontal", 79.44, c2);
-    row("fig8-vc0max-horizontal", "throw-flight-searle", "", "vc0_max_horizontal", 93.1076, 0.00005);
+    // Figs. 2, 3, 6, 7 and 8 at the forms' defaults (batista_figures.h).
+    for (const FigureValue& v : kFigureValues) {
+        if (v.output != nullptr) {
+            row(v.name, v.form, "", v.output, v.printed * v.outputPerPrinted, v.tolerance * v.outputPerPrinted);
+        }
+    }
 
     // Table 1, Searle method, parameters of erratum B9.
     const char* t1 = "mc=1542 mp=80 s0=1 eta=1.0 h=1.0 mu=0.6 p=0";
@@ -710,6 +658,33 @@ struct FlightCase {
     double trueTheta = std::numeric_limits<double>::quiet_NaN();  // the launch that made the case, when known
 };
 
+// The measured quantities of a case as the inputs of throw-flight (with μ)
+// or of throw-flight-searle (without).
+Overrides flightInputs(const FlightCase& f, bool withMu) {
+    Overrides in{{"mc", f.mc}, {"mp", f.mp}, {"eta", f.eta}, {"s0", f.s0},
+                 {"h", f.h},   {"p", f.p},   {"s_ground", f.sGround}, {"sp", f.sp}};
+    if (withMu) {
+        in["mu"] = f.mu;
+    }
+    return in;
+}
+
+// A root (μ, θ, v_C0) fed into throw-analysis: empty when it gives back the
+// case's s_ground and sp to 1e-9 relative, else what it gives instead.
+QString throwMismatch(const FlightCase& f, double mu, double thetaDeg, double vc0) {
+    const EvalResult back = analysisAt(f.mc, f.mp, vc0, f.eta, f.s0, f.h, thetaDeg, f.p, mu, f.g);
+    if (!back.ok()) {
+        return QStringLiteral("throw-analysis fails: ") + describe(back);
+    }
+    const double sGround = outputOf("throw-analysis", back, "s_ground");
+    const double sp = outputOf("throw-analysis", back, "sp");
+    if (relativeTo(sGround, f.sGround, 1e-9) && relativeTo(sp, f.sp, 1e-9)) {
+        return {};
+    }
+    return QStringLiteral("s_ground %1 / %2, sp %3 / %4")
+        .arg(sGround, 0, 'g', 17).arg(f.sGround, 0, 'g', 17).arg(sp, 0, 'g', 17).arg(f.sp, 0, 'g', 17);
+}
+
 FlightCase randomFlightCase(std::mt19937_64& rng, bool fromForward, bool searle) {
     auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
     FlightCase f{};
@@ -736,6 +711,29 @@ FlightCase randomFlightCase(std::mt19937_64& rng, bool fromForward, bool searle)
     return f;
 }
 
+// Runs throw-flight (searle false, with the case's μ) or throw-flight-searle
+// on 10,000 random cases, every other one made by the forward model, which
+// the form must solve; calls check(i, case, result) for each case solved.
+// Stops at the first failed check.
+template <typename Check>
+void forEachSolvedFlightCase(std::uint64_t seed, bool searle, Check check) {
+    std::mt19937_64 rng(seed);
+    const char* formId = searle ? "throw-flight-searle" : "throw-flight";
+    for (int i = 0; i < 10000 && !QTest::currentTestFailed(); ++i) {
+        const bool fromForward = i % 2 == 0;
+        const FlightCase f = randomFlightCase(rng, fromForward, searle);
+        if (f.sGround <= f.s0 || f.sp < f.sGround) {
+            continue;
+        }
+        const EvalResult r = run(formId, flightInputs(f, !searle), true);
+        // Forward model: the case's own launch (its own μ, for a Searle form) is a physical root.
+        QVERIFY2(r.ok() || std::isnan(f.trueTheta), qPrintable(describe(r)));
+        if (r.ok()) {
+            check(i, f, r);
+        }
+    }
+}
+
 } // namespace
 
 void TestBatista::flightRootsReproduceTheThrow() {
@@ -743,24 +741,9 @@ void TestBatista::flightRootsReproduceTheThrow() {
     // theta_alt with v0_alt and vc0_alt), fed into throw-analysis, gives back
     // s_ground and sp to 1e-9 relative; a root listed as extraneous does not;
     // and a case made by the forward model gets its launch angle back.
-    std::mt19937_64 rng(17);
     int reported = 0, alternatives = 0, extraneous = 0, recovered = 0;
     const FormSpec& form = formById("throw-flight");
-    for (int i = 0; i < 10000; ++i) {
-        const bool fromForward = i % 2 == 0;
-        const FlightCase f = randomFlightCase(rng, fromForward, false);
-        if (f.sGround <= f.s0 || f.sp < f.sGround) {
-            continue;
-        }
-        const EvalResult r = run("throw-flight", {{"mc", f.mc}, {"mp", f.mp}, {"eta", f.eta}, {"s0", f.s0}, {"h", f.h},
-                                                  {"p", f.p}, {"mu", f.mu}, {"s_ground", f.sGround}, {"sp", f.sp}},
-                                 true);
-        if (!std::isnan(f.trueTheta)) {
-            QVERIFY2(r.ok(), qPrintable(describe(r)));
-        }
-        if (!r.ok()) {
-            continue;
-        }
+    forEachSolvedFlightCase(17, false, [&](int i, const FlightCase& f, const EvalResult& r) {
         const int recoveredBefore = recovered;
         for (const auto& [theta, vc0] : {std::pair{"theta", "vc0"}, std::pair{"theta_alt", "vc0_alt"}}) {
             const auto angle = r.output(form.outputIndex(theta));
@@ -769,14 +752,9 @@ void TestBatista::flightRootsReproduceTheThrow() {
             if (!angle) {
                 continue;
             }
-            const EvalResult back = analysisAt(f.mc, f.mp, *speed, f.eta, f.s0, f.h, *angle, f.p, f.mu, f.g);
-            QVERIFY(back.ok());
-            const double sGround = outputOf("throw-analysis", back, "s_ground");
-            const double sp = outputOf("throw-analysis", back, "sp");
-            QVERIFY2(relativeTo(sGround, f.sGround, 1e-9) && relativeTo(sp, f.sp, 1e-9),
-                     qPrintable(QStringLiteral("case %1, %2 = %3°: s_ground %4 / %5, sp %6 / %7")
-                                    .arg(i).arg(QLatin1String(theta)).arg(*angle, 0, 'g', 17).arg(sGround, 0, 'g', 17)
-                                    .arg(f.sGround, 0, 'g', 17).arg(sp, 0, 'g', 17).arg(f.sp, 0, 'g', 17)));
+            const QString mismatch = throwMismatch(f, f.mu, *angle, *speed);
+            QVERIFY2(mismatch.isEmpty(), qPrintable(QStringLiteral("case %1, %2 = %3°: ").arg(i).arg(QLatin1String(theta))
+                                                        .arg(*angle, 0, 'g', 17) + mismatch));
             ++reported;
             alternatives += theta == std::string_view("theta_alt");
             if (!std::isnan(f.trueTheta) && std::abs(*angle - f.trueTheta) <= 1e-7 * std::max(1.0, std::abs(f.trueTheta))) {
@@ -808,6 +786,9 @@ void TestBatista::flightRootsReproduceTheThrow() {
             QVERIFY(f.sp == f.sGround || outputOf("throw-analysis", back, "sp") < f.sp);
             ++extraneous;
         }
+    });
+    if (QTest::currentTestFailed()) {
+        return;
     }
     // Every case made by the forward model got its launch back (both halves of
     // the loop ran), and the rule had roots to reject.
@@ -822,33 +803,13 @@ void TestBatista::flightSearleRootsReproduceTheThrow() {
     // The same for throw-flight-searle: mu_min with tanθ = μ and v0_min
     // (vc0_min), and mu_horizontal with θ = 0 and v0_max_horizontal
     // (vc0_max_horizontal), fed into throw-analysis, give back s_ground and sp.
-    std::mt19937_64 rng(45);
     int reported = 0, horizontal = 0, extraneous = 0, lower = 0;
     const FormSpec& form = formById("throw-flight-searle");
-    for (int i = 0; i < 10000; ++i) {
-        const bool fromForward = i % 2 == 0;
-        const FlightCase f = randomFlightCase(rng, fromForward, true);
-        if (f.sGround <= f.s0 || f.sp < f.sGround) {
-            continue;
-        }
-        const EvalResult r = run("throw-flight-searle", {{"mc", f.mc}, {"mp", f.mp}, {"eta", f.eta}, {"s0", f.s0},
-                                                         {"h", f.h}, {"p", f.p}, {"s_ground", f.sGround}, {"sp", f.sp}},
-                                 true);
-        if (!std::isnan(f.trueTheta)) {
-            QVERIFY2(r.ok(), qPrintable(describe(r)));  // the case's own μ is a physical root
-        }
-        if (!r.ok()) {
-            continue;
-        }
+    forEachSolvedFlightCase(45, true, [&](int i, const FlightCase& f, const EvalResult& r) {
         const auto check = [&](double mu, double thetaDeg, double vc0, const char* what) {
-            const EvalResult back = analysisAt(f.mc, f.mp, vc0, f.eta, f.s0, f.h, thetaDeg, f.p, mu, f.g);
-            QVERIFY(back.ok());
-            const double sGround = outputOf("throw-analysis", back, "s_ground");
-            const double sp = outputOf("throw-analysis", back, "sp");
-            QVERIFY2(relativeTo(sGround, f.sGround, 1e-9) && relativeTo(sp, f.sp, 1e-9),
-                     qPrintable(QStringLiteral("case %1, %2 μ = %3: s_ground %4 / %5, sp %6 / %7")
-                                    .arg(i).arg(QLatin1String(what)).arg(mu, 0, 'g', 17).arg(sGround, 0, 'g', 17)
-                                    .arg(f.sGround, 0, 'g', 17).arg(sp, 0, 'g', 17).arg(f.sp, 0, 'g', 17)));
+            const QString mismatch = throwMismatch(f, mu, thetaDeg, vc0);
+            QVERIFY2(mismatch.isEmpty(), qPrintable(QStringLiteral("case %1, %2 μ = %3: ").arg(i).arg(QLatin1String(what))
+                                                        .arg(mu, 0, 'g', 17) + mismatch));
         };
         const double muMin = *r.output(form.outputIndex("mu_min"));
         // tanθ = μ: theta_min is atan(mu_min).
@@ -868,6 +829,9 @@ void TestBatista::flightSearleRootsReproduceTheThrow() {
         for (const auto& step : r.steps) {
             extraneous += step.kind == Step::Kind::rejectedRoot && step.status.code == "extraneous";
         }
+    });
+    if (QTest::currentTestFailed()) {
+        return;
     }
     QVERIFY2(reported >= 7000, qPrintable(QString::number(reported)));
     QVERIFY2(horizontal >= 3000, qPrintable(QString::number(horizontal)));

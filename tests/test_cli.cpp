@@ -79,14 +79,20 @@ QByteArray readAll(const QString& path) {
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-bool writeAll(const QString& path, const QByteArray& bytes) {
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
-}
-
 // The names in a folder, hidden ones too (a temporary left behind would show).
 QStringList namesIn(const QString& dir) {
     return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot, QDir::Name);
+}
+
+// A command's output as a JSON array; nullopt when it is not one.
+std::optional<QJsonArray> jsonArray(const QByteArray& text) {
+    QJsonParseError error{};
+    const QJsonDocument doc = QJsonDocument::fromJson(text, &error);
+    if (error.error != QJsonParseError::NoError || !doc.isArray()) {
+        qWarning("not a JSON array (%s): %s", qPrintable(error.errorString()), text.left(400).constData());
+        return std::nullopt;
+    }
+    return doc.array();
 }
 
 QJsonObject jsonObject(const QByteArray& text) {
@@ -156,14 +162,6 @@ QList<QStringList> parseCsv(const QByteArray& bytes) {
 
 // Column index by name; -1 when absent.
 int column(const QStringList& header, const QString& name) { return static_cast<int>(header.indexOf(name)); }
-
-const FormSpec& form(const char* id) {
-    const FormSpec* f = findForm(id);
-    if (f == nullptr) {
-        qFatal("form %s is missing from the registry", id);
-    }
-    return *f;
-}
 
 bool hasGbt() { return findForm("gbt-pedestrian") != nullptr || findForm("gbt-frontal") != nullptr; }
 
@@ -332,11 +330,9 @@ private slots:
         QVERIFY2(QFileInfo::exists(QStringLiteral(CRASHSPEED_CLI)), CRASHSPEED_CLI);
         const Run r = run({QStringLiteral("list")});
         QCOMPARE(r.code, 0);
-        QJsonParseError error{};
-        const QJsonDocument doc = QJsonDocument::fromJson(r.out, &error);
-        QCOMPARE(error.error, QJsonParseError::NoError);
-        QVERIFY(doc.isArray());
-        list_ = doc.array();
+        const auto list = jsonArray(r.out);
+        QVERIFY(list);
+        list_ = *list;
         for (const auto& entry : std::as_const(list_)) {
             const QJsonObject form = entry.toObject();
             QVERIFY(!form[QStringLiteral("short_title")].toString().isEmpty());
@@ -504,15 +500,13 @@ private slots:
     void tables() {
         const Run r = run({QStringLiteral("tables")});
         QCOMPARE(r.code, 0);
-        QJsonParseError error{};
-        const QJsonDocument doc = QJsonDocument::fromJson(r.out, &error);
-        QCOMPARE(error.error, QJsonParseError::NoError);
-        QVERIFY(doc.isArray());
-        if (doc.array().isEmpty()) {
+        const auto tables = jsonArray(r.out);
+        QVERIFY(tables);
+        if (tables->isEmpty()) {
             QSKIP("the Annex B tables are not in the core yet");
         }
         QStringList ids;
-        for (const auto& v : doc.array()) {
+        for (const auto& v : *tables) {
             const QJsonObject t = v.toObject();
             ids << t.value(QStringLiteral("id")).toString();
             for (const char* key : {"id", "title", "title_zh", "quantity", "columns", "rows", "notes", "notes_zh"}) {
@@ -616,7 +610,7 @@ private slots:
         if (!choice) {
             QSKIP("no choice parameter in the registry yet");
         }
-        const FormSpec& f = form(choice->first.c_str());
+        const FormSpec& f = testing::formById(choice->first.c_str());
         const InputSpec& in = f.inputs[static_cast<std::size_t>(f.inputIndex(choice->second))];
         for (const auto& c : in.choices) {
             const Run r = run({QStringLiteral("eval"), QString::fromStdString(f.id),
@@ -650,7 +644,7 @@ private slots:
         QVERIFY(out(doc, "vc0_min", "min") < out(doc, "vc0_min"));
         QVERIFY(out(doc, "vc0_min") < out(doc, "vc0_min", "max"));
         // The bands are the core's, to the last digit.
-        const FormSpec& f = form("throw-searle");
+        const FormSpec& f = testing::formById("throw-searle");
         std::vector<InputValue> values;
         for (const auto& in : f.inputs) {
             values.push_back(in.id == "mu" ? InputValue::range(0.55, 0.65) : InputValue::fixed(in.defaultValue));
@@ -1068,10 +1062,7 @@ private slots:
         QVERIFY(dir.isValid());
         const QString in = dir.filePath(QStringLiteral("in.csv"));
         const QString outPath = dir.filePath(QStringLiteral("out dir é.csv"));
-        QFile file(in);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write("mu,sp\n0.6,16\n0.65,18\n");
-        file.close();
+        QVERIFY(testing::writeAll(in, "mu,sp\n0.6,16\n0.65,18\n"));
         const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in,
                            QStringLiteral("--out"), outPath});
         QCOMPARE(r.code, 0);
@@ -1087,6 +1078,7 @@ private slots:
         const Run same = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in,
                               QStringLiteral("--out"), in});
         QCOMPARE(same.code, 2);
+        QFile file(in);
         QVERIFY(file.open(QIODevice::ReadOnly));
         QCOMPARE(file.readAll(), QByteArray("mu,sp\n0.6,16\n0.65,18\n"));
     }
@@ -1218,11 +1210,9 @@ private slots:
         QVERIFY(found);
         // A damaged file: exit 2, one sentence on stderr.
         QTemporaryDir dir;
-        QFile bad(dir.filePath(QStringLiteral("bad.json")));
-        QVERIFY(bad.open(QIODevice::WriteOnly));
-        bad.write("{\"format\": \"crashspeed-case\", \"version\": 1, \"calculations\": [");
-        bad.close();
-        const Run broken = run({QStringLiteral("case"), bad.fileName()});
+        const QString bad = dir.filePath(QStringLiteral("bad.json"));
+        QVERIFY(testing::writeAll(bad, "{\"format\": \"crashspeed-case\", \"version\": 1, \"calculations\": ["));
+        const Run broken = run({QStringLiteral("case"), bad});
         QCOMPARE(broken.code, 2);
         QCOMPARE(broken.err.count('\n'), qsizetype{1});
         QCOMPARE(run({QStringLiteral("case"), dir.filePath(QStringLiteral("missing.json"))}).code, 2);
@@ -1305,7 +1295,7 @@ private slots:
                                                    QStringLiteral("sub")}));
         // The same through a link for batch: --out a link to --in.
         const QString in = dir.filePath(QStringLiteral("in.csv"));
-        QVERIFY(writeAll(in, "mu,sp\n0.6,16\n"));
+        QVERIFY(testing::writeAll(in, "mu,sp\n0.6,16\n"));
         QVERIFY(QFile::link(in, dir.filePath(QStringLiteral("in-link.csv"))));
         const Run b = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"),
                            dir.filePath(QStringLiteral("in-link.csv"))});
@@ -1348,7 +1338,7 @@ private slots:
         QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains("File too large") || r.err.contains("space"), r.err.constData());
         QVERIFY(namesIn(dir.path()).isEmpty());
-        QVERIFY(writeAll(pdf, "an older report"));
+        QVERIFY(testing::writeAll(pdf, "an older report"));
         r = run({QStringLiteral("report"), example, QStringLiteral("-o"), pdf}, {}, fileSizeLimit(16 * 1024));
         QCOMPARE(r.code, 2);
         QCOMPARE(readAll(pdf), QByteArray("an older report"));
@@ -1370,9 +1360,9 @@ private slots:
         for (int i = 0; i < 5000; ++i) {
             rows += "0.6," + QByteArray::number(10 + i % 20) + "\n";
         }
-        QVERIFY(writeAll(in, rows));
+        QVERIFY(testing::writeAll(in, rows));
         const QString out = dir.filePath(QStringLiteral("out.csv"));
-        QVERIFY(writeAll(out, "the previous results\n"));
+        QVERIFY(testing::writeAll(out, "the previous results\n"));
         const QStringList args{QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"), out};
         Run r = run(args, {}, fileSizeLimit(64 * 1024));
         QCOMPARE(r.code, 2);
@@ -1399,7 +1389,7 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         const QString in = dir.filePath(QStringLiteral("in.csv"));
-        QVERIFY(writeAll(in, "mu,sp\n0.6,16\n0.65,18\n"));
+        QVERIFY(testing::writeAll(in, "mu,sp\n0.6,16\n0.65,18\n"));
         Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"),
                      QStringLiteral("/dev/null")});
         QCOMPARE(r.code, 0);

@@ -30,12 +30,39 @@ inline constexpr bool kUnderSanitizer = false;
 // n cases, or a tenth of them (at least 10) under the sanitizers.
 constexpr int casesFor(int n) { return kUnderSanitizer ? (n / 10 > 10 ? n / 10 : 10) : n; }
 
+// Writes a file a test reads or expects to be kept (a damaged case, an older
+// report); false when it cannot.
+inline bool writeAll(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
+}
+
 inline const FormSpec& formById(const char* id) {
     const FormSpec* form = findForm(id);
     if (form == nullptr) {
         qFatal("form %s missing from the registry", id);
     }
     return *form;
+}
+
+// The form's defaults with its choice inputs in every combination of their
+// choices (the defaults alone for a form without choices).
+inline std::vector<std::vector<double>> choiceSettings(const FormSpec& form) {
+    std::vector<std::vector<double>> settings{form.defaults()};
+    for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+        if (!form.inputs[i].isChoice()) {
+            continue;
+        }
+        std::vector<std::vector<double>> next;
+        for (const auto& setting : settings) {
+            for (std::size_t c = 0; c < form.inputs[i].choices.size(); ++c) {
+                next.push_back(setting);
+                next.back()[i] = static_cast<double>(c);
+            }
+        }
+        settings = std::move(next);
+    }
+    return settings;
 }
 
 // The form's defaults with some inputs replaced (display units).

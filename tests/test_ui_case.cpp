@@ -135,8 +135,7 @@ void TestUiCase::cleanup() {
         window_->document()->discard();  // no question, no recovery file left
         window_.reset();
     }
-    const QStringList unexpected = fixture_->takeUnexpected();
-    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
+    fixture_->verifyNoUnexpectedDialog();
 }
 
 MainWindow* TestUiCase::makeWindow() {
@@ -594,11 +593,7 @@ void TestUiCase::failedSaveKeepsTheOldFile() {
 
     // Save As into a folder that cannot be: the path's parent is a file.
     const QString notAFolder = QDir(dir_.path()).filePath(QStringLiteral("not-a-folder.txt"));
-    {
-        QFile f(notAFolder);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("x");
-    }
+    QVERIFY(testing::writeAll(notAFolder, "x"));
     fixture_->answerMessageBox(QMessageBox::Ok);
     QVERIFY(!window_->saveCaseAs(notAFolder + QStringLiteral("/case.json")));
     QVERIFY(fixture_->dialogHandled());
@@ -680,11 +675,7 @@ void TestUiCase::openAsksAboutUnsavedChanges() {
     QVERIFY(!window_->document()->isModified());
     // A file that does not open: an error, and the open case stays.
     const QString bad = QDir(dir_.path()).filePath(QStringLiteral("bad.json"));
-    {
-        QFile f(bad);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("{\"format\": \"crashspeed-case\", \"version\": 1,");
-    }
+    QVERIFY(testing::writeAll(bad, "{\"format\": \"crashspeed-case\", \"version\": 1,"));
     fixture_->answerMessageBox(QMessageBox::Ok);
     QVERIFY(!window_->openCase(bad));
     QCOMPARE(window_->document()->caseData().metadata.caseNumber, QStringLiteral("B-2"));
