@@ -28,6 +28,46 @@ CachedLabel* wrappingLabel(QWidget* parent) {
 
 casefile::Language language() { return casefile::interfaceLanguage(); }
 
+// The holder of the inputs' line, which is new at every keystroke. It tells
+// the tab's layout only of what sets the line's place: its minimum and its
+// height at its width. A word-wrapped label's size hint (the shape it would
+// like, three or four lines of some width) moves with the digits typed and
+// sets no geometry here (the rows take the tab's width; the scroll area
+// remembered the tab's hint once), and telling the layout each time made the
+// scroll area lay out its scroll bars, and so repaint both, at every keystroke.
+class InputsHolder : public LabelHolder {
+public:
+    using LabelHolder::LabelHolder;
+
+protected:
+    bool event(QEvent* event) override {
+        if (event->type() != QEvent::LayoutRequest) {
+            return LabelHolder::event(event);
+        }
+        const Place now = place();
+        if (now != told_ || !isVisible()) {
+            told_ = now;
+            updateGeometry();
+        }
+        label()->setGeometry(rect());
+        return true;
+    }
+    void resizeEvent(QResizeEvent* event) override {
+        LabelHolder::resizeEvent(event);
+        told_ = place();
+    }
+
+private:
+    struct Place {
+        QSize minimum;
+        int height = -1;  // at the holder's width
+        bool operator==(const Place&) const = default;
+    };
+    Place place() const { return {minimumSizeHint(), width() > 0 ? heightForWidth(width()) : -1}; }
+
+    Place told_;
+};
+
 } // namespace
 
 DerivationView::DerivationView(const FormModel& model, QWidget* parent)
@@ -48,7 +88,7 @@ DerivationView::DerivationView(const FormModel& model, QWidget* parent)
     layout->addWidget(choices_);
     // The inputs' line is new at every keystroke: held, it lays the tab out
     // again only when its size changes.
-    inputsHolder_ = new LabelHolder(inputs_, this);
+    inputsHolder_ = new InputsHolder(inputs_, this);
     layout->addWidget(inputsHolder_);
     rowsLayout_->setSpacing(2);
     layout->addLayout(rowsLayout_);

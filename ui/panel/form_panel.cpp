@@ -69,6 +69,24 @@ public:
     using QScrollArea::QScrollArea;
 
     QSize minimumSizeHint() const override {
+        told_ = minimum();
+        return told_;
+    }
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        // A font or a language changed the sheet's minimum: the layouts above
+        // learn it. Only then: a keystroke lays the sheet out again (a result
+        // a digit longer), and telling the window each time laid out the
+        // splitters and the navigator at every keystroke.
+        if (watched == widget() && event->type() == QEvent::LayoutRequest && minimum() != told_) {
+            updateGeometry();
+        }
+        return QScrollArea::eventFilter(watched, event);
+    }
+
+private:
+    QSize minimum() const {
         QSize size = QScrollArea::minimumSizeHint();
         if (widget() != nullptr) {
             size.setWidth(widget()->minimumSizeHint().width() + verticalScrollBar()->sizeHint().width() +
@@ -77,13 +95,7 @@ public:
         return size;
     }
 
-protected:
-    bool eventFilter(QObject* watched, QEvent* event) override {
-        if (watched == widget() && event->type() == QEvent::LayoutRequest) {
-            updateGeometry();  // a font or a language changed the sheet's minimum
-        }
-        return QScrollArea::eventFilter(watched, event);
-    }
+    mutable QSize told_;  // the minimum the layouts above last asked for
 };
 
 // The first control inside `area` that takes the keyboard focus by Tab.
