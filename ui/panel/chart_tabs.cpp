@@ -10,6 +10,8 @@
 #include "uncertainty/uncertainty_view.h"
 
 #include <QEvent>
+#include <QResizeEvent>
+#include <QScrollBar>
 #include <QScrollArea>
 #include <QVBoxLayout>
 
@@ -39,6 +41,42 @@ std::optional<double> caseValue(const FormModel& model, std::initializer_list<co
     }
     return std::nullopt;
 }
+
+// The Steps tab's scroll area. A new height of one of the derivation's rows
+// (a number a digit longer breaks the line) lays the derivation out again,
+// and QScrollArea then resizes it and lays out its own children: the
+// latter raises the two scroll bars in turn, which repaints both (each a
+// third of a millisecond) although nothing of theirs changed. Here the
+// scroll bars are laid out only when their ranges changed, as they would
+// be anyway (QAbstractScrollArea relays every change of range).
+class StepsScroll : public QScrollArea {
+public:
+    using QScrollArea::QScrollArea;
+
+protected:
+    bool viewportEvent(QEvent* event) override {
+        if (event->type() != QEvent::LayoutRequest || widget() == nullptr) {
+            return QScrollArea::viewportEvent(event);
+        }
+        const Ranges before = ranges();
+        QResizeEvent same(size(), size());
+        QScrollArea::resizeEvent(&same);  // the widget's new size and the scroll bars' ranges
+        if (ranges() != before) {
+            return QScrollArea::viewportEvent(event);
+        }
+        return true;
+    }
+
+private:
+    struct Ranges {
+        int hMax, hPage, vMax, vPage;
+        bool operator==(const Ranges&) const = default;
+    };
+    Ranges ranges() const {
+        return {horizontalScrollBar()->maximum(), horizontalScrollBar()->pageStep(), verticalScrollBar()->maximum(),
+                verticalScrollBar()->pageStep()};
+    }
+};
 
 bool isThrowForm(const FormSpec& form) {
     return form.group == "batista" && form.inputIndex("p") >= 0;
@@ -131,7 +169,7 @@ void ChartTabs::ensureBuilt(int tab) {
         p.content = uncertainty_ = new UncertaintyView(model_, document_, formId_, p.page);
         break;
     case Kind::steps: {
-        auto* scroll = new QScrollArea(p.page);
+        auto* scroll = new StepsScroll(p.page);
         scroll->setWidgetResizable(true);
         scroll->setFrameShape(QFrame::NoFrame);
         steps_ = new DerivationView(model_, scroll);

@@ -9,6 +9,8 @@
 #include <QClipboard>
 #include <QEvent>
 #include <QHBoxLayout>
+#include <QPainter>
+#include <QPixmap>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -18,13 +20,72 @@ namespace {
 // A word-wrapped label whose sizes are remembered per text (CachedLabel):
 // a keystroke changes the inputs' line, and the layout then asks every
 // label of the tab for its height again.
+template <class Label = CachedLabel>
 CachedLabel* wrappingLabel(QWidget* parent) {
-    auto* label = new CachedLabel(parent);
+    auto* label = new Label(parent);
     label->setTextFormat(Qt::PlainText);
     label->setWordWrap(true);
     label->setSelectableOnHover();
     return label;
 }
+
+// A row's caption: drawn once into a picture, which its later paints copy.
+// When a row's formula takes a line more or less (a number a digit longer),
+// every row below moves and is painted again, and a word-wrapped label lays
+// its text out at every paint. The picture is drawn when the caption moves
+// in sight (render() may not run inside a paint); while the mouse selects in
+// it, it paints as any label.
+class CaptionLabel : public CachedLabel {
+public:
+    using CachedLabel::CachedLabel;
+
+protected:
+    void paintEvent(QPaintEvent* event) override {
+        if (rendering_ || textInteractionFlags() != Qt::NoTextInteraction || look() != pictured_) {
+            CachedLabel::paintEvent(event);
+            return;
+        }
+        QPainter painter(this);
+        painter.drawPixmap(0, 0, picture_);
+    }
+    void moveEvent(QMoveEvent* event) override {
+        CachedLabel::moveEvent(event);
+        // Drawn over the tab's own plain background, so that copying the
+        // picture gives the very pixels a paint would.
+        const QWidget* tab = parentWidget();
+        const QBrush background = tab != nullptr ? tab->palette().brush(tab->backgroundRole()) : QBrush();
+        if (look() == pictured_ || visibleRegion().isEmpty() || tab == nullptr || !tab->autoFillBackground() ||
+            background.style() != Qt::SolidPattern || !background.isOpaque()) {
+            return;
+        }
+        const qreal ratio = devicePixelRatioF();
+        picture_ = QPixmap((QSizeF(QWidget::size()) * ratio).toSize());
+        picture_.setDevicePixelRatio(ratio);
+        picture_.fill(background.color());
+        rendering_ = true;
+        render(&picture_, QPoint(), QRegion(), RenderFlags());  // the label alone
+        rendering_ = false;
+        pictured_ = look();
+    }
+    void changeEvent(QEvent* event) override {
+        pictured_ = {};  // a font, palette, style or state: drawn anew
+        CachedLabel::changeEvent(event);
+    }
+
+private:
+    struct Look {
+        QString text;
+        QSize size;
+        qreal ratio = 0;
+        QPalette::ColorRole role = QPalette::NoRole;
+        bool operator==(const Look&) const = default;
+    };
+    Look look() const { return {text(), QWidget::size(), devicePixelRatioF(), foregroundRole()}; }
+
+    QPixmap picture_;
+    Look pictured_;
+    bool rendering_ = false;
+};
 
 casefile::Language language() { return casefile::interfaceLanguage(); }
 
@@ -166,7 +227,7 @@ void DerivationView::rebuildRows() {
         captions_.pop_back();
     }
     while (rows_.size() < wanted) {
-        auto* caption = wrappingLabel(this);
+        auto* caption = wrappingLabel<CaptionLabel>(this);
         caption->setForegroundRole(QPalette::PlaceholderText);
         auto* view = new FormulaView(this);
         view->setObjectName(QStringLiteral("derivation-row"));
