@@ -96,6 +96,8 @@ if(CRASHSPEED_BUILD_GUI)
                      ${CMAKE_SOURCE_DIR}/resources/examples/${example}.json ${lang})
     set_tests_properties(test_a11y_${lang}_xcb PROPERTIES LABELS xcb TIMEOUT 120 RUN_SERIAL TRUE)  # one D-Bus session and X client at a time (a parallel run once lost the display)
   endforeach()
+  # The keystroke shortcuts of the panel (#14 Speed): warnings and captions paint as plain labels, nothing stale.
+  crashspeed_add_test(test_keystroke_views SOURCES test_keystroke_views.cpp gui_fixture.h LIBS crashspeed_ui)
   # The formula view: height for width, font, palette, accessible name, copies.
   crashspeed_add_test(test_formula_view SOURCES test_formula_view.cpp typeset_tests/sample_formulas.h LIBS crashspeed_ui)
   target_include_directories(test_formula_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -184,6 +184,7 @@ void DerivationView::refresh() {
         choices_->setVisible(false);
         derivation_ = Derivation{};
         problem_->setTextCached(model_.evaluationProblem().isEmpty() ? missingValue() : model_.evaluationProblem());
+        cellIds_.clear();  // an empty derivation is ok(): without this its rows stayed, with the old numbers
         rebuildRows();
         return;
     }

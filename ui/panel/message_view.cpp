@@ -6,7 +6,13 @@
 #include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
+#include <QAbstractTextDocumentLayout>
+#include <QPainter>
+#include <QStyleOption>
+#include <QTextDocument>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace crashspeed::ui {
 namespace {
@@ -50,15 +56,87 @@ void fillLists(QGridLayout* grid, const std::vector<std::pair<QString, QStringLi
     }
 }
 
+// The warnings: a rich-text list whose numbers are new at every keystroke.
+// A QLabel lays a new rich text out four times before it paints it (the
+// text, its text option, its frame and its width each start the layout
+// again): the dearest part of a keystroke in the panels with warnings. This
+// label lays it out once, into a document of its own set up as QLabel sets
+// up its own, and paints it as QLabel does (QLabel::paintEvent, rich text).
+// While the mouse is over it, or a selection is kept, it is the selectable
+// QLabel itself.
+class WarningsLabel : public CachedLabel {
+public:
+    explicit WarningsLabel(QWidget* parent) : CachedLabel(parent) {
+        document_.setUndoRedoEnabled(false);
+        document_.setDocumentMargin(0);  // QLabel: the root frame's margin 0
+    }
+
+protected:
+    void paintEvent(QPaintEvent* event) override {
+        if (textInteractionFlags() != Qt::NoTextInteraction || textFormat() != Qt::RichText) {
+            CachedLabel::paintEvent(event);
+            return;
+        }
+        QPainter painter(this);
+        drawFrame(&painter);
+        const QRect area = contentsRect().adjusted(margin(), margin(), -margin(), -margin());
+        layOut(area.width());
+        const qreal height = document_.documentLayout()->documentSize().height();
+        qreal top = 0;
+        if (alignment() & Qt::AlignVCenter) {
+            top = std::max((area.height() - height) / 2, qreal(0));
+        } else if (alignment() & Qt::AlignBottom) {
+            top = std::max(area.height() - height, qreal(0));
+        }
+        QStyleOption option;
+        option.initFrom(this);
+        QAbstractTextDocumentLayout::PaintContext context;
+        context.palette = option.palette;
+        if (foregroundRole() != QPalette::Text && isEnabled()) {
+            context.palette.setColor(QPalette::Text, context.palette.color(foregroundRole()));
+        }
+        painter.translate(QPointF(area.x(), area.y() + top));
+        painter.setClipRect(QRectF(0, 0, area.width(), area.height()));
+        document_.documentLayout()->draw(&painter, context);
+    }
+    void changeEvent(QEvent* event) override {
+        laidText_.clear();  // a font or a style: laid out anew
+        CachedLabel::changeEvent(event);
+    }
+
+private:
+    void layOut(int width) {
+        if (laidText_ == text() && laidWidth_ == width && laidFont_ == font()) {
+            return;
+        }
+        // The options first, the text last: one layout.
+        QTextOption option = document_.defaultTextOption();
+        option.setAlignment(Qt::Alignment(QFlag(int(alignment()) | (wordWrap() ? int(Qt::TextWordWrap) : 0))));  // as QLabel
+        option.setWrapMode(wordWrap() ? QTextOption::WordWrap : QTextOption::ManualWrap);
+        document_.setDefaultTextOption(option);
+        document_.setDefaultFont(font());
+        document_.setTextWidth(width);
+        document_.setHtml(text());
+        laidText_ = text();
+        laidWidth_ = width;
+        laidFont_ = font();
+    }
+
+    QTextDocument document_;
+    QString laidText_;
+    int laidWidth_ = -1;
+    QFont laidFont_;
+};
+
 } // namespace
 
 MessageView::MessageView(const FormModel& model, QWidget* parent)
-    : QWidget(parent), model_(model), warnings_(new CachedLabel(this)), notes_(new QWidget(this)) {
+    : QWidget(parent), model_(model), warnings_(new WarningsLabel(this)), notes_(new QWidget(this)) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     warnings_->setWordWrap(true);
     warnings_->setTextFormat(Qt::RichText);
-    warnings_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    warnings_->setSelectableOnHover();
     auto* notesGrid = new QGridLayout(notes_);
     notesGrid->setContentsMargins(0, 4, 0, 0);
     notesGrid->setHorizontalSpacing(6);

@@ -1,0 +1,207 @@
+// The shortcuts the panel takes for keystroke speed (issue #14, "Speed")
+// show what a plain view would show, never something stale: the warnings
+// (laid out once into a document of their own) paint the very pixels of a
+// selectable rich-text QLabel with the same text; the Steps tab's captions
+// (copied from a picture) those of a plain word-wrapped label; and after
+// keystrokes that make a formula take a line more or less, a language
+// switch, an invalid value and back, and another choice, the rows show the
+// derivation of the current inputs at the height of their text, and the
+// scroll area's range fits the derivation. Offscreen, through the fixture.
+#include "gui_fixture.h"
+
+#include "casefile/derivation_text.h"
+#include "derivation.h"
+#include "panel/chart_tabs.h"
+#include "panel/derivation_view.h"
+#include "panel/form_panel.h"
+#include "panel/input_row.h"
+#include "shell/main_window.h"
+#include "widgets/formula_view.h"
+
+#include <QAbstractButton>
+#include <QButtonGroup>
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QtTest>
+
+#include <memory>
+
+using namespace crashspeed;
+using namespace crashspeed::ui;
+
+namespace {
+
+// A widget's pixels, in one format for comparing.
+QImage picture(QWidget* widget) { return widget->grab().toImage().convertToFormat(QImage::Format_RGB32); }
+
+// What a plain QLabel with the same text, format, font, colours and size
+// paints: the reference the panel's labels must match pixel for pixel.
+QImage plainLabelPicture(const QLabel* label) {
+    QLabel reference;
+    reference.setTextFormat(label->textFormat());
+    reference.setWordWrap(label->wordWrap());
+    reference.setAlignment(label->alignment());
+    reference.setFont(label->font());
+    reference.setPalette(label->palette());
+    reference.setForegroundRole(label->foregroundRole());
+    reference.setText(label->text());
+    if (label->textFormat() == Qt::RichText) {
+        reference.setTextInteractionFlags(Qt::TextSelectableByMouse);  // as the warnings were
+    }
+    reference.resize(label->size());
+    return picture(&reference);
+}
+
+} // namespace
+
+class TestKeystrokeViews : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void cleanup();
+    void viewsShowTheCurrentInputsAfterEveryChange();
+
+private:
+    FormPanel* open(const QString& id);
+    void type(FormPanel* panel, const char* input, const QString& text);
+    void checkSteps(FormPanel* panel, const QString& when);
+    void checkWarnings(FormPanel* panel, const QString& when);
+
+    std::unique_ptr<test::UiTestFixture> fixture_;
+    std::unique_ptr<MainWindow> window_;
+};
+
+void TestKeystrokeViews::initTestCase() {
+    fixture_ = std::make_unique<test::UiTestFixture>();
+    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
+    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
+    window_->resize(1440, 900);  // the bench's window: Fig. 7's B_μ row takes one line or two as s_* is typed
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+}
+
+void TestKeystrokeViews::cleanup() { fixture_->language().apply(QStringLiteral("en")); }
+
+FormPanel* TestKeystrokeViews::open(const QString& id) {
+    if (!window_->showEntry(id)) {
+        return nullptr;
+    }
+    FormPanel* panel = window_->formPanel(id);
+    panel->charts()->showChart(ChartTabs::Kind::steps);
+    QCoreApplication::processEvents();
+    return panel;
+}
+
+// Types `text` at the end of the input's field, key by key ("\b": Backspace).
+void TestKeystrokeViews::type(FormPanel* panel, const char* input, const QString& text) {
+    QLineEdit* edit = panel->row(panel->form().inputIndex(input))->valueEdit();
+    edit->setFocus();
+    edit->end(false);
+    for (const QChar c : text) {
+        if (c == QLatin1Char('\b')) {
+            QTest::keyClick(edit, Qt::Key_Backspace);
+        } else {
+            QTest::keyClicks(edit, QString(c));
+        }
+        QCoreApplication::processEvents();
+    }
+}
+
+void TestKeystrokeViews::checkSteps(FormPanel* panel, const QString& when) {
+    for (int k = 0; k < 3; ++k) {  // a row typeset when painted may ask for a new layout
+        QCoreApplication::processEvents();
+    }
+    DerivationView* steps = panel->charts()->derivationView();
+    const FormModel& model = panel->model();
+    const casefile::Language lang = casefile::interfaceLanguage();
+    // The rows: the derivation of the current inputs, each as tall as its text.
+    std::vector<QString> expected;
+    if (model.evaluation().ok()) {
+        const Derivation d = derive(model.form(), model.nominalValues());
+        for (const DerivationCell& cell : d.cells) {
+            if (!cell.isInput()) {
+                expected.push_back(casefile::derivationLineTex(
+                    model.form(), d, cell, casefile::outputBand(model.form(), cell, model.evaluation().result.bands), lang));
+            }
+        }
+    }
+    QCOMPARE(steps->rows().size(), expected.size());
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+        FormulaView* row = steps->rows()[k];
+        QVERIFY2(row->formulas().front().tex == expected[k], qPrintable(when + QStringLiteral(": row ") + QString::number(k)));
+        QVERIFY2(row->height() == row->heightForWidth(row->width()),
+                 qPrintable(QStringLiteral("%1: row %2 is %3 high, its text %4").arg(when).arg(k).arg(row->height()).arg(row->heightForWidth(row->width()))));
+    }
+    // The captions and the inputs' line paint what a plain label paints.
+    for (QLabel* label : steps->findChildren<QLabel*>()) {
+        if (label->isVisible() && !label->text().isEmpty()) {
+            QVERIFY2(picture(label) == plainLabelPicture(label), qPrintable(when + QStringLiteral(": ") + label->text()));
+        }
+    }
+    // The scroll area's range fits the derivation as it is now.
+    auto* scroll = qobject_cast<QScrollArea*>(steps->parentWidget()->parentWidget());
+    QVERIFY(scroll != nullptr);
+    QCOMPARE(scroll->verticalScrollBar()->maximum(), std::max(0, steps->height() - scroll->viewport()->height()));
+    QVERIFY2(steps->height() >= steps->heightForWidth(steps->width()), qPrintable(when));
+}
+
+void TestKeystrokeViews::checkWarnings(FormPanel* panel, const QString& when) {
+    auto* warnings = panel->findChild<QLabel*>(QStringLiteral("warnings"));
+    QVERIFY(warnings != nullptr);
+    if (warnings->isVisible()) {
+        QVERIFY2(picture(warnings) == plainLabelPicture(warnings), qPrintable(when));
+    }
+}
+
+void TestKeystrokeViews::viewsShowTheCurrentInputsAfterEveryChange() {
+    FormPanel* flight = open(QStringLiteral("throw-flight"));
+    QVERIFY(flight != nullptr);
+    auto* warnings = flight->findChild<QLabel*>(QStringLiteral("warnings"));
+    QVERIFY(warnings != nullptr && warnings->isVisible());  // Fig. 7's data: the other root is extraneous (B17)
+    const auto check = [&](FormPanel* panel, const QString& when) {
+        checkSteps(panel, when);
+        checkWarnings(panel, when);
+    };
+    check(flight, QStringLiteral("opened"));
+    // s_* 11.9 → 11.91 → 11.9 → 11.92 …: the B_μ row breaks and joins again.
+    type(flight, "s_ground", QStringLiteral("1\b2\b3"));
+    check(flight, QStringLiteral("typed"));
+    fixture_->language().apply(QStringLiteral("zh_CN"));
+    QCoreApplication::processEvents();
+    check(flight, QStringLiteral("zh_CN"));
+    type(flight, "s_ground", QStringLiteral("\b\b\b\b\b\bx"));  // invalid: no derivation
+    QVERIFY(!flight->model().evaluation().ok());
+    check(flight, QStringLiteral("invalid"));
+    type(flight, "s_ground", QStringLiteral("\b11.95"));
+    QVERIFY(flight->model().evaluation().ok());
+    check(flight, QStringLiteral("valid again"));
+
+    // Another choice selects other cells (Fig. A.1 and A.2).
+    FormPanel* frontal = open(QStringLiteral("gbt-frontal"));
+    QVERIFY(frontal != nullptr);
+    check(frontal, QStringLiteral("frontal"));
+    const int shape = frontal->form().inputIndex("shape");
+    QVERIFY(shape >= 0);
+    InputRow* row = frontal->row(shape);
+    if (QComboBox* combo = row->choiceCombo()) {
+        combo->setCurrentIndex(1 - combo->currentIndex());
+    } else {
+        QButtonGroup* group = row->choiceGroup();
+        QVERIFY(group != nullptr);
+        for (QAbstractButton* button : group->buttons()) {
+            if (!button->isChecked()) {
+                button->click();
+                break;
+            }
+        }
+    }
+    QCoreApplication::processEvents();
+    check(frontal, QStringLiteral("other choice"));
+}
+
+QTEST_MAIN(TestKeystrokeViews)
+#include "test_keystroke_views.moc"
