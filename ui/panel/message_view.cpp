@@ -109,13 +109,21 @@ private:
         if (laidText_ == text() && laidWidth_ == width && laidFont_ == font()) {
             return;
         }
-        // The options first, the text last: one layout.
+        // The options first, each only when new (each lays the document out
+        // again), the text last: one layout.
         QTextOption option = document_.defaultTextOption();
         option.setAlignment(Qt::Alignment(QFlag(int(alignment()) | (wordWrap() ? int(Qt::TextWordWrap) : 0))));  // as QLabel
         option.setWrapMode(wordWrap() ? QTextOption::WordWrap : QTextOption::ManualWrap);
-        document_.setDefaultTextOption(option);
-        document_.setDefaultFont(font());
-        document_.setTextWidth(width);
+        if (option.alignment() != document_.defaultTextOption().alignment() ||
+            option.wrapMode() != document_.defaultTextOption().wrapMode()) {
+            document_.setDefaultTextOption(option);
+        }
+        if (laidFont_ != font()) {
+            document_.setDefaultFont(font());
+        }
+        if (document_.textWidth() != width) {
+            document_.setTextWidth(width);
+        }
         document_.setHtml(text());
         laidText_ = text();
         laidWidth_ = width;
