@@ -9,6 +9,8 @@
 #include <QClipboard>
 #include <QEvent>
 #include <QHBoxLayout>
+#include <QPainter>
+#include <QPixmap>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -18,15 +20,114 @@ namespace {
 // A word-wrapped label whose sizes are remembered per text (CachedLabel):
 // a keystroke changes the inputs' line, and the layout then asks every
 // label of the tab for its height again.
+template <class Label = CachedLabel>
 CachedLabel* wrappingLabel(QWidget* parent) {
-    auto* label = new CachedLabel(parent);
+    auto* label = new Label(parent);
     label->setTextFormat(Qt::PlainText);
     label->setWordWrap(true);
     label->setSelectableOnHover();
     return label;
 }
 
+// A row's caption: drawn once into a picture, which its later paints copy.
+// When a row's formula takes a line more or less (a number a digit longer),
+// every row below moves and is painted again, and a word-wrapped label lays
+// its text out at every paint. The picture is drawn when the caption moves
+// in sight (render() may not run inside a paint); while the mouse selects in
+// it, it paints as any label.
+class CaptionLabel : public CachedLabel {
+public:
+    using CachedLabel::CachedLabel;
+
+protected:
+    void paintEvent(QPaintEvent* event) override {
+        if (rendering_ || textInteractionFlags() != Qt::NoTextInteraction || look() != pictured_) {
+            CachedLabel::paintEvent(event);
+            return;
+        }
+        QPainter painter(this);
+        painter.drawPixmap(0, 0, picture_);
+    }
+    void moveEvent(QMoveEvent* event) override {
+        CachedLabel::moveEvent(event);
+        // Drawn over the tab's own plain background, so that copying the
+        // picture gives the very pixels a paint would.
+        const QWidget* tab = parentWidget();
+        const QBrush background = tab != nullptr ? tab->palette().brush(tab->backgroundRole()) : QBrush();
+        if (look() == pictured_ || visibleRegion().isEmpty() || tab == nullptr || !tab->autoFillBackground() ||
+            background.style() != Qt::SolidPattern || !background.isOpaque()) {
+            return;
+        }
+        const qreal ratio = devicePixelRatioF();
+        picture_ = QPixmap((QSizeF(QWidget::size()) * ratio).toSize());
+        picture_.setDevicePixelRatio(ratio);
+        picture_.fill(background.color());
+        rendering_ = true;
+        render(&picture_, QPoint(), QRegion(), RenderFlags());  // the label alone
+        rendering_ = false;
+        pictured_ = look();
+    }
+    void changeEvent(QEvent* event) override {
+        pictured_ = {};  // a font, palette, style or state: drawn anew
+        CachedLabel::changeEvent(event);
+    }
+
+private:
+    struct Look {
+        QString text;
+        QSize size;
+        qreal ratio = 0;
+        QPalette::ColorRole role = QPalette::NoRole;
+        bool operator==(const Look&) const = default;
+    };
+    Look look() const { return {text(), QWidget::size(), devicePixelRatioF(), foregroundRole()}; }
+
+    QPixmap picture_;
+    Look pictured_;
+    bool rendering_ = false;
+};
+
 casefile::Language language() { return casefile::interfaceLanguage(); }
+
+// The holder of the inputs' line, which is new at every keystroke. It tells
+// the tab's layout only of what sets the line's place: its minimum and its
+// height at its width. A word-wrapped label's size hint (the shape it would
+// like, three or four lines of some width) moves with the digits typed and
+// sets no geometry here (the rows take the tab's width; the scroll area
+// remembered the tab's hint once), and telling the layout each time made the
+// scroll area lay out its scroll bars, and so repaint both, at every keystroke.
+class InputsHolder : public LabelHolder {
+public:
+    using LabelHolder::LabelHolder;
+
+protected:
+    bool event(QEvent* event) override {
+        if (event->type() != QEvent::LayoutRequest) {
+            return LabelHolder::event(event);
+        }
+        const Place now = place();
+        if (now != told_ || !isVisible()) {
+            told_ = now;
+            updateGeometry();
+        }
+        label()->setGeometry(rect());
+        return true;
+    }
+    void resizeEvent(QResizeEvent* event) override {
+        LabelHolder::resizeEvent(event);
+        told_ = place();
+    }
+
+private:
+    struct Place {
+        QSize minimum;
+        int height = -1;  // at the holder's width
+        bool operator==(const Place&) const = default;
+    };
+    Place place() const { return {minimumSizeHint(), width() > 0 ? heightForWidth(width()) : -1}; }
+
+    Place told_;
+};
 
 } // namespace
 
@@ -48,7 +149,7 @@ DerivationView::DerivationView(const FormModel& model, QWidget* parent)
     layout->addWidget(choices_);
     // The inputs' line is new at every keystroke: held, it lays the tab out
     // again only when its size changes.
-    inputsHolder_ = new LabelHolder(inputs_, this);
+    inputsHolder_ = new InputsHolder(inputs_, this);
     layout->addWidget(inputsHolder_);
     rowsLayout_->setSpacing(2);
     layout->addLayout(rowsLayout_);
@@ -83,6 +184,7 @@ void DerivationView::refresh() {
         choices_->setVisible(false);
         derivation_ = Derivation{};
         problem_->setTextCached(model_.evaluationProblem().isEmpty() ? missingValue() : model_.evaluationProblem());
+        cellIds_.clear();  // an empty derivation is ok(): without this its rows stayed, with the old numbers
         rebuildRows();
         return;
     }
@@ -126,7 +228,7 @@ void DerivationView::rebuildRows() {
         captions_.pop_back();
     }
     while (rows_.size() < wanted) {
-        auto* caption = wrappingLabel(this);
+        auto* caption = wrappingLabel<CaptionLabel>(this);
         caption->setForegroundRole(QPalette::PlaceholderText);
         auto* view = new FormulaView(this);
         view->setObjectName(QStringLiteral("derivation-row"));
