@@ -5,6 +5,9 @@ add_library(crashspeed_report STATIC
   report_builder.cpp report_builder.h
   report_sections.cpp
   report_calculation.cpp
+  report_chain.cpp
+  report_uncertainty.cpp
+  report_symbol.cpp report_symbol.h
   report_checks.cpp report_checks.h
   report_formula.cpp report_formula.h
   report_odt.cpp

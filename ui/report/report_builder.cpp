@@ -1,6 +1,8 @@
 // What the report shows, computed before its HTML is written (report_builder.h).
 #include "report/report_builder.h"
 
+#include "registry.h"
+
 #include <QBuffer>
 #include <QImageReader>
 
@@ -37,6 +39,26 @@ bool Builder::evaluate(bool withCharts) {
     return !cancelled();
 }
 
+namespace {
+
+// The statistics of the chain's last calculation alone, from the chain's run.
+std::optional<MonteCarloResult> ownStatistics(const casefile::Case& c, const std::optional<casefile::ChainUncertainty>& chain) {
+    if (!chain) {
+        return std::nullopt;
+    }
+    MonteCarloResult own = chain->result;
+    own.outputs.clear();
+    const std::size_t last = chain->calculations.size() - 1;
+    const auto& calc = c.calculations[static_cast<std::size_t>(chain->calculations[last])];
+    const FormSpec* form = findForm(calc.formId.toStdString());
+    for (std::size_t o = 0; form != nullptr && !chain->result.outputs.empty() && o < form->outputs.size(); ++o) {
+        own.outputs.push_back(chain->output(c, last, o));
+    }
+    return own;
+}
+
+} // namespace
+
 bool Builder::runUncertainty() {
     for (std::size_t i = 0; i < c.calculations.size(); ++i) {
         if (cancelled()) {
@@ -47,7 +69,15 @@ bool Builder::runUncertainty() {
         if (progress != nullptr) {
             report = [this, units](double f) { return progress->part(units, f); };
         }
-        mc.push_back(casefile::runUncertainty(c, static_cast<int>(i), 0, report));
+        chainMc.emplace_back();
+        if (casefile::upstreamOf(c, static_cast<int>(i)).size() > 1) {
+            // One run through the chain gives every output of the chain; this
+            // calculation's own are the last calculation's of it.
+            chainMc.back() = casefile::runChainUncertainty(c, static_cast<int>(i), 0, report);
+            mc.push_back(ownStatistics(c, chainMc.back()));
+        } else {
+            mc.push_back(casefile::runUncertainty(c, static_cast<int>(i), 0, report));
+        }
         if ((mc.back() && mc.back()->cancelled) || cancelled()) {
             return false;
         }

@@ -44,6 +44,10 @@ struct Builder {
     std::vector<casefile::CalculationOutcome> outcomes;
     std::vector<ChartData> charts;                    // report://chart/i (invalid: none)
     std::vector<std::optional<MonteCarloResult>> mc;  // per calculation: its kept uncertainty set-up, run
+    // Per calculation that takes inputs from others and keeps a set-up: the
+    // run through its chain, with the statistics of every output of the
+    // chain (mc holds its own outputs' of the same run).
+    std::vector<std::optional<casefile::ChainUncertainty>> chainMc;
     std::vector<int> mcCharts;                        // report://mc/i: the output drawn (-1: none)
     std::vector<QSize> imageSizes;                    // per attachment: an image's size (invalid: not an image, or unreadable)
 
@@ -104,8 +108,45 @@ struct Builder {
     void derivationPart(QString& h, std::size_t i);
     void warningsAndErrata(QString& h, std::size_t i) const;
     // The kept Monte Carlo set-up (distributions, correlations, N, seed) and
-    // its statistics for every output, with the main output's distribution.
+    // its statistics for every output, with the main output's distribution;
+    // for a chain, the uncertain inputs of every calculation of the chain and
+    // the statistics of every output of the chain (report_uncertainty.cpp).
     void uncertaintySection(QString& h, std::size_t i, int& figure) const;
+    // The uncertain inputs of calculation `calc` as table rows (with its
+    // number first when `numbered`), and "r(φ1, φ2) = 0.5; …".
+    QString uncertainInputRows(std::size_t calc, bool numbered) const;
+    QString correlationsText(std::size_t calc) const;
+    // The statistics of one output as table cells (mean, SD, percentiles, unit).
+    QString statisticsCells(const std::optional<OutputStatistics>& st, const OutputSpec& o, std::size_t percentiles) const;
+    void distributionFigure(QString& h, std::size_t i, int& figure) const;
+
+    // ---- Chained calculations (report_chain.cpp, issue #17) ----
+    // The output an input is linked to, its value and band (none when its
+    // ends round alike), from the upstream calculation's outcome.
+    struct Upstream {
+        const OutputSpec* spec = nullptr;
+        std::optional<double> value;
+        std::optional<Band> band;
+    };
+    std::optional<Upstream> upstreamOutput(const casefile::InputLink& link) const;
+    // "42.36 km/h（41.44～43.26 km/h）" by the results' rounding rule;
+    // without the unit "42.36（41.44～43.26）".
+    QString upstreamAmount(const Upstream& up, bool withUnit) const;
+    // The calculations calculation i takes inputs from directly (0-based, sorted).
+    std::vector<int> linkedFrom(std::size_t i) const;
+    // "calculation 1" / "calculations 1, 2" ("计算 1" / "计算 1、2").
+    QString calculationsText(const std::vector<int>& calculations) const;
+    // Under the heading: which calculations this one takes inputs from.
+    void chainLine(QString& h, std::size_t i) const;
+    // In the principle: a chain's bands are its true extremes over the
+    // primary ranged inputs of the whole chain.
+    void chainPrinciple(QString& h, std::size_t i) const;
+    // The first steps of the derivation: one per linked input.
+    void chainSteps(QString& h, std::size_t i, int& step) const;
+    // A linked input's basis (HTML): "取自计算 1 的输出 v", then the examiner's own.
+    QString linkedBasis(const casefile::InputEntry& e) const;
+    // A linked input's value (HTML): the upstream output's value and band.
+    QString linkedValue(const casefile::InputEntry& e) const;
     // Whether the calculation's inputs use the input (a choice does not
     // use the inputs of the options it did not take).
     bool inputShown(std::size_t i, const InputSpec& spec) const;

@@ -6,6 +6,7 @@
 
 #include "report/report_formula.h"
 #include "report/report_labels.h"
+#include "report/report_symbol.h"
 #include "report/report_text.h"
 
 #include "casefile/input_use.h"
@@ -61,9 +62,11 @@ void Builder::calculation(QString& h, std::size_t i, int& figure) {
     if (form == nullptr) {
         return;
     }
+    chainLine(h, i);
     // The principle in a sentence, and the formulas in the source's notation.
     h += QStringLiteral("<h4>%1</h4>").arg(esc(L("principle")));
     h += QStringLiteral("<p>%1</p>").arg(esc(L("principleSentence").arg(casefile::formReference(*form, lang), casefile::formTitle(*form, lang))));
+    chainPrinciple(h, i);
     if (i < derivations.size() && derivations[i].ok()) {
         for (const DerivationCell* cell : casefile::formulaBoxCells(*form, derivations[i])) {
             h += QStringLiteral("<p align=\"center\">%1</p>").arg(formula(casefile::formulaBoxTex(derivations[i], *cell)));
@@ -93,12 +96,12 @@ void Builder::calculation(QString& h, std::size_t i, int& figure) {
         const ChartData& data = charts[i];
         QStringList ys;
         for (const int k : data.outputs) {
-            ys << qs(form->outputs[static_cast<std::size_t>(k)].symbol);
+            ys << symbolHtml(form->outputs[static_cast<std::size_t>(k)]);
         }
         const InputSpec& x = form->inputs[static_cast<std::size_t>(data.input)];
         h += QStringLiteral("<p align=\"center\">%1<br/><small>%2</small></p>")
                  .arg(img(QStringLiteral("report://chart/%1").arg(i), bodyWidth * 0.8, kChartPixels))
-                 .arg(esc(L("chart").arg(QString::number(figure), ys.join(QStringLiteral(", ")), qs(x.symbol))));
+                 .arg(esc(L("chart")).arg(QString::number(figure), ys.join(QStringLiteral(", ")), symbolHtml(x)));
     }
     if (calc.uncertainty) {
         uncertaintySection(h, i, figure);
@@ -117,18 +120,23 @@ void Builder::inputsTable(QString& h, std::size_t i) const {
             continue;
         }
         anyRange = anyRange || e->kind == casefile::InputEntry::Kind::Range;
-        QString value;
-        if (e->kind == casefile::InputEntry::Kind::Choice) {
-            // The option in words, not its id.
-            const int k = spec.choiceIndex(e->choice.toStdString());
-            value = k >= 0 ? casefile::coreText(spec.choices[static_cast<std::size_t>(k)].label, lang) : isolated(e->choice);
+        QString value, basis;
+        if (e->link) {
+            // Its link is its basis; its value the upstream output's.
+            value = linkedValue(*e);
+            basis = linkedBasis(*e);
         } else {
-            value = casefile::inputValueText(*e, &spec, lang, false);
+            basis = para(casefile::basisText(*e, lang));
+            if (e->kind == casefile::InputEntry::Kind::Choice) {
+                // The option in words, not its id.
+                const int k = spec.choiceIndex(e->choice.toStdString());
+                value = esc(k >= 0 ? casefile::coreText(spec.choices[static_cast<std::size_t>(k)].label, lang) : isolated(e->choice));
+            } else {
+                value = esc(casefile::inputValueText(*e, &spec, lang, false));
+            }
         }
-        const QString basis = casefile::basisText(*e, lang);
         h += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td></tr>")
-                 .arg(esc(casefile::inputSymbol(spec)), esc(casefile::coreText(spec.name, lang)), esc(value),
-                      esc(casefile::unitText(spec.unit)), para(basis));
+                 .arg(symbolHtml(spec), esc(casefile::coreText(spec.name, lang)), value, esc(casefile::unitText(spec.unit)), basis);
     }
     h += QStringLiteral("</table>");
     if (anyRange) {
@@ -148,6 +156,7 @@ void Builder::derivationPart(QString& h, std::size_t i) {
         h += QStringLiteral("<p>%1</p>").arg(esc(choice));
     }
     int step = 0;
+    chainSteps(h, i, step);
     for (const DerivationCell& cell : d.cells) {
         if (cell.isInput()) {
             continue;
@@ -183,7 +192,7 @@ void Builder::resultsTable(QString& h, std::size_t i) const {
             value = QStringLiteral("<b>%1</b>").arg(value);
         }
         h += QStringLiteral("<tr><td>%1</td><td>%2</td><td align=\"right\">%3</td>")
-                 .arg(esc(qs(o.symbol)), esc(casefile::coreText(o.name, lang)), value);
+                 .arg(symbolHtml(o), esc(casefile::coreText(o.name, lang)), value);
         if (bands) {
             const auto& b = k < result.bands.size() ? result.bands[k] : std::nullopt;
             // A band whose ends round alike is the value itself.
@@ -216,103 +225,6 @@ void Builder::warningsAndErrata(QString& h, std::size_t i) const {
             }
         }
         h += QStringLiteral("</ul>");
-    }
-}
-
-void Builder::uncertaintySection(QString& h, std::size_t i, int& figure) const {
-    const casefile::Uncertainty& u = *c.calculations[i].uncertainty;
-    const FormSpec& form = *outcomes[i].form;
-    h += QStringLiteral("<h4>%1</h4>").arg(esc(L("mc.title")));
-    h += QStringLiteral("<p>%1</p>").arg(esc(L("mc.intro").arg(QLocale(lang == Language::Chinese ? QLocale::Chinese : QLocale::English).toString(u.samples),
-                                                           QString::number(u.seed))));
-    if (u.inputs.empty()) {
-        h += QStringLiteral("<p>%1</p>").arg(esc(L("mc.noInputs")));
-    } else {
-        h += tableStart() + headerRow({L("symbol"), L("quantity"), L("mc.distribution"), L("mc.parameters"), L("unit")}, {11, 30, 24, 27, 8});
-        for (const auto& in : u.inputs) {
-            const int index = form.inputIndex(in.parameter.toStdString());
-            const InputSpec& spec = form.inputs[static_cast<std::size_t>(index)];
-            QString kind, params;
-            switch (in.kind) {
-            case Distribution::Kind::Fixed: break;
-            case Distribution::Kind::Uniform:
-                kind = L("mc.uniform");
-                params = L("mc.uniformParams").arg(number(in.a), number(in.b));
-                break;
-            case Distribution::Kind::Normal:
-                kind = L("mc.normal");
-                params = L("mc.normalParams").arg(number(in.a), number(in.b));
-                break;
-            case Distribution::Kind::Triangular:
-                kind = L("mc.triangular");
-                params = L("mc.triangularParams").arg(number(in.a), number(in.b), number(in.c));
-                break;
-            }
-            h += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td></tr>")
-                     .arg(esc(qs(spec.symbol)), esc(casefile::coreText(spec.name, lang)), esc(kind), esc(params),
-                          esc(casefile::unitText(spec.unit)));
-        }
-        h += QStringLiteral("</table>");
-    }
-    if (!u.correlations.empty()) {
-        QStringList pairs;
-        for (const auto& cor : u.correlations) {
-            const auto symbol = [&](const QString& id) {
-                return qs(form.inputs[static_cast<std::size_t>(form.inputIndex(id.toStdString()))].symbol);
-            };
-            pairs << QStringLiteral("r(%1, %2) = %3").arg(symbol(cor.first), symbol(cor.second), number(cor.r));
-        }
-        h += QStringLiteral("<p><b>%1:</b> %2</p>").arg(esc(L("mc.correlations")), esc(pairs.join(QStringLiteral("; "))));
-    }
-    const auto& r = mc[i];
-    if (!r) {
-        return;
-    }
-    if (r->error) {
-        h += QStringLiteral("<p><b>%1</b></p>").arg(esc(L("mc.error").arg(casefile::messageText(*r->error, &form, lang))));
-        return;
-    }
-    h += QStringLiteral("<h4>%1</h4>").arg(esc(L("mc.statistics")));
-    QStringList head{L("symbol"), L("mc.mean"), L("mc.sd")};
-    for (double p : u.percentiles) {
-        head << L("mc.percentile").arg(QLocale::c().toString(p, 'g', 6));
-    }
-    head << L("unit");
-    h += tableStart() + headerRow(head);
-    for (std::size_t k = 0; k < form.outputs.size(); ++k) {
-        const OutputSpec& o = form.outputs[k];
-        h += QStringLiteral("<tr><td>%1</td>").arg(esc(qs(o.symbol)));
-        const auto& st = k < r->outputs.size() ? r->outputs[k] : std::nullopt;
-        if (!st) {
-            h += QStringLiteral("<td colspan=\"%1\">%2</td>").arg(static_cast<int>(u.percentiles.size()) + 2).arg(esc(L("mc.noValue")));
-        } else {
-            const auto cell = [&](double v) {
-                const QString text = casefile::roundedResult(v, o.unit);
-                return QStringLiteral("<td align=\"right\">%1</td>").arg(o.unit == "km/h" ? QStringLiteral("<b>%1</b>").arg(text) : text);
-            };
-            h += cell(st->mean) + cell(st->sd);
-            for (const double v : st->percentiles) {
-                h += cell(v);
-            }
-        }
-        h += QStringLiteral("<td>%1</td></tr>").arg(esc(casefile::unitText(o.unit)));
-    }
-    h += QStringLiteral("</table>");
-    h += QStringLiteral("<p><small>%1</small></p>")
-             .arg(esc(r->failedSamples == 0 ? L("mc.allOk")
-                                            : L("mc.failed").arg(QString::number(r->failedSamples), QString::number(r->samples))));
-    if (i < mcCharts.size() && mcCharts[i] >= 0) {
-        ++figure;
-        const int k = mcCharts[i];
-        const auto marks = percentileMarks(u.percentiles, *r->outputs[static_cast<std::size_t>(k)]);
-        QStringList names;
-        for (const auto& m : marks) {
-            names << QLocale::c().toString(m.first, 'g', 6);
-        }
-        h += QStringLiteral("<p align=\"center\">%1<br/><small>%2</small></p>")
-                 .arg(img(QStringLiteral("report://mc/%1").arg(i), bodyWidth * 0.8, kDistributionPixels))
-                 .arg(esc(L("mc.chart").arg(QString::number(figure), qs(form.outputs[static_cast<std::size_t>(k)].symbol),
-                                            names.join(QStringLiteral(", ")))));
     }
 }
 

@@ -39,7 +39,8 @@ ExportCheck exportCheck(const casefile::Case& c, casefile::Language lang) {
         for (std::size_t k = 0; k < out.form->inputs.size(); ++k) {
             const InputSpec& spec = out.form->inputs[k];
             const casefile::InputEntry* e = calc.input(QString::fromStdString(spec.id));
-            if (e == nullptr || e->basis.kind != casefile::Basis::Kind::None || !spec.used || !use[k].used) {
+            // A linked input's basis is its link (the calculation and output it is taken from).
+            if (e == nullptr || e->link || e->basis.kind != casefile::Basis::Kind::None || !spec.used || !use[k].used) {
                 continue;
             }
             const QString symbol = casefile::inputSymbol(spec);
