@@ -42,6 +42,7 @@ crashspeed_add_test(test_case_chain SOURCES test_case_chain.cpp LIBS crashspeed_
 add_dependencies(test_case_chain crashspeed-cli)
 target_compile_definitions(test_case_chain PRIVATE CRASHSPEED_CLI="$<TARGET_FILE:crashspeed-cli>")
 crashspeed_add_test(test_report SOURCES test_report.cpp LIBS crashspeed_report)
+crashspeed_add_test(test_report_chain SOURCES test_report_chain.cpp LIBS crashspeed_report)
 crashspeed_add_test(test_safe_write SOURCES test_safe_write.cpp small_disk.h LIBS crashspeed_casefile)
 crashspeed_add_test(test_attachment_rule SOURCES test_attachment_rule.cpp LIBS crashspeed_casefile)
 
