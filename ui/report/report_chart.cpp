@@ -1,11 +1,14 @@
 #include "report/report_chart.h"
 
 #include "report/report_language.h"
+#include "report/report_symbol.h"
+#include "report/report_text.h"
 
 #include <QFont>
 #include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
+#include <QTextDocument>
 
 #include <algorithm>
 #include <cmath>
@@ -63,6 +66,27 @@ int setUpPainter(QPainter& p, QSize size) {
     font.setPixelSize(std::max(10, size.height() / 28));
     p.setFont(font);
     return p.fontMetrics().height();
+}
+
+// A line of HTML (a typeset symbol, its name and unit) in the painter's font,
+// in `rect`, centred or from the left (QTextDocument lays out the <sub>).
+void drawHtml(QPainter& p, const QRectF& rect, const QString& html, bool centred = true) {
+    QTextDocument doc;
+    doc.setDocumentMargin(0);
+    doc.setDefaultFont(p.font());
+    doc.setTextWidth(rect.width());
+    doc.setHtml(centred ? QStringLiteral("<div align=\"center\">%1</div>").arg(html) : html);
+    p.save();
+    p.translate(rect.topLeft());
+    doc.drawContents(&p, QRectF(QPointF(0, 0), rect.size()));
+    p.restore();
+}
+
+// "v₀ — speed before braking (km/h)": the quantity as an axis title.
+template <class Spec>
+QString axisTitle(const Spec& spec, casefile::Language lang) {
+    const QString unit = spec.unit.empty() ? QString() : QStringLiteral(" (%1)").arg(casefile::unitText(spec.unit));
+    return detail::symbolHtml(spec) + QStringLiteral(" — ") + detail::esc(casefile::coreText(spec.name, lang) + unit);
 }
 
 } // namespace
@@ -166,22 +190,19 @@ QImage drawChart(const ChartData& data, const FormSpec& form, casefile::Language
     for (double x = x0; x <= data.hi + xstep / 1e6; x += xstep) {
         p.drawText(QRectF(px(x) - fh * 3, plot.bottom() + fh * 0.2, fh * 6, fh * 1.2), Qt::AlignHCenter | Qt::AlignTop, tickText(x, xstep));
     }
-    const InputSpec& xs = form.inputs[static_cast<std::size_t>(data.input)];
-    const QString xUnit = xs.unit.empty() ? QString() : QStringLiteral(" (%1)").arg(casefile::unitText(xs.unit));
-    p.drawText(QRectF(plot.left(), plot.bottom() + fh * 1.6, plot.width(), fh * 1.4), Qt::AlignHCenter,
-               QString::fromStdString(xs.symbol) + QStringLiteral(" — ") + casefile::coreText(xs.name, lang) + xUnit);
+    drawHtml(p, QRectF(plot.left(), plot.bottom() + fh * 1.6, plot.width(), fh * 1.6),
+             axisTitle(form.inputs[static_cast<std::size_t>(data.input)], lang));
     QStringList names;
     for (const int k : data.outputs) {
-        const auto& o = form.outputs[static_cast<std::size_t>(k)];
-        names << QString::fromStdString(o.symbol);
+        names << detail::symbolHtml(form.outputs[static_cast<std::size_t>(k)]);
     }
     const auto& firstOut = form.outputs[static_cast<std::size_t>(data.outputs[0])];
     p.save();
     p.translate(fh * 1.2, plot.center().y());
     p.rotate(-90);
-    p.drawText(QRectF(-plot.height() / 2, -fh, plot.height(), fh * 1.4), Qt::AlignHCenter,
-               names.join(QStringLiteral(", ")) +
-                   (firstOut.unit.empty() ? QString() : QStringLiteral(" (%1)").arg(casefile::unitText(firstOut.unit))));
+    drawHtml(p, QRectF(-plot.height() / 2, -fh, plot.height(), fh * 1.6),
+             names.join(QStringLiteral(", ")) +
+                 (firstOut.unit.empty() ? QString() : QStringLiteral(" (%1)").arg(detail::esc(casefile::unitText(firstOut.unit)))));
     p.restore();
 
     const QColor colors[] = {QColor(0, 90, 170), QColor(200, 80, 0), QColor(0, 140, 60)};
@@ -216,7 +237,7 @@ QImage drawChart(const ChartData& data, const FormSpec& form, casefile::Language
         p.setPen(QPen(colors[k % 3], 3, k == 0 ? Qt::SolidLine : Qt::DashLine));
         p.drawLine(QPointF(plot.right() - fh * 6, ly + fh * 0.5), QPointF(plot.right() - fh * 4.5, ly + fh * 0.5));
         p.setPen(Qt::black);
-        p.drawText(QPointF(plot.right() - fh * 4.2, ly + fh * 0.85), names[static_cast<qsizetype>(k)]);
+        drawHtml(p, QRectF(plot.right() - fh * 4.2, ly, fh * 4.2, fh * 1.4), names[static_cast<qsizetype>(k)], false);
         ly += fh * 1.2;
     }
     p.end();
@@ -329,9 +350,7 @@ QImage drawDistribution(const OutputStatistics& st, const OutputSpec& out,
     for (double x = x0; x <= hi + xstep / 1e6; x += xstep) {
         p.drawText(QRectF(px(x) - fh * 3, plot.bottom() + fh * 0.2, fh * 6, fh * 1.2), Qt::AlignHCenter | Qt::AlignTop, tickText(x, xstep));
     }
-    const QString unit = out.unit.empty() ? QString() : QStringLiteral(" (%1)").arg(casefile::unitText(out.unit));
-    p.drawText(QRectF(plot.left(), plot.bottom() + fh * 1.6, plot.width(), fh * 1.4), Qt::AlignHCenter,
-               QString::fromStdString(out.symbol) + QStringLiteral(" — ") + casefile::coreText(out.name, lang) + unit);
+    drawHtml(p, QRectF(plot.left(), plot.bottom() + fh * 1.6, plot.width(), fh * 1.6), axisTitle(out, lang));
     p.end();
     return image;
 }
