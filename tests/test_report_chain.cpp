@@ -42,20 +42,16 @@ Case chainExample() {
     return *r.value;
 }
 
+// What a tool (pdftotext, unzip) writes to its standard output; empty when it fails.
 QString output(const QString& program, const QStringList& args) {
-    QProcess p;
-    p.start(program, args);
-    if (!p.waitForFinished(60000) || p.exitCode() != 0) {
-        return {};
-    }
-    return QString::fromUtf8(p.readAllStandardOutput());
+    QProcess tool;
+    tool.start(program, args, QIODevice::ReadOnly);
+    const bool ran = tool.waitForFinished(60000) && tool.exitStatus() == QProcess::NormalExit && tool.exitCode() == 0;
+    return ran ? QString::fromUtf8(tool.readAllStandardOutput()) : QString();
 }
 
-// All white space removed (pdftotext breaks lines and table cells).
-QString squeeze(QString s) {
-    s.remove(QRegularExpression(QStringLiteral("\\s+")));
-    return s;
-}
+// The text without white space (pdftotext breaks lines and table cells).
+QString squeeze(const QString& text) { return QString(text).remove(QRegularExpression(QStringLiteral("\\s+"))); }
 
 QString dash(Language lang) { return lang == Language::Chinese ? QStringLiteral("～") : QStringLiteral("–"); }
 
