@@ -274,7 +274,7 @@ void TestReport::reportText_data() {
                                                   QStringLiteral("行人鞋底擦痕起点距碰撞点 11.2 m"),
                                                   QStringLiteral("不确定度分析（蒙特卡洛法）"), QStringLiteral("以随机种子 2024 抽取"),
                                                   QStringLiteral("三角分布"), QStringLiteral("最小 10，众数 16，最大 25"),
-                                                  QStringLiteral("样本中 vc0 的分布")};
+                                                  QStringLiteral("样本中 vC0 的分布")};
     QTest::newRow("pedestrian-en") << "pedestrian.json" << "en"
                                    << QStringList{QStringLiteral("Vehicle strikes a pedestrian, pedestrian thrown"),
                                                   QStringLiteral("GB/T 33195-2016 Table A.1 row 9"),
@@ -286,7 +286,7 @@ void TestReport::reportText_data() {
                                                   QStringLiteral("normal, truncated to the valid range"),
                                                   QStringLiteral("min 10, mode 16, max 25"), QStringLiteral("P97.5"),
                                                   QStringLiteral("Every sample has a physical solution."),
-                                                  QStringLiteral("distribution of vc0 over the samples")};
+                                                  QStringLiteral("distribution of vC0 over the samples")};
 }
 
 void TestReport::reportText() {
