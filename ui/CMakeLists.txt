@@ -15,8 +15,9 @@ add_library(crashspeed_models STATIC
   models/annex_format.cpp models/annex_format.h
   models/case_bridge.cpp models/case_bridge.h
   models/case_commands.cpp models/case_commands.h
-  models/case_document.cpp models/case_document.h
+  models/case_document.cpp models/case_document.h models/case_document_links.cpp
   models/case_file_guard.cpp models/case_file_guard.h
+  models/case_links.cpp models/case_links.h
   models/core_text.cpp models/core_text.h
   models/form_model.cpp models/form_model.h
   models/message_texts.cpp models/message_texts.h
@@ -50,6 +51,7 @@ set(CRASHSPEED_UI_SOURCES
   panel/derivation_view.cpp panel/derivation_view.h
   panel/form_panel.cpp panel/form_panel.h
   panel/input_row.cpp panel/input_row.h
+  panel/link_dialog.cpp panel/link_dialog.h
   panel/message_view.cpp panel/message_view.h
   panel/result_view.cpp panel/result_view.h
   panel/solutions_view.cpp panel/solutions_view.h

@@ -3,6 +3,7 @@
 #include "widgets/cached_label.h"
 
 #include "models/case_document.h"
+#include "casefile/case_chain.h"
 #include "casefile/case_eval.h"
 #include "casefile/case_text.h"
 #include "models/core_text.h"
@@ -17,12 +18,16 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace crashspeed::ui {
 namespace {
 
-// The first output of a calculation with its band: "v1 = 42.69 km/h (41.88–43.49)".
-QString mainResult(const casefile::Calculation& calc) {
-    const casefile::CalculationOutcome outcome = casefile::evaluateCalculation(calc);
+// The first output of calculation `index` with its band, in its case (a
+// linked input takes its upstream output; bands joint over the chain):
+// "v1 = 42.69 km/h (41.88–43.49)".
+QString mainResult(const casefile::Case& c, int index) {
+    const casefile::CalculationOutcome outcome = casefile::evaluateInCase(c, index);
     if (outcome.form == nullptr || outcome.form->outputs.empty()) {
         return {};
     }
@@ -177,16 +182,33 @@ void CaseView::refresh() {
     }
     for (int i = 0; i < count; ++i) {
         const casefile::Calculation& calc = document_.calculation(i);
+        // The calculations it takes inputs from (its result follows them).
+        std::vector<casefile::Calculation> chain;
+        std::vector<int> from;
+        for (const int k : casefile::upstreamOf(c, i)) {
+            chain.push_back(c.calculations[static_cast<std::size_t>(k)]);
+        }
+        for (const auto& e : calc.inputs) {
+            if (e.link && std::find(from.begin(), from.end(), e.link->calculation) == from.end()) {
+                from.push_back(e.link->calculation);
+            }
+        }
         const FormSpec* form = findForm(calc.formId.toStdString());
         const QString title = form != nullptr ? formTitle(*form) : calc.formId;
         QTreeWidgetItem* item = list_->topLevelItem(i);
-        item->setText(0, QString::number(i + 1));
+        QStringList sources;
+        for (const int k : from) {
+            sources << QString::number(k + 1);
+        }
+        // "2 ← 1": calculation 2 takes inputs from calculation 1.
+        item->setText(0, sources.isEmpty() ? QString::number(i + 1)
+                                           : QStringLiteral("%1 ← %2").arg(i + 1).arg(sources.join(QStringLiteral(", "))));
         if (results_.size() <= static_cast<std::size_t>(i)) {
             results_.resize(static_cast<std::size_t>(i) + 1);
         }
         auto& cached = results_[static_cast<std::size_t>(i)];
-        if (cached.second.isEmpty() || !(cached.first == calc)) {
-            cached = {calc, mainResult(calc)};
+        if (cached.second.isEmpty() || !(cached.first == chain)) {
+            cached = {chain, mainResult(c, i)};
         }
         // Two lines: the label (or the form), then the main result; a label
         // as the item's widget, as items do not wrap texts of two lines.
@@ -214,6 +236,19 @@ void CaseView::refresh() {
                                                             form != nullptr ? formReference(*form).toHtmlEscaped() : QString());
         if (!calc.notes.isEmpty()) {
             tip += QStringLiteral("<br><i>%1</i>").arg(calc.notes.toHtmlEscaped());
+        }
+        for (const auto& e : calc.inputs) {
+            if (e.link && e.link->calculation >= 0 && e.link->calculation < count) {
+                const FormSpec* up = findForm(c.calculations[static_cast<std::size_t>(e.link->calculation)].formId.toStdString());
+                const int in = form != nullptr ? form->inputIndex(e.parameter.toStdString()) : -1;
+                const int out = up != nullptr ? up->outputIndex(e.link->output.toStdString()) : -1;
+                tip += QStringLiteral("<br>") +
+                       tr("Takes %1 from %2 of calculation %3")
+                           .arg(in >= 0 ? inputShortName(form->inputs[static_cast<std::size_t>(in)]) : e.parameter,
+                                out >= 0 ? symbolText(up->outputs[static_cast<std::size_t>(out)].symbol) : e.link->output)
+                           .arg(e.link->calculation + 1)
+                           .toHtmlEscaped();
+            }
         }
         if (!problem.isEmpty()) {
             tip += QStringLiteral("<br>") + problem.toHtmlEscaped();

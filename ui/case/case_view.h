@@ -59,8 +59,9 @@ private:
     QPushButton* info_;
     QTimer* refreshTimer_;
     bool stale_ = true;
-    // The main result of each calculation, recomputed only when it changed.
-    std::vector<std::pair<casefile::Calculation, QString>> results_;
+    // The main result of each calculation, recomputed only when it or a
+    // calculation it takes inputs from changed (its chain, as the key).
+    std::vector<std::pair<std::vector<casefile::Calculation>, QString>> results_;
 };
 
 } // namespace crashspeed::ui

@@ -47,6 +47,15 @@ casefile::InputEntry entryFromState(const InputSpec& spec, const InputState& sta
         const QString choice = index < spec.choices.size() ? QString::fromStdString(spec.choices[index].id) : QString();
         return casefile::InputEntry::choiceOf(id, choice, basis);
     }
+    if (state.link) {
+        // As resolveLinks fills it in: the upstream output's value, min and
+        // max its band (both the value without one).
+        casefile::InputEntry e = casefile::InputEntry::linked(id, state.link->calculation, state.link->output, basis);
+        e.value = state.value.value;
+        e.min = state.value.ranged() ? *state.value.lo : state.value.value;
+        e.max = state.value.ranged() ? *state.value.hi : state.value.value;
+        return e;
+    }
     // The last valid value: while a field holds an unfinished text, the case
     // keeps what it had.
     if (state.value.ranged()) {
@@ -61,6 +70,18 @@ InputState stateFromEntry(const InputSpec& spec, const casefile::InputEntry& ent
     if (spec.isChoice()) {
         state.choice = std::max(0, spec.choiceIndex(entry.choice.toStdString()));
         state.value = InputValue::fixed(state.choice);
+        return state;
+    }
+    if (entry.link) {
+        state.link = entry.link;
+        state.text = formatInput(entry.value);
+        state.loText = formatInput(entry.min);
+        state.hiText = formatInput(entry.max);
+        state.value = InputValue::fixed(entry.value);
+        if (entry.min != entry.max) {
+            state.value.lo = entry.min;
+            state.value.hi = entry.max;
+        }
         return state;
     }
     switch (entry.kind) {

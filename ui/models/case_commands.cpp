@@ -6,7 +6,7 @@ namespace crashspeed::ui {
 
 bool sameUserState(const InputState& a, const InputState& b) {
     return a.text == b.text && a.ranged == b.ranged && a.loText == b.loText && a.hiText == b.hiText &&
-           a.choice == b.choice && a.basis == b.basis && a.measured == b.measured && a.basisNote == b.basisNote;
+           a.choice == b.choice && a.basis == b.basis && a.measured == b.measured && a.basisNote == b.basisNote && a.link == b.link;
 }
 
 void DocumentCommand::redo() {

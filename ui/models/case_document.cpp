@@ -3,6 +3,7 @@
 #include "models/case_commands.h"
 
 #include "models/case_bridge.h"
+#include "casefile/case_chain.h"
 #include "casefile/case_eval.h"
 #include "models/core_text.h"
 #include "registry.h"
@@ -93,6 +94,7 @@ void CaseDocument::replaceCase(casefile::Case c, const QString& path, bool modif
     stack_->clear();
     discarded_ = false;
     case_ = std::move(c);
+    casefile::resolveLinks(case_);  // a read case has them already; a restored or new one too
     saved_ = modified ? casefile::Case{} : case_;
     forceModified_ = modified;
     ids_.clear();
@@ -115,6 +117,7 @@ void CaseDocument::replaceCase(casefile::Case c, const QString& path, bool modif
             applyPanelState(calc.formId, openedState(*p, calc, ids_[i]));
         }
     }
+    dropScratchLinks();
     path_ = path;
     readOnly_ = false;
     guard_.release();
@@ -228,42 +231,6 @@ int CaseDocument::addToCase(const QString& formId) {
     return index;
 }
 
-void CaseDocument::removeCalculation(int index) {
-    if (index < 0 || index >= calculationCount()) {
-        return;
-    }
-    const casefile::Calculation calc = calculation(index);
-    const quint64 id = calculationId(index);
-    QStringList bound;
-    for (const auto& [formId, p] : panels_) {
-        if (p->calculation == id) {
-            bound << formId;
-        }
-    }
-    const FormSpec* form = findForm(calc.formId.toStdString());
-    stack_->push(new DocumentCommand(
-        this, tr("Remove calculation %1 (%2)").arg(index + 1).arg(form != nullptr ? formTitle(*form) : calc.formId),
-        [this, index, bound] {
-            case_.calculations.erase(case_.calculations.begin() + index);
-            ids_.erase(ids_.begin() + index);
-            for (const QString& formId : bound) {
-                panel(formId)->calculation = 0;
-                emit bindingChanged(formId);
-            }
-            emit calculationsChanged();
-        },
-        [this, index, calc, id, bound] {
-            case_.calculations.insert(case_.calculations.begin() + index, calc);
-            ids_.insert(ids_.begin() + index, id);
-            for (const QString& formId : bound) {
-                panel(formId)->calculation = id;
-                emit bindingChanged(formId);
-            }
-            emit calculationsChanged();
-        }));
-    autosaveNow();
-}
-
 void CaseDocument::openCalculation(int index) {
     if (index < 0 || index >= calculationCount()) {
         return;
@@ -342,7 +309,9 @@ CaseDocument::Panel* CaseDocument::panel(const QString& formId) {
     if (form == nullptr) {
         return nullptr;
     }
-    return panels_.emplace(formId, std::make_unique<Panel>(*form)).first->second.get();
+    Panel* p = panels_.emplace(formId, std::make_unique<Panel>(*form)).first->second.get();
+    p->model.setEvaluator([this, p](const FormModel&) { return jointEvaluation(*p); });
+    return p;
 }
 
 const CaseDocument::Panel* CaseDocument::findPanel(const QString& formId) const {
@@ -382,6 +351,7 @@ void CaseDocument::applyPanelState(const QString& formId, const PanelState& stat
     const bool rebound = p->calculation != state.calculation;
     p->calculation = state.calculation;
     syncCalculation(*p);
+    followLinks(p->calculation == 0 ? -1 : indexOfCalculation(p->calculation));
     emit uncertaintyChanged(formId);
     emit panelEdited(formId);
     if (rebound) {
@@ -444,6 +414,7 @@ void CaseDocument::applyInput(const QString& formId, int input, const InputState
             *entry = entryFromState(spec, p->model.input(input));
         }
         calc.uncertainty = keptUncertainty(p->uncertainty, p->model.values());  // its parameters may follow the input
+        followLinks(index);
         emit calculationEdited(index);
     }
     emit panelEdited(formId);
@@ -469,6 +440,10 @@ void CaseDocument::editInput(const QString& formId, int input, const InputState&
     case InputEdit::choice: text = tr("Choose %1").arg(symbol); break;
     case InputEdit::annex: text = tr("Take %1 from Annex B").arg(symbol); break;
     case InputEdit::basis: text = tr("Change the basis of %1").arg(symbol); break;
+    case InputEdit::link:
+        text = after.link ? tr("Take %1 from calculation %2").arg(symbol).arg(after.link->calculation + 1)
+                          : tr("Unlink %1").arg(symbol);
+        break;
     }
     stack_->push(new InputCommand(this, formId, input, before, after, kind, session, text));
 }

@@ -90,6 +90,10 @@ public:
     // Stores the panel's current state as a new calculation and binds the
     // panel to it; returns its index, -1 for an unknown form or a full case.
     int addToCase(const QString& formId);
+    // Removes it as one undo step; the inputs of other calculations linked
+    // to it become fixed values (their value or band), and links to later
+    // calculations are renumbered (models/case_links.h). Undo restores the
+    // calculation, every link and every panel exactly.
     void removeCalculation(int index);
     // Puts the calculation back in its form's panel (which then edits it).
     void openCalculation(int index);
@@ -108,6 +112,14 @@ public:
     void editInput(const QString& formId, int input, const InputState& after, InputEdit kind, int session = -1);
     // Every input of the panel back to its default, as one undo step.
     void resetInputs(const QString& formId);
+    // Input `input` of the panel's calculation takes `link`'s output (of the
+    // same unit, no cycle: casefile::mayLink), one undo step; its value and
+    // band then follow that output without undo steps of their own (derived
+    // state). False when the panel is not bound or the link cannot be.
+    bool linkInput(const QString& formId, int input, const casefile::InputLink& link);
+    // The linked input keeps its current value as a typed value (its band
+    // as a range), one undo step.
+    void unlinkInput(const QString& formId, int input);
     // The panel's uncertainty set-up becomes `after`, one way as editInput.
     // Consecutive edits of the same `what` (a field, N, the seed) merge into
     // one undo step.
@@ -157,6 +169,26 @@ private:
     friend class InputCommand;
     friend class UncertaintyCommand;
     friend class DocumentCommand;
+
+    // The calculations, their ids and the panels' states: what a removal
+    // changes, restored whole by its undo.
+    struct Snapshot {
+        std::vector<casefile::Calculation> calculations;
+        std::vector<quint64> ids;
+        std::map<QString, PanelState> panels;
+    };
+    Snapshot snapshot() const;
+    void restore(const Snapshot& s);
+    // The evaluation of a panel whose calculation takes linked inputs: the
+    // calculation in its case (joint bands, casefile::evaluateInCase);
+    // nullopt for a panel without links or not bound.
+    std::optional<BandedResult> jointEvaluation(const Panel& panel) const;
+    // Linked inputs follow their upstream outputs: the case's entries, and
+    // the panels bound to calculations downstream of `changed` (-1: all).
+    void followLinks(int changed);
+    // A panel bound to no calculation takes from none: its links become
+    // typed values (after a new case, an open; not an undo step).
+    void dropScratchLinks();
 
     void replaceCase(casefile::Case c, const QString& path, bool modified);
     void applyInput(const QString& formId, int input, const InputState& state);

@@ -67,6 +67,9 @@ void FormModel::validate(int i, InputState& state) const {
         state.value = InputValue::fixed(state.choice);
         return;
     }
+    if (state.link) {
+        return;  // the upstream output's value and band, as the document resolved them
+    }
     if (!state.ranged) {
         validateTyped(s, state);
         return;
@@ -206,6 +209,7 @@ void FormModel::store(int i, const InputState& from) {
     state.basis = from.basis;
     state.measured = from.measured;
     state.basisNote = from.basisNote;
+    state.link = from.link;
     // The last valid value too, so that an invalid text keeps the value it
     // had (and the case keeps).
     state.value = from.value;
@@ -363,8 +367,14 @@ void FormModel::evaluate() {
         evaluation_ = Evaluation{};
         return;
     }
-    evaluation_.result = evaluateWithBands(*form_, values(), true);
+    std::optional<BandedResult> joint = evaluator_ ? evaluator_(*this) : std::nullopt;
+    evaluation_.result = joint ? std::move(*joint) : evaluateWithBands(*form_, values(), true);
     evaluation_.current = true;
+}
+
+void FormModel::reevaluate() {
+    evaluate();
+    emit evaluated();
 }
 
 QString FormModel::evaluationProblem() const {

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "models/annex_format.h"
+#include "casefile/case_model.h"
 #include "casefile/input_use.h"
 #include "band.h"
 #include "form.h"
@@ -17,6 +18,7 @@
 #include <QObject>
 #include <QString>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -43,12 +45,16 @@ struct InputState {
     // (basisNote is then the optional note) or free text (basisNote).
     bool measured = false;
     QString basisNote;
+    // Taken from another calculation's output (issue #17): `value` is then
+    // that output's nominal value and band (derived state the document
+    // keeps following), `text` its exact form, and nothing is typed.
+    std::optional<casefile::InputLink> link;
 
     bool valid() const { return problem == InputProblem::none; }
 };
 
 // Which part of an input an edit changed (names and merges undo steps).
-enum class InputEdit { text, low, high, range, choice, annex, basis };
+enum class InputEdit { text, low, high, range, choice, annex, basis, link };
 
 class FormModel : public QObject {
     Q_OBJECT
@@ -110,6 +116,13 @@ public:
     // input is valid; otherwise the evaluation is marked not current. Every
     // change does it already.
     void evaluate();
+    // Evaluates again and announces it (an upstream calculation changed).
+    void reevaluate();
+    // Who evaluates instead of the form alone: the case document, for a
+    // calculation with linked inputs (joint bands over its chain). nullopt
+    // from it: the form alone.
+    using Evaluator = std::function<std::optional<BandedResult>(const FormModel&)>;
+    void setEvaluator(Evaluator evaluator) { evaluator_ = std::move(evaluator); }
 
     struct Evaluation {
         bool current = false;  // false: an input is invalid, nothing is shown
@@ -143,6 +156,7 @@ private:
     Evaluation evaluation_;
     std::vector<double> useChoices_;  // the choices use_ is for (numeric inputs at their defaults)
     std::vector<casefile::InputUse> use_;
+    Evaluator evaluator_;
 };
 
 } // namespace crashspeed::ui

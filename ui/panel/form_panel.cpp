@@ -14,6 +14,8 @@
 #include "panel/chart_tabs.h"
 #include "models/core_text.h"
 #include "panel/input_row.h"
+#include "panel/link_dialog.h"
+#include "models/case_links.h"
 #include "panel/message_view.h"
 #include "widgets/panel_title.h"
 #include "panel/result_view.h"
@@ -243,6 +245,9 @@ QWidget* FormPanel::buildSheet() {
                     });
             connect(row, &InputRow::annexRequested, this, [this](int input) { pickFromAnnex(input); });
             connect(row, &InputRow::basisRequested, this, [this](int input) { editBasis(input); });
+            connect(row, &InputRow::linkRequested, this, [this](int input) { takeFromCalculation(input); });
+            connect(row, &InputRow::unlinkRequested, this,
+                    [this](int input) { document_->unlinkInput(formId_, input); });
             connect(row, &InputRow::undoRequested, document_->undoStack(), &QUndoStack::undo);
             connect(row, &InputRow::redoRequested, document_->undoStack(), &QUndoStack::redo);
         }
@@ -340,6 +345,11 @@ void FormPanel::installShortcuts() {
             row->requestAnnex();
         }
     });
+    add(InputRow::linkShortcut(), [this] {
+        if (InputRow* row = focusedRow()) {
+            row->requestLink();
+        }
+    });
     for (const QKeySequence& keys : {QKeySequence(Qt::CTRL | Qt::Key_Tab), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Backtab)}) {
         add(keys, [this] { switchSheetAndCharts(); });
     }
@@ -391,12 +401,40 @@ InputRow* FormPanel::row(std::string_view inputId) const {
 
 void FormPanel::showInput(int input) {
     if (input >= 0 && input < static_cast<int>(rows_.size())) {
+        showLinkSource(rows_[static_cast<std::size_t>(input)]);
         rows_[static_cast<std::size_t>(input)]->refreshFromModel();
     } else {
         for (InputRow* row : rows_) {
+            showLinkSource(row);
             row->refreshFromModel();
         }
     }
+}
+
+// A linked row names its source in the case ("= v of calculation 1").
+void FormPanel::showLinkSource(InputRow* row) {
+    const auto& link = model_->input(row->index()).link;
+    if (!link) {
+        row->setLinkSource({}, {});
+        return;
+    }
+    const casefile::Case& c = document_->caseData();
+    row->setLinkSource(linkSourceText(c, *link), linkedFieldReason(c, *link));
+}
+
+bool FormPanel::takeFromCalculation(int input) {
+    const int index = document_->panelCalculation(formId_);
+    if (index < 0 || model_->spec(input).isChoice()) {
+        return false;
+    }
+    const InputSpec& spec = model_->spec(input);
+    LinkDialog dialog(symbolText(spec.symbol), unitText(spec.unit),
+                      linkCandidates(document_->caseData(), index, spec), this);
+    if (dialog.exec() != QDialog::Accepted) {
+        return false;
+    }
+    const auto link = dialog.chosen();
+    return link && document_->linkInput(formId_, input, *link);
 }
 
 // The formulas depend on the choices, on which outputs are defined and on
@@ -512,6 +550,9 @@ void FormPanel::resetInputs() { document_->resetInputs(formId_); }
 void FormPanel::setCaseBinding(const QString& text, bool bound) {
     caseText_ = text;
     bound_ = bound;
+    for (InputRow* row : rows_) {
+        row->setLinkAvailable(bound);
+    }
     caseLabel_->show();
     addButton_->show();
     retranslate();
@@ -550,6 +591,7 @@ void FormPanel::retranslate() {
         label->setText(text);
     }
     for (InputRow* row : rows_) {
+        showLinkSource(row);
         row->retranslate();
         row->updateState();
     }

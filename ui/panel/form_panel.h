@@ -72,6 +72,9 @@ public:
     // Ctrl+Tab: from the sheet to the charts, from the charts back.
     void switchSheetAndCharts();
 
+    // "Take from Calculation…": the dialog of the outputs input `input` may
+    // take; true when one was chosen and linked (issue #17).
+    bool takeFromCalculation(int input);
     // Opens the Annex B picker for an input; true when a cell was chosen.
     bool pickFromAnnex(int input);
     void resetInputs();
@@ -89,6 +92,7 @@ protected:
 private:
     QWidget* buildSheet();
     void showInput(int input);  // -1: all
+    void showLinkSource(InputRow* row);
     void showEvaluation();
     void showStatus();
     void showFormulas();

@@ -1,5 +1,7 @@
 #include "panel/input_row.h"
 
+#include "panel/link_dialog.h"
+
 #include "widgets/action_icons.h"
 #include "widgets/elided_label.h"
 #include "widgets/symbol_label.h"
@@ -20,10 +22,12 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QRadioButton>
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <memory>
 #include <string>
 
 namespace crashspeed::ui {
@@ -201,7 +205,100 @@ void InputRow::buildNumeric(QWidget* parent) {
         annex_ = makeAction(parent, QStringLiteral("annex-") + id, ActionIcon::annexTable);
         connect(annex_, &QToolButton::clicked, this, [this] { emit annexRequested(index_); });
     }
+    buildLinkActions(parent);
     showRangeFields(false);
+}
+
+// "Take from Calculation…" and "Unlink": an icon in the fields (no column
+// of its own: the sheet keeps its width) opening their menu, and the
+// fields' context menu.
+void InputRow::buildLinkActions(QWidget* parent) {
+    linkAction_ = new QAction(this);
+    linkAction_->setObjectName(QStringLiteral("take-from-calculation"));
+    connect(linkAction_, &QAction::triggered, this, [this] { emit linkRequested(index_); });
+    unlinkAction_ = new QAction(this);
+    unlinkAction_->setObjectName(QStringLiteral("unlink"));
+    connect(unlinkAction_, &QAction::triggered, this, [this] { emit unlinkRequested(index_); });
+    linkButtonAction_ = new QAction(linkIcon(), QString(), this);
+    linkButtonAction_->setObjectName(QStringLiteral("link-") + QString::fromStdString(model_.spec(index_).id));
+    connect(linkButtonAction_, &QAction::triggered, this, [this] {
+        QWidget* field = value_->isVisible() ? value_ : high_;
+        showLinkMenu(field->mapToGlobal(QPoint(field->width(), field->height())));
+    });
+    for (QLineEdit* edit : {value_, low_, high_}) {
+        edit->setContextMenuPolicy(Qt::CustomContextMenu);
+        connect(edit, &QLineEdit::customContextMenuRequested, this, [this, edit](const QPoint& pos) {
+            std::unique_ptr<QMenu> menu(edit->createStandardContextMenu());
+            if (linkAvailable_) {
+                menu->addSeparator();
+                menu->addAction(linkAction_);
+                menu->addAction(unlinkAction_);
+            }
+            menu->exec(edit->mapToGlobal(pos));
+        });
+    }
+    (void)parent;
+}
+
+void InputRow::showLinkMenu(const QPoint& globalPos) {
+    QMenu menu;
+    menu.addAction(linkAction_);
+    menu.addAction(unlinkAction_);
+    menu.exec(globalPos);
+}
+
+void InputRow::setLinkAvailable(bool available) {
+    if (linkAction_ == nullptr || linkAvailable_ == available) {
+        return;
+    }
+    linkAvailable_ = available;
+    for (QLineEdit* edit : {value_, low_, high_}) {
+        if (available) {
+            edit->addAction(linkButtonAction_, QLineEdit::TrailingPosition);
+        } else {
+            edit->removeAction(linkButtonAction_);
+        }
+    }
+    refreshFromModel();
+}
+
+void InputRow::setLinkSource(const QString& source, const QString& reason) {
+    if (source == linkSource_ && reason == linkReason_) {
+        return;
+    }
+    linkSource_ = source;
+    linkReason_ = reason;
+    retranslate();
+    updateState();
+}
+
+bool InputRow::requestLink() {
+    if (linkAction_ == nullptr || !linkAvailable_ || !value_->isEnabled()) {
+        return false;
+    }
+    emit linkRequested(index_);
+    return true;
+}
+
+// A linked row: the upstream output's value (or its band, in the range
+// fields) as the results round it, read-only; no range or Annex B cell.
+void InputRow::showLinked(const InputState& state) {
+    const std::string& unit = model_.spec(index_).unit;
+    const bool band = state.value.ranged();
+    const QString value = casefile::roundedResult(state.value.value, unit);
+    const QString lo = band ? casefile::roundedResult(*state.value.lo, unit) : value;
+    const QString hi = band ? casefile::roundedResult(*state.value.hi, unit) : value;
+    for (auto [edit, text] : {std::pair{value_, value}, std::pair{low_, lo}, std::pair{high_, hi}}) {
+        if (edit->text() != text) {
+            edit->setText(text);
+        }
+    }
+    range_->setChecked(false);
+    range_->setEnabled(false);
+    if (annex_ != nullptr) {
+        annex_->setEnabled(false);
+    }
+    showRangeFields(band);
 }
 
 void InputRow::buildChoice(QWidget* parent) {
@@ -324,7 +421,19 @@ void InputRow::onChoice(int choice) {
 void InputRow::refreshFromModel() {
     const InputState& state = model_.input(index_);
     setInputUsed(model_.isUsed(index_));  // the choices may leave it unused (FormModel::unusedReason)
-    if (value_ != nullptr) {
+    const bool linked = state.link.has_value();
+    for (QLineEdit* edit : {value_, low_, high_}) {
+        if (edit != nullptr) {
+            edit->setReadOnly(linked);
+        }
+    }
+    if (linkAction_ != nullptr) {
+        linkAction_->setEnabled(linkAvailable_);
+        unlinkAction_->setEnabled(linked);
+    }
+    if (linked && value_ != nullptr) {
+        showLinked(state);
+    } else if (value_ != nullptr) {
         // Only a text that differs is set: the field being typed in already
         // shows what it asked for, and keeps its cursor. setText() is not an
         // edit (textEdited is the user's only).
@@ -345,7 +454,7 @@ void InputRow::refreshFromModel() {
     updateState();
     // The name's basis line and the choice's tooltip follow the state; the
     // rest of the texts only the language.
-    if (const QString basis = basisText(state); basis != shownBasis_ || state.choice != shownChoice_) {
+    if (const QString basis = shownBasisText(state); basis != shownBasis_ || state.choice != shownChoice_) {
         retranslate();
     }
 }
@@ -395,10 +504,19 @@ void InputRow::updateState() {
         markInvalid(high_, highBad, message);
         markInvalid(value_, false, {});
     }
-    setDescriptions(describe(), invalid ? message : QString());
+    setDescriptions(describe(), invalid ? message : (state.link ? linkReason_ : QString()));
 }
 
 QString InputRow::basisText(const InputState& state) { return inputBasisText(state); }
+
+// The basis column: a linked input's source first ("= v of calculation 1").
+QString InputRow::shownBasisText(const InputState& state) const {
+    const QString basis = basisText(state);
+    if (!state.link || linkSource_.isEmpty()) {
+        return basis;
+    }
+    return basis.isEmpty() ? linkSource_ : linkSource_ + QStringLiteral(" · ") + basis;
+}
 
 InputRow::Description InputRow::describe() const {
     const InputSpec& spec = model_.spec(index_);
@@ -477,7 +595,7 @@ void InputRow::retranslate() {
     const InputSpec& spec = model_.spec(index_);
     const InputState& state = model_.input(index_);
     const QString name = coreText(spec.name);
-    const QString basis = basisText(state);
+    const QString basis = shownBasisText(state);
     shownBasis_ = basis;
     shownChoice_ = state.choice;
     name_->setText(name);
@@ -505,7 +623,14 @@ void InputRow::retranslate() {
         setDescriptions(describe(), QString());
         return;
     }
-    setDescriptions(describe(), state.valid() ? QString() : model_.problemMessage(index_));
+    setDescriptions(describe(), !state.valid() ? model_.problemMessage(index_) : (state.link ? linkReason_ : QString()));
+    linkAction_->setText(tr("&Take from Calculation…"));
+    linkAction_->setToolTip(tr("Take %1 from an output of another calculation of the case (%2)")
+                                .arg(symbol, shortcutText(linkShortcut())));
+    unlinkAction_->setText(tr("&Unlink"));
+    unlinkAction_->setToolTip(tr("Keep the current value of %1 as a typed value (its band as a range)").arg(symbol));
+    linkButtonAction_->setText(tr("Take %1 from a calculation or unlink it").arg(symbol));
+    linkButtonAction_->setToolTip(linkButtonAction_->text());
     value_->setAccessibleName(QStringLiteral("%1 (%2)").arg(name, symbol));
     low_->setAccessibleName(tr("%1, minimum").arg(QStringLiteral("%1 (%2)").arg(name, symbol)));
     high_->setAccessibleName(tr("%1, maximum").arg(QStringLiteral("%1 (%2)").arg(name, symbol)));
@@ -526,5 +651,6 @@ void InputRow::retranslate() {
 QKeySequence InputRow::rangeShortcut() { return QKeySequence(Qt::CTRL | Qt::Key_R); }
 QKeySequence InputRow::basisShortcut() { return QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B); }
 QKeySequence InputRow::annexShortcut() { return QKeySequence(Qt::CTRL | Qt::Key_T); }
+QKeySequence InputRow::linkShortcut() { return QKeySequence(Qt::CTRL | Qt::Key_L); }
 
 } // namespace crashspeed::ui

@@ -14,6 +14,8 @@
 #include <QPointer>
 
 class QAbstractButton;
+class QAction;
+class QPoint;
 class QButtonGroup;
 class QComboBox;
 class QGridLayout;
@@ -73,10 +75,22 @@ public:
     bool toggleRange();
     bool requestBasis();
     bool requestAnnex();
+    bool requestLink();  // "Take from Calculation…" (a numeric input of a bound panel)
+    // Linked inputs (issue #17). Whether the row offers "Take from
+    // Calculation…" (its panel is bound to a calculation of the case).
+    void setLinkAvailable(bool available);
+    // What a linked row shows of its source ("= v of calculation 1") and
+    // why its fields take no typing (their tooltip and description).
+    void setLinkSource(const QString& source, const QString& reason);
+    QAction* linkAction() const { return linkAction_; }
+    QAction* unlinkAction() const { return unlinkAction_; }
+    // The menu of the link button and of the fields' context menu.
+    void showLinkMenu(const QPoint& globalPos);
     // Their keys (none is taken by a menu: main_window_menus.cpp).
     static QKeySequence rangeShortcut();   // Ctrl+R
     static QKeySequence basisShortcut();   // Ctrl+Shift+B
     static QKeySequence annexShortcut();   // Ctrl+T
+    static QKeySequence linkShortcut();    // Ctrl+L
     // Ctrl+Z / Ctrl+Shift+Z in the fields ask for undoRequested() and
     // redoRequested() (the document's stack) instead of the field's own undo.
 
@@ -89,6 +103,8 @@ signals:
     void editRequested(int index, const crashspeed::ui::InputState& after, crashspeed::ui::InputEdit kind, int session);
     void annexRequested(int index);
     void basisRequested(int index);
+    void linkRequested(int index);    // "Take from Calculation…"
+    void unlinkRequested(int index);
     void undoRequested();
     void redoRequested();
 
@@ -99,6 +115,9 @@ private:
     void onRangeClicked(bool on);
     void onChoice(int choice);
     void showRangeFields(bool on);
+    void buildLinkActions(QWidget* parent);
+    void showLinked(const InputState& state);
+    QString shownBasisText(const InputState& state) const;
     void updateWidths();
     static void markInvalid(QLineEdit* edit, bool invalid, const QString& message);
     QToolButton* makeAction(QWidget* parent, const QString& objectName, ActionIcon icon);
@@ -127,6 +146,11 @@ private:
     QToolButton* basis_ = nullptr;
     QComboBox* combo_ = nullptr;
     QButtonGroup* group_ = nullptr;
+    QAction* linkButtonAction_ = nullptr;  // the icon in the fields
+    QAction* linkAction_ = nullptr;
+    QAction* unlinkAction_ = nullptr;
+    bool linkAvailable_ = false;
+    QString linkSource_, linkReason_;
     int session_ = 0;
     QString shownBasis_;  // as retranslate() last showed them
     int shownChoice_ = -1;

@@ -7,6 +7,7 @@
 #include "annex/annex_panel.h"
 #include "shell/app_setup.h"
 #include "models/case_document.h"
+#include "models/case_links.h"
 #include "shell/case_file_controller.h"
 #include "case/case_info_dialog.h"
 #include "report/report_opinion.h"
@@ -469,7 +470,22 @@ void MainWindow::removeCalculation(int index) {
     if (index < 0 || index >= document_->calculationCount()) {
         return;
     }
-    // No question: Edit ▸ Undo brings it back.
+    // No question unless other calculations take inputs from it (Edit ▸
+    // Undo brings it back in any case, with its links).
+    if (const QString linked = linkedInputsText(document_->caseData(), index); !linked.isEmpty()) {
+        QMessageBox box(QMessageBox::Question, tr("Remove Calculation"),
+                        tr("Other calculations take inputs from calculation %1:").arg(index + 1),
+                        QMessageBox::Yes | QMessageBox::No, this);
+        box.setObjectName(QStringLiteral("remove-linked-calculation"));
+        box.setInformativeText(linked + QStringLiteral("\n\n") +
+                               tr("Remove it? Those inputs then keep their current values (or bands) as typed values."));
+        box.setDefaultButton(QMessageBox::No);
+        box.button(QMessageBox::Yes)->setText(tr("&Remove"));
+        box.button(QMessageBox::No)->setText(tr("&Keep"));
+        if (box.exec() != QMessageBox::Yes) {
+            return;
+        }
+    }
     document_->removeCalculation(index);
     statusBar()->showMessage(tr("Calculation %1 removed (Edit ▸ Undo brings it back).").arg(index + 1), 6000);
 }
