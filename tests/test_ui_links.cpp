@@ -11,6 +11,7 @@
 #include "case/case_view.h"
 #include "casefile/case_chain.h"
 #include "casefile/case_io.h"
+#include "casefile/case_text.h"
 #include "models/case_document.h"
 #include "models/case_links.h"
 #include "panel/form_panel.h"
@@ -23,6 +24,8 @@
 #include <QAction>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QtTest>
@@ -95,6 +98,7 @@ private slots:
     void laterLinksRenumberedAfterARemoval();
     void saveAndReopenKeepsLinks();
     void caseViewMarksTheChain();
+    void linkedRowFitsAt150Percent();
 
 private:
     FormPanel* show(const QString& formId);
@@ -191,8 +195,9 @@ void TestUiLinks::linkedRowShowsItsSource() {
     QVERIFY(!row->rangeButton()->isEnabled());
     const casefile::CalculationOutcome up = casefile::evaluateInCase(window_->document()->caseData(), 0);
     const Band v = bandOf(up, "v");
-    QCOMPARE(row->lowEdit()->text().toDouble(), std::round(v.min * 100) / 100);
-    QCOMPARE(row->highEdit()->text().toDouble(), std::round(v.max * 100) / 100);
+    // As the results round a speed.
+    QCOMPARE(row->lowEdit()->text(), casefile::roundedResult(v.min, "km/h"));
+    QCOMPARE(row->highEdit()->text(), casefile::roundedResult(v.max, "km/h"));
     QVERIFY(row->unlinkAction()->isEnabled());
 }
 
@@ -217,10 +222,10 @@ void TestUiLinks::followsTheUpstreamLive() {
     QUndoStack* stack = window_->document()->undoStack();
     const int steps = stack->count();
     typeInto(pedestrian->row("x")->lowEdit(), QStringLiteral("19"), test::Leave::tab);
-    typeInto(pedestrian->row("x")->highEdit(), QStringLiteral("19.6"), test::Leave::tab);
+    typeInto(pedestrian->row("x")->highEdit(), QStringLiteral("19.7"), test::Leave::tab);
     QCOMPARE(stack->count(), steps + 2);  // the two typed ends, nothing downstream
     const casefile::Case& c = window_->document()->caseData();
-    const double v = row9(0.52, 19.3, 1.0, 9.8) * 3.6;
+    const double v = row9(0.52, 19.35, 1.0, 9.8) * 3.6;  // x at the midpoint of 19..19.7
     const int vEnd = input(kBraking, "v_end");
     QVERIFY(near(braking->model().input(vEnd).value.value, v));
     QVERIFY(near(*braking->model().input(vEnd).value.lo, bandOf(casefile::evaluateInCase(c, 0), "v").min, 1e-12));
@@ -368,6 +373,7 @@ void TestUiLinks::saveAndReopenKeepsLinks() {
     const QString path = dir_.filePath(QStringLiteral("linked-saved.json"));
     QVERIFY(window_->saveCaseAs(path));
     window_->document()->discard();
+    window_.reset();  // its lock goes with it
     window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
     QVERIFY(window_->openCase(path));
     const casefile::Case& c = window_->document()->caseData();
@@ -390,6 +396,31 @@ void TestUiLinks::caseViewMarksTheChain() {
     auto* label = qobject_cast<QLabel*>(view->list()->itemWidget(item, 1));
     QVERIFY(label);
     QVERIFY2(label->text().contains(QStringLiteral("66.07")), qPrintable(label->text()));
+}
+
+// 1920 × 1080 at 150 % (test_ui_layout's rule): the braking sheet with its
+// linked row needs no horizontal scroll bar, and the row's source is there.
+void TestUiLinks::linkedRowFitsAt150Percent() {
+    window_->document()->discard();
+    window_.reset();
+    fixture_->zoom().setFactor(1.5);
+    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
+    window_->resize(1920, 1080);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(window_->openCase(casePath_));
+    FormPanel* braking = show(kBraking);
+    QTest::qWait(0);
+    QCoreApplication::processEvents();
+    QVERIFY(window_->width() <= 1920);
+    QScrollArea* scroll = braking->sheetScroll();
+    QVERIFY2(!scroll->horizontalScrollBar()->isVisible(),
+             qPrintable(QStringLiteral("sheet %1 px in %2 px").arg(scroll->widget()->minimumSizeHint().width()).arg(scroll->viewport()->width())));
+    InputRow* row = braking->row("v_end");
+    const int right = row->highEdit()->mapTo(scroll->viewport(), QPoint(row->highEdit()->width(), 0)).x();
+    QVERIFY(right <= scroll->viewport()->width());
+    QVERIFY(row->basisLabel()->isVisible() && row->basisLabel()->width() > 0);
+    fixture_->zoom().reset();
 }
 
 QTEST_MAIN(TestUiLinks)

@@ -207,7 +207,7 @@ int CaseDocument::addToCase(const QString& formId) {
         return -1;
     }
     casefile::Calculation calc = calculationFromModel(p->model);
-    calc.uncertainty = keptUncertainty(p->uncertainty, p->model.values());
+    calc.uncertainty = keptSetup(*p);
     const int index = calculationCount();
     const quint64 id = nextId_++;
     const quint64 previous = p->calculation;
@@ -372,7 +372,7 @@ void CaseDocument::syncCalculation(const Panel& p) {
             *entry = entryFromState(spec, p.model.input(i));
         }
     }
-    calc.uncertainty = keptUncertainty(p.uncertainty, p.model.values());
+    calc.uncertainty = keptSetup(p);
     emit calculationEdited(index);
 }
 
@@ -413,7 +413,7 @@ void CaseDocument::applyInput(const QString& formId, int input, const InputState
         if (casefile::InputEntry* entry = calc.input(QString::fromStdString(spec.id))) {
             *entry = entryFromState(spec, p->model.input(input));
         }
-        calc.uncertainty = keptUncertainty(p->uncertainty, p->model.values());  // its parameters may follow the input
+        calc.uncertainty = keptSetup(*p);  // its parameters may follow the input
         followLinks(index);
         emit calculationEdited(index);
     }

@@ -124,6 +124,16 @@ public:
     // Consecutive edits of the same `what` (a field, N, the seed) merge into
     // one undo step.
     void editUncertainty(const QString& formId, const UncertaintyModel::State& after, const QString& what);
+    // A Monte Carlo run of the panel's calculation through its chain
+    // (casefile::runUncertainty(case, index)): the case with that
+    // calculation as the panel has it and its uncertainty set-up `draft`,
+    // and the calculation's index. nullopt: the panel is not bound, or its
+    // calculation takes no linked input (the form's own run does).
+    struct ChainRun {
+        casefile::Case c;
+        int index = -1;
+    };
+    std::optional<ChainRun> chainRun(const QString& formId, const UncertaintyModel& draft) const;
     // Inputs of bound panels that hold invalid text (the case keeps their
     // last valid value), as "calculation 2, μ".
     QStringList invalidInputs() const;
@@ -189,6 +199,10 @@ private:
     // A panel bound to no calculation takes from none: its links become
     // typed values (after a new case, an open; not an undo step).
     void dropScratchLinks();
+    // The uncertainty set-up the panel's calculation keeps: none for a
+    // linked input (it follows its upstream sample by sample).
+    static std::optional<casefile::Uncertainty> keptSetup(const UncertaintyModel& u, const FormModel& m);
+    static std::optional<casefile::Uncertainty> keptSetup(const Panel& p) { return keptSetup(p.uncertainty, p.model); }
 
     void replaceCase(casefile::Case c, const QString& path, bool modified);
     void applyInput(const QString& formId, int input, const InputState& state);

@@ -7,6 +7,7 @@
 #include "models/case_commands.h"
 #include "models/case_links.h"
 #include "models/core_text.h"
+#include "models/uncertainty_case.h"
 #include "casefile/case_chain.h"
 #include "registry.h"
 
@@ -80,6 +81,40 @@ void CaseDocument::followLinks(int changed) {
         p->model.setInputs(states);  // derived state: no undo step of its own
         emit panelEdited(formId);
     }
+}
+
+std::optional<casefile::Uncertainty> CaseDocument::keptSetup(const UncertaintyModel& u, const FormModel& m) {
+    std::optional<casefile::Uncertainty> kept = keptUncertainty(u, m.values());
+    if (kept) {
+        std::erase_if(kept->inputs, [&m](const casefile::UncertainInput& in) {
+            const int i = m.indexOf(in.parameter.toStdString());
+            return i >= 0 && m.input(i).link.has_value();
+        });
+        std::erase_if(kept->correlations, [&kept](const casefile::UncertainCorrelation& r) {
+            return kept->input(r.first) == nullptr || kept->input(r.second) == nullptr;
+        });
+    }
+    return kept;
+}
+
+std::optional<CaseDocument::ChainRun> CaseDocument::chainRun(const QString& formId, const UncertaintyModel& draft) const {
+    const Panel* p = findPanel(formId);
+    const int index = panelCalculation(formId);
+    if (p == nullptr || index < 0 || !anyLinked(p->model.inputs())) {
+        return std::nullopt;
+    }
+    ChainRun run{case_, index};
+    casefile::Calculation& calc = run.c.calculations[static_cast<std::size_t>(index)];
+    for (int i = 0; i < p->model.inputCount(); ++i) {
+        if (casefile::InputEntry* entry = calc.input(QString::fromStdString(p->model.spec(i).id))) {
+            *entry = entryFromState(p->model.spec(i), p->model.input(i));
+        }
+    }
+    // The draft as if kept: a run uses the set-up on the screen.
+    UncertaintyModel shown = draft;
+    shown.kept = true;
+    calc.uncertainty = keptSetup(shown, p->model);
+    return run;
 }
 
 void CaseDocument::dropScratchLinks() {

@@ -6,11 +6,15 @@
 #include "registry.h"
 
 #include <QCoreApplication>
+#include <QStringList>
 
 namespace crashspeed::ui {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("crashspeed::ui::CaseLinks", text); }
+// The texts' translation context.
+struct CaseLinks {
+    Q_DECLARE_TR_FUNCTIONS(crashspeed::ui::CaseLinks)
+};
 
 const FormSpec* formOf(const casefile::Case& c, int index) {
     if (index < 0 || index >= static_cast<int>(c.calculations.size())) {
@@ -31,7 +35,7 @@ QString calculationName(const casefile::Case& c, int index) {
     const FormSpec* form = formOf(c, index);
     const casefile::Calculation& calc = c.calculations[static_cast<std::size_t>(index)];
     const QString name = !calc.label.isEmpty() ? calc.label : (form != nullptr ? formShortTitle(*form) : calc.formId);
-    return tr("Calculation %1 (%2)").arg(index + 1).arg(name);
+    return CaseLinks::tr("Calculation %1 (%2)").arg(index + 1).arg(name);
 }
 
 std::vector<LinkCandidate> linkCandidates(const casefile::Case& c, int downstream, const InputSpec& input) {
@@ -66,11 +70,11 @@ std::vector<LinkCandidate> linkCandidates(const casefile::Case& c, int downstrea
 }
 
 QString linkSourceText(const casefile::Case& c, const casefile::InputLink& link) {
-    return tr("= %1 of calculation %2").arg(outputSymbol(c, link)).arg(link.calculation + 1);
+    return CaseLinks::tr("= %1 of calculation %2").arg(outputSymbol(c, link)).arg(link.calculation + 1);
 }
 
 QString linkedFieldReason(const casefile::Case& c, const casefile::InputLink& link) {
-    return tr("Follows %1 of calculation %2, with its band; “Unlink” to type a value instead.")
+    return CaseLinks::tr("Follows %1 of calculation %2, with its band; “Unlink” to type a value instead.")
         .arg(outputSymbol(c, link)).arg(link.calculation + 1);
 }
 
@@ -92,7 +96,7 @@ QString linkedInputsText(const casefile::Case& c, int index) {
         const FormSpec* form = formOf(c, in.calculation);
         const int i = form != nullptr ? form->inputIndex(in.parameter.toStdString()) : -1;
         const QString symbol = i >= 0 ? inputShortName(form->inputs[static_cast<std::size_t>(i)]) : in.parameter;
-        lines << tr("%1 takes %2 from calculation %3").arg(calculationName(c, in.calculation), symbol).arg(index + 1);
+        lines << CaseLinks::tr("%1 takes %2 from calculation %3").arg(calculationName(c, in.calculation), symbol).arg(index + 1);
     }
     return lines.join(QLatin1Char('\n'));
 }

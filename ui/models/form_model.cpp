@@ -322,7 +322,10 @@ std::vector<InputValue> FormModel::values() const {
     std::vector<InputValue> out;
     out.reserve(inputs_.size());
     for (const auto& state : inputs_) {
-        out.push_back(state.value);
+        // A linked input's band is its upstream's: the chain's joint
+        // evaluation and Monte Carlo draw it from there, so here it is
+        // fixed at its nominal value (not a range of this form's own).
+        out.push_back(state.link ? InputValue::fixed(state.value.value) : state.value);
     }
     return out;
 }

@@ -133,7 +133,8 @@ public:
     // Why the results are not shown, in the current language; empty when ok.
     QString evaluationProblem() const;
 
-    // The values used by the last evaluation (nominal, display units).
+    // The values used by the last evaluation (nominal, display units); a
+    // linked input at its nominal value, without its upstream band.
     std::vector<InputValue> values() const;
     std::vector<double> nominalValues() const;
     int indexOf(std::string_view inputId) const { return form_->inputIndex(inputId); }

@@ -174,7 +174,10 @@ UncertaintyModel::Built UncertaintyModel::build(const FormModel& panel) const {
     MonteCarloSetup setup;
     setup.inputs.reserve(values.size());
     for (std::size_t i = 0; i < values.size(); ++i) {
-        setup.inputs.push_back(distribution(static_cast<int>(i), values[i]));
+        // A linked input follows its upstream calculation sample by sample
+        // (the chain's run): never a distribution of its own.
+        const bool linked = panel.input(static_cast<int>(i)).link.has_value();
+        setup.inputs.push_back(linked ? Distribution::fixed(values[i].value) : distribution(static_cast<int>(i), values[i]));
     }
     for (const Pair& c : correlations) {
         if (c.first >= 0 && c.second >= 0 && c.r != 0) {

@@ -1,5 +1,7 @@
 #include "models/uncertainty_runner.h"
 
+#include "casefile/case_chain.h"
+
 #include <QPointer>
 #include <QThread>
 
@@ -16,6 +18,27 @@ UncertaintyRunner::~UncertaintyRunner() {
 }
 
 bool UncertaintyRunner::start(const FormSpec& form, MonteCarloSetup setup) {
+    const FormSpec* f = &form;
+    MonteCarloSetup copy = setup;
+    return launch(form, std::move(setup),
+                  [f, copy](const std::function<bool(double)>& progress) { return runMonteCarlo(*f, copy, progress); });
+}
+
+bool UncertaintyRunner::startChain(const FormSpec& form, MonteCarloSetup setup, casefile::Case c, int index) {
+    const int threads = setup.threads;
+    return launch(form, std::move(setup), [c = std::move(c), index, threads](const std::function<bool(double)>& progress) {
+        std::optional<MonteCarloResult> r = casefile::runUncertainty(c, index, threads, progress);
+        if (!r) {
+            MonteCarloResult failed;
+            failed.error = casefile::linkProblem(c).value_or(Message{"no-solution", "", "the chain of calculations could not be run", {}});
+            return failed;
+        }
+        return std::move(*r);
+    });
+}
+
+bool UncertaintyRunner::launch(const FormSpec& form, MonteCarloSetup setup,
+                               std::function<MonteCarloResult(const std::function<bool(double)>&)> work) {
     if (thread_ != nullptr) {
         return false;
     }
@@ -24,9 +47,7 @@ bool UncertaintyRunner::start(const FormSpec& form, MonteCarloSetup setup) {
     shared_ = std::make_shared<Shared>();
     auto shared = shared_;
     QPointer<UncertaintyRunner> self(this);
-    const FormSpec* f = &form;
-    MonteCarloSetup copy = setup_;
-    thread_ = QThread::create([shared, self, f, copy] {
+    thread_ = QThread::create([shared, self, work = std::move(work)] {
         // Called from the core's worker threads: the signal is queued to the
         // GUI thread, and dropped there if the runner is gone.
         auto progress = [shared, self](double fraction) {
@@ -39,7 +60,7 @@ bool UncertaintyRunner::start(const FormSpec& form, MonteCarloSetup setup) {
                 Qt::QueuedConnection);
             return !shared->cancel.load();
         };
-        shared->result = runMonteCarlo(*f, copy, progress);
+        shared->result = work(progress);
     });
     thread_->setObjectName(QStringLiteral("monte-carlo"));
     connect(thread_, &QThread::finished, this, &UncertaintyRunner::collect);

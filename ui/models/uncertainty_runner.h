@@ -3,11 +3,13 @@
 // progress and Cancel. The window keeps its event loop meanwhile.
 #pragma once
 
+#include "casefile/case_model.h"
 #include "montecarlo.h"
 
 #include <QObject>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 
 class QThread;
@@ -24,6 +26,10 @@ public:
 
     // Starts a run; false (nothing started) while another is running.
     bool start(const FormSpec& form, MonteCarloSetup setup);
+    // A run of calculation `index` of `c` through its chain (issue #17:
+    // casefile::runUncertainty(c, index), the CLI's statistics); `setup` is
+    // the panel's, for the view (its staleness check, the tornado).
+    bool startChain(const FormSpec& form, MonteCarloSetup setup, casefile::Case c, int index);
     // Asks the running set-up to stop; finished() follows with result().cancelled.
     void cancel();
     bool running() const { return thread_ != nullptr; }
@@ -38,6 +44,9 @@ signals:
     void finished();                    // result() holds the outcome
 
 private:
+    // Starts `work` on the run's thread with the progress callback.
+    bool launch(const FormSpec& form, MonteCarloSetup setup,
+                std::function<MonteCarloResult(const std::function<bool(double)>&)> work);
     struct Shared {
         std::atomic<bool> cancel{false};
         MonteCarloResult result;

@@ -22,6 +22,7 @@
 #include "casefile/safe_file.h"
 #include "shell/zoom.h"
 
+#include <QAbstractButton>
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>

@@ -153,9 +153,16 @@ void UncertaintyInputs::refresh() {
 
 void UncertaintyInputs::refreshRow(const Row& row) {
     const InputValue value = panelValue(row.input);
-    const DistributionKind kind = model_.kind(row.input, value);
-    const Distribution d = model_.distribution(row.input, value);
-    const bool custom = model_.input(row.input).custom.has_value();
+    // A linked input is no distribution of its own: the chain's run pushes
+    // each sample of its upstream calculation into it (issue #17).
+    const auto& link = panel_.input(row.input).link;
+    const DistributionKind kind = link ? DistributionKind::Fixed : model_.kind(row.input, value);
+    const Distribution d = link ? Distribution::fixed(value.value) : model_.distribution(row.input, value);
+    const bool custom = !link && model_.input(row.input).custom.has_value();
+    const QString follows = link ? tr("Follows calculation %1 sample by sample").arg(link->calculation + 1) : QString();
+    row.kind->setEnabled(!link);
+    row.kind->setToolTip(follows);
+    row.kind->setAccessibleDescription(follows);
     row.kind->setCurrentIndex(row.kind->findData(static_cast<int>(kind)));
     const int n = parameterCount(kind);
     QStringList names;
@@ -181,13 +188,14 @@ void UncertaintyInputs::refreshRow(const Row& row) {
             QFont font = f->font();
             font.setItalic(!custom);
             f->setFont(font);
-            f->setToolTip(kind == DistributionKind::Fixed
+            f->setToolTip(link ? follows
+                          : kind == DistributionKind::Fixed
                               ? tr("Fixed at the panel's value")
                               : (custom ? tr("%1, as typed").arg(names.value(k))
                                         : tr("%1, from the panel's value; type to set it").arg(names.value(k))));
         }
     }
-    row.reset->setEnabled(model_.input(row.input).kind.has_value());
+    row.reset->setEnabled(!link && model_.input(row.input).kind.has_value());
 }
 
 void UncertaintyInputs::fieldsEdited(const Row& row) {

@@ -267,7 +267,12 @@ bool UncertaintyView::run() {
         return false;
     }
     progress_->setValue(0);
-    if (!runner_->start(panel_.form(), std::move(*built.setup))) {
+    // A calculation taking linked inputs runs through its chain (each sample
+    // of the upstream inputs pushed through): the statistics of the CLI.
+    auto chain = document_.chainRun(formId_, model_);
+    const bool started = chain ? runner_->startChain(panel_.form(), std::move(*built.setup), std::move(chain->c), chain->index)
+                               : runner_->start(panel_.form(), std::move(*built.setup));
+    if (!started) {
         return false;
     }
     if (!model_.kept) {
