@@ -22,6 +22,8 @@
 #include "registry.h"
 
 #include <QAction>
+#include <QLabel>
+#include <QToolButton>
 #include <QListWidget>
 #include <QPushButton>
 #include <QScrollArea>
@@ -174,8 +176,11 @@ std::vector<casefile::InputLink> TestUiLinks::offered(const QString& formId, con
         }
         d->reject();
     });
-    QVERIFY(!panel->takeFromCalculation(input(formId, id)));
-    [&] { QTRY_VERIFY(fixture_->dialogHandled()); }();
+    const bool linked = panel->takeFromCalculation(input(formId, id));
+    [&] {
+        QVERIFY(!linked);
+        QTRY_VERIFY(fixture_->dialogHandled());
+    }();
     return links;
 }
 

@@ -346,10 +346,11 @@ CaseDocument::PanelState CaseDocument::panelState(const Panel& panel) const {
 
 void CaseDocument::applyPanelState(const QString& formId, const PanelState& state) {
     Panel* p = panel(formId);
-    p->model.setInputs(state.inputs);
-    p->uncertainty.setState(state.uncertainty);
+    // Bound first: the evaluation of a linked calculation is its chain's.
     const bool rebound = p->calculation != state.calculation;
     p->calculation = state.calculation;
+    p->model.setInputs(state.inputs);
+    p->uncertainty.setState(state.uncertainty);
     syncCalculation(*p);
     followLinks(p->calculation == 0 ? -1 : indexOfCalculation(p->calculation));
     emit uncertaintyChanged(formId);

@@ -192,6 +192,7 @@ void CaseDocument::restore(const Snapshot& s) {
         emit uncertaintyChanged(formId);
         emit panelEdited(formId);
     }
+    followLinks(-1);  // the linked values of the calculations as they now are
     for (const QString& formId : rebound) {
         emit bindingChanged(formId);
     }
