@@ -14,14 +14,20 @@
 #include "casefile/case_text.h"
 #include "models/case_document.h"
 #include "models/case_links.h"
+#include "panel/chart_tabs.h"
 #include "panel/form_panel.h"
 #include "panel/input_row.h"
 #include "panel/link_dialog.h"
 #include "shell/main_window.h"
+#include "models/uncertainty_runner.h"
+#include "uncertainty/uncertainty_inputs.h"
+#include "uncertainty/uncertainty_view.h"
 #include "widgets/elided_label.h"
 #include "registry.h"
 
 #include <QAction>
+#include <QComboBox>
+#include <QSignalSpy>
 #include <QLabel>
 #include <QToolButton>
 #include <QListWidget>
@@ -101,6 +107,7 @@ private slots:
     void saveAndReopenKeepsLinks();
     void caseViewMarksTheChain();
     void linkedRowFitsAt150Percent();
+    void uncertaintyRunsThroughTheChain();
 
 private:
     FormPanel* show(const QString& formId);
@@ -426,6 +433,34 @@ void TestUiLinks::linkedRowFitsAt150Percent() {
     QVERIFY(right <= scroll->viewport()->width());
     QVERIFY(row->basisLabel()->isVisible() && row->basisLabel()->width() > 0);
     fixture_->zoom().reset();
+}
+
+// The Uncertainty tab of calculation 2: v_end is no distribution of its
+// own (it follows calculation 1 sample by sample), and the run goes through
+// the chain: the statistics of casefile::runUncertainty(case, 1), which
+// tests/test_case_chain.cpp proves equal to the samples pushed by hand.
+void TestUiLinks::uncertaintyRunsThroughTheChain() {
+    FormPanel* braking = show(kBraking);
+    auto* view = qobject_cast<UncertaintyView*>(braking->charts()->showChart(ChartTabs::Kind::uncertainty));
+    QVERIFY(view);
+    QComboBox* vEnd = view->inputs()->row("v_end")->kind;
+    QVERIFY(!vEnd->isEnabled());
+    QCOMPARE(vEnd->currentData().toInt(), static_cast<int>(DistributionKind::Fixed));
+    QVERIFY(vEnd->toolTip().contains(QStringLiteral("Follows calculation 1 sample by sample")));
+    QSignalSpy finished(view->runner(), &UncertaintyRunner::finished);
+    QVERIFY(view->run());
+    QVERIFY(finished.wait(60000));
+    const std::optional<MonteCarloResult> expected = casefile::runUncertainty(window_->document()->caseData(), 1);
+    QVERIFY(expected && !expected->error);
+    const MonteCarloResult& got = view->runner()->result();
+    QVERIFY(!got.error);
+    const auto o = static_cast<std::size_t>(braking->form().outputIndex("v0"));
+    QCOMPARE(got.samples, expected->samples);
+    QVERIFY(near(got.outputs[o]->mean, expected->outputs[o]->mean, 1e-12));
+    QVERIFY(near(got.outputs[o]->sd, expected->outputs[o]->sd, 1e-12));
+    // A spread from x of calculation 1 too: wider than φ1, φ2 alone give.
+    const std::optional<MonteCarloResult> own = casefile::runUncertainty(window_->document()->caseData().calculations[1]);
+    QVERIFY(own && own->outputs[o]->sd < got.outputs[o]->sd);
 }
 
 QTEST_MAIN(TestUiLinks)

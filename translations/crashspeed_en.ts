@@ -3307,6 +3307,14 @@
         <source>%1 is open in another CrashSpeed (process %2 on %3); save the case under another name</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Take %1 from calculation %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unlink %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::CaseFileController</name>
@@ -3797,6 +3805,25 @@ Autosaved: %4</source>
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::CaseLinks</name>
+    <message>
+        <source>Calculation %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>= %1 of calculation %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Follows %1 of calculation %2, with its band; “Unlink” to type a value instead.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 takes %2 from calculation %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::CaseView</name>
     <message>
         <source>no result</source>
@@ -3860,6 +3887,10 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>A&amp;dd Current Panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Takes %1 from %2 of calculation %3</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4643,6 +4674,49 @@ Autosaved: %4</source>
         <source>Choose %1 from GB/T 33195-2016 Table %2 (%3)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;Take from Calculation…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Take %1 from an output of another calculation of the case (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Unlink</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep the current value of %1 as a typed value (its band as a range)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Take %1 from a calculation or unlink it</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::LinkDialog</name>
+    <message>
+        <source>Take from Calculation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Outputs %1 may take</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No other calculation of the case gives an output in %1 that %2 may take (an output of another unit, or of a calculation that takes inputs from this one, would not do).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 takes the value and band of the output chosen, and follows it when it changes:</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::MainWindow</name>
@@ -5092,6 +5166,26 @@ Autosaved: %4</source>
         <source>Zoom Out</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Remove Calculation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Other calculations take inputs from calculation %1:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove it? Those inputs then keep their current values (or bands) as typed values.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Remove</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Keep</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::MessageView</name>
@@ -5467,6 +5561,10 @@ Autosaved: %4</source>
     </message>
     <message>
         <source>Back to the panel&apos;s value or range of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Follows calculation %1 sample by sample</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

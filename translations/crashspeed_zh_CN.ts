@@ -3307,6 +3307,14 @@
         <source>%1 is open in another CrashSpeed (process %2 on %3); save the case under another name</source>
         <translation>%1 已在另一个 CrashSpeed 中打开（%3 上的进程 %2）；请以其他文件名保存案件</translation>
     </message>
+    <message>
+        <source>Take %1 from calculation %2</source>
+        <translation>%1 引用计算 %2 的结果</translation>
+    </message>
+    <message>
+        <source>Unlink %1</source>
+        <translation>取消 %1 的引用</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::CaseFileController</name>
@@ -3811,6 +3819,25 @@ Autosaved: %4</source>
     </message>
 </context>
 <context>
+    <name>crashspeed::ui::CaseLinks</name>
+    <message>
+        <source>Calculation %1 (%2)</source>
+        <translation>计算 %1（%2）</translation>
+    </message>
+    <message>
+        <source>= %1 of calculation %2</source>
+        <translation>取自计算 %2 的 %1</translation>
+    </message>
+    <message>
+        <source>Follows %1 of calculation %2, with its band; “Unlink” to type a value instead.</source>
+        <translation>随计算 %2 的 %1 及其范围变化；如需输入数值，请先“取消引用”。</translation>
+    </message>
+    <message>
+        <source>%1 takes %2 from calculation %3</source>
+        <translation>%1 的 %2 取自计算 %3</translation>
+    </message>
+</context>
+<context>
     <name>crashspeed::ui::CaseView</name>
     <message>
         <source>no result</source>
@@ -3875,6 +3902,10 @@ Autosaved: %4</source>
     <message>
         <source>A&amp;dd Current Panel</source>
         <translation>添加当前面板(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Takes %1 from %2 of calculation %3</source>
+        <translation>%1 取自计算 %3 的 %2</translation>
     </message>
 </context>
 <context>
@@ -4657,6 +4688,49 @@ Autosaved: %4</source>
         <source>Choose %1 from GB/T 33195-2016 Table %2 (%3)</source>
         <translation>从 GB/T 33195-2016 表 %2 选取 %1（%3）</translation>
     </message>
+    <message>
+        <source>&amp;Take from Calculation…</source>
+        <translation>引用其他计算的结果(&amp;T)…</translation>
+    </message>
+    <message>
+        <source>Take %1 from an output of another calculation of the case (%2)</source>
+        <translation>%1 引用本案其他计算的输出结果（%2）</translation>
+    </message>
+    <message>
+        <source>&amp;Unlink</source>
+        <translation>取消引用(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Keep the current value of %1 as a typed value (its band as a range)</source>
+        <translation>将 %1 的当前值保留为输入值（其范围保留为取值范围）</translation>
+    </message>
+    <message>
+        <source>Take %1 from a calculation or unlink it</source>
+        <translation>%1：引用其他计算的结果或取消引用</translation>
+    </message>
+</context>
+<context>
+    <name>crashspeed::ui::LinkDialog</name>
+    <message>
+        <source>Take from Calculation</source>
+        <translation>引用其他计算的结果</translation>
+    </message>
+    <message>
+        <source>Outputs %1 may take</source>
+        <translation>%1 可引用的输出结果</translation>
+    </message>
+    <message>
+        <source>No other calculation of the case gives an output in %1 that %2 may take (an output of another unit, or of a calculation that takes inputs from this one, would not do).</source>
+        <translation>本案没有其他计算给出 %2 可引用的、单位为 %1 的输出结果（单位不同的输出，或引用本计算结果的计算，均不可引用）。</translation>
+    </message>
+    <message>
+        <source>this unit</source>
+        <translation>该单位</translation>
+    </message>
+    <message>
+        <source>%1 takes the value and band of the output chosen, and follows it when it changes:</source>
+        <translation>%1 取所选输出结果的数值及其范围，并随其变化：</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::MainWindow</name>
@@ -5108,6 +5182,26 @@ Autosaved: %4</source>
         <source>Zoom Out</source>
         <translation>缩小</translation>
     </message>
+    <message>
+        <source>Remove Calculation</source>
+        <translation>删除计算</translation>
+    </message>
+    <message>
+        <source>Other calculations take inputs from calculation %1:</source>
+        <translation>其他计算引用了计算 %1 的结果：</translation>
+    </message>
+    <message>
+        <source>Remove it? Those inputs then keep their current values (or bands) as typed values.</source>
+        <translation>是否删除？这些输入将以当前数值（或范围）保留为输入值。</translation>
+    </message>
+    <message>
+        <source>&amp;Remove</source>
+        <translation>删除(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Keep</source>
+        <translation>保留(&amp;K)</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::MessageView</name>
@@ -5484,6 +5578,10 @@ Autosaved: %4</source>
     <message>
         <source>Back to the panel&apos;s value or range of %1</source>
         <translation>%1 恢复为面板中的数值或范围</translation>
+    </message>
+    <message>
+        <source>Follows calculation %1 sample by sample</source>
+        <translation>逐样本随计算 %1 变化</translation>
     </message>
 </context>
 <context>
