@@ -79,7 +79,7 @@ if(CRASHSPEED_BUILD_GUI)
   crashspeed_add_test(test_ui_layout SOURCES test_ui_layout.cpp gui_fixture.h LIBS crashspeed_ui)
   # The case in the GUI: files, the case view, undo and redo, recovery, exports.
   crashspeed_add_test(test_ui_case SOURCES test_ui_case.cpp gui_fixture.h LIBS crashspeed_ui)
-  crashspeed_add_test(test_ui_links SOURCES test_ui_links.cpp gui_fixture.h LIBS crashspeed_ui)
+  crashspeed_add_test(test_ui_links SOURCES test_ui_links.cpp gui_fixture.h pedestrian_braking_by_hand.h LIBS crashspeed_ui)
   # Values in the window (#15): ranges typed in one field, an opened case in its panels, unused inputs, kept bases.
   crashspeed_add_test(test_ui_values SOURCES test_ui_values.cpp gui_fixture.h LIBS crashspeed_ui)
   # Files that must not lose data (#18): a full disk, two writers, attachments, reports off the GUI thread.

@@ -7,6 +7,7 @@
 #include "casefile/case_chain.h"
 #include "casefile/case_io.h"
 #include "casefile/case_json.h"
+#include "pedestrian_braking_by_hand.h"
 #include "test_support.h"
 
 #include "registry.h"
@@ -34,20 +35,8 @@ Case example() {
     return *r.value;
 }
 
-// Table A.1 row 9, written out: v = √(2g) · μp · (√(h + x/μp) − √h), in m/s.
-double row9(double mup, double x, double h, double g) {
-    return std::sqrt(2 * g) * mup * (std::sqrt(h + x / mup) - std::sqrt(h));
-}
-
-// 5.2.1 and 5.2.2 over the example's two segments, braked towards the point
-// of impact: v² − v0² = 2as′ with a = −g(φk + i/100) in each, so going back
-// from the speed at impact, v_start² = v_end² + 2g(φk + i/100)s per segment.
-// Speeds in m/s; the example's k = 1, i = −1 %, s1 = 9.8 m, s2 = 6.4 m.
-double startOfBraking(double vImpact, double phi1, double phi2, double g = 9.8) {
-    const double grade = -1.0 / 100;
-    const double v1 = std::sqrt(vImpact * vImpact + 2 * g * (phi2 + grade) * 6.4);
-    return std::sqrt(v1 * v1 + 2 * g * (phi1 + grade) * 9.8);
-}
+using test::row9;
+using test::startOfBraking;
 
 double outputOf(const CalculationOutcome& o, const char* id) {
     return o.result.nominal.output(o.form->outputIndex(id)).value();

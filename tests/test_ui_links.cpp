@@ -36,6 +36,8 @@
 #include <QScrollBar>
 #include <QTreeWidget>
 #include <QUndoStack>
+#include "pedestrian_braking_by_hand.h"
+
 #include <QtTest>
 
 #include <cmath>
@@ -52,18 +54,8 @@ const QString kPedestrian = QStringLiteral("gbt-pedestrian");
 const QString kBraking = QStringLiteral("gbt-braking");
 const QString kStopping = QStringLiteral("gbt-time-distance");
 
-// Table A.1 row 9, written out: v = √(2g) · μp · (√(h + x/μp) − √h), in m/s.
-double row9(double mup, double x, double h, double g) {
-    return std::sqrt(2 * g) * mup * (std::sqrt(h + x / mup) - std::sqrt(h));
-}
-
-// 5.2.1 and 5.2.2 back over the example's two segments (k = 1, i = −1 %,
-// s1 = 9.8 m, s2 = 6.4 m): v_start² = v_end² + 2g(φk + i/100)s; m/s.
-double startOfBraking(double vImpact, double phi1, double phi2, double g = 9.8) {
-    const double grade = -1.0 / 100;
-    const double v1 = std::sqrt(vImpact * vImpact + 2 * g * (phi2 + grade) * 6.4);
-    return std::sqrt(v1 * v1 + 2 * g * (phi1 + grade) * 9.8);
-}
+using test::row9;
+using test::startOfBraking;
 
 bool near(double a, double b, double relative = 1e-9) {
     return std::abs(a - b) <= relative * std::max(std::abs(a), std::abs(b));
@@ -198,7 +190,7 @@ void TestUiLinks::linkedRowShowsItsSource() {
     FormPanel* braking = show(kBraking);
     InputRow* row = braking->row("v_end");
     QVERIFY(braking->model().input(row->index()).link.has_value());
-    QVERIFY2(row->basisLabel()->text().startsWith(QStringLiteral("= v of calculation 1")), qPrintable(row->basisLabel()->text()));
+    QVERIFY2(row->nameLabel()->text().endsWith(QStringLiteral("  = v of calculation 1")), qPrintable(row->nameLabel()->text()));
     // With its band (x is a range): the range fields, read-only.
     QVERIFY(row->lowEdit()->isVisible() && row->highEdit()->isVisible());
     QVERIFY(row->lowEdit()->isReadOnly() && row->highEdit()->isReadOnly() && row->valueEdit()->isReadOnly());
@@ -272,7 +264,7 @@ void TestUiLinks::unlinkKeepsTheBandAndUndoes() {
     const casefile::InputEntry* entry = window_->document()->caseData().calculations[1].input(QStringLiteral("v_end"));
     QVERIFY(!entry->link && entry->kind == casefile::InputEntry::Kind::Range);
     QVERIFY(!braking->row("v_end")->lowEdit()->isReadOnly());
-    QVERIFY(!braking->row("v_end")->basisLabel()->text().startsWith(QLatin1Char('=')));
+    QVERIFY(!braking->row("v_end")->nameLabel()->text().contains(QLatin1Char('=')));
     window_->document()->undoStack()->undo();
     QVERIFY(braking->model().input(vEnd).link.has_value());
     QCOMPARE(window_->document()->caseData(), before);
@@ -352,7 +344,7 @@ void TestUiLinks::removalAsksAndUndoRestoresTheLink() {
     window_->document()->undoStack()->undo();
     QCOMPARE(window_->document()->caseData(), before);
     QVERIFY(braking->model().input(input(kBraking, "v_end")).link.has_value());
-    QVERIFY(braking->row("v_end")->basisLabel()->text().startsWith(QStringLiteral("= v of calculation 1")));
+    QVERIFY(braking->row("v_end")->nameLabel()->text().endsWith(QStringLiteral("= v of calculation 1")));
 }
 
 // With calculation 3 taking v0 from 2, removing 1 renumbers that link to
@@ -367,8 +359,8 @@ void TestUiLinks::laterLinksRenumberedAfterARemoval() {
     const casefile::Case& after = window_->document()->caseData();
     QCOMPARE(after.calculations[1].input(QStringLiteral("v0"))->link, (std::optional<casefile::InputLink>{{0, QStringLiteral("v0")}}));
     QCOMPARE(stopping->model().input(v0).link->calculation, 0);
-    QVERIFY2(stopping->row("v0")->basisLabel()->text().startsWith(QStringLiteral("= v0 of calculation 1")),
-             qPrintable(stopping->row("v0")->basisLabel()->text()));
+    QVERIFY2(stopping->row("v0")->nameLabel()->text().endsWith(QStringLiteral("= v0 of calculation 1")),
+             qPrintable(stopping->row("v0")->nameLabel()->text()));
     // v0 now follows the braking calculation alone (v_end fixed at v's band).
     QVERIFY(near(stopping->model().input(v0).value.value, outputOf(casefile::evaluateInCase(after, 0), "v0")));
     window_->document()->undoStack()->undo();
@@ -431,7 +423,9 @@ void TestUiLinks::linkedRowFitsAt150Percent() {
     InputRow* row = braking->row("v_end");
     const int right = row->highEdit()->mapTo(scroll->viewport(), QPoint(row->highEdit()->width(), 0)).x();
     QVERIFY(right <= scroll->viewport()->width());
-    QVERIFY(row->basisLabel()->isVisible() && row->basisLabel()->width() > 0);
+    // Its name and source whole, inside the sheet.
+    QVERIFY(row->nameLabel()->width() >= row->nameLabel()->sizeHint().width());
+    QVERIFY(row->nameLabel()->mapTo(scroll->viewport(), QPoint(row->nameLabel()->width(), 0)).x() <= scroll->viewport()->width());
     fixture_->zoom().reset();
 }
 

@@ -509,14 +509,9 @@ void InputRow::updateState() {
 
 QString InputRow::basisText(const InputState& state) { return inputBasisText(state); }
 
-// The basis column: a linked input's source first ("= v of calculation 1").
-QString InputRow::shownBasisText(const InputState& state) const {
-    const QString basis = basisText(state);
-    if (!state.link || linkSource_.isEmpty()) {
-        return basis;
-    }
-    return basis.isEmpty() ? linkSource_ : linkSource_ + QStringLiteral(" · ") + basis;
-}
+// The basis column (a linked input's source is beside its name, where the
+// narrow column does not elide it).
+QString InputRow::shownBasisText(const InputState& state) const { return basisText(state); }
 
 InputRow::Description InputRow::describe() const {
     const InputSpec& spec = model_.spec(index_);
@@ -598,7 +593,8 @@ void InputRow::retranslate() {
     const QString basis = shownBasisText(state);
     shownBasis_ = basis;
     shownChoice_ = state.choice;
-    name_->setText(name);
+    // A linked input says where its value comes from: "… = v of calculation 1".
+    name_->setText(state.link && !linkSource_.isEmpty() ? name + QStringLiteral("  ") + linkSource_ : name);
     basisLabel_->setText(basis);  // its column says what it is; the tooltip says it in words
     basisLabel_->setToolTip(basis.isEmpty() ? QString() : tr("Basis: %1").arg(basis));
     const QString symbol = spec.isChoice() ? name : symbol_->text();
