@@ -188,6 +188,7 @@ std::vector<casefile::InputLink> TestUiLinks::offered(const QString& formId, con
 // and they show v's value and band.
 void TestUiLinks::linkedRowShowsItsSource() {
     FormPanel* braking = show(kBraking);
+    QVERIFY(!window_->document()->isModified());  // following the links changes nothing
     InputRow* row = braking->row("v_end");
     QVERIFY(braking->model().input(row->index()).link.has_value());
     QVERIFY2(row->nameLabel()->text().endsWith(QStringLiteral("  = v of calculation 1")), qPrintable(row->nameLabel()->text()));
