@@ -67,6 +67,9 @@ void FormModel::validate(int i, InputState& state) const {
         state.value = InputValue::fixed(state.choice);
         return;
     }
+    if (state.link) {
+        return;  // the upstream output's value and band, as the document resolved them
+    }
     if (!state.ranged) {
         validateTyped(s, state);
         return;
@@ -206,6 +209,7 @@ void FormModel::store(int i, const InputState& from) {
     state.basis = from.basis;
     state.measured = from.measured;
     state.basisNote = from.basisNote;
+    state.link = from.link;
     // The last valid value too, so that an invalid text keeps the value it
     // had (and the case keeps).
     state.value = from.value;
@@ -318,7 +322,10 @@ std::vector<InputValue> FormModel::values() const {
     std::vector<InputValue> out;
     out.reserve(inputs_.size());
     for (const auto& state : inputs_) {
-        out.push_back(state.value);
+        // A linked input's band is its upstream's: the chain's joint
+        // evaluation and Monte Carlo draw it from there, so here it is
+        // fixed at its nominal value (not a range of this form's own).
+        out.push_back(state.link ? InputValue::fixed(state.value.value) : state.value);
     }
     return out;
 }
@@ -363,8 +370,14 @@ void FormModel::evaluate() {
         evaluation_ = Evaluation{};
         return;
     }
-    evaluation_.result = evaluateWithBands(*form_, values(), true);
+    std::optional<BandedResult> joint = evaluator_ ? evaluator_(*this) : std::nullopt;
+    evaluation_.result = joint ? std::move(*joint) : evaluateWithBands(*form_, values(), true);
     evaluation_.current = true;
+}
+
+void FormModel::reevaluate() {
+    evaluate();
+    emit evaluated();
 }
 
 QString FormModel::evaluationProblem() const {
