@@ -45,6 +45,18 @@ int FormSpec::inputIndex(std::string_view inputId) const {
     return -1;
 }
 
+int FormSpec::mainOutputIndex() const {
+    if (const int main = outputIndex(mainOutput); !mainOutput.empty() && main >= 0) {
+        return main;
+    }
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+        if (outputs[k].unit == "km/h") {
+            return static_cast<int>(k);
+        }
+    }
+    return 0;
+}
+
 int FormSpec::outputIndex(std::string_view outputId) const {
     for (std::size_t i = 0; i < outputs.size(); ++i) {
         if (outputs[i].id == outputId) {

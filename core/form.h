@@ -178,6 +178,9 @@ struct FormSpec {
     EvaluateFn evaluate = nullptr;
     DeriveFn derive = nullptr;  // nullptr: no derivation yet
     std::string mainInput;  // the main measured quantity (charts' default x)
+    std::string mainOutput;  // the main result (the case list's); empty: the first speed, else the first output
+
+    int mainOutputIndex() const;  // mainOutput's index, else the first output in km/h, else 0
 
     int inputIndex(std::string_view inputId) const;    // -1 when unknown
     int outputIndex(std::string_view outputId) const;  // -1 when unknown

@@ -301,6 +301,7 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = derive,
         .mainInput = "v0",
+        .mainOutput = "s",  // the stopping distance, to compare with the distance to the point of impact
     };
 }
 } // namespace timeDistance

@@ -325,6 +325,18 @@ private slots:
         QVERIFY(evaluateInCase(c, 0).ok());  // alone, seven ranges are searched
     }
 
+    // The case list's main result: the stopping distance s of the 5.2
+    // stopping form (its first output is the deceleration a), the speed at
+    // the start of braking v0, and a form's first speed otherwise.
+    void mainOutputs() {
+        const FormSpec& stopping = *findForm("gbt-time-distance");
+        QCOMPARE(stopping.mainOutputIndex(), stopping.outputIndex("s"));
+        const FormSpec& braking = *findForm("gbt-braking");
+        QCOMPARE(braking.mainOutputIndex(), braking.outputIndex("v0"));
+        const FormSpec& analysis = *findForm("throw-analysis");
+        QCOMPARE(analysis.outputs[static_cast<std::size_t>(analysis.mainOutputIndex())].unit, std::string("km/h"));
+    }
+
     // A linked input cannot be uncertain, nor a choice linked.
     void linkedInputsAreNotUncertain() {
         Case c = example();

@@ -23,7 +23,7 @@
 namespace crashspeed::ui {
 namespace {
 
-// The first output of calculation `index` with its band, in its case (a
+// The main output of calculation `index` with its band, in its case (a
 // linked input takes its upstream output; bands joint over the chain):
 // "v1 = 42.69 km/h (41.88–43.49)".
 QString mainResult(const casefile::Case& c, int index) {
@@ -34,14 +34,8 @@ QString mainResult(const casefile::Case& c, int index) {
     if (!outcome.ok()) {
         return QCoreApplication::translate("crashspeed::ui::CaseView", "no result");
     }
-    // The first speed the form gives (else its first output).
-    int o = 0;
-    for (std::size_t i = 0; i < outcome.form->outputs.size(); ++i) {
-        if (outcome.form->outputs[i].unit == "km/h") {
-            o = static_cast<int>(i);
-            break;
-        }
-    }
+    // The form's main result (the first speed it gives, unless it names another).
+    const int o = outcome.form->mainOutputIndex();
     const OutputSpec& out = outcome.form->outputs[static_cast<std::size_t>(o)];
     const auto value = outcome.result.nominal.output(o);
     if (!value) {
