@@ -17,6 +17,7 @@
 #include <QDialog>
 #include <QDir>
 #include <QLineEdit>
+#include <QFile>
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QSettings>
@@ -98,6 +99,13 @@ public:
         }
         window->show();
         return QTest::qWaitForWindowExposed(window.get());
+    }
+
+    // A writable copy of `source` at `path` (opening a case leaves a lock
+    // beside it, so tests open copies); false when it cannot be made.
+    [[nodiscard]] static bool writableCopy(const QString& source, const QString& path) {
+        QFile::remove(path);
+        return QFile::copy(source, path) && QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
     }
 
 private:

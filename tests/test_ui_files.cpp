@@ -97,11 +97,7 @@ void TestUiFiles::cleanup() {
 // empty when it cannot be made.
 QString TestUiFiles::writableExample(const QString& name) const {
     const QString path = dir_.filePath(name);
-    if (!QFile::copy(kExample, path) ||
-        !QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner)) {
-        return {};
-    }
-    return path;
+    return test::UiTestFixture::writableCopy(kExample, path) ? path : QString();
 }
 
 void TestUiFiles::openAndEdit(const QString& path, const QString& m1) {

@@ -125,12 +125,8 @@ void TestUiLinks::init() {
     fixture_->clearRecovery();
     // A copy: opening leaves a lock beside the case.
     casePath_ = dir_.filePath(QStringLiteral("case-%1.json").arg(QTest::currentTestFunction()));
-    QFile::remove(casePath_);
-    QVERIFY(QFile::copy(kExample, casePath_));
-    QFile::setPermissions(casePath_, QFile::ReadOwner | QFile::WriteOwner);
-    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(test::UiTestFixture::writableCopy(kExample, casePath_));
+    QVERIFY(fixture_->openWindow(window_));
     QVERIFY(window_->openCase(casePath_));
     QCOMPARE(window_->document()->calculationCount(), 3);
 }
