@@ -57,6 +57,19 @@ int FormSpec::mainOutputIndex() const {
     return 0;
 }
 
+std::vector<int> FormSpec::opinionOutputIndices() const {
+    std::vector<int> indices;
+    for (const std::string& output : opinionOutputs) {
+        if (const int k = outputIndex(output); k >= 0) {
+            indices.push_back(k);
+        }
+    }
+    if (indices.empty()) {
+        indices.push_back(mainOutputIndex());
+    }
+    return indices;
+}
+
 int FormSpec::outputIndex(std::string_view outputId) const {
     for (std::size_t i = 0; i < outputs.size(); ++i) {
         if (outputs[i].id == outputId) {

@@ -179,8 +179,12 @@ struct FormSpec {
     DeriveFn derive = nullptr;  // nullptr: no derivation yet
     std::string mainInput;  // the main measured quantity (charts' default x)
     std::string mainOutput;  // the main result (the case list's); empty: the first speed, else the first output
+    // What a drafted 鉴定意见 states (report_opinion.cpp): the speeds of the
+    // vehicles, not the intermediate quantities; empty: the main result.
+    std::vector<std::string> opinionOutputs;
 
     int mainOutputIndex() const;  // mainOutput's index, else the first output in km/h, else 0
+    std::vector<int> opinionOutputIndices() const;  // opinionOutputs' indices, else {mainOutputIndex()}
 
     int inputIndex(std::string_view inputId) const;    // -1 when unknown
     int outputIndex(std::string_view outputId) const;  // -1 when unknown

@@ -243,6 +243,7 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = deriveFlight,
         .mainInput = "s_ground",
+        .mainOutput = "vc0",
     };
 }
 } // namespace flight
@@ -403,6 +404,8 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = deriveFlightSearle,
         .mainInput = "sp",
+        .mainOutput = "vc0_min",
+        .opinionOutputs = {"vc0_min", "vc0_max"},  // the bounds of Fig. 8
     };
 }
 } // namespace flightSearle

@@ -92,6 +92,7 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = deriveAnalysis,
         .mainInput = "vc0",
+        .opinionOutputs = {"sp"},  // the form answers how far the pedestrian is thrown
     };
 }
 } // namespace analysis
@@ -179,6 +180,7 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = deriveReconstruction,
         .mainInput = "sp",
+        .mainOutput = "vc0",
     };
 }
 } // namespace reconstruction
@@ -239,6 +241,8 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = deriveSearle,
         .mainInput = "sp",
+        .mainOutput = "vc0_min",
+        .opinionOutputs = {"vc0_min", "vc0_max"},  // the Searle bounds, eqs. (33)-(34)
     };
 }
 } // namespace searle

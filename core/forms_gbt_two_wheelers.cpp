@@ -80,6 +80,7 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = derive,
         .mainInput = "s",
+        .opinionOutputs = {"v1", "v2"},  // both vehicles' speeds
     };
 }
 } // namespace motorcycleSide
@@ -244,6 +245,7 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = derive,
         .mainInput = "s1",
+        .opinionOutputs = {"v1", "v2"},  // both vehicles' speeds
     };
 }
 } // namespace twoWheelerCentroid
@@ -300,6 +302,7 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = derive,
         .mainInput = "s",
+        .opinionOutputs = {"v1", "v2"},  // both vehicles' speeds
     };
 }
 } // namespace twoWheelerFrontSide

@@ -156,6 +156,7 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = derive,
         .mainInput = "x11",
+        .opinionOutputs = {"v1", "v2"},  // both vehicles' speeds
     };
 }
 } // namespace frontal
@@ -227,6 +228,7 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = derive,
         .mainInput = "x2",
+        .opinionOutputs = {"v1", "v2"},  // both vehicles' speeds
     };
 }
 } // namespace rearEnd
@@ -293,6 +295,7 @@ FormSpec spec() {
         .evaluate = evaluate,
         .derive = derive,
         .mainInput = "s1",
+        .opinionOutputs = {"v1", "v2"},  // both vehicles' speeds
     };
 }
 } // namespace rightAngle

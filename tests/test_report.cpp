@@ -396,7 +396,10 @@ QStringList handNumbers(const QString& file) {
     return {QStringLiteral("42.66"), QStringLiteral("16.00"), QStringLiteral("49.99")};
 }
 
-// The bands of the drafted opinion (hand numbers above), per language.
+// The bands of the drafted opinion (hand numbers above), per language: the
+// vehicles' speeds (FormSpec::opinionOutputs), and for the forward model of
+// Fig. 2 the total throw distance s_P it answers; one statement each, no
+// intermediate quantity (a pedestrian's launch speed, v_x, a bound of c_v).
 QStringList handBands(const QString& file, Language lang) {
     const QString dash = lang == Language::Chinese ? QStringLiteral("～") : QStringLiteral("–");
     if (file == QLatin1String("gbt-frontal.json")) {
@@ -405,7 +408,7 @@ QStringList handBands(const QString& file, Language lang) {
     if (file == QLatin1String("pedestrian.json")) {
         return {QStringLiteral("38.43 km/h"), QStringLiteral("42.17") + dash + QStringLiteral("47.03 km/h")};
     }
-    return {QStringLiteral("42.66 km/h"), QStringLiteral("49.99 km/h")};
+    return {QStringLiteral("16.00 m"), QStringLiteral("49.99 km/h")};
 }
 
 QString writtenText(const Case& c, const QString& pdf, Language lang, report::ReportResult* result = nullptr) {
@@ -525,6 +528,9 @@ void TestReport::opinionDraftedFromResults() {
     for (const QString& band : handBands(file, language)) {
         QVERIFY2(draft.contains(band), qPrintable(draft));
     }
+    const int statements = int(draft.count(language == Language::Chinese ? QStringLiteral("约为") : QStringLiteral(" was about ")));
+    // v1, v2 of row 1; v of row 9, v_C0 and Searle's two bounds; s_P and v_C0.
+    QCOMPARE(statements, file == QLatin1String("pedestrian.json") ? 4 : 2);
     if (file == QLatin1String("gbt-frontal.json")) {
         QVERIFY2(draft.contains(language == Language::Chinese ? QStringLiteral("1 车事故瞬间车速约为 41.88～43.49 km/h")
                                                            : QStringLiteral("the speed of car 1 at the instant of the accident was about 41.88–43.49 km/h")),

@@ -19,6 +19,7 @@
 #include "report/report.h"
 #include "report/report_checks.h"
 #include "report/report_labels.h"
+#include "report/report_opinion.h"
 #include "report/report_symbol.h"
 
 #include "casefile/case_chain.h"
@@ -72,6 +73,24 @@ private slots:
         QTest::addColumn<int>("lang");
         QTest::newRow("zh_CN") << static_cast<int>(Language::Chinese);
         QTest::newRow("en") << static_cast<int>(Language::English);
+    }
+
+    // The drafted opinion states each calculation's result, not the
+    // segments of 5.2.2: row 9's v (41.44–43.26 km/h), the speed at the start
+    // of braking v0 (62.76–69.23 km/h) and the stopping distance of
+    // calculation 3; the end of segment 2, which is row 9's v again, is not
+    // stated a second time.
+    void draftedOpinionStatesTheResults_data() { languages_data(); }
+    void draftedOpinionStatesTheResults() {
+        QFETCH(int, lang);
+        const auto language = static_cast<Language>(lang);
+        Case c = chainExample();
+        c.metadata.opinion.clear();
+        const QString draft = report::draftOpinion(c, language);
+        QVERIFY2(draft.contains(QStringLiteral("41.44") + dash(language) + QStringLiteral("43.26 km/h")), qPrintable(draft));
+        QVERIFY2(draft.contains(QStringLiteral("62.76") + dash(language) + QStringLiteral("69.23 km/h")), qPrintable(draft));
+        QCOMPARE(draft.count(QStringLiteral("41.44")), 1);
+        QCOMPARE(draft.count(language == Language::Chinese ? QStringLiteral("约为") : QStringLiteral(" was about ")), 3);
     }
 
     // Calculation 2's derivation starts with the step from calculation 1:

@@ -19,18 +19,23 @@ QString draftOpinion(const casefile::Case& c, const std::vector<casefile::Calcul
         if (!out.ok()) {
             continue;
         }
+        // The form's opinion outputs (FormSpec::opinionOutputs): the
+        // vehicles' speeds, not the intermediate quantities of the steps.
         QStringList speeds;
-        for (std::size_t k = 0; k < out.form->outputs.size(); ++k) {
-            const OutputSpec& o = out.form->outputs[k];
-            const auto v = out.result.nominal.output(static_cast<int>(k));
-            if (o.unit != "km/h" || !v) {
+        for (const int k : out.form->opinionOutputIndices()) {
+            const OutputSpec& o = out.form->outputs[static_cast<std::size_t>(k)];
+            const auto v = out.result.nominal.output(k);
+            if (!v) {
                 continue;
             }
-            const auto& band = k < out.result.bands.size() ? out.result.bands[k] : std::nullopt;
+            const auto& band = static_cast<std::size_t>(k) < out.result.bands.size() ? out.result.bands[static_cast<std::size_t>(k)]
+                                                                                       : std::nullopt;
             // A band whose ends round alike says no more than the value.
             const bool wide = band && casefile::roundedResult(band->min, o.unit) != casefile::roundedResult(band->max, o.unit);
-            const QString amount = wide ? casefile::bandText(*band, o.unit, lang)
-                                        : casefile::roundedResult(*v, o.unit) + QStringLiteral(" km/h");
+            QString amount = wide ? casefile::bandText(*band, o.unit, lang) : casefile::roundedResult(*v, o.unit);
+            if (!wide && !o.unit.empty()) {
+                amount += QLatin1Char(' ') + casefile::unitText(o.unit);
+            }
             speeds << label("opinion.speed", lang).arg(casefile::coreText(o.name, lang), amount);
         }
         if (speeds.isEmpty()) {
