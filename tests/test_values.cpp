@@ -24,6 +24,7 @@
 #include "models/message_texts.h"
 #include "models/number_parse.h"
 #include "models/uncertainty_model.h"
+#include "derivation.h"
 #include "registry.h"
 #include "test_support.h"
 
@@ -419,6 +420,23 @@ void TestValues::referencesInChinese() {
         QVERIFY2(!casefile::formReference(form, Language::Chinese).contains(english), form.reference.c_str());
         for (const InputSpec& input : form.inputs) {
             QVERIFY2(!zh(input.source.c_str()).contains(english), input.source.c_str());
+        }
+        // The derivation's cells, at the defaults and at every option of each choice.
+        std::vector<std::vector<double>> cases{form.defaults()};
+        for (std::size_t i = 0; i < form.inputs.size(); ++i) {
+            for (std::size_t option = 1; option < form.inputs[i].choices.size(); ++option) {
+                cases.push_back(form.defaults());
+                cases.back()[i] = static_cast<double>(option);
+            }
+        }
+        for (const std::vector<double>& values : cases) {
+            for (const DerivationCell& cell : derive(form, values).cells) {
+                // No English word but the sources' names.
+                const QString source = zh(cell.source.c_str());
+                const QString words = QString(source).remove(QRegularExpression(QStringLiteral("\\b(Batista|Searle|Wood|Appel)\\b")));
+                QVERIFY2(!source.contains(english) && !words.contains(QRegularExpression(QStringLiteral("[a-z]{4,}"))),
+                         qPrintable(form.id.c_str() + QStringLiteral(": ") + source));
+            }
         }
     }
 }

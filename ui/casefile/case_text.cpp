@@ -102,6 +102,14 @@ QString referenceText(const std::string& reference, Language lang) {
         add("\\bFigs?\\. ", "图 ");
         add("\\beqs?\\. ", "式 ");
         add("\\bnotes? (\\d+)", "注 \\1");
+        // The derivations' own notes (core/forms_gbt_*.cpp derive): "note
+        // (empirical)", "note: a launch from the height h, then a slide".
+        add("\\bnote \\(empirical\\)", "注（经验公式）");
+        add("\\bnote\\b", "注");
+        add("\\ba launch from the height h, then a slide", "自高度 h 抛出后滑移");
+        add("\\ba launch from the height h, then a roll", "自高度 h 抛出后翻滚");
+        add("\\bas printed\\b", "按原文");
+        add(": ", "：");
         add("\\b(?:erratum|errata|ERRATA) ", "勘误 ");
         add(", ", "，");
         return r;
