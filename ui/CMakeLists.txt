@@ -84,6 +84,7 @@ set(CRASHSPEED_UI_SOURCES
   widgets/focus_ring.cpp widgets/focus_ring.h
   widgets/formula_view.cpp widgets/formula_view.h
   widgets/panel_title.cpp widgets/panel_title.h
+  widgets/retranslating.h
   widgets/symbol_label.cpp widgets/symbol_label.h
 )
 add_library(crashspeed_ui STATIC ${CRASHSPEED_UI_SOURCES})

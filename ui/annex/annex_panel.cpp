@@ -4,14 +4,13 @@
 #include "annex/annex_table_view.h"
 #include "widgets/panel_title.h"
 
-#include <QEvent>
 #include <QLabel>
 #include <QVBoxLayout>
 
 namespace crashspeed::ui {
 
 AnnexPanel::AnnexPanel(const AnnexTable& table, QWidget* parent)
-    : QWidget(parent), table_(table), title_(new PanelTitle(1.2, this)), view_(new AnnexTableView(table, false, this)),
+    : Retranslating(parent), table_(table), title_(new PanelTitle(1.2, this)), view_(new AnnexTableView(table, false, this)),
       notes_(new QLabel(this)) {
     setObjectName(QStringLiteral("panel-annex-") + QString::fromStdString(table.id));
     notes_->setWordWrap(true);
@@ -21,13 +20,6 @@ AnnexPanel::AnnexPanel(const AnnexTable& table, QWidget* parent)
     layout->addWidget(view_, 1);
     layout->addWidget(notes_);
     retranslate();
-}
-
-void AnnexPanel::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    }
-    QWidget::changeEvent(event);
 }
 
 void AnnexPanel::retranslate() {

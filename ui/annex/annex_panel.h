@@ -3,6 +3,7 @@
 #pragma once
 
 #include "annex_b.h"
+#include "widgets/retranslating.h"
 
 #include <QWidget>
 
@@ -14,18 +15,15 @@ class PanelTitle;
 
 class AnnexTableView;
 
-class AnnexPanel : public QWidget {
+class AnnexPanel : public Retranslating<QWidget> {
     Q_OBJECT
 
 public:
     explicit AnnexPanel(const AnnexTable& table, QWidget* parent = nullptr);
     AnnexTableView* view() const { return view_; }
 
-protected:
-    void changeEvent(QEvent* event) override;
-
 private:
-    void retranslate();
+    void retranslate() override;
 
     const AnnexTable& table_;
     PanelTitle* title_;

@@ -3,7 +3,6 @@
 #include "annex/annex_table_view.h"
 
 #include <QDialogButtonBox>
-#include <QEvent>
 #include <QLabel>
 #include <QPushButton>
 #include <QScreen>
@@ -14,7 +13,7 @@
 namespace crashspeed::ui {
 
 AnnexPicker::AnnexPicker(const AnnexTable& table, const QString& symbol, QWidget* parent)
-    : QDialog(parent), table_(table), symbol_(symbol), intro_(new QLabel(this)),
+    : Retranslating(parent), table_(table), symbol_(symbol), intro_(new QLabel(this)),
       view_(new AnnexTableView(table, true, this)), notes_(new QLabel(this)),
       buttons_(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this)) {
     setObjectName(QStringLiteral("annex-picker"));
@@ -52,13 +51,6 @@ void AnnexPicker::fitToScreen() {
 AnnexChoice AnnexPicker::choice() const { return view_->choice(); }
 
 bool AnnexPicker::selectCell(int row, int column) { return view_->selectCell(row, column); }
-
-void AnnexPicker::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    }
-    QDialog::changeEvent(event);
-}
 
 void AnnexPicker::retranslate() {
     setWindowTitle(tr("GB/T 33195-2016 Annex B — %1").arg(annexTableTitle(table_)));

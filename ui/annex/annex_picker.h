@@ -3,6 +3,7 @@
 #pragma once
 
 #include "models/annex_format.h"
+#include "widgets/retranslating.h"
 
 #include <QDialog>
 
@@ -13,7 +14,7 @@ namespace crashspeed::ui {
 
 class AnnexTableView;
 
-class AnnexPicker : public QDialog {
+class AnnexPicker : public Retranslating<QDialog> {
     Q_OBJECT
 
 public:
@@ -24,11 +25,8 @@ public:
     bool selectCell(int row, int column);
     AnnexTableView* table() const { return view_; }
 
-protected:
-    void changeEvent(QEvent* event) override;
-
 private:
-    void retranslate();
+    void retranslate() override;
     void fitToScreen();
 
     const AnnexTable& table_;

@@ -5,7 +5,6 @@
 #include <QCheckBox>
 #include <QDateEdit>
 #include <QDialogButtonBox>
-#include <QEvent>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -48,7 +47,7 @@ QLineEdit* shortText(QWidget* parent, const QString& name) {
 
 CaseInfoDialog::CaseInfoDialog(const casefile::Metadata& metadata, const std::vector<casefile::Attachment>& attachments,
                                QWidget* parent)
-    : QDialog(parent), attachments_(attachments), tabs_(new QTabWidget(this)) {
+    : Retranslating(parent), attachments_(attachments), tabs_(new QTabWidget(this)) {
     setObjectName(QStringLiteral("case-info-dialog"));
     auto label = [this](const char* text) {
         auto* l = new QLabel(this);
@@ -377,13 +376,6 @@ void CaseInfoDialog::showAttachment(int index) {
         preview_->setPixmap({});
         preview_->setText(QString::fromUtf8(a.data.left(400)));
     }
-}
-
-void CaseInfoDialog::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    }
-    QDialog::changeEvent(event);
 }
 
 void CaseInfoDialog::setDraftOpinion(const QString& draft) {

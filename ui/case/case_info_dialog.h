@@ -8,6 +8,7 @@
 #pragma once
 
 #include "casefile/case_model.h"
+#include "widgets/retranslating.h"
 
 #include <QDialog>
 
@@ -25,7 +26,7 @@ class QTabWidget;
 
 namespace crashspeed::ui {
 
-class CaseInfoDialog : public QDialog {
+class CaseInfoDialog : public Retranslating<QDialog> {
     Q_OBJECT
 
 public:
@@ -49,11 +50,8 @@ public:
     QTabWidget* tabs() const { return tabs_; }
     void accept() override;  // checks the limits first
 
-protected:
-    void changeEvent(QEvent* event) override;
-
 private:
-    void retranslate();
+    void retranslate() override;
     void refreshAttachments();
     void showAttachment(int index);
     void chooseAttachment(casefile::Attachment::Role role);

@@ -9,7 +9,6 @@
 #include "models/core_text.h"
 #include "registry.h"
 
-#include <QEvent>
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -56,7 +55,7 @@ QString mainResult(const casefile::Case& c, int index) {
 } // namespace
 
 CaseView::CaseView(CaseDocument& document, QWidget* parent)
-    : QWidget(parent), document_(document), header_(new CachedLabel(this)), caseName_(new CachedLabel(this)),
+    : Retranslating(parent), document_(document), header_(new CachedLabel(this)), caseName_(new CachedLabel(this)),
       empty_(new CachedLabel(this)),
       list_(new QTreeWidget(this)),
       open_(new QPushButton(this)), add_(new QPushButton(this)), rename_(new QPushButton(this)),
@@ -272,15 +271,8 @@ void CaseView::updateButtons() {
     remove_->setEnabled(any);
 }
 
-void CaseView::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        results_.clear();
-        retranslate();
-    }
-    QWidget::changeEvent(event);
-}
-
 void CaseView::retranslate() {
+    results_.clear();  // the cached result texts are in the old language
     list_->setHeaderLabels({tr("#"), tr("Calculation and main result")});
     list_->setAccessibleName(tr("Calculations of the case"));
     empty_->setText(tr("No calculations yet. “Add to Case” in a form's panel stores its values here; the case file saves them with their bases."));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "casefile/case_model.h"
+#include "widgets/retranslating.h"
 
 #include <QWidget>
 
@@ -19,7 +20,7 @@ namespace crashspeed::ui {
 
 class CaseDocument;
 
-class CaseView : public QWidget {
+class CaseView : public Retranslating<QWidget> {
     Q_OBJECT
 
 public:
@@ -39,13 +40,12 @@ signals:
     void infoRequested();
 
 protected:
-    void changeEvent(QEvent* event) override;
     void showEvent(QShowEvent* event) override;
 
 private:
     void scheduleRefresh(int delayMs);
     void updateButtons();
-    void retranslate();
+    void retranslate() override;
 
     CaseDocument& document_;
     QLabel* header_;

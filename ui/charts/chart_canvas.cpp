@@ -71,7 +71,7 @@ void ChartCanvas::setNiceRange(QValueAxis* axis, double lo, double hi, int ticks
 }
 
 ChartCanvas::ChartCanvas(QWidget* parent)
-    : QChartView(new QChart, parent), legend_(new ChartLegend(this)), axisX_(new QValueAxis), axisY_(new QValueAxis) {
+    : Retranslating(new QChart, parent), legend_(new ChartLegend(this)), axisX_(new QValueAxis), axisY_(new QValueAxis) {
     setRenderHint(QPainter::Antialiasing);
     chart()->setAnimationOptions(QChart::NoAnimation);
     // Qt Charts' legend is not shown but stays "visible" (detached, fully
@@ -152,14 +152,12 @@ void ChartCanvas::paintEvent(QPaintEvent* event) {
 }
 
 void ChartCanvas::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    } else if (event->type() == QEvent::FontChange) {
+    if (event->type() == QEvent::FontChange) {
         applyFonts();
         legend_->setEntries({});  // measured in the old font
         scheduleLegend();
     }
-    QChartView::changeEvent(event);
+    Retranslating::changeEvent(event);
 }
 
 void ChartCanvas::applyFonts() {

@@ -4,6 +4,8 @@
 // entries need.
 #pragma once
 
+#include "widgets/retranslating.h"
+
 #include <QChartView>
 
 class QAbstractAxis;
@@ -15,7 +17,7 @@ namespace crashspeed::ui {
 
 class ChartLegend;
 
-class ChartCanvas : public QChartView {
+class ChartCanvas : public Retranslating<QChartView> {
     Q_OBJECT
 
 public:
@@ -36,7 +38,6 @@ protected:
     void changeEvent(QEvent* event) override;
     void paintEvent(QPaintEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
-    virtual void retranslate() = 0;
 
     QLineSeries* addLine(const QColor& color, qreal width, Qt::PenStyle style = Qt::SolidLine);
     // Sets the axis to [lo, hi] widened to "nice" ticks (steps of 1, 2 or 5

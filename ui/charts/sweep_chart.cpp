@@ -7,7 +7,6 @@
 
 #include <QChart>
 #include <QComboBox>
-#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLegend>
@@ -187,7 +186,7 @@ void SweepCanvas::retranslate() {
 }
 
 SweepChart::SweepChart(const FormModel& model, QWidget* parent)
-    : QWidget(parent), model_(model), inputLabel_(new QLabel(this)), outputLabel_(new QLabel(this)),
+    : Retranslating(parent), model_(model), inputLabel_(new QLabel(this)), outputLabel_(new QLabel(this)),
       inputs_(new QComboBox(this)), outputs_(new QComboBox(this)), canvas_(new SweepCanvas(this)) {
     setObjectName(QStringLiteral("sweep"));
     inputs_->setObjectName(QStringLiteral("sweep-input"));
@@ -232,13 +231,6 @@ std::vector<int> SweepChart::selectedOutputs() const {
 }
 
 void SweepChart::refresh() { canvas_->setData(model_, inputs_->count() > 0 ? selectedInput() : -1, selectedOutputs()); }
-
-void SweepChart::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    }
-    QWidget::changeEvent(event);
-}
 
 void SweepChart::retranslate() {
     const FormSpec& form = model_.form();

@@ -6,6 +6,7 @@
 #include "charts/chart_canvas.h"
 #include "charts/chart_series.h"
 #include "models/form_model.h"
+#include "widgets/retranslating.h"
 
 #include <QWidget>
 
@@ -44,7 +45,7 @@ private:
     std::vector<double> sweptWith_;
 };
 
-class SweepChart : public QWidget {
+class SweepChart : public Retranslating<QWidget> {
     Q_OBJECT
 
 public:
@@ -57,11 +58,8 @@ public:
     int selectedInput() const;
     std::vector<int> selectedOutputs() const;
 
-protected:
-    void changeEvent(QEvent* event) override;
-
 private:
-    void retranslate();
+    void retranslate() override;
 
     const FormModel& model_;
     QLabel* inputLabel_;

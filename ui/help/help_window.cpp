@@ -21,7 +21,7 @@ constexpr int kUrlRole = Qt::UserRole;
 }
 
 HelpWindow::HelpWindow(HelpBrowser::ShortcutSource shortcuts, QWidget* parent)
-    : QWidget(parent, Qt::Window), contents_(new QTreeWidget(this)),
+    : Retranslating(parent, Qt::Window), contents_(new QTreeWidget(this)),
       browser_(new HelpBrowser(std::move(shortcuts), this)), back_(new QAction(this)), forward_(new QAction(this)),
       home_(new QAction(this)) {
     setObjectName(QStringLiteral("help-window"));
@@ -143,13 +143,11 @@ void HelpWindow::retranslate() {
 }
 
 void HelpWindow::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    } else if ((event->type() == QEvent::FontChange || event->type() == QEvent::ApplicationFontChange) &&
-               browser_->source().isValid()) {
+    if ((event->type() == QEvent::FontChange || event->type() == QEvent::ApplicationFontChange) &&
+        browser_->source().isValid()) {
         browser_->reload();  // the formulas typeset again in the zoomed font
     }
-    QWidget::changeEvent(event);
+    Retranslating::changeEvent(event);
 }
 
 } // namespace crashspeed::ui

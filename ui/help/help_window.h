@@ -6,6 +6,7 @@
 #pragma once
 
 #include "help/help_browser.h"
+#include "widgets/retranslating.h"
 
 #include <QWidget>
 
@@ -15,7 +16,7 @@ class QTreeWidgetItem;
 
 namespace crashspeed::ui {
 
-class HelpWindow : public QWidget {
+class HelpWindow : public Retranslating<QWidget> {
     Q_OBJECT
 
 public:
@@ -32,7 +33,7 @@ protected:
 
 private:
     void buildContents();
-    void retranslate();
+    void retranslate() override;
     void selectContentsItem(const QUrl& url);
     QTreeWidgetItem* addItem(QTreeWidgetItem* parent, const QString& text, const QUrl& url);
 

@@ -52,7 +52,7 @@
 namespace crashspeed::ui {
 
 MainWindow::MainWindow(Language& language, Zoom& zoom, QWidget* parent)
-    : QMainWindow(parent), language_(language), zoom_(zoom), document_(new CaseDocument(this)),
+    : Retranslating(parent), language_(language), zoom_(zoom), document_(new CaseDocument(this)),
       files_(new CaseFileController(*document_, language, this)),
       navigator_(new Navigator(this)), caseView_(new CaseView(*document_, this)),
       leftColumn_(new QSplitter(Qt::Vertical, this)), stack_(new QStackedWidget(this)),
@@ -163,13 +163,6 @@ MainWindow::~MainWindow() {
 QAction* MainWindow::action(const QString& name) const {
     const auto it = actions_.find(name);
     return it == actions_.end() ? nullptr : it->second;
-}
-
-void MainWindow::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    }
-    QMainWindow::changeEvent(event);
 }
 
 QWidget* MainWindow::panel(const QString& id) {

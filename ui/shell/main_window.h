@@ -4,6 +4,8 @@
 // case's file commands and their questions are CaseFileController's.
 #pragma once
 
+#include "widgets/retranslating.h"
+
 #include <QMainWindow>
 
 #include <initializer_list>
@@ -31,7 +33,7 @@ class Language;
 class Navigator;
 class Zoom;
 
-class MainWindow : public QMainWindow {
+class MainWindow : public Retranslating<QMainWindow> {
     Q_OBJECT
 
 public:
@@ -81,13 +83,12 @@ public:
 protected:
     void closeEvent(QCloseEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
-    void changeEvent(QEvent* event) override;
 
 private:
     void createActions();
     void createMenus();
     void addActions(QWidget* to, std::initializer_list<const char*> names);
-    void retranslate();
+    void retranslate() override;
     void updateStatus();
     void copyResults();
     void savePanelImage();

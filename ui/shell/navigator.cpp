@@ -24,7 +24,7 @@ const QString kAnnexPrefix = QStringLiteral("annex:");
 QString Navigator::annexEntry(const std::string& tableId) { return kAnnexPrefix + QString::fromStdString(tableId); }
 bool Navigator::isAnnexEntry(const QString& id) { return id.startsWith(kAnnexPrefix); }
 
-Navigator::Navigator(QWidget* parent) : QTreeWidget(parent) {
+Navigator::Navigator(QWidget* parent) : Retranslating(parent) {
     setObjectName(QStringLiteral("navigator"));
     setHeaderHidden(true);
     setRootIsDecorated(true);
@@ -81,10 +81,7 @@ void Navigator::setGroupFonts() {
 }
 
 void Navigator::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    }
-    QTreeWidget::changeEvent(event);
+    Retranslating::changeEvent(event);
     if (event->type() == QEvent::FontChange) {
         setGroupFonts();
     }

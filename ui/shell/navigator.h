@@ -4,11 +4,13 @@
 // unique; the full title is the panel's heading and the tooltip.
 #pragma once
 
+#include "widgets/retranslating.h"
+
 #include <QTreeWidget>
 
 namespace crashspeed::ui {
 
-class Navigator : public QTreeWidget {
+class Navigator : public Retranslating<QTreeWidget> {
     Q_OBJECT
 
 public:
@@ -41,7 +43,7 @@ protected:
 
 private:
     void build();
-    void retranslate();
+    void retranslate() override;
     void setGroupFonts();
     QTreeWidgetItem* itemFor(const QString& id) const;
 

@@ -7,7 +7,6 @@
 #include "widgets/panel_title.h"
 #include "registry.h"
 
-#include <QEvent>
 #include <QLabel>
 #include <QListWidget>
 #include <QSplitter>
@@ -44,7 +43,7 @@ QString lineValue(const DemoLine& line) {
 } // namespace
 
 ErrataView::ErrataView(QWidget* parent)
-    : QWidget(parent), title_(new PanelTitle(1.3, this)), intro_(new QLabel(this)), list_(new QListWidget(this)),
+    : Retranslating(parent), title_(new PanelTitle(1.3, this)), intro_(new QLabel(this)), list_(new QListWidget(this)),
       browser_(new QTextBrowser(this)) {
     setObjectName(QStringLiteral("errata-view"));
     list_->setObjectName(QStringLiteral("errata-list"));
@@ -66,7 +65,7 @@ ErrataView::ErrataView(QWidget* parent)
             browser_->scrollToAnchor(list_->item(row)->data(Qt::UserRole).toString());
         }
     });
-    rebuild();
+    retranslate();
 }
 
 bool ErrataView::showErratum(const QString& id) {
@@ -111,7 +110,7 @@ QString ErrataView::erratumHtml(const QString& id) {
     return html;
 }
 
-void ErrataView::rebuild() {
+void ErrataView::retranslate() {
     title_->setTexts(tr("Errata of the references"));
     list_->setAccessibleName(tr("Errata of the references"));
     intro_->setText(tr("Every correction CrashSpeed applies to Batista (2008) and to GB/T 33195-2016, with the printed "
@@ -132,13 +131,6 @@ void ErrataView::rebuild() {
     if (current >= 0 && current < list_->count()) {
         list_->setCurrentRow(current);
     }
-}
-
-void ErrataView::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        rebuild();
-    }
-    QWidget::changeEvent(event);
 }
 
 } // namespace crashspeed::ui

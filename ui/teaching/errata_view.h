@@ -4,6 +4,8 @@
 // number shows it, its computation done live by the core (errata_demo.h).
 #pragma once
 
+#include "widgets/retranslating.h"
+
 #include <QWidget>
 
 class QLabel;
@@ -14,7 +16,7 @@ namespace crashspeed::ui {
 
 class PanelTitle;
 
-class ErrataView : public QWidget {
+class ErrataView : public Retranslating<QWidget> {
     Q_OBJECT
 
 public:
@@ -27,11 +29,8 @@ public:
     // The HTML of one erratum as the view shows it (empty when unknown).
     static QString erratumHtml(const QString& id);
 
-protected:
-    void changeEvent(QEvent* event) override;
-
 private:
-    void rebuild();
+    void retranslate() override;  // the list and the page, built anew in the current language
 
     PanelTitle* title_;
     QLabel* intro_;

@@ -55,7 +55,7 @@ QString commonText(const PaperTable& table) {
 } // namespace
 
 VerificationView::VerificationView(QWidget* parent)
-    : QWidget(parent), title_(new PanelTitle(1.3, this)), intro_(new QLabel(this)), tabs_(new QTabWidget(this)),
+    : Retranslating(parent), title_(new PanelTitle(1.3, this)), intro_(new QLabel(this)), tabs_(new QTabWidget(this)),
       chart_(new VerificationChart(this)) {
     setObjectName(QStringLiteral("verification-view"));
     tabs_->setObjectName(QStringLiteral("verification-tables"));
@@ -88,13 +88,13 @@ VerificationView::VerificationView(QWidget* parent)
     layout->addWidget(title_);
     layout->addWidget(intro_);
     layout->addWidget(split, 1);
-    rebuild();
+    retranslate();
 }
 
 int VerificationView::tableCount() const { return static_cast<int>(tables_.size()); }
 QTableWidget* VerificationView::table(int k) const { return tables_[static_cast<std::size_t>(k)]; }
 
-void VerificationView::rebuild() {
+void VerificationView::retranslate() {
     title_->setTexts(tr("Paper verification: Batista (2008) Tables 1, 2, 6, 7, 8"));
     intro_->setText(tr("Each row is computed now from its inputs by the same form the panels use, with the corrected "
                        "captions of the errata. Δ = |computed − printed|; up to %1 it is the printed rounding (green), "
@@ -179,13 +179,11 @@ void VerificationView::fitTables() {
 }
 
 void VerificationView::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        rebuild();
-    } else if (event->type() == QEvent::FontChange) {
+    if (event->type() == QEvent::FontChange) {
         // After the children have their new font (they get it after this widget).
         QTimer::singleShot(0, this, &VerificationView::fitTables);
     }
-    QWidget::changeEvent(event);
+    Retranslating::changeEvent(event);
 }
 
 } // namespace crashspeed::ui

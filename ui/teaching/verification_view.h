@@ -5,6 +5,8 @@
 // residual, and the chart of computed against reference speed with ±15 %.
 #pragma once
 
+#include "widgets/retranslating.h"
+
 #include <QWidget>
 
 class QLabel;
@@ -17,7 +19,7 @@ class PanelTitle;
 
 class VerificationChart;
 
-class VerificationView : public QWidget {
+class VerificationView : public Retranslating<QWidget> {
     Q_OBJECT
 
 public:
@@ -39,7 +41,7 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
-    void rebuild();
+    void retranslate() override;  // the tables computed and captioned anew in the current language
     void fitTables();
 
     PanelTitle* title_;

@@ -5,7 +5,6 @@
 #include "models/number_parse.h"
 
 #include <QComboBox>
-#include <QEvent>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -46,7 +45,7 @@ void markSetupField(QWidget* field, bool marked, const QString& reason) {
 }
 
 UncertaintyInputs::UncertaintyInputs(UncertaintyModel& model, const FormModel& panel, QWidget* parent)
-    : QWidget(parent), model_(model), panel_(panel), grid_(new QGridLayout), corrTitle_(new QLabel(this)),
+    : Retranslating(parent), model_(model), panel_(panel), grid_(new QGridLayout), corrTitle_(new QLabel(this)),
       pairsLayout_(new QVBoxLayout), addPair_(new QPushButton(this)) {
     setObjectName(QStringLiteral("uncertainty-inputs"));
     grid_->setContentsMargins(0, 0, 0, 0);
@@ -315,13 +314,6 @@ void UncertaintyInputs::pairEdited() {
         model_.correlations.push_back({p.first->currentData().toInt(), p.second->currentData().toInt(), r.value.value_or(0.0)});
     }
     emit changed();
-}
-
-void UncertaintyInputs::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    }
-    QWidget::changeEvent(event);
 }
 
 void UncertaintyInputs::retranslate() {

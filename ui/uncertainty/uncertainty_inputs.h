@@ -5,6 +5,7 @@
 #pragma once
 
 #include "models/uncertainty_model.h"
+#include "widgets/retranslating.h"
 
 #include <QWidget>
 
@@ -24,7 +25,7 @@ namespace crashspeed::ui {
 // clears the mark), with the reason as its tooltip when marked.
 void markSetupField(QWidget* field, bool marked, const QString& reason = {});
 
-class UncertaintyInputs : public QWidget {
+class UncertaintyInputs : public Retranslating<QWidget> {
     Q_OBJECT
 
 public:
@@ -55,9 +56,6 @@ public:
 signals:
     void changed();
 
-protected:
-    void changeEvent(QEvent* event) override;
-
 private:
     struct PairRow {
         QWidget* box = nullptr;
@@ -71,7 +69,7 @@ private:
     void pairEdited();
     void removePair(QWidget* box);
     void addPairRow(int first, int second, double r);
-    void retranslate();
+    void retranslate() override;
     InputValue panelValue(int input) const;
 
     UncertaintyModel& model_;

@@ -14,7 +14,6 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QEvent>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -53,7 +52,7 @@ constexpr int kMaxSamples = 1'000'000;  // the GUI's limit (the CLI allows more)
 } // namespace
 
 UncertaintyView::UncertaintyView(const FormModel& panel, CaseDocument& document, const QString& formId, QWidget* parent)
-    : QWidget(parent), panel_(panel), document_(document), formId_(formId), shared_(document.panel(formId)->uncertainty),
+    : Retranslating(parent), panel_(panel), document_(document), formId_(formId), shared_(document.panel(formId)->uncertainty),
       model_(shared_), runner_(new UncertaintyRunner(this)),
       inputs_(new UncertaintyInputs(model_, panel, this)), samplesLabel_(new QLabel(this)), samples_(new QSpinBox(this)),
       seedLabel_(new QLabel(this)), seed_(new QSpinBox(this)), run_(new QPushButton(this)),
@@ -382,13 +381,6 @@ void UncertaintyView::updateTornado() {
     }
     t.output = selectedOutput();
     tornado_->setData(panel_.form(), t);
-}
-
-void UncertaintyView::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    }
-    QWidget::changeEvent(event);
 }
 
 void UncertaintyView::retranslate() {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "models/uncertainty_model.h"
+#include "widgets/retranslating.h"
 
 #include <QWidget>
 
@@ -30,7 +31,7 @@ class TornadoChart;
 class UncertaintyInputs;
 class UncertaintyRunner;
 
-class UncertaintyView : public QWidget {
+class UncertaintyView : public Retranslating<QWidget> {
     Q_OBJECT
 
 public:
@@ -81,9 +82,6 @@ public:
 signals:
     void runFinished();
 
-protected:
-    void changeEvent(QEvent* event) override;
-
 private:
     void setupChanged();
     // The user changed the set-up: it is kept, and the edit is reported.
@@ -92,7 +90,7 @@ private:
     void finished();
     void showResult();
     void updateTornado();
-    void retranslate();
+    void retranslate() override;
 
     void follow();  // the document's set-up changed
 
