@@ -2,6 +2,8 @@
 // labels follow GLOSSARY.md; Chinese labels are the standard's.
 #include "annex_b.h"
 
+#include "find_by.h"
+
 namespace crashspeed {
 namespace {
 
@@ -143,13 +145,6 @@ const std::vector<AnnexTable>& annexTables() {
     return all;
 }
 
-const AnnexTable* findAnnexTable(std::string_view id) {
-    for (const auto& table : annexTables()) {
-        if (table.id == id) {
-            return &table;
-        }
-    }
-    return nullptr;
-}
+const AnnexTable* findAnnexTable(std::string_view id) { return findBy(annexTables(), &AnnexTable::id, id); }
 
 } // namespace crashspeed

@@ -2,6 +2,7 @@
 // derive(), which validates the inputs as evaluate() does.
 #include "derivation.h"
 
+#include "find_by.h"
 #include "tr.h"
 
 #include <cctype>
@@ -82,14 +83,7 @@ expr::TexAtom texValue(double value, std::string_view unit, int digits) {
 
 // ---- Derivation ----------------------------------------------------------------
 
-const DerivationCell* Derivation::find(std::string_view id) const {
-    for (const auto& cell : cells) {
-        if (cell.id == id) {
-            return &cell;
-        }
-    }
-    return nullptr;
-}
+const DerivationCell* Derivation::find(std::string_view id) const { return findBy(cells, &DerivationCell::id, id); }
 
 std::optional<double> Derivation::value(std::string_view id) const {
     const DerivationCell* cell = find(id);

@@ -1,5 +1,6 @@
 #include "errata.h"
 
+#include "find_by.h"
 #include "tr.h"
 
 namespace crashspeed {
@@ -88,13 +89,6 @@ const std::vector<Erratum>& errata() {
     return all;
 }
 
-const Erratum* findErratum(std::string_view id) {
-    for (const auto& erratum : errata()) {
-        if (id == erratum.id) {
-            return &erratum;
-        }
-    }
-    return nullptr;
-}
+const Erratum* findErratum(std::string_view id) { return findBy(errata(), &Erratum::id, id); }
 
 } // namespace crashspeed

@@ -9,6 +9,7 @@
 // Numbers in C syntax (std::from_chars: digits, '.', an exponent), so that
 // the shortest round-trip digits of toText() read back to the same double.
 #include "expr.h"
+#include "find_by.h"
 
 #include <array>
 #include <cctype>
@@ -34,14 +35,7 @@ constexpr std::array<Function, 14> kFunctions{{
     {"max", Op::max, 2, 64},  {"posroot", Op::posroot, 2, 5},
 }};
 
-const Function* findFunction(std::string_view name) {
-    for (const Function& f : kFunctions) {
-        if (f.name == name) {
-            return &f;
-        }
-    }
-    return nullptr;
-}
+const Function* findFunction(std::string_view name) { return findBy(kFunctions, &Function::name, name); }
 
 bool identStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_'; }
 bool identChar(char c) { return identStart(c) || std::isdigit(static_cast<unsigned char>(c)) != 0; }

@@ -1,5 +1,7 @@
 #include "registry.h"
 
+#include "find_by.h"
+
 namespace crashspeed {
 
 const std::vector<FormSpec>& forms() {
@@ -21,13 +23,6 @@ const std::vector<FormSpec>& forms() {
     return all;
 }
 
-const FormSpec* findForm(std::string_view id) {
-    for (const auto& form : forms()) {
-        if (form.id == id) {
-            return &form;
-        }
-    }
-    return nullptr;
-}
+const FormSpec* findForm(std::string_view id) { return findBy(forms(), &FormSpec::id, id); }
 
 } // namespace crashspeed

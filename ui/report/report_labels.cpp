@@ -1,6 +1,6 @@
 #include "report/report_labels.h"
 
-#include <cstring>
+#include "find_by.h"
 
 namespace crashspeed::report {
 namespace {
@@ -125,14 +125,7 @@ const Label kLabels[] = {
 };
 // clang-format on
 
-const Label* find(const char* key) {
-    for (const auto& l : kLabels) {
-        if (std::strcmp(l.key, key) == 0) {
-            return &l;
-        }
-    }
-    return nullptr;
-}
+const Label* find(const char* key) { return findBy(kLabels, &Label::key, key); }
 
 } // namespace
 

@@ -1,6 +1,7 @@
 #include "teaching/errata_demo.h"
 
 #include "batista.h"
+#include "find_by.h"
 #include "models/core_text.h"
 #include "gbt.h"
 #include "models/number_format.h"
@@ -64,14 +65,7 @@ double maxResidual(const PaperTable& table) {
     return worst;
 }
 
-const PaperTable* paperTable(const char* id) {
-    for (const auto& t : paperTables()) {
-        if (t.id == id) {
-            return &t;
-        }
-    }
-    return nullptr;
-}
+const PaperTable* paperTable(const char* id) { return findBy(paperTables(), &PaperTable::id, id); }
 
 // The table with some caption values replaced (the caption as printed).
 PaperTable withCaption(const PaperTable& table, const std::vector<std::pair<const char*, double>>& printed) {
