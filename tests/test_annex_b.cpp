@@ -3,10 +3,12 @@
 // values (reference/gbt-33195-2016.md, Tables B.1-B.5; GLOSSARY.md labels).
 #include "annex_b.h"
 #include "registry.h"
+#include "test_support.h"
 
 #include <QtTest>
 
 using namespace crashspeed;
+using crashspeed::testing::columns;
 
 namespace {
 
@@ -58,12 +60,8 @@ void TestAnnexB::tables() {
 }
 
 void TestAnnexB::titles_data() {
-    QTest::addColumn<QString>("id");
-    QTest::addColumn<QString>("title");
-    QTest::addColumn<QString>("titleZh");
-    QTest::addColumn<QString>("quantity");
-    QTest::addColumn<int>("rows");
-    QTest::addColumn<int>("columns");
+    columns<QString, QString, QString, QString, int, int>("id", "title", "titleZh", "quantity",
+                                                          "rows", "columns");
     // GLOSSARY.md "Annex B tables" (first letter capitalised); row/column counts as printed.
     QTest::newRow("B.1") << "B.1" << "reference sliding adhesion coefficients of cars" << "汽车滑动附着系数参考值" << "φ" << 11 << 4;
     QTest::newRow("B.2") << "B.2" << "body sliding friction coefficients after rollover" << "翻车时车身滑动摩擦系数参考值" << "μ" << 9 << 1;
@@ -110,13 +108,8 @@ void TestAnnexB::shape() {
 }
 
 void TestAnnexB::cells_data() {
-    QTest::addColumn<QString>("table");
-    QTest::addColumn<QString>("groupZh");
-    QTest::addColumn<QString>("labelZh");
-    QTest::addColumn<int>("column");
-    QTest::addColumn<double>("min");
-    QTest::addColumn<double>("max");
-    QTest::addColumn<bool>("approximate");
+    columns<QString, QString, QString, int, double, double, bool>(
+        "table", "groupZh", "labelZh", "column", "min", "max", "approximate");
     // B.1 (columns: dry <48, dry >48, wet <48, wet >48 km/h; erratum G8)
     QTest::newRow("B.1-concrete-new-dry-below48") << "B.1" << "混凝土路面" << "新铺装" << 0 << 0.80 << 1.00 << false;
     QTest::newRow("B.1-concrete-new-dry-above48") << "B.1" << "混凝土路面" << "新铺装" << 1 << 0.70 << 0.85 << false;

@@ -120,11 +120,8 @@ private slots:
 // the corrections of ERRATA.md), and Tables 1, 2, 6, 7, 8 with the parameters
 // ERRATA.md gives.
 void TestBatista::paperValues_data() {
-    QTest::addColumn<QString>("form");
-    QTest::addColumn<QString>("inputs");
-    QTest::addColumn<QString>("output");
-    QTest::addColumn<double>("expected");
-    QTest::addColumn<double>("tolerance");
+    columns<QString, QString, QString, double, double>("form", "inputs", "output", "expected",
+                                                       "tolerance");
 
     auto row = [](const char* name, const char* form, const char* inputs, const char* output,
                   double expected, double tolerance) {
@@ -393,10 +390,7 @@ void TestBatista::stopsAtLandingWarns() {
 }
 
 void TestBatista::domainErrors_data() {
-    QTest::addColumn<QString>("form");
-    QTest::addColumn<QString>("inputs");
-    QTest::addColumn<QString>("code");
-    QTest::addColumn<QString>("parameter");
+    columns<QString, QString, QString, QString>("form", "inputs", "code", "parameter");
     QTest::newRow("searle-sp-too-short") << "throw-searle" << "sp=2" << code::noSolution << "sp";
     QTest::newRow("searle-downhill-too-steep") << "throw-searle" << "p=-30 mu=0.2" << code::noSolution << "mu";
     QTest::newRow("analysis-mu-out-of-range") << "throw-analysis" << "mu=4" << code::outOfRange << "mu";

@@ -26,6 +26,7 @@
 
 using namespace crashspeed;
 using namespace crashspeed::casefile;
+using crashspeed::testing::columns;
 
 namespace {
 
@@ -149,8 +150,7 @@ private slots:
 };
 
 void TestCaseFile::jsonNumbers_data() {
-    QTest::addColumn<double>("value");
-    QTest::addColumn<QByteArray>("text");
+    columns<double, QByteArray>("value", "text");
     // RFC 8785 appendix B / ECMAScript Number::toString.
     QTest::newRow("zero") << 0.0 << QByteArray("0");
     QTest::newRow("minus-zero") << -0.0 << QByteArray("0");
@@ -307,9 +307,8 @@ void TestCaseFile::recordedResultsAndWarnings() {
 }
 
 void TestCaseFile::corrupted_data() {
-    QTest::addColumn<QByteArray>("bytes");
-    QTest::addColumn<QString>("pointer");
-    QTest::addColumn<QString>("expected");  // a part of the message
+    // expected: a part of the message.
+    columns<QByteArray, QString, QString>("bytes", "pointer", "expected");
 
     const QByteArray good = serializeCase(fullCase(), fixedWriter());
     const QJsonObject base = QJsonDocument::fromJson(good).object();
@@ -624,8 +623,7 @@ void TestCaseFile::recoveryFiles() {
 }
 
 void TestCaseFile::examples_data() {
-    QTest::addColumn<QString>("file");
-    QTest::addColumn<QStringList>("forms");
+    columns<QString, QStringList>("file", "forms");
     QTest::newRow("batista-fig2") << "batista-fig2.json" << QStringList{QStringLiteral("throw-analysis"), QStringLiteral("throw-reconstruction")};
     QTest::newRow("gbt-frontal") << "gbt-frontal.json" << QStringList{QStringLiteral("gbt-frontal")};
     QTest::newRow("pedestrian") << "pedestrian.json"
@@ -710,9 +708,7 @@ void TestCaseFile::uncertaintyRoundTrip() {
 }
 
 void TestCaseFile::uncertaintyRefused_data() {
-    QTest::addColumn<QByteArray>("bytes");
-    QTest::addColumn<QString>("pointer");
-    QTest::addColumn<QString>("expected");
+    columns<QByteArray, QString, QString>("bytes", "pointer", "expected");
     Case c = fullCase();
     c.calculations[1].uncertainty = fullUncertainty();
     const QJsonObject base = fileObject(c);

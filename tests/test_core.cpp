@@ -24,9 +24,7 @@ class TestCore : public QObject {
 
 private slots:
     void parseNumber_data() {
-        QTest::addColumn<QString>("text");
-        QTest::addColumn<bool>("valid");
-        QTest::addColumn<double>("value");
+        columns<QString, bool, double>("text", "valid", "value");
         QTest::newRow("decimal") << "0.6" << true << 0.6;
         QTest::newRow("negative") << "-3" << true << -3.0;
         QTest::newRow("exponent") << "1e3" << true << 1000.0;
@@ -58,9 +56,8 @@ private slots:
     }
 
     void parseInputValue_data() {
-        QTest::addColumn<QString>("text");
-        QTest::addColumn<QString>("error");  // empty: valid
-        QTest::addColumn<double>("nominal");
+        // error empty: valid.
+        columns<QString, QString, double>("text", "error", "nominal");
         QTest::newRow("number") << "0.6" << "" << 0.6;
         QTest::newRow("range") << "0.5..0.7" << "" << 0.6;
         QTest::newRow("range-exponent") << "5e-1..7e-1" << "" << 0.6;
@@ -119,10 +116,8 @@ private slots:
     // struck car's roll takes no energy; the coefficients of variation: an
     // input known exactly); elsewhere the message says why it is refused.
     void zeroCoefficients_data() {
-        QTest::addColumn<QString>("form");
-        QTest::addColumn<QString>("input");
-        QTest::addColumn<double>("value");
-        QTest::addColumn<QString>("reason");  // empty: accepted
+        // reason empty: accepted.
+        columns<QString, QString, double, QString>("form", "input", "value", "reason");
         const QString adhesion = QStringLiteral("with a sliding adhesion coefficient of 0 a sliding car would never stop");
         const QString correction = QStringLiteral("a correction factor of 0 would mean that no wheel brakes");
         const QString friction = QStringLiteral("with a friction coefficient of 0 a sliding body would not come to rest");

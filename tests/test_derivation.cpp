@@ -105,8 +105,8 @@ private slots:
 };
 
 void TestDerivation::grammar_data() {
-    QTest::addColumn<QString>("text");
-    QTest::addColumn<double>("value");  // NaN: null
+    // value NaN: null.
+    columns<QString, double>("text", "value");
     QTest::newRow("interface-example") << "(1 + 80 / 1460) * 13.5 / 0.9" << (1 + 80.0 / 1460) * 13.5 / 0.9;
     QTest::newRow("power-right-assoc") << "2^3^2" << 512.0;
     QTest::newRow("power-binds-tightest") << "-2^2" << -4.0;
@@ -169,9 +169,7 @@ void TestDerivation::malformed() {
 }
 
 void TestDerivation::texSymbols_data() {
-    QTest::addColumn<QString>("plain");
-    QTest::addColumn<QString>("tex");
-    QTest::addColumn<QString>("unicode");
+    columns<QString, QString, QString>("plain", "tex", "unicode");
     QTest::newRow("greek-index") << "φ1" << "\\varphi_{1}" << "φ₁";
     QTest::newRow("two-digits") << "x10" << "x_{10}" << "x₁₀";
     QTest::newRow("underscore") << "v_C0" << "v_{C0}" << "v_C0";
@@ -262,11 +260,8 @@ void TestDerivation::errors() {
 }
 
 void TestDerivation::handChecked_data() {
-    QTest::addColumn<QString>("form");
-    QTest::addColumn<Overrides>("inputs");
-    QTest::addColumn<QString>("cell");
-    QTest::addColumn<double>("expected");
-    QTest::addColumn<double>("tolerance");
+    columns<QString, Overrides, QString, double, double>("form", "inputs", "cell", "expected",
+                                                         "tolerance");
     const double g = 9.8;
     // ERRATA.md "Worked GB/T values": rows 9, 12, 14 as printed there.
     QTest::newRow("row9-errata") << "gbt-pedestrian" << Overrides{{"mup", 0.5}, {"x", 15}, {"h", 1}} << "v" << 36.40 << 0.005;

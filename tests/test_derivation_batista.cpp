@@ -137,10 +137,7 @@ private slots:
 // the paper's example), to the printed precision, with the corrections of
 // ERRATA.md: the cells of batista_figures.h, whose outputs test_batista checks.
 void TestDerivationBatista::paperValues_data() {
-    QTest::addColumn<QString>("form");
-    QTest::addColumn<QString>("cell");
-    QTest::addColumn<double>("expected");
-    QTest::addColumn<double>("tolerance");
+    columns<QString, QString, double, double>("form", "cell", "expected", "tolerance");
     const auto row = [](const char* name, const char* form, const char* cell, double expected, double tolerance) {
         QTest::newRow(name) << QString::fromLatin1(form) << QString::fromLatin1(cell) << expected << tolerance;
     };
@@ -166,9 +163,8 @@ void TestDerivationBatista::paperValues() {
 }
 
 void TestDerivationBatista::agreesWithEvaluate_data() {
-    QTest::addColumn<QString>("form");
-    QTest::addColumn<std::vector<Overrides>>("fixed");  // points checked after the defaults
-    QTest::addColumn<QStringList>("required");          // kinds of point the points must include
+    // fixed: points checked after the defaults; required: kinds of point the points must include.
+    columns<QString, std::vector<Overrides>, QStringList>("form", "fixed", "required");
     using Points = std::vector<Overrides>;
     QTest::newRow("throw-analysis") << "throw-analysis" << Points{{{"h", 0}, {"theta", -10}}}
                                     << QStringList{"stops at landing (v_x+ <= 0)"};

@@ -122,9 +122,7 @@ void TestGbt::registryHasAllForms() {
 }
 
 void TestGbt::interfaceIds_data() {
-    QTest::addColumn<QString>("id");
-    QTest::addColumn<QStringList>("inputs");
-    QTest::addColumn<QStringList>("outputs");
+    columns<QString, QStringList, QStringList>("id", "inputs", "outputs");
     // Copied from the INTERFACE.md GB/T table, plus g last (every form has g).
     QTest::newRow("row1") << "gbt-frontal" << words("m1 m2 phi1 phi2 k1 k2 s1 s2 x10 x11 y10 y11 shape car2_after g") << words("x1 v1 v2");
     QTest::newRow("row2") << "gbt-rear-end" << words("m1 m2 phi1 k1 s1 s2 f2 x2 g") << words("v1 v2");
@@ -152,9 +150,7 @@ void TestGbt::interfaceIds() {
 }
 
 void TestGbt::titles_data() {
-    QTest::addColumn<QString>("id");
-    QTest::addColumn<QString>("english");
-    QTest::addColumn<QString>("chinese");
+    columns<QString, QString, QString>("id", "english", "chinese");
     // GLOSSARY.md "Accident forms" (English title with its first letter capitalised).
     QTest::newRow("row1") << "gbt-frontal" << "car-to-car frontal collision" << "轿车与轿车正面碰撞";
     QTest::newRow("row2") << "gbt-rear-end" << "car-to-car rear-end collision" << "轿车与轿车追尾碰撞";
@@ -311,11 +307,8 @@ void TestGbt::errataIds() {
 // ---- values --------------------------------------------------------------------
 
 void TestGbt::cases_data() {
-    QTest::addColumn<QString>("id");
-    QTest::addColumn<QString>("inputs");
-    QTest::addColumn<QString>("output");
-    QTest::addColumn<double>("expected");
-    QTest::addColumn<double>("tolerance");
+    columns<QString, QString, QString, double, double>("id", "inputs", "output", "expected",
+                                                       "tolerance");
 
     // -- ERRATA.md worked values (g = 9.8, consistent reading), compared at 0.005.
     // Row 9: sqrt(2·9.8)·0.5·(sqrt(1 + 15/0.5) − 1)·3.6 = 4.427189·0.5·4.567764·3.6 = 36.40
@@ -509,9 +502,7 @@ void TestGbt::cases() {
 }
 
 void TestGbt::defaults_data() {
-    QTest::addColumn<QString>("id");
-    QTest::addColumn<QStringList>("outputs");
-    QTest::addColumn<QList<double>>("expected");
+    columns<QString, QStringList, QList<double>>("id", "outputs", "expected");
     // Results at the defaults, computed with python3 from the printed formulas (g = 9.8).
     QTest::newRow("row1-defaults") << "gbt-frontal" << words("x1 v1 v2") << QList<double>{0.4, 45.73747609133, 44.98252390867};
     QTest::newRow("row2-defaults") << "gbt-rear-end" << words("v1 v2") << QList<double>{31.11880181973, 11.79213515307};
@@ -640,10 +631,8 @@ void TestGbt::noGEffectOnEmpiricalRows() {
 // ---- warnings and errors --------------------------------------------------------
 
 void TestGbt::warnings_data() {
-    QTest::addColumn<QString>("id");
-    QTest::addColumn<QString>("inputs");
-    QTest::addColumn<QString>("code");
-    QTest::addColumn<QString>("parameter");  // "*": any
+    // parameter "*": any.
+    columns<QString, QString, QString, QString>("id", "inputs", "code", "parameter");
     // Row 1: x10 = x11 = 0 and own-direction: v2 = 0 − (6000 − 4000)/2000·3.6 = −3.6 < 0.
     QTest::newRow("row1-negative-v2") << "gbt-frontal" << "g=10 m1=1000 m2=1000 phi1=0.5 phi2=0.5 s1=3.6 s2=1.6 x10=0 x11=0" << "applicability" << "v2";
     // ... and with u2 > u1 the common speed is negative, v1 = −3.6.
@@ -676,9 +665,7 @@ void TestGbt::warnings() {
 }
 
 void TestGbt::noWarning_data() {
-    QTest::addColumn<QString>("id");
-    QTest::addColumn<QString>("inputs");
-    QTest::addColumn<QString>("parameter");
+    columns<QString, QString, QString>("id", "inputs", "parameter");
     // Row 5's range 90–219 kg is inclusive.
     QTest::newRow("row5-90kg") << "gbt-motorcycle-wheelbase" << "m1=90" << "m1";
     QTest::newRow("row5-219kg") << "gbt-motorcycle-wheelbase" << "m1=219" << "m1";
@@ -710,10 +697,7 @@ void TestGbt::noWarning() {
 }
 
 void TestGbt::errors_data() {
-    QTest::addColumn<QString>("id");
-    QTest::addColumn<QString>("inputs");
-    QTest::addColumn<QString>("code");
-    QTest::addColumn<QString>("parameter");
+    columns<QString, QString, QString, QString>("id", "inputs", "code", "parameter");
     QTest::newRow("row1-x10-above-x11") << "gbt-frontal" << "x10=0.6 x11=0.5" << "out-of-range" << "x10";
     QTest::newRow("row1-a1-y11-zero") << "gbt-frontal" << "shape=a1 y11=0" << "no-solution" << "y11";
     QTest::newRow("row1-a1-y11-tiny") << "gbt-frontal" << "shape=a1 y11=1e-320" << "no-solution" << "y11";

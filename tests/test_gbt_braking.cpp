@@ -96,12 +96,8 @@ void TestGbtBraking::interfaceIds() {
 }
 
 void TestGbtBraking::braking_data() {
-    QTest::addColumn<QString>("inputs");
-    QTest::addColumn<double>("v0");
-    QTest::addColumn<double>("v1_end");
-    QTest::addColumn<double>("v2_end");
-    QTest::addColumn<double>("t");
-    QTest::addColumn<double>("tolerance");
+    columns<QString, double, double, double, double, double>("inputs", "v0", "v1_end", "v2_end",
+                                                             "t", "tolerance");
     // One segment, the defaults: a = 0.7 × 9.8 × 1 = 6.86 m/s²;
     // v0 = √(2 × 6.86 × 20) = √274.4 = 16.56502339 m/s = 59.63408421 km/h;
     // t = 16.56502339 / 6.86 = 2.41472644 s. Segments 2 and 3 unused:
@@ -156,9 +152,8 @@ void TestGbtBraking::braking() {
 }
 
 void TestGbtBraking::timeDistance_data() {
-    QTest::addColumn<QString>("inputs");
-    QTest::addColumn<QList<double>>("expected");  // a t_b s_b s_r t s
-    QTest::addColumn<double>("tolerance");
+    // expected: a t_b s_b s_r t s.
+    columns<QString, QList<double>, double>("inputs", "expected", "tolerance");
     // A stop from 72 km/h = 20 m/s, g = 10, φ 0.8: a = 8 m/s²; t_b = 20/8 = 2.5 s;
     // s_b = 20²/(2·8) = 25 m; s_r = 20 × 1 = 20 m; t = 3.5 s; s = 45 m.
     QTest::newRow("stop from 72") << QStringLiteral("v0=72 phi=0.8 g=10")
@@ -262,11 +257,8 @@ void TestGbtBraking::derivationAgreesWithEvaluate() {
 }
 
 void TestGbtBraking::refused_data() {
-    QTest::addColumn<QString>("form");
-    QTest::addColumn<QString>("inputs");
-    QTest::addColumn<QString>("code");
-    QTest::addColumn<QString>("parameter");
-    QTest::addColumn<QStringList>("says");
+    columns<QString, QString, QString, QString, QStringList>("form", "inputs", "code", "parameter",
+                                                             "says");
     // Segment 1 on a 25 % downhill with φ 0.2: 0.2 × 1 − 0.25 = −0.05 ≤ 0.
     QTest::newRow("segment 1 downhill") << kBraking << QStringLiteral("phi1=0.2 i=-25") << "no-solution" << "i"
                                         << QStringList{QStringLiteral("Segment 1"), QStringLiteral("0.2 × 1 + (-25)/100 = -0.05"),

@@ -1,10 +1,14 @@
-// Helpers shared by the core test suites: evaluate a form by parameter ids.
+// Helpers shared by the test suites: a data table's columns in one statement,
+// running a program (crashspeed-cli, pdftotext) and reading what it wrote,
+// evaluating a form by parameter ids.
 #pragma once
 
 #include "band.h"
 #include "form.h"
 #include "registry.h"
 
+#include <QProcess>
+#include <QRegularExpression>
 #include <QtTest>
 
 #include <cmath>
@@ -30,12 +34,90 @@ inline constexpr bool kUnderSanitizer = false;
 // n cases, or a tenth of them (at least 10) under the sanitizers.
 constexpr int casesFor(int n) { return kUnderSanitizer ? (n / 10 > 10 ? n / 10 : 10) : n; }
 
+// Declares a data table's columns in one statement, a type for each name in
+// order: columns<QString, double>("inputs", "v0") is
+// QTest::addColumn<QString>("inputs"); QTest::addColumn<double>("v0");.
+template <typename... Types, typename... Names>
+void columns(Names... names) {
+    static_assert(sizeof...(Types) == sizeof...(Names), "one name for each column type");
+    (QTest::addColumn<Types>(names), ...);
+}
+
 // Writes a file a test reads or expects to be kept (a damaged case, an older
 // report); false when it cannot.
 inline bool writeAll(const QString& path, const QByteArray& bytes) {
     QFile f(path);
     return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
 }
+
+// What a program did: its exit code (-1 when it did not start, did not
+// finish in five minutes, or crashed: a crash is never an answer), what it
+// wrote to its standard output and its standard error.
+struct ProgramRun {
+    int code = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+// Runs `program` with `args`, `input` on its standard input; `modifier` runs
+// in the child before exec (setrlimit, signals).
+inline ProgramRun runProgram(const QString& program, const QStringList& args, const QByteArray& input = {},
+                             const std::function<void()>& modifier = {}) {
+    QProcess process;
+    if (modifier) {
+        process.setChildProcessModifier(modifier);
+    }
+    process.start(program, args);
+    ProgramRun r;
+    if (!process.waitForStarted(30000)) {
+        qWarning("%s did not start", qPrintable(program));
+        return r;
+    }
+    if (!input.isEmpty()) {
+        process.write(input);
+    }
+    process.closeWriteChannel();
+    if (!process.waitForFinished(300000)) {
+        process.kill();
+        process.waitForFinished();
+        qWarning("%s timed out", qPrintable(program));
+        return r;
+    }
+    r.out = process.readAllStandardOutput();
+    r.err = process.readAllStandardError();
+    r.code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+    return r;
+}
+
+// What a tool (pdftotext, pdfimages, unzip) writes to its standard output;
+// empty when it fails.
+inline QString toolOutput(const QString& program, const QStringList& args) {
+    const ProgramRun r = runProgram(program, args);
+    return r.code == 0 ? QString::fromUtf8(r.out) : QString();
+}
+
+// The text with all white space removed (pdftotext breaks lines and table
+// cells).
+inline QString squeeze(QString text) {
+    static const QRegularExpression space(QStringLiteral("\\s+"));
+    return text.remove(space);
+}
+
+// pdftotext -raw (text in the order it was painted) of the whole PDF, pages
+// separated by form feeds; empty on failure.
+inline QString pdfText(const QString& pdf) {
+    return toolOutput(QStringLiteral("pdftotext"),
+                      {QStringLiteral("-raw"), QStringLiteral("-enc"), QStringLiteral("UTF-8"), pdf, QStringLiteral("-")});
+}
+
+#ifdef CRASHSPEED_CLI
+// crashspeed-cli, as a script runs it (the suites that depend on it define
+// CRASHSPEED_CLI, its path).
+inline ProgramRun runCli(const QStringList& args, const QByteArray& input = {},
+                         const std::function<void()>& modifier = {}) {
+    return runProgram(QStringLiteral(CRASHSPEED_CLI), args, input, modifier);
+}
+#endif
 
 inline const FormSpec& formById(const char* id) {
     const FormSpec* form = findForm(id);

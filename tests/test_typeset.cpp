@@ -3,6 +3,7 @@
 // cache; painting gives ink on an image and vector drawing in a PDF. The
 // layout's geometry: test_typeset_layout.cpp.
 #include "typeset_tests/typeset_test.h"
+#include "test_support.h"
 
 #include "typeset/plain_text.h"
 #include "typeset/tex_parser.h"
@@ -16,6 +17,7 @@
 
 using namespace crashspeed::typeset;
 using namespace crashspeed::typeset::testing;
+using crashspeed::testing::columns;
 
 namespace {
 
@@ -56,8 +58,7 @@ void TestTypeset::samplesParseAndLayOut() {
 }
 
 void TestTypeset::parseErrorsHavePositionsAndMessages_data() {
-    QTest::addColumn<QString>("tex");
-    QTest::addColumn<int>("position");
+    columns<QString, int>("tex", "position");
     QTest::newRow("frac without denominator") << QStringLiteral("\\frac{a}") << 8;
     QTest::newRow("unknown command") << QStringLiteral("x + \\foo") << 4;
     QTest::newRow("missing }") << QStringLiteral("x_{1") << 4;
@@ -140,8 +141,7 @@ void TestTypeset::cacheReusesALayout() {
 }
 
 void TestTypeset::plainText_data() {
-    QTest::addColumn<QString>("tex");
-    QTest::addColumn<QString>("text");
+    columns<QString, QString>("tex", "text");
     QTest::newRow("subscripts") << QStringLiteral("x_{10} + v_{P0}") << QStringLiteral("x₁₀ + v_P0");
     QTest::newRow("superscripts") << QStringLiteral("B^{2} - 4AC") << QStringLiteral("B² − 4AC");
     QTest::newRow("fraction") << QStringLiteral("\\frac{a + b}{2}") << QStringLiteral("(a + b)/2");

@@ -35,6 +35,7 @@
 using namespace crashspeed;
 using namespace crashspeed::ui;
 using casefile::Language;
+using crashspeed::testing::columns;
 
 namespace {
 
@@ -78,9 +79,7 @@ private slots:
 };
 
 void TestValues::rangeNotations_data() {
-    QTest::addColumn<QString>("typed");
-    QTest::addColumn<double>("lo");
-    QTest::addColumn<double>("hi");
+    columns<QString, double, double>("typed", "lo", "hi");
     QTest::newRow("dots") << QStringLiteral("0.45..0.55") << 0.45 << 0.55;
     QTest::newRow("tilde") << QStringLiteral("0.45~0.55") << 0.45 << 0.55;
     QTest::newRow("full-width tilde") << QStringLiteral("0.45～0.55") << 0.45 << 0.55;
@@ -125,9 +124,7 @@ void TestValues::rangeNotations() {
 }
 
 void TestValues::rangesRefusedClearly_data() {
-    QTest::addColumn<QString>("typed");
-    QTest::addColumn<int>("problem");
-    QTest::addColumn<QString>("says");
+    columns<QString, int, QString>("typed", "problem", "says");
     QTest::newRow("no upper end") << QStringLiteral("0.45..") << int(InputProblem::incompleteRange) << QStringLiteral("lacks an end");
     QTest::newRow("no lower end") << QStringLiteral("～0.55") << int(InputProblem::incompleteRange) << QStringLiteral("lacks an end");
     QTest::newRow("inverted") << QStringLiteral("0.55..0.45") << int(InputProblem::inverted) << QStringLiteral("must not exceed");

@@ -29,6 +29,7 @@
 
 using namespace crashspeed;
 using crashspeed::testing::choiceSettings;
+using crashspeed::testing::columns;
 
 namespace {
 
@@ -150,8 +151,7 @@ class TestWiring : public QObject {
     }
 
     void usedInputChangesTheResults_data() {
-        QTest::addColumn<QString>("form");
-        QTest::addColumn<int>("input");
+        columns<QString, int>("form", "input");
         for (const FormSpec& form : crashspeed::forms()) {
             for (std::size_t i = 0; i < form.inputs.size(); ++i) {
                 if (form.inputs[i].used) {
