@@ -16,7 +16,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QtTest>
 
 #include <cmath>
@@ -38,6 +37,7 @@ Case example() {
 
 using test::row9;
 using test::startOfBraking;
+using crashspeed::testing::columns;
 
 double outputOf(const CalculationOutcome& o, const char* id) {
     return o.result.nominal.output(o.form->outputIndex(id)).value();
@@ -207,11 +207,8 @@ private slots:
     }
 
     void refusals_data() {
-        QTest::addColumn<int>("calculation");
-        QTest::addColumn<QString>("parameter");
-        QTest::addColumn<int>("from");
-        QTest::addColumn<QString>("output");
-        QTest::addColumn<QString>("expected");
+        columns<int, QString, int, QString, QString>("calculation", "parameter", "from", "output",
+                                                     "expected");
         QTest::newRow("unit") << 1 << "v_end" << 1 << "t" << "same unit";
         QTest::newRow("missing output") << 1 << "v_end" << 0 << "v0" << "has no output";
         QTest::newRow("missing calculation") << 1 << "v_end" << 7 << "v" << "1 to 3";
@@ -252,11 +249,9 @@ private slots:
     // crashspeed-cli case (INTERFACE.md): chain order; the linked input
     // carries "link" and the upstream output's value, min and max.
     void cliCaseCarriesTheLink() {
-        QProcess cli;
-        cli.start(QStringLiteral(CRASHSPEED_CLI), {QStringLiteral("case"), kExample});
-        QVERIFY(cli.waitForFinished(60000));
-        QCOMPARE(cli.exitCode(), 0);
-        const QJsonObject doc = QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
+        const testing::ProgramRun cli = testing::runCli({QStringLiteral("case"), kExample});
+        QCOMPARE(cli.code, 0);
+        const QJsonObject doc = QJsonDocument::fromJson(cli.out).object();
         QCOMPARE(doc.value(QStringLiteral("version")).toInt(), 3);
         const QJsonArray calcs = doc.value(QStringLiteral("calculations")).toArray();
         QCOMPARE(calcs.size(), 3);

@@ -26,43 +26,9 @@
 #include <unistd.h>
 
 using namespace crashspeed;
+using namespace crashspeed::testing;
 
 namespace {
-
-struct Run {
-    int code = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-// `modifier` runs in the child before exec (setrlimit, signals).
-Run run(const QStringList& args, const QByteArray& input = {}, const std::function<void()>& modifier = {}) {
-    QProcess process;
-    if (modifier) {
-        process.setChildProcessModifier(modifier);
-    }
-    process.start(QStringLiteral(CRASHSPEED_CLI), args);
-    Run r;
-    if (!process.waitForStarted(30000)) {
-        qWarning("crashspeed-cli did not start");
-        return r;
-    }
-    if (!input.isEmpty()) {
-        process.write(input);
-    }
-    process.closeWriteChannel();
-    if (!process.waitForFinished(300000)) {
-        process.kill();
-        process.waitForFinished();
-        qWarning("crashspeed-cli timed out");
-        return r;
-    }
-    r.out = process.readAllStandardOutput();
-    r.err = process.readAllStandardError();
-    // A crash is never an acceptable answer.
-    r.code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-    return r;
-}
 
 // A child that may write files of at most `bytes` (a full disk, as the
 // process sees it): a longer write fails with EFBIG instead of killing it.
@@ -313,7 +279,7 @@ private:
     }
 
     static QJsonObject evalOk(const QStringList& args) {
-        const Run r = run(QStringList{QStringLiteral("eval")} + args);
+        const ProgramRun r = runCli(QStringList{QStringLiteral("eval")} + args);
         if (r.code != 0) {
             qWarning("eval %s: exit %d, %s", qPrintable(args.join(u' ')), r.code, r.err.constData());
             return {};
@@ -328,7 +294,7 @@ private:
 private slots:
     void initTestCase() {
         QVERIFY2(QFileInfo::exists(QStringLiteral(CRASHSPEED_CLI)), CRASHSPEED_CLI);
-        const Run r = run({QStringLiteral("list")});
+        const ProgramRun r = runCli({QStringLiteral("list")});
         QCOMPARE(r.code, 0);
         const auto list = jsonArray(r.out);
         QVERIFY(list);
@@ -343,7 +309,7 @@ private slots:
     // ---- version and help --------------------------------------------------
 
     void version() {
-        const Run r = run({QStringLiteral("--version")});
+        const ProgramRun r = runCli({QStringLiteral("--version")});
         QCOMPARE(r.code, 0);
         const QString text = QString::fromUtf8(r.out).trimmed();
         static const QRegularExpression shape(QStringLiteral("^crashspeed-cli \\d+\\.\\d+\\.\\d+ \\(\\S+\\)$"));
@@ -351,8 +317,7 @@ private slots:
     }
 
     void help_data() {
-        QTest::addColumn<QStringList>("args");
-        QTest::addColumn<QString>("mentions");
+        columns<QStringList, QString>("args", "mentions");
         QTest::newRow("--help") << QStringList{QStringLiteral("--help")} << QStringLiteral("batch");
         QTest::newRow("eval --help") << QStringList{QStringLiteral("eval"), QStringLiteral("--help")} << QStringLiteral("NAME=VALUE");
         QTest::newRow("batch --help") << QStringList{QStringLiteral("batch"), QStringLiteral("--help")} << QStringLiteral("--in");
@@ -362,7 +327,7 @@ private slots:
     void help() {
         QFETCH(QStringList, args);
         QFETCH(QString, mentions);
-        const Run r = run(args);
+        const ProgramRun r = runCli(args);
         QCOMPARE(r.code, 0);
         QVERIFY(QString::fromUtf8(r.out).contains(mentions));
         QVERIFY(r.out.startsWith("Usage: crashspeed-cli"));
@@ -384,7 +349,7 @@ private slots:
     }
     void badCommandLine() {
         QFETCH(QStringList, args);
-        const Run r = run(args);
+        const ProgramRun r = runCli(args);
         QCOMPARE(r.code, 2);
         QVERIFY(!r.err.trimmed().isEmpty());
     }
@@ -498,7 +463,7 @@ private slots:
     // ---- tables --------------------------------------------------------------
 
     void tables() {
-        const Run r = run({QStringLiteral("tables")});
+        const ProgramRun r = runCli({QStringLiteral("tables")});
         QCOMPARE(r.code, 0);
         const auto tables = jsonArray(r.out);
         QVERIFY(tables);
@@ -613,7 +578,7 @@ private slots:
         const FormSpec& f = testing::formById(choice->first.c_str());
         const InputSpec& in = f.inputs[static_cast<std::size_t>(f.inputIndex(choice->second))];
         for (const auto& c : in.choices) {
-            const Run r = run({QStringLiteral("eval"), QString::fromStdString(f.id),
+            const ProgramRun r = runCli({QStringLiteral("eval"), QString::fromStdString(f.id),
                                QString::fromStdString(in.id + "=" + c.id)});
             QVERIFY(r.code == 0 || r.code == 3);  // another input may be required by this choice
             if (r.code == 0) {
@@ -669,11 +634,9 @@ private slots:
     // ---- eval: errors ----------------------------------------------------------
 
     void evalErrors_data() {
-        QTest::addColumn<QStringList>("args");
-        QTest::addColumn<int>("exitCode");
-        QTest::addColumn<QString>("code");
-        QTest::addColumn<QString>("parameter");  // empty: null or anything
-        QTest::addColumn<QString>("mentions");   // the stderr sentence names this
+        // parameter empty: null or anything; mentions: the stderr sentence names this.
+        columns<QStringList, int, QString, QString, QString>("args", "exitCode", "code",
+                                                             "parameter", "mentions");
 
         auto row = [](const char* name, QStringList args, int exit, const char* code, const char* parameter,
                       const char* mentions) {
@@ -717,7 +680,7 @@ private slots:
         QFETCH(QString, code);
         QFETCH(QString, parameter);
         QFETCH(QString, mentions);
-        const Run r = run(QStringList{QStringLiteral("eval")} + args);
+        const ProgramRun r = runCli(QStringList{QStringLiteral("eval")} + args);
         QCOMPARE(r.code, exitCode);
         const QJsonObject doc = jsonObject(r.out);
         QVERIFY(doc.contains(QStringLiteral("form")));
@@ -750,7 +713,7 @@ private slots:
         if (!choice) {
             QSKIP("no choice parameter in the registry yet (GB/T forms)");
         }
-        const Run r = run({QStringLiteral("eval"), QString::fromStdString(choice->first),
+        const ProgramRun r = runCli({QStringLiteral("eval"), QString::fromStdString(choice->first),
                            QString::fromStdString(choice->second + "=no-such-choice")});
         QCOMPARE(r.code, 2);
         const QJsonObject error = jsonObject(r.out).value(QStringLiteral("error")).toObject();
@@ -759,7 +722,7 @@ private slots:
         QVERIFY(QString::fromUtf8(r.err).contains(QStringLiteral("no-such-choice")));
         QCOMPARE(r.err.count('\n'), qsizetype{1});
         // A choice cannot be a range either.
-        const Run range = run({QStringLiteral("eval"), QString::fromStdString(choice->first),
+        const ProgramRun range = runCli({QStringLiteral("eval"), QString::fromStdString(choice->first),
                                QString::fromStdString(choice->second + "=0..1")});
         QCOMPARE(range.code, 2);
     }
@@ -777,7 +740,7 @@ private slots:
             QStringLiteral("mu=1e-400"),
         };
         for (const QString& arg : cases) {
-            const Run r = run({QStringLiteral("eval"), QStringLiteral("throw-searle"), arg});
+            const ProgramRun r = runCli({QStringLiteral("eval"), QStringLiteral("throw-searle"), arg});
             QVERIFY2(r.code == 2 || r.code == 3, qPrintable(arg.left(60)));
             QCOMPARE(r.err.count('\n'), qsizetype{1});
             QVERIFY(r.err.size() < 2000);  // the value is shown shortened
@@ -791,8 +754,8 @@ private slots:
     // second run prints the same digits.
     void numbersRoundTrip() {
         for (const auto& f : forms()) {
-            const Run first = run({QStringLiteral("eval"), QString::fromStdString(f.id)});
-            const Run second = run({QStringLiteral("eval"), QString::fromStdString(f.id)});
+            const ProgramRun first = runCli({QStringLiteral("eval"), QString::fromStdString(f.id)});
+            const ProgramRun second = runCli({QStringLiteral("eval"), QString::fromStdString(f.id)});
             QCOMPARE(first.code, 0);
             QCOMPARE(first.out, second.out);
             QVERIFY2(!hasNonFinite(first.out), f.id.c_str());
@@ -815,9 +778,9 @@ private slots:
             }
         }
         // The shortest form: 1460 and 0.9 print as such, not as 1460.0000000000002.
-        const Run r = run({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.1"), QStringLiteral("mc=1e-300..1460")});
+        const ProgramRun r = runCli({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.1"), QStringLiteral("mc=1e-300..1460")});
         QVERIFY(r.code == 2 || r.code == 3);  // mc below its minimum
-        const Run ok = run({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.1")});
+        const ProgramRun ok = runCli({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.1")});
         QCOMPARE(ok.code, 0);
         QVERIFY(ok.out.contains("\"value\": 0.1\n"));
         QVERIFY(ok.out.contains("\"value\": 1460\n"));
@@ -898,10 +861,10 @@ private slots:
         QCOMPARE(choices.at(0).toObject().value(QStringLiteral("input")).toString(), QStringLiteral("shape"));
         QCOMPARE(choices.at(0).toObject().value(QStringLiteral("choice")).toString(), QStringLiteral("a1"));
         QVERIFY(!choices.at(0).toObject().value(QStringLiteral("reason")).toString().isEmpty());
-        const Run bad = run({QStringLiteral("eval"), QStringLiteral("gbt-frontal"), QStringLiteral("m1=50"), QStringLiteral("--derivation")});
+        const ProgramRun bad = runCli({QStringLiteral("eval"), QStringLiteral("gbt-frontal"), QStringLiteral("m1=50"), QStringLiteral("--derivation")});
         QCOMPARE(bad.code, 3);
         QVERIFY(!jsonObject(bad.out).contains(QStringLiteral("derivation")));
-        const Run plain = run({QStringLiteral("eval"), QStringLiteral("gbt-frontal")});
+        const ProgramRun plain = runCli({QStringLiteral("eval"), QStringLiteral("gbt-frontal")});
         QVERIFY(!jsonObject(plain.out).contains(QStringLiteral("derivation")));
         // A form with no derive function yet gives "derivation": null.
         for (const FormSpec& form : forms()) {
@@ -913,7 +876,7 @@ private slots:
     // ---- batch ---------------------------------------------------------------------
 
     void batchBadRowInTheMiddle() {
-        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")},
+        const ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")},
                           "mu,sp\n0.6,16\n0.6,2\n0.7,20\n");
         QCOMPARE(r.code, 3);
         QVERIFY(!r.err.isEmpty());
@@ -949,7 +912,7 @@ private slots:
             const bool bad = i == 12001 || i == 17500 || i == 19999;
             input += bad ? QByteArray("1,0.6\n") : QByteArray::number(10 + i / 1000.0, 'f', 3) + ",0.6\n";
         }
-        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
+        const ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
         QCOMPARE(r.code, 3);
         QVERIFY2(r.err.contains("3 of 20000 rows failed; the first, on line 12003"), r.err.constData());
         const auto rows = parseCsv(r.out);
@@ -969,7 +932,7 @@ private slots:
     }
 
     void batchAllGood() {
-        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-analysis")}, "vc0\n50\n60\n");
+        const ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-analysis")}, "vc0\n50\n60\n");
         QCOMPARE(r.code, 0);
         QVERIFY(r.err.isEmpty());
         const auto rows = parseCsv(r.out);
@@ -981,7 +944,7 @@ private slots:
     }
 
     void batchRanges() {
-        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")},
+        const ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")},
                           "sp,mu\n16,0.55..0.65\n16,0.6\n2,0.6\n");
         QCOMPARE(r.code, 3);
         const auto rows = parseCsv(r.out);
@@ -1012,7 +975,7 @@ private slots:
     // throw-reconstruction has outputs vc0, vc0_min and vc0_max: the band columns
     // of vc0 must not duplicate those names.
     void batchBandColumnNamesAreUnique() {
-        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-reconstruction")}, "mu\n0.55..0.65\n");
+        const ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-reconstruction")}, "mu\n0.55..0.65\n");
         QCOMPARE(r.code, 0);
         const auto rows = parseCsv(r.out);
         QCOMPARE(rows.size(), qsizetype{2});
@@ -1026,7 +989,7 @@ private slots:
     }
 
     void batchEmptyCellTakesDefault() {
-        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, "mu,sp,h\n,16,\n , ,\n");
+        const ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, "mu,sp,h\n,16,\n , ,\n");
         QCOMPARE(r.code, 0);
         const auto rows = parseCsv(r.out);
         QCOMPARE(rows.size(), qsizetype{3});
@@ -1039,7 +1002,7 @@ private slots:
 
     void batchQuotingCrlfBomBlankLines() {
         QByteArray input = "\xEF\xBB\xBF\"mu\",sp\r\n\r\n\"0.6\",\"16\"\r\n\"0,6\",16\r\n\"0.6\n\",16\r\n  \r\n\"0.\"\"6\",16\r\n\r\n0.7,20";
-        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
+        const ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
         QCOMPARE(r.code, 3);
         const auto rows = parseCsv(r.out);
         QCOMPARE(rows.size(), qsizetype{6});
@@ -1063,19 +1026,19 @@ private slots:
         const QString in = dir.filePath(QStringLiteral("in.csv"));
         const QString outPath = dir.filePath(QStringLiteral("out dir é.csv"));
         QVERIFY(testing::writeAll(in, "mu,sp\n0.6,16\n0.65,18\n"));
-        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in,
+        const ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in,
                            QStringLiteral("--out"), outPath});
         QCOMPARE(r.code, 0);
         QVERIFY(r.out.isEmpty());
         QFile result(outPath);
         QVERIFY(result.open(QIODevice::ReadOnly));
         const QByteArray written = result.readAll();
-        const Run piped = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, "mu,sp\n0.6,16\n0.65,18\n");
+        const ProgramRun piped = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, "mu,sp\n0.6,16\n0.65,18\n");
         QCOMPARE(written, piped.out);
-        const Run fromFile = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in});
+        const ProgramRun fromFile = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in});
         QCOMPARE(fromFile.out, piped.out);
         // The output must never overwrite the input.
-        const Run same = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in,
+        const ProgramRun same = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in,
                               QStringLiteral("--out"), in});
         QCOMPARE(same.code, 2);
         QFile file(in);
@@ -1084,8 +1047,7 @@ private slots:
     }
 
     void batchUsageErrors_data() {
-        QTest::addColumn<QStringList>("args");
-        QTest::addColumn<QByteArray>("input");
+        columns<QStringList, QByteArray>("args", "input");
         const QStringList batch{QStringLiteral("batch"), QStringLiteral("throw-searle")};
         QTest::newRow("unreadable --in") << (batch + QStringList{QStringLiteral("--in"), QStringLiteral("/nonexistent/x.csv")}) << QByteArray();
         QTest::newRow("directory --in") << (batch + QStringList{QStringLiteral("--in"), QDir::tempPath()}) << QByteArray();
@@ -1100,7 +1062,7 @@ private slots:
     void batchUsageErrors() {
         QFETCH(QStringList, args);
         QFETCH(QByteArray, input);
-        const Run r = run(args, input);
+        const ProgramRun r = runCli(args, input);
         QCOMPARE(r.code, 2);
         QVERIFY(r.out.isEmpty());  // nothing is written before the header is known good
         QVERIFY(!r.err.isEmpty());
@@ -1108,7 +1070,7 @@ private slots:
 
     void batchRowErrors() {
         const QByteArray input = "mu,sp\n0.6\n0.6,16,1\n0.6~0.1,16\nnan,16\n0.6,16\n5,16\n";
-        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
+        const ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
         QCOMPARE(r.code, 3);
         const auto rows = parseCsv(r.out);
         QCOMPARE(rows.size(), qsizetype{7});
@@ -1125,7 +1087,7 @@ private slots:
         // A cell over 1 MB: that row fails, the others go on.
         QByteArray input = "mu,sp\n0.6,16\n";
         input += QByteArray(2 * 1024 * 1024, '7') + ",16\n0.6,16\n";
-        Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
+        ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
         QCOMPARE(r.code, 3);
         auto rows = parseCsv(r.out);
         QCOMPARE(rows.size(), qsizetype{4});
@@ -1133,7 +1095,7 @@ private slots:
         QVERIFY(rows[3].last().isEmpty());
         QVERIFY(r.out.size() < 10000);
         // An unterminated quote swallows the rest of the input into one failing row.
-        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, "mu\n0.6\n\"0.7\n0.8\n");
+        r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, "mu\n0.6\n\"0.7\n0.8\n");
         QCOMPARE(r.code, 3);
         QCOMPARE(parseCsv(r.out).size(), qsizetype{3});
         // Binary junk after a good header: never a crash.
@@ -1143,14 +1105,14 @@ private slots:
             state = state * 1103515245U + 12345U;
             junk.append(static_cast<char>(state >> 24));
         }
-        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, junk);
+        r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, junk);
         QVERIFY(r.code == 0 || r.code == 3);
         QVERIFY(!hasNonFinite(r.out));
         // Binary junk as the header.
-        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, junk.mid(6));
+        r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, junk.mid(6));
         QCOMPARE(r.code, 2);
         // A header with a huge number of columns.
-        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, QByteArray(500000, ',') + "\n");
+        r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, QByteArray(500000, ',') + "\n");
         QCOMPARE(r.code, 2);
     }
 
@@ -1158,7 +1120,7 @@ private slots:
         // Header of every input, default values: each form evaluates, as eval does.
         for (const auto& f : forms()) {
             QByteArray input = header(f).toUtf8() + "\n" + QByteArray(static_cast<qsizetype>(f.inputs.size()) - 1, ',') + "\n";
-            const Run r = run({QStringLiteral("batch"), QString::fromStdString(f.id)}, input);
+            const ProgramRun r = runCli({QStringLiteral("batch"), QString::fromStdString(f.id)}, input);
             QCOMPARE(r.code, 0);
             const auto rows = parseCsv(r.out);
             QCOMPARE(rows.size(), qsizetype{2});
@@ -1182,7 +1144,7 @@ private slots:
         for (int i = 0; i < 20000; ++i) {
             input += QByteArray::number(0.4 + (i % 40) * 0.01) + ',' + QByteArray::number(10 + i % 30) + ",1\n";
         }
-        const Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
+        const ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, input);
         QCOMPARE(r.code, 0);
         QCOMPARE(r.out.count('\n'), qsizetype{20001});
     }
@@ -1191,7 +1153,7 @@ private slots:
 
     void caseCommand() {
         const QString examples = QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/");
-        const Run r = run({QStringLiteral("case"), examples + QStringLiteral("batista-fig2.json")});
+        const ProgramRun r = runCli({QStringLiteral("case"), examples + QStringLiteral("batista-fig2.json")});
         QCOMPARE(r.code, 0);
         const QJsonObject doc = jsonObject(r.out);
         QCOMPARE(doc.value(QStringLiteral("format")).toString(), QStringLiteral("crashspeed-case"));
@@ -1212,10 +1174,10 @@ private slots:
         QTemporaryDir dir;
         const QString bad = dir.filePath(QStringLiteral("bad.json"));
         QVERIFY(testing::writeAll(bad, "{\"format\": \"crashspeed-case\", \"version\": 1, \"calculations\": ["));
-        const Run broken = run({QStringLiteral("case"), bad});
+        const ProgramRun broken = runCli({QStringLiteral("case"), bad});
         QCOMPARE(broken.code, 2);
         QCOMPARE(broken.err.count('\n'), qsizetype{1});
-        QCOMPARE(run({QStringLiteral("case"), dir.filePath(QStringLiteral("missing.json"))}).code, 2);
+        QCOMPARE(runCli({QStringLiteral("case"), dir.filePath(QStringLiteral("missing.json"))}).code, 2);
     }
 
     void caseRunsTheKeptUncertainty() {
@@ -1223,7 +1185,7 @@ private slots:
         // (format version 2): `case` prints its run, the same digits as
         // `eval --mc` with the same distributions, N and seed.
         const QString examples = QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/");
-        const Run r = run({QStringLiteral("case"), examples + QStringLiteral("pedestrian.json")});
+        const ProgramRun r = runCli({QStringLiteral("case"), examples + QStringLiteral("pedestrian.json")});
         QCOMPARE(r.code, 0);
         const QJsonObject doc = jsonObject(r.out);
         QCOMPARE(doc.value(QStringLiteral("version")).toInt(), 2);
@@ -1231,7 +1193,7 @@ private slots:
         QCOMPARE(calc.value(QStringLiteral("monte_carlo")).toObject().value(QStringLiteral("samples")).toInt(), 100000);
         QCOMPARE(calc.value(QStringLiteral("monte_carlo")).toObject().value(QStringLiteral("seed")).toInt(), 2024);
         QCOMPARE(doc.value(QStringLiteral("calculations")).toArray().at(0).toObject().contains(QStringLiteral("monte_carlo")), false);
-        const Run e = run({QStringLiteral("eval"), QStringLiteral("throw-reconstruction"), QStringLiteral("mu=0.44..0.6"),
+        const ProgramRun e = runCli({QStringLiteral("eval"), QStringLiteral("throw-reconstruction"), QStringLiteral("mu=0.44..0.6"),
                            QStringLiteral("sp=16~0.3"), QStringLiteral("s0=2~0.3"), QStringLiteral("h=0.95..1.05"),
                            QStringLiteral("theta=tri:10,16,25"), QStringLiteral("p=0"), QStringLiteral("--mc"), QStringLiteral("100000"),
                            QStringLiteral("--seed"), QStringLiteral("2024"), QStringLiteral("--percentile"), QStringLiteral("2.5"),
@@ -1252,24 +1214,24 @@ private slots:
     void reportCommand() {
         QTemporaryDir dir;
         const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
-        const Run r = run({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
+        const ProgramRun r = runCli({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
                            QStringLiteral("-o"), pdf, QStringLiteral("--lang"), QStringLiteral("zh_CN")});
         QCOMPARE(r.code, 0);
         QFile file(pdf);
         QVERIFY(file.open(QIODevice::ReadOnly));
         QVERIFY(file.read(5) == "%PDF-");
-        QCOMPARE(run({QStringLiteral("report"), QStringLiteral("nope.json"), QStringLiteral("-o"), pdf}).code, 2);
+        QCOMPARE(runCli({QStringLiteral("report"), QStringLiteral("nope.json"), QStringLiteral("-o"), pdf}).code, 2);
         // OUT.odt: an OpenDocument text file (a zip whose first entry, stored,
         // is its mimetype: ODF 1.2 part 3, 3.3), the same report.
         const QString odt = dir.filePath(QStringLiteral("report.odt"));
-        QCOMPARE(run({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
+        QCOMPARE(runCli({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
                       QStringLiteral("-o"), odt, QStringLiteral("--lang"), QStringLiteral("zh_CN")}).code, 0);
         QFile odf(odt);
         QVERIFY(odf.open(QIODevice::ReadOnly));
         const QByteArray head = odf.read(80);
         QVERIFY(head.startsWith("PK"));
         QVERIFY(head.contains("mimetypeapplication/vnd.oasis.opendocument.text"));
-        QCOMPARE(run({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
+        QCOMPARE(runCli({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
                       QStringLiteral("-o"), pdf, QStringLiteral("--lang"), QStringLiteral("fr")}).code, 2);
     }
 
@@ -1285,7 +1247,7 @@ private slots:
         for (const QString& out : {casePath, dir.filePath(QStringLiteral("./case.json")), dir.filePath(QStringLiteral("sub/../case.json")),
                                    dir.filePath(QStringLiteral("link.pdf")), dir.filePath(QStringLiteral("hard.pdf"))}) {
             QDir(dir.path()).mkpath(QStringLiteral("sub"));
-            const Run r = run({QStringLiteral("report"), casePath, QStringLiteral("-o"), out});
+            const ProgramRun r = runCli({QStringLiteral("report"), casePath, QStringLiteral("-o"), out});
             QCOMPARE(r.code, 2);
             QVERIFY2(r.err.contains("is the case file"), r.err.constData());
             QCOMPARE(readAll(casePath), original);
@@ -1297,7 +1259,7 @@ private slots:
         const QString in = dir.filePath(QStringLiteral("in.csv"));
         QVERIFY(testing::writeAll(in, "mu,sp\n0.6,16\n"));
         QVERIFY(QFile::link(in, dir.filePath(QStringLiteral("in-link.csv"))));
-        const Run b = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"),
+        const ProgramRun b = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"),
                            dir.filePath(QStringLiteral("in-link.csv"))});
         QCOMPARE(b.code, 2);
         QCOMPARE(readAll(in), QByteArray("mu,sp\n0.6,16\n"));
@@ -1310,7 +1272,7 @@ private slots:
         const QString fifo = dir.filePath(QStringLiteral("out.pdf"));
         QCOMPARE(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
         for (const QString& out : {fifo, QStringLiteral("/dev/null"), dir.path()}) {
-            const Run r = run({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
+            const ProgramRun r = runCli({QStringLiteral("report"), QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json"),
                                QStringLiteral("-o"), out});
             QCOMPARE(r.code, 2);
             QVERIFY2(r.err.startsWith("cannot write the report: cannot write ") &&
@@ -1334,17 +1296,17 @@ private slots:
         QVERIFY(dir.isValid());
         const QString example = QStringLiteral(CRASHSPEED_SOURCE_DIR "/resources/examples/gbt-frontal.json");
         const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
-        Run r = run({QStringLiteral("report"), example, QStringLiteral("-o"), pdf}, {}, fileSizeLimit(16 * 1024));
+        ProgramRun r = runCli({QStringLiteral("report"), example, QStringLiteral("-o"), pdf}, {}, fileSizeLimit(16 * 1024));
         QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains("File too large") || r.err.contains("space"), r.err.constData());
         QVERIFY(namesIn(dir.path()).isEmpty());
         QVERIFY(testing::writeAll(pdf, "an older report"));
-        r = run({QStringLiteral("report"), example, QStringLiteral("-o"), pdf}, {}, fileSizeLimit(16 * 1024));
+        r = runCli({QStringLiteral("report"), example, QStringLiteral("-o"), pdf}, {}, fileSizeLimit(16 * 1024));
         QCOMPARE(r.code, 2);
         QCOMPARE(readAll(pdf), QByteArray("an older report"));
         QCOMPARE(namesIn(dir.path()), QStringList{QStringLiteral("report.pdf")});
         // Without the limit it is written.
-        r = run({QStringLiteral("report"), example, QStringLiteral("-o"), pdf});
+        r = runCli({QStringLiteral("report"), example, QStringLiteral("-o"), pdf});
         QCOMPARE(r.code, 0);
         QVERIFY(readAll(pdf).startsWith("%PDF-"));
         QCOMPARE(namesIn(dir.path()), QStringList{QStringLiteral("report.pdf")});
@@ -1364,22 +1326,22 @@ private slots:
         const QString out = dir.filePath(QStringLiteral("out.csv"));
         QVERIFY(testing::writeAll(out, "the previous results\n"));
         const QStringList args{QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"), out};
-        Run r = run(args, {}, fileSizeLimit(64 * 1024));
+        ProgramRun r = runCli(args, {}, fileSizeLimit(64 * 1024));
         QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains("cannot write") && r.err.contains("File too large"), r.err.constData());
         QCOMPARE(readAll(out), QByteArray("the previous results\n"));
         QCOMPARE(namesIn(dir.path()), (QStringList{QStringLiteral("in.csv"), QStringLiteral("out.csv")}));
         // A new file is not left half written either.
         const QString fresh = dir.filePath(QStringLiteral("fresh.csv"));
-        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"), fresh}, {},
+        r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"), fresh}, {},
                 fileSizeLimit(64 * 1024));
         QCOMPARE(r.code, 2);
         QVERIFY(!QFile::exists(fresh));
         QCOMPARE(namesIn(dir.path()), (QStringList{QStringLiteral("in.csv"), QStringLiteral("out.csv")}));
         // Without the limit: the whole output, as on standard output.
-        r = run(args);
+        r = runCli(args);
         QCOMPARE(r.code, 0);
-        QCOMPARE(readAll(out), run({QStringLiteral("batch"), QStringLiteral("throw-searle")}, rows).out);
+        QCOMPARE(readAll(out), runCli({QStringLiteral("batch"), QStringLiteral("throw-searle")}, rows).out);
         QCOMPARE(namesIn(dir.path()), (QStringList{QStringLiteral("in.csv"), QStringLiteral("out.csv")}));
     }
 
@@ -1390,7 +1352,7 @@ private slots:
         QVERIFY(dir.isValid());
         const QString in = dir.filePath(QStringLiteral("in.csv"));
         QVERIFY(testing::writeAll(in, "mu,sp\n0.6,16\n0.65,18\n"));
-        Run r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"),
+        ProgramRun r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"),
                      QStringLiteral("/dev/null")});
         QCOMPARE(r.code, 0);
         const QString fifo = dir.filePath(QStringLiteral("pipe.csv"));
@@ -1398,10 +1360,10 @@ private slots:
         QProcess reader;
         reader.start(QStringLiteral("cat"), {fifo});
         QVERIFY(reader.waitForStarted());
-        r = run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"), fifo});
+        r = runCli({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in, QStringLiteral("--out"), fifo});
         QCOMPARE(r.code, 0);
         QVERIFY(reader.waitForFinished(30000));
-        QCOMPARE(reader.readAllStandardOutput(), run({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in}).out);
+        QCOMPARE(reader.readAllStandardOutput(), runCli({QStringLiteral("batch"), QStringLiteral("throw-searle"), QStringLiteral("--in"), in}).out);
         struct stat st {};
         QCOMPARE(::stat(QFile::encodeName(fifo).constData(), &st), 0);
         QVERIFY(S_ISFIFO(st.st_mode));
@@ -1414,9 +1376,9 @@ private slots:
         const QStringList args = {QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.5..0.7"),
                                   QStringLiteral("sp=15..17"), QStringLiteral("--mc"), QStringLiteral("200000"),
                                   QStringLiteral("--seed"), QStringLiteral("1")};
-        const Run first = run(args);
+        const ProgramRun first = runCli(args);
         QCOMPARE(first.code, 0);
-        QCOMPARE(run(args).out, first.out);  // the same digits on a rerun
+        QCOMPARE(runCli(args).out, first.out);  // the same digits on a rerun
         const QJsonObject outputs = jsonObject(first.out).value(QStringLiteral("outputs")).toObject();
         for (const char* id : {"theta_min", "theta_crit", "v0_min", "vc0_min", "v0_max", "vc0_max"}) {
             const QJsonObject mc = outputs.value(QLatin1String(id)).toObject().value(QStringLiteral("mc")).toObject();
@@ -1454,7 +1416,7 @@ private slots:
 
     void monteCarloSyntax() {
         // MEAN~SD and tri:, extra percentiles, correlation, a different seed.
-        const Run r = run({QStringLiteral("eval"), QStringLiteral("throw-reconstruction"), QStringLiteral("mu=0.6~0.05"),
+        const ProgramRun r = runCli({QStringLiteral("eval"), QStringLiteral("throw-reconstruction"), QStringLiteral("mu=0.6~0.05"),
                            QStringLiteral("sp=16~0.5"), QStringLiteral("theta=tri:10,16,25"), QStringLiteral("--mc"),
                            QStringLiteral("5000"), QStringLiteral("--corr"), QStringLiteral("mu,sp=0.3"),
                            QStringLiteral("--percentile"), QStringLiteral("99")});
@@ -1467,9 +1429,9 @@ private slots:
         QVERIFY(mc.value(QStringLiteral("p99")).toDouble() > mc.value(QStringLiteral("p95")).toDouble());
         QVERIFY(!hasNonFinite(r.out));
         // Errors: an SD of zero, an inverted triangle, a correlation of a uniform input.
-        QCOMPARE(run({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.6~0"), QStringLiteral("--mc"), QStringLiteral("10")}).code, 3);
-        QCOMPARE(run({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=tri:0.7,0.6,0.5"), QStringLiteral("--mc"), QStringLiteral("10")}).code, 3);
-        QCOMPARE(run({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.5..0.7"), QStringLiteral("sp=15..17"),
+        QCOMPARE(runCli({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.6~0"), QStringLiteral("--mc"), QStringLiteral("10")}).code, 3);
+        QCOMPARE(runCli({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=tri:0.7,0.6,0.5"), QStringLiteral("--mc"), QStringLiteral("10")}).code, 3);
+        QCOMPARE(runCli({QStringLiteral("eval"), QStringLiteral("throw-searle"), QStringLiteral("mu=0.5..0.7"), QStringLiteral("sp=15..17"),
                       QStringLiteral("--mc"), QStringLiteral("10"), QStringLiteral("--corr"), QStringLiteral("mu,sp=0.5")}).code, 2);
     }
 };

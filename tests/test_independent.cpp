@@ -3,7 +3,6 @@
 // `batch` against in-process evaluation for all forms (digit for digit).
 #include "test_support.h"
 
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -186,13 +185,9 @@ private slots:
                 rows.push_back(values);
                 csv += cells.join(QLatin1Char(',')) + QLatin1Char('\n');
             }
-            QProcess cli;
-            cli.start(QStringLiteral(CRASHSPEED_CLI), {QStringLiteral("batch"), QString::fromStdString(form.id)});
-            QVERIFY(cli.waitForStarted());
-            cli.write(csv.toUtf8());
-            cli.closeWriteChannel();
-            QVERIFY(cli.waitForFinished(60000));
-            const QStringList lines = QString::fromUtf8(cli.readAllStandardOutput()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+            const ProgramRun cli = runCli({QStringLiteral("batch"), QString::fromStdString(form.id)}, csv.toUtf8());
+            QVERIFY(cli.code >= 0);  // it started and finished
+            const QStringList lines = QString::fromUtf8(cli.out).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
             QCOMPARE(lines.size(), 51);
             const QStringList outHeader = lines[0].split(QLatin1Char(','));
             for (std::size_t k = 0; k < rows.size(); ++k) {

@@ -35,6 +35,7 @@
 
 using namespace crashspeed;
 using namespace crashspeed::casefile;
+using namespace crashspeed::testing;
 
 namespace {
 
@@ -48,22 +49,6 @@ Case example(const QString& name) {
     return *r.value;
 }
 
-// pdftotext -raw (text in the order it was painted) of the whole PDF, pages
-// separated by form feeds; empty on failure.
-QString pdfText(const QString& pdf) {
-    QProcess p;
-    p.start(QStringLiteral("pdftotext"), {QStringLiteral("-raw"), QStringLiteral("-enc"), QStringLiteral("UTF-8"), pdf, QStringLiteral("-")});
-    if (!p.waitForFinished(60000) || p.exitCode() != 0) {
-        return {};
-    }
-    return QString::fromUtf8(p.readAllStandardOutput());
-}
-
-// The text with all white space removed (pdftotext breaks lines and cells).
-QString squeeze(QString s) {
-    s.remove(QRegularExpression(QStringLiteral("\\s+")));
-    return s;
-}
 
 Attachment textAttachment(const QString& name, const QByteArray& text) {
     return {.role = Attachment::Role::Other, .name = name, .mimeType = QStringLiteral("text/plain"), .data = text};
@@ -105,14 +90,9 @@ struct Word {
     double x0, y0, x1, y1;
 };
 std::vector<Word> pdfWords(const QString& pdf, int page) {
-    QProcess p;
-    p.start(QStringLiteral("pdftotext"), {QStringLiteral("-bbox"), QStringLiteral("-f"), QString::number(page), QStringLiteral("-l"),
-                                         QString::number(page), pdf, QStringLiteral("-")});
+    const QString html = toolOutput(QStringLiteral("pdftotext"), {QStringLiteral("-bbox"), QStringLiteral("-f"), QString::number(page),
+                                                                  QStringLiteral("-l"), QString::number(page), pdf, QStringLiteral("-")});
     std::vector<Word> words;
-    if (!p.waitForFinished(60000) || p.exitCode() != 0) {
-        return words;
-    }
-    const QString html = QString::fromUtf8(p.readAllStandardOutput());
     static const QRegularExpression word(QStringLiteral(
         "<word xMin=\"([0-9.]+)\" yMin=\"([0-9.]+)\" xMax=\"([0-9.]+)\" yMax=\"([0-9.]+)\">([^<]*)</word>"));
     for (auto it = word.globalMatch(html); it.hasNext();) {
@@ -125,13 +105,8 @@ std::vector<Word> pdfWords(const QString& pdf, int page) {
 
 // pdfimages -list: the pixel sizes of the images a PDF holds, in page order.
 std::vector<QSize> pdfImageSizes(const QString& pdf) {
-    QProcess p;
-    p.start(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf});
+    const QStringList lines = toolOutput(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf}).split(QLatin1Char('\n'));
     std::vector<QSize> sizes;
-    if (!p.waitForFinished(60000) || p.exitCode() != 0) {
-        return sizes;
-    }
-    const QStringList lines = QString::fromUtf8(p.readAllStandardOutput()).split(QLatin1Char('\n'));
     for (qsizetype i = 2; i < lines.size(); ++i) {
         const QStringList f = lines[i].split(QLatin1Char(' '), Qt::SkipEmptyParts);
         if (f.size() > 4 && f[2] == QLatin1String("image")) {
@@ -241,9 +216,8 @@ void TestReport::chartData() {
 }
 
 void TestReport::reportText_data() {
-    QTest::addColumn<QString>("file");
-    QTest::addColumn<QString>("lang");
-    QTest::addColumn<QStringList>("expected");  // white space ignored
+    // expected: white space ignored.
+    columns<QString, QString, QStringList>("file", "lang", "expected");
     QTest::newRow("fig2-en") << "batista-fig2.json" << "en"
                              << QStringList{QStringLiteral("Vehicle speed identification report"), QStringLiteral("EXAMPLE-BATISTA-FIG2"),
                                             QStringLiteral("Commissioning party"), QStringLiteral("(example) Traffic police brigade"),
@@ -359,8 +333,7 @@ namespace {
 
 // Every example in both languages.
 void addEveryExample() {
-    QTest::addColumn<QString>("file");
-    QTest::addColumn<QString>("lang");
+    columns<QString, QString>("file", "lang");
     for (const char* file : {"gbt-frontal.json", "pedestrian.json", "batista-fig2.json"}) {
         for (const char* lang : {"en", "zh_CN"}) {
             QTest::newRow(qPrintable(QStringLiteral("%1-%2").arg(QLatin1String(file), QLatin1String(lang))))
@@ -416,15 +389,6 @@ QString writtenText(const Case& c, const QString& pdf, Language lang, report::Re
         *result = r;
     }
     return r.ok ? pdfText(pdf) : QString();
-}
-
-QString run(const QString& program, const QStringList& args) {
-    QProcess p;
-    p.start(program, args);
-    if (!p.waitForFinished(60000) || p.exitCode() != 0) {
-        return {};
-    }
-    return QString::fromUtf8(p.readAllStandardOutput());
 }
 
 } // namespace
@@ -500,7 +464,7 @@ void TestReport::aDocumentNotProgramOutput() {
     QVERIFY(signaturePage >= 0);
     // The body in a serif face (GB/T reports are set in 宋体-like faces).
     if (!QStandardPaths::findExecutable(QStringLiteral("pdffonts")).isEmpty()) {
-        const QString fonts = run(QStringLiteral("pdffonts"), {pdf});
+        const QString fonts = toolOutput(QStringLiteral("pdffonts"), {pdf});
         // Serif body: DejaVu Serif and, for Chinese, AR PL UMing (report_pages.cpp
         // says why not Noto Serif CJK); sans-serif headings.
         QVERIFY2(fonts.contains(QStringLiteral("DejaVuSerif ")), qPrintable(fonts));
@@ -555,9 +519,9 @@ void TestReport::odtHoldsTheSameNumbers() {
     const report::ReportResult r = report::writeReportOdt(c, odt, options);
     QVERIFY2(r.ok, qPrintable(r.error));
     QCOMPARE(r.sha256, canonicalSha256(c));
-    QCOMPARE(run(QStringLiteral("unzip"), {QStringLiteral("-p"), odt, QStringLiteral("mimetype")}),
+    QCOMPARE(toolOutput(QStringLiteral("unzip"), {QStringLiteral("-p"), odt, QStringLiteral("mimetype")}),
              QStringLiteral("application/vnd.oasis.opendocument.text"));
-    const QString xml = run(QStringLiteral("unzip"), {QStringLiteral("-p"), odt, QStringLiteral("content.xml")});
+    const QString xml = toolOutput(QStringLiteral("unzip"), {QStringLiteral("-p"), odt, QStringLiteral("content.xml")});
     QVERIFY(!xml.isEmpty());
     // The numbers of the PDF: its results and drafted opinion (the
     // derivation's formulas are pictures in the .odt).
@@ -569,7 +533,7 @@ void TestReport::odtHoldsTheSameNumbers() {
     QVERIFY(xml.contains(canonicalSha256(c)));
     QVERIFY(!xml.contains(QStringLiteral("sqrt(")));
     // Formulas and charts as pictures inside the file.
-    const QString listing = run(QStringLiteral("unzip"), {QStringLiteral("-l"), odt});
+    const QString listing = toolOutput(QStringLiteral("unzip"), {QStringLiteral("-l"), odt});
     QVERIFY2(listing.count(QStringLiteral("Pictures/")) >= 3, qPrintable(listing));
 }
 

@@ -23,14 +23,15 @@
 
 #include "casefile/case_chain.h"
 #include "casefile/case_io.h"
+#include "test_support.h"
 
-#include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 
 using namespace crashspeed;
 using namespace crashspeed::casefile;
+using namespace crashspeed::testing;
 
 namespace {
 
@@ -41,17 +42,6 @@ Case chainExample() {
     }
     return *r.value;
 }
-
-// What a tool (pdftotext, unzip) writes to its standard output; empty when it fails.
-QString output(const QString& program, const QStringList& args) {
-    QProcess tool;
-    tool.start(program, args, QIODevice::ReadOnly);
-    const bool ran = tool.waitForFinished(60000) && tool.exitStatus() == QProcess::NormalExit && tool.exitCode() == 0;
-    return ran ? QString::fromUtf8(tool.readAllStandardOutput()) : QString();
-}
-
-// The text without white space (pdftotext breaks lines and table cells).
-QString squeeze(const QString& text) { return QString(text).remove(QRegularExpression(QStringLiteral("\\s+"))); }
 
 QString dash(Language lang) { return lang == Language::Chinese ? QStringLiteral("～") : QStringLiteral("–"); }
 
@@ -143,7 +133,7 @@ private slots:
         options.language = Language::English;
         const QString pdf = dir_.filePath(QStringLiteral("nobasis.pdf"));
         QVERIFY(report::writeReportPdf(c, pdf, options).ok);
-        const QString flat = squeeze(output(QStringLiteral("pdftotext"), {QStringLiteral("-raw"), pdf, QStringLiteral("-")}));
+        const QString flat = squeeze(toolOutput(QStringLiteral("pdftotext"), {QStringLiteral("-raw"), pdf, QStringLiteral("-")}));
         QVERIFY(flat.contains(QStringLiteral("takenfromoutputvofcalculation1")));
     }
 
@@ -234,7 +224,7 @@ private slots:
         options.language = Language::Chinese;
         const QString odt = dir_.filePath(QStringLiteral("chain.odt"));
         QVERIFY(report::writeReportOdt(chainExample(), odt, options).ok);
-        const QString xml = output(QStringLiteral("unzip"), {QStringLiteral("-p"), odt, QStringLiteral("content.xml")});
+        const QString xml = toolOutput(QStringLiteral("unzip"), {QStringLiteral("-p"), odt, QStringLiteral("content.xml")});
         QVERIFY(xml.contains(QStringLiteral("style:text-position=\"sub\"")));
         QVERIFY(xml.contains(QStringLiteral("取自计算 1 的输出 ")));
         QVERIFY(xml.contains(QStringLiteral("42.36（41.44～43.26）")));
@@ -251,7 +241,7 @@ private:
             const QString pdf = dir_.filePath(lang == Language::Chinese ? QStringLiteral("zh.pdf") : QStringLiteral("en.pdf"));
             const report::ReportResult r = report::writeReportPdf(chainExample(), pdf, options);
             if (r.ok) {
-                text = output(QStringLiteral("pdftotext"), {QStringLiteral("-raw"), QStringLiteral("-enc"), QStringLiteral("UTF-8"), pdf, QStringLiteral("-")});
+                text = testing::pdfText(pdf);
             }
         }
         return text;
