@@ -1,13 +1,17 @@
 // Shared fixture of the GUI tests (offscreen): throwaway settings in a
-// temporary directory, the application identity and style, the English language, and a
-// watchdog that closes any modal dialog a test did not expect and fails it;
-// a throwaway folder for the recovery (autosave) files; and helpers that
-// answer an expected message box.
+// temporary directory, the application identity and style, the English
+// language (applied when the fixture is made), and a watchdog that closes any
+// modal dialog a test did not expect and fails it; a throwaway folder for the
+// recovery (autosave) files; and helpers that open and close a window, answer
+// an expected message box and pick an Annex B cell. WindowSuite, below, is the
+// base of the suites that test the main window.
 #pragma once
 
 #include "widgets/action_icons.h"
+#include "annex/annex_picker.h"
 #include "shell/app_setup.h"
 #include "models/case_document.h"
+#include "panel/input_row.h"
 #include "shell/language.h"
 #include "shell/main_window.h"
 #include "shell/zoom.h"
@@ -24,6 +28,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QToolButton>
 #include <QtTest>
 
 #include <algorithm>
@@ -46,6 +51,9 @@ public:
         watchdog_.setInterval(50);
         QObject::connect(&watchdog_, &QTimer::timeout, this, [this] { check(); });
         watchdog_.start();
+        if (!language_.apply(QStringLiteral("en"))) {
+            qFatal("the GUI test fixture cannot apply English");
+        }
     }
 
     QString settingsPath() const { return settingsDir_.path(); }
@@ -99,6 +107,37 @@ public:
         }
         window->show();
         return QTest::qWaitForWindowExposed(window.get());
+    }
+
+    // Closes `window` without a question: its case discarded, no recovery file
+    // left (a test's cleanup; nothing when there is no window).
+    static void closeWindow(std::unique_ptr<ui::MainWindow>& window) {
+        if (window) {
+            window->document()->discard();
+            window.reset();
+        }
+    }
+
+    // Picks cell (row, column) of the Annex B table behind `input`'s button
+    // as a user does: clicks the button, selects the cell in the picker,
+    // accepts it; false when no picker came or it did not have the cell.
+    [[nodiscard]] bool pickAnnexCell(ui::InputRow* input, int row, int column) {
+        auto picked = std::make_shared<bool>(false);
+        expectDialog([row, column, picked](QDialog* dialog) {
+            auto* picker = qobject_cast<ui::AnnexPicker*>(dialog);
+            *picked = picker != nullptr && picker->selectCell(row, column);
+            if (*picked) {
+                picker->accept();
+            } else {
+                dialog->reject();
+            }
+        });
+        QTest::mouseClick(input->annexButton(), Qt::LeftButton);
+        if (!QTest::qWaitFor([this] { return dialogHandled(); })) {
+            expectDialog(nullptr);  // no picker came: the next dialog is not for it
+            return false;
+        }
+        return *picked;
     }
 
     // A writable copy of `source` at `path` (opening a case leaves a lock
@@ -171,6 +210,37 @@ private:
     QString message_;
     QString messageName_;
     QStringList unexpected_;
+};
+
+// The base of a suite that tests the main window: the fixture, made once for
+// the suite, and the window under test. By default each test starts in
+// English with a new window (init) and ends with the window closed without a
+// question and no dialog it did not expect (cleanup); a suite that starts or
+// ends otherwise declares its own init() or cleanup() slot, which Qt Test
+// calls instead (it looks the slot up in the suite's class first).
+class WindowSuite : public QObject {
+    Q_OBJECT
+
+protected:
+    // Shows the panel of form `formId` in the window under test and returns it.
+    ui::FormPanel* showPanel(const QString& formId) {
+        window_->showEntry(formId);
+        return window_->formPanel(formId);
+    }
+
+    std::unique_ptr<UiTestFixture> fixture_;
+    std::unique_ptr<ui::MainWindow> window_;
+
+private slots:
+    void initTestCase() { fixture_ = std::make_unique<UiTestFixture>(); }
+    void init() {
+        QVERIFY(fixture_->language().apply(QStringLiteral("en")));
+        QVERIFY(fixture_->openWindow(window_));
+    }
+    void cleanup() {
+        UiTestFixture::closeWindow(window_);
+        fixture_->verifyNoUnexpectedDialog();
+    }
 };
 
 // Types text into a field as a user does: select all, delete, type. Text

@@ -2,6 +2,7 @@
 // GUI panel: each gets its documented error, nothing crashes, and in the GUI
 // no stale result stays on screen.
 #include "gui_fixture.h"
+#include "test_support.h"
 
 #include "panel/form_panel.h"
 #include "panel/input_row.h"
@@ -13,7 +14,6 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
-#include <QProcess>
 #include <QToolButton>
 #include <QtTest>
 
@@ -22,29 +22,7 @@
 using namespace crashspeed;
 using namespace crashspeed::ui;
 using crashspeed::test::typeInto;
-
-namespace {
-
-struct CliRun {
-    int exit = -1;
-    QJsonObject json;
-    QByteArray err;
-};
-
-CliRun runCli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(CRASHSPEED_CLI), args);
-    CliRun r;
-    if (!p.waitForStarted(30000) || !p.waitForFinished(120000)) {
-        return r;
-    }
-    r.exit = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;  // a crash is never an answer
-    r.json = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
-    r.err = p.readAllStandardError();
-    return r;
-}
-
-} // namespace
+using namespace crashspeed::testing;
 
 class TestBadInput : public QObject {
     Q_OBJECT
@@ -52,7 +30,6 @@ class TestBadInput : public QObject {
 private slots:
     void initTestCase() {
         fixture_ = std::make_unique<test::UiTestFixture>();
-        QVERIFY(fixture_->language().apply(QStringLiteral("en")));
         QVERIFY(fixture_->openWindow(window_));
     }
     void cleanup() {
@@ -69,11 +46,8 @@ private slots:
     // ---- the CLI: INTERFACE.md error codes and exit statuses -----------------
 
     void cli_data() {
-        QTest::addColumn<QString>("form");
-        QTest::addColumn<QString>("assignment");
-        QTest::addColumn<int>("exit");
-        QTest::addColumn<QString>("code");
-        QTest::addColumn<QString>("parameter");
+        columns<QString, QString, int, QString, QString>("form", "assignment", "exit", "code",
+                                                         "parameter");
         const QString searle = QStringLiteral("throw-searle");
         const QString frontal = QStringLiteral("gbt-frontal");
         auto row = [](const char* name, const QString& form, const QString& assignment, int exit, const char* code,
@@ -113,9 +87,9 @@ private slots:
         QFETCH(int, exit);
         QFETCH(QString, code);
         QFETCH(QString, parameter);
-        const CliRun r = runCli({QStringLiteral("eval"), form, assignment});
-        QCOMPARE(r.exit, exit);
-        const QJsonObject error = r.json.value(QStringLiteral("error")).toObject();
+        const ProgramRun r = runCli({QStringLiteral("eval"), form, assignment});
+        QCOMPARE(r.code, exit);
+        const QJsonObject error = QJsonDocument::fromJson(r.out).object().value(QStringLiteral("error")).toObject();
         QCOMPARE(error.value(QStringLiteral("code")).toString(), code);
         QCOMPARE(error.value(QStringLiteral("parameter")).toString(), parameter);
         // One plain sentence on stderr, naming the parameter; never a NaN.
@@ -127,10 +101,7 @@ private slots:
     // ---- the GUI panel: the same kinds of input, as typed ---------------------
 
     void gui_data() {
-        QTest::addColumn<QString>("form");
-        QTest::addColumn<QString>("input");
-        QTest::addColumn<QString>("text");
-        QTest::addColumn<bool>("valid");
+        columns<QString, QString, QString, bool>("form", "input", "text", "valid");
         auto row = [](const char* name, const char* form, const char* input, const QString& text, bool valid) {
             QTest::newRow(name) << QString::fromLatin1(form) << QString::fromLatin1(input) << text << valid;
         };

@@ -25,14 +25,10 @@
 using namespace crashspeed;
 using namespace crashspeed::ui;
 
-class TestHelp : public QObject {
+class TestHelp : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
-    void init();
-    void cleanup();
-
     void everyFormHasAPage_data();
     void everyFormHasAPage();
     void frontalPageFollowsTheStandard();
@@ -43,14 +39,9 @@ private slots:
     void shortcutsPageListsTheCommands();
     void f1OpensTheCurrentFormsPage();
     void helpFollowsTheLanguage();
-
-private:
-    std::unique_ptr<test::UiTestFixture> fixture_;
-    std::unique_ptr<MainWindow> window_;
 };
 
 namespace {
-
 
 // The help: links of a page.
 QStringList helpLinks(const QString& html) {
@@ -64,18 +55,6 @@ QStringList helpLinks(const QString& html) {
 }
 
 } // namespace
-
-void TestHelp::initTestCase() { fixture_ = std::make_unique<test::UiTestFixture>(); }
-
-void TestHelp::init() {
-    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-    QVERIFY(fixture_->openWindow(window_));
-}
-
-void TestHelp::cleanup() {
-    window_.reset();
-    fixture_->verifyNoUnexpectedDialog();
-}
 
 void TestHelp::everyFormHasAPage_data() { test::addLanguageRows(); }
 

@@ -2,12 +2,12 @@
 // results, bands, validation, the Annex B picker, language switching, the
 // charts, zoom and the screenshots. Through the shared UiTestFixture.
 #include "gui_fixture.h"
+#include "test_support.h"
 #include "widgets/symbol_label.h"
 #include "widgets/elided_label.h"
 
 #include "annex_b.h"
 #include "casefile/case_text.h"
-#include "annex/annex_picker.h"
 #include "band.h"
 #include "widgets/band_bar.h"
 #include "charts/chart_series.h"
@@ -51,6 +51,7 @@
 using namespace crashspeed;
 using namespace crashspeed::ui;
 using crashspeed::test::typeInto;
+using crashspeed::testing::columns;
 
 namespace {
 
@@ -70,13 +71,11 @@ QStringList allLabelTexts(QWidget* root) {
 
 } // namespace
 
-class TestUi : public QObject {
+class TestUi : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
     void init();
-    void cleanup();
 
     void numberParsing_data();
     void numberParsing();
@@ -105,16 +104,7 @@ private slots:
     void choicesShowNoSymbol();
     void firstFrameRunsAfterThePaint();
     void firstFrameFallsBackWithoutPaint();
-
-private:
-    std::unique_ptr<test::UiTestFixture> fixture_;
-    std::unique_ptr<MainWindow> window_;
 };
-
-void TestUi::initTestCase() {
-    fixture_ = std::make_unique<test::UiTestFixture>();
-    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-}
 
 void TestUi::init() {
     fixture_->language().apply(QStringLiteral("en"));
@@ -122,15 +112,8 @@ void TestUi::init() {
     QVERIFY(fixture_->openWindow(window_));
 }
 
-void TestUi::cleanup() {
-    window_.reset();
-    fixture_->verifyNoUnexpectedDialog();
-}
-
 void TestUi::numberParsing_data() {
-    QTest::addColumn<QString>("text");
-    QTest::addColumn<bool>("ok");
-    QTest::addColumn<double>("value");
+    columns<QString, bool, double>("text", "ok", "value");
     QTest::newRow("point") << QStringLiteral("0.6") << true << 0.6;
     QTest::newRow("comma") << QStringLiteral("0,6") << true << 0.6;
     QTest::newRow("full-width") << QStringLiteral("０．６") << true << 0.6;
@@ -356,14 +339,7 @@ void TestUi::annexPickerFillsRange() {
     window_->showEntry(id);
     InputRow* inputRow = panel->row(input);
     QVERIFY(inputRow->annexButton());
-    fixture_->expectDialog([row, column](QDialog* dialog) {
-        auto* picker = qobject_cast<AnnexPicker*>(dialog);
-        QVERIFY(picker);
-        QVERIFY(picker->selectCell(row, column));
-        picker->accept();
-    });
-    QTest::mouseClick(inputRow->annexButton(), Qt::LeftButton);
-    QTRY_VERIFY(fixture_->dialogHandled());
+    QVERIFY(fixture_->pickAnnexCell(inputRow, row, column));
     const auto& cell = *table->rows[static_cast<std::size_t>(row)].cells[static_cast<std::size_t>(column)];
     const InputState& state = panel->model().input(input);
     QVERIFY(state.ranged);
@@ -388,14 +364,7 @@ void TestUi::annexPickerFillsRange() {
     const AnnexTable* b4 = findAnnexTable("B.4");
     if (b4 != nullptr && !b4->rows.empty() && b4->rows.front().cells.front()) {
         window_->showEntry(QStringLiteral("throw-analysis"));
-        fixture_->expectDialog([](QDialog* dialog) {
-            auto* picker = qobject_cast<AnnexPicker*>(dialog);
-            QVERIFY(picker);
-            QVERIFY(picker->selectCell(0, 0));
-            picker->accept();
-        });
-        QTest::mouseClick(throwPanel->row("mu")->annexButton(), Qt::LeftButton);
-        QTRY_VERIFY(fixture_->dialogHandled());
+        QVERIFY(fixture_->pickAnnexCell(throwPanel->row("mu"), 0, 0));
         const InputState& mu = throwPanel->model().input(throwPanel->form().inputIndex("mu"));
         QCOMPARE(mu.value.value, b4->rows.front().cells.front()->min);
         QVERIFY(mu.basis.valid());

@@ -96,36 +96,22 @@ QStringList problemsUnder(QWidget* root) {
 
 } // namespace
 
-class TestUiAccessible : public QObject {
+class TestUiAccessible : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
     void init();
-    void cleanup();
 
     void shellControlsHavePlainNames_data();
     void shellControlsHavePlainNames();
     void uncertaintyTabsHavePlainNames_data();
     void uncertaintyTabsHavePlainNames();
-
-private:
-    std::unique_ptr<test::UiTestFixture> fixture_;
-    std::unique_ptr<MainWindow> window_;
 };
-
-void TestUiAccessible::initTestCase() { fixture_ = std::make_unique<test::UiTestFixture>(); }
 
 void TestUiAccessible::init() {
     QVERIFY(fixture_->language().apply(QStringLiteral("en")));
     QVERIFY(fixture_->openWindow(window_, QSize(1440, 900)));
 }
-
-void TestUiAccessible::cleanup() {
-    window_.reset();
-    fixture_->verifyNoUnexpectedDialog();
-}
-
 
 void TestUiAccessible::shellControlsHavePlainNames_data() { test::addLanguageRows(); }
 

@@ -6,7 +6,6 @@
 #include "widgets/elided_label.h"
 #include "test_support.h"
 
-#include "annex/annex_picker.h"
 #include "panel/basis_dialog.h"
 #include "models/case_bridge.h"
 #include "models/case_document.h"
@@ -81,13 +80,11 @@ QString writeDiagram(const QString& dir) {
 
 } // namespace
 
-class TestUiCase : public QObject {
+class TestUiCase : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
     void init();
-    void cleanup();
 
     void titleShowsFileAndModifiedMark();
     void caseInfoShowsTheDraftedOpinion();
@@ -108,57 +105,16 @@ private slots:
     void percentileNamesAreOrdinals();
 
 private:
-    MainWindow* makeWindow();
-    FormPanel* show(const QString& formId);
-    void pickAnnex(FormPanel* panel, const char* input, int row, int column);
     void setBasis(FormPanel* panel, const char* input, BasisDialog::Kind kind, const QString& note);
     void fillCaseInfo(const QString& diagram);
 
-    std::unique_ptr<test::UiTestFixture> fixture_;
-    std::unique_ptr<MainWindow> window_;
     QTemporaryDir dir_;
 };
-
-void TestUiCase::initTestCase() {
-    fixture_ = std::make_unique<test::UiTestFixture>();
-    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-}
 
 void TestUiCase::init() {
     fixture_->language().apply(QStringLiteral("en"));
     fixture_->clearRecovery();
-    window_.reset(makeWindow());
-}
-
-void TestUiCase::cleanup() {
-    if (window_) {
-        window_->document()->discard();  // no question, no recovery file left
-        window_.reset();
-    }
-    fixture_->verifyNoUnexpectedDialog();
-}
-
-MainWindow* TestUiCase::makeWindow() {
-    auto* window = new MainWindow(fixture_->language(), fixture_->zoom());
-    window->show();
-    [[maybe_unused]] const bool exposed = QTest::qWaitForWindowExposed(window);
-    return window;
-}
-
-FormPanel* TestUiCase::show(const QString& formId) {
-    window_->showEntry(formId);
-    return window_->formPanel(formId);
-}
-
-void TestUiCase::pickAnnex(FormPanel* panel, const char* input, int row, int column) {
-    fixture_->expectDialog([row, column](QDialog* dialog) {
-        auto* picker = qobject_cast<AnnexPicker*>(dialog);
-        QVERIFY(picker);
-        QVERIFY(picker->selectCell(row, column));
-        picker->accept();
-    });
-    QTest::mouseClick(panel->row(input)->annexButton(), Qt::LeftButton);
-    QTRY_VERIFY(fixture_->dialogHandled());
+    QVERIFY(fixture_->openWindow(window_));
 }
 
 void TestUiCase::setBasis(FormPanel* panel, const char* input, BasisDialog::Kind kind, const QString& note) {
@@ -246,7 +202,7 @@ void TestUiCase::titleShowsFileAndModifiedMark() {
     QVERIFY(window_->windowTitle().contains(QStringLiteral("Untitled")));
     QVERIFY(!window_->isWindowModified());
     // A scratch panel is not the case: no unsaved changes.
-    FormPanel* panel = show(kThrow);
+    FormPanel* panel = showPanel(kThrow);
     typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("60"), test::Leave::tab);
     QVERIFY(!window_->isWindowModified());
     QCOMPARE(window_->addCurrentToCase(), 0);
@@ -270,12 +226,12 @@ void TestUiCase::roundTripThroughTheGui() {
     const QString diagram = writeDiagram(dir_.path());
     // Calculation 1: the frontal collision, with a value, a range from
     // Annex B, a choice and bases of every kind.
-    FormPanel* frontal = show(kFrontal);
+    FormPanel* frontal = showPanel(kFrontal);
     typeInto(frontal->row("m1")->valueEdit(), QStringLiteral("1520"), test::Leave::tab);
     setBasis(frontal, "m1", BasisDialog::Kind::text, QStringLiteral("车辆检验记录"));
     typeInto(frontal->row("s1")->valueEdit(), QStringLiteral("3,2"), test::Leave::tab);  // decimal comma
     setBasis(frontal, "s1", BasisDialog::Kind::measured, QStringLiteral("现场图"));
-    pickAnnex(frontal, "phi1", 4, 1);
+    QVERIFY(fixture_->pickAnnexCell(frontal->row("phi1"), 4, 1));
     InputRow* m2 = frontal->row("m2");
     QTest::mouseClick(m2->rangeButton(), Qt::LeftButton);
     typeInto(m2->lowEdit(), QStringLiteral("1290"), test::Leave::tab);
@@ -295,9 +251,9 @@ void TestUiCase::roundTripThroughTheGui() {
     QTest::mouseClick(window_->caseView()->findChild<QPushButton*>(QStringLiteral("case-rename")), Qt::LeftButton);
     QTRY_VERIFY(fixture_->dialogHandled());
     // Calculation 2: the pedestrian throw, μ from Table B.4.
-    FormPanel* throwPanel = show(kThrow);
+    FormPanel* throwPanel = showPanel(kThrow);
     typeInto(throwPanel->row("vc0")->valueEdit(), QStringLiteral("52"), test::Leave::tab);
-    pickAnnex(throwPanel, "mu", 0, 0);
+    QVERIFY(fixture_->pickAnnexCell(throwPanel->row("mu"), 0, 0));
     QCOMPARE(window_->addCurrentToCase(), 1);
     fillCaseInfo(diagram);
 
@@ -327,7 +283,7 @@ void TestUiCase::roundTripThroughTheGui() {
     QVERIFY(fixture_->recoveryFiles().isEmpty());  // saved: nothing to recover
 
     // A new window opens it: the same case, and the panels show it.
-    window_.reset(makeWindow());
+    QVERIFY(fixture_->openWindow(window_));
     QVERIFY(window_->openCase(path));
     QVERIFY(window_->document()->caseData() == built ||
             (window_->document()->caseData().metadata == built.metadata &&
@@ -355,7 +311,7 @@ void TestUiCase::roundTripThroughTheGui() {
 }
 
 void TestUiCase::undoRedoValueRangeChoiceBasis() {
-    FormPanel* panel = show(kFrontal);
+    FormPanel* panel = showPanel(kFrontal);
     QCOMPARE(window_->addCurrentToCase(), 0);
     CaseDocument* doc = window_->document();
     QAction* undo = window_->action(QStringLiteral("undo"));
@@ -414,7 +370,7 @@ void TestUiCase::undoRedoValueRangeChoiceBasis() {
     QCOMPARE(panel->model().input(shape).choice, 0);
 
     // Bases: an Annex B pick, then a text basis replacing it.
-    pickAnnex(panel, "phi1", 4, 1);
+    QVERIFY(fixture_->pickAnnexCell(panel->row("phi1"), 4, 1));
     QCOMPARE(entry("phi1").basis.kind, casefile::Basis::Kind::Annex);
     setBasis(panel, "phi1", BasisDialog::Kind::text, QStringLiteral("现场勘验"));
     QCOMPARE(entry("phi1").basis, casefile::Basis::fromText(QStringLiteral("现场勘验")));
@@ -452,9 +408,9 @@ void TestUiCase::undoRedoCaseEdits() {
     CaseDocument* doc = window_->document();
     QAction* undo = window_->action(QStringLiteral("undo"));
     QAction* redo = window_->action(QStringLiteral("redo"));
-    show(kThrow);
+    showPanel(kThrow);
     QCOMPARE(window_->addCurrentToCase(), 0);
-    show(kFrontal);
+    showPanel(kFrontal);
     QCOMPARE(window_->addCurrentToCase(), 1);
     fillCaseInfo(writeDiagram(dir_.path()));
     QCOMPARE(doc->caseData().metadata.commissioningParty, QStringLiteral("某市公安局交通警察支队"));
@@ -486,7 +442,7 @@ void TestUiCase::undoRedoCaseEdits() {
 
 void TestUiCase::openingACalculationPutsItBack() {
     CaseDocument* doc = window_->document();
-    FormPanel* panel = show(kThrow);
+    FormPanel* panel = showPanel(kThrow);
     typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("45"), test::Leave::tab);
     QCOMPARE(window_->addCurrentToCase(), 0);
     // Another calculation of the same form: the panel edits that one now.
@@ -514,7 +470,7 @@ void TestUiCase::openingACalculationPutsItBack() {
 
 void TestUiCase::recoveryAfterCrash() {
     CaseDocument* doc = window_->document();
-    FormPanel* panel = show(kThrow);
+    FormPanel* panel = showPanel(kThrow);
     typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("47"), test::Leave::tab);
     QCOMPARE(window_->addCurrentToCase(), 0);
     setBasis(panel, "vc0", BasisDialog::Kind::text, QStringLiteral("监控视频"));
@@ -530,7 +486,7 @@ void TestUiCase::recoveryAfterCrash() {
     QCOMPARE(CaseDocument::orphanedRecoveryFiles(), QStringList{recovery});
 
     // The next start offers it; restore.
-    window_.reset(makeWindow());
+    QVERIFY(fixture_->openWindow(window_));
     QVERIFY(!window_->document()->isModified());
     fixture_->answerMessageBox(QStringLiteral("Restore"));
     QVERIFY(window_->offerRecovery());
@@ -551,7 +507,7 @@ void TestUiCase::recoveryAfterCrash() {
 
     // "Not now" keeps a recovery file for later; "Delete it" removes it.
     window_.reset();  // modified: its recovery file stays
-    window_.reset(makeWindow());
+    QVERIFY(fixture_->openWindow(window_));
     fixture_->answerMessageBox(QStringLiteral("Not Now"));
     QVERIFY(!window_->offerRecovery());
     QCOMPARE(CaseDocument::orphanedRecoveryFiles().size(), 1);
@@ -564,7 +520,7 @@ void TestUiCase::recoveryAfterCrash() {
 void TestUiCase::autosaveTimerWritesRecovery() {
     CaseDocument* doc = window_->document();
     doc->setAutosaveInterval(50);
-    show(kThrow);
+    showPanel(kThrow);
     QCOMPARE(window_->addCurrentToCase(), 0);
     QTRY_VERIFY(!doc->recoveryFile().isEmpty() && QFile::exists(doc->recoveryFile()));
     const QString recovery = doc->recoveryFile();
@@ -583,7 +539,7 @@ void TestUiCase::autosaveTimerWritesRecovery() {
 
 void TestUiCase::failedSaveKeepsTheOldFile() {
     const QString path = QDir(dir_.path()).filePath(QStringLiteral("kept.json"));
-    show(kThrow);
+    showPanel(kThrow);
     QCOMPARE(window_->addCurrentToCase(), 0);
     QVERIFY(window_->saveCaseAs(path));
     const QByteArray saved = fileBytes(path);
@@ -624,7 +580,7 @@ void TestUiCase::failedSaveKeepsTheOldFile() {
 }
 
 void TestUiCase::unsavedChangesPromptOnClose() {
-    show(kThrow);
+    showPanel(kThrow);
     QCOMPARE(window_->addCurrentToCase(), 0);
     // Cancel: the window stays, with its changes.
     fixture_->answerMessageBox(QMessageBox::Cancel);
@@ -644,8 +600,8 @@ void TestUiCase::unsavedChangesPromptOnClose() {
     QCOMPARE(casefile::loadCase(path).value->calculations[0].input(QStringLiteral("vc0"))->value, 65.0);
     QVERIFY(fixture_->recoveryFiles().isEmpty());
     // Don't save: closed, and no recovery file is left behind.
-    window_.reset(makeWindow());
-    show(kThrow);
+    QVERIFY(fixture_->openWindow(window_));
+    showPanel(kThrow);
     QCOMPARE(window_->addCurrentToCase(), 0);
     window_->document()->autosaveNow();
     fixture_->answerMessageBox(QMessageBox::Discard);
@@ -654,7 +610,7 @@ void TestUiCase::unsavedChangesPromptOnClose() {
     QVERIFY(fixture_->recoveryFiles().isEmpty());
     // A case without changes closes without a question (the watchdog would
     // reject one, and the close with it).
-    window_.reset(makeWindow());
+    QVERIFY(fixture_->openWindow(window_));
     QVERIFY(window_->close());
 }
 
@@ -664,7 +620,7 @@ void TestUiCase::openAsksAboutUnsavedChanges() {
     other.metadata.caseNumber = QStringLiteral("B-2");
     other.calculations.push_back(casefile::newCalculation(*findForm(kFrontal.toStdString())));
     QVERIFY(casefile::saveCase(other, path).ok);
-    show(kThrow);
+    showPanel(kThrow);
     QCOMPARE(window_->addCurrentToCase(), 0);
     fixture_->answerMessageBox(QMessageBox::Cancel);
     QVERIFY(!window_->openCase(path));
@@ -687,7 +643,7 @@ void TestUiCase::openAsksAboutUnsavedChanges() {
 
 void TestUiCase::recentFiles() {
     QSettings().remove(QStringLiteral("files/recent"));
-    show(kThrow);
+    showPanel(kThrow);
     QCOMPARE(window_->addCurrentToCase(), 0);
     QStringList paths;
     for (int i = 0; i < 10; ++i) {
@@ -707,7 +663,7 @@ void TestUiCase::recentFiles() {
 }
 
 void TestUiCase::exports() {
-    FormPanel* panel = show(kThrow);
+    FormPanel* panel = showPanel(kThrow);
     typeInto(panel->row("vc0")->valueEdit(), QStringLiteral("50"), test::Leave::tab);
     QCOMPARE(window_->addCurrentToCase(), 0);
     fillCaseInfo(writeDiagram(dir_.path()));
@@ -734,7 +690,7 @@ void TestUiCase::uncertaintyKeptUndoneAndReopened() {
     CaseDocument* doc = window_->document();
     QAction* undo = window_->action(QStringLiteral("undo"));
     QAction* redo = window_->action(QStringLiteral("redo"));
-    FormPanel* panel = show(form);
+    FormPanel* panel = showPanel(form);
     QCOMPARE(window_->addCurrentToCase(), 0);
     auto* view = qobject_cast<UncertaintyView*>(panel->charts()->showChart(ChartTabs::Kind::uncertainty));
     QVERIFY(view);
@@ -808,7 +764,7 @@ void TestUiCase::uncertaintyKeptUndoneAndReopened() {
     QVERIFY(window_->saveCaseAs(path));
     QVERIFY(fileBytes(path).contains("\"uncertainty\""));
     const casefile::Uncertainty saved = *kept();
-    window_.reset(makeWindow());
+    QVERIFY(fixture_->openWindow(window_));
     QVERIFY(window_->openCase(path));
     QCOMPARE(window_->document()->calculation(0).uncertainty, std::optional<casefile::Uncertainty>(saved));
     panel = window_->formPanel(form);
@@ -868,7 +824,7 @@ void TestUiCase::uncertaintyFromAFileSurvivesThePanel() {
 void TestUiCase::percentilesAreTypedMarkedUndoneAndRun() {
     const QString form = QStringLiteral("throw-searle");
     CaseDocument* doc = window_->document();
-    FormPanel* panel = show(form);
+    FormPanel* panel = showPanel(form);
     QCOMPARE(window_->addCurrentToCase(), 0);
     auto* view = qobject_cast<UncertaintyView*>(panel->charts()->showChart(ChartTabs::Kind::uncertainty));
     QVERIFY(view);

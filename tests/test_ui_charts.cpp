@@ -5,6 +5,7 @@
 // the toolbar; hidden side panes giving their room to the panel; the Annex B
 // picker fitting at 1440 × 900; the uncertainty parameters labelled.
 #include "gui_fixture.h"
+#include "test_support.h"
 
 #include "annex/annex_picker.h"
 #include "annex/annex_table_view.h"
@@ -46,6 +47,7 @@
 
 using namespace crashspeed;
 using namespace crashspeed::ui;
+using crashspeed::testing::columns;
 
 namespace {
 
@@ -82,11 +84,10 @@ void checkLegendWhole(ChartCanvas* chart, const char* what) {
 
 } // namespace
 
-class TestUiCharts : public QObject {
+class TestUiCharts : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
     void init();
     void cleanup();
     void symbolsAsRichText();
@@ -106,14 +107,7 @@ private slots:
 private:
     FormPanel* openPanel(const char* formId);
     FormPanel* openAt200(const char* formId);
-    std::unique_ptr<test::UiTestFixture> fixture_;
-    std::unique_ptr<MainWindow> window_;
 };
-
-void TestUiCharts::initTestCase() {
-    fixture_ = std::make_unique<test::UiTestFixture>();
-    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-}
 
 void TestUiCharts::init() {
     fixture_->language().apply(QStringLiteral("en"));
@@ -146,8 +140,7 @@ namespace {
 
 // Rows (language, chart kind): each kind in English and in Chinese.
 void chartsInBothLanguages(std::initializer_list<std::pair<const char*, ChartTabs::Kind>> kinds) {
-    QTest::addColumn<QString>("language");
-    QTest::addColumn<int>("kind");
+    columns<QString, int>("language", "kind");
     for (const char* lang : {"en", "zh_CN"}) {
         for (const auto& [name, kind] : kinds) {
             QTest::addRow("%s %s", lang, name) << QString::fromLatin1(lang) << int(kind);
@@ -251,8 +244,7 @@ void TestUiCharts::legendsWholeAt200() {
 }
 
 void TestUiCharts::navigatorTitlesShortUniqueAndWhole_data() {
-    QTest::addColumn<QString>("language");
-    QTest::addColumn<double>("zoom");
+    columns<QString, double>("language", "zoom");
     QTest::newRow("en 100 %") << QStringLiteral("en") << 1.0;
     QTest::newRow("zh_CN 150 %") << QStringLiteral("zh_CN") << 1.5;
     QTest::newRow("zh_CN 200 %") << QStringLiteral("zh_CN") << 2.0;
@@ -348,8 +340,7 @@ void TestUiCharts::hiddenPanesGiveTheirRoom() {
 }
 
 void TestUiCharts::annexPickerShowsWholeTable_data() {
-    QTest::addColumn<QString>("language");
-    QTest::addColumn<QString>("table");
+    columns<QString, QString>("language", "table");
     for (const char* lang : {"en", "zh_CN"}) {
         for (const AnnexTable& t : annexTables()) {
             QTest::addRow("%s %s", lang, t.id.c_str()) << QString::fromLatin1(lang) << QString::fromStdString(t.id);

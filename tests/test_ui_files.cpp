@@ -50,11 +50,10 @@ void saveElsewhere(const QString& path, double m2) {
 
 } // namespace
 
-class TestUiFiles : public QObject {
+class TestUiFiles : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
     void init();
     void cleanup();
 
@@ -68,15 +67,8 @@ private slots:
 private:
     void openAndEdit(const QString& path, const QString& m1);
     QString writableExample(const QString& name) const;
-    std::unique_ptr<test::UiTestFixture> fixture_;
-    std::unique_ptr<MainWindow> window_;
     QTemporaryDir dir_;
 };
-
-void TestUiFiles::initTestCase() {
-    fixture_ = std::make_unique<test::UiTestFixture>();
-    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-}
 
 void TestUiFiles::init() {
     fixture_->clearRecovery();
@@ -85,10 +77,7 @@ void TestUiFiles::init() {
 }
 
 void TestUiFiles::cleanup() {
-    if (window_) {
-        window_->document()->discard();
-        window_.reset();
-    }
+    test::UiTestFixture::closeWindow(window_);
     CaseDocument::setRecoveryDirectory(fixture_->recoveryPath());
     fixture_->verifyNoUnexpectedDialog();
 }

@@ -5,6 +5,7 @@
 // focused field and Ctrl+Tab; symbols in the source's notation (issue #14
 // item 4); accessible texts without tags. Offscreen, through the fixture.
 #include "gui_fixture.h"
+#include "test_support.h"
 
 #include "annex/annex_picker.h"
 #include "models/case_document.h"
@@ -35,6 +36,7 @@
 
 using namespace crashspeed;
 using namespace crashspeed::ui;
+using crashspeed::testing::columns;
 
 namespace {
 
@@ -64,11 +66,11 @@ const QRegularExpression& tag() {
 
 } // namespace
 
-class TestUiLayout : public QObject {
+class TestUiLayout : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
+    void init();
     void cleanup();
 
     void sheetFitsEveryFormAtBothSizes_data();
@@ -84,8 +86,6 @@ private slots:
 
 private:
     MainWindow& window(int width, int height, double zoom);
-    std::unique_ptr<test::UiTestFixture> fixture_;
-    std::unique_ptr<MainWindow> window_;
 };
 
 // Shows a form's panel in the window and lets it lay out; nullptr when the
@@ -99,10 +99,8 @@ FormPanel* openPanel(MainWindow& w, const QString& id) {
     return panel;
 }
 
-void TestUiLayout::initTestCase() {
-    fixture_ = std::make_unique<test::UiTestFixture>();
-    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-}
+// No window yet: each test opens its own, at its size and zoom (window()).
+void TestUiLayout::init() {}
 
 void TestUiLayout::cleanup() {
     window_.reset();
@@ -123,8 +121,7 @@ MainWindow& TestUiLayout::window(int width, int height, double zoom) {
 }
 
 void TestUiLayout::sheetFitsEveryFormAtBothSizes_data() {
-    QTest::addColumn<QString>("language");
-    QTest::addColumn<int>("size");
+    columns<QString, int>("language", "size");
     for (const char* language : {"en", "zh_CN"}) {
         for (int s = 0; s < 2; ++s) {
             QTest::addRow("%s %s", language, kSizes[s].name) << QString::fromLatin1(language) << s;

@@ -79,13 +79,11 @@ Band panelBand(const FormPanel* panel, const char* id) {
 
 } // namespace
 
-class TestUiLinks : public QObject {
+class TestUiLinks : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
     void init();
-    void cleanup();
 
     void linkedRowShowsItsSource();
     void panelBandsAreTheChainsJointOnes();
@@ -102,7 +100,6 @@ private slots:
     void uncertaintyRunsThroughTheChain();
 
 private:
-    FormPanel* show(const QString& formId);
     int input(const QString& formId, const char* id);
     // Removes calculation `index` through the case view; `answer` the
     // question's button, when one is expected.
@@ -110,16 +107,9 @@ private:
     // The dialog of input `id` of `formId`'s panel: its candidates' links.
     std::vector<casefile::InputLink> offered(const QString& formId, const char* id);
 
-    std::unique_ptr<test::UiTestFixture> fixture_;
-    std::unique_ptr<MainWindow> window_;
     QTemporaryDir dir_;
     QString casePath_;
 };
-
-void TestUiLinks::initTestCase() {
-    fixture_ = std::make_unique<test::UiTestFixture>();
-    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-}
 
 void TestUiLinks::init() {
     fixture_->clearRecovery();
@@ -129,20 +119,6 @@ void TestUiLinks::init() {
     QVERIFY(fixture_->openWindow(window_));
     QVERIFY(window_->openCase(casePath_));
     QCOMPARE(window_->document()->calculationCount(), 3);
-}
-
-void TestUiLinks::cleanup() {
-    if (window_) {
-        window_->document()->discard();
-        window_.reset();
-    }
-    const QStringList unexpected = fixture_->takeUnexpected();
-    QVERIFY2(unexpected.isEmpty(), qPrintable(QStringLiteral("unexpected dialogs: ") + unexpected.join(QStringLiteral(", "))));
-}
-
-FormPanel* TestUiLinks::show(const QString& formId) {
-    window_->showEntry(formId);
-    return window_->formPanel(formId);
 }
 
 int TestUiLinks::input(const QString& formId, const char* id) { return findForm(formId.toStdString())->inputIndex(id); }
@@ -160,7 +136,7 @@ void TestUiLinks::removeThroughCaseView(int index, std::optional<QMessageBox::St
 }
 
 std::vector<casefile::InputLink> TestUiLinks::offered(const QString& formId, const char* id) {
-    FormPanel* panel = show(formId);
+    FormPanel* panel = showPanel(formId);
     std::vector<casefile::InputLink> links;
     fixture_->expectDialog([&links](QDialog* dialog) {
         auto* d = qobject_cast<LinkDialog*>(dialog);
@@ -183,7 +159,7 @@ std::vector<casefile::InputLink> TestUiLinks::offered(const QString& formId, con
 // fields are read-only with the reason in their tooltip and description,
 // and they show v's value and band.
 void TestUiLinks::linkedRowShowsItsSource() {
-    FormPanel* braking = show(kBraking);
+    FormPanel* braking = showPanel(kBraking);
     QVERIFY(!window_->document()->isModified());  // following the links changes nothing
     InputRow* row = braking->row("v_end");
     QVERIFY(braking->model().input(row->index()).link.has_value());
@@ -205,7 +181,7 @@ void TestUiLinks::linkedRowShowsItsSource() {
 // The braking panel shows the joint bands of the chain: evaluateInCase's,
 // and at the nominal values the hand derivation's v0 = 66.07 km/h.
 void TestUiLinks::panelBandsAreTheChainsJointOnes() {
-    FormPanel* braking = show(kBraking);
+    FormPanel* braking = showPanel(kBraking);
     const casefile::CalculationOutcome joint = casefile::evaluateInCase(window_->document()->caseData(), 1);
     const double v0 = startOfBraking(row9(0.52, 18.9, 1.0, 9.8), 0.625, 0.65) * 3.6;
     QVERIFY(std::abs(v0 - 66.07) < 0.005);
@@ -218,8 +194,8 @@ void TestUiLinks::panelBandsAreTheChainsJointOnes() {
 // Editing x in calculation 1's panel moves calculation 2's v_end and v0 at
 // once, with no undo step of their own; undo brings them back.
 void TestUiLinks::followsTheUpstreamLive() {
-    FormPanel* braking = show(kBraking);
-    FormPanel* pedestrian = show(kPedestrian);
+    FormPanel* braking = showPanel(kBraking);
+    FormPanel* pedestrian = showPanel(kPedestrian);
     QUndoStack* stack = window_->document()->undoStack();
     const int steps = stack->count();
     typeInto(pedestrian->row("x")->lowEdit(), QStringLiteral("19"), test::Leave::tab);
@@ -247,7 +223,7 @@ void TestUiLinks::followsTheUpstreamLive() {
 
 // Unlink keeps v's band as a typed range, one undo step; undo links again.
 void TestUiLinks::unlinkKeepsTheBandAndUndoes() {
-    FormPanel* braking = show(kBraking);
+    FormPanel* braking = showPanel(kBraking);
     const casefile::Case before = window_->document()->caseData();
     const Band v = bandOf(casefile::evaluateInCase(before, 0), "v");
     const int vEnd = input(kBraking, "v_end");
@@ -272,7 +248,7 @@ void TestUiLinks::unlinkKeepsTheBandAndUndoes() {
 // Take from Calculation… offers calculation 1's v (the only km/h output of
 // another calculation that makes no cycle); choosing it links, one step.
 void TestUiLinks::linkThroughTheDialogAndUndo() {
-    FormPanel* braking = show(kBraking);
+    FormPanel* braking = showPanel(kBraking);
     const int vEnd = input(kBraking, "v_end");
     window_->document()->unlinkInput(kBraking, vEnd);
     const casefile::Case unlinked = window_->document()->caseData();
@@ -315,7 +291,7 @@ void TestUiLinks::unitMismatchNotOffered() {
 // output of 2 or 3 is offered to calculation 1: it would close a cycle.
 void TestUiLinks::cycleNotOffered() {
     QCOMPARE(offered(kPedestrian, "x").size(), std::size_t(3));  // calculation 3's distances, before
-    show(kStopping);
+    showPanel(kStopping);
     QVERIFY(window_->document()->linkInput(kStopping, input(kStopping, "v0"), {1, QStringLiteral("v0")}));
     QVERIFY(offered(kPedestrian, "x").empty());
     // And the document refuses one asked for directly.
@@ -325,7 +301,7 @@ void TestUiLinks::cycleNotOffered() {
 // Removing calculation 1 asks first (default No); No keeps it, Yes removes
 // it and leaves v_end at v's band as a typed range; undo restores it all.
 void TestUiLinks::removalAsksAndUndoRestoresTheLink() {
-    FormPanel* braking = show(kBraking);
+    FormPanel* braking = showPanel(kBraking);
     const casefile::Case before = window_->document()->caseData();
     const Band v = bandOf(casefile::evaluateInCase(before, 0), "v");
     removeThroughCaseView(0, QMessageBox::No);
@@ -348,7 +324,7 @@ void TestUiLinks::removalAsksAndUndoRestoresTheLink() {
 // calculation 1 (2 moved up); removing the last, which nobody takes from,
 // asks nothing.
 void TestUiLinks::laterLinksRenumberedAfterARemoval() {
-    FormPanel* stopping = show(kStopping);
+    FormPanel* stopping = showPanel(kStopping);
     const int v0 = input(kStopping, "v0");
     QVERIFY(window_->document()->linkInput(kStopping, v0, {1, QStringLiteral("v0")}));
     const casefile::Case before = window_->document()->caseData();
@@ -369,18 +345,17 @@ void TestUiLinks::laterLinksRenumberedAfterARemoval() {
 
 // The links go into the file and come back: version 3, v_end and v0 linked.
 void TestUiLinks::saveAndReopenKeepsLinks() {
-    show(kStopping);
+    showPanel(kStopping);
     QVERIFY(window_->document()->linkInput(kStopping, input(kStopping, "v0"), {1, QStringLiteral("v0")}));
     const QString path = dir_.filePath(QStringLiteral("linked-saved.json"));
     QVERIFY(window_->saveCaseAs(path));
-    window_->document()->discard();
-    window_.reset();  // its lock goes with it
+    test::UiTestFixture::closeWindow(window_);  // its lock goes with it
     window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
     QVERIFY(window_->openCase(path));
     const casefile::Case& c = window_->document()->caseData();
     QCOMPARE(c.calculations[2].input(QStringLiteral("v0"))->link, (std::optional<casefile::InputLink>{{1, QStringLiteral("v0")}}));
     QCOMPARE(c.calculations[1].input(QStringLiteral("v_end"))->link, (std::optional<casefile::InputLink>{{0, QStringLiteral("v")}}));
-    FormPanel* stopping = show(kStopping);
+    FormPanel* stopping = showPanel(kStopping);
     QVERIFY(stopping->model().input(input(kStopping, "v0")).link.has_value());
     const double v0 = startOfBraking(row9(0.52, 18.9, 1.0, 9.8), 0.625, 0.65) * 3.6;
     QVERIFY(near(stopping->model().input(input(kStopping, "v0")).value.value, v0));
@@ -402,15 +377,11 @@ void TestUiLinks::caseViewMarksTheChain() {
 // 1920 × 1080 at 150 % (test_ui_layout's rule): the braking sheet with its
 // linked row needs no horizontal scroll bar, and the row's source is there.
 void TestUiLinks::linkedRowFitsAt150Percent() {
-    window_->document()->discard();
-    window_.reset();
+    test::UiTestFixture::closeWindow(window_);
     fixture_->zoom().setFactor(1.5);
-    window_ = std::make_unique<MainWindow>(fixture_->language(), fixture_->zoom());
-    window_->resize(1920, 1080);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(fixture_->openWindow(window_, QSize(1920, 1080)));
     QVERIFY(window_->openCase(casePath_));
-    FormPanel* braking = show(kBraking);
+    FormPanel* braking = showPanel(kBraking);
     QTest::qWait(0);
     QCoreApplication::processEvents();
     QVERIFY(window_->width() <= 1920);
@@ -431,7 +402,7 @@ void TestUiLinks::linkedRowFitsAt150Percent() {
 // the chain: the statistics of casefile::runUncertainty(case, 1), which
 // tests/test_case_chain.cpp proves equal to the samples pushed by hand.
 void TestUiLinks::uncertaintyRunsThroughTheChain() {
-    FormPanel* braking = show(kBraking);
+    FormPanel* braking = showPanel(kBraking);
     auto* view = qobject_cast<UncertaintyView*>(braking->charts()->showChart(ChartTabs::Kind::uncertainty));
     QVERIFY(view);
     QComboBox* vEnd = view->inputs()->row("v_end")->kind;

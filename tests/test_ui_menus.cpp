@@ -51,14 +51,10 @@ QStringList clashes(const QString& where, const QList<QAction*>& actions) {
 
 } // namespace
 
-class TestUiMenus : public QObject {
+class TestUiMenus : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
-    void init();
-    void cleanup();
-
     void acceleratorsAreUniqueInEveryMenu_data();
     void acceleratorsAreUniqueInEveryMenu();
     void everyMenuEntryHasAnAccelerator_data();
@@ -70,24 +66,7 @@ private slots:
     void noTwoCommandsShareAKey();
     void saveAsHasAKey();
     void helpMenuHasTheGuide();
-
-private:
-    std::unique_ptr<test::UiTestFixture> fixture_;
-    std::unique_ptr<MainWindow> window_;
 };
-
-void TestUiMenus::initTestCase() { fixture_ = std::make_unique<test::UiTestFixture>(); }
-
-void TestUiMenus::init() {
-    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-    QVERIFY(fixture_->openWindow(window_));
-}
-
-void TestUiMenus::cleanup() {
-    window_.reset();
-    fixture_->verifyNoUnexpectedDialog();
-}
-
 
 void TestUiMenus::acceleratorsAreUniqueInEveryMenu_data() { test::addLanguageRows(); }
 

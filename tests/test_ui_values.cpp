@@ -7,7 +7,6 @@
 // case's warning in Chinese is Chinese. Through the shared UiTestFixture.
 #include "gui_fixture.h"
 
-#include "annex/annex_picker.h"
 #include "case/case_view.h"
 #include "casefile/case_io.h"
 #include "models/case_document.h"
@@ -68,13 +67,11 @@ QString caseItemText(CaseView* view, int index) {
 
 } // namespace
 
-class TestUiValues : public QObject {
+class TestUiValues : public test::WindowSuite {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
     void init();
-    void cleanup();
 
     void rangesTypedInOneField();
     void anOpenedCaseIsInItsPanels();
@@ -84,17 +81,9 @@ private slots:
     void aBadCaseSpeaksChinese();
 
 private:
-    FormPanel* show(const QString& formId);
 
-    std::unique_ptr<test::UiTestFixture> fixture_;
-    std::unique_ptr<MainWindow> window_;
     QTemporaryDir dir_;
 };
-
-void TestUiValues::initTestCase() {
-    fixture_ = std::make_unique<test::UiTestFixture>();
-    QVERIFY(fixture_->language().apply(QStringLiteral("en")));
-}
 
 void TestUiValues::init() {
     fixture_->language().apply(QStringLiteral("en"));
@@ -102,21 +91,8 @@ void TestUiValues::init() {
     QVERIFY(fixture_->openWindow(window_));
 }
 
-void TestUiValues::cleanup() {
-    if (window_) {
-        window_->document()->discard();
-        window_.reset();
-    }
-    fixture_->verifyNoUnexpectedDialog();
-}
-
-FormPanel* TestUiValues::show(const QString& formId) {
-    window_->showEntry(formId);
-    return window_->formPanel(formId);
-}
-
 void TestUiValues::rangesTypedInOneField() {
-    FormPanel* panel = show(kFrontal);
+    FormPanel* panel = showPanel(kFrontal);
     FormModel& model = window_->document()->panel(kFrontal)->model;
     const int phi1 = model.indexOf("phi1");
     // The "0.45..0.55", refused before with "more than one separator".
@@ -147,7 +123,7 @@ void TestUiValues::rangesTypedInOneField() {
 }
 
 void TestUiValues::anOpenedCaseIsInItsPanels() {
-    FormPanel* panel = show(kFrontal);
+    FormPanel* panel = showPanel(kFrontal);
     typeInto(panel->row("m1")->valueEdit(), QStringLiteral("999"), test::Leave::tab);  // scratch
     const QString path = exampleCopy(dir_.path(), QStringLiteral("frontal.json"));
     QVERIFY(window_->openCase(path));
@@ -164,7 +140,7 @@ void TestUiValues::anOpenedCaseIsInItsPanels() {
 }
 
 void TestUiValues::unusedInputsAreDisabled() {
-    FormPanel* panel = show(kFrontal);
+    FormPanel* panel = showPanel(kFrontal);
     // Fig. A.2 (the default): x1 = (x10 + x11)/2 has no y10, y11.
     QVERIFY(!panel->row("y10")->valueEdit()->isEnabled());
     QVERIFY(!panel->row("y11")->valueEdit()->isEnabled());
@@ -181,7 +157,7 @@ void TestUiValues::unusedInputsAreDisabled() {
 void TestUiValues::anInvalidInputIsNotCurrentInTheCaseView() {
     const QString path = exampleCopy(dir_.path(), QStringLiteral("frontal-stale.json"));
     QVERIFY(window_->openCase(path));
-    FormPanel* panel = show(kFrontal);
+    FormPanel* panel = showPanel(kFrontal);
     CaseView* view = window_->caseView();
     QVERIFY(caseItemText(view, 0).contains(QStringLiteral("42.69")));
     typeInto(panel->row("m1")->valueEdit(), QStringLiteral("15x"));
@@ -193,19 +169,12 @@ void TestUiValues::anInvalidInputIsNotCurrentInTheCaseView() {
 }
 
 void TestUiValues::typingOverAnAnnexValueKeepsItsBasis() {
-    FormPanel* panel = show(kFrontal);
+    FormPanel* panel = showPanel(kFrontal);
     CaseDocument* doc = window_->document();
     FormModel& model = doc->panel(kFrontal)->model;
     const int phi1 = model.indexOf("phi1");
     // Table B.1, asphalt, new, dry, above 48 km/h: 0.60~0.70.
-    fixture_->expectDialog([](QDialog* dialog) {
-        auto* picker = qobject_cast<AnnexPicker*>(dialog);
-        QVERIFY(picker);
-        QVERIFY(picker->selectCell(3, 1));
-        picker->accept();
-    });
-    QTest::mouseClick(panel->row("phi1")->annexButton(), Qt::LeftButton);
-    QTRY_VERIFY(fixture_->dialogHandled());
+    QVERIFY(fixture_->pickAnnexCell(panel->row("phi1"), 3, 1));
     const AnnexChoice cell = model.input(phi1).basis;
     QVERIFY(cell.valid());
     QVERIFY(!InputRow::basisText(model.input(phi1)).contains(QStringLiteral("modified")));
