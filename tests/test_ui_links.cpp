@@ -14,6 +14,7 @@
 #include "casefile/case_text.h"
 #include "models/case_document.h"
 #include "models/case_links.h"
+#include "models/message_texts.h"
 #include "panel/chart_tabs.h"
 #include "panel/form_panel.h"
 #include "panel/input_row.h"
@@ -189,6 +190,9 @@ void TestUiLinks::panelBandsAreTheChainsJointOnes() {
     QVERIFY(near(panelBand(braking, "v0").min, bandOf(joint, "v0").min, 1e-12));
     QVERIFY(near(panelBand(braking, "v0").max, bandOf(joint, "v0").max, 1e-12));
     QVERIFY(near(panelBand(braking, "t").min, bandOf(joint, "t").min, 1e-12));
+    // Its warning says whose ranges the band is over: the chain's, not only its own.
+    QVERIFY(warningTexts(braking->model()).join(QLatin1Char(' ')).contains(QStringLiteral("those of the calculations it takes inputs from")));
+    QVERIFY(!warningTexts(showPanel(QStringLiteral("gbt-pedestrian"))->model()).join(QLatin1Char(' ')).contains(QStringLiteral("takes inputs")));
 }
 
 // Editing x in calculation 1's panel moves calculation 2's v_end and v0 at

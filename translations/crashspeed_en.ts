@@ -5225,6 +5225,10 @@ Autosaved: %4</source>
         <source>Errata of the reference applied here</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Values are at the midpoint of each range, this calculation&apos;s and those of the calculations it takes inputs from; the band is the smallest and largest value over all of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::Navigator</name>

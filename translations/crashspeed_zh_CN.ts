@@ -5241,6 +5241,10 @@ Autosaved: %4</source>
         <source>Errata of the reference applied here</source>
         <translation>本形态采用的参考文献勘误</translation>
     </message>
+    <message>
+        <source>Values are at the midpoint of each range, this calculation&apos;s and those of the calculations it takes inputs from; the band is the smallest and largest value over all of them.</source>
+        <translation>结果按各范围的中点计算，包括本计算及其取值来源计算的范围；取值区间为所有这些范围内的最小值与最大值。</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui::Navigator</name>
