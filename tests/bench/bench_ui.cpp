@@ -82,9 +82,20 @@ double threadCpuMs() {
 
 // CRASHSPEED_BENCH_CENSUS=1: counts, per keystroke, the paint, move,
 // resize and layout-request events each class of widget receives (what a
-// keystroke repaints and lays out again), printed after each panel.
+// keystroke repaints and lays out again), printed after each panel, with
+// the CPU time of each class's paint events (timed by the application).
 class EventCensus : public QObject {
 public:
+    static QString nameOf(const QObject* watched) {
+        QString name = QString::fromLatin1(watched->metaObject()->className());
+        if (!watched->objectName().isEmpty()) {
+            name += QLatin1Char('#') + watched->objectName();
+        } else if (const QObject* parent = watched->parent()) {
+            name += QStringLiteral(" in ") + QString::fromLatin1(parent->metaObject()->className()) +
+                    QLatin1Char('#') + parent->objectName();
+        }
+        return name;
+    }
     bool eventFilter(QObject* watched, QEvent* event) override {
         const char* kind = nullptr;
         switch (event->type()) {
@@ -94,22 +105,39 @@ public:
         case QEvent::LayoutRequest: kind = "layout-request"; break;
         default: return false;
         }
-        QString name = QString::fromLatin1(watched->metaObject()->className());
-        if (!watched->objectName().isEmpty()) {
-            name += QLatin1Char('#') + watched->objectName();
-        } else if (const QObject* parent = watched->parent()) {
-            name += QStringLiteral(" in ") + QString::fromLatin1(parent->metaObject()->className()) +
-                    QLatin1Char('#') + parent->objectName();
-        }
-        ++counts[{kind, name.toStdString()}];
+        ++counts[{kind, nameOf(watched).toStdString()}];
         return false;
     }
     void print(int keys) const {
         for (const auto& [key, n] : counts) {
-            std::printf("    %-15s %6.2f  %s\n", key.first.c_str(), static_cast<double>(n) / keys, key.second.c_str());
+            std::printf("    %-15s %6.2f", key.first.c_str(), static_cast<double>(n) / keys);
+            if (const auto it = paintMs.find(key.second); key.first == std::string("paint") && it != paintMs.end()) {
+                std::printf(" %8.4f ms", it->second / keys);
+            } else {
+                std::printf("            ");
+            }
+            std::printf("  %s\n", key.second.c_str());
         }
     }
     std::map<std::pair<std::string, std::string>, int> counts;
+    std::map<std::string, double> paintMs;  // CPU time in paint events, per class
+    static inline EventCensus* active = nullptr;
+};
+
+// Times each paint event while a census is taken (a paint event does not
+// nest in another one: each widget's is sent on its own).
+class BenchApplication : public QApplication {
+public:
+    using QApplication::QApplication;
+    bool notify(QObject* receiver, QEvent* event) override {
+        if (EventCensus::active == nullptr || event->type() != QEvent::Paint) {
+            return QApplication::notify(receiver, event);
+        }
+        const double start = threadCpuMs();
+        const bool result = QApplication::notify(receiver, event);
+        EventCensus::active->paintMs[EventCensus::nameOf(receiver).toStdString()] += threadCpuMs() - start;
+        return result;
+    }
 };
 
 Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
@@ -134,6 +162,7 @@ Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
     const bool counting = qEnvironmentVariableIsSet("CRASHSPEED_BENCH_CENSUS");
     if (counting) {
         QApplication::instance()->installEventFilter(&census);
+        EventCensus::active = &census;
     }
     for (int k = 0; k < count; ++k) {
         const bool type = k % 2 == 0;
@@ -152,6 +181,7 @@ Timings keystrokes(crashspeed::ui::FormPanel* panel, int count) {
     }
     if (counting) {
         QApplication::instance()->removeEventFilter(&census);
+        EventCensus::active = nullptr;
         std::printf("  events per keystroke in %s:\n", form.id.c_str());
         census.print(count);
     }
@@ -310,7 +340,7 @@ int grabPanels(crashspeed::ui::MainWindow& window, const QString& dir) {
 } // namespace
 
 int main(int argc, char** argv) {
-    QApplication app(argc, argv);
+    BenchApplication app(argc, argv);
     QTemporaryDir config;
     QSettings::setDefaultFormat(QSettings::IniFormat);
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, config.path());
