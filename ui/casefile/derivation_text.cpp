@@ -54,11 +54,15 @@ QString bandText(const Band& band, const std::string& unit, Language lang) {
 
 QString derivationLineTex(const FormSpec& form, const Derivation& d, const DerivationCell& cell,
                           const std::optional<Band>& band, Language lang) {
+    return derivationLineTex(form, d, cell, band, lang, fromStd(d.tex(cell)));
+}
+
+QString derivationLineTex(const FormSpec& form, const Derivation& d, const DerivationCell& cell,
+                          const std::optional<Band>& band, Language lang, const QString& symbolic) {
     QString tex = fromStd(cell.symbol) + QStringLiteral(" = ");
     // A conversion (θ in radians, p as a fraction) shares its input's
     // symbol: "θ = 16π/180 = 0.2793 rad", not "θ = θπ/180"; a cell written
     // as its own symbol (tan θ = tan θ) skips the repetition.
-    const QString symbolic = fromStd(d.tex(cell));
     if (!cell.isInput() && !cell.conversion && symbolic != fromStd(cell.symbol)) {
         tex += symbolic + QStringLiteral(" = ");
     }

@@ -27,6 +27,11 @@ QString bandText(const Band& band, const std::string& unit, Language lang = inte
 // substituted part. An output with a band gets it after the value.
 QString derivationLineTex(const FormSpec& form, const Derivation& d, const DerivationCell& cell,
                           const std::optional<Band>& band, Language lang = interfaceLanguage());
+// The same with the cell's symbolic formula given (fromStd(d.tex(cell))):
+// a view that keeps it while the cell's expression and the symbols stay the
+// same writes only the numbers anew.
+QString derivationLineTex(const FormSpec& form, const Derivation& d, const DerivationCell& cell,
+                          const std::optional<Band>& band, Language lang, const QString& symbolic);
 
 // The cell's name and its source, in the language: "post-impact speed of
 // car 1 · GB/T 33195-2016 表 A.1 序号 1".

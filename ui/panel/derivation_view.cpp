@@ -14,6 +14,9 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <cmath>
+#include <utility>
+
 namespace crashspeed::ui {
 namespace {
 
@@ -88,6 +91,33 @@ private:
 };
 
 casefile::Language language() { return casefile::interfaceLanguage(); }
+
+// The same expression: the same operators, numbers and references.
+bool sameTree(const expr::Expr& a, const expr::Expr& b) {
+    if (a.isNull() != b.isNull() || a.op() != b.op() || a.args().size() != b.args().size()) {
+        return false;
+    }
+    if (a.op() == expr::Op::number &&
+        (a.number() != b.number() || std::signbit(a.number()) != std::signbit(b.number()))) {
+        return false;
+    }
+    if (a.op() == expr::Op::ref && a.id() != b.id()) {
+        return false;
+    }
+    for (std::size_t k = 0; k < a.args().size(); ++k) {
+        if (!sameTree(a.args()[k], b.args()[k])) {
+            return false;
+        }
+    }
+    return true;
+}
+
+// The same cells with the same symbols, in the same order: a cell's
+// symbolic formula then depends on its expression alone.
+bool sameCellsAndSymbols(const Derivation& a, const Derivation& b) {
+    return std::equal(a.cells.begin(), a.cells.end(), b.cells.begin(), b.cells.end(),
+                      [](const DerivationCell& x, const DerivationCell& y) { return x.id == y.id && x.symbol == y.symbol; });
+}
 
 // The holder of the inputs' line, which is new at every keystroke. It tells
 // the tab's layout only of what sets the line's place: its minimum and its
@@ -188,7 +218,7 @@ void DerivationView::refresh() {
         rebuildRows();
         return;
     }
-    derivation_ = derive(model_.form(), model_.nominalValues());
+    const Derivation previous = std::exchange(derivation_, derive(model_.form(), model_.nominalValues()));
     const casefile::Language lang = language();
     const QStringList choices = casefile::derivationChoicesText(derivation_, lang);
     choices_->setTextCached(choices.join(QLatin1Char('\n')));
@@ -204,13 +234,19 @@ void DerivationView::refresh() {
         cellIds_ = std::move(ids);
         rebuildRows();
     }
+    const bool symbolsKept = symbolic_.size() == rows_.size() && sameCellsAndSymbols(previous, derivation_);
+    symbolic_.resize(rows_.size());
     std::size_t row = 0;
-    for (const DerivationCell& cell : derivation_.cells) {
+    for (std::size_t k = 0; k < derivation_.cells.size(); ++k) {
+        const DerivationCell& cell = derivation_.cells[k];
         if (cell.isInput()) {
             continue;
         }
+        if (!symbolsKept || !sameTree(previous.cells[k].expr, cell.expr)) {
+            symbolic_[row] = QString::fromStdString(derivation_.tex(cell));
+        }
         const auto band = casefile::outputBand(model_.form(), cell, evaluation.result.bands);
-        const QString tex = casefile::derivationLineTex(model_.form(), derivation_, cell, band, lang);
+        const QString tex = casefile::derivationLineTex(model_.form(), derivation_, cell, band, lang, symbolic_[row]);
         FormulaView* view = rows_[row];
         if (view->formulas().size() != 1 || view->formulas().front().tex != tex) {
             view->setFormula(tex);
@@ -220,6 +256,7 @@ void DerivationView::refresh() {
 }
 
 void DerivationView::rebuildRows() {
+    symbolic_.clear();  // written anew for the new rows
     const std::size_t wanted = derivation_.ok() ? cellIds_.size() : 0;
     while (rows_.size() > wanted) {
         delete rows_.back();

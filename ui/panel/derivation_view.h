@@ -49,6 +49,9 @@ private:
     const FormModel& model_;
     Derivation derivation_;
     std::vector<std::string> cellIds_;  // the computed cells the rows show
+    // Each row's symbolic formula (Derivation::tex), kept while its cell's
+    // expression and the derivation's symbols stay the same (a keystroke).
+    std::vector<QString> symbolic_;
     CachedLabel* problem_;
     CachedLabel* choices_;
     CachedLabel* inputs_;

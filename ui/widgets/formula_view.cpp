@@ -85,9 +85,17 @@ QString FormulaView::latex(int index) const {
     return all.join(QLatin1Char('\n'));
 }
 
+// The plain text from the tree the layout parsed already (a parse costs
+// what the rest of a row's accessible name costs); the LaTeX itself when
+// it does not parse (typeset::texToPlainText).
+QString FormulaView::plainTextOf(const Formula& formula) const {
+    const auto layout = layoutOf(formula, typeset::kNoLineBreaking);
+    return layout->error ? formula.tex : typeset::plainText(layout->tree);
+}
+
 QString FormulaView::text(int index) const {
-    const auto one = [](const Formula& formula) {
-        const QString plain = typeset::texToPlainText(formula.tex);
+    const auto one = [this](const Formula& formula) {
+        const QString plain = plainTextOf(formula);
         return formula.label.isEmpty() ? plain : plain + QStringLiteral("   ") + formula.label;
     };
     if (index >= 0 && index < formulas().size()) {

@@ -76,6 +76,7 @@ private:
     qreal spacing() const;
     QSizeF formulaSize(const Placed& placed, const Formula& formula) const;
     std::shared_ptr<const typeset::FormulaLayout> layoutOf(const Formula& formula, qreal maxWidth) const;
+    QString plainTextOf(const Formula& formula) const;
     void retranslate();
     void paintFormulas(QPainter& painter) const;
     void apply(QList<Formula> formulas);
