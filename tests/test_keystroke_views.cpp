@@ -4,9 +4,10 @@
 // selectable rich-text QLabel with the same text; the Steps tab's captions
 // (copied from a picture) those of a plain word-wrapped label; and after
 // keystrokes that make a formula take a line more or less, a language
-// switch, an invalid value and back, and another choice, the rows show the
-// derivation of the current inputs at the height of their text, and the
-// scroll area's range fits the derivation. Offscreen, through the fixture.
+// switch, a zoom, an invalid value and back, and another choice, the rows
+// show the derivation of the current inputs at the height of their text,
+// painted as a new view paints them (a row repaints only right of what
+// changed), and the scroll area's range fits the derivation. Offscreen, through the fixture.
 #include "gui_fixture.h"
 
 #include "casefile/derivation_text.h"
@@ -136,6 +137,22 @@ void TestKeystrokeViews::checkSteps(FormPanel* panel, const QString& when) {
         QVERIFY2(row->height() == row->heightForWidth(row->width()),
                  qPrintable(QStringLiteral("%1: row %2 is %3 high, its text %4").arg(when).arg(k).arg(row->height()).arg(row->heightForWidth(row->width()))));
     }
+    // A row repainted in part (right of what a keystroke changed) paints
+    // what a new view with its formula paints afresh.
+    for (std::size_t k = 0; k < steps->rows().size(); ++k) {
+        FormulaView* row = steps->rows()[k];
+        if (row->visibleRegion().isEmpty()) {
+            continue;
+        }
+        FormulaView fresh;
+        fresh.setFont(row->font());
+        fresh.setPalette(row->palette());
+        fresh.setForegroundRole(row->foregroundRole());
+        fresh.setFormulas(row->formulas());
+        fresh.resize(row->size());
+        QVERIFY2(picture(row) == picture(&fresh), qPrintable(when + QStringLiteral(": row ") + QString::number(k) +
+                                                             QStringLiteral(" painted differently")));
+    }
     // The captions and the inputs' line paint what a plain label paints.
     for (QLabel* label : steps->findChildren<QLabel*>()) {
         if (label->isVisible() && !label->text().isEmpty()) {
@@ -173,6 +190,15 @@ void TestKeystrokeViews::viewsShowTheCurrentInputsAfterEveryChange() {
     fixture_->language().apply(QStringLiteral("zh_CN"));
     QCoreApplication::processEvents();
     check(flight, QStringLiteral("zh_CN"));
+    // Another zoom: every row at the new size, then typed at it.
+    fixture_->zoom().setFactor(1.5);
+    QCoreApplication::processEvents();
+    check(flight, QStringLiteral("zoom 150 %"));
+    type(flight, "s_ground", QStringLiteral("4\b5"));
+    check(flight, QStringLiteral("typed at 150 %"));
+    fixture_->zoom().setFactor(1.0);
+    QCoreApplication::processEvents();
+    check(flight, QStringLiteral("zoom 100 %"));
     type(flight, "s_ground", QStringLiteral("\b\b\b\b\b\bx"));  // invalid: no derivation
     QVERIFY(!flight->model().evaluation().ok());
     check(flight, QStringLiteral("invalid"));

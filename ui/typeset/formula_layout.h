@@ -101,4 +101,12 @@ void clearLayoutCache();
 // with a translating painter, bars fall on whole pixels.
 void paintFormula(QPainter& painter, const FormulaLayout& layout, const QPointF& topLeft, const QColor& color);
 
+// The leftmost x (layout coordinates) of what paintFormula paints
+// differently for `a` and for `b`: a glyph run, bar or path of either that
+// the other does not have at the same place, in the same font and order;
+// infinity when they paint the same. Ink reaches a little to the left of a
+// glyph's origin (its side bearing, antialiasing), as much as an em at most.
+// For a view that repaints only what a new layout changed.
+qreal leftmostDifference(const FormulaLayout& a, const FormulaLayout& b);
+
 } // namespace crashspeed::typeset

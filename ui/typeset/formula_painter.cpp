@@ -5,7 +5,9 @@
 #include <QPaintEngine>
 #include <QPainter>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace crashspeed::typeset {
 namespace {
@@ -73,6 +75,49 @@ void paintFormula(QPainter& painter, const FormulaLayout& layout, const QPointF&
         painter.drawPath(item.path.translated(topLeft + QPointF(0, dy)));
     }
     painter.restore();
+}
+
+namespace {
+
+template <class Item, class Same, class Left>
+void leftmostOfDifferent(const std::vector<Item>& a, const std::vector<Item>& b, Same same, Left left, qreal& x) {
+    for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+        if (i < a.size() && i < b.size() && same(a[i], b[i])) {
+            continue;
+        }
+        if (i < a.size()) {
+            x = std::min(x, left(a[i]));
+        }
+        if (i < b.size()) {
+            x = std::min(x, left(b[i]));
+        }
+    }
+}
+
+} // namespace
+
+qreal leftmostDifference(const FormulaLayout& a, const FormulaLayout& b) {
+    qreal x = std::numeric_limits<qreal>::infinity();
+    leftmostOfDifferent(
+        a.glyphs, b.glyphs,
+        [&](const GlyphItem& g, const GlyphItem& h) {
+            return g.origin == h.origin && g.text == h.text &&
+                   a.fonts[static_cast<std::size_t>(g.font)] == b.fonts[static_cast<std::size_t>(h.font)];
+        },
+        [](const GlyphItem& g) { return g.origin.x(); }, x);
+    leftmostOfDifferent(
+        a.rules, b.rules, [](const QRectF& r, const QRectF& s) { return r == s; }, [](const QRectF& r) { return r.left(); }, x);
+    leftmostOfDifferent(
+        a.paths, b.paths,
+        [&](const PathItem& p, const PathItem& q) {
+            // A path moves with its rule (a radical sign with its bar, snapped to pixels).
+            const bool sameRule = p.rule < 0 ? q.rule < 0
+                                             : q.rule >= 0 && a.rules[static_cast<std::size_t>(p.rule)] ==
+                                                                  b.rules[static_cast<std::size_t>(q.rule)];
+            return sameRule && p.path == q.path;
+        },
+        [](const PathItem& p) { return p.path.boundingRect().left(); }, x);
+    return x;
 }
 
 } // namespace crashspeed::typeset

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace crashspeed::ui {
 namespace {
@@ -238,15 +239,74 @@ void FormulaView::paintEvent(QPaintEvent*) {
         cache_ = QPixmap(pixels);
         cache_.setDevicePixelRatio(ratio);
         cacheValid_ = false;
+        painted_.reset();
     }
     if (!cacheValid_) {
-        cache_.fill(Qt::transparent);
-        QPainter pixmapPainter(&cache_);
-        paintFormulas(pixmapPainter);
+        paintCache();
         cacheValid_ = true;
     }
     QPainter painter(this);
     painter.drawPixmap(0, 0, cache_);
+}
+
+FormulaView::Painted FormulaView::toPaint() const {
+    Painted now{arrange(width()), {}, palette().color(foregroundRole())};
+    for (const Formula& formula : formulas_) {
+        now.labels << formula.label;
+    }
+    return now;
+}
+
+// The pixels left of the column returned are the same for the arrangement
+// `now` as in the cache (nullopt: none is known to be). Each formula at the
+// same place with the same label, unchanged left of its leftmost change
+// (typeset::leftmostDifference), less an em for the ink left of a glyph's
+// origin; at one device pixel a logical one, so that the column is whole
+// device pixels.
+std::optional<int> FormulaView::unchangedUpTo(const Painted& now) const {
+    if (!painted_ || painted_->placed.size() != now.placed.size() || painted_->labels != now.labels ||
+        painted_->color != now.color || devicePixelRatioF() != 1.0) {
+        return std::nullopt;
+    }
+    qreal leftmost = std::numeric_limits<qreal>::infinity();
+    for (std::size_t i = 0; i < now.placed.size(); ++i) {
+        const Placed& before = painted_->placed[i];
+        const Placed& after = now.placed[i];
+        if (before.layout == after.layout && before.rect == after.rect) {
+            continue;
+        }
+        if (before.layout->error || after.layout->error || before.rect.topLeft() != after.rect.topLeft() ||
+            before.labelBaseline != after.labelBaseline) {
+            return std::nullopt;
+        }
+        leftmost = std::min(leftmost, std::round(after.rect.left()) +
+                                          typeset::leftmostDifference(*before.layout, *after.layout));
+    }
+    if (std::isinf(leftmost)) {
+        return width();
+    }
+    const qreal em = QFontMetricsF(font(), this).height();
+    return std::clamp(static_cast<int>(std::floor(leftmost - em)) - 1, 0, width());
+}
+
+// The whole cache, or the part right of what did not change.
+void FormulaView::paintCache() {
+    Painted now = toPaint();
+    const std::optional<int> kept = unchangedUpTo(now);
+    if (!kept || *kept == 0) {
+        cache_.fill(Qt::transparent);
+        QPainter painter(&cache_);
+        paintFormulas(painter);
+    } else if (*kept < width()) {
+        QPainter painter(&cache_);
+        const QRect changed(*kept, 0, width() - *kept, height());
+        painter.setCompositionMode(QPainter::CompositionMode_Source);
+        painter.fillRect(changed, Qt::transparent);
+        painter.setCompositionMode(QPainter::CompositionMode_SourceOver);
+        painter.setClipRect(changed);
+        paintFormulas(painter);
+    }
+    painted_ = std::move(now);
 }
 
 void FormulaView::paintFormulas(QPainter& painter) const {
@@ -280,12 +340,14 @@ void FormulaView::changeEvent(QEvent* event) {
     switch (event->type()) {
     case QEvent::FontChange:
         cacheValid_ = false;
+        painted_.reset();
         forgetArrangements();
         updateGeometry();
         update();
         break;
     case QEvent::PaletteChange:
         cacheValid_ = false;
+        painted_.reset();
         update();
         break;
     case QEvent::LanguageChange: retranslate(); break;

@@ -7,7 +7,9 @@
 // all) as LaTeX or as text. A formula that does not parse shows its LaTeX.
 #pragma once
 
+#include <QColor>
 #include <QList>
+#include <QStringList>
 #include <QPixmap>
 #include <QWidget>
 
@@ -91,6 +93,19 @@ private:
 
     QPixmap cache_;  // the formulas as last painted, at the widget's size
     bool cacheValid_ = false;
+    // What the cache shows: the arrangement and labels painted into it
+    // (empty: nothing to compare with, as after a font or palette change).
+    // New formulas repaint only the part of the cache right of the leftmost
+    // change (a keystroke changes the numbers, not the symbols before them).
+    struct Painted {
+        std::vector<Placed> placed;
+        QStringList labels;
+        QColor color;
+    };
+    std::optional<Painted> painted_;
+    Painted toPaint() const;
+    std::optional<int> unchangedUpTo(const Painted& now) const;
+    void paintCache();
     // The formulas arranged for the last few widths asked: a layout pass asks
     // the height for several widths (a scroll area with and without its
     // scroll bar, the size hint's, the widget's), again and again.
