@@ -1,6 +1,7 @@
 #include "typeset/formula_layout.h"
 #include "typeset/shaped_text.h"
 
+#include <QFontMetricsF>
 #include <QPaintDevice>
 #include <QPaintEngine>
 #include <QPainter>
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace crashspeed::typeset {
 namespace {
@@ -38,13 +40,29 @@ void paintFormula(QPainter& painter, const FormulaLayout& layout, const QPointF&
     painter.setRenderHint(QPainter::TextAntialiasing, true);
     painter.setPen(color);
     const bool shaped = drawsShapedText(painter);
+    // Clipped to a part (a view repainting what changed): the texts whose
+    // ink ends left of it are not drawn (drawing them clipped away cost
+    // nearly what drawing them does).
+    const qreal clipLeft = painter.hasClipping() ? painter.clipBoundingRect().left()
+                                                 : -std::numeric_limits<qreal>::infinity();
     int font = -1;
     std::shared_ptr<ShapedFont> shapedTexts;
+    std::optional<QFontMetricsF> fm;
     for (const GlyphItem& glyph : layout.glyphs) {
         if (glyph.font != font) {
             font = glyph.font;
             painter.setFont(layout.fonts[static_cast<std::size_t>(font)]);
             shapedTexts = shaped ? shapedFont(painter.font(), painter.device()) : nullptr;
+            fm.reset();
+        }
+        if (shapedTexts != nullptr && std::isfinite(clipLeft)) {
+            if (!fm) {
+                fm.emplace(painter.font(), painter.device());
+            }
+            const qreal inkRight = topLeft.x() + glyph.origin.x() + shapedTexts->metrics(glyph.text, *fm).ink.right();
+            if (inkRight + fm->height() * 0.25 + 2 < clipLeft) {  // antialiasing and hinting to spare
+                continue;
+            }
         }
         if (shapedTexts != nullptr) {
             for (const QGlyphRun& run : shapedTexts->runs(glyph.text)) {
@@ -71,6 +89,9 @@ void paintFormula(QPainter& painter, const FormulaLayout& layout, const QPointF&
         painter.drawRect(rule);
     }
     for (const PathItem& item : layout.paths) {
+        if (std::isfinite(clipLeft) && topLeft.x() + item.path.boundingRect().right() + 2 < clipLeft) {
+            continue;
+        }
         const qreal dy = item.rule >= 0 ? ruleShift[static_cast<std::size_t>(item.rule)] : 0;
         painter.drawPath(item.path.translated(topLeft + QPointF(0, dy)));
     }
