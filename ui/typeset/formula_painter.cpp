@@ -48,6 +48,7 @@ void paintFormula(QPainter& painter, const FormulaLayout& layout, const QPointF&
     int font = -1;
     std::shared_ptr<ShapedFont> shapedTexts;
     std::optional<QFontMetricsF> fm;
+    qreal spare = 0;  // antialiasing and hinting to spare, for this font
     for (const GlyphItem& glyph : layout.glyphs) {
         if (glyph.font != font) {
             font = glyph.font;
@@ -58,9 +59,10 @@ void paintFormula(QPainter& painter, const FormulaLayout& layout, const QPointF&
         if (shapedTexts != nullptr && std::isfinite(clipLeft)) {
             if (!fm) {
                 fm.emplace(painter.font(), painter.device());
+                spare = fm->height() * 0.25 + 2;
             }
             const qreal inkRight = topLeft.x() + glyph.origin.x() + shapedTexts->metrics(glyph.text, *fm).ink.right();
-            if (inkRight + fm->height() * 0.25 + 2 < clipLeft) {  // antialiasing and hinting to spare
+            if (inkRight + spare < clipLeft) {
                 continue;
             }
         }
