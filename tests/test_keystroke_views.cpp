@@ -38,6 +38,13 @@ namespace {
 // A widget's pixels, in one format for comparing.
 QImage picture(QWidget* widget) { return widget->grab().toImage().convertToFormat(QImage::Format_RGB32); }
 
+// A new widget's font and colours those of `widget`.
+void takeLook(QWidget& reference, const QWidget* widget) {
+    reference.setFont(widget->font());
+    reference.setPalette(widget->palette());
+    reference.setForegroundRole(widget->foregroundRole());
+}
+
 // What a plain QLabel with the same text, format, font, colours and size
 // paints: the reference the panel's labels must match pixel for pixel.
 QImage plainLabelPicture(const QLabel* label) {
@@ -45,9 +52,7 @@ QImage plainLabelPicture(const QLabel* label) {
     reference.setTextFormat(label->textFormat());
     reference.setWordWrap(label->wordWrap());
     reference.setAlignment(label->alignment());
-    reference.setFont(label->font());
-    reference.setPalette(label->palette());
-    reference.setForegroundRole(label->foregroundRole());
+    takeLook(reference, label);
     reference.setText(label->text());
     if (label->textFormat() == Qt::RichText) {
         reference.setTextInteractionFlags(Qt::TextSelectableByMouse);  // as the warnings were
@@ -145,9 +150,7 @@ void TestKeystrokeViews::checkSteps(FormPanel* panel, const QString& when) {
             continue;
         }
         FormulaView fresh;
-        fresh.setFont(row->font());
-        fresh.setPalette(row->palette());
-        fresh.setForegroundRole(row->foregroundRole());
+        takeLook(fresh, row);
         fresh.setFormulas(row->formulas());
         fresh.resize(row->size());
         QVERIFY2(picture(row) == picture(&fresh), qPrintable(when + QStringLiteral(": row ") + QString::number(k) +
