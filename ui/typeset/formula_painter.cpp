@@ -1,11 +1,15 @@
 #include "typeset/formula_layout.h"
 #include "typeset/shaped_text.h"
 
+#include <QFontMetricsF>
 #include <QPaintDevice>
 #include <QPaintEngine>
 #include <QPainter>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace crashspeed::typeset {
 namespace {
@@ -36,13 +40,31 @@ void paintFormula(QPainter& painter, const FormulaLayout& layout, const QPointF&
     painter.setRenderHint(QPainter::TextAntialiasing, true);
     painter.setPen(color);
     const bool shaped = drawsShapedText(painter);
+    // Clipped to a part (a view repainting what changed): the texts whose
+    // ink ends left of it are not drawn (drawing them clipped away cost
+    // nearly what drawing them does).
+    const qreal clipLeft = painter.hasClipping() ? painter.clipBoundingRect().left()
+                                                 : -std::numeric_limits<qreal>::infinity();
     int font = -1;
     std::shared_ptr<ShapedFont> shapedTexts;
+    std::optional<QFontMetricsF> fm;
+    qreal spare = 0;  // antialiasing and hinting to spare, for this font
     for (const GlyphItem& glyph : layout.glyphs) {
         if (glyph.font != font) {
             font = glyph.font;
             painter.setFont(layout.fonts[static_cast<std::size_t>(font)]);
             shapedTexts = shaped ? shapedFont(painter.font(), painter.device()) : nullptr;
+            fm.reset();
+        }
+        if (shapedTexts != nullptr && std::isfinite(clipLeft)) {
+            if (!fm) {
+                fm.emplace(painter.font(), painter.device());
+                spare = fm->height() * 0.25 + 2;
+            }
+            const qreal inkRight = topLeft.x() + glyph.origin.x() + shapedTexts->metrics(glyph.text, *fm).ink.right();
+            if (inkRight + spare < clipLeft) {
+                continue;
+            }
         }
         if (shapedTexts != nullptr) {
             for (const QGlyphRun& run : shapedTexts->runs(glyph.text)) {
@@ -69,10 +91,56 @@ void paintFormula(QPainter& painter, const FormulaLayout& layout, const QPointF&
         painter.drawRect(rule);
     }
     for (const PathItem& item : layout.paths) {
+        if (std::isfinite(clipLeft) && topLeft.x() + item.path.boundingRect().right() + 2 < clipLeft) {
+            continue;
+        }
         const qreal dy = item.rule >= 0 ? ruleShift[static_cast<std::size_t>(item.rule)] : 0;
         painter.drawPath(item.path.translated(topLeft + QPointF(0, dy)));
     }
     painter.restore();
+}
+
+namespace {
+
+template <class Item, class Same, class Left>
+void leftmostOfDifferent(const std::vector<Item>& a, const std::vector<Item>& b, Same same, Left left, qreal& x) {
+    for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+        if (i < a.size() && i < b.size() && same(a[i], b[i])) {
+            continue;
+        }
+        if (i < a.size()) {
+            x = std::min(x, left(a[i]));
+        }
+        if (i < b.size()) {
+            x = std::min(x, left(b[i]));
+        }
+    }
+}
+
+} // namespace
+
+qreal leftmostDifference(const FormulaLayout& a, const FormulaLayout& b) {
+    qreal x = std::numeric_limits<qreal>::infinity();
+    leftmostOfDifferent(
+        a.glyphs, b.glyphs,
+        [&](const GlyphItem& g, const GlyphItem& h) {
+            return g.origin == h.origin && g.text == h.text &&
+                   a.fonts[static_cast<std::size_t>(g.font)] == b.fonts[static_cast<std::size_t>(h.font)];
+        },
+        [](const GlyphItem& g) { return g.origin.x(); }, x);
+    leftmostOfDifferent(
+        a.rules, b.rules, [](const QRectF& r, const QRectF& s) { return r == s; }, [](const QRectF& r) { return r.left(); }, x);
+    leftmostOfDifferent(
+        a.paths, b.paths,
+        [&](const PathItem& p, const PathItem& q) {
+            // A path moves with its rule (a radical sign with its bar, snapped to pixels).
+            const bool sameRule = p.rule < 0 ? q.rule < 0
+                                             : q.rule >= 0 && a.rules[static_cast<std::size_t>(p.rule)] ==
+                                                                  b.rules[static_cast<std::size_t>(q.rule)];
+            return sameRule && p.path == q.path;
+        },
+        [](const PathItem& p) { return p.path.boundingRect().left(); }, x);
+    return x;
 }
 
 } // namespace crashspeed::typeset
