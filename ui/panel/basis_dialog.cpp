@@ -17,7 +17,7 @@
 namespace crashspeed::ui {
 
 BasisDialog::BasisDialog(const FormModel& model, int input, QWidget* parent)
-    : QDialog(parent), model_(model), input_(input), state_(model.input(input)), intro_(new QLabel(this)),
+    : Retranslating(parent), model_(model), input_(input), state_(model.input(input)), intro_(new QLabel(this)),
       group_(new QButtonGroup(this)), none_(new QRadioButton(this)), text_(new QRadioButton(this)),
       measured_(new QRadioButton(this)), annex_(new QRadioButton(this)), noteLabel_(new QLabel(this)),
       note_(new QPlainTextEdit(this)),
@@ -112,13 +112,6 @@ void BasisDialog::updateEnabled() {
     if (k == Kind::text) {
         connect(note_, &QPlainTextEdit::textChanged, this, &BasisDialog::updateEnabled, Qt::UniqueConnection);
     }
-}
-
-void BasisDialog::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    }
-    QDialog::changeEvent(event);
 }
 
 void BasisDialog::retranslate() {

@@ -2,6 +2,8 @@
 // the GB/T 33195 Annex B cell it was taken from (set by the picker).
 #pragma once
 
+#include "widgets/retranslating.h"
+
 #include "models/form_model.h"
 
 #include <QDialog>
@@ -14,7 +16,7 @@ class QRadioButton;
 
 namespace crashspeed::ui {
 
-class BasisDialog : public QDialog {
+class BasisDialog : public Retranslating<QDialog> {
     Q_OBJECT
 
 public:
@@ -29,11 +31,8 @@ public:
     void setNote(const QString& note);
     QPlainTextEdit* noteEdit() const { return note_; }
 
-protected:
-    void changeEvent(QEvent* event) override;
-
 private:
-    void retranslate();
+    void retranslate() override;
     void updateEnabled();
 
     const FormModel& model_;

@@ -120,13 +120,13 @@ QFrame* rule(QWidget* parent) {
 } // namespace
 
 FormPanel::FormPanel(const FormSpec& form, QWidget* parent)
-    : QWidget(parent), ownDocument_(std::make_unique<CaseDocument>()), document_(ownDocument_.get()),
+    : Retranslating(parent), ownDocument_(std::make_unique<CaseDocument>()), document_(ownDocument_.get()),
       formId_(QString::fromStdString(form.id)), model_(&document_->panel(formId_)->model) {
     init();
 }
 
 FormPanel::FormPanel(CaseDocument& document, const QString& formId, QWidget* parent)
-    : QWidget(parent), document_(&document), formId_(formId), model_(&document_->panel(formId_)->model) {
+    : Retranslating(parent), document_(&document), formId_(formId), model_(&document_->panel(formId_)->model) {
     init();
 }
 
@@ -582,13 +582,6 @@ bool FormPanel::eventFilter(QObject* watched, QEvent* event) {
         splitter_->setSizes({total * 60 / 100, total - total * 60 / 100});
     }
     return QWidget::eventFilter(watched, event);
-}
-
-void FormPanel::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    }
-    QWidget::changeEvent(event);
 }
 
 void FormPanel::retranslate() {

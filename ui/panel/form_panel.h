@@ -4,6 +4,8 @@
 // validation, solutions, notes and errata, and the charts as extensions.
 #pragma once
 
+#include "widgets/retranslating.h"
+
 #include "models/form_model.h"
 
 #include <QPointer>
@@ -30,7 +32,7 @@ class PanelTitle;
 class ResultView;
 class SolutionsView;
 
-class FormPanel : public QWidget {
+class FormPanel : public Retranslating<QWidget> {
     Q_OBJECT
 
 public:
@@ -86,7 +88,6 @@ signals:
     void addToCaseRequested();
 
 protected:
-    void changeEvent(QEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
@@ -97,7 +98,7 @@ private:
     void showStatus();
     void showFormulas();
     QString formulaKey() const;
-    void retranslate();
+    void retranslate() override;
     void init();
     void installShortcuts();
     void chainSheetTabOrder();

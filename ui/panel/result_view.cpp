@@ -14,7 +14,7 @@
 
 namespace crashspeed::ui {
 
-ResultView::ResultView(const FormSpec& form, QWidget* parent) : QWidget(parent), form_(form) {
+ResultView::ResultView(const FormSpec& form, QWidget* parent) : Retranslating(parent), form_(form) {
     setObjectName(QStringLiteral("results"));
     auto* grid = new QGridLayout(this);
     grid->setContentsMargins(0, 0, 0, 0);
@@ -78,13 +78,6 @@ ResultView::ResultView(const FormSpec& form, QWidget* parent) : QWidget(parent),
 
 QLabel* ResultView::valueLabel(int output) const { return rows_[static_cast<std::size_t>(output)].value; }
 QLabel* ResultView::bandLabel(int output) const { return rows_[static_cast<std::size_t>(output)].band; }
-
-void ResultView::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) {
-        retranslate();
-    }
-    QWidget::changeEvent(event);
-}
 
 void ResultView::retranslate() {
     for (const auto& s : sections_) {

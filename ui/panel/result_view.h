@@ -3,6 +3,8 @@
 // sections, each with its min–max band.
 #pragma once
 
+#include "widgets/retranslating.h"
+
 #include "models/form_model.h"
 
 #include <QWidget>
@@ -18,14 +20,14 @@ class BandBar;
 class CachedLabel;
 class SymbolLabel;
 
-class ResultView : public QWidget {
+class ResultView : public Retranslating<QWidget> {
     Q_OBJECT
 
 public:
     explicit ResultView(const FormSpec& form, QWidget* parent = nullptr);
 
     void showEvaluation(const FormModel::Evaluation& evaluation);
-    void retranslate();
+    void retranslate() override;
 
     QLabel* valueLabel(int output) const;
     QLabel* bandLabel(int output) const;
@@ -33,9 +35,6 @@ public:
     SymbolLabel* symbolLabel(int output) const { return rows_[static_cast<std::size_t>(output)].symbol; }
     QLabel* nameLabel(int output) const { return rows_[static_cast<std::size_t>(output)].name; }
     QLabel* unitLabel(int output) const { return rows_[static_cast<std::size_t>(output)].unit; }
-
-protected:
-    void changeEvent(QEvent* event) override;
 
 private:
     struct Row {
