@@ -18,10 +18,6 @@
 namespace crashspeed::ui {
 namespace {
 
-bool anyLinked(const std::vector<InputState>& states) {
-    return std::any_of(states.begin(), states.end(), [](const InputState& s) { return s.link.has_value(); });
-}
-
 // A linked input as a typed one: its value, or its band as a range.
 InputState unlinkedState(const InputSpec& spec, const InputState& state) {
     return stateFromEntry(spec, unlinkedEntry(entryFromState(spec, state)));

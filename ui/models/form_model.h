@@ -20,6 +20,7 @@
 
 #include <functional>
 #include <optional>
+#include <algorithm>
 #include <vector>
 
 namespace crashspeed::ui {
@@ -52,6 +53,11 @@ struct InputState {
 
     bool valid() const { return problem == InputProblem::none; }
 };
+
+// Whether any of the inputs takes its value from another calculation.
+inline bool anyLinked(const std::vector<InputState>& states) {
+    return std::any_of(states.begin(), states.end(), [](const InputState& s) { return s.link.has_value(); });
+}
 
 // Which part of an input an edit changed (names and merges undo steps).
 enum class InputEdit { text, low, high, range, choice, annex, basis, link };

@@ -24,11 +24,8 @@ QStringList warningTexts(const FormModel& model) {
                    .arg(evaluation.result.samples);
     }
     if (evaluation.result.hasBands()) {
-        bool linked = false;  // the bands are joint over the chain (casefile/case_chain.h)
-        for (int i = 0; i < model.inputCount(); ++i) {
-            linked = linked || model.input(i).link.has_value();
-        }
-        out << (linked ? QCoreApplication::translate("crashspeed::ui::MessageView",
+        // A linked calculation's bands are joint over its chain (casefile/case_chain.h).
+        out << (anyLinked(model.inputs()) ? QCoreApplication::translate("crashspeed::ui::MessageView",
                                                      "Values are at the midpoint of each range, this calculation's and those of the calculations it takes inputs from; the band is the smallest and largest value over all of them.")
                        : QCoreApplication::translate("crashspeed::ui::MessageView", "Values are at the midpoint of each range; the band is the smallest and largest value over all the ranges."));
     }
