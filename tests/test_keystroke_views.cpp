@@ -17,7 +17,9 @@
 #include "panel/form_panel.h"
 #include "panel/input_row.h"
 #include "shell/main_window.h"
+#include "widgets/cached_label.h"
 #include "widgets/formula_view.h"
+#include "models/message_texts.h"
 
 #include <QAbstractButton>
 #include <QButtonGroup>
@@ -54,9 +56,6 @@ QImage plainLabelPicture(const QLabel* label) {
     reference.setAlignment(label->alignment());
     takeLook(reference, label);
     reference.setText(label->text());
-    if (label->textFormat() == Qt::RichText) {
-        reference.setTextInteractionFlags(Qt::TextSelectableByMouse);  // as the warnings were
-    }
     reference.resize(label->size());
     return picture(&reference);
 }
@@ -70,6 +69,7 @@ private slots:
     void initTestCase();
     void cleanup();
     void viewsShowTheCurrentInputsAfterEveryChange();
+    void rowsKeepTheirHeightWhileOneTypes();
 
 private:
     FormPanel* open(const QString& id);
@@ -170,17 +170,28 @@ void TestKeystrokeViews::checkSteps(FormPanel* panel, const QString& when) {
 }
 
 void TestKeystrokeViews::checkWarnings(FormPanel* panel, const QString& when) {
-    auto* warnings = panel->findChild<QLabel*>(QStringLiteral("warnings"));
+    auto* warnings = panel->findChild<QWidget*>(QStringLiteral("warnings"));
     QVERIFY(warnings != nullptr);
-    if (warnings->isVisible()) {
-        QVERIFY2(picture(warnings) == plainLabelPicture(warnings), qPrintable(when));
+    QStringList items;  // the items are the cached labels; headings and bullets are plain ones
+    for (QLabel* label : warnings->findChildren<QLabel*>()) {
+        if (label->isVisible()) {
+            QVERIFY2(picture(label) == plainLabelPicture(label), qPrintable(when + QStringLiteral(": ") + label->text()));
+            if (qobject_cast<CachedLabel*>(label) != nullptr) {
+                items << label->text();
+            }
+        }
     }
+    // The warnings and bases of the evaluation as it is now, and nothing stale.
+    QStringList current = warningTexts(panel->model()) + basisTexts(panel->model());
+    items.sort();
+    current.sort();
+    QCOMPARE(items, current);
 }
 
 void TestKeystrokeViews::viewsShowTheCurrentInputsAfterEveryChange() {
     FormPanel* flight = open(QStringLiteral("throw-flight"));
     QVERIFY(flight != nullptr);
-    auto* warnings = flight->findChild<QLabel*>(QStringLiteral("warnings"));
+    auto* warnings = flight->findChild<QWidget*>(QStringLiteral("warnings"));
     QVERIFY(warnings != nullptr && warnings->isVisible());  // Fig. 7's data: the other root is extraneous (B17)
     const auto check = [&](FormPanel* panel, const QString& when) {
         checkSteps(panel, when);
@@ -230,6 +241,58 @@ void TestKeystrokeViews::viewsShowTheCurrentInputsAfterEveryChange() {
     }
     QCoreApplication::processEvents();
     check(frontal, QStringLiteral("other choice"));
+}
+
+// A row broken onto a second line by a digit keeps that line when the digit
+// goes again (the rows below do not jump at every keystroke); a pause in
+// the typing fits every row to its formula again.
+void TestKeystrokeViews::rowsKeepTheirHeightWhileOneTypes() {
+    FormPanel* flight = open(QStringLiteral("throw-flight"));
+    QVERIFY(flight != nullptr);
+    DerivationView* steps = flight->charts()->derivationView();
+    steps->settleRows();
+    QCoreApplication::processEvents();
+    const auto fitted = [](FormulaView* row) {  // what a new view with its formulas asks
+        FormulaView fresh;
+        takeLook(fresh, row);
+        fresh.setFormulas(row->formulas());
+        return fresh.heightForWidth(row->width());
+    };
+    const auto heights = [&] {
+        std::vector<int> h;
+        for (FormulaView* row : steps->rows()) {
+            h.push_back(row->height());
+        }
+        return h;
+    };
+    const std::vector<int> before = heights();
+    for (FormulaView* row : steps->rows()) {
+        QCOMPARE(row->height(), fitted(row));
+    }
+    // s_* 11.9 → 11.91: Fig. 7's B_μ row takes a second line.
+    type(flight, "s_ground", QStringLiteral("1"));
+    checkSteps(flight, QStringLiteral("a digit typed"));
+    const std::vector<int> grown = heights();
+    std::vector<std::size_t> taller;
+    for (std::size_t k = 0; k < grown.size(); ++k) {
+        QVERIFY(grown[k] >= before[k]);
+        if (grown[k] > before[k]) {
+            taller.push_back(k);
+        }
+    }
+    QVERIFY2(!taller.empty(), "no row took another line: the test needs a formula that breaks");
+    // 11.91 → 11.9: the row fits in fewer lines again, and keeps its height.
+    type(flight, "s_ground", QStringLiteral("\b"));
+    checkSteps(flight, QStringLiteral("the digit erased"));
+    QCOMPARE(heights(), grown);
+    for (const std::size_t k : taller) {
+        QVERIFY(fitted(steps->rows()[k]) < grown[k]);
+    }
+    // The pause: every row as tall as its formula, as before the digit.
+    QTRY_VERIFY_WITH_TIMEOUT(heights() == before, 5 * DerivationView::kSettleMs);
+    for (FormulaView* row : steps->rows()) {
+        QCOMPARE(row->height(), fitted(row));
+    }
 }
 
 QTEST_MAIN(TestKeystrokeViews)

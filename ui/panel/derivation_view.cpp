@@ -11,6 +11,7 @@
 #include <QHBoxLayout>
 #include <QPainter>
 #include <QPixmap>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -137,7 +138,7 @@ protected:
             return LabelHolder::event(event);
         }
         const Place now = place();
-        if (now != told_ || !isVisible()) {
+        if (!told_.covers(now) || !isVisible()) {
             told_ = now;
             updateGeometry();
         }
@@ -153,7 +154,13 @@ private:
     struct Place {
         QSize minimum;
         int height = -1;  // at the holder's width
-        bool operator==(const Place&) const = default;
+        // The layout told of this place need not hear of `now`: the same
+        // height, and a minimum no larger (the longest word a digit shorter;
+        // the rows' minimum widths are far larger than any word's).
+        bool covers(const Place& now) const {
+            return now.height == height && now.minimum.width() <= minimum.width() &&
+                   now.minimum.height() <= minimum.height();
+        }
     };
     Place place() const { return {minimumSizeHint(), width() > 0 ? heightForWidth(width()) : -1}; }
 
@@ -165,8 +172,11 @@ private:
 DerivationView::DerivationView(const FormModel& model, QWidget* parent)
     : QWidget(parent), model_(model), problem_(wrappingLabel(this)), choices_(wrappingLabel(this)),
       inputs_(wrappingLabel(this)), copyLatex_(new QToolButton(this)), copyText_(new QToolButton(this)),
-      rowsLayout_(new QVBoxLayout) {
+      rowsLayout_(new QVBoxLayout), settle_(new QTimer(this)) {
     setObjectName(QStringLiteral("derivation"));
+    settle_->setSingleShot(true);
+    settle_->setInterval(kSettleMs);
+    connect(settle_, &QTimer::timeout, this, &DerivationView::settleRows);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
     auto* buttons = new QHBoxLayout;
@@ -245,6 +255,7 @@ void DerivationView::refresh() {
         }
         if (!symbolsKept || !sameTree(previous.cells[k].expr, cell.expr)) {
             symbolic_[row] = QString::fromStdString(derivation_.tex(cell));
+            rows_[row]->settleHeight();  // another formula: no height kept from the last one
         }
         const auto band = casefile::outputBand(model_.form(), cell, evaluation.result.bands);
         const QString tex = casefile::derivationLineTex(model_.form(), derivation_, cell, band, lang, symbolic_[row]);
@@ -253,6 +264,13 @@ void DerivationView::refresh() {
             view->setFormula(tex);
         }
         ++row;
+    }
+    settle_->start();
+}
+
+void DerivationView::settleRows() {
+    for (FormulaView* view : rows_) {
+        view->settleHeight();
     }
 }
 
@@ -270,6 +288,7 @@ void DerivationView::rebuildRows() {
         caption->setForegroundRole(QPalette::PlaceholderText);
         auto* view = new FormulaView(this);
         view->setObjectName(QStringLiteral("derivation-row"));
+        view->setGrowOnlyHeight(true);
         rowsLayout_->addWidget(caption);
         rowsLayout_->addWidget(view);
         captions_.push_back(caption);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+class QTimer;
 class QToolButton;
 class QVBoxLayout;
 
@@ -38,6 +39,11 @@ public:
     const std::vector<FormulaView*>& rows() const { return rows_; }
     QString latex() const;
     QString text() const;
+    // While one types, a row's height only grows (FormulaView::
+    // setGrowOnlyHeight); a pause in the typing of kSettleMs, or this,
+    // fits every row to its formula again.
+    void settleRows();
+    static constexpr int kSettleMs = 1000;
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -61,6 +67,7 @@ private:
     QVBoxLayout* rowsLayout_;
     std::vector<CachedLabel*> captions_;
     std::vector<FormulaView*> rows_;
+    QTimer* settle_;
 };
 
 } // namespace crashspeed::ui

@@ -8,6 +8,9 @@
 
 #include <QWidget>
 
+#include <utility>
+#include <vector>
+
 class QGridLayout;
 class QLabel;
 
@@ -21,7 +24,9 @@ public:
 
     // Re-reads the model's evaluation (warnings) and bases.
     void refresh();
-    QLabel* warningsLabel() const { return warnings_; }
+    // The warnings and the basis of the coefficients: headings and items,
+    // one plain label each.
+    QWidget* warnings() const { return warnings_; }
     // The notes and errata: headings and items, one plain label each.
     QWidget* notes() const { return notes_; }
 
@@ -32,8 +37,9 @@ private:
     void retranslateNotes();
 
     const FormModel& model_;
-    CachedLabel* warnings_;
-    LabelHolder* warningsHolder_ = nullptr;
+    QWidget* warnings_;
+    std::vector<CachedLabel*> warningItems_;  // in the order of shown_
+    std::vector<std::pair<QString, QStringList>> shown_;
     QWidget* notes_;
 };
 

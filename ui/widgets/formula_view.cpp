@@ -64,12 +64,12 @@ void FormulaView::apply(QList<Formula> formulas) {  // a copy: it may be pending
     cacheValid_ = false;
     forgetArrangements();
     menuFormula_ = -1;
-    setAccessibleName(text());
     // New numbers in a formula of the same height (a keystroke) need no new
     // layout of the widgets around it, only a new picture.
     if (before < 0 || heightForWidth(width()) != before || !isVisible()) {
         updateGeometry();
     }
+    setAccessibleName(text());  // from the trees just laid out for the width
     update();
 }
 
@@ -86,25 +86,35 @@ QString FormulaView::latex(int index) const {
     return all.join(QLatin1Char('\n'));
 }
 
-// The plain text from the tree the layout parsed already (a parse costs
-// what the rest of a row's accessible name costs); the LaTeX itself when
-// it does not parse (typeset::texToPlainText).
-QString FormulaView::plainTextOf(const Formula& formula) const {
-    const auto layout = layoutOf(formula, typeset::kNoLineBreaking);
+// The plain text from the tree a layout parsed already (a parse costs what
+// the rest of a row's accessible name costs): that of the formulas as
+// arranged for some width when there is one (laying a formula out once
+// more, unbroken, cost a keystroke on the Steps tab 7 % of its
+// instructions); the LaTeX itself when it does not parse
+// (typeset::texToPlainText).
+QString FormulaView::plainTextOf(int index) const {
+    const Formula& formula = formulas().at(index);
+    std::shared_ptr<const typeset::FormulaLayout> layout;
+    if (!pending_ && !arranged_.empty() && arranged_.back().placed.size() == static_cast<std::size_t>(formulas_.size())) {
+        layout = arranged_.back().placed[static_cast<std::size_t>(index)].layout;
+    } else {
+        layout = layoutOf(formula, typeset::kNoLineBreaking);
+    }
     return layout->error ? formula.tex : typeset::plainText(layout->tree);
 }
 
 QString FormulaView::text(int index) const {
-    const auto one = [this](const Formula& formula) {
-        const QString plain = plainTextOf(formula);
+    const auto one = [this](int i) {
+        const Formula& formula = formulas().at(i);
+        const QString plain = plainTextOf(i);
         return formula.label.isEmpty() ? plain : plain + QStringLiteral("   ") + formula.label;
     };
     if (index >= 0 && index < formulas().size()) {
-        return one(formulas().at(index));
+        return one(index);
     }
     QStringList all;
-    for (const Formula& formula : formulas()) {
-        all << one(formula);
+    for (int i = 0; i < formulas().size(); ++i) {
+        all << one(i);
     }
     return all.join(QLatin1Char('\n'));
 }
@@ -181,7 +191,40 @@ std::vector<FormulaView::Placed> FormulaView::arrangeFor(int width) const {
     return placed;
 }
 
+void FormulaView::setGrowOnlyHeight(bool on) {
+    growOnly_ = on;
+    settleHeight();
+}
+
+void FormulaView::settleHeight() {
+    if (heightFloors_.empty()) {
+        return;
+    }
+    const int before = width() > 0 ? heightForWidth(width()) : -1;
+    heightFloors_.clear();
+    if (before < 0 || heightForWidth(width()) != before) {
+        updateGeometry();
+    }
+}
+
 int FormulaView::heightForWidth(int width) const {
+    const int fitted = fittedHeight(width);
+    if (!growOnly_) {
+        return fitted;
+    }
+    const auto floor = std::find_if(heightFloors_.begin(), heightFloors_.end(), [width](const auto& f) { return f.first == width; });
+    if (floor != heightFloors_.end()) {
+        floor->second = std::max(floor->second, fitted);
+        return floor->second;
+    }
+    if (heightFloors_.size() >= kArrangedWidths) {
+        heightFloors_.erase(heightFloors_.begin());
+    }
+    heightFloors_.emplace_back(width, fitted);
+    return fitted;
+}
+
+int FormulaView::fittedHeight(int width) const {
     const std::vector<Placed>& placed = arrange(width);
     const QMarginsF margins = frame();
     if (placed.empty()) {
@@ -342,6 +385,7 @@ void FormulaView::changeEvent(QEvent* event) {
         cacheValid_ = false;
         painted_.reset();
         forgetArrangements();
+        heightFloors_.clear();
         updateGeometry();
         update();
         break;

@@ -15,6 +15,7 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 class QAction;
@@ -53,6 +54,14 @@ public:
     QAction* copyLatexAction() const { return copyLatex_; }
     QAction* copyTextAction() const { return copyText_; }
 
+    // Heights that only grow while one types (the rows of a derivation): a
+    // number a digit longer that breaks a formula onto another line keeps
+    // that line when the digit goes again, so that the rows below neither
+    // jump nor are laid out and painted again at every keystroke.
+    // settleHeight() fits the height to the formulas again.
+    void setGrowOnlyHeight(bool on);
+    void settleHeight();
+
     bool hasHeightForWidth() const override { return true; }
     int heightForWidth(int width) const override;
     QSize sizeHint() const override;
@@ -78,7 +87,7 @@ private:
     qreal spacing() const;
     QSizeF formulaSize(const Placed& placed, const Formula& formula) const;
     std::shared_ptr<const typeset::FormulaLayout> layoutOf(const Formula& formula, qreal maxWidth) const;
-    QString plainTextOf(const Formula& formula) const;
+    QString plainTextOf(int index) const;
     void retranslate();
     void paintFormulas(QPainter& painter) const;
     void apply(QList<Formula> formulas);
@@ -114,6 +123,10 @@ private:
         std::vector<Placed> placed;
     };
     mutable std::vector<Arrangement> arranged_;  // the most recent last
+    bool growOnly_ = false;
+    // The greatest height given for each of the last few widths (growOnly_).
+    mutable std::vector<std::pair<int, int>> heightFloors_;
+    int fittedHeight(int width) const;
 };
 
 } // namespace crashspeed::ui
