@@ -78,7 +78,7 @@ void TestHelp::everyFormHasAPage() {
             }
         }
         for (const OutputSpec& output : form.outputs) {
-            QVERIFY2(html.contains(symbolText(output.symbol).toHtmlEscaped()), qPrintable(id + QLatin1Char(' ') + QString::fromStdString(output.id)));
+            QVERIFY2(html.contains(displaySymbol(output).toHtmlEscaped()), qPrintable(id + QLatin1Char(' ') + QString::fromStdString(output.id)));
         }
         const QList<HelpFormula> formulas = formFormulas(id);
         QVERIFY2(form.derive == nullptr || !formulas.isEmpty(), qPrintable(id));

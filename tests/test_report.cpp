@@ -564,7 +564,7 @@ void TestReport::exportCheckListsWhatIsMissing() {
     check = report::exportCheck(c, Language::English);
     QVERIFY(check.opinionDrafted);
     QCOMPARE(check.inputsWithoutBasis.size(), 2);
-    QVERIFY2(check.inputsWithoutBasis.join(QLatin1Char('\n')).contains(QStringLiteral("s1")), qPrintable(check.inputsWithoutBasis.join(QLatin1Char('\n'))));
+    QVERIFY2(check.inputsWithoutBasis.join(QLatin1Char('\n')).contains(QStringLiteral("s₁")), qPrintable(check.inputsWithoutBasis.join(QLatin1Char('\n'))));
     // A calculation whose recorded results differ from today's is not current.
     c.calculations[0].recorded->outputs[0].value = 1.0;
     check = report::exportCheck(c, Language::English);

@@ -146,7 +146,7 @@ private slots:
         // An unlinked input without a basis is still asked for.
         c.calculations[1].input(QStringLiteral("s1"))->basis = Basis::none();
         const QString now = report::exportCheck(c, Language::English).inputsWithoutBasis.join(QLatin1Char('\n'));
-        QVERIFY2(now.contains(QStringLiteral("Calculation 2")) && now.contains(QStringLiteral("s1 (length of segment 1)")), qPrintable(now));
+        QVERIFY2(now.contains(QStringLiteral("Calculation 2")) && now.contains(QStringLiteral("s₁ (length of segment 1)")), qPrintable(now));
         // The report prints the link alone as the basis.
         report::ReportOptions options;
         options.language = Language::English;

@@ -381,7 +381,7 @@ void TestUi::refusedZeroCoefficientSaysWhy() {
     const int phi1 = form->inputIndex("phi1");
     QVERIFY(!model.setText(phi1, QStringLiteral("0")));
     QVERIFY2(model.problemMessage(phi1).contains(QStringLiteral("a sliding car would never stop")), qPrintable(model.problemMessage(phi1)));
-    QVERIFY(model.problemMessage(phi1).contains(QStringLiteral("φ1 = 0")));  // the symbol, as the panel writes it
+    QVERIFY(model.problemMessage(phi1).contains(QStringLiteral("φ₁ = 0")));  // the symbol, as the panel writes it
     QVERIFY(fixture_->language().apply(QStringLiteral("zh_CN")));
     QVERIFY2(model.problemMessage(phi1).contains(QStringLiteral("滑动附着系数为 0")), qPrintable(model.problemMessage(phi1)));
     QVERIFY(fixture_->language().apply(QStringLiteral("en")));

@@ -309,7 +309,7 @@ void TestUiLinks::removalAsksAndUndoRestoresTheLink() {
     const casefile::Case before = window_->document()->caseData();
     const Band v = bandOf(casefile::evaluateInCase(before, 0), "v");
     removeThroughCaseView(0, QMessageBox::No);
-    QVERIFY(fixture_->messageText().contains(QStringLiteral("takes v_e from calculation 1")));
+    QVERIFY(fixture_->messageText().contains(QStringLiteral("takes vₑ from calculation 1")));
     QCOMPARE(window_->document()->calculationCount(), 3);
     removeThroughCaseView(0, QMessageBox::Yes);
     QCOMPARE(window_->document()->calculationCount(), 2);
@@ -336,7 +336,7 @@ void TestUiLinks::laterLinksRenumberedAfterARemoval() {
     const casefile::Case& after = window_->document()->caseData();
     QCOMPARE(after.calculations[1].input(QStringLiteral("v0"))->link, (std::optional<casefile::InputLink>{{0, QStringLiteral("v0")}}));
     QCOMPARE(stopping->model().input(v0).link->calculation, 0);
-    QVERIFY2(stopping->row("v0")->nameLabel()->text().endsWith(QStringLiteral("= v0 of calculation 1")),
+    QVERIFY2(stopping->row("v0")->nameLabel()->text().endsWith(QStringLiteral("= v₀ of calculation 1")),
              qPrintable(stopping->row("v0")->nameLabel()->text()));
     // v0 now follows the braking calculation alone (v_end fixed at v's band).
     QVERIFY(near(stopping->model().input(v0).value.value, outputOf(casefile::evaluateInCase(after, 0), "v0")));

@@ -147,7 +147,7 @@ void TestValues::rangesRefusedClearly() {
     QCOMPARE(int(model.input(phi1).problem), problem);
     const QString message = model.problemMessage(phi1);
     QVERIFY2(message.contains(says), qPrintable(message));
-    QVERIFY2(message.contains(QStringLiteral("φ1")), qPrintable(message));  // names the field
+    QVERIFY2(message.contains(QStringLiteral("φ₁")), qPrintable(message));  // names the field
     QVERIFY(!model.evaluation().current);  // never a stale result as if current
 }
 
@@ -393,7 +393,7 @@ void TestValues::anInvalidInputMarksTheCalculationNotCurrent() {
     const int m1 = model.indexOf("m1");
     doc.editInput(kFrontal, m1, model.withText(m1, QStringLiteral("15x")), InputEdit::text, 3);
     const QString problem = doc.calculationProblem(0);
-    QVERIFY2(problem.contains(QStringLiteral("m1")) && problem.contains(QStringLiteral("15x")), qPrintable(problem));
+    QVERIFY2(problem.contains(QStringLiteral("m₁")) && problem.contains(QStringLiteral("15x")), qPrintable(problem));
     // The case keeps the last valid value meanwhile.
     QCOMPARE(doc.calculation(0).input(QStringLiteral("m1"))->value, 1500.0);
     doc.editInput(kFrontal, m1, model.withText(m1, QStringLiteral("1520")), InputEdit::text, 3);

@@ -38,10 +38,10 @@ QString mainResult(const casefile::Case& c, int index) {
     const OutputSpec& out = outcome.form->outputs[static_cast<std::size_t>(o)];
     const auto value = outcome.result.nominal.output(o);
     if (!value) {
-        return QStringLiteral("%1 = —").arg(symbolText(out.symbol));
+        return QStringLiteral("%1 = —").arg(displaySymbol(out));
     }
     QString text = QStringLiteral("%1 = %2 %3")
-                       .arg(symbolText(out.symbol), casefile::roundedResult(*value, out.unit), unitText(out.unit))
+                       .arg(displaySymbol(out), casefile::roundedResult(*value, out.unit), unitText(out.unit))
                        .trimmed();
     if (static_cast<std::size_t>(o) < outcome.result.bands.size()) {
         if (const auto& band = outcome.result.bands[static_cast<std::size_t>(o)]) {
@@ -238,7 +238,7 @@ void CaseView::refresh() {
                 tip += QStringLiteral("<br>") +
                        tr("Takes %1 from %2 of calculation %3")
                            .arg(in >= 0 ? inputShortName(form->inputs[static_cast<std::size_t>(in)]) : e.parameter,
-                                out >= 0 ? symbolText(up->outputs[static_cast<std::size_t>(out)].symbol) : e.link->output)
+                                out >= 0 ? displaySymbol(up->outputs[static_cast<std::size_t>(out)]) : e.link->output)
                            .arg(e.link->calculation + 1)
                            .toHtmlEscaped();
             }

@@ -1,6 +1,7 @@
 #include "casefile/case_text.h"
 
 #include "casefile/case_json.h"
+#include "expr.h"
 
 #include "annex_b.h"
 
@@ -129,9 +130,9 @@ QString filledIn(const Message& message, const FormSpec* form, const QString& pa
     if (form != nullptr) {
         for (auto& arg : args) {
             if (const int i = form->inputIndex(arg); i >= 0) {
-                arg = form->inputs[static_cast<std::size_t>(i)].symbol;
+                arg = displaySymbol(form->inputs[static_cast<std::size_t>(i)]).toStdString();
             } else if (const int o = form->outputIndex(arg); o >= 0) {
-                arg = form->outputs[static_cast<std::size_t>(o)].symbol;
+                arg = displaySymbol(form->outputs[static_cast<std::size_t>(o)]).toStdString();
             }
         }
     }
@@ -149,7 +150,10 @@ QString erratumText(const Erratum& erratum, Language lang) {
              coreText(erratum.applied, lang));
 }
 
-QString inputSymbol(const InputSpec& spec) { return spec.isChoice() ? QString() : QString::fromStdString(spec.symbol); }
+QString displaySymbol(const InputSpec& spec) { return QString::fromStdString(expr::plainSymbol(spec.texSymbol())); }
+QString displaySymbol(const OutputSpec& spec) { return QString::fromStdString(expr::plainSymbol(spec.texSymbol())); }
+
+QString inputSymbol(const InputSpec& spec) { return spec.isChoice() ? QString() : displaySymbol(spec); }
 
 QString unitText(const std::string& unit) {
     if (unit == "deg") {

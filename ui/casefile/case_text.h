@@ -66,6 +66,12 @@ QString messageText(const Message& message, const FormSpec* form = nullptr,
 // One erratum as the report prints it: "B1 where: printed …; applied: …".
 QString erratumText(const Erratum& erratum, Language lang);
 QString unitText(const std::string& unit);  // "deg" -> "°", "" -> ""
+// A quantity's symbol in plain Unicode, as the formula box, the sheet and
+// the report typeset it (its texSymbol(): v_C0, φ₁, θₐₗₜ, m_P): the one
+// notation of issue #14 in the texts that cannot typeset (messages, lists,
+// menus, the clipboard). CLI ids do not change.
+QString displaySymbol(const InputSpec& spec);
+QString displaySymbol(const OutputSpec& spec);
 // An input's symbol as the tables show it (the panel's rows, the report's
 // inputs): empty for a choice, whose core symbol is its parameter id.
 QString inputSymbol(const InputSpec& spec);

@@ -28,8 +28,8 @@ const QColor kMarkerColor[] = {chartstyle::kOrange, chartstyle::kVermillion, cha
 } // namespace
 
 QString outputAxisLabel(const OutputSpec& out) {
-    return out.unit.empty() ? symbolText(out.symbol)
-                            : QStringLiteral("%1 (%2)").arg(symbolText(out.symbol), unitText(out.unit));
+    return out.unit.empty() ? displaySymbol(out)
+                            : QStringLiteral("%1 (%2)").arg(displaySymbol(out), unitText(out.unit));
 }
 
 QString valueWithUnit(double value, const std::string& unit) {

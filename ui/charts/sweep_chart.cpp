@@ -25,8 +25,8 @@ namespace {
 constexpr int kMaxCurves = 3;
 
 QString outputLabel(const OutputSpec& out) {
-    return out.unit.empty() ? symbolText(out.symbol)
-                            : QStringLiteral("%1 (%2)").arg(symbolText(out.symbol), unitText(out.unit));
+    return out.unit.empty() ? displaySymbol(out)
+                            : QStringLiteral("%1 (%2)").arg(displaySymbol(out), unitText(out.unit));
 }
 
 // Rounds an axis range outwards to "nice" numbers.
@@ -238,11 +238,11 @@ void SweepChart::retranslate() {
     outputLabel_->setText(tr("&Plot:"));
     for (int k = 0; k < inputs_->count(); ++k) {
         const InputSpec& in = form.inputs[static_cast<std::size_t>(inputs_->itemData(k).toInt())];
-        inputs_->setItemText(k, QStringLiteral("%1 — %2").arg(symbolText(in.symbol), coreText(in.name)));
+        inputs_->setItemText(k, QStringLiteral("%1 — %2").arg(displaySymbol(in), coreText(in.name)));
     }
     QStringList defaults;
     for (int o : defaultSweepOutputs(form)) {
-        defaults << symbolText(form.outputs[static_cast<std::size_t>(o)].symbol);
+        defaults << displaySymbol(form.outputs[static_cast<std::size_t>(o)]);
     }
     outputs_->setItemText(0, tr("%1 (default)").arg(defaults.join(QStringLiteral(", "))));
     for (int k = 1; k < outputs_->count(); ++k) {

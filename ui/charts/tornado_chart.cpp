@@ -121,7 +121,7 @@ void TornadoChart::retranslate() {
     for (int j = 0; j < old.size() && j < n && form_ != nullptr; ++j) {
         const TornadoBar& b = tornado_.bars[static_cast<std::size_t>(n - 1 - j)];
         const InputSpec& in = form_->inputs[static_cast<std::size_t>(b.input)];
-        QString label = QStringLiteral("%1 %2 … %3").arg(symbolText(in.symbol), QLocale().toString(b.low, 'g', 4),
+        QString label = QStringLiteral("%1 %2 … %3").arg(displaySymbol(in), QLocale().toString(b.low, 'g', 4),
                                                          QLocale().toString(b.high, 'g', 4));
         while (inputs_->categoriesLabels().contains(label) && label != old[j]) {
             label += QLatin1Char(' ');  // category labels must be unique

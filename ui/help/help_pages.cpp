@@ -100,7 +100,7 @@ QString inputsTable(const FormSpec& form) {
 QString outputsTable(const FormSpec& form) {
     QList<QStringList> rows;
     for (const OutputSpec& output : form.outputs) {
-        rows << QStringList{esc(symbolText(output.symbol)), quantityCell(output.name, output.description),
+        rows << QStringList{esc(displaySymbol(output)), quantityCell(output.name, output.description),
                             esc(unitText(output.unit))};
     }
     return table({Help::tr("Symbol"), Help::tr("Quantity"), Help::tr("Unit")}, rows);

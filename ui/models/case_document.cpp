@@ -468,7 +468,7 @@ QStringList CaseDocument::invalidInputs() const {
         const int index = p->calculation == 0 ? -1 : indexOfCalculation(p->calculation);
         for (int i = 0; index >= 0 && i < p->model.inputCount(); ++i) {
             if (!p->model.input(i).valid()) {
-                out << tr("calculation %1, %2").arg(index + 1).arg(symbolText(p->model.spec(i).symbol));
+                out << tr("calculation %1, %2").arg(index + 1).arg(displaySymbol(p->model.spec(i)));
             }
         }
     }

@@ -26,7 +26,7 @@ const FormSpec* formOf(const casefile::Case& c, int index) {
 QString outputSymbol(const casefile::Case& c, const casefile::InputLink& link) {
     const FormSpec* form = formOf(c, link.calculation);
     const int o = form != nullptr ? form->outputIndex(link.output.toStdString()) : -1;
-    return o >= 0 ? symbolText(form->outputs[static_cast<std::size_t>(o)].symbol) : link.output;
+    return o >= 0 ? displaySymbol(form->outputs[static_cast<std::size_t>(o)]) : link.output;
 }
 
 } // namespace
@@ -61,7 +61,7 @@ std::vector<LinkCandidate> linkCandidates(const casefile::Case& c, int downstrea
             LinkCandidate candidate;
             candidate.link = casefile::InputLink{k, QString::fromStdString(spec.id)};
             candidate.text = QStringLiteral("%1: %2 — %3%4 = %5")
-                                 .arg(calculationName(c, k), symbolText(spec.symbol), coreText(spec.name),
+                                 .arg(calculationName(c, k), displaySymbol(spec), coreText(spec.name),
                                       unit.isEmpty() ? QString() : QStringLiteral(" [%1]").arg(unit), shown);
             out.push_back(std::move(candidate));
         }

@@ -8,7 +8,7 @@ bool chineseActive() { return casefile::interfaceLanguage() == casefile::Languag
 
 QString symbolText(const std::string& symbol) { return QString::fromStdString(symbol); }
 
-QString inputShortName(const InputSpec& spec) { return spec.isChoice() ? coreText(spec.name) : symbolText(spec.symbol); }
+QString inputShortName(const InputSpec& spec) { return spec.isChoice() ? coreText(spec.name) : displaySymbol(spec); }
 
 QString erratumText(const Erratum& erratum) {
     //: An erratum of a reference: %1 erratum id, %2 where, %3 what is printed, %4 what is used.

@@ -22,6 +22,7 @@ namespace crashspeed::ui {
 using casefile::coreText;
 using casefile::formReference;
 using casefile::formShortTitle;
+using casefile::displaySymbol;
 using casefile::formTitle;
 using casefile::messageText;
 using casefile::rangeText;
@@ -31,7 +32,8 @@ using casefile::unitText;
 // True when the interface language is Simplified Chinese (QLocale default).
 bool chineseActive();
 
-// The symbol of a parameter, as the paper or standard writes it.
+// A symbol written in the core as plain text (a step's "tanθ"). A
+// parameter's symbol: displaySymbol(spec), the notation the formulas typeset.
 QString symbolText(const std::string& symbol);
 // How the interface names an input in a sentence or a title: its symbol, or
 // for a choice (whose core symbol is its parameter id) its translated name.

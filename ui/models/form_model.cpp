@@ -271,16 +271,16 @@ QString FormModel::problemMessage(int i) const {
     case InputProblem::none:
         return {};
     case InputProblem::empty:
-        return tr("%1 is empty: enter a number, allowed %2.").arg(symbolText(s.symbol), allowed);
+        return tr("%1 is empty: enter a number, allowed %2.").arg(displaySymbol(s), allowed);
     case InputProblem::notANumber:
         return tr("%1: “%2” is not a number. Allowed: %3; the decimal separator may be “.” or “,”; a range is written LO..HI, LO~HI or LO–HI.")
-            .arg(symbolText(s.symbol), state.problemText, allowed);
+            .arg(displaySymbol(s), state.problemText, allowed);
     case InputProblem::incompleteRange:
         return tr("%1: the range “%2” lacks an end: write both, as LO..HI, LO~HI or LO–HI (allowed %3).")
-            .arg(symbolText(s.symbol), state.problemText, allowed);
+            .arg(displaySymbol(s), state.problemText, allowed);
     case InputProblem::twoSeparators:
         return tr("%1: “%2” has more than one separator. Write one decimal separator (“.” or “,”) and no thousands separators.")
-            .arg(symbolText(s.symbol), state.problemText);
+            .arg(displaySymbol(s), state.problemText);
     case InputProblem::outOfRange:
         // Below a minimum whose reason the core gives (why a coefficient
         // cannot be 0): the core's message, which says why.
@@ -292,10 +292,10 @@ QString FormModel::problemMessage(int i) const {
             }
         }
         return tr("%1 = %2 is outside the allowed range %3.")
-            .arg(symbolText(s.symbol), state.problemText, allowed);
+            .arg(displaySymbol(s), state.problemText, allowed);
     case InputProblem::inverted:
         return tr("%1: the range is inverted; the minimum %2 must not exceed the maximum %3.")
-            .arg(symbolText(s.symbol), state.loText, state.hiText);
+            .arg(displaySymbol(s), state.loText, state.hiText);
     }
     return {};
 }

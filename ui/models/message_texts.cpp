@@ -54,7 +54,7 @@ QStringList basisTexts(const FormModel& model) {
     QStringList out;
     for (int i = 0; i < model.inputCount(); ++i) {
         if (model.input(i).basis.valid()) {
-            out << QStringLiteral("%1: %2").arg(symbolText(model.spec(i).symbol), inputBasisText(model.input(i)));
+            out << QStringLiteral("%1: %2").arg(displaySymbol(model.spec(i)), inputBasisText(model.input(i)));
         }
     }
     return out;

@@ -31,7 +31,7 @@ QString formatInput(double value, const QLocale& locale) {
 }
 
 QString allowedRangeText(const InputSpec& input, const QLocale& locale) {
-    const QString symbol = symbolText(input.symbol);
+    const QString symbol = displaySymbol(input);
     const QString unit = input.unit.empty() ? QString() : QLatin1Char(' ') + unitText(input.unit);
     return QStringLiteral("%1 %2 %3 %4 %5%6")
         .arg(formatInput(input.min, locale), input.minOpen ? QStringLiteral("<") : QStringLiteral("≤"),

@@ -36,7 +36,7 @@ QString resultsText(const FormModel& model) {
         } else {
             value = QStringLiteral("%1 %2").arg(formatInput(state.value.value), unitText(spec.unit));
         }
-        lines << QStringLiteral("  %1\t%2\t%3").arg(symbolText(spec.symbol), value.trimmed(), coreText(spec.name));
+        lines << QStringLiteral("  %1\t%2\t%3").arg(displaySymbol(spec), value.trimmed(), coreText(spec.name));
     }
     lines << QString() << ResultsText::tr("Results");
     const auto& evaluation = model.evaluation();
@@ -46,7 +46,7 @@ QString resultsText(const FormModel& model) {
         const auto& r = evaluation.result;
         for (std::size_t o = 0; o < form.outputs.size(); ++o) {
             const OutputSpec& out = form.outputs[o];
-            QString line = QStringLiteral("  %1\t%2 %3").arg(symbolText(out.symbol), formatResult(r.nominal.output(static_cast<int>(o)), out.unit), unitText(out.unit));
+            QString line = QStringLiteral("  %1\t%2 %3").arg(displaySymbol(out), formatResult(r.nominal.output(static_cast<int>(o)), out.unit), unitText(out.unit));
             if (r.hasBands() && r.bands[o]) {
                 line += QStringLiteral("\t[%1]").arg(rangeText(formatResult(r.bands[o]->min, out.unit), formatResult(r.bands[o]->max, out.unit)));
             }

@@ -167,7 +167,7 @@ UncertaintyModel::Built UncertaintyModel::build(const FormModel& panel) const {
         return out;
     }
     if (const int bad = panel.firstInvalid(); bad >= 0) {
-        out.problem = tr("Correct %1 first: %2").arg(symbolText(panel.spec(bad).symbol), panel.problemMessage(bad));
+        out.problem = tr("Correct %1 first: %2").arg(displaySymbol(panel.spec(bad)), panel.problemMessage(bad));
         return out;
     }
     const std::vector<InputValue> values = panel.values();

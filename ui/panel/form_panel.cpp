@@ -440,7 +440,7 @@ bool FormPanel::takeFromCalculation(int input) {
         return false;
     }
     const InputSpec& spec = model_->spec(input);
-    LinkDialog dialog(symbolText(spec.symbol), unitText(spec.unit),
+    LinkDialog dialog(displaySymbol(spec), unitText(spec.unit),
                       linkCandidates(document_->caseData(), index, spec), this);
     if (dialog.exec() != QDialog::Accepted) {
         return false;

@@ -1,6 +1,7 @@
 #include "panel/solutions_view.h"
 
 #include "widgets/cached_label.h"
+#include "widgets/symbol_label.h"
 #include "models/core_text.h"
 #include "models/number_format.h"
 
@@ -87,7 +88,7 @@ SolutionsView::SolutionsView(const FormModel& model, QWidget* parent)
     }
     for (std::size_t k = 0; k < pairOutputs_.size(); ++k) {
         const OutputSpec& primary = form.outputs[static_cast<std::size_t>(pairOutputs_[k].first)];
-        PairRow row{new QLabel(symbolText(primary.symbol), this), numberCell(this), numberCell(this),
+        PairRow row{new SymbolLabel(QString::fromStdString(primary.texSymbol()), this), numberCell(this), numberCell(this),
                     new QLabel(unitText(primary.unit), this)};
         setBold(row.used, true);
         const int line = static_cast<int>(k) + 1;
@@ -185,7 +186,7 @@ void SolutionsView::refresh() {
             row.used->setTextCached(formatResult(r.output(main), form.outputs[static_cast<std::size_t>(main)].unit));
             row.other->setTextCached(formatResult(r.output(alt), form.outputs[static_cast<std::size_t>(alt)].unit));
         }
-        for (QLabel* cell : {row.symbol, static_cast<QLabel*>(row.used), row.unit}) {
+        for (QWidget* cell : {static_cast<QWidget*>(row.symbol), static_cast<QWidget*>(row.used), static_cast<QWidget*>(row.unit)}) {
             cell->setVisible(pairs);
         }
         row.other->setVisible(other);

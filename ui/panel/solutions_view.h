@@ -23,6 +23,7 @@ namespace crashspeed::ui {
 
 class CachedLabel;
 class LabelHolder;
+class SymbolLabel;
 
 // True when the form can have several solutions: it has "_alt" outputs or
 // its evaluation reports roots among its steps.
@@ -54,9 +55,10 @@ private:
         // laying the whole sheet out again while its size stays the same.
         LabelHolder* statusCell;
     };
-    // A result and the other root's: "θ", used value, other value, unit.
+    // A result and the other root's: "θ", used value, other value, unit;
+    // the symbol typeset as the sheet's (v_P0, v_C0).
     struct PairRow {
-        QLabel* symbol;
+        SymbolLabel* symbol;
         CachedLabel* used;
         CachedLabel* other;
         QLabel* unit;

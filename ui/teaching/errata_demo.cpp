@@ -43,7 +43,7 @@ struct Case {
         for (const char* id : ids) {
             const InputSpec& in = form->inputs[index(id)];
             const QString unit = in.unit.empty() ? QString() : (in.unit == "deg" ? QString() : QStringLiteral(" "));
-            parts << QStringLiteral("%1 = %2%3%4").arg(symbolText(in.symbol), formatInput(values[index(id)]), unit,
+            parts << QStringLiteral("%1 = %2%3%4").arg(displaySymbol(in), formatInput(values[index(id)]), unit,
                                                        unitText(in.unit));
         }
         return parts.join(QStringLiteral(", "));

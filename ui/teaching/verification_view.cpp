@@ -46,7 +46,7 @@ QString commonText(const PaperTable& table) {
             continue;
         }
         const InputSpec& in = form->inputs[static_cast<std::size_t>(i)];
-        parts << QStringLiteral("%1 = %2%3").arg(symbolText(in.symbol), formatInput(value),
+        parts << QStringLiteral("%1 = %2%3").arg(displaySymbol(in), formatInput(value),
                                                  in.unit.empty() ? QString() : QLatin1Char(' ') + unitText(in.unit));
     }
     return parts.join(QStringLiteral(", "));

@@ -32,7 +32,7 @@ int parameterCount(DistributionKind kind) {
 double parameter(const Distribution& d, int k) { return k == 0 ? d.a : (k == 1 ? d.b : d.c); }
 
 QString inputLabel(const InputSpec& in) {
-    return in.unit.empty() ? symbolText(in.symbol) : QStringLiteral("%1 (%2)").arg(symbolText(in.symbol), unitText(in.unit));
+    return in.unit.empty() ? displaySymbol(in) : QStringLiteral("%1 (%2)").arg(displaySymbol(in), unitText(in.unit));
 }
 
 } // namespace
@@ -328,7 +328,7 @@ void UncertaintyInputs::retranslate() {
         row.kind->setItemText(1, tr("uniform"));
         row.kind->setItemText(2, tr("normal, truncated"));
         row.kind->setItemText(3, tr("triangular"));
-        row.kind->setToolTip(tr("Distribution of %1 in the Monte Carlo run").arg(symbolText(in.symbol)));
+        row.kind->setToolTip(tr("Distribution of %1 in the Monte Carlo run").arg(displaySymbol(in)));
         row.reset->setToolTip(tr("Back to the panel's value or range"));
         row.reset->setAccessibleName(tr("Back to the panel's value or range of %1").arg(inputLabel(in)));
     }

@@ -327,7 +327,7 @@ void UncertaintyView::showResult() {
     stats_->setRowCount(0);
     if (st == nullptr) {
         summary_->setText(runner_->form() == nullptr || out == nullptr ? QString()
-                                                                       : tr("%1: no sample gave a value.").arg(symbolText(out->symbol)));
+                                                                       : tr("%1: no sample gave a value.").arg(displaySymbol(*out)));
         return;
     }
     std::vector<std::pair<QString, double>> rows = {{tr("mean"), st->mean}, {tr("standard deviation"), st->sd}};
@@ -355,7 +355,7 @@ void UncertaintyView::showResult() {
         const auto k = static_cast<std::size_t>(it - percents.begin());
         return it != percents.end() && k < st->percentiles.size() ? std::optional<double>(st->percentiles[k]) : std::nullopt;
     };
-    QString summary = tr("%1: mean %2, sd %3").arg(symbolText(out->symbol), formatResult(st->mean, out->unit), formatResult(st->sd, out->unit));
+    QString summary = tr("%1: mean %2, sd %3").arg(displaySymbol(*out), formatResult(st->mean, out->unit), formatResult(st->sd, out->unit));
     if (const auto median = at(50)) {
         summary += tr("; median %1").arg(formatResult(*median, out->unit));
     }
