@@ -71,7 +71,7 @@ InputSpec inTheta() {
             .section = kInput, .source = "Batista (2008) eq. (6)"};
 }
 InputSpec inP() {
-    return {.id = "p", .symbol = "p", .unit = "%", .name = CS_TR("road grade = tan(alpha)"),
+    return {.id = "p", .symbol = "p", .unit = "%", .name = CS_TR("road grade = tan α"),
             .description = CS_TR("road grade, positive uphill in the direction of travel"),
             .defaultValue = 8, .min = -30, .max = 30, .section = kInput,
             .source = "Batista (2008) eq. (22)"};

@@ -1011,7 +1011,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>road grade = tan(alpha)</source>
+        <source>road grade = tan α</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -1011,8 +1011,8 @@
         <translation>行人抛射角，自路面起量</translation>
     </message>
     <message>
-        <source>road grade = tan(alpha)</source>
-        <translation>道路坡度 = tan(α)</translation>
+        <source>road grade = tan α</source>
+        <translation>道路坡度 = tan α</translation>
     </message>
     <message>
         <source>road grade, positive uphill in the direction of travel</source>
