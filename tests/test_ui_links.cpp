@@ -427,6 +427,24 @@ void TestUiLinks::uncertaintyRunsThroughTheChain() {
     // A spread from x of calculation 1 too: wider than φ1, φ2 alone give.
     const std::optional<MonteCarloResult> own = casefile::runUncertainty(window_->document()->caseData().calculations[1]);
     QVERIFY(own && own->outputs[o]->sd < got.outputs[o]->sd);
+    // The run is current. x of calculation 1 widened about its midpoint: the
+    // linked v_end keeps its value, but the run drew x from the old range,
+    // so it is stale; the undo makes it current again.
+    const QString stale = QStringLiteral("changed since this run");
+    QVERIFY2(!view->status()->text().contains(stale), qPrintable(view->status()->text()));
+    FormPanel* pedestrian = showPanel(kPedestrian);
+    const InputState& x = pedestrian->model().input(input(kPedestrian, "x"));
+    QVERIFY(x.value.lo && x.value.hi);
+    const double lo = *x.value.lo;
+    const double hi = *x.value.hi;
+    const double vEndBefore = braking->model().input(input(kBraking, "v_end")).value.value;
+    typeInto(pedestrian->row("x")->lowEdit(), QString::number(lo - 0.25), test::Leave::tab);
+    typeInto(pedestrian->row("x")->highEdit(), QString::number(hi + 0.25), test::Leave::tab);
+    QVERIFY(near(braking->model().input(input(kBraking, "v_end")).value.value, vEndBefore, 1e-12));
+    QVERIFY2(view->status()->text().contains(stale), qPrintable(view->status()->text()));
+    window_->document()->undoStack()->undo();
+    window_->document()->undoStack()->undo();
+    QVERIFY2(!view->status()->text().contains(stale), qPrintable(view->status()->text()));
 }
 
 QTEST_MAIN(TestUiLinks)

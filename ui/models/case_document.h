@@ -134,6 +134,11 @@ public:
         int index = -1;
     };
     std::optional<ChainRun> chainRun(const QString& formId, const UncertaintyModel& draft) const;
+    // What a chained run of the panel's calculation takes from upstream: the
+    // canonical content of every calculation it takes inputs from, directly
+    // or not (their inputs and kept set-ups); empty when it takes none. A
+    // run made at another upstream state is stale.
+    QByteArray upstreamState(const QString& formId) const;
     // Inputs of bound panels that hold invalid text (the case keeps their
     // last valid value), as "calculation 2, μ".
     QStringList invalidInputs() const;

@@ -9,6 +9,7 @@
 #include "models/core_text.h"
 #include "models/uncertainty_case.h"
 #include "casefile/case_chain.h"
+#include "casefile/case_json.h"
 #include "registry.h"
 
 #include <QUndoStack>
@@ -111,6 +112,20 @@ std::optional<CaseDocument::ChainRun> CaseDocument::chainRun(const QString& form
     shown.kept = true;
     calc.uncertainty = keptSetup(shown, p->model);
     return run;
+}
+
+QByteArray CaseDocument::upstreamState(const QString& formId) const {
+    const int index = panelCalculation(formId);
+    if (index < 0) {
+        return {};
+    }
+    casefile::Case upstream;
+    for (const int k : casefile::upstreamOf(case_, index)) {
+        if (k != index) {
+            upstream.calculations.push_back(case_.calculations[static_cast<std::size_t>(k)]);
+        }
+    }
+    return upstream.calculations.empty() ? QByteArray() : casefile::canonicalContent(upstream);
 }
 
 void CaseDocument::dropScratchLinks() {

@@ -193,8 +193,18 @@ UncertaintyView::UncertaintyView(const FormModel& panel, CaseDocument& document,
     connect(&document_, &CaseDocument::uncertaintyChanged, this, [this](const QString& id) {
         if (id == formId_) {
             follow();
+        } else if (runner_->form() != nullptr) {
+            setupChanged();  // another calculation's set-up: stale if it is upstream
         }
     });
+    // An edit of another calculation: the shown run is stale if it is upstream.
+    const auto upstreamMayHaveChanged = [this] {
+        if (runner_->form() != nullptr && !runner_->running()) {
+            setupChanged();
+        }
+    };
+    connect(&document_, &CaseDocument::calculationEdited, this, upstreamMayHaveChanged);
+    connect(&document_, &CaseDocument::calculationsChanged, this, upstreamMayHaveChanged);
     retranslate();
     refresh();
 }
@@ -247,7 +257,10 @@ void UncertaintyView::refresh() {
 void UncertaintyView::setupChanged() {
     const auto built = model_.build(panel_);
     const bool ran = runner_->form() != nullptr && !runner_->result().error && !runner_->result().cancelled;
-    stale_ = ran && (!built.setup || !sameSetup(*built.setup, runner_->setup()));
+    // Stale too when a calculation it takes inputs from changed since (a
+    // chained run drew their inputs as they were then).
+    stale_ = ran && (!built.setup || !sameSetup(*built.setup, runner_->setup()) ||
+                     document_.upstreamState(formId_) != upstreamAtRun_);
     if (!runner_->running()) {
         status_->setText(!built.setup ? built.problem
                          : stale_     ? tr("The values or the set-up changed since this run: run again to update it.")
@@ -269,11 +282,13 @@ bool UncertaintyView::run() {
     // A calculation taking linked inputs runs through its chain (each sample
     // of the upstream inputs pushed through): the statistics of the CLI.
     auto chain = document_.chainRun(formId_, model_);
+    const QByteArray upstream = document_.upstreamState(formId_);
     const bool started = chain ? runner_->startChain(panel_.form(), std::move(*built.setup), std::move(chain->c), chain->index)
                                : runner_->start(panel_.form(), std::move(*built.setup));
     if (!started) {
         return false;
     }
+    upstreamAtRun_ = upstream;
     if (!model_.kept) {
         keep_->setChecked(true);  // a run is meant for the case: kept (the check box undoes it)
     }

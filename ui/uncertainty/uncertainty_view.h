@@ -122,6 +122,7 @@ private:
     QTableWidget* stats_;
     QString runText_;     // what the last run said
     bool stale_ = false;  // the shown run belongs to other values or another set-up
+    QByteArray upstreamAtRun_;  // CaseDocument::upstreamState when the shown run started
 };
 
 } // namespace crashspeed::ui
