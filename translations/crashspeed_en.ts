@@ -3110,6 +3110,10 @@
         <source>the chain has %1 ranged inputs; at most %2 can be searched jointly (give some of them as single values)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>the chain of calculations could not be run</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>

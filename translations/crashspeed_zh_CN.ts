@@ -3110,6 +3110,10 @@
         <source>the chain has %1 ranged inputs; at most %2 can be searched jointly (give some of them as single values)</source>
         <translation>该计算链有 %1 个以范围给出的输入参数；联合搜索最多只能处理 %2 个（请将其中一些改为单一数值）</translation>
     </message>
+    <message>
+        <source>the chain of calculations could not be run</source>
+        <translation>无法运行该计算链</translation>
+    </message>
 </context>
 <context>
     <name>crashspeed::ui</name>

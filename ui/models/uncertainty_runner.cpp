@@ -30,7 +30,7 @@ bool UncertaintyRunner::startChain(const FormSpec& form, MonteCarloSetup setup, 
         std::optional<MonteCarloResult> r = casefile::runUncertainty(c, index, threads, progress);
         if (!r) {
             MonteCarloResult failed;
-            failed.error = casefile::linkProblem(c).value_or(Message{"no-solution", "", "the chain of calculations could not be run", {}});
+            failed.error = casefile::linkProblem(c).value_or(Message{"no-solution", "", QT_TRANSLATE_NOOP("core", "the chain of calculations could not be run"), {}});
             return failed;
         }
         return std::move(*r);
