@@ -73,6 +73,8 @@ private slots:
     void init();
     void cleanup();
 
+    void firstStartFitsTheZoomAndTheScreen_data();
+    void firstStartFitsTheZoomAndTheScreen();
     void sheetFitsEveryFormAtBothSizes_data();
     void sheetFitsEveryFormAtBothSizes();
     void rowsKeepTheirHeightWhenABasisIsSet();
@@ -426,6 +428,26 @@ void TestUiLayout::accessibleTextsArePlainAndEveryControlIsNamed() {
             }
         }
     }
+}
+
+// A first start at 150 % on a projector's 1920 × 1080 opens 1.5 × 1280 × 800,
+// held to 95 % of the free area (1824 × 1026 of 1920 × 1080); at 100 %, and
+// on a screen smaller than that, 1280 × 800 as before.
+void TestUiLayout::firstStartFitsTheZoomAndTheScreen_data() {
+    columns<QSize, double, QSize>("available", "zoom", "expected");
+    QTest::newRow("1440x900 at 100 %") << QSize(1440, 900) << 1.0 << QSize(1280, 800);
+    QTest::newRow("1920x1080 at 150 %") << QSize(1920, 1080) << 1.5 << QSize(1824, 1026);
+    QTest::newRow("2560x1440 at 150 %") << QSize(2560, 1440) << 1.5 << QSize(1920, 1200);
+    QTest::newRow("1920x1080 at 125 %") << QSize(1920, 1080) << 1.25 << QSize(1600, 1000);
+    QTest::newRow("1366x768 at 100 %") << QSize(1366, 768) << 1.0 << QSize(1280, 800);
+    QTest::newRow("no screen") << QSize() << 1.5 << QSize(1280, 800);
+}
+
+void TestUiLayout::firstStartFitsTheZoomAndTheScreen() {
+    QFETCH(QSize, available);
+    QFETCH(double, zoom);
+    QFETCH(QSize, expected);
+    QCOMPARE(firstWindowSize(available, zoom), expected);
 }
 
 QTEST_MAIN(TestUiLayout)

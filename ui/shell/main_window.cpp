@@ -38,6 +38,7 @@
 #include <QPlainTextEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QSplitter>
 #include <QStackedWidget>
@@ -50,6 +51,11 @@
 #include <optional>
 
 namespace crashspeed::ui {
+QSize firstWindowSize(const QSize& available, double zoom) {
+    const QSize base(1280, 800);
+    const QSize wanted = (QSizeF(base) * zoom).toSize();
+    return wanted.boundedTo((QSizeF(available) * 0.95).toSize()).expandedTo(base);
+}
 
 MainWindow::MainWindow(Language& language, Zoom& zoom, QWidget* parent)
     : Retranslating(parent), language_(language), zoom_(zoom), document_(new CaseDocument(this)),
@@ -324,6 +330,9 @@ void MainWindow::restoreSettings() {
     QSettings settings;
     if (const QByteArray geometry = settings.value(QLatin1String(settings_key::geometry)).toByteArray(); !geometry.isEmpty()) {
         restoreGeometry(geometry);
+    } else {
+        const QScreen* screen = this->screen();
+        resize(firstWindowSize(screen != nullptr ? screen->availableGeometry().size() : QSize(), zoom_.factor()));
     }
     if (const QByteArray state = settings.value(QLatin1String(settings_key::state)).toByteArray(); !state.isEmpty()) {
         restoreState(state);

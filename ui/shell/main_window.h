@@ -33,6 +33,12 @@ class Language;
 class Navigator;
 class Zoom;
 
+// The size of a first start (no saved geometry): 1280 × 800 at 100 %, and
+// as much more as the zoom asks (a projector's 150 % on 1920 × 1080 opened
+// at 1369 × 800, its chart pane behind a scroll bar), within 95 % of the
+// screen's free area `available`; never below 1280 × 800.
+QSize firstWindowSize(const QSize& available, double zoom);
+
 class MainWindow : public Retranslating<QMainWindow> {
     Q_OBJECT
 
