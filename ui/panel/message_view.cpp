@@ -3,6 +3,7 @@
 #include "widgets/cached_label.h"
 #include "models/core_text.h"
 
+#include <QColor>
 #include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
@@ -13,7 +14,13 @@
 namespace crashspeed::ui {
 namespace {
 
-using Lists = std::vector<std::pair<QString, QStringList>>;
+// A headed list; a heading without a colour takes the label's own.
+struct List {
+    QString heading;
+    QStringList items;
+    QColor headingColor = {};
+};
+using Lists = std::vector<List>;
 
 // Fills a grid with headed lists of plain labels: a heading in bold across
 // both columns, then a bullet and an item's text a line (selectable under
@@ -22,8 +29,7 @@ using Lists = std::vector<std::pair<QString, QStringList>>;
 // whose new numbers it parsed and laid out as a new document, 2 of its 13
 // million instructions. An item held (LabelHolder) tells the grid of a new
 // text only when its size changes. Returns the items' labels, in order.
-std::vector<CachedLabel*> fillLists(QGridLayout* grid, const Lists& lists, const std::vector<QColor>& headingColors,
-                                    bool held) {
+std::vector<CachedLabel*> fillLists(QGridLayout* grid, const Lists& lists, bool held) {
     while (QLayoutItem* item = grid->takeAt(0)) {
         delete item->widget();
         delete item;
@@ -31,16 +37,15 @@ std::vector<CachedLabel*> fillLists(QGridLayout* grid, const Lists& lists, const
     QWidget* parent = grid->parentWidget();
     std::vector<CachedLabel*> labels;
     int line = 0;
-    for (std::size_t k = 0; k < lists.size(); ++k) {
-        const auto& [heading, items] = lists[k];
+    for (const auto& [heading, items, headingColor] : lists) {
         if (items.isEmpty()) {
             continue;
         }
         auto* title = new QLabel(heading, parent);
         title->setTextFormat(Qt::PlainText);
         setBold(title, true);
-        if (k < headingColors.size() && headingColors[k].isValid()) {
-            setTextColor(title, headingColors[k]);
+        if (headingColor.isValid()) {
+            setTextColor(title, headingColor);
         }
         grid->addWidget(title, line++, 0, 1, 2);
         for (const QString& text : items) {
@@ -66,10 +71,10 @@ QGridLayout* listGrid(QWidget* widget, int top) {
     return grid;
 }
 
-// The shape of headed lists: their headings and how many items each has.
-bool sameShape(const Lists& a, const Lists& b) {
-    return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& x, const auto& y) {
-        return x.first == y.first && x.second.size() == y.second.size();
+// The lists have the shape shown: the same headings, as many items each.
+bool sameShape(const Lists& lists, const std::vector<std::pair<QString, qsizetype>>& shown) {
+    return std::equal(lists.begin(), lists.end(), shown.begin(), shown.end(), [](const List& list, const auto& shape) {
+        return list.heading == shape.first && list.items.size() == shape.second;
     });
 }
 
@@ -101,18 +106,22 @@ void MessageView::changeEvent(QEvent* event) {
 // as many items give each item label its new text (only a changed one is
 // painted again), anything else fills the lists anew.
 void MessageView::refresh() {
-    const Lists lists{{tr("Warnings"), warningTexts(model_)}, {tr("Basis of the coefficients"), basisTexts(model_)}};
+    const Lists lists{{tr("Warnings"), warningTexts(model_), QColor(0x8a, 0x5a, 0x00)},
+                      {tr("Basis of the coefficients"), basisTexts(model_)}};
     if (warningItems_.empty() || !sameShape(lists, shown_)) {
-        warningItems_ = fillLists(static_cast<QGridLayout*>(warnings_->layout()), lists, {QColor(0x8a, 0x5a, 0x00)}, true);
+        warningItems_ = fillLists(static_cast<QGridLayout*>(warnings_->layout()), lists, true);
     } else {
         std::size_t k = 0;
-        for (const auto& [heading, items] : lists) {
-            for (const QString& text : items) {
+        for (const List& list : lists) {
+            for (const QString& text : list.items) {
                 warningItems_[k++]->setTextCached(text);
             }
         }
     }
-    shown_ = lists;
+    shown_.clear();
+    for (const List& list : lists) {
+        shown_.emplace_back(list.heading, list.items.size());
+    }
     warnings_->setVisible(!warningItems_.empty());
 }
 
@@ -120,7 +129,7 @@ void MessageView::retranslateNotes() {
     const QStringList notes = noteTexts(model_.form());
     const QStringList errata = errataTexts(model_.form());
     fillLists(static_cast<QGridLayout*>(notes_->layout()),
-              {{tr("Notes"), notes}, {tr("Errata of the reference applied here"), errata}}, {}, false);
+              {{tr("Notes"), notes}, {tr("Errata of the reference applied here"), errata}}, false);
     notes_->setVisible(!notes.isEmpty() || !errata.isEmpty());
 }
 

@@ -38,8 +38,8 @@ private:
 
     const FormModel& model_;
     QWidget* warnings_;
-    std::vector<CachedLabel*> warningItems_;  // in the order of shown_
-    std::vector<std::pair<QString, QStringList>> shown_;
+    std::vector<CachedLabel*> warningItems_;  // in the lists' order
+    std::vector<std::pair<QString, qsizetype>> shown_;  // each list's heading and number of items
     QWidget* notes_;
 };
 

@@ -51,6 +51,7 @@
 #include <optional>
 
 namespace crashspeed::ui {
+
 QSize firstWindowSize(const QSize& available, double zoom) {
     const QSize base(1280, 800);
     const QSize wanted = (QSizeF(base) * zoom).toSize();

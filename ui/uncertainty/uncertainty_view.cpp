@@ -190,19 +190,20 @@ UncertaintyView::UncertaintyView(const FormModel& panel, CaseDocument& document,
     connect(runner_, &UncertaintyRunner::progressed, this,
             [this](double f) { progress_->setValue(static_cast<int>(f * progress_->maximum())); });
     connect(runner_, &UncertaintyRunner::finished, this, &UncertaintyView::finished);
-    connect(&document_, &CaseDocument::uncertaintyChanged, this, [this](const QString& id) {
-        if (id == formId_) {
-            follow();
-        } else if (runner_->form() != nullptr) {
-            setupChanged();  // another calculation's set-up: stale if it is upstream
-        }
-    });
-    // An edit of another calculation: the shown run is stale if it is upstream.
+    // An edit of another calculation (its inputs or its set-up): the shown
+    // run is stale if that calculation is upstream.
     const auto upstreamMayHaveChanged = [this] {
         if (runner_->form() != nullptr && !runner_->running()) {
             setupChanged();
         }
     };
+    connect(&document_, &CaseDocument::uncertaintyChanged, this, [this, upstreamMayHaveChanged](const QString& id) {
+        if (id == formId_) {
+            follow();
+        } else {
+            upstreamMayHaveChanged();
+        }
+    });
     connect(&document_, &CaseDocument::calculationEdited, this, upstreamMayHaveChanged);
     connect(&document_, &CaseDocument::calculationsChanged, this, upstreamMayHaveChanged);
     retranslate();
